@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.18)
+project(heatcover VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEATCOVER_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HEATCOVER_BUILD_BENCH "Build the Google Benchmark targets" OFF)
+option(HEATCOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEATCOVER_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(HEATCOVER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(GDAL CONFIG QUIET)
+if(NOT GDAL_FOUND)
+  find_package(GDAL REQUIRED)
+endif()
+find_package(PROJ REQUIRED CONFIG)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings apply to our code only; third-party headers come in as SYSTEM.
+set(HEATCOVER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local)
+
+# Where ../shared lives (read-only material used by some integration tests).
+get_filename_component(HEATCOVER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+
+add_subdirectory(core)
+add_subdirectory(geo)
+add_subdirectory(classify)
+add_subdirectory(plan)
+add_subdirectory(export)
+add_subdirectory(pipeline)
+
+if(HEATCOVER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+// Filled in by the heat-profile work (class -> heat tables).

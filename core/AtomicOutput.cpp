@@ -1,0 +1,163 @@
+#include "core/AtomicOutput.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <set>
+
+#include "core/Error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace heatcover {
+namespace {
+
+std::mutex g_mutex;
+std::set<std::string>& pending() {
+  static std::set<std::string> p;
+  return p;
+}
+std::atomic<unsigned> g_counter{0};
+
+void register_temp(const std::string& p) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  pending().insert(p);
+}
+void unregister_temp(const std::string& p) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  pending().erase(p);
+}
+
+// GDAL drivers sniff the extension, so the temporary name keeps it.
+std::string temp_name_for(const std::string& target) {
+  fs::path t(target);
+  fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
+  const std::string stem = t.filename().string();
+  const std::string ext = t.extension().string();
+  const std::string name = "." + stem + ".tmp-" + std::to_string(::getpid()) + "-" +
+                           std::to_string(g_counter++) + ext;
+  return (dir / name).string();
+}
+
+std::string stdout_temp_name(const std::string& stage) {
+  const char* tmp = std::getenv("TMPDIR");
+  fs::path dir = tmp && *tmp ? fs::path(tmp) : fs::temp_directory_path();
+  return (dir / ("heatcover-" + stage + "-" + std::to_string(::getpid()) + "-" +
+                 std::to_string(g_counter++) + ".out"))
+      .string();
+}
+
+void remove_quietly(const std::string& p) {
+  std::error_code ec;
+  fs::remove(p, ec);
+  // GDAL may leave companions next to a temporary (journal, aux.xml).
+  fs::remove(p + "-journal", ec);
+  fs::remove(p + "-wal", ec);
+  fs::remove(p + "-shm", ec);
+  fs::remove(p + ".aux.xml", ec);
+}
+
+}  // namespace
+
+std::string file_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+void check_writable_target(const std::string& target, bool overwrite, const std::string& stage) {
+  if (target == "-") return;
+  if (target.empty()) fail(ExitCode::Usage, stage, "", "no output given (-o)");
+  std::error_code ec;
+  const fs::path t(target);
+  if (fs::is_directory(t, ec))
+    fail(ExitCode::Output, stage, target, "is a directory, expected a file name");
+  if (fs::exists(t, ec) && !overwrite)
+    fail(ExitCode::Output, stage, target, "already exists (use --overwrite to replace it)");
+  const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec))
+    fail(ExitCode::Output, stage, target, "folder '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    fail(ExitCode::Output, stage, target, "folder '" + dir.string() + "' is not writable");
+}
+
+AtomicOutput::AtomicOutput(std::string target, bool overwrite, std::string stage)
+    : target_(std::move(target)), stage_(std::move(stage)) {
+  check_writable_target(target_, overwrite, stage_);
+  temp_ = is_stdout() ? stdout_temp_name(stage_) : temp_name_for(target_);
+  remove_quietly(temp_);
+  register_temp(temp_);
+}
+
+AtomicOutput::AtomicOutput(AtomicOutput&& o) noexcept
+    : target_(std::move(o.target_)),
+      temp_(std::move(o.temp_)),
+      stage_(std::move(o.stage_)),
+      committed_(o.committed_) {
+  o.committed_ = true;  // the moved-from object owns nothing
+  o.temp_.clear();
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (!committed_ && !temp_.empty()) {
+    remove_quietly(temp_);
+    unregister_temp(temp_);
+  }
+}
+
+void AtomicOutput::commit() {
+  if (committed_) return;
+  std::error_code ec;
+  if (!fs::exists(temp_, ec))
+    fail(ExitCode::Internal, stage_, target_, "nothing was written to the temporary file");
+  if (is_stdout()) {
+    std::ifstream in(temp_, std::ios::binary);
+    std::cout.flush();
+    std::cout << in.rdbuf();
+    std::cout.flush();
+    in.close();
+    remove_quietly(temp_);
+    if (!std::cout) fail(ExitCode::Output, stage_, "-", "cannot write to stdout");
+  } else {
+    if (std::rename(temp_.c_str(), target_.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      remove_quietly(temp_);
+      unregister_temp(temp_);
+      committed_ = true;
+      fail(ExitCode::Output, stage_, target_, "cannot move the finished file into place: " + why);
+    }
+    fs::remove(temp_ + ".aux.xml", ec);
+  }
+  unregister_temp(temp_);
+  committed_ = true;
+}
+
+AtomicOutputSet::AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite,
+                                 const std::string& stage) {
+  for (const auto& t : targets) check_writable_target(t, overwrite, stage);
+  outputs_.reserve(targets.size());
+  for (const auto& t : targets) outputs_.emplace_back(t, overwrite, stage);
+}
+
+void AtomicOutputSet::commit() {
+  for (auto& o : outputs_) o.commit();
+}
+
+void remove_pending_temporaries() noexcept {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  for (const auto& p : pending()) remove_quietly(p);
+  pending().clear();
+}
+
+}  // namespace heatcover

@@ -1,0 +1,2 @@
+// Filled in with the routes.geojson writer and reader.
+#include "export/RoutesGeoJson.hpp"

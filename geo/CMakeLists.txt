@@ -1,0 +1,7 @@
+# heatcover_geo: rasters, CRSs, the cell grid, tiling, vector I/O (GDAL/OGR/PROJ).
+add_library(heatcover_geo STATIC
+  Gdal.cpp
+  HeatRaster.cpp
+)
+target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
+target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})

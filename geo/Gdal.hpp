@@ -1,0 +1,55 @@
+#pragma once
+// RAII for GDAL/OGR handles and the one place where GDAL is initialised and its error
+// messages are captured (so they become one-line heatcover::Error messages instead of
+// being printed by GDAL).
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+#include <ogrsf_frmts.h>
+
+#include <memory>
+#include <string>
+
+namespace heatcover::geo {
+
+struct GdalDatasetCloser {
+  void operator()(GDALDataset* ds) const noexcept {
+    if (ds) GDALClose(GDALDataset::ToHandle(ds));
+  }
+};
+using DatasetPtr = std::unique_ptr<GDALDataset, GdalDatasetCloser>;
+
+struct OgrFeatureDeleter {
+  void operator()(OGRFeature* f) const noexcept { OGRFeature::DestroyFeature(f); }
+};
+using FeaturePtr = std::unique_ptr<OGRFeature, OgrFeatureDeleter>;
+
+struct OgrTransformDeleter {
+  void operator()(OGRCoordinateTransformation* t) const noexcept {
+    OGRCoordinateTransformation::DestroyCT(t);
+  }
+};
+using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, OgrTransformDeleter>;
+
+// Registers drivers, installs the error collector, sets the options heatcover relies on
+// (no .aux.xml side files, traditional lon/lat axis order handled per SRS). Idempotent.
+void init_gdal();
+
+// The last error GDAL reported on this thread since clear_gdal_error(), one line.
+std::string last_gdal_error();
+void clear_gdal_error();
+
+// Opens a raster for reading; throws Error(Input/Data) naming path and stage.
+// "-" reads from stdin (/vsistdin/).
+DatasetPtr open_raster(const std::string& path, const std::string& stage);
+// Opens a vector dataset for reading; throws Error(Input) naming path and stage.
+DatasetPtr open_vector(const std::string& path, const std::string& stage);
+
+// WGS84 with lon/lat axis order (OAMS_TRADITIONAL_GIS_ORDER).
+OGRSpatialReference wgs84();
+// An SRS from WKT/EPSG/PROJ text with traditional axis order; throws Error(Crs).
+OGRSpatialReference srs_from_user(const std::string& text, const std::string& stage);
+// Transformation; throws Error(Crs) naming the stage.
+TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
+                            const std::string& stage);
+
+}  // namespace heatcover::geo

@@ -1,0 +1,147 @@
+#include "geo/HeatRaster.hpp"
+
+#include <cpl_string.h>
+
+#include <cmath>
+
+#include "core/AtomicOutput.hpp"
+#include "core/Error.hpp"
+#include "geo/Gdal.hpp"
+
+namespace heatcover::geo {
+
+std::optional<std::array<int, 2>> CellGrid::cell_at(double x, double y) const {
+  const double c = std::floor((x - origin_x) / cell_size_m);
+  const double r = std::floor((origin_y - y) / cell_size_m);
+  if (r < 0 || c < 0 || r >= rows || c >= cols) return std::nullopt;
+  return std::array<int, 2>{int(r), int(c)};
+}
+
+HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& options) {
+  const std::string& stage = options.stage;
+  DatasetPtr ds = open_raster(path, stage);
+  const int cols = ds->GetRasterXSize(), rows = ds->GetRasterYSize();
+  if (rows <= 0 || cols <= 0 || ds->GetRasterCount() < 1)
+    fail(ExitCode::Data, stage, path, "empty heat raster");
+  if (static_cast<long long>(rows) * cols > 100'000'000LL)
+    fail(ExitCode::Data, stage, path, "heat raster too large (" + std::to_string(cols) + " x " +
+                                          std::to_string(rows) + " cells; limit 1e8)");
+  double gt[6];
+  if (ds->GetGeoTransform(gt) != CE_None)
+    fail(ExitCode::Data, stage, path, "no georeferencing (geotransform)");
+  if (gt[2] != 0 || gt[4] != 0)
+    fail(ExitCode::Data, stage, path, "rotated geotransform; warp it north-up first (gdalwarp)");
+  if (gt[5] >= 0) fail(ExitCode::Data, stage, path, "south-up geotransform; warp it north-up first");
+  if (std::fabs(gt[1] + gt[5]) > 1e-6 * std::fabs(gt[1]))
+    fail(ExitCode::Data, stage, path,
+         "pixels are not square (" + std::to_string(gt[1]) + " x " + std::to_string(-gt[5]) +
+             "); one pixel must be one square cell");
+  const OGRSpatialReference* srs = ds->GetSpatialRef();
+  if (!srs || srs->IsEmpty()) fail(ExitCode::Crs, stage, path, "no CRS");
+  if (!srs->IsProjected())
+    fail(ExitCode::Crs, stage, path,
+         "CRS is not projected; heat rasters must be on a metric cell grid (use heatcover classify, "
+         "or gdalwarp -t_srs to a UTM zone)");
+  if (std::fabs(srs->GetLinearUnits() - 1.0) > 1e-9)
+    fail(ExitCode::Crs, stage, path, "CRS units are not metres");
+
+  HeatRaster h;
+  char* wkt = nullptr;
+  const char* wkt_opts[] = {"FORMAT=WKT2_2019", nullptr};
+  srs->exportToWkt(&wkt, wkt_opts);
+  h.grid.crs_wkt = wkt ? wkt : "";
+  CPLFree(wkt);
+  h.grid.origin_x = gt[0];
+  h.grid.origin_y = gt[3];
+  h.grid.cell_size_m = gt[1];
+  h.grid.rows = rows;
+  h.grid.cols = cols;
+
+  GDALRasterBand* band = ds->GetRasterBand(1);
+  h.heat.assign(size_t(rows) * cols, kHeatNoData);
+  clear_gdal_error();
+  if (band->RasterIO(GF_Read, 0, 0, cols, rows, h.heat.data(), cols, rows, GDT_Float32, 0, 0,
+                     nullptr) != CE_None)
+    fail(ExitCode::Input, stage, path, "cannot read band 1: " + last_gdal_error());
+  int has_nodata = 0;
+  const double nodata = band->GetNoDataValue(&has_nodata);
+  long long valid = 0;
+  for (float& v : h.heat) {
+    if (has_nodata && (v == static_cast<float>(nodata) || (std::isnan(nodata) && std::isnan(v)))) {
+      v = kHeatNoData;
+      continue;
+    }
+    if (std::isnan(v))
+      fail(ExitCode::Data, stage, path, "heat contains NaN without a NaN no-data value");
+    if (v < 0.0f || v > 1.0f)
+      fail(ExitCode::Data, stage, path,
+           "heat value " + std::to_string(v) + " outside [0, 1] (no-data must be declared)");
+    ++valid;
+  }
+  if (valid == 0) fail(ExitCode::Data, stage, path, "every cell is no-data");
+
+  if (ds->GetRasterCount() >= 2) {
+    GDALRasterBand* cls = ds->GetRasterBand(2);
+    h.class_index.assign(size_t(rows) * cols, kClassNoData);
+    if (cls->RasterIO(GF_Read, 0, 0, cols, rows, h.class_index.data(), cols, rows, GDT_Byte, 0, 0,
+                      nullptr) != CE_None)
+      fail(ExitCode::Input, stage, path, "cannot read band 2: " + last_gdal_error());
+    if (char** names = cls->GetCategoryNames())
+      for (int i = 0; names[i]; ++i) h.class_names.emplace_back(names[i]);
+  }
+  return h;
+}
+
+void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatWriteOptions& options) {
+  init_gdal();
+  const std::string& stage = options.stage;
+  const CellGrid& g = h.grid;
+  if (h.heat.size() != size_t(g.rows) * g.cols)
+    fail(ExitCode::Internal, stage, path, "heat size does not match the grid");
+  AtomicOutput out(path, options.overwrite, stage);
+  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+  if (!drv) fail(ExitCode::Internal, stage, path, "GDAL has no GTiff driver");
+  const bool with_classes = !h.class_index.empty();
+  const int bands = with_classes ? 2 : 1;
+
+  CPLStringList co;
+  for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
+  if (!co.FetchNameValue("COMPRESS")) co.SetNameValue("COMPRESS", "DEFLATE");
+  // A GeoTIFF has one data type for all its bands, so the class band is Float32 too,
+  // holding integral class indices (README "heat.tif" explains this).
+  DatasetPtr mem;
+  GDALDriver* mem_drv = GetGDALDriverManager()->GetDriverByName("MEM");
+  mem.reset(mem_drv->Create("", g.cols, g.rows, bands, GDT_Float32, nullptr));
+  auto gt = g.geotransform();
+  mem->SetGeoTransform(gt.data());
+  OGRSpatialReference srs;
+  if (srs.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE)
+    fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
+  mem->SetSpatialRef(&srs);
+  GDALRasterBand* b1 = mem->GetRasterBand(1);
+  b1->SetNoDataValue(kHeatNoData);
+  b1->SetDescription("heat");
+  if (b1->RasterIO(GF_Write, 0, 0, g.cols, g.rows, const_cast<float*>(h.heat.data()), g.cols,
+                   g.rows, GDT_Float32, 0, 0, nullptr) != CE_None)
+    fail(ExitCode::Output, stage, path, "cannot write heat band: " + last_gdal_error());
+  if (with_classes) {
+    GDALRasterBand* b2 = mem->GetRasterBand(2);
+    b2->SetNoDataValue(kClassNoData);
+    b2->SetDescription("class");
+    std::vector<float> cls(h.class_index.begin(), h.class_index.end());
+    if (b2->RasterIO(GF_Write, 0, 0, g.cols, g.rows, cls.data(), g.cols, g.rows, GDT_Float32, 0,
+                     0, nullptr) != CE_None)
+      fail(ExitCode::Output, stage, path, "cannot write class band: " + last_gdal_error());
+    CPLStringList names;
+    for (const auto& n : h.class_names) names.AddString(n.c_str());
+    b2->SetCategoryNames(names.List());
+  }
+  if (out.is_stdout()) co.SetNameValue("STREAMABLE_OUTPUT", "YES");
+  clear_gdal_error();
+  DatasetPtr tif(drv->CreateCopy(out.temp_path().c_str(), mem.get(), FALSE, co.List(), nullptr, nullptr));
+  if (!tif) fail(ExitCode::Output, stage, path, "cannot write GeoTIFF: " + last_gdal_error());
+  tif.reset();
+  out.commit();
+}
+
+}  // namespace heatcover::geo

@@ -1,0 +1,43 @@
+#pragma once
+// The heat raster: one pixel per cell on the cell grid. Band 1 Float32 heat in [0, 1]
+// with no-data -1; band 2 class index (integral values, Float32 because a GeoTIFF has one
+// data type per file; no-data 255) whose category names are the class names
+// (optional). This is what classify writes and plan reads; an analyst may make one by
+// hand in QGIS (any single-band raster with values in [0, 1]).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geo/CellGrid.hpp"
+
+namespace heatcover::geo {
+
+constexpr float kHeatNoData = -1.0f;
+constexpr uint8_t kClassNoData = 255;
+
+struct HeatRaster {
+  CellGrid grid;
+  std::vector<float> heat;             // rows*cols, row-major; kHeatNoData where no data
+  std::vector<uint8_t> class_index;    // rows*cols or empty; kClassNoData where no data
+  std::vector<std::string> class_names;  // index -> name (band 2 category names)
+};
+
+struct HeatReadOptions {
+  std::string stage = "plan";
+};
+
+// Reads a heat raster ("-" = stdin). Validates: north-up square pixels in a projected
+// metric CRS, heat in [0,1] or no-data; throws Error(Input/Data/Crs) naming the file.
+HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& options = {});
+
+struct HeatWriteOptions {
+  std::string stage = "classify";
+  bool overwrite = false;
+  std::vector<std::string> creation_options;  // -co NAME=VALUE, passed to GTiff
+};
+
+// Writes a GeoTIFF atomically ("-" = stdout, as a streamable GeoTIFF).
+void write_heat_raster(const HeatRaster& heat, const std::string& path,
+                       const HeatWriteOptions& options);
+
+}  // namespace heatcover::geo

@@ -1,0 +1,9 @@
+# heatcover_plan: the Heat-Graph, fleets, routes, planners, metrics, benchmarks.
+# Knows nothing of GDAL (only core and Eigen).
+add_library(heatcover_plan STATIC
+  HeatGraph.cpp
+  Route.cpp
+  Planner.cpp
+)
+target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
+target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

@@ -1,0 +1,1 @@
+# Tests of classify/ (one <Source>Test.cpp per source file).

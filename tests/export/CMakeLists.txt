@@ -1,0 +1,1 @@
+# Tests of export/ (one <Source>Test.cpp per source file).

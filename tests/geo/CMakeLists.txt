@@ -1,0 +1,1 @@
+# Tests of geo/ (one <Source>Test.cpp per source file).

@@ -1,0 +1,1 @@
+# Tests of pipeline/ (one <Source>Test.cpp per source file).

@@ -1,0 +1,1 @@
+# Tests of plan/ (one <Source>Test.cpp per source file).

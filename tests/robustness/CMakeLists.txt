@@ -1,0 +1,1 @@
+# Tests of robustness/ (one <Source>Test.cpp per source file).
