@@ -4,6 +4,11 @@ add_library(heatcover_plan STATIC
   HeatGraph.cpp
   Route.cpp
   Planner.cpp
+  Orienteering.cpp
+  OrienteeringSearch.cpp
+  Top.cpp
+  Transit.cpp
+  Best.cpp
 )
 target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

@@ -1,0 +1,201 @@
+#include "plan/Best.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "core/Cancel.hpp"
+#include "core/Error.hpp"
+#include "plan/Orienteering.hpp"
+#include "plan/Transit.hpp"
+
+namespace heatcover::plan {
+namespace {
+
+// Node positions are cell coordinates (x = col, y = row), so straight distances are
+// plan::step_length exactly.
+class GridDetours : public DetourOracle {
+ public:
+  GridDetours(const HeatGraph& g, std::vector<Cell> cells) : transit_(g), cells_(std::move(cells)) {}
+  double length(int a, int b) const override { return transit_.length(cells_[a], cells_[b]); }
+  const GridTransit& transit() const { return transit_; }
+
+ private:
+  GridTransit transit_;
+  std::vector<Cell> cells_;
+};
+
+double plan_reward(const Plan& p) {
+  double r = 0;
+  for (const auto& route : p.routes) r += route_reward(route);
+  return r;
+}
+
+bool route_fits(const HeatGraph& g, const Uav& uav, const Route& r) {
+  if (r.waypoints.empty()) return false;
+  if (uav.return_to_start && !(r.waypoints.back().cell == uav.start)) return false;
+  for (size_t i = 1; i < r.waypoints.size(); ++i)
+    if (!g.usable(r.waypoints[i].cell) || !g.segment_clear(r.waypoints[i - 1].cell, r.waypoints[i].cell))
+      return false;
+  return uav.budget.fits(route_length_cells(r), route_covered_cells(r));
+}
+
+}  // namespace
+
+Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& options,
+               const ProgressFn& progress, const std::optional<Plan>& start, BestStats* stats) {
+  if (fleet.uavs.empty()) fail(ExitCode::Infeasible, "plan", "", "the fleet has no UAV");
+  for (const auto& uav : fleet.uavs)
+    if (!g.usable(uav.start)) fail(ExitCode::Infeasible, "plan", "", "a launch cell is outside the graph or in a no-fly zone");
+
+  // Launch cells: the first UAV at a cell covers it (RouteBuilder semantics).
+  std::vector<uint8_t> is_launch(size_t(g.rows()) * g.cols(), 0);
+  std::vector<uint8_t> first_at_launch(fleet.uavs.size(), 0);
+  for (size_t k = 0; k < fleet.uavs.size(); ++k) {
+    const int i = g.index(fleet.uavs[k].start);
+    if (!is_launch[i]) first_at_launch[k] = 1;
+    is_launch[i] = 1;
+  }
+
+  std::vector<OrienteeringProblem::Node> nodes;
+  std::vector<Cell> cells;
+  std::vector<int> node_of(size_t(g.rows()) * g.cols(), -1);
+  for (int r = 0; r < g.rows(); ++r)
+    for (int c = 0; c < g.cols(); ++c) {
+      const Cell cell{r, c};
+      if (!g.usable(cell) || g.reward(cell) <= 0 || is_launch[g.index(cell)]) continue;
+      node_of[g.index(cell)] = int(nodes.size());
+      nodes.push_back({double(c), double(r), g.reward(cell)});
+      cells.push_back(cell);
+    }
+  std::vector<OrienteeringVehicle> vehicles;
+  for (size_t k = 0; k < fleet.uavs.size(); ++k) {
+    const auto& uav = fleet.uavs[k];
+    OrienteeringVehicle v;
+    v.start_x = uav.start.col, v.start_y = uav.start.row;
+    v.has_end = uav.return_to_start;
+    v.end_x = v.start_x, v.end_y = v.start_y;
+    v.budget.max_length = uav.budget.max_length_cells;
+    v.budget.max_time = uav.budget.max_time_s;
+    v.budget.time_per_length = uav.budget.cell_size_m / uav.budget.speed_mps;
+    v.budget.time_per_visit = uav.budget.hover_s;
+    v.budget.base_visits = first_at_launch[k] ? 1 : 0;
+    vehicles.push_back(v);
+  }
+  OrienteeringProblem problem(std::move(nodes), std::move(vehicles));
+  for (size_t k = 0; k < fleet.uavs.size(); ++k) {
+    cells.push_back(fleet.uavs[k].start);  // start node
+    cells.push_back(fleet.uavs[k].start);  // end node (the launch, or a free end)
+  }
+  std::shared_ptr<GridDetours> detours;
+  if (g.has_blocked()) {
+    detours = std::make_shared<GridDetours>(g, cells);
+    problem.set_detour_oracle(detours);
+  }
+  problem.build_neighbours(24, 12.0);
+
+  // Starting solution from the given plan: its Cover cells with positive reward, in order.
+  OrienteeringSolution init;
+  init.routes.assign(fleet.uavs.size(), {});
+  double start_reward = 0;
+  if (start) {
+    start_reward = plan_reward(*start);
+    std::vector<uint8_t> taken(problem.customer_count(), 0);
+    for (size_t k = 0; k < start->routes.size() && k < fleet.uavs.size(); ++k)
+      for (const auto& w : start->routes[k].waypoints) {
+        if (w.kind != WaypointKind::Cover || !g.inside(w.cell)) continue;
+        const int u = node_of[g.index(w.cell)];
+        if (u >= 0 && !taken[u]) taken[u] = 1, init.routes[k].push_back(u);
+      }
+  }
+
+  OrienteeringOptions o;
+  o.seed = options.seed;
+  o.time_limit_s = options.time_limit_s;
+  o.max_iterations = options.max_iterations;
+  o.keep_going = [&](double fraction) {
+    if (cancel_requested()) return false;
+    return !progress || progress(fraction, "optimising");
+  };
+  OrienteeringStats ost;
+  const OrienteeringSolution sol = solve_orienteering(problem, init, o, &ost);
+
+  // Back to waypoints: straight segments, detours as transit waypoints.
+  Plan out;
+  out.algorithm = "best";
+  CoveredSet covered(g);
+  for (size_t k = 0; k < fleet.uavs.size(); ++k) {
+    const Uav& uav = fleet.uavs[k];
+    Route route;
+    Waypoint launch{uav.start, first_at_launch[k] ? WaypointKind::Launch : WaypointKind::Transit,
+                    first_at_launch[k] ? g.reward(uav.start) : 0.0};
+    covered.cover(uav.start);
+    route.waypoints.push_back(launch);
+    auto fly_to = [&](Cell to) {
+      const Cell from = route.waypoints.back().cell;
+      if (detours && !g.segment_clear(from, to)) {
+        const std::vector<Cell> p = detours->transit().path(from, to);
+        for (size_t i = 1; i + 1 < p.size(); ++i) route.waypoints.push_back({p[i], WaypointKind::Transit, 0});
+      }
+    };
+    for (int u : sol.routes[k]) {
+      const Cell c = cells[u];
+      fly_to(c);
+      route.waypoints.push_back({c, WaypointKind::Cover, g.reward(c)});
+      covered.cover(c);
+    }
+    if (uav.return_to_start && !(route.waypoints.back().cell == uav.start)) {
+      fly_to(uav.start);
+      route.waypoints.push_back({uav.start, WaypointKind::Transit, 0});
+    }
+    // Rounding guard: the model and the waypoints sum the same lengths, but in another
+    // order; drop the last cover cells if that ever tips a route over its budget.
+    while (!route_fits(g, uav, route) && route.waypoints.size() > 1) {
+      Route shorter;
+      shorter.waypoints.push_back(route.waypoints.front());
+      std::vector<Cell> keep;
+      for (size_t i = 1; i < route.waypoints.size(); ++i)
+        if (route.waypoints[i].kind == WaypointKind::Cover) keep.push_back(route.waypoints[i].cell);
+      if (keep.empty()) {
+        route = shorter;
+        break;
+      }
+      keep.pop_back();
+      route = shorter;
+      for (Cell c : keep) {
+        fly_to(c);
+        route.waypoints.push_back({c, WaypointKind::Cover, g.reward(c)});
+      }
+      if (uav.return_to_start && !(route.waypoints.back().cell == uav.start)) {
+        fly_to(uav.start);
+        route.waypoints.push_back({uav.start, WaypointKind::Transit, 0});
+      }
+    }
+    out.routes.push_back(std::move(route));
+  }
+  if (start && plan_reward(*start) > plan_reward(out) + 1e-9) {
+    out = *start;
+    out.algorithm = "best";
+  }
+  if (stats) {
+    stats->start_reward = start ? start_reward : ost.initial_score;
+    stats->final_reward = plan_reward(out);
+    stats->iterations = ost.iterations;
+    stats->seconds = ost.seconds;
+  }
+  return out;
+}
+
+Plan BestPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options,
+                       const ProgressFn& progress) const {
+  // The starting plan: SVReC's once the paper planners are registered; otherwise the
+  // optimiser's own greedy insertion.
+  std::optional<Plan> start;
+  for (const auto& n : planner_names())
+    if (n == "svrec") {
+      start = make_planner("svrec")->plan(graph, fleet, options, no_progress());
+      break;
+    }
+  return plan_best(graph, fleet, options, progress, start);
+}
+
+}  // namespace heatcover::plan

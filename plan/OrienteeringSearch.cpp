@@ -1,0 +1,798 @@
+// The optimiser behind `--algorithm best` and `bench top`: an iterated local search with
+// destroy/repair perturbations (an ALNS without adaptive weights) for the team
+// orienteering problem.
+//
+// One iteration: remove q customers (random, a route segment, a spatial cluster, the
+// worst score-per-length, or a whole route), re-insert greedily by score per resource
+// used (with noise), then local search on what changed: 2-opt and relocation within and
+// between routes (shorter routes free budget), 1-1 swaps between routes, insertion of
+// unvisited customers and replacement of a visited customer by a better unvisited one.
+// Acceptance: simulated annealing on the score with a linearly falling temperature, and
+// a return to the best solution after a run of non-improving iterations.
+//
+// Candidate positions come from neighbour lists, so on a grid with tens of thousands of
+// rewarding cells an evaluation touches only nearby route positions; with complete lists
+// (TOP instances) every position is tried.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "plan/Orienteering.hpp"
+
+namespace heatcover::plan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEps = 1e-9;
+
+// SplitMix64: a tiny, fully specified generator, so runs are identical on every platform.
+struct Rng {
+  uint64_t s;
+  uint64_t next() {
+    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return double(next() >> 11) * (1.0 / 9007199254740992.0); }
+  int below(int n) { return n <= 1 ? 0 : int(next() % uint64_t(n)); }
+};
+
+struct Insertion {
+  int route = -1;
+  int pos = -1;  // index in the route's sequence where the node goes
+  double delta = kInf;
+};
+
+class Search {
+ public:
+  Search(const OrienteeringProblem& p, uint64_t seed) : p_(p), rng_{seed} {
+    const int m = p.vehicle_count();
+    seq_.assign(m, {});
+    len_.assign(m, 0);
+    cnt_.assign(m, 0);
+    route_of_.assign(p.node_count(), -1);
+    pos_of_.assign(p.node_count(), -1);
+    stamp_.assign(p.node_count(), 0);
+    full_ = p.neighbours_complete();
+    // A customer that no vehicle could visit alone (straight-line lower bound) is never
+    // evaluated again: on budget-tight TOP instances most points are out of reach.
+    reach_.assign(size_t(p.customer_count()) * m, 0);
+    for (int u = 0; u < p.customer_count(); ++u)
+      for (int k = 0; k < m; ++k) {
+        const double lb = p.straight_dist(p.start_node(k), u) + p.straight_dist(u, p.end_node(k));
+        reach_[size_t(u) * m + k] = p.vehicle(k).budget.fits(lb, 1) ? 1 : 0;
+      }
+    if (!full_) build_buckets();
+    for (int k = 0; k < m; ++k) {
+      seq_[k] = {p.start_node(k), p.end_node(k)};
+      len_[k] = p.dist(p.start_node(k), p.end_node(k));
+      index_route(k, 0);
+    }
+  }
+
+  void load(const OrienteeringSolution& s) {
+    for (int k = 0; k < p_.vehicle_count(); ++k) {
+      for (size_t i = 1; i + 1 < seq_[k].size(); ++i) route_of_[seq_[k][i]] = -1;
+      seq_[k] = {p_.start_node(k)};
+      if (k < int(s.routes.size())) seq_[k].insert(seq_[k].end(), s.routes[k].begin(), s.routes[k].end());
+      seq_[k].push_back(p_.end_node(k));
+      recompute(k);
+      index_route(k, 0);
+    }
+    score_ = 0;
+    for (auto& r : seq_)
+      for (size_t i = 1; i + 1 < r.size(); ++i) score_ += p_.score(r[i]);
+  }
+
+  OrienteeringSolution extract() const {
+    OrienteeringSolution s;
+    for (auto& r : seq_) s.routes.emplace_back(r.begin() + 1, r.end() - 1);
+    s.score = score_;
+    return s;
+  }
+
+  double score() const { return score_; }
+  double total_length() const {
+    double t = 0;
+    for (double l : len_) t += l;
+    return t;
+  }
+  int visited_count() const {
+    int c = 0;
+    for (int x : cnt_) c += x;
+    return c;
+  }
+
+  // ---- elementary edits ----
+  void insert_at(int u, int k, int pos) {
+    auto& s = seq_[k];
+    len_[k] += p_.dist(s[pos - 1], u) + p_.dist(u, s[pos]) - p_.dist(s[pos - 1], s[pos]);
+    s.insert(s.begin() + pos, u);
+    ++cnt_[k];
+    score_ += p_.score(u);
+    index_route(k, pos);
+  }
+  void remove_node(int u) {
+    const int k = route_of_[u], pos = pos_of_[u];
+    auto& s = seq_[k];
+    len_[k] -= p_.dist(s[pos - 1], u) + p_.dist(u, s[pos + 1]) - p_.dist(s[pos - 1], s[pos + 1]);
+    s.erase(s.begin() + pos);
+    --cnt_[k];
+    score_ -= p_.score(u);
+    route_of_[u] = -1;
+    pos_of_[u] = -1;
+    index_route(k, pos);
+  }
+
+  // Cost of an insertion in "fraction of the vehicle's budget" so that length and time
+  // budgets compare alike.
+  double resource(int k, double delta) const {
+    const auto& b = p_.vehicle(k).budget;
+    double r = 0;
+    if (std::isfinite(b.max_length)) r = delta / std::max(b.max_length, kEps);
+    if (std::isfinite(b.max_time))
+      r = std::max(r, (delta * b.time_per_length + b.time_per_visit) / std::max(b.max_time, kEps));
+    if (!std::isfinite(b.max_length) && !std::isfinite(b.max_time)) r = delta;
+    return r;
+  }
+
+  bool fits(int k, double len, int cnt) const { return p_.vehicle(k).budget.fits(len, cnt); }
+
+  Insertion best_in_route(int u, int k) const {
+    Insertion best;
+    if (!reach_[size_t(u) * p_.vehicle_count() + k] || !fits(k, len_[k], cnt_[k] + 1)) return best;
+    const auto& s = seq_[k];
+    auto eval = [&](int pos) {
+      const double d = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos]) - p_.dist(s[pos - 1], s[pos]);
+      if (d < best.delta - kEps && fits(k, len_[k] + d, cnt_[k] + 1)) best = {k, pos, d};
+    };
+    if (full_) {
+      for (size_t pos = 1; pos < s.size(); ++pos) eval(int(pos));
+    } else {
+      for (int v : p_.neighbours(u)) {
+        if (route_of_[v] != k) continue;
+        const int i = pos_of_[v];
+        if (i > 0) eval(i);
+        if (i + 1 < int(s.size())) eval(i + 1);
+      }
+    }
+    return best;
+  }
+
+  Insertion best_insertion(int u) const {
+    Insertion best;
+    for (int k = 0; k < p_.vehicle_count(); ++k) {
+      Insertion c = best_in_route(u, k);
+      if (c.delta < best.delta - kEps) best = c;
+    }
+    return best;
+  }
+
+  // Greedy insertion from a pool of unvisited customers, by score per resource, with
+  // multiplicative noise in [1 - noise, 1 + noise]. In sparse (neighbour-list) mode,
+  // unvisited neighbours of inserted nodes join the pool.
+  int repair(std::vector<int> pool, double noise, std::vector<int>* inserted = nullptr) {
+    const int m = p_.vehicle_count();
+    ++stamp_id_;
+    std::vector<int> cand;
+    for (int u : pool)
+      if (route_of_[u] < 0 && stamp_[u] != stamp_id_ && p_.score(u) > 0) {
+        stamp_[u] = stamp_id_;
+        cand.push_back(u);
+      }
+    std::vector<Insertion> cache(cand.size() * m);
+    std::vector<double> factor(cand.size());
+    auto fill = [&](size_t i) {
+      for (int k = 0; k < m; ++k) cache[i * m + k] = best_in_route(cand[i], k);
+      factor[i] = noise > 0 ? 1.0 + noise * (2 * rng_.uniform() - 1) : 1.0;
+    };
+    for (size_t i = 0; i < cand.size(); ++i) fill(i);
+    int count = 0;
+    for (;;) {
+      double best_val = -1;
+      size_t bi = 0;
+      int bk = -1;
+      for (size_t i = 0; i < cand.size(); ++i)
+        for (int k = 0; k < m; ++k) {
+          const Insertion& c = cache[i * m + k];
+          if (c.route < 0) continue;
+          const double v = p_.score(cand[i]) * factor[i] / (resource(k, c.delta) + 1e-6);
+          if (v > best_val) best_val = v, bi = i, bk = k;
+        }
+      if (bk < 0) break;
+      const int u = cand[bi];
+      insert_at(u, bk, cache[bi * m + bk].pos);
+      ++count;
+      if (inserted) inserted->push_back(u);
+      // Drop u from the pool (swap with the last).
+      const size_t last = cand.size() - 1;
+      cand[bi] = cand[last];
+      factor[bi] = factor[last];
+      for (int k = 0; k < m; ++k) cache[bi * m + k] = cache[last * m + k];
+      cand.pop_back();
+      cache.resize(cand.size() * m);
+      for (size_t i = 0; i < cand.size(); ++i) cache[i * m + bk] = best_in_route(cand[i], bk);
+      if (!full_) {
+        for (int v : p_.neighbours(u))
+          if (p_.is_customer(v) && route_of_[v] < 0 && stamp_[v] != stamp_id_ && p_.score(v) > 0) {
+            stamp_[v] = stamp_id_;
+            cand.push_back(v);
+            cache.resize(cand.size() * m);
+            factor.resize(cand.size());
+            fill(cand.size() - 1);
+          }
+      }
+    }
+    return count;
+  }
+
+  // ---- local search ----
+
+  // 2-opt within route k, first improvement, from every position (full) or from the
+  // given nodes' positions.
+  bool two_opt(int k) {
+    bool any = false;
+    auto& s = seq_[k];
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (size_t i = 0; i + 2 < s.size() && !improved; ++i) {
+        const int a = s[i], b = s[i + 1];
+        const double dab = p_.dist(a, b);
+        auto try_j = [&](size_t j) {
+          // reverse s[i+1 .. j], new edges (a, s[j]) and (b, s[j+1])
+          const int c = s[j], d = s[j + 1];
+          const double delta = p_.dist(a, c) + p_.dist(b, d) - dab - p_.dist(c, d);
+          if (delta < -1e-7) {
+            std::reverse(s.begin() + i + 1, s.begin() + j + 1);
+            len_[k] += delta;
+            index_route(k, int(i + 1));
+            return true;
+          }
+          return false;
+        };
+        if (full_) {
+          for (size_t j = i + 2; j + 1 < s.size(); ++j)
+            if (try_j(j)) { improved = true; break; }
+        } else {
+          for (int c : p_.neighbours(a)) {
+            if (route_of_[c] != k || !p_.is_customer(c)) continue;
+            const size_t j = size_t(pos_of_[c]);
+            if (j >= i + 2 && j + 1 < s.size() && try_j(j)) { improved = true; break; }
+          }
+        }
+      }
+      any |= improved;
+    }
+    return any;
+  }
+
+  // Moves one customer to its cheapest position in any route when that shortens the
+  // fleet's total length (or keeps it and balances nothing: strict decrease only).
+  bool relocate(const std::vector<int>& nodes) {
+    bool any = false;
+    for (int u : nodes) {
+      if (route_of_[u] < 0) continue;
+      const int k = route_of_[u], pos = pos_of_[u];
+      const auto& s = seq_[k];
+      const double gain = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos + 1]) - p_.dist(s[pos - 1], s[pos + 1]);
+      if (gain < 1e-7) continue;
+      remove_node(u);
+      Insertion best = best_insertion(u);
+      if (best.route >= 0 && best.delta < gain - 1e-7) {
+        insert_at(u, best.route, best.pos);
+        any = true;
+      } else {
+        insert_at(u, k, pos);
+      }
+    }
+    return any;
+  }
+
+  // Exchanges customers u and w of two routes in place when the total length falls and
+  // both routes still fit.
+  bool swap_between(const std::vector<int>& nodes) {
+    bool any = false;
+    auto place_delta = [&](int k, int pos, int old, int neu) {
+      const auto& s = seq_[k];
+      return p_.dist(s[pos - 1], neu) + p_.dist(neu, s[pos + 1]) - p_.dist(s[pos - 1], old) -
+             p_.dist(old, s[pos + 1]);
+    };
+    auto try_pair = [&](int u, int w) {
+      const int ku = route_of_[u], kw = route_of_[w];
+      if (ku < 0 || kw < 0 || ku == kw || !p_.is_customer(w)) return false;
+      const int pu = pos_of_[u], pw = pos_of_[w];
+      const double du = place_delta(ku, pu, u, w), dw = place_delta(kw, pw, w, u);
+      if (du + dw < -1e-7 && fits(ku, len_[ku] + du, cnt_[ku]) && fits(kw, len_[kw] + dw, cnt_[kw])) {
+        seq_[ku][pu] = w;
+        seq_[kw][pw] = u;
+        len_[ku] += du;
+        len_[kw] += dw;
+        route_of_[w] = ku, pos_of_[w] = pu;
+        route_of_[u] = kw, pos_of_[u] = pw;
+        return true;
+      }
+      return false;
+    };
+    for (int u : nodes) {
+      if (route_of_[u] < 0) continue;
+      if (full_) {
+        for (int k = 0; k < p_.vehicle_count(); ++k)
+          for (size_t i = 1; i + 1 < seq_[k].size(); ++i)
+            if (route_of_[u] >= 0 && try_pair(u, seq_[k][i])) any = true;
+      } else {
+        for (int w : p_.neighbours(u))
+          if (try_pair(u, w)) any = true;
+      }
+    }
+    return any;
+  }
+
+  // An unvisited customer replaces a visited one of lower score in its route (at the
+  // cheapest position once the other is gone) when the route still fits.
+  bool replace(const std::vector<int>& unvisited) {
+    if (full_) return replace_full(unvisited);
+    bool any = false;
+    for (int u : unvisited) {
+      if (route_of_[u] >= 0) continue;
+      const double su = p_.score(u);
+      int best_v = -1;
+      Insertion best_ins;
+      double best_gain = 0;
+      auto consider = [&](int v) {
+        if (!p_.is_customer(v) || route_of_[v] < 0) return;
+        const double gain = su - p_.score(v);
+        if (gain <= kEps || gain < best_gain - kEps) return;
+        const int k = route_of_[v], pos = pos_of_[v];
+        remove_node(v);
+        Insertion ins = best_in_route(u, k);
+        insert_at(v, k, pos);
+        if (ins.route >= 0 && (gain > best_gain + kEps || ins.delta < best_ins.delta)) {
+          best_gain = gain, best_v = v, best_ins = ins;
+        }
+      };
+      if (full_) {
+        for (int k = 0; k < p_.vehicle_count(); ++k)
+          for (size_t i = 1; i + 1 < seq_[k].size(); ++i) consider(seq_[k][i]);
+      } else {
+        for (int v : p_.neighbours(u)) consider(v);
+      }
+      if (best_v >= 0) {
+        const int k = route_of_[best_v];
+        remove_node(best_v);
+        insert_at(u, k, best_ins.pos);
+        any = true;
+      }
+    }
+    return any;
+  }
+
+  // replace() with complete lists, without trial edits: per route, the three cheapest
+  // insertion edges for u, then for each lower-scored v the better of u in v's place and
+  // u at a cheap edge not touching v, net of v's removal.
+  bool replace_full(const std::vector<int>& unvisited) {
+    bool any = false;
+    for (int u : unvisited) {
+      if (route_of_[u] >= 0) continue;
+      const double su = p_.score(u);
+      double best_gain = 0, best_net = kInf;
+      int best_v = -1, best_pos = -1;  // best_pos: insertion index after v's removal
+      for (int k = 0; k < p_.vehicle_count(); ++k) {
+        const auto& s = seq_[k];
+        const int L = int(s.size());
+        if (L < 3) continue;
+        double c1 = kInf, c2 = kInf, c3 = kInf;
+        int j1 = -1, j2 = -1, j3 = -1;
+        for (int j = 1; j < L; ++j) {
+          const double c = p_.dist(s[j - 1], u) + p_.dist(u, s[j]) - p_.dist(s[j - 1], s[j]);
+          if (c < c1) { c3 = c2, j3 = j2, c2 = c1, j2 = j1, c1 = c, j1 = j; }
+          else if (c < c2) { c3 = c2, j3 = j2, c2 = c, j2 = j; }
+          else if (c < c3) { c3 = c, j3 = j; }
+        }
+        for (int i = 1; i + 1 < L; ++i) {
+          const int v = s[i];
+          const double gain = su - p_.score(v);
+          if (gain <= kEps || gain < best_gain - kEps) continue;
+          const int a = s[i - 1], b = s[i + 1];
+          const double g = p_.dist(a, v) + p_.dist(v, b) - p_.dist(a, b);
+          double net = p_.dist(a, u) + p_.dist(u, b) - p_.dist(a, v) - p_.dist(v, b);
+          int pos = i;
+          const double cs[3] = {c1, c2, c3};
+          const int js[3] = {j1, j2, j3};
+          for (int t = 0; t < 3; ++t) {
+            if (js[t] < 0 || js[t] == i || js[t] == i + 1) continue;
+            if (cs[t] - g < net) net = cs[t] - g, pos = js[t] > i ? js[t] - 1 : js[t];
+            break;
+          }
+          if (!fits(k, len_[k] + net, cnt_[k])) continue;
+          if (gain > best_gain + kEps || net < best_net) best_gain = gain, best_net = net, best_v = v, best_pos = pos;
+        }
+      }
+      if (best_v >= 0) {
+        const int k = route_of_[best_v];
+        remove_node(best_v);
+        insert_at(u, k, best_pos);
+        any = true;
+      }
+    }
+    return any;
+  }
+
+  // Sparse mode: unvisited customers nearest to node a (ring search over a bucket grid),
+  // for routes whose neighbourhood is used up but whose budget is not.
+  void build_buckets() {
+    bminx_ = 1e300, bminy_ = 1e300;
+    double maxx = -1e300, maxy = -1e300;
+    for (int u = 0; u < p_.node_count(); ++u) {
+      if (p_.is_free_end(u)) continue;
+      bminx_ = std::min(bminx_, p_.node(u).x), bminy_ = std::min(bminy_, p_.node(u).y);
+      maxx = std::max(maxx, p_.node(u).x), maxy = std::max(maxy, p_.node(u).y);
+    }
+    bw_ = std::max(1, int((maxx - bminx_) / kBucket) + 1);
+    bh_ = std::max(1, int((maxy - bminy_) / kBucket) + 1);
+    buckets_.assign(size_t(bw_) * bh_, {});
+    for (int u = 0; u < p_.customer_count(); ++u)
+      if (p_.score(u) > 0) buckets_[bucket_of(p_.node(u).x, p_.node(u).y)].push_back(u);
+  }
+  size_t bucket_of(double x, double y) const {
+    const int bx = std::min(bw_ - 1, std::max(0, int((x - bminx_) / kBucket)));
+    const int by = std::min(bh_ - 1, std::max(0, int((y - bminy_) / kBucket)));
+    return size_t(by) * bw_ + bx;
+  }
+  std::vector<int> far_candidates(int a, int k, int want) const {
+    std::vector<int> out;
+    const double x = p_.node(a).x, y = p_.node(a).y;
+    const int cx = std::min(bw_ - 1, std::max(0, int((x - bminx_) / kBucket)));
+    const int cy = std::min(bh_ - 1, std::max(0, int((y - bminy_) / kBucket)));
+    const int rmax = std::max(bw_, bh_);
+    for (int r = 0; r <= rmax && int(out.size()) < want; ++r)
+      for (int by = cy - r; by <= cy + r; ++by) {
+        if (by < 0 || by >= bh_) continue;
+        const bool edge = by == cy - r || by == cy + r;
+        for (int bx = cx - r; bx <= cx + r; bx += edge ? 1 : 2 * r) {
+          if (bx >= 0 && bx < bw_)
+            for (int u : buckets_[size_t(by) * bw_ + bx])
+              if (route_of_[u] < 0 && reach_[size_t(u) * p_.vehicle_count() + k]) out.push_back(u);
+          if (r == 0) break;
+        }
+      }
+    return out;
+  }
+  // Inserts the best far candidate next to an anchor of route k (its last customer, or a
+  // random one) and grows from there with repair(). Returns true if anything was added.
+  bool extend(int k, std::vector<int>* inserted = nullptr) {
+    const auto& s = seq_[k];
+    if (!fits(k, len_[k], cnt_[k] + 1)) return false;
+    std::vector<int> anchors{s[s.size() - 2]};
+    if (s.size() > 3) anchors.push_back(s[1 + rng_.below(int(s.size()) - 2)]);
+    double best_val = -1;
+    int best_u = -1, best_pos = -1;
+    for (int a : anchors) {
+      for (int u : far_candidates(a, k, 6)) {
+        const int i = pos_of_[a];
+        for (int pos : {i, i + 1}) {
+          if (pos < 1 || pos >= int(s.size())) continue;
+          const double d = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos]) - p_.dist(s[pos - 1], s[pos]);
+          if (!fits(k, len_[k] + d, cnt_[k] + 1)) continue;
+          const double v = p_.score(u) / (resource(k, d) + 1e-6);
+          if (v > best_val) best_val = v, best_u = u, best_pos = pos;
+        }
+      }
+    }
+    if (best_u < 0) return false;
+    insert_at(best_u, k, best_pos);
+    if (inserted) inserted->push_back(best_u);
+    std::vector<int> pool;
+    for (int v : p_.neighbours(best_u))
+      if (p_.is_customer(v) && route_of_[v] < 0) pool.push_back(v);
+    repair(pool, 0.0, inserted);
+    return true;
+  }
+
+  bool reach_any(int u) const {
+    for (int k = 0; k < p_.vehicle_count(); ++k)
+      if (reach_[size_t(u) * p_.vehicle_count() + k]) return true;
+    return false;
+  }
+
+  std::vector<int> visited_nodes() const {
+    std::vector<int> v;
+    for (auto& r : seq_)
+      for (size_t i = 1; i + 1 < r.size(); ++i) v.push_back(r[i]);
+    return v;
+  }
+
+  // Unvisited customers worth trying: all of them (full lists) or those near `around`.
+  std::vector<int> unvisited_near(const std::vector<int>& around) {
+    std::vector<int> out;
+    if (full_) {
+      for (int u = 0; u < p_.customer_count(); ++u)
+        if (route_of_[u] < 0 && p_.score(u) > 0 && reach_any(u)) out.push_back(u);
+      return out;
+    }
+    ++stamp_id_;
+    for (int a : around)
+      for (int v : p_.neighbours(a))
+        if (p_.is_customer(v) && route_of_[v] < 0 && stamp_[v] != stamp_id_) {
+          stamp_[v] = stamp_id_;
+          out.push_back(v);
+        }
+    return out;
+  }
+
+  // Local search around `touched` nodes (all visited nodes when full).
+  void local_search(std::vector<int> touched, const std::vector<int>& routes) {
+    for (int round = 0; round < 4; ++round) {
+      bool changed = false;
+      for (int k : routes) changed |= two_opt(k);
+      std::vector<int> nodes = full_ ? visited_nodes() : touched;
+      changed |= relocate(nodes);
+      if (p_.vehicle_count() > 1) changed |= swap_between(nodes);
+      for (int k : routes) changed |= two_opt(k);
+      std::vector<int> near = unvisited_near(nodes);
+      std::vector<int> ins;
+      changed |= repair(near, 0.0, &ins) > 0;
+      std::sort(near.begin(), near.end(), [&](int a, int b) {
+        return p_.score(a) != p_.score(b) ? p_.score(a) > p_.score(b) : a < b;
+      });
+      changed |= replace(near);
+      if (!full_) touched.insert(touched.end(), ins.begin(), ins.end());
+      if (!changed) break;
+    }
+  }
+
+  // ---- destroy operators; return the removed nodes ----
+  std::vector<int> destroy(int op, int q) {
+    std::vector<int> removed;
+    std::vector<int> vis = visited_nodes();
+    if (vis.empty()) return removed;
+    q = std::min<int>(q, int(vis.size()));
+    switch (op) {
+      case 0: {  // random
+        for (int i = 0; i < q; ++i) {
+          const int j = i + rng_.below(int(vis.size()) - i);
+          std::swap(vis[i], vis[j]);
+          removed.push_back(vis[i]);
+        }
+        break;
+      }
+      case 1: {  // a segment of one route
+        const int u = vis[rng_.below(int(vis.size()))];
+        const int k = route_of_[u];
+        int pos = pos_of_[u];
+        const int n = int(seq_[k].size()) - 2;
+        const int len = std::min(q, n);
+        pos = std::max(1, std::min(pos, n - len + 1));
+        for (int i = 0; i < len; ++i) removed.push_back(seq_[k][pos + i]);
+        break;
+      }
+      case 2: {  // related: the visited nodes nearest a random seed node
+        const int seed = vis[rng_.below(int(vis.size()))];
+        if (full_) {
+          std::vector<std::pair<double, int>> d;
+          for (int v : vis) d.push_back({p_.dist(seed, v), v});
+          std::partial_sort(d.begin(), d.begin() + q, d.end());
+          for (int i = 0; i < q; ++i) removed.push_back(d[i].second);
+        } else {
+          ++stamp_id_;
+          std::vector<int> frontier{seed};
+          stamp_[seed] = stamp_id_;
+          for (size_t h = 0; h < frontier.size() && int(removed.size()) < q; ++h) {
+            const int a = frontier[h];
+            if (p_.is_customer(a) && route_of_[a] >= 0) removed.push_back(a);
+            for (int v : p_.neighbours(a))
+              if (stamp_[v] != stamp_id_) {
+                stamp_[v] = stamp_id_;
+                frontier.push_back(v);
+              }
+            if (frontier.size() > 20000) break;
+          }
+        }
+        break;
+      }
+      case 3: {  // worst score per length saved, randomised
+        std::vector<std::pair<double, int>> w;
+        for (int v : vis) {
+          const int k = route_of_[v], pos = pos_of_[v];
+          const auto& s = seq_[k];
+          const double gain = p_.dist(s[pos - 1], v) + p_.dist(v, s[pos + 1]) - p_.dist(s[pos - 1], s[pos + 1]);
+          w.push_back({p_.score(v) / (gain + 1e-6) * (0.5 + rng_.uniform()), v});
+        }
+        std::partial_sort(w.begin(), w.begin() + q, w.end());
+        for (int i = 0; i < q; ++i) removed.push_back(w[i].second);
+        break;
+      }
+      default: {  // a whole route
+        const int k = route_of_[vis[rng_.below(int(vis.size()))]];
+        for (size_t i = 1; i + 1 < seq_[k].size(); ++i) removed.push_back(seq_[k][i]);
+        break;
+      }
+    }
+    for (int v : removed) remove_node(v);
+    return removed;
+  }
+
+  // ---- snapshots ----
+  struct Snapshot {
+    std::vector<std::vector<int>> seq;
+    std::vector<double> len;
+    std::vector<int> cnt;
+    double score = 0;
+  };
+  Snapshot snapshot() const { return {seq_, len_, cnt_, score_}; }
+  void restore(const Snapshot& s) {
+    for (auto& r : seq_)
+      for (size_t i = 1; i + 1 < r.size(); ++i) route_of_[r[i]] = -1, pos_of_[r[i]] = -1;
+    seq_ = s.seq;
+    len_ = s.len;
+    cnt_ = s.cnt;
+    score_ = s.score;
+    for (int k = 0; k < int(seq_.size()); ++k) index_route(k, 0);
+  }
+
+  const std::vector<int>& route_seq(int k) const { return seq_[k]; }
+  int route_of(int u) const { return route_of_[u]; }
+  bool full() const { return full_; }
+  Rng& rng() { return rng_; }
+
+ private:
+  void index_route(int k, int from) {
+    const auto& s = seq_[k];
+    for (size_t i = size_t(std::max(0, from)); i < s.size(); ++i) route_of_[s[i]] = k, pos_of_[s[i]] = int(i);
+  }
+  void recompute(int k) {
+    const auto& s = seq_[k];
+    double l = 0;
+    for (size_t i = 1; i < s.size(); ++i) l += p_.dist(s[i - 1], s[i]);
+    len_[k] = l;
+    cnt_[k] = int(s.size()) - 2;
+  }
+
+  const OrienteeringProblem& p_;
+  Rng rng_;
+  bool full_ = true;
+  std::vector<std::vector<int>> seq_;
+  std::vector<double> len_;
+  std::vector<int> cnt_;
+  std::vector<int> route_of_, pos_of_;
+  std::vector<uint32_t> stamp_;
+  std::vector<uint8_t> reach_;
+  static constexpr double kBucket = 4.0;
+  double bminx_ = 0, bminy_ = 0;
+  int bw_ = 0, bh_ = 0;
+  std::vector<std::vector<int>> buckets_;
+  uint32_t stamp_id_ = 0;
+  double score_ = 0;
+};
+
+bool better(double s1, double l1, double s2, double l2) {
+  return s1 > s2 + 1e-9 || (s1 > s2 - 1e-9 && l1 < l2 - 1e-7);
+}
+
+}  // namespace
+
+OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const OrienteeringSolution& initial,
+                                        const OrienteeringOptions& options, OrienteeringStats* stats) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  OrienteeringSolution init = initial;
+  init.routes.resize(p.vehicle_count());
+  init.score = orienteering_score(p, init);
+  const bool init_ok = orienteering_feasible(p, init);
+  if (!init_ok) init = OrienteeringSolution{std::vector<std::vector<int>>(p.vehicle_count()), 0};
+
+  Search s(p, options.seed);
+  s.load(init);
+  std::vector<int> all_routes(p.vehicle_count());
+  for (int k = 0; k < p.vehicle_count(); ++k) all_routes[k] = k;
+  {
+    std::vector<int> touched = s.visited_nodes();
+    for (int k = 0; k < p.vehicle_count(); ++k) touched.push_back(p.start_node(k));
+    s.local_search(touched, all_routes);
+    // Sparse mode: grow every route into unvisited areas while its budget allows.
+    for (bool grown = !s.full(); grown;) {
+      grown = false;
+      for (int k = 0; k < p.vehicle_count(); ++k) grown |= s.extend(k);
+    }
+    if (!s.full()) s.local_search(s.visited_nodes(), all_routes);
+  }
+  auto best = s.snapshot();
+  double best_len = s.total_length();
+  auto cur = best;
+  double cur_score = s.score(), cur_len = best_len;
+
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  long it = 0, since_best = 0;
+  auto last_report = t0;
+  const bool timed = options.time_limit_s > 0;
+  for (;; ++it) {
+    if (options.max_iterations >= 0 && it >= options.max_iterations) break;
+    if (!timed && options.max_iterations < 0) break;
+    double frac = 0;
+    if (options.max_iterations > 0) frac = double(it) / double(options.max_iterations);
+    if (timed) {
+      const double e = elapsed();
+      if (e >= options.time_limit_s) break;
+      frac = std::max(frac, e / options.time_limit_s);
+    }
+    if (options.keep_going && Clock::now() - last_report > std::chrono::milliseconds(50)) {
+      last_report = Clock::now();
+      if (!options.keep_going(frac)) break;
+    }
+    const int visited = s.visited_count();
+    if (visited == 0 && it > 0) {
+      // Nothing fits at all; keep trying insertions only.
+      std::vector<int> pool = s.unvisited_near(std::vector<int>{});
+      if (s.repair(pool, 0.0) == 0 && s.full()) break;
+    }
+    const int qmax = std::max(2, std::min(int(40), int(0.25 * visited) + 1));
+    const int q = 1 + s.rng().below(qmax);
+    const int op = s.rng().below(p.vehicle_count() > 1 ? 5 : 4);
+    std::vector<int> removed = s.destroy(op, q);
+    std::vector<int> touched = removed;
+    std::vector<int> pool = s.unvisited_near(removed);
+    if (!s.full()) {
+      pool.insert(pool.end(), removed.begin(), removed.end());
+    }
+    std::vector<int> ins;
+    s.repair(pool, 0.3, &ins);
+    if (!s.full()) s.extend(s.rng().below(p.vehicle_count()), &ins);
+    touched.insert(touched.end(), ins.begin(), ins.end());
+    // Route neighbours of the removal sites are where 2-opt/relocation can now gain.
+    std::vector<int> routes;
+    if (s.full()) {
+      routes = all_routes;
+    } else {
+      std::vector<uint8_t> mark(p.vehicle_count(), 0);
+      for (int u : touched)
+        if (s.route_of(u) >= 0) mark[s.route_of(u)] = 1;
+      for (int u : removed)
+        for (int v : p.neighbours(u))
+          if (s.route_of(v) >= 0) {
+            mark[s.route_of(v)] = 1;
+            touched.push_back(v);
+          }
+      for (int k = 0; k < p.vehicle_count(); ++k)
+        if (mark[k]) routes.push_back(k);
+    }
+    s.local_search(touched, routes);
+
+    const double sc = s.score(), ln = s.total_length();
+    if (better(sc, ln, best.score, best_len)) {
+      best = s.snapshot();
+      best_len = ln;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    // Simulated annealing on the score; ties broken by length.
+    const double temp = std::max(1e-9, 0.03 * std::max(1.0, best.score) * (1.0 - frac));
+    bool accept = better(sc, ln, cur_score, cur_len) || (sc >= cur_score - 1e-9 && s.rng().uniform() < 0.1);
+    if (!accept && sc < cur_score) accept = s.rng().uniform() < std::exp((sc - cur_score) / temp);
+    if (since_best > 2000 + 20 * visited) {
+      s.restore(best);
+      cur = best;
+      cur_score = best.score, cur_len = best_len;
+      since_best = 0;
+    } else if (accept) {
+      cur = s.snapshot();
+      cur_score = sc, cur_len = ln;
+    } else {
+      s.restore(cur);
+    }
+  }
+  s.restore(best);
+  OrienteeringSolution out = s.extract();
+  // Guard: never return anything infeasible or worse than the start.
+  if (!orienteering_feasible(p, out) || out.score < init.score - 1e-9) out = init;
+  out.score = orienteering_score(p, out);
+  if (stats) {
+    stats->iterations = it;
+    stats->seconds = elapsed();
+    stats->initial_score = init.score;
+  }
+  return out;
+}
+
+}  // namespace heatcover::plan
