@@ -39,7 +39,10 @@ find_package(Threads REQUIRED)
 set(HEATCOVER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local)
 
 # Where ../shared lives (read-only material used by some integration tests).
-get_filename_component(HEATCOVER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+# -DHEATCOVER_SHARED_DIR=... overrides it (a worktree outside the usual layout).
+if(NOT DEFINED HEATCOVER_SHARED_DIR)
+  get_filename_component(HEATCOVER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(geo)

@@ -1,2 +1,313 @@
-// Filled in with the routes.geojson writer and reader.
+// routes.geojson writer (OGR's GeoJSON driver, RFC7946=YES) and reader (CPLJSONDocument).
+// Fleet totals travel as foreign members of the FeatureCollection, written through the
+// driver's NATIVE_DATA layer option so that OGR itself produces the whole document.
 #include "export/RoutesGeoJson.hpp"
+
+#include <cpl_json.h>
+#include <cpl_string.h>
+#include <cpl_vsi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/AtomicOutput.hpp"
+#include "core/Error.hpp"
+#include "geo/Gdal.hpp"
+
+namespace heatcover::out {
+namespace {
+
+// Format marker so readers can refuse files that are not heatcover routes.
+constexpr int kRoutesVersion = 1;
+
+void add_field(OGRLayer* layer, const char* name, OGRFieldType type, const std::string& stage,
+               const std::string& path) {
+  OGRFieldDefn defn(name, type);
+  if (layer->CreateField(&defn) != OGRERR_NONE)
+    fail(ExitCode::Output, stage, path, std::string("cannot create field ") + name);
+}
+
+CPLJSONObject collection_members(const RoutesDocument& doc) {
+  CPLJSONObject o;
+  o.Add("type", "FeatureCollection");
+  o.Add("heatcover_routes", kRoutesVersion);
+  o.Add("algorithm", doc.algorithm);
+  o.Add("uav_count", static_cast<int>(doc.uavs.size()));
+  o.Add("total_reward", doc.total_reward);
+  o.Add("cover_rate", doc.cover_rate);
+  o.Add("total_length_m", doc.total_length_m);
+  o.Add("cell_size_m", doc.cell_size_m);
+  o.Add("speed_mps", doc.speed_mps);
+  o.Add("hover_s", doc.hover_s);
+  o.Add("altitude_m", doc.altitude_m);
+  o.Add("return_to_launch", doc.return_to_launch);
+  CPLJSONArray zones;
+  for (const auto& polygon : doc.no_fly) {
+    CPLJSONArray rings;
+    for (const auto& ring : polygon) {
+      CPLJSONArray pts;
+      for (const auto& p : ring) {
+        CPLJSONArray xy;
+        xy.Add(p.first);
+        xy.Add(p.second);
+        pts.Add(xy);
+      }
+      rings.Add(pts);
+    }
+    zones.Add(rings);
+  }
+  o.Add("no_fly", zones);
+  return o;
+}
+
+}  // namespace
+
+void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
+                          const RoutesWriteOptions& options) {
+  geo::init_gdal();
+  const std::string& stage = options.stage;
+  AtomicOutput out(path, options.overwrite, stage);
+  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GeoJSON");
+  if (!drv) fail(ExitCode::Internal, stage, path, "GDAL has no GeoJSON driver");
+  geo::clear_gdal_error();
+  geo::DatasetPtr ds(drv->Create(out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+  if (!ds) fail(ExitCode::Output, stage, path, "cannot create GeoJSON: " + geo::last_gdal_error());
+
+  OGRSpatialReference wgs = geo::wgs84();
+  CPLStringList lco;
+  lco.SetNameValue("RFC7946", "YES");
+  lco.SetNameValue("COORDINATE_PRECISION", "7");  // 1 cm; cell centres must match to 0.5 m
+  lco.SetNameValue("NATIVE_MEDIA_TYPE", "application/vnd.geo+json");
+  lco.SetNameValue("NATIVE_DATA", collection_members(doc).Format(CPLJSONObject::PrettyFormat::Plain).c_str());
+  OGRLayer* layer = ds->CreateLayer("routes", &wgs, wkbUnknown, lco.List());
+  if (!layer) fail(ExitCode::Output, stage, path, "cannot create layer: " + geo::last_gdal_error());
+
+  // One schema for both feature kinds; fields that do not apply stay unset and the
+  // driver leaves them out of that feature's properties.
+  add_field(layer, "uav", OFTInteger, stage, path);
+  add_field(layer, "algorithm", OFTString, stage, path);
+  add_field(layer, "length_m", OFTReal, stage, path);
+  add_field(layer, "endurance_m", OFTReal, stage, path);
+  add_field(layer, "endurance_s", OFTReal, stage, path);
+  add_field(layer, "reward", OFTReal, stage, path);
+  add_field(layer, "covered_cells", OFTInteger, stage, path);
+  add_field(layer, "duration_s", OFTReal, stage, path);
+  add_field(layer, "seq", OFTInteger, stage, path);
+  add_field(layer, "row", OFTInteger, stage, path);
+  add_field(layer, "col", OFTInteger, stage, path);
+  add_field(layer, "kind", OFTString, stage, path);
+  add_field(layer, "cum_length_m", OFTReal, stage, path);
+  add_field(layer, "eta_s", OFTReal, stage, path);
+
+  auto create = [&](OGRFeature* f) {
+    if (layer->CreateFeature(f) != OGRERR_NONE)
+      fail(ExitCode::Output, stage, path, "cannot write feature: " + geo::last_gdal_error());
+  };
+
+  for (const UavRoute& u : doc.uavs) {
+    geo::FeaturePtr line(OGRFeature::CreateFeature(layer->GetLayerDefn()));
+    line->SetField("uav", u.uav);
+    line->SetField("algorithm", u.algorithm.c_str());
+    line->SetField("length_m", u.length_m);
+    line->SetField("endurance_m", u.endurance_m);
+    line->SetField("endurance_s", u.endurance_s);
+    line->SetField("reward", u.reward);
+    line->SetField("covered_cells", u.covered_cells);
+    line->SetField("duration_s", u.duration_s);
+    OGRLineString ls;
+    for (const auto& p : u.points) ls.addPoint(p.lon, p.lat);
+    // A LineString needs two positions: a UAV that never left its launch cell gets a
+    // zero-length line there.
+    if (ls.getNumPoints() == 1) ls.addPoint(u.points[0].lon, u.points[0].lat);
+    if (ls.getNumPoints() > 0) line->SetGeometry(&ls);
+    create(line.get());
+  }
+  for (const UavRoute& u : doc.uavs) {
+    for (const RoutePoint& p : u.points) {
+      geo::FeaturePtr f(OGRFeature::CreateFeature(layer->GetLayerDefn()));
+      f->SetField("uav", p.uav);
+      f->SetField("seq", p.seq);
+      f->SetField("row", p.row);
+      f->SetField("col", p.col);
+      f->SetField("kind", p.kind.c_str());
+      f->SetField("reward", p.reward);
+      f->SetField("cum_length_m", p.cum_length_m);
+      f->SetField("eta_s", p.eta_s);
+      OGRPoint pt(p.lon, p.lat);
+      f->SetGeometry(&pt);
+      create(f.get());
+    }
+  }
+  ds.reset();  // flushes and closes the file
+  if (!geo::last_gdal_error().empty())
+    fail(ExitCode::Output, stage, path, "cannot write GeoJSON: " + geo::last_gdal_error());
+  out.commit();
+}
+
+namespace {
+
+struct Reader {
+  std::string path;
+  std::string stage;
+
+  [[noreturn]] void bad(const std::string& what) const { fail(ExitCode::Data, stage, path, what); }
+
+  double number(const CPLJSONObject& o, const std::string& key, const std::string& where,
+                bool required = true, double fallback = 0) const {
+    const CPLJSONObject v = o.GetObj(key);
+    if (!v.IsValid() || v.GetType() == CPLJSONObject::Type::Null) {
+      if (required) bad(where + ": property '" + key + "' is missing");
+      return fallback;
+    }
+    const auto t = v.GetType();
+    if (t != CPLJSONObject::Type::Integer && t != CPLJSONObject::Type::Long &&
+        t != CPLJSONObject::Type::Double)
+      bad(where + ": property '" + key + "' is not a number");
+    const double d = v.ToDouble();
+    if (!std::isfinite(d)) bad(where + ": property '" + key + "' is not finite");
+    return d;
+  }
+  int integer(const CPLJSONObject& o, const std::string& key, const std::string& where) const {
+    const double d = number(o, key, where);
+    if (d != std::floor(d) || std::fabs(d) > 2e9) bad(where + ": property '" + key + "' is not an integer");
+    return static_cast<int>(d);
+  }
+  std::string text(const CPLJSONObject& o, const std::string& key, const std::string& where,
+                   bool required = true) const {
+    const CPLJSONObject v = o.GetObj(key);
+    if (!v.IsValid() || v.GetType() != CPLJSONObject::Type::String) {
+      if (required) bad(where + ": property '" + key + "' is missing or not a string");
+      return {};
+    }
+    return v.ToString();
+  }
+  std::pair<double, double> position(const CPLJSONArray& a, const std::string& where) const {
+    if (!a.IsValid() || a.Size() < 2) bad(where + ": position is not [lon, lat]");
+    const double lon = a[0].ToDouble(NAN), lat = a[1].ToDouble(NAN);
+    if (!(lon >= -180 && lon <= 180 && lat >= -90 && lat <= 90))
+      bad(where + ": position outside lon [-180, 180] / lat [-90, 90]");
+    return {lon, lat};
+  }
+};
+
+}  // namespace
+
+RoutesDocument read_routes_geojson(const std::string& path, const std::string& stage) {
+  geo::init_gdal();
+  Reader rd{path, stage};
+  const std::string vsi = path == "-" ? std::string("/vsistdin/") : path;
+  if (path != "-") {
+    VSIStatBufL st;
+    if (VSIStatL(vsi.c_str(), &st) != 0) fail(ExitCode::Input, stage, path, "no such file");
+    if (VSI_ISDIR(st.st_mode)) fail(ExitCode::Input, stage, path, "is a directory, not a routes file");
+  }
+  CPLJSONDocument json;
+  geo::clear_gdal_error();
+  if (!json.Load(vsi))
+    fail(ExitCode::Input, stage, path, "not a JSON file (" + geo::last_gdal_error() + ")");
+  const CPLJSONObject root = json.GetRoot();
+  if (root.GetString("type") != "FeatureCollection") rd.bad("not a GeoJSON FeatureCollection");
+  if (!root.GetObj("heatcover_routes").IsValid())
+    rd.bad("not a heatcover routes file (no 'heatcover_routes' member; write it with heatcover plan)");
+  const int version = root.GetInteger("heatcover_routes");
+  if (version != kRoutesVersion)
+    rd.bad("routes format version " + std::to_string(version) + " is not supported (expected " +
+           std::to_string(kRoutesVersion) + ")");
+
+  RoutesDocument doc;
+  doc.algorithm = rd.text(root, "algorithm", "collection", false);
+  doc.total_reward = rd.number(root, "total_reward", "collection");
+  doc.cover_rate = rd.number(root, "cover_rate", "collection");
+  doc.total_length_m = rd.number(root, "total_length_m", "collection");
+  doc.cell_size_m = rd.number(root, "cell_size_m", "collection", false, 40);
+  doc.speed_mps = rd.number(root, "speed_mps", "collection", false, 15);
+  doc.hover_s = rd.number(root, "hover_s", "collection", false, 2);
+  doc.altitude_m = rd.number(root, "altitude_m", "collection", false, 40);
+  doc.return_to_launch = root.GetBool("return_to_launch", false);
+  const CPLJSONArray zones = root.GetArray("no_fly");
+  if (zones.IsValid()) {
+    for (int z = 0; z < zones.Size(); ++z) {
+      const std::string where = "no_fly[" + std::to_string(z) + "]";
+      std::vector<std::vector<std::pair<double, double>>> polygon;
+      const CPLJSONArray rings = zones[z].ToArray();
+      if (!rings.IsValid()) rd.bad(where + ": not a list of rings");
+      for (int r = 0; r < rings.Size(); ++r) {
+        const CPLJSONArray pts = rings[r].ToArray();
+        if (!pts.IsValid()) rd.bad(where + ": ring is not a list of positions");
+        std::vector<std::pair<double, double>> ring;
+        for (int i = 0; i < pts.Size(); ++i) ring.push_back(rd.position(pts[i].ToArray(), where));
+        polygon.push_back(std::move(ring));
+      }
+      doc.no_fly.push_back(std::move(polygon));
+    }
+  }
+
+  const CPLJSONArray features = root.GetArray("features");
+  if (!features.IsValid()) rd.bad("no 'features' array");
+  std::map<int, UavRoute> routes;
+  std::map<int, std::vector<RoutePoint>> points;
+  for (int i = 0; i < features.Size(); ++i) {
+    const std::string where = "feature " + std::to_string(i);
+    const CPLJSONObject f = features[i];
+    const CPLJSONObject props = f.GetObj("properties");
+    const CPLJSONObject geom = f.GetObj("geometry");
+    if (!props.IsValid() || props.GetType() != CPLJSONObject::Type::Object) rd.bad(where + ": no properties");
+    if (!geom.IsValid() || geom.GetType() != CPLJSONObject::Type::Object) rd.bad(where + ": no geometry");
+    const std::string gtype = geom.GetString("type");
+    const int uav = rd.integer(props, "uav", where);
+    if (uav < 1) rd.bad(where + ": 'uav' must be 1 or more");
+    if (gtype == "LineString") {
+      if (routes.count(uav)) rd.bad(where + ": a second route line for uav " + std::to_string(uav));
+      UavRoute u;
+      u.uav = uav;
+      u.algorithm = rd.text(props, "algorithm", where, false);
+      u.length_m = rd.number(props, "length_m", where);
+      u.endurance_m = rd.number(props, "endurance_m", where, false);
+      u.endurance_s = rd.number(props, "endurance_s", where, false);
+      u.reward = rd.number(props, "reward", where);
+      u.covered_cells = rd.integer(props, "covered_cells", where);
+      u.duration_s = rd.number(props, "duration_s", where);
+      routes[uav] = u;
+    } else if (gtype == "Point") {
+      RoutePoint p;
+      p.uav = uav;
+      p.seq = rd.integer(props, "seq", where);
+      p.row = rd.integer(props, "row", where);
+      p.col = rd.integer(props, "col", where);
+      p.kind = rd.text(props, "kind", where);
+      if (p.kind != "launch" && p.kind != "cover" && p.kind != "transit")
+        rd.bad(where + ": kind '" + p.kind + "' is not launch, cover or transit");
+      p.reward = rd.number(props, "reward", where);
+      p.cum_length_m = rd.number(props, "cum_length_m", where);
+      p.eta_s = rd.number(props, "eta_s", where);
+      const auto ll = rd.position(geom.GetArray("coordinates"), where);
+      p.lon = ll.first;
+      p.lat = ll.second;
+      points[uav].push_back(p);
+    } else {
+      rd.bad(where + ": geometry type '" + gtype + "' (expected LineString or Point)");
+    }
+  }
+  if (routes.empty()) rd.bad("no route (LineString feature) in the file");
+  int expected = 1;
+  for (auto& [uav, route] : routes) {
+    if (uav != expected) rd.bad("uav numbers are not 1.." + std::to_string(routes.size()));
+    ++expected;
+    auto& pts = points[uav];
+    std::stable_sort(pts.begin(), pts.end(),
+                     [](const RoutePoint& a, const RoutePoint& b) { return a.seq < b.seq; });
+    for (size_t k = 0; k < pts.size(); ++k)
+      if (pts[k].seq != static_cast<int>(k))
+        rd.bad("uav " + std::to_string(uav) + ": waypoint seq " + std::to_string(k) +
+               " is missing or repeated");
+    if (pts.empty()) rd.bad("uav " + std::to_string(uav) + ": no waypoints");
+    route.points = std::move(pts);
+    doc.uavs.push_back(std::move(route));
+  }
+  for (const auto& [uav, pts] : points)
+    if (!routes.count(uav)) rd.bad("waypoints for uav " + std::to_string(uav) + " without a route line");
+  return doc;
+}
+
+}  // namespace heatcover::out

@@ -1,0 +1,153 @@
+// routes.geojson: round trip through the writer and reader, the file as real readers see it
+// (check-outputs, ogrinfo), and refusal of broken files.
+#include "export/RoutesGeoJson.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/Error.hpp"
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+using namespace heatcover::out;
+
+namespace {
+
+RoutesDocument sample_document() {
+  RoutesDocument d;
+  d.algorithm = "svrec";
+  d.total_reward = 23.5;
+  d.cover_rate = 0.125;
+  d.total_length_m = 96.5685;
+  d.altitude_m = 50;
+  for (int u = 1; u <= 2; ++u) {
+    UavRoute r;
+    r.uav = u;
+    r.algorithm = "svrec";
+    r.length_m = u == 1 ? 96.5685 : 0;
+    r.endurance_m = 400;
+    r.reward = u == 1 ? 20 : 3.5;
+    r.covered_cells = u == 1 ? 3 : 1;
+    r.duration_s = 12.4;
+    const int n = u == 1 ? 3 : 1;
+    for (int k = 0; k < n; ++k) {
+      RoutePoint p;
+      p.uav = u;
+      p.seq = k;
+      p.row = k;
+      p.col = k + u;
+      p.lon = -72.3 + 0.0003712345 * k;
+      p.lat = 18.5 + 0.0002987654 * k;
+      p.kind = k == 0 ? "launch" : "cover";
+      p.reward = k == 0 ? 3.5 : 10;
+      p.cum_length_m = 56.5685 * k;
+      p.eta_s = 3 * k;
+      r.points.push_back(p);
+    }
+    d.uavs.push_back(r);
+  }
+  d.no_fly.push_back({{{-72.31, 18.49}, {-72.30, 18.49}, {-72.30, 18.50}, {-72.31, 18.49}}});
+  return d;
+}
+
+}  // namespace
+
+TEST(RoutesGeoJson, RoundTripKeepsEveryField) {
+  const std::string dir = test::temp_dir("routes");
+  const std::string path = dir + "/routes.geojson";
+  const RoutesDocument in = sample_document();
+  write_routes_geojson(in, path, {});
+  const RoutesDocument back = read_routes_geojson(path);
+  EXPECT_EQ(back.algorithm, "svrec");
+  EXPECT_DOUBLE_EQ(back.total_reward, 23.5);
+  EXPECT_DOUBLE_EQ(back.cover_rate, 0.125);
+  EXPECT_NEAR(back.total_length_m, 96.5685, 1e-9);
+  EXPECT_DOUBLE_EQ(back.altitude_m, 50);
+  ASSERT_EQ(back.uavs.size(), 2u);
+  ASSERT_EQ(back.uavs[0].points.size(), 3u);
+  ASSERT_EQ(back.uavs[1].points.size(), 1u);
+  EXPECT_EQ(back.uavs[0].covered_cells, 3);
+  EXPECT_DOUBLE_EQ(back.uavs[0].endurance_m, 400);
+  for (size_t u = 0; u < 2; ++u)
+    for (size_t k = 0; k < in.uavs[u].points.size(); ++k) {
+      const auto& a = in.uavs[u].points[k];
+      const auto& b = back.uavs[u].points[k];
+      EXPECT_EQ(a.seq, b.seq);
+      EXPECT_EQ(a.row, b.row);
+      EXPECT_EQ(a.col, b.col);
+      EXPECT_EQ(a.kind, b.kind);
+      EXPECT_DOUBLE_EQ(a.reward, b.reward);
+      // Seven decimals are written: 1 cm.
+      EXPECT_NEAR(a.lon, b.lon, 6e-8);
+      EXPECT_NEAR(a.lat, b.lat, 6e-8);
+    }
+  ASSERT_EQ(back.no_fly.size(), 1u);
+  EXPECT_EQ(back.no_fly[0][0].size(), 4u);
+}
+
+TEST(RoutesGeoJson, PassesCheckOutputsAndOgrinfo) {
+  const std::string dir = test::temp_dir("routes-check");
+  const std::string path = dir + "/routes.geojson";
+  write_routes_geojson(sample_document(), path, {});
+  const auto chk = test::run_shell(std::string(HEATCOVER_CHECK_OUTPUTS) + " " + test::shell_quote(path));
+  EXPECT_EQ(chk.exit_code, 0) << chk.out << chk.err;
+  const auto info = test::run_shell("ogrinfo -ro -al -so " + test::shell_quote(path));
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("Feature Count: 6"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("ID[\"EPSG\",4326]"), std::string::npos) << info.out;
+}
+
+TEST(RoutesGeoJson, RefusesToOverwriteWithoutOption) {
+  const std::string dir = test::temp_dir("routes-ow");
+  const std::string path = dir + "/routes.geojson";
+  write_routes_geojson(sample_document(), path, {});
+  try {
+    write_routes_geojson(sample_document(), path, {});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Output);
+  }
+  RoutesWriteOptions ow;
+  ow.overwrite = true;
+  EXPECT_NO_THROW(write_routes_geojson(sample_document(), path, ow));
+}
+
+TEST(RoutesGeoJson, ReaderNamesTheBrokenFeature) {
+  const std::string dir = test::temp_dir("routes-bad");
+  const std::string path = dir + "/routes.geojson";
+  write_routes_geojson(sample_document(), path, {});
+  std::string text = test::read_file(path);
+  const auto pos = text.find("\"kind\": \"cover\"");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 15, "\"kind\": \"hover\"");
+  const std::string broken = dir + "/broken.geojson";
+  std::ofstream(broken) << text;
+  try {
+    read_routes_geojson(broken);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Data);
+    EXPECT_NE(std::string(e.what()).find("broken.geojson"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("feature"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("hover"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RoutesGeoJson, ReaderRefusesOtherGeoJson) {
+  const std::string dir = test::temp_dir("routes-other");
+  const std::string path = dir + "/plain.geojson";
+  std::ofstream(path) << R"({"type":"FeatureCollection","features":[]})";
+  try {
+    read_routes_geojson(path);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Data);
+  }
+  try {
+    read_routes_geojson(dir + "/missing.geojson");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Input);
+  }
+}
