@@ -4,6 +4,13 @@ add_library(heatcover_plan STATIC
   HeatGraph.cpp
   Route.cpp
   Planner.cpp
+  StepPlanner.cpp
+  ZigZag.cpp
+  Greedy.cpp
+  VertexIndex.cpp
+  Svrec.cpp
+  Metrics.cpp
+  RandomMaps.cpp
 )
 target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

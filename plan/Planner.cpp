@@ -1,12 +1,20 @@
 #include "plan/Planner.hpp"
 
 #include "core/Error.hpp"
+#include "plan/HeuristicGreedy.hpp"
+#include "plan/NaiveGreedy.hpp"
+#include "plan/Svrec.hpp"
+#include "plan/ZigZag.hpp"
 
 namespace heatcover::plan {
 
-std::vector<std::string> planner_names() { return {}; }
+std::vector<std::string> planner_names() { return {"zigzag", "greedy", "heuristic-greedy", "svrec"}; }
 
 std::unique_ptr<Planner> make_planner(const std::string& name) {
+  if (name == "zigzag") return std::make_unique<ZigZag>();
+  if (name == "greedy") return std::make_unique<NaiveGreedy>();
+  if (name == "heuristic-greedy") return std::make_unique<HeuristicGreedy>();
+  if (name == "svrec") return std::make_unique<Svrec>();
   std::string known;
   for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
   fail(ExitCode::Usage, "plan", "", "unknown algorithm '" + name + "' (known: " + known + ")");

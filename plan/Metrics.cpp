@@ -1,0 +1,178 @@
+#include "plan/Metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace heatcover::plan {
+namespace {
+
+bool covers(const Waypoint& w) { return w.kind != WaypointKind::Transit; }
+
+double segment_sum(const Route& r) {
+  double len = 0;
+  for (size_t i = 1; i < r.waypoints.size(); ++i) {
+    const Cell a = r.waypoints[i - 1].cell, b = r.waypoints[i].cell;
+    const double dr = a.row - b.row, dc = a.col - b.col;
+    len += std::sqrt(dr * dr + dc * dc);  // recomputed here on purpose, not step_length
+  }
+  return len;
+}
+
+}  // namespace
+
+PlanMetrics compute_metrics(const HeatGraph& g, const Fleet& fleet, const Plan& plan) {
+  PlanMetrics m;
+  std::vector<uint8_t> seen(size_t(g.rows()) * g.cols(), 0);
+  for (size_t u = 0; u < plan.routes.size(); ++u) {
+    const Route& r = plan.routes[u];
+    const Budget b = u < fleet.uavs.size() ? fleet.uavs[u].budget : Budget{};
+    UavMetrics um;
+    for (const Waypoint& w : r.waypoints) {
+      if (!covers(w) || !g.inside(w.cell)) continue;
+      uint8_t& s = seen[size_t(g.index(w.cell))];
+      ++um.covered_cells;
+      if (s) continue;  // a double cover gains nothing (check_plan reports it)
+      s = 1;
+      um.reward += g.reward(w.cell);
+    }
+    um.length_cells = segment_sum(r);
+    um.length_m = um.length_cells * b.cell_size_m;
+    um.duration_s = um.length_m / b.speed_mps + b.hover_s * um.covered_cells;
+    m.total_reward += um.reward;
+    m.total_length_m += um.length_m;
+    m.uavs.push_back(um);
+  }
+  m.covered_cells = int(std::count(seen.begin(), seen.end(), uint8_t(1)));
+  m.cover_rate = g.vertex_count() ? double(m.covered_cells) / g.vertex_count() : 0.0;
+  m.upper_bound = reward_upper_bound(g, fleet);
+  m.bound_ratio = m.upper_bound > 0 ? m.total_reward / m.upper_bound : 0.0;
+  return m;
+}
+
+long max_cells(const Budget& b) {
+  long k = std::numeric_limits<long>::max();
+  if (std::isfinite(b.max_length_cells)) k = long(std::floor(b.max_length_cells + 1e-9)) + 1;
+  if (std::isfinite(b.max_time_s)) {
+    const double step_s = b.cell_size_m / b.speed_mps;
+    const double kt = std::floor((b.max_time_s + step_s + 1e-9) / (step_s + b.hover_s));
+    k = std::min(k, long(std::max(0.0, kt)));
+  }
+  return std::max(0L, k);
+}
+
+double reward_upper_bound(const HeatGraph& g, const Fleet& fleet) {
+  long k = 0;
+  for (const Uav& u : fleet.uavs) {
+    const long c = max_cells(u.budget);
+    k = (c > std::numeric_limits<long>::max() - k) ? std::numeric_limits<long>::max() : k + c;
+  }
+  std::vector<double> r;
+  r.reserve(size_t(g.vertex_count()));
+  for (int i = 0; i < g.rows() * g.cols(); ++i) {
+    const Cell c = g.cell(i);
+    if (g.usable(c) && g.reward(c) > 0) r.push_back(g.reward(c));
+  }
+  if (k < long(r.size())) {
+    std::nth_element(r.begin(), r.begin() + k, r.end(), std::greater<double>());
+    r.resize(size_t(k));
+  }
+  double s = 0;
+  for (double x : r) s += x;
+  return s;
+}
+
+std::vector<double> waypoint_eta_s(const Route& route, const Budget& b) {
+  std::vector<double> eta;
+  eta.reserve(route.waypoints.size());
+  double len = 0;
+  int hovered = 0;
+  for (size_t i = 0; i < route.waypoints.size(); ++i) {
+    if (i > 0) {
+      if (covers(route.waypoints[i - 1])) ++hovered;
+      len += step_length(route.waypoints[i - 1].cell, route.waypoints[i].cell);
+    }
+    eta.push_back(len * b.cell_size_m / b.speed_mps + hovered * b.hover_s);
+  }
+  return eta;
+}
+
+std::vector<double> time_to_reward(const HeatGraph& g, const Fleet& fleet, const Plan& plan,
+                                   const std::vector<double>& targets) {
+  std::vector<std::pair<double, double>> events;  // (time, reward)
+  std::vector<uint8_t> seen(size_t(g.rows()) * g.cols(), 0);
+  for (size_t u = 0; u < plan.routes.size() && u < fleet.uavs.size(); ++u) {
+    const Route& r = plan.routes[u];
+    const std::vector<double> eta = waypoint_eta_s(r, fleet.uavs[u].budget);
+    for (size_t i = 0; i < r.waypoints.size(); ++i) {
+      const Waypoint& w = r.waypoints[i];
+      if (!covers(w) || !g.inside(w.cell)) continue;
+      uint8_t& s = seen[size_t(g.index(w.cell))];
+      if (s) continue;
+      s = 1;
+      events.emplace_back(eta[i] + fleet.uavs[u].budget.hover_s, g.reward(w.cell));
+    }
+  }
+  std::stable_sort(events.begin(), events.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<double> out(targets.size(), std::numeric_limits<double>::quiet_NaN());
+  double acc = 0;
+  for (const auto& [t, r] : events) {
+    acc += r;
+    for (size_t k = 0; k < targets.size(); ++k)
+      if (std::isnan(out[k]) && acc >= targets[k] - 1e-9) out[k] = t;
+  }
+  return out;
+}
+
+std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan) {
+  std::vector<std::string> problems;
+  auto bad = [&](size_t u, const std::string& what) {
+    problems.push_back("uav " + std::to_string(u + 1) + ": " + what);
+  };
+  if (plan.routes.size() != fleet.uavs.size())
+    problems.push_back("plan has " + std::to_string(plan.routes.size()) + " routes for " +
+                       std::to_string(fleet.uavs.size()) + " UAVs");
+  std::vector<int> cover_count(size_t(g.rows()) * g.cols(), 0);
+  for (size_t u = 0; u < plan.routes.size() && u < fleet.uavs.size(); ++u)
+    for (const Waypoint& w : plan.routes[u].waypoints)
+      if (covers(w) && g.inside(w.cell)) ++cover_count[size_t(g.index(w.cell))];
+  for (size_t u = 0; u < plan.routes.size() && u < fleet.uavs.size(); ++u) {
+    const Route& r = plan.routes[u];
+    const Uav& uav = fleet.uavs[u];
+    if (r.waypoints.empty()) {
+      bad(u, "no waypoints");
+      continue;
+    }
+    if (r.waypoints.front().cell != uav.start) bad(u, "does not start at its start cell");
+    int covered = 0;
+    for (size_t i = 0; i < r.waypoints.size(); ++i) {
+      const Waypoint& w = r.waypoints[i];
+      const std::string at = "waypoint " + std::to_string(i);
+      if (!g.usable(w.cell)) {
+        bad(u, at + " is not on a usable cell");
+        continue;
+      }
+      if (i > 0 && !g.segment_clear(r.waypoints[i - 1].cell, w.cell))
+        bad(u, at + ": segment touches a no-fly cell");
+      if (covers(w)) {
+        ++covered;
+        if (cover_count[size_t(g.index(w.cell))] > 1) bad(u, at + ": cell covered more than once");
+        if (std::fabs(w.reward - g.reward(w.cell)) > 1e-9) bad(u, at + ": reward differs from the graph");
+        if (i > 0 && w.kind == WaypointKind::Launch) bad(u, at + ": launch waypoint after the start");
+      } else {
+        if (w.reward != 0) bad(u, at + ": transit with a reward");
+        if (cover_count[size_t(g.index(w.cell))] == 0) bad(u, at + ": transit over a cell nobody covers");
+      }
+    }
+    const double len = segment_sum(r);
+    if (!uav.budget.fits(len, covered))
+      bad(u, "over budget (length " + std::to_string(len) + " cells, " + std::to_string(covered) +
+                 " covered cells)");
+    if (uav.return_to_start && r.waypoints.back().cell != uav.start) bad(u, "does not return to its start");
+  }
+  return problems;
+}
+
+}  // namespace heatcover::plan
