@@ -4,6 +4,13 @@ add_library(heatcover_plan STATIC
   HeatGraph.cpp
   Route.cpp
   Planner.cpp
+  StepPlanner.cpp
+  ZigZag.cpp
+  Greedy.cpp
+  VertexIndex.cpp
+  Svrec.cpp
+  Metrics.cpp
+  RandomMaps.cpp
   Orienteering.cpp
   OrienteeringSearch.cpp
   Top.cpp
