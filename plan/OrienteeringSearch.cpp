@@ -43,6 +43,7 @@ struct Insertion {
   int route = -1;
   int pos = -1;  // index in the route's sequence where the node goes
   double delta = kInf;
+  int prev = -1, next = -1;  // the edge it breaks (to revalidate cached insertions)
 };
 
 class Search {
@@ -146,7 +147,7 @@ class Search {
     const auto& s = seq_[k];
     auto eval = [&](int pos) {
       const double d = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos]) - p_.dist(s[pos - 1], s[pos]);
-      if (d < best.delta - kEps && fits(k, len_[k] + d, cnt_[k] + 1)) best = {k, pos, d};
+      if (d < best.delta - kEps && fits(k, len_[k] + d, cnt_[k] + 1)) best = {k, pos, d, s[pos - 1], s[pos]};
     };
     if (full_) {
       for (size_t pos = 1; pos < s.size(); ++pos) eval(int(pos));
@@ -170,9 +171,20 @@ class Search {
     return best;
   }
 
+  // A cached insertion is still exact while its edge exists and the route still fits.
+  bool still_valid(Insertion& c) const {
+    if (c.route < 0 || route_of_[c.prev] != c.route || route_of_[c.next] != c.route) return false;
+    const int pp = pos_of_[c.prev];
+    if (pos_of_[c.next] != pp + 1) return false;
+    c.pos = pp + 1;
+    return fits(c.route, len_[c.route] + c.delta, cnt_[c.route] + 1);
+  }
+
   // Greedy insertion from a pool of unvisited customers, by score per resource, with
-  // multiplicative noise in [1 - noise, 1 + noise]. In sparse (neighbour-list) mode,
-  // unvisited neighbours of inserted nodes join the pool.
+  // multiplicative noise in [1 - noise, 1 + noise]. Complete lists: after an insertion,
+  // every candidate's best position in that route is recomputed. Sparse lists: cached
+  // insertions stay until their edge breaks (then recomputed lazily), candidates near the
+  // inserted node are recomputed at once, and its unvisited neighbours join the pool.
   int repair(std::vector<int> pool, double noise, std::vector<int>* inserted = nullptr) {
     const int m = p_.vehicle_count();
     ++stamp_id_;
@@ -184,11 +196,15 @@ class Search {
       }
     std::vector<Insertion> cache(cand.size() * m);
     std::vector<double> factor(cand.size());
+    if (!full_ && slot_.size() != size_t(p_.node_count())) slot_.assign(p_.node_count(), -1);
     auto fill = [&](size_t i) {
       for (int k = 0; k < m; ++k) cache[i * m + k] = best_in_route(cand[i], k);
-      factor[i] = noise > 0 ? 1.0 + noise * (2 * rng_.uniform() - 1) : 1.0;
     };
-    for (size_t i = 0; i < cand.size(); ++i) fill(i);
+    for (size_t i = 0; i < cand.size(); ++i) {
+      fill(i);
+      factor[i] = noise > 0 ? 1.0 + noise * (2 * rng_.uniform() - 1) : 1.0;
+      if (!full_) slot_[cand[i]] = int(i);
+    }
     int count = 0;
     for (;;) {
       double best_val = -1;
@@ -196,8 +212,12 @@ class Search {
       int bk = -1;
       for (size_t i = 0; i < cand.size(); ++i)
         for (int k = 0; k < m; ++k) {
-          const Insertion& c = cache[i * m + k];
+          Insertion& c = cache[i * m + k];
           if (c.route < 0) continue;
+          if (!full_ && !still_valid(c)) {
+            c = best_in_route(cand[i], k);
+            if (c.route < 0) continue;
+          }
           const double v = p_.score(cand[i]) * factor[i] / (resource(k, c.delta) + 1e-6);
           if (v > best_val) best_val = v, bi = i, bk = k;
         }
@@ -208,23 +228,33 @@ class Search {
       if (inserted) inserted->push_back(u);
       // Drop u from the pool (swap with the last).
       const size_t last = cand.size() - 1;
+      if (!full_) slot_[cand[last]] = int(bi), slot_[u] = -1;
       cand[bi] = cand[last];
       factor[bi] = factor[last];
       for (int k = 0; k < m; ++k) cache[bi * m + k] = cache[last * m + k];
       cand.pop_back();
+      factor.pop_back();
       cache.resize(cand.size() * m);
-      for (size_t i = 0; i < cand.size(); ++i) cache[i * m + bk] = best_in_route(cand[i], bk);
-      if (!full_) {
-        for (int v : p_.neighbours(u))
-          if (p_.is_customer(v) && route_of_[v] < 0 && stamp_[v] != stamp_id_ && p_.score(v) > 0) {
-            stamp_[v] = stamp_id_;
-            cand.push_back(v);
-            cache.resize(cand.size() * m);
-            factor.resize(cand.size());
-            fill(cand.size() - 1);
-          }
+      if (full_) {
+        for (size_t i = 0; i < cand.size(); ++i) cache[i * m + bk] = best_in_route(cand[i], bk);
+        continue;
+      }
+      for (int v : p_.neighbours(u)) {
+        if (!p_.is_customer(v) || route_of_[v] >= 0 || p_.score(v) <= 0) continue;
+        if (stamp_[v] == stamp_id_ && slot_[v] >= 0) {
+          cache[size_t(slot_[v]) * m + bk] = best_in_route(v, bk);
+        } else if (stamp_[v] != stamp_id_) {
+          stamp_[v] = stamp_id_;
+          slot_[v] = int(cand.size());
+          cand.push_back(v);
+          cache.resize(cand.size() * m);
+          factor.push_back(noise > 0 ? 1.0 + noise * (2 * rng_.uniform() - 1) : 1.0);
+          fill(cand.size() - 1);
+        }
       }
     }
+    if (!full_)
+      for (int u : cand) slot_[u] = -1;
     return count;
   }
 
@@ -268,12 +298,61 @@ class Search {
     return any;
   }
 
+  // Sparse 2-opt from the edges next to the given nodes: for edge (a, b) and c near a in
+  // the same route, the reversal that creates edge (a, c). Each improving move is applied
+  // at once (first improvement); a node's edges are retried until none improves.
+  bool two_opt_near(const std::vector<int>& nodes) {
+    bool any = false;
+    for (int t : nodes) {
+      for (int guard = 0; guard < 50; ++guard) {
+        const int k = route_of_[t];
+        if (k < 0) break;
+        bool improved = false;
+        auto& s = seq_[k];
+        const int n = int(s.size());
+        for (int e = pos_of_[t] - 1; e <= pos_of_[t] && !improved; ++e) {
+          if (e < 0 || e + 1 >= n) continue;
+          for (int side = 0; side < 2 && !improved; ++side) {
+            // side 0: the edge's first node a = s[e] gets the new neighbour; side 1: b = s[e+1].
+            const int a = s[e], b = s[e + 1];
+            const int anchor = side == 0 ? a : b;
+            for (int c : p_.neighbours(anchor)) {
+              if (route_of_[c] != k || !p_.is_customer(c)) continue;
+              const int j = pos_of_[c];
+              int lo, hi;  // reverse s[lo .. hi]
+              double delta;
+              if (side == 0 && j > e + 1 && j + 1 < n) {  // new edges (a, c), (b, s[j+1])
+                delta = p_.dist(a, c) + p_.dist(b, s[j + 1]) - p_.dist(a, b) - p_.dist(c, s[j + 1]);
+                lo = e + 1, hi = j;
+              } else if (side == 1 && j < e && j >= 1) {  // new edges (s[j-1], a), (c, b)
+                delta = p_.dist(s[j - 1], a) + p_.dist(c, b) - p_.dist(s[j - 1], c) - p_.dist(a, b);
+                lo = j, hi = e;
+              } else {
+                continue;
+              }
+              if (delta < -1e-7) {
+                std::reverse(s.begin() + lo, s.begin() + hi + 1);
+                len_[k] += delta;
+                index_route(k, lo);
+                improved = true;
+                break;
+              }
+            }
+          }
+        }
+        if (!improved) break;
+        any = true;
+      }
+    }
+    return any;
+  }
+
   // Moves one customer to its cheapest position in any route when that shortens the
   // fleet's total length (or keeps it and balances nothing: strict decrease only).
   bool relocate(const std::vector<int>& nodes) {
     bool any = false;
     for (int u : nodes) {
-      if (route_of_[u] < 0) continue;
+      if (!p_.is_customer(u) || route_of_[u] < 0) continue;
       const int k = route_of_[u], pos = pos_of_[u];
       const auto& s = seq_[k];
       const double gain = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos + 1]) - p_.dist(s[pos - 1], s[pos + 1]);
@@ -316,7 +395,7 @@ class Search {
       return false;
     };
     for (int u : nodes) {
-      if (route_of_[u] < 0) continue;
+      if (!p_.is_customer(u) || route_of_[u] < 0) continue;
       if (full_) {
         for (int k = 0; k < p_.vehicle_count(); ++k)
           for (size_t i = 1; i + 1 < seq_[k].size(); ++i)
@@ -329,85 +408,71 @@ class Search {
     return any;
   }
 
-  // An unvisited customer replaces a visited one of lower score in its route (at the
-  // cheapest position once the other is gone) when the route still fits.
+  // An unvisited customer u replaces a visited v of lower score in v's route when the route
+  // still fits: u goes into v's place or onto one of the three cheapest edges for u that do
+  // not touch v (net of v's removal). Candidate edges and v's: every edge and every
+  // visited node (complete lists) or those next to u's neighbours (sparse).
   bool replace(const std::vector<int>& unvisited) {
-    if (full_) return replace_full(unvisited);
     bool any = false;
+    const int m = p_.vehicle_count();
+    struct Top3 {
+      double c[3] = {kInf, kInf, kInf};
+      int j[3] = {-1, -1, -1};
+      void add(double cost, int pos) {
+        if (pos == j[0] || pos == j[1] || pos == j[2]) return;
+        int t = 3;
+        while (t > 0 && cost < c[t - 1]) --t;
+        if (t == 3) return;
+        for (int q = 2; q > t; --q) c[q] = c[q - 1], j[q] = j[q - 1];
+        c[t] = cost, j[t] = pos;
+      }
+    };
+    std::vector<Top3> top(m);
+    std::vector<int> vs;
     for (int u : unvisited) {
-      if (route_of_[u] >= 0) continue;
+      if (route_of_[u] >= 0 || p_.score(u) <= 0) continue;
       const double su = p_.score(u);
-      int best_v = -1;
-      Insertion best_ins;
-      double best_gain = 0;
-      auto consider = [&](int v) {
-        if (!p_.is_customer(v) || route_of_[v] < 0) return;
-        const double gain = su - p_.score(v);
-        if (gain <= kEps || gain < best_gain - kEps) return;
-        const int k = route_of_[v], pos = pos_of_[v];
-        remove_node(v);
-        Insertion ins = best_in_route(u, k);
-        insert_at(v, k, pos);
-        if (ins.route >= 0 && (gain > best_gain + kEps || ins.delta < best_ins.delta)) {
-          best_gain = gain, best_v = v, best_ins = ins;
-        }
+      for (auto& t : top) t = Top3{};
+      vs.clear();
+      auto edge = [&](int k, int pos) {
+        const auto& s = seq_[k];
+        top[k].add(p_.dist(s[pos - 1], u) + p_.dist(u, s[pos]) - p_.dist(s[pos - 1], s[pos]), pos);
       };
       if (full_) {
-        for (int k = 0; k < p_.vehicle_count(); ++k)
-          for (size_t i = 1; i + 1 < seq_[k].size(); ++i) consider(seq_[k][i]);
+        for (int k = 0; k < m; ++k)
+          for (int pos = 1; pos < int(seq_[k].size()); ++pos) {
+            edge(k, pos);
+            if (pos + 1 < int(seq_[k].size())) vs.push_back(seq_[k][pos]);
+          }
       } else {
-        for (int v : p_.neighbours(u)) consider(v);
+        for (int v : p_.neighbours(u)) {
+          const int k = route_of_[v];
+          if (k < 0) continue;
+          const int i = pos_of_[v];
+          if (i > 0) edge(k, i);
+          if (i + 1 < int(seq_[k].size())) edge(k, i + 1);
+          if (p_.is_customer(v)) vs.push_back(v);
+        }
       }
-      if (best_v >= 0) {
-        const int k = route_of_[best_v];
-        remove_node(best_v);
-        insert_at(u, k, best_ins.pos);
-        any = true;
-      }
-    }
-    return any;
-  }
-
-  // replace() with complete lists, without trial edits: per route, the three cheapest
-  // insertion edges for u, then for each lower-scored v the better of u in v's place and
-  // u at a cheap edge not touching v, net of v's removal.
-  bool replace_full(const std::vector<int>& unvisited) {
-    bool any = false;
-    for (int u : unvisited) {
-      if (route_of_[u] >= 0) continue;
-      const double su = p_.score(u);
       double best_gain = 0, best_net = kInf;
       int best_v = -1, best_pos = -1;  // best_pos: insertion index after v's removal
-      for (int k = 0; k < p_.vehicle_count(); ++k) {
+      for (int v : vs) {
+        const double gain = su - p_.score(v);
+        if (gain <= kEps || gain < best_gain - kEps) continue;
+        const int k = route_of_[v], i = pos_of_[v];
         const auto& s = seq_[k];
-        const int L = int(s.size());
-        if (L < 3) continue;
-        double c1 = kInf, c2 = kInf, c3 = kInf;
-        int j1 = -1, j2 = -1, j3 = -1;
-        for (int j = 1; j < L; ++j) {
-          const double c = p_.dist(s[j - 1], u) + p_.dist(u, s[j]) - p_.dist(s[j - 1], s[j]);
-          if (c < c1) { c3 = c2, j3 = j2, c2 = c1, j2 = j1, c1 = c, j1 = j; }
-          else if (c < c2) { c3 = c2, j3 = j2, c2 = c, j2 = j; }
-          else if (c < c3) { c3 = c, j3 = j; }
+        const int a = s[i - 1], b = s[i + 1];
+        const double g = p_.dist(a, v) + p_.dist(v, b) - p_.dist(a, b);
+        double net = p_.dist(a, u) + p_.dist(u, b) - p_.dist(a, v) - p_.dist(v, b);
+        int pos = i;
+        for (int t = 0; t < 3; ++t) {
+          const int jt = top[k].j[t];
+          if (jt < 0 || jt == i || jt == i + 1) continue;
+          if (top[k].c[t] - g < net) net = top[k].c[t] - g, pos = jt > i ? jt - 1 : jt;
+          break;
         }
-        for (int i = 1; i + 1 < L; ++i) {
-          const int v = s[i];
-          const double gain = su - p_.score(v);
-          if (gain <= kEps || gain < best_gain - kEps) continue;
-          const int a = s[i - 1], b = s[i + 1];
-          const double g = p_.dist(a, v) + p_.dist(v, b) - p_.dist(a, b);
-          double net = p_.dist(a, u) + p_.dist(u, b) - p_.dist(a, v) - p_.dist(v, b);
-          int pos = i;
-          const double cs[3] = {c1, c2, c3};
-          const int js[3] = {j1, j2, j3};
-          for (int t = 0; t < 3; ++t) {
-            if (js[t] < 0 || js[t] == i || js[t] == i + 1) continue;
-            if (cs[t] - g < net) net = cs[t] - g, pos = js[t] > i ? js[t] - 1 : js[t];
-            break;
-          }
-          if (!fits(k, len_[k] + net, cnt_[k])) continue;
-          if (gain > best_gain + kEps || net < best_net) best_gain = gain, best_net = net, best_v = v, best_pos = pos;
-        }
+        if (!fits(k, len_[k] + net, cnt_[k])) continue;
+        if (gain > best_gain + kEps || net < best_net) best_gain = gain, best_net = net, best_v = v, best_pos = pos;
       }
       if (best_v >= 0) {
         const int k = route_of_[best_v];
@@ -525,11 +590,19 @@ class Search {
   void local_search(std::vector<int> touched, const std::vector<int>& routes) {
     for (int round = 0; round < 4; ++round) {
       bool changed = false;
-      for (int k : routes) changed |= two_opt(k);
+      if (full_) {
+        for (int k : routes) changed |= two_opt(k);
+      } else {
+        changed |= two_opt_near(touched);
+      }
       std::vector<int> nodes = full_ ? visited_nodes() : touched;
       changed |= relocate(nodes);
       if (p_.vehicle_count() > 1) changed |= swap_between(nodes);
-      for (int k : routes) changed |= two_opt(k);
+      if (full_) {
+        for (int k : routes) changed |= two_opt(k);
+      } else {
+        changed |= two_opt_near(touched);
+      }
       std::vector<int> near = unvisited_near(nodes);
       std::vector<int> ins;
       changed |= repair(near, 0.0, &ins) > 0;
@@ -658,6 +731,7 @@ class Search {
   std::vector<int> route_of_, pos_of_;
   std::vector<uint32_t> stamp_;
   std::vector<uint8_t> reach_;
+  std::vector<int> slot_;  // repair(): candidate index of a node (sparse mode), else -1
   static constexpr double kBucket = 4.0;
   double bminx_ = 0, bminy_ = 0;
   int bw_ = 0, bh_ = 0;
@@ -726,7 +800,7 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
       std::vector<int> pool = s.unvisited_near(std::vector<int>{});
       if (s.repair(pool, 0.0) == 0 && s.full()) break;
     }
-    const int qmax = std::max(2, std::min(int(40), int(0.25 * visited) + 1));
+    const int qmax = std::max(2, std::min(40, int(0.25 * visited) + 1));
     const int q = 1 + s.rng().below(qmax);
     const int op = s.rng().below(p.vehicle_count() > 1 ? 5 : 4);
     std::vector<int> removed = s.destroy(op, q);
@@ -767,7 +841,10 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
       ++since_best;
     }
     // Simulated annealing on the score; ties broken by length.
-    const double temp = std::max(1e-9, 0.03 * std::max(1.0, best.score) * (1.0 - frac));
+    // Temperature: a fraction of the average customer score (tuned on Chao sets 4-7 and
+    // on random grids), falling linearly to zero.
+    const double avg = best.score / std::max(1, visited);
+    const double temp = std::max(1e-9, (s.full() ? 2.0 : 0.5) * avg * (1.0 - frac));
     bool accept = better(sc, ln, cur_score, cur_len) || (sc >= cur_score - 1e-9 && s.rng().uniform() < 0.1);
     if (!accept && sc < cur_score) accept = s.rng().uniform() < std::exp((sc - cur_score) / temp);
     if (since_best > 2000 + 20 * visited) {
