@@ -6,6 +6,7 @@ add_library(heatcover_pipeline STATIC
   InfoCommand.cpp
   TileCommand.cpp
   ClassifyCommand.cpp
+  PlanMission.cpp
   PlanCommand.cpp
   ExportCommand.cpp
   RenderCommand.cpp

@@ -1,0 +1,201 @@
+#include "pipeline/PlanMission.hpp"
+
+#include <cmath>
+
+#include "core/Error.hpp"
+#include "geo/Gdal.hpp"
+#include "plan/RandomMaps.hpp"
+
+namespace heatcover::pipeline {
+namespace {
+
+std::string where_uav(size_t i) { return "uav " + std::to_string(i + 1); }
+
+void validate(const PlanOptions& o) {
+  const std::string& st = o.stage;
+  if (o.uavs < 1 || o.uavs > 10000) fail(ExitCode::Usage, st, "", "--uavs must be between 1 and 10000");
+  if (o.endurance.empty()) fail(ExitCode::Usage, st, "", "--endurance is required (a length like 10.8km or a time like 25min)");
+  if (o.endurance.size() != 1 && int(o.endurance.size()) != o.uavs)
+    fail(ExitCode::Usage, st, "", "--endurance given " + std::to_string(o.endurance.size()) +
+                                      " times for " + std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
+  for (const auto& b : o.endurance)
+    if (!(b.value > 0)) fail(ExitCode::Usage, st, "", "--endurance must be positive");
+  if (!o.launch_lonlat.empty() && !o.start_cells.empty())
+    fail(ExitCode::Usage, st, "", "give --launch or --start-cell, not both");
+  const size_t nl = o.launch_lonlat.size(), ns = o.start_cells.size();
+  if (nl > 1 && int(nl) != o.uavs)
+    fail(ExitCode::Usage, st, "", "--launch given " + std::to_string(nl) + " times for " +
+                                      std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
+  if (ns > 1 && int(ns) != o.uavs)
+    fail(ExitCode::Usage, st, "", "--start-cell given " + std::to_string(ns) + " times for " +
+                                      std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
+  if (!(o.speed_mps > 0)) fail(ExitCode::Usage, st, "", "--speed must be positive");
+  if (!(o.hover_s >= 0)) fail(ExitCode::Usage, st, "", "--hover must not be negative");
+  if (!(o.altitude_m > 0)) fail(ExitCode::Usage, st, "", "--altitude must be positive");
+  if (!std::isfinite(o.planner.r_th)) fail(ExitCode::Usage, st, "", "--r-th must be a number");
+  if (o.planner.box < 1 || o.planner.box % 2 == 0)
+    fail(ExitCode::Usage, st, "", "--box must be an odd number of cells (1, 3, 5, ...)");
+}
+
+}  // namespace
+
+plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, const PlanOptions& o) {
+  const std::string& st = o.stage;
+  plan::Fleet fleet;
+  std::vector<plan::Cell> starts;
+  if (!o.launch_lonlat.empty()) {
+    OGRSpatialReference grid_srs;
+    if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
+      fail(ExitCode::Crs, st, o.heat_path, "grid CRS is not valid WKT");
+    grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), grid_srs, st);
+    for (const auto& [lon, lat] : o.launch_lonlat) {
+      double x = lon, y = lat;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%.7f,%.7f", lon, lat);
+      if (!to_grid->Transform(1, &x, &y))
+        fail(ExitCode::Crs, st, o.heat_path, std::string("cannot transform launch point ") + buf + " to the grid CRS");
+      const auto cell = grid.cell_at(x, y);
+      if (!cell)
+        fail(ExitCode::Infeasible, st, o.heat_path, std::string("launch point ") + buf + " is outside the heat raster");
+      const plan::Cell c{(*cell)[0], (*cell)[1]};
+      if (!graph.usable(c))
+        fail(ExitCode::Infeasible, st, o.heat_path,
+             std::string("launch point ") + buf + " is on a no-data or no-fly cell (row " +
+                 std::to_string(c.row) + ", col " + std::to_string(c.col) + ")");
+      starts.push_back(c);
+    }
+  } else if (!o.start_cells.empty()) {
+    for (const auto& [r, c] : o.start_cells) {
+      const plan::Cell cell{r, c};
+      const std::string rc = std::to_string(r) + "," + std::to_string(c);
+      if (!graph.inside(cell))
+        fail(ExitCode::Infeasible, st, o.heat_path,
+             "start cell " + rc + " is outside the heat raster (" + std::to_string(graph.rows()) +
+                 " rows x " + std::to_string(graph.cols()) + " cols)");
+      if (!graph.usable(cell))
+        fail(ExitCode::Infeasible, st, o.heat_path, "start cell " + rc + " is a no-data or no-fly cell");
+      starts.push_back(cell);
+    }
+  } else {
+    starts = plan::random_start_cells(graph, o.uavs, o.seed);
+    if (starts.empty()) fail(ExitCode::Infeasible, st, o.heat_path, "no usable cell to start from");
+  }
+  for (int i = 0; i < o.uavs; ++i) {
+    plan::Uav u;
+    u.start = starts.size() == 1 ? starts[0] : starts[size_t(i)];
+    const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[size_t(i)];
+    u.budget.cell_size_m = grid.cell_size_m;
+    u.budget.speed_mps = o.speed_mps;
+    u.budget.hover_s = o.hover_s;
+    if (e.kind == heatcover::Budget::Kind::Length)
+      u.budget.max_length_cells = e.value / grid.cell_size_m;
+    else
+      u.budget.max_time_s = e.value;
+    u.return_to_start = o.return_to_launch;
+    // One step to a side neighbour (and back, with --return) must fit.
+    const double one_step = o.return_to_launch ? 2.0 : 1.0;
+    if (!u.budget.fits(one_step, 2)) {
+      const double need_m = one_step * grid.cell_size_m;
+      const double need_s = one_step * grid.cell_size_m / o.speed_mps + 2 * o.hover_s;
+      fail(ExitCode::Infeasible, st, o.heat_path,
+           where_uav(size_t(i)) + ": endurance " +
+               (e.kind == heatcover::Budget::Kind::Length ? format_length(e.value) : format_duration(e.value)) +
+               " is too short for one " + format_length(grid.cell_size_m) + " step (needs at least " +
+               (e.kind == heatcover::Budget::Kind::Length ? format_length(need_m) : format_duration(need_s)) + ")");
+    }
+    fleet.uavs.push_back(u);
+  }
+  return fleet;
+}
+
+out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOptions& o) {
+  const geo::CellGrid& grid = m.heat.grid;
+  OGRSpatialReference grid_srs;
+  if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
+    fail(ExitCode::Crs, o.stage, o.heat_path, "grid CRS is not valid WKT");
+  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  geo::TransformPtr to_wgs = geo::make_transform(grid_srs, geo::wgs84(), o.stage);
+
+  out::RoutesDocument doc;
+  doc.algorithm = m.plan.algorithm;
+  doc.total_reward = m.metrics.total_reward;
+  doc.cover_rate = m.metrics.cover_rate;
+  doc.total_length_m = m.metrics.total_length_m;
+  doc.cell_size_m = grid.cell_size_m;
+  doc.speed_mps = o.speed_mps;
+  doc.hover_s = o.hover_s;
+  doc.altitude_m = o.altitude_m;
+  doc.return_to_launch = o.return_to_launch;
+  for (size_t u = 0; u < m.plan.routes.size(); ++u) {
+    const plan::Route& r = m.plan.routes[u];
+    const plan::Uav& uav = m.fleet.uavs[u];
+    out::UavRoute ur;
+    ur.uav = int(u) + 1;
+    ur.algorithm = m.plan.algorithm;
+    ur.length_m = m.metrics.uavs[u].length_m;
+    ur.endurance_m = std::isfinite(uav.budget.max_length_cells) ? uav.budget.max_length_cells * grid.cell_size_m : 0;
+    ur.endurance_s = std::isfinite(uav.budget.max_time_s) ? uav.budget.max_time_s : 0;
+    ur.reward = m.metrics.uavs[u].reward;
+    ur.covered_cells = m.metrics.uavs[u].covered_cells;
+    ur.duration_s = m.metrics.uavs[u].duration_s;
+    const std::vector<double> eta = plan::waypoint_eta_s(r, uav.budget);
+    std::vector<double> xs, ys;
+    xs.reserve(r.waypoints.size());
+    ys.reserve(r.waypoints.size());
+    for (const auto& w : r.waypoints) {
+      const geo::XY c = grid.center(w.cell.row, w.cell.col);
+      xs.push_back(c.x);
+      ys.push_back(c.y);
+    }
+    if (!xs.empty() && !to_wgs->Transform(int(xs.size()), xs.data(), ys.data()))
+      fail(ExitCode::Crs, o.stage, o.heat_path, "cannot transform waypoints to WGS84");
+    double cum = 0;
+    for (size_t i = 0; i < r.waypoints.size(); ++i) {
+      const plan::Waypoint& w = r.waypoints[i];
+      if (i > 0) cum += plan::step_length(r.waypoints[i - 1].cell, w.cell);
+      out::RoutePoint p;
+      p.uav = ur.uav;
+      p.seq = int(i);
+      p.row = w.cell.row;
+      p.col = w.cell.col;
+      p.lon = xs[i];
+      p.lat = ys[i];
+      p.kind = plan::waypoint_kind_name(w.kind);
+      p.reward = w.reward;
+      p.cum_length_m = cum * grid.cell_size_m;
+      p.eta_s = eta[i];
+      ur.points.push_back(p);
+    }
+    doc.uavs.push_back(std::move(ur));
+  }
+  return doc;
+}
+
+PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const ProgressFn& progress) {
+  validate(o);
+  std::unique_ptr<plan::Planner> planner = plan::make_planner(o.algorithm);
+  PlannedMission m;
+  m.heat = std::move(heat);
+  m.graph = plan::HeatGraph(m.heat.grid.rows, m.heat.grid.cols, m.heat.heat);
+  m.fleet = make_fleet(m.graph, m.heat.grid, o);
+  report_progress(progress, 0.05, "planning", o.stage);
+  m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
+  // The planners go through RouteBuilder; this independent check guards the contract.
+  const auto problems = plan::check_plan(m.graph, m.fleet, m.plan);
+  if (!problems.empty())
+    fail(ExitCode::Internal, o.stage, o.heat_path, o.algorithm + " made an invalid plan: " + problems.front());
+  m.metrics = plan::compute_metrics(m.graph, m.fleet, m.plan);
+  m.routes = make_routes_document(m, o);
+  report_progress(progress, 1.0, "planned", o.stage);
+  return m;
+}
+
+PlannedMission plan_mission(const PlanOptions& o, const ProgressFn& progress) {
+  validate(o);
+  geo::HeatReadOptions ro;
+  ro.stage = o.stage;
+  return plan_mission(geo::read_heat_raster(o.heat_path, ro), o, progress);
+}
+
+}  // namespace heatcover::pipeline
