@@ -13,6 +13,8 @@ add_library(heatcover_pipeline STATIC
   RunCommand.cpp
   MissionsCommand.cpp
   BenchCommand.cpp
+  BenchPaper.cpp
+  BenchSpeed.cpp
 )
 target_link_libraries(heatcover_pipeline PUBLIC
   heatcover_export heatcover_classify heatcover_plan heatcover_geo heatcover_core

@@ -11,6 +11,7 @@ add_library(heatcover_plan STATIC
   Svrec.cpp
   Metrics.cpp
   RandomMaps.cpp
+  PaperBench.cpp
 )
 target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

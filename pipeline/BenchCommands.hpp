@@ -1,0 +1,8 @@
+#pragma once
+// The `heatcover bench` subcommands, one function each (argv[0] = the benchmark name).
+namespace heatcover::cli {
+
+int bench_paper_command(int argc, char** argv);  // BenchPaper.cpp
+int bench_speed_command(int argc, char** argv);  // BenchSpeed.cpp
+
+}  // namespace heatcover::cli
