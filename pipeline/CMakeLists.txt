@@ -6,12 +6,15 @@ add_library(heatcover_pipeline STATIC
   InfoCommand.cpp
   TileCommand.cpp
   ClassifyCommand.cpp
+  PlanMission.cpp
   PlanCommand.cpp
   ExportCommand.cpp
   RenderCommand.cpp
   RunCommand.cpp
   MissionsCommand.cpp
   BenchCommand.cpp
+  BenchPaper.cpp
+  BenchSpeed.cpp
 )
 target_link_libraries(heatcover_pipeline PUBLIC
   heatcover_export heatcover_classify heatcover_plan heatcover_geo heatcover_core

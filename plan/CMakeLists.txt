@@ -11,6 +11,7 @@ add_library(heatcover_plan STATIC
   Svrec.cpp
   Metrics.cpp
   RandomMaps.cpp
+  PaperBench.cpp
   Orienteering.cpp
   OrienteeringSearch.cpp
   Top.cpp
