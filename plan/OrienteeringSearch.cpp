@@ -25,6 +25,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
+// Complete lists: relocation and swaps look at this many nearest nodes only.
+constexpr size_t kNear = 20;
 
 // SplitMix64: a tiny, fully specified generator, so runs are identical on every platform.
 struct Rng {
@@ -141,7 +143,9 @@ class Search {
 
   bool fits(int k, double len, int cnt) const { return p_.vehicle(k).budget.fits(len, cnt); }
 
-  Insertion best_in_route(int u, int k) const {
+  // near_only: with complete lists, only the edges next to u's nearest kNear nodes
+  // (used by relocation, where a far position never shortens anything).
+  Insertion best_in_route(int u, int k, bool near_only = false) const {
     Insertion best;
     if (!reach_[size_t(u) * p_.vehicle_count() + k] || !fits(k, len_[k], cnt_[k] + 1)) return best;
     const auto& s = seq_[k];
@@ -149,10 +153,13 @@ class Search {
       const double d = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos]) - p_.dist(s[pos - 1], s[pos]);
       if (d < best.delta - kEps && fits(k, len_[k] + d, cnt_[k] + 1)) best = {k, pos, d, s[pos - 1], s[pos]};
     };
-    if (full_) {
+    const auto& nb = p_.neighbours(u);
+    if (full_ && !(near_only && !nb.empty())) {
       for (size_t pos = 1; pos < s.size(); ++pos) eval(int(pos));
     } else {
-      for (int v : p_.neighbours(u)) {
+      const size_t lim = full_ ? std::min(nb.size(), kNear) : nb.size();
+      for (size_t t = 0; t < lim; ++t) {
+        const int v = nb[t];
         if (route_of_[v] != k) continue;
         const int i = pos_of_[v];
         if (i > 0) eval(i);
@@ -162,10 +169,10 @@ class Search {
     return best;
   }
 
-  Insertion best_insertion(int u) const {
+  Insertion best_insertion(int u, bool near_only = false) const {
     Insertion best;
     for (int k = 0; k < p_.vehicle_count(); ++k) {
-      Insertion c = best_in_route(u, k);
+      Insertion c = best_in_route(u, k, near_only);
       if (c.delta < best.delta - kEps) best = c;
     }
     return best;
@@ -358,7 +365,7 @@ class Search {
       const double gain = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos + 1]) - p_.dist(s[pos - 1], s[pos + 1]);
       if (gain < 1e-7) continue;
       remove_node(u);
-      Insertion best = best_insertion(u);
+      Insertion best = best_insertion(u, true);
       if (best.route >= 0 && best.delta < gain - 1e-7) {
         insert_at(u, best.route, best.pos);
         any = true;
@@ -396,13 +403,15 @@ class Search {
     };
     for (int u : nodes) {
       if (!p_.is_customer(u) || route_of_[u] < 0) continue;
-      if (full_) {
+      const auto& nb = p_.neighbours(u);
+      if (full_ && nb.empty()) {
         for (int k = 0; k < p_.vehicle_count(); ++k)
           for (size_t i = 1; i + 1 < seq_[k].size(); ++i)
             if (route_of_[u] >= 0 && try_pair(u, seq_[k][i])) any = true;
       } else {
-        for (int w : p_.neighbours(u))
-          if (try_pair(u, w)) any = true;
+        const size_t lim = full_ ? std::min(nb.size(), kNear) : nb.size();
+        for (size_t t = 0; t < lim; ++t)
+          if (try_pair(u, nb[t])) any = true;
       }
     }
     return any;

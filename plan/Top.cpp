@@ -116,6 +116,7 @@ OrienteeringProblem top_problem(const TopInstance& inst) {
   }
   OrienteeringProblem p(std::move(customers), std::move(vehicles));
   p.build_matrix();
+  p.build_neighbours(p.node_count());  // complete, sorted by distance
   return p;
 }
 
