@@ -4,5 +4,6 @@ namespace heatcover::cli {
 
 int bench_paper_command(int argc, char** argv);  // BenchPaper.cpp
 int bench_speed_command(int argc, char** argv);  // BenchSpeed.cpp
+int bench_top_command(int argc, char** argv);    // BenchTop.cpp
 
 }  // namespace heatcover::cli

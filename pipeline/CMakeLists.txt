@@ -15,6 +15,7 @@ add_library(heatcover_pipeline STATIC
   BenchCommand.cpp
   BenchPaper.cpp
   BenchSpeed.cpp
+  BenchTop.cpp
 )
 target_link_libraries(heatcover_pipeline PUBLIC
   heatcover_export heatcover_classify heatcover_plan heatcover_geo heatcover_core

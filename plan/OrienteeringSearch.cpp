@@ -785,12 +785,18 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
   auto cur = best;
   double cur_score = s.score(), cur_len = best_len;
 
+  // Every reachable customer visited: nothing left to gain.
+  double reachable_score = 0;
+  for (int u = 0; u < p.customer_count(); ++u)
+    if (p.score(u) > 0 && s.reach_any(u)) reachable_score += p.score(u);
+
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   long it = 0, since_best = 0;
   auto last_report = t0;
   const bool timed = options.time_limit_s > 0;
   for (;; ++it) {
     if (options.max_iterations >= 0 && it >= options.max_iterations) break;
+    if (best.score >= reachable_score - 1e-9) break;
     if (!timed && options.max_iterations < 0) break;
     double frac = 0;
     if (options.max_iterations > 0) frac = double(it) / double(options.max_iterations);
