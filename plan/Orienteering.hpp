@@ -84,7 +84,11 @@ class OrienteeringProblem {
   // Candidate lists: for each located node, up to k nearest located nodes (customers and
   // depots) within max_radius; k >= node_count() gives complete lists.
   void build_neighbours(int k, double max_radius = std::numeric_limits<double>::infinity());
-  const std::vector<int>& neighbours(int id) const { return neighbours_[id]; }
+  // Empty until build_neighbours is called.
+  const std::vector<int>& neighbours(int id) const {
+    static const std::vector<int> none;
+    return neighbours_.empty() ? none : neighbours_[id];
+  }
   // True unless build_neighbours was called with a k below the node count: the search
   // then tries every route position instead of those next to neighbours.
   bool neighbours_complete() const { return complete_; }

@@ -68,6 +68,15 @@ class Search {
         reach_[size_t(u) * m + k] = p.vehicle(k).budget.fits(lb, 1) ? 1 : 0;
       }
     if (!full_) build_buckets();
+    // Complete lists: the kNear nearest nodes that matter (reachable customers, depots).
+    if (full_ && !p.neighbours(0).empty()) {
+      near_.assign(p.node_count(), {});
+      for (int u = 0; u < p.node_count(); ++u)
+        for (int v : p.neighbours(u)) {
+          if (near_[u].size() >= kNear) break;
+          if (!p.is_customer(v) || reach_any(v)) near_[u].push_back(v);
+        }
+    }
     for (int k = 0; k < m; ++k) {
       seq_[k] = {p.start_node(k), p.end_node(k)};
       len_[k] = p.dist(p.start_node(k), p.end_node(k));
@@ -153,12 +162,11 @@ class Search {
       const double d = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos]) - p_.dist(s[pos - 1], s[pos]);
       if (d < best.delta - kEps && fits(k, len_[k] + d, cnt_[k] + 1)) best = {k, pos, d, s[pos - 1], s[pos]};
     };
-    const auto& nb = p_.neighbours(u);
+    const auto& nb = near(u);
     if (full_ && !(near_only && !nb.empty())) {
       for (size_t pos = 1; pos < s.size(); ++pos) eval(int(pos));
     } else {
-      const size_t lim = full_ ? std::min(nb.size(), kNear) : nb.size();
-      for (size_t t = 0; t < lim; ++t) {
+      for (size_t t = 0; t < nb.size(); ++t) {
         const int v = nb[t];
         if (route_of_[v] != k) continue;
         const int i = pos_of_[v];
@@ -403,14 +411,13 @@ class Search {
     };
     for (int u : nodes) {
       if (!p_.is_customer(u) || route_of_[u] < 0) continue;
-      const auto& nb = p_.neighbours(u);
+      const auto& nb = near(u);
       if (full_ && nb.empty()) {
         for (int k = 0; k < p_.vehicle_count(); ++k)
           for (size_t i = 1; i + 1 < seq_[k].size(); ++i)
             if (route_of_[u] >= 0 && try_pair(u, seq_[k][i])) any = true;
       } else {
-        const size_t lim = full_ ? std::min(nb.size(), kNear) : nb.size();
-        for (size_t t = 0; t < lim; ++t)
+        for (size_t t = 0; t < nb.size(); ++t)
           if (try_pair(u, nb[t])) any = true;
       }
     }
@@ -563,6 +570,8 @@ class Search {
     repair(pool, 0.0, inserted);
     return true;
   }
+
+  const std::vector<int>& near(int u) const { return near_.empty() ? p_.neighbours(u) : near_[u]; }
 
   bool reach_any(int u) const {
     for (int k = 0; k < p_.vehicle_count(); ++k)
@@ -740,6 +749,7 @@ class Search {
   std::vector<int> route_of_, pos_of_;
   std::vector<uint32_t> stamp_;
   std::vector<uint8_t> reach_;
+  std::vector<std::vector<int>> near_;
   std::vector<int> slot_;  // repair(): candidate index of a node (sparse mode), else -1
   static constexpr double kBucket = 4.0;
   double bminx_ = 0, bminy_ = 0;
@@ -825,7 +835,10 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
       pool.insert(pool.end(), removed.begin(), removed.end());
     }
     std::vector<int> ins;
-    s.repair(pool, 0.3, &ins);
+    // Noise level drawn per iteration: mostly near-greedy, sometimes nearly random order
+    // (needed when the optimum packs customers in an order no ratio rule prefers).
+    const double noises[3] = {0.1, 0.3, 0.9};
+    s.repair(pool, noises[s.rng().below(3)], &ins);
     if (!s.full()) s.extend(s.rng().below(p.vehicle_count()), &ins);
     touched.insert(touched.end(), ins.begin(), ins.end());
     // Route neighbours of the removal sites are where 2-opt/relocation can now gain.

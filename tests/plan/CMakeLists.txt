@@ -1,4 +1,8 @@
 # Tests of plan/ (one <Source>Test.cpp per source file).
+heatcover_add_gtest(plan_opt_tests
+  SOURCES OrienteeringTest.cpp TopTest.cpp TransitTest.cpp BestTest.cpp
+  LIBS heatcover_plan heatcover_testsupport
+  LABELS unit)
 heatcover_add_gtest(plan_tests
   SOURCES GreedyTest.cpp SvrecTest.cpp ZigZagTest.cpp MetricsTest.cpp VertexIndexTest.cpp
           RandomMapsTest.cpp PlannerPropertyTest.cpp
