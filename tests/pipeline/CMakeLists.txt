@@ -3,3 +3,7 @@ heatcover_add_gtest(pipeline_plan_tests
   SOURCES PlanCommandTest.cpp
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport
   LABELS cli)
+heatcover_add_gtest(pipeline_bench_top_tests
+  SOURCES BenchTopTest.cpp
+  LIBS heatcover_testsupport
+  LABELS cli)

@@ -1,0 +1,80 @@
+// `heatcover bench top` through the real binary: the table, the per-set summary, and the
+// --json routes recomputed by an independent checker (tests/pipeline/BenchTopCheck.py);
+// bad inputs give the documented exit codes and leave no output.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "support/TestSupport.hpp"
+
+using heatcover::test::file_exists;
+using heatcover::test::run_heatcover;
+using heatcover::test::run_shell;
+using heatcover::test::shell_quote;
+
+namespace {
+const std::string kTop = std::string(HEATCOVER_TEST_DATA) + "/top/";
+const std::string kChecker = std::string(HEATCOVER_SOURCE_DIR) + "/tests/pipeline/BenchTopCheck.py";
+}  // namespace
+
+TEST(BenchTop, JsonRoutesPassTheIndependentChecker) {
+  const std::string dir = heatcover::test::temp_dir("bench_top");
+  const std::string json = dir + "/top.json";
+  const auto r = run_heatcover({"bench", "top", kTop, "--bks", kTop + "bks.csv", "--iterations", "400",
+                                "--json", json, "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // One row per instance and a summary per set.
+  for (const char* name : {"| p2.2.j |", "| p4.4.e |", "| p5.3.k |", "| p2 |", "| p4 |", "| p5 |", "| all |"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name << "\n" << r.out;
+  ASSERT_TRUE(file_exists(json));
+  const auto check = run_shell("python3 " + shell_quote(kChecker) + " " + shell_quote(json));
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_NE(check.out.find("p5.3.k score"), std::string::npos) << check.out;
+  // The reachable-bound instance reaches its bound (183) even with a fixed iteration count.
+  EXPECT_NE(check.out.find("p4.4.e score 183 "), std::string::npos) << check.out;
+}
+
+TEST(BenchTop, FixedIterationsAreReproducible) {
+  const auto a = run_heatcover({"bench", "top", kTop + "p5.3.k.txt", "--iterations", "200", "--seed", "4", "-q"});
+  const auto b = run_heatcover({"bench", "top", kTop + "p5.3.k.txt", "--iterations", "200", "--seed", "4", "-q"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  // Same score column (times differ).
+  auto score = [](const std::string& out) {
+    const auto p = out.find("| p5.3.k |");
+    std::string line = out.substr(p, out.find('\n', p) - p);
+    int bars = 0;
+    size_t i = 0;
+    for (; i < line.size() && bars < 4; ++i) bars += line[i] == '|';
+    return line.substr(i, line.find('|', i) - i);
+  };
+  EXPECT_EQ(score(a.out), score(b.out));
+}
+
+TEST(BenchTop, BadInputs) {
+  const std::string dir = heatcover::test::temp_dir("bench_top_bad");
+  auto missing = run_heatcover({"bench", "top", dir + "/nothing.txt"});
+  EXPECT_EQ(missing.exit_code, 3) << missing.err;
+  EXPECT_NE(missing.err.find("nothing.txt"), std::string::npos) << missing.err;
+
+  {
+    std::ofstream f(dir + "/p9.2.a.txt");
+    f << "n 3\nm 2\ntmax 5\n0 0 0\n1 1\n2 2 0\n";
+  }
+  const std::string json = dir + "/out.json";
+  auto bad = run_heatcover({"bench", "top", dir + "/p9.2.a.txt", "--json", json});
+  EXPECT_EQ(bad.exit_code, 4) << bad.err;
+  EXPECT_NE(bad.err.find("line 5"), std::string::npos) << bad.err;
+  EXPECT_FALSE(file_exists(json));
+
+  auto empty_dir = run_heatcover({"bench", "top", dir + "/"});
+  EXPECT_NE(empty_dir.exit_code, 0);
+
+  auto usage = run_heatcover({"bench", "top"});
+  EXPECT_EQ(usage.exit_code, 2) << usage.err;
+
+  // An existing --json target is not replaced without --overwrite.
+  { std::ofstream f(json); f << "keep"; }
+  auto exists = run_heatcover({"bench", "top", kTop + "p2.2.j.txt", "--iterations", "10", "--json", json});
+  EXPECT_EQ(exists.exit_code, 7) << exists.err;
+  EXPECT_EQ(heatcover::test::read_file(json), "keep");
+}
