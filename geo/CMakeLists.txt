@@ -2,6 +2,7 @@
 add_library(heatcover_geo STATIC
   Gdal.cpp
   HeatRaster.cpp
+  MissionVectors.cpp
 )
 target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
 target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})

@@ -5,6 +5,7 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "core/Units.hpp"
+#include "geo/MissionVectors.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 #include "pipeline/PlanMission.hpp"
@@ -36,13 +37,14 @@ int plan_command(int argc, char** argv) {
   std::string output, order = "round-robin", altitude = "40m", speed = "15m/s", hover = "2s",
                       time_limit = "2s";
   std::vector<std::string> endurance, launch, start_cell;
+  std::string launch_file;
   po::options_description desc("Options");
   desc.add_options()
       ("input", po::value(&opt.heat_path), "heat raster (GeoTIFF, one pixel per cell, heat in [0,1]); - = stdin")
       ("output,o", po::value(&output), "routes GeoJSON to write (- = stdout)")
       ("uavs", po::value(&opt.uavs), "number of UAVs (default: 1, or the count of repeated --launch/--start-cell/--endurance)")
       ("endurance", po::value(&endurance)->composing(), "per-UAV budget: a length (10.8km) or a flight time (25min); once for all, or once per UAV")
-      ("algorithm", po::value(&opt.algorithm)->default_value("svrec"), "zigzag, greedy, heuristic-greedy or svrec")
+      ("algorithm", po::value(&opt.algorithm)->default_value("best"), "best (the optimiser, default), zigzag, greedy, heuristic-greedy or svrec")
       ("launch", po::value(&launch)->composing(), "launch point lon,lat (WGS84); once for all, or once per UAV")
       ("start-cell", po::value(&start_cell)->composing(), "start cell row,col; once for all, or once per UAV")
       ("seed", po::value(&opt.seed)->default_value(1), "seed for random start cells (without --launch/--start-cell)")
@@ -53,7 +55,11 @@ int plan_command(int argc, char** argv) {
       ("box", po::value(&opt.planner.box)->default_value(opt.planner.box), "SVReC VwRR box side in cells (odd)")
       ("order", po::value(&order), "fleet order: round-robin (default) or sequential")
       ("return", po::bool_switch(&opt.return_to_launch), "every UAV returns to its launch cell (the way back counts)")
-      ("time-limit", po::value(&time_limit), "time limit for anytime optimisers (default 2s)");
+      ("time-limit", po::value(&time_limit), "time limit for anytime optimisers (default 2s)")
+      // Mission vectors (geo/MissionVectors.hpp).
+      ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
+      ("launch-file", po::value(&launch_file), "launch sites: points in any OGR format and CRS, optional integer field 'uavs'")
+      ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("input", 1);
@@ -69,9 +75,14 @@ int plan_command(int argc, char** argv) {
   for (const auto& e : endurance) opt.endurance.push_back(parse_budget(e, "endurance"));
   for (const auto& l : launch) opt.launch_lonlat.push_back(parse_lonlat(l, "launch"));
   for (const auto& s : start_cell) opt.start_cells.push_back(parse_rowcol(s, "start-cell"));
+  if (!launch_file.empty()) {
+    // One launch point per UAV from the file (a site's `uavs` field repeats it).
+    if (!launch.empty()) fail(ExitCode::Usage, "plan", "", "give --launch or --launch-file, not both");
+    opt.launch_lonlat = geo::launch_points_per_uav(geo::read_launch_file(launch_file, "plan"));
+  }
   if (!args.vm.count("uavs")) {
     size_t n = 1;
-    for (size_t k : {endurance.size(), launch.size(), start_cell.size()}) n = std::max(n, k);
+    for (size_t k : {endurance.size(), opt.launch_lonlat.size(), start_cell.size()}) n = std::max(n, k);
     opt.uavs = int(n);
   }
   opt.altitude_m = parse_length_m(altitude, "altitude");
@@ -79,6 +90,8 @@ int plan_command(int argc, char** argv) {
   opt.hover_s = parse_duration_s(hover, "hover");
   opt.planner.order = parse_order(order);
   opt.planner.time_limit_s = parse_duration_s(time_limit, "time-limit");
+  // --iterations alone: a fixed amount of work, the same plan on every machine.
+  if (args.vm.count("iterations") && !args.vm.count("time-limit")) opt.planner.time_limit_s = 0;
   opt.planner.seed = opt.seed;
 
   // Refuse an existing output before any work is done.

@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/MissionVectors.hpp"
 #include "plan/RandomMaps.hpp"
 
 namespace heatcover::pipeline {
@@ -178,6 +179,8 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   PlannedMission m;
   m.heat = std::move(heat);
   m.graph = plan::HeatGraph(m.heat.grid.rows, m.heat.grid.cols, m.heat.heat);
+  if (!o.no_fly_path.empty())
+    m.graph.set_blocked(geo::read_no_fly(o.no_fly_path, m.heat.grid, o.stage).blocked);
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
   report_progress(progress, 0.05, "planning", o.stage);
   m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));

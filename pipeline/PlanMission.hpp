@@ -21,7 +21,7 @@ struct PlanOptions {
   std::string heat_path;                 // "-" = stdin (a streamable GeoTIFF)
   int uavs = 1;
   std::vector<heatcover::Budget> endurance;  // one for every UAV, or one per UAV
-  std::string algorithm = "svrec";
+  std::string algorithm = "best";
   // Start cells: launch points (WGS84 lon/lat), or grid cells (row, col), one for every
   // UAV or one per UAV; with neither, random usable cells drawn from `seed`.
   std::vector<std::pair<double, double>> launch_lonlat;
@@ -31,6 +31,9 @@ struct PlanOptions {
   double speed_mps = 15;
   double hover_s = 2;
   bool return_to_launch = false;
+  // --no-fly: polygons (any OGR layer, any CRS) rasterised with ALL_TOUCHED onto the grid
+  // (geo/MissionVectors.hpp); no waypoint in, and no segment through, a no-fly cell.
+  std::string no_fly_path;
   plan::PlannerOptions planner;
   std::string stage = "plan";
 };

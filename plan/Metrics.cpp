@@ -163,7 +163,10 @@ std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, cons
         if (i > 0 && w.kind == WaypointKind::Launch) bad(u, at + ": launch waypoint after the start");
       } else {
         if (w.reward != 0) bad(u, at + ": transit with a reward");
-        if (cover_count[size_t(g.index(w.cell))] == 0) bad(u, at + ": transit over a cell nobody covers");
+        // A detour around no-fly zones turns at cells nobody needs to search; without
+        // no-fly cells a transit waypoint is always a cell covered before (RouteBuilder).
+        if (cover_count[size_t(g.index(w.cell))] == 0 && !g.has_blocked())
+          bad(u, at + ": transit over a cell nobody covers");
       }
     }
     const double len = segment_sum(r);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/Error.hpp"
+#include "plan/Transit.hpp"
 
 namespace heatcover::plan {
 
@@ -53,6 +54,15 @@ RouteBuilder::RouteBuilder(const HeatGraph& g, const Uav& uav, CoveredSet& cover
   }
   reward_ = w.reward;
   route_.waypoints.push_back(w);
+  if (uav.return_to_start && g.has_blocked()) {
+    home_ = std::make_shared<HomeField>(g, uav.start);
+    transit_ = std::make_shared<GridTransit>(g);
+  }
+}
+
+double RouteBuilder::way_home(Cell c) const {
+  if (!home_ || g_.segment_clear(c, uav_.start)) return step_length(c, uav_.start);
+  return home_->distance(c);
 }
 
 bool RouteBuilder::can_move_to(Cell c) const {
@@ -60,7 +70,7 @@ bool RouteBuilder::can_move_to(Cell c) const {
   if (!g_.segment_clear(position(), c)) return false;
   const double len = length_ + step_length(position(), c);
   const int cov = covered_count_ + (covered_.covered(c) ? 0 : 1);
-  const double back = uav_.return_to_start ? step_length(c, uav_.start) : 0.0;
+  const double back = uav_.return_to_start ? way_home(c) : 0.0;
   return uav_.budget.fits(len + back, cov);
 }
 
@@ -79,6 +89,13 @@ void RouteBuilder::move_to(Cell c) {
 
 void RouteBuilder::close_loop() {
   if (position() == uav_.start) return;
+  if (transit_ && !g_.segment_clear(position(), uav_.start)) {
+    const std::vector<Cell> p = transit_->path(position(), uav_.start);
+    for (size_t i = 1; i + 1 < p.size(); ++i) {
+      length_ += step_length(position(), p[i]);
+      route_.waypoints.push_back({p[i], WaypointKind::Transit, 0});
+    }
+  }
   length_ += step_length(position(), uav_.start);
   route_.waypoints.push_back({uav_.start, WaypointKind::Transit, 0});
 }

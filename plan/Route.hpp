@@ -1,6 +1,7 @@
 #pragma once
 // Routes are sequences of waypoints at cell centres. This is what every planner returns
 // and what routes.geojson serialises (see README "routes.geojson").
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,9 @@
 #include "plan/HeatGraph.hpp"
 
 namespace heatcover::plan {
+
+class GridTransit;
+class HomeField;
 
 enum class WaypointKind {
   Launch,   // the start cell, counts as covered (reward gained once, by the first UAV there)
@@ -69,8 +73,12 @@ class RouteBuilder {
   bool can_move_to(Cell c) const;
   // Appends c: Cover (with its reward) if uncovered, Transit otherwise. Requires can_move_to.
   void move_to(Cell c);
-  // For --return: appends the straight leg home if the route is not already there.
+  // For --return: appends the leg home if the route is not already there (straight, or
+  // around no-fly cells through transit waypoints).
   void close_loop();
+  // Length of the way home from c: straight when clear, else the exact grid distance
+  // (plan/Transit.hpp), which the flown detour never exceeds.
+  double way_home(Cell c) const;
 
  private:
   const HeatGraph& g_;
@@ -80,6 +88,9 @@ class RouteBuilder {
   double length_ = 0;
   int covered_count_ = 0;
   double reward_ = 0;
+  // Only with --return on a graph with no-fly cells.
+  std::shared_ptr<const HomeField> home_;
+  std::shared_ptr<const GridTransit> transit_;
 };
 
 }  // namespace heatcover::plan

@@ -96,4 +96,32 @@ double GridTransit::length(Cell a, Cell b) const {
   return len;
 }
 
+HomeField::HomeField(const HeatGraph& g, Cell home) : cols_(g.cols()) {
+  dist_.assign(size_t(g.rows()) * g.cols(), GridTransit::kUnreachable);
+  if (!g.usable(home)) return;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist_[size_t(g.index(home))] = 0;
+  open.push({0.0, g.index(home)});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > dist_[size_t(i)]) continue;
+    const Cell c = g.cell(i);
+    for (int k = 0; k < 8; ++k) {
+      const Cell nb{c.row + kNeighbourDr[k], c.col + kNeighbourDc[k]};
+      if (!g.usable(nb)) continue;
+      const bool diagonal = kNeighbourDr[k] != 0 && kNeighbourDc[k] != 0;
+      if (diagonal && (g.blocked({c.row + kNeighbourDr[k], c.col}) || g.blocked({c.row, c.col + kNeighbourDc[k]})))
+        continue;
+      const double nd = d + (diagonal ? std::sqrt(2.0) : 1.0);
+      const size_t j = size_t(g.index(nb));
+      if (nd < dist_[j] - 1e-12) {
+        dist_[j] = nd;
+        open.push({nd, int(j)});
+      }
+    }
+  }
+}
+
 }  // namespace heatcover::plan

@@ -8,6 +8,7 @@
 // shortened by string pulling: from each kept cell, jump to the farthest later path cell
 // whose straight segment is clear. Every segment of the result passes segment_clear, so a
 // route through these cells never crosses a no-fly polygon.
+#include <cstddef>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -34,6 +35,20 @@ class GridTransit {
 
   const HeatGraph& g_;
   mutable std::unordered_map<uint64_t, double> cache_;
+};
+
+// Exact 8-grid distance (same moves as GridTransit: usable cells, no corner cutting) from
+// every cell to one home cell, by Dijkstra, for --return budget checks. A string-pulled
+// transit is never longer than this, so a budget that fits this distance fits the flight.
+class HomeField {
+ public:
+  HomeField(const HeatGraph& g, Cell home);
+  // kUnreachable when there is no flyable way home.
+  double distance(Cell c) const { return dist_[size_t(c.row) * cols_ + c.col]; }
+
+ private:
+  int cols_;
+  std::vector<double> dist_;
 };
 
 }  // namespace heatcover::plan

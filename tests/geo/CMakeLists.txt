@@ -1,1 +1,5 @@
 # Tests of geo/ (one <Source>Test.cpp per source file).
+heatcover_add_gtest(geo_mission_vectors_tests
+  SOURCES MissionVectorsTest.cpp
+  LIBS heatcover_geo heatcover_plan heatcover_testsupport
+  LABELS unit)

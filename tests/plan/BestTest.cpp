@@ -69,10 +69,8 @@ void expect_valid(const HeatGraph& g, const Fleet& f, const Plan& p) {
       EXPECT_EQ(w.back().cell, uav.start) << "uav " << u << " does not return";
     }
   }
-  // The project's own checker agrees, except that a detour around a no-fly zone may
-  // transit over cells nobody covers (those are flown over, not searched).
-  for (const auto& problem : check_plan(g, f, p))
-    EXPECT_NE(problem.find("transit over a cell nobody covers"), std::string::npos) << problem;
+  // The project's own checker agrees.
+  for (const auto& problem : check_plan(g, f, p)) ADD_FAILURE() << problem;
 }
 
 double reward(const Plan& p) {
