@@ -20,6 +20,7 @@ struct BenchSub {
 const BenchSub kSubs[] = {
     {"paper", "the paper's Tables I, II and III (planners on the scene and random maps)", bench_paper_command},
     {"top", "Chao team orienteering instances through the best optimiser (score, BKS, gap)", bench_top_command},
+    {"best", "the optimiser (--algorithm best) against SVReC on random and clustered maps", bench_best_command},
     {"speed", "planner speed on large maps (SVReC 100x100 / 6 UAVs, 1000x1000 / 20 UAVs)", bench_speed_command},
 };
 

@@ -7,3 +7,7 @@ heatcover_add_gtest(pipeline_bench_top_tests
   SOURCES BenchTopTest.cpp
   LIBS heatcover_testsupport
   LABELS cli)
+heatcover_add_gtest(pipeline_plan_constraints_tests
+  SOURCES PlanConstraintsTest.cpp
+  LIBS heatcover_geo heatcover_plan heatcover_testsupport
+  LABELS cli)

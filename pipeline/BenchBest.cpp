@@ -1,0 +1,121 @@
+// heatcover bench best: the optimiser against SVReC on seeded random and clustered maps
+// (plan/RandomMaps.hpp) with the paper's budgets, the same start cells for both, and the
+// optimiser started from SVReC's plan. Prints mean R of each, the mean and the smallest
+// per-map ratio, and wall times (markdown).
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "core/Cancel.hpp"
+#include "core/Error.hpp"
+#include "core/Units.hpp"
+#include "pipeline/BenchCommands.hpp"
+#include "pipeline/Cli.hpp"
+#include "plan/Best.hpp"
+#include "plan/Metrics.hpp"
+#include "plan/RandomMaps.hpp"
+
+namespace heatcover::cli {
+
+int bench_best_command(int argc, char** argv) {
+  CommonOptions common;
+  int trials = 3;
+  std::string time_limit = "2s", sizes_text = "50,100,300";
+  uint64_t seed = 1;
+  bool ret = false;
+  long iterations = -1;
+  po::options_description desc("Options");
+  desc.add_options()
+      ("trials", po::value(&trials)->default_value(3), "maps per row (new map and start cells each)")
+      ("sizes", po::value(&sizes_text)->default_value(sizes_text), "map sides, comma-separated")
+      ("time-limit", po::value(&time_limit), "optimiser time per plan (default 2s)")
+      ("iterations", po::value(&iterations), "optimiser iterations per plan instead (reproducible)")
+      ("seed", po::value(&seed)->default_value(1), "base seed of maps and start cells")
+      ("return", po::bool_switch(&ret), "every UAV returns to its start (both planners)");
+  add_common_options(desc, common);
+  po::positional_options_description pos;
+  ParsedArgs args = parse("bench best", argc, argv, desc, pos, common);
+  if (args.help) {
+    print_help("bench best", "[--trials N] [--sizes 50,100,300] [--time-limit T] [--return]",
+               "Compares --algorithm best with SVReC on random and clustered maps with the paper's budgets.", desc);
+    return 0;
+  }
+  if (trials < 1) fail(ExitCode::Usage, "bench", "", "--trials must be at least 1");
+  std::vector<int> sizes;
+  {
+    std::stringstream ss(sizes_text);
+    std::string t;
+    while (std::getline(ss, t, ',')) {
+      const double v = parse_number(t, "sizes");
+      if (v < 10 || v > 2000) fail(ExitCode::Usage, "bench", "", "--sizes: each side must be in [10, 2000]");
+      sizes.push_back(int(v));
+    }
+  }
+  plan::PlannerOptions o;
+  o.time_limit_s = parse_duration_s(time_limit, "time-limit");
+  if (args.vm.count("iterations")) {
+    o.max_iterations = iterations;
+    if (!args.vm.count("time-limit")) o.time_limit_s = 0;
+  }
+  // The paper's budgets (Tables I and II): 50 x 50 and 100 x 100 as published; larger
+  // maps use the 100 x 100 budgets.
+  auto budgets = [](int size, int n) -> std::vector<double> {
+    if (size <= 50) return n == 1 ? std::vector<double>{250, 550} : std::vector<double>{450, 1050};
+    return n == 1 ? std::vector<double>{1100, 2100} : std::vector<double>{1800, 4200};
+  };
+  using Clock = std::chrono::steady_clock;
+  std::cout << "| map | kind | n | d_m | SVReC R | best R | mean ratio | min ratio | best s |\n"
+               "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  double all_sv = 0, all_best = 0, all_min = 1e300;
+  int rows = 0;
+  for (int size : sizes)
+    for (auto kind : {plan::MapKind::Independent, plan::MapKind::Clustered})
+      for (int n : {1, 6})
+        for (double d_m : budgets(size, n)) {
+          double sv_sum = 0, best_sum = 0, ratio_sum = 0, ratio_min = 1e300, secs = 0;
+          for (int t = 0; t < trials; ++t) {
+            if (cancel_requested()) fail(ExitCode::Interrupted, "bench", "", "interrupted");
+            const uint64_t s = seed * 1000003ULL + uint64_t(size) * 101 + uint64_t(t);
+            const plan::HeatGraph g = plan::random_heat_graph(size, size, kind, s);
+            plan::Fleet f;
+            for (const auto& c : plan::random_start_cells(g, n, s + 7)) {
+              plan::Uav u;
+              u.start = c;
+              u.budget.max_length_cells = d_m / n;
+              u.return_to_start = ret;
+              f.uavs.push_back(u);
+            }
+            o.seed = s;
+            const plan::Plan sv = plan::make_planner("svrec")->plan(g, f, o, no_progress());
+            const auto t0 = Clock::now();
+            const plan::Plan best = plan::plan_best(g, f, o, no_progress(), sv);
+            secs += std::chrono::duration<double>(Clock::now() - t0).count();
+            if (!plan::check_plan(g, f, best).empty())
+              fail(ExitCode::Internal, "bench", "", "best made an invalid plan: " + plan::check_plan(g, f, best)[0]);
+            const double r_sv = plan::compute_metrics(g, f, sv).total_reward;
+            const double r_best = plan::compute_metrics(g, f, best).total_reward;
+            sv_sum += r_sv;
+            best_sum += r_best;
+            const double ratio = r_sv > 0 ? r_best / r_sv : 1.0;
+            ratio_sum += ratio;
+            ratio_min = std::min(ratio_min, ratio);
+          }
+          char buf[256];
+          std::snprintf(buf, sizeof buf, "| %dx%d | %s | %d | %g | %.1f | %.1f | %.3f | %.3f | %.2f |\n", size, size,
+                        kind == plan::MapKind::Independent ? "random" : "clustered", n, d_m, sv_sum / trials,
+                        best_sum / trials, ratio_sum / trials, ratio_min, secs / trials);
+          std::cout << buf << std::flush;
+          all_sv += sv_sum;
+          all_best += best_sum;
+          all_min = std::min(all_min, ratio_min);
+          ++rows;
+        }
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "\nAll %d rows: total R best / SVReC = %.3f, smallest per-map ratio %.3f\n", rows,
+                all_best / std::max(1.0, all_sv), all_min);
+  std::cout << buf;
+  return 0;
+}
+
+}  // namespace heatcover::cli
