@@ -1,6 +1,7 @@
 #include "plan/Best.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 
 #include "core/Cancel.hpp"
@@ -43,6 +44,7 @@ bool route_fits(const HeatGraph& g, const Uav& uav, const Route& r) {
 
 Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& options,
                const ProgressFn& progress, const std::optional<Plan>& start, BestStats* stats) {
+  const auto t0 = std::chrono::steady_clock::now();
   if (fleet.uavs.empty()) fail(ExitCode::Infeasible, "plan", "", "the fleet has no UAV");
   for (const auto& uav : fleet.uavs)
     if (!g.usable(uav.start)) fail(ExitCode::Infeasible, "plan", "", "a launch cell is outside the graph or in a no-fly zone");
@@ -91,7 +93,7 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
     detours = std::make_shared<GridDetours>(g, cells);
     problem.set_detour_oracle(detours);
   }
-  problem.build_neighbours(24, 12.0);
+  problem.build_neighbours(16, 12.0);
 
   // Starting solution from the given plan: its Cover cells with positive reward, in order.
   OrienteeringSolution init;
@@ -110,7 +112,10 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
 
   OrienteeringOptions o;
   o.seed = options.seed;
+  // The time limit covers the whole call: setting up the problem counts.
   o.time_limit_s = options.time_limit_s;
+  if (o.time_limit_s > 0)
+    o.time_limit_s = std::max(0.01, o.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   o.max_iterations = options.max_iterations;
   o.keep_going = [&](double fraction) {
     if (cancel_requested()) return false;

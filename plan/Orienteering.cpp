@@ -100,8 +100,12 @@ void OrienteeringProblem::build_neighbours(int k, double max_radius) {
       for (auto& c : cand) within += c.first <= covered;
       if (within >= size_t(k) || covered > max_radius || (r > bw && r > bh)) break;
     }
-    std::sort(cand.begin(), cand.end());
-    if (cand.size() > size_t(k)) cand.resize(k);
+    if (cand.size() > size_t(k)) {
+      std::partial_sort(cand.begin(), cand.begin() + k, cand.end());
+      cand.resize(k);
+    } else {
+      std::sort(cand.begin(), cand.end());
+    }
     auto& list = neighbours_[a];
     for (auto& c : cand) list.push_back(c.second);
   }

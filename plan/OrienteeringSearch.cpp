@@ -319,7 +319,7 @@ class Search {
   bool two_opt_near(const std::vector<int>& nodes) {
     bool any = false;
     for (int t : nodes) {
-      for (int guard = 0; guard < 50; ++guard) {
+      for (int guard = 0; guard < 8; ++guard) {
         const int k = route_of_[t];
         if (k < 0) break;
         bool improved = false;
@@ -606,6 +606,8 @@ class Search {
 
   // Local search around `touched` nodes (all visited nodes when full).
   void local_search(std::vector<int> touched, const std::vector<int>& routes) {
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     for (int round = 0; round < 4; ++round) {
       bool changed = false;
       if (full_) {
