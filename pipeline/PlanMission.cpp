@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/Log.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/MissionVectors.hpp"
 #include "plan/RandomMaps.hpp"
@@ -184,6 +186,12 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
   report_progress(progress, 0.05, "planning", o.stage);
   m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
+  // Anytime optimiser: Ctrl-C during the search ends it with the best plan so far, which
+  // is then written as usual (a second Ctrl-C aborts the writing cleanly).
+  if (o.algorithm == "best" && cancel_requested()) {
+    log_warning(o.stage, "interrupted: keeping the best plan found so far");
+    reset_cancel();
+  }
   // The planners go through RouteBuilder; this independent check guards the contract.
   const auto problems = plan::check_plan(m.graph, m.fleet, m.plan);
   if (!problems.empty())
