@@ -1,0 +1,86 @@
+#include "export/MissionItems.hpp"
+
+#include <limits>
+
+#include "core/Error.hpp"
+#include "export/Dem.hpp"
+
+namespace heatcover::out {
+
+double effective_altitude_m(const RoutesDocument& r, const ExportOptions& o) {
+  return o.altitude_m ? *o.altitude_m : r.altitude_m;
+}
+double effective_speed_mps(const RoutesDocument& r, const ExportOptions& o) {
+  return o.speed_mps ? *o.speed_mps : r.speed_mps;
+}
+double effective_hover_s(const RoutesDocument& r, const ExportOptions& o) {
+  return o.hover_s ? *o.hover_s : r.hover_s;
+}
+
+double hold_time_s(const std::string& kind, double hover_s) {
+  return kind == "transit" ? 0.0 : hover_s;
+}
+
+std::vector<const UavRoute*> selected_uavs(const RoutesDocument& routes, const ExportOptions& options) {
+  std::vector<const UavRoute*> out;
+  for (const auto& u : routes.uavs)
+    if (options.uav == 0 || u.uav == options.uav) out.push_back(&u);
+  if (options.uav != 0 && out.empty()) {
+    std::string have;
+    for (const auto& u : routes.uavs) have += (have.empty() ? "" : ", ") + std::to_string(u.uav);
+    fail(ExitCode::Usage, options.stage, "",
+         "--uav " + std::to_string(options.uav) + ": no such UAV in the routes (UAVs: " + have + ")");
+  }
+  return out;
+}
+
+UavMission build_uav_mission(const UavRoute& route, const RoutesDocument& routes,
+                             const ExportOptions& options, const DemSampler* dem) {
+  if (route.points.empty())
+    fail(ExitCode::Data, options.stage, "", "UAV " + std::to_string(route.uav) + " has no waypoints");
+  if (options.amsl && !dem) fail(ExitCode::Usage, options.stage, "", "--amsl needs --dem FILE");
+  UavMission m;
+  m.uav = route.uav;
+  m.altitude_m = effective_altitude_m(routes, options);
+  m.speed_mps = effective_speed_mps(routes, options);
+  m.hover_s = effective_hover_s(routes, options);
+  m.amsl = options.amsl;
+  // Home = the launch waypoint (seq 0, the start cell's centre).
+  m.home_lat = route.points.front().lat;
+  m.home_lon = route.points.front().lon;
+  m.home_alt_amsl_m = dem ? dem->elevation_m(m.home_lon, m.home_lat) : 0.0;
+  const int frame = m.amsl ? mav::kFrameGlobal : mav::kFrameGlobalRelative;
+  auto altitude_at = [&](double lon, double lat) {
+    return m.amsl ? dem->elevation_m(lon, lat) + m.altitude_m : m.altitude_m;
+  };
+  const double unset = std::numeric_limits<double>::quiet_NaN();
+
+  MissionItem takeoff;
+  takeoff.command = mav::kCmdTakeoff;
+  takeoff.frame = frame;
+  takeoff.params = {0, 0, 0, unset, m.home_lat, m.home_lon, altitude_at(m.home_lon, m.home_lat)};
+  m.items.push_back(takeoff);
+
+  MissionItem speed;
+  speed.command = mav::kCmdChangeSpeed;
+  speed.frame = mav::kFrameMission;
+  speed.params = {1, m.speed_mps, -1, 0, 0, 0, 0};  // 1 = ground speed, -1 = throttle unchanged
+  m.items.push_back(speed);
+
+  for (const auto& p : route.points) {
+    MissionItem wp;
+    wp.command = mav::kCmdWaypoint;
+    wp.frame = frame;
+    // hold, acceptance radius (0 = autopilot default), pass radius, yaw (unset = keep heading)
+    wp.params = {hold_time_s(p.kind, m.hover_s), 0, 0, unset, p.lat, p.lon, altitude_at(p.lon, p.lat)};
+    m.items.push_back(wp);
+  }
+
+  MissionItem rtl;
+  rtl.command = mav::kCmdReturnToLaunch;
+  rtl.frame = mav::kFrameMission;
+  m.items.push_back(rtl);
+  return m;
+}
+
+}  // namespace heatcover::out

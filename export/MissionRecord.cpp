@@ -1,0 +1,486 @@
+// The mission record is written through GDAL's GeoPackage driver (so that the file is a
+// GeoPackage QGIS opens, with spatial indexes kept up to date by GDAL's triggers) inside
+// one SQLite transaction per mission, and read with the SQLite C API.
+#include "export/MissionRecord.hpp"
+
+#include <cpl_json.h>
+#include <cpl_string.h>
+#include <json-c/json.h>
+
+#include <ctime>
+#include <filesystem>
+
+#include "core/AtomicOutput.hpp"
+#include "core/Error.hpp"
+#include "export/Sha256.hpp"
+#include "export/Sqlite.hpp"
+#include "geo/Gdal.hpp"
+
+namespace fs = std::filesystem;
+
+namespace heatcover::out {
+namespace {
+
+const char* const kGpkgOnly[] = {"GPKG", nullptr};
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+struct StringList {
+  char** list = nullptr;
+  ~StringList() { CSLDestroy(list); }
+  StringList& add(const std::string& kv) {
+    list = CSLAddString(list, kv.c_str());
+    return *this;
+  }
+};
+
+class RecordWriter {
+ public:
+  RecordWriter(GDALDataset* ds, std::string path, std::string stage)
+      : ds_(ds), path_(std::move(path)), stage_(std::move(stage)) {}
+  [[noreturn]] void fail_output(const std::string& what) const {
+    fail(ExitCode::Output, stage_, path_, what + ": " + geo::last_gdal_error());
+  }
+  OGRLayer* layer(const char* name) const {
+    OGRLayer* l = ds_->GetLayerByName(name);
+    if (!l) fail(ExitCode::Data, stage_, path_, std::string("not a heatcover mission record (no '") + name + "' table)");
+    return l;
+  }
+  void field(OGRLayer* l, const char* name, OGRFieldType type) const {
+    OGRFieldDefn def(name, type);
+    if (l->CreateField(&def) != OGRERR_NONE) fail_output(std::string("cannot create field ") + name);
+  }
+  void sql(const std::string& statement) const {
+    geo::clear_gdal_error();
+    OGRLayer* r = ds_->ExecuteSQL(statement.c_str(), nullptr, nullptr);
+    if (r) ds_->ReleaseResultSet(r);
+    if (!geo::last_gdal_error().empty()) fail_output("SQL failed (" + statement.substr(0, 40) + "...)");
+  }
+  geo::FeaturePtr feature(OGRLayer* l) const { return geo::FeaturePtr(OGRFeature::CreateFeature(l->GetLayerDefn())); }
+  void add(OGRLayer* l, geo::FeaturePtr& f) const {
+    if (l->CreateFeature(f.get()) != OGRERR_NONE) fail_output(std::string("cannot insert into ") + l->GetName());
+  }
+
+ private:
+  GDALDataset* ds_;
+  std::string path_, stage_;
+};
+
+// A new, empty record, created under a temporary name and renamed into place.
+void create_record(const std::string& path, const std::string& stage) {
+  AtomicOutput out(path, false, stage);
+  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
+  if (!drv) fail(ExitCode::Internal, stage, path, "GDAL has no GPKG driver");
+  {
+    geo::clear_gdal_error();
+    geo::DatasetPtr ds(drv->Create(out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    if (!ds) fail(ExitCode::Output, stage, path, "cannot create the mission record: " + geo::last_gdal_error());
+    RecordWriter w(ds.get(), path, stage);
+    OGRSpatialReference wgs = geo::wgs84();
+    auto make = [&](const char* name, OGRwkbGeometryType type, const char* identifier) {
+      StringList lco;
+      lco.add("FID=" + std::string(std::string(name) == "mission" ? "id" : "fid"));
+      lco.add(std::string("IDENTIFIER=") + identifier);
+      if (type != wkbNone) lco.add("GEOMETRY_NAME=geom");
+      OGRLayer* l = ds->CreateLayer(name, type == wkbNone ? nullptr : &wgs, type, lco.list);
+      if (!l) w.fail_output(std::string("cannot create table ") + name);
+      return l;
+    };
+    OGRLayer* m = make("mission", wkbNone, "heatcover missions");
+    for (const char* f : {"created_utc", "heatcover_version", "command_line", "options_json", "inputs_json",
+                          "grid_crs_wkt"})
+      w.field(m, f, OFTString);
+    w.field(m, "cell_size_m", OFTReal);
+    w.field(m, "algorithm", OFTString);
+    w.field(m, "uav_count", OFTInteger);
+    for (const char* f : {"total_reward", "cover_rate", "total_length_m", "speed_mps", "hover_s", "altitude_m"})
+      w.field(m, f, OFTReal);
+    w.field(m, "cell_count", OFTInteger);
+
+    OGRLayer* in = make("input", wkbNone, "mission inputs");
+    w.field(in, "mission", OFTInteger64);
+    w.field(in, "role", OFTString);
+    w.field(in, "path", OFTString);
+    w.field(in, "size_bytes", OFTInteger64);
+    w.field(in, "sha256", OFTString);
+
+    OGRLayer* u = make("uav", wkbLineString, "mission routes (one per UAV)");
+    w.field(u, "mission", OFTInteger64);
+    w.field(u, "uav", OFTInteger);
+    for (const char* f : {"launch_lon", "launch_lat", "endurance_m", "endurance_s", "length_m", "duration_s", "reward"})
+      w.field(u, f, OFTReal);
+    w.field(u, "covered_cells", OFTInteger);
+    w.field(u, "algorithm", OFTString);
+
+    OGRLayer* wp = make("waypoint", wkbPoint, "mission waypoints");
+    w.field(wp, "mission", OFTInteger64);
+    for (const char* f : {"uav", "seq", "row", "col"}) w.field(wp, f, OFTInteger);
+    for (const char* f : {"lon", "lat", "altitude_m"}) w.field(wp, f, OFTReal);
+    w.field(wp, "kind", OFTString);
+    for (const char* f : {"reward", "cum_length_m", "eta_s"}) w.field(wp, f, OFTReal);
+
+    OGRLayer* c = make("cell", wkbPolygon, "mission cells");
+    w.field(c, "mission", OFTInteger64);
+    w.field(c, "row", OFTInteger);
+    w.field(c, "col", OFTInteger);
+    w.field(c, "heat", OFTReal);
+    w.field(c, "reward", OFTReal);
+    w.field(c, "class", OFTString);
+    w.field(c, "covered_by", OFTInteger);
+    // Closing the dataset runs GDAL's deferred table creation.
+    geo::clear_gdal_error();
+    ds.reset();
+    if (!geo::last_gdal_error().empty())
+      fail(ExitCode::Output, stage, path, "cannot create the mission record: " + geo::last_gdal_error());
+  }
+  {
+    geo::DatasetPtr ds(GDALDataset::Open(out.temp_path().c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, kGpkgOnly));
+    if (!ds) fail(ExitCode::Output, stage, path, "cannot reopen the new mission record: " + geo::last_gdal_error());
+    RecordWriter w(ds.get(), path, stage);
+    w.sql("CREATE TABLE heatcover_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT)");
+    w.sql("INSERT INTO heatcover_meta (key, value) VALUES ('schema_version', '" +
+          std::to_string(kMissionRecordSchemaVersion) + "')");
+    for (const char* t : {"input", "uav", "waypoint", "cell"})
+      w.sql(std::string("CREATE INDEX ") + t + "_mission_idx ON \"" + t + "\" (mission)");
+    ds.reset();
+  }
+  out.commit();
+}
+
+int schema_version_of(GDALDataset* ds) {
+  geo::clear_gdal_error();
+  OGRLayer* r = ds->ExecuteSQL("SELECT value FROM heatcover_meta WHERE key = 'schema_version'", nullptr, nullptr);
+  if (!r) return -1;
+  int v = -1;
+  geo::FeaturePtr f(r->GetNextFeature());
+  if (f) v = std::atoi(f->GetFieldAsString(0));
+  ds->ReleaseResultSet(r);
+  return v;
+}
+
+std::string json_array_text(const std::vector<std::string>& items) {
+  CPLJSONArray a;
+  for (const auto& s : items) a.Add(s);
+  return a.Format(CPLJSONObject::PrettyFormat::Plain);
+}
+
+std::string inputs_json(const std::vector<RecordedInput>& inputs) {
+  CPLJSONArray a;
+  for (const auto& in : inputs) {
+    CPLJSONObject o;
+    o.Add("role", in.role);
+    o.Add("path", in.path);
+    o.Add("size_bytes", static_cast<GInt64>(in.size_bytes));
+    o.Add("sha256", in.sha256);
+    a.Add(o);
+  }
+  return a.Format(CPLJSONObject::PrettyFormat::Plain);
+}
+
+// Rolls the transaction back unless commit() was reached.
+class Transaction {
+ public:
+  Transaction(GDALDataset* ds, const std::string& path, const std::string& stage) : ds_(ds) {
+    if (ds_->StartTransaction(TRUE) != OGRERR_NONE)
+      fail(ExitCode::Output, stage, path, "cannot start a transaction: " + geo::last_gdal_error());
+  }
+  ~Transaction() {
+    if (!done_) ds_->RollbackTransaction();
+  }
+  bool commit() {
+    done_ = true;
+    return ds_->CommitTransaction() == OGRERR_NONE;
+  }
+
+ private:
+  GDALDataset* ds_;
+  bool done_ = false;
+};
+
+}  // namespace
+
+RecordedInput describe_input(const std::string& path, const std::string& role, const std::string& stage) {
+  RecordedInput in;
+  in.role = role;
+  in.path = path;
+  if (path == "-") return in;
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) fail(ExitCode::Input, stage, path, "cannot read its size: " + ec.message());
+  in.size_bytes = static_cast<long long>(size);
+  in.sha256 = sha256_file(path, stage);
+  return in;
+}
+
+long long append_mission(const std::string& path, const MissionRecord& m, const MissionRecordOptions& options) {
+  const std::string& stage = options.stage;
+  geo::init_gdal();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) create_record(path, stage);
+  else if (fs::is_directory(path, ec)) fail(ExitCode::Output, stage, path, "is a directory, not a mission record");
+
+  geo::clear_gdal_error();
+  geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, kGpkgOnly));
+  if (!ds)
+    fail(ExitCode::Data, stage, path,
+         "not a heatcover mission record (not a GeoPackage GDAL can update" +
+             (geo::last_gdal_error().empty() ? std::string(")") : ": " + geo::last_gdal_error() + ")"));
+  const int version = schema_version_of(ds.get());
+  if (version < 0) fail(ExitCode::Data, stage, path, "not a heatcover mission record (no heatcover_meta table)");
+  if (version > kMissionRecordSchemaVersion)
+    fail(ExitCode::Data, stage, path,
+         "mission record schema " + std::to_string(version) + " is newer than this heatcover (" +
+             std::to_string(kMissionRecordSchemaVersion) + ")");
+  RecordWriter w(ds.get(), path, stage);
+  OGRLayer* lm = w.layer("mission");
+  OGRLayer* li = w.layer("input");
+  OGRLayer* lu = w.layer("uav");
+  OGRLayer* lw = w.layer("waypoint");
+  OGRLayer* lc = w.layer("cell");
+  const RoutesDocument& r = m.routes;
+
+  Transaction tx(ds.get(), path, stage);
+  auto mf = w.feature(lm);
+  mf->SetField("created_utc", (m.created_utc.empty() ? now_utc() : m.created_utc).c_str());
+  mf->SetField("heatcover_version", (m.heatcover_version.empty() ? HEATCOVER_VERSION : m.heatcover_version).c_str());
+  mf->SetField("command_line", json_array_text(m.command_line).c_str());
+  mf->SetField("options_json", (m.options_json.empty() ? "{}" : m.options_json).c_str());
+  mf->SetField("inputs_json", inputs_json(m.inputs).c_str());
+  mf->SetField("grid_crs_wkt", m.grid_crs_wkt.c_str());
+  mf->SetField("cell_size_m", m.cell_size_m);
+  mf->SetField("algorithm", r.algorithm.c_str());
+  mf->SetField("uav_count", static_cast<int>(r.uavs.size()));
+  mf->SetField("total_reward", r.total_reward);
+  mf->SetField("cover_rate", r.cover_rate);
+  mf->SetField("total_length_m", r.total_length_m);
+  mf->SetField("speed_mps", r.speed_mps);
+  mf->SetField("hover_s", r.hover_s);
+  mf->SetField("altitude_m", r.altitude_m);
+  mf->SetField("cell_count", static_cast<int>(m.cells.size()));
+  w.add(lm, mf);
+  const GIntBig id = mf->GetFID();
+
+  for (const auto& in : m.inputs) {
+    auto f = w.feature(li);
+    f->SetField("mission", id);
+    f->SetField("role", in.role.c_str());
+    f->SetField("path", in.path.c_str());
+    if (in.size_bytes >= 0) f->SetField("size_bytes", static_cast<GIntBig>(in.size_bytes));
+    if (!in.sha256.empty()) f->SetField("sha256", in.sha256.c_str());
+    w.add(li, f);
+  }
+  for (size_t k = 0; k < r.uavs.size(); ++k) {
+    const UavRoute& u = r.uavs[k];
+    auto f = w.feature(lu);
+    f->SetField("mission", id);
+    f->SetField("uav", u.uav);
+    std::pair<double, double> launch{0, 0};
+    if (k < m.launch_lonlat.size()) launch = m.launch_lonlat[k];
+    else if (!u.points.empty()) launch = {u.points.front().lon, u.points.front().lat};
+    f->SetField("launch_lon", launch.first);
+    f->SetField("launch_lat", launch.second);
+    f->SetField("endurance_m", u.endurance_m);
+    f->SetField("endurance_s", u.endurance_s);
+    f->SetField("length_m", u.length_m);
+    f->SetField("duration_s", u.duration_s);
+    f->SetField("reward", u.reward);
+    f->SetField("covered_cells", u.covered_cells);
+    f->SetField("algorithm", u.algorithm.c_str());
+    OGRLineString line;
+    for (const auto& p : u.points) line.addPoint(p.lon, p.lat);
+    if (line.getNumPoints() >= 2) f->SetGeometry(&line);
+    w.add(lu, f);
+    for (const auto& p : u.points) {
+      auto g = w.feature(lw);
+      g->SetField("mission", id);
+      g->SetField("uav", u.uav);
+      g->SetField("seq", p.seq);
+      g->SetField("row", p.row);
+      g->SetField("col", p.col);
+      g->SetField("lon", p.lon);
+      g->SetField("lat", p.lat);
+      g->SetField("altitude_m", r.altitude_m);
+      g->SetField("kind", p.kind.c_str());
+      g->SetField("reward", p.reward);
+      g->SetField("cum_length_m", p.cum_length_m);
+      g->SetField("eta_s", p.eta_s);
+      OGRPoint pt(p.lon, p.lat);
+      g->SetGeometry(&pt);
+      w.add(lw, g);
+    }
+  }
+  for (const auto& c : m.cells) {
+    auto f = w.feature(lc);
+    f->SetField("mission", id);
+    f->SetField("row", c.row);
+    f->SetField("col", c.col);
+    f->SetField("heat", c.heat);
+    f->SetField("reward", c.reward);
+    if (!c.class_name.empty()) f->SetField("class", c.class_name.c_str());
+    if (c.covered_by) f->SetField("covered_by", c.covered_by);
+    OGRPolygon poly;
+    OGRLinearRing ring;
+    for (const auto& [lon, lat] : c.ring) ring.addPoint(lon, lat);
+    poly.addRing(&ring);
+    f->SetGeometry(&poly);
+    w.add(lc, f);
+  }
+  if (!tx.commit()) w.fail_output("cannot commit the mission");
+  geo::clear_gdal_error();
+  ds.reset();
+  return id;
+}
+
+// ---- reading -------------------------------------------------------------------------
+
+SqliteDb open_sqlite_readonly(const std::string& path, const std::string& stage) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail(ExitCode::Input, stage, path, "no such file");
+  sqlite3* raw = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
+  SqliteDb db(raw);
+  if (rc != SQLITE_OK)
+    fail(ExitCode::Input, stage, path, std::string("cannot open as SQLite: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
+  sqlite3_busy_timeout(db.get(), 5000);
+  return db;
+}
+
+SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& stage, const std::string& path) {
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
+    const std::string msg = sqlite3_errmsg(db);
+    if (msg.find("no such table") != std::string::npos || msg.find("not a database") != std::string::npos)
+      fail(ExitCode::Data, stage, path, "not a heatcover mission record (" + msg + ")");
+    fail(ExitCode::Data, stage, path, "query failed: " + msg);
+  }
+  return SqliteStatement(s);
+}
+
+std::string column_text(sqlite3_stmt* s, int i) {
+  const unsigned char* t = sqlite3_column_text(s, i);
+  return t ? reinterpret_cast<const char*>(t) : "";
+}
+
+std::vector<MissionSummary> list_missions(const std::string& path, const std::string& stage) {
+  SqliteDb db = open_sqlite_readonly(path, stage);
+  auto st = prepare(db.get(),
+                    "SELECT m.id, m.created_utc, m.algorithm, m.uav_count, m.total_reward, m.cover_rate, "
+                    "m.total_length_m, (SELECT group_concat(role || '=' || path, ' ') FROM input i "
+                    "WHERE i.mission = m.id) FROM mission m ORDER BY m.id",
+                    stage, path);
+  std::vector<MissionSummary> out;
+  int rc;
+  while ((rc = sqlite3_step(st.get())) == SQLITE_ROW) {
+    MissionSummary s;
+    s.id = sqlite3_column_int64(st.get(), 0);
+    s.created_utc = column_text(st.get(), 1);
+    s.algorithm = column_text(st.get(), 2);
+    s.uav_count = sqlite3_column_int(st.get(), 3);
+    s.total_reward = sqlite3_column_double(st.get(), 4);
+    s.cover_rate = sqlite3_column_double(st.get(), 5);
+    s.total_length_m = sqlite3_column_double(st.get(), 6);
+    s.inputs = column_text(st.get(), 7);
+    out.push_back(s);
+  }
+  if (rc != SQLITE_DONE) fail(ExitCode::Data, stage, path, std::string("cannot read missions: ") + sqlite3_errmsg(db.get()));
+  return out;
+}
+
+namespace {
+
+// Adds every column of the current row of s to o, typed as SQLite holds it.
+void add_row(CPLJSONObject& o, sqlite3_stmt* s) {
+  for (int i = 0; i < sqlite3_column_count(s); ++i) {
+    const std::string name = sqlite3_column_name(s, i);
+    switch (sqlite3_column_type(s, i)) {
+      case SQLITE_INTEGER: o.Add(name, static_cast<GInt64>(sqlite3_column_int64(s, i))); break;
+      case SQLITE_FLOAT: o.Add(name, sqlite3_column_double(s, i)); break;
+      case SQLITE_NULL: o.AddNull(name); break;
+      default: o.Add(name, column_text(s, i)); break;
+    }
+  }
+}
+
+}  // namespace
+
+std::string mission_json(const std::string& path, long long id, bool with_waypoints, const std::string& stage) {
+  SqliteDb db = open_sqlite_readonly(path, stage);
+  CPLJSONObject root;
+  {
+    auto st = prepare(db.get(),
+                      "SELECT id, created_utc, heatcover_version, command_line, options_json, grid_crs_wkt, "
+                      "cell_size_m, algorithm, uav_count, total_reward, cover_rate, total_length_m, speed_mps, "
+                      "hover_s, altitude_m, cell_count FROM mission WHERE id = ?",
+                      stage, path);
+    sqlite3_bind_int64(st.get(), 1, id);
+    if (sqlite3_step(st.get()) != SQLITE_ROW)
+      fail(ExitCode::Data, stage, path, "no mission with id " + std::to_string(id));
+    add_row(root, st.get());
+    // command_line and options_json hold JSON: embed them as JSON, not as strings.
+    for (const char* key : {"command_line", "options_json"}) {
+      CPLJSONDocument doc;
+      const std::string text = root.GetString(key);
+      if (!text.empty() && doc.LoadMemory(text)) {
+        root.Delete(key);
+        root.Add(std::string(key) == "options_json" ? "options" : key, doc.GetRoot());
+      }
+    }
+  }
+  {
+    auto st = prepare(db.get(), "SELECT role, path, size_bytes, sha256 FROM input WHERE mission = ? ORDER BY fid",
+                      stage, path);
+    sqlite3_bind_int64(st.get(), 1, id);
+    CPLJSONArray inputs;
+    while (sqlite3_step(st.get()) == SQLITE_ROW) {
+      CPLJSONObject o;
+      add_row(o, st.get());
+      inputs.Add(o);
+    }
+    root.Add("inputs", inputs);
+  }
+  {
+    auto st = prepare(db.get(),
+                      "SELECT uav, launch_lon, launch_lat, endurance_m, endurance_s, length_m, duration_s, "
+                      "reward, covered_cells, algorithm FROM uav WHERE mission = ? ORDER BY uav",
+                      stage, path);
+    auto wst = prepare(db.get(),
+                       "SELECT seq, row, col, lon, lat, altitude_m, kind, reward, cum_length_m, eta_s FROM "
+                       "waypoint WHERE mission = ? AND uav = ? ORDER BY seq",
+                       stage, path);
+    sqlite3_bind_int64(st.get(), 1, id);
+    CPLJSONArray uavs;
+    while (sqlite3_step(st.get()) == SQLITE_ROW) {
+      CPLJSONObject o;
+      add_row(o, st.get());
+      sqlite3_reset(wst.get());
+      sqlite3_bind_int64(wst.get(), 1, id);
+      sqlite3_bind_int(wst.get(), 2, sqlite3_column_int(st.get(), 0));
+      CPLJSONArray wps;
+      int count = 0;
+      while (sqlite3_step(wst.get()) == SQLITE_ROW) {
+        ++count;
+        if (!with_waypoints) continue;
+        CPLJSONObject w;
+        add_row(w, wst.get());
+        wps.Add(w);
+      }
+      o.Add("waypoint_count", count);
+      if (with_waypoints) o.Add("waypoints", wps);
+      uavs.Add(o);
+    }
+    root.Add("uavs", uavs);
+  }
+  json_c_set_serialization_double_format("%.15g", JSON_C_OPTION_THREAD);
+  std::string text = root.Format(CPLJSONObject::PrettyFormat::Pretty);
+  json_c_set_serialization_double_format(nullptr, JSON_C_OPTION_THREAD);
+  return text + "\n";
+}
+
+}  // namespace heatcover::out

@@ -1,0 +1,98 @@
+#pragma once
+// The mission record: an SQLite database that is also a GeoPackage, one row in `mission`
+// per planned mission, appended in one SQLite transaction (README "Mission record").
+//
+// Tables (all registered in gpkg_contents, so QGIS lists them; filter by `mission`):
+//   mission  (attributes) id, created_utc, heatcover_version, command_line (JSON array),
+//            options_json, inputs_json, grid_crs_wkt, cell_size_m, algorithm, uav_count,
+//            total_reward (R), cover_rate (sigma), total_length_m, speed_mps, hover_s,
+//            altitude_m, cell_count
+//   input    (attributes) mission, role, path, size_bytes, sha256
+//   uav      (LineString, the route) mission, uav, launch_lon, launch_lat, endurance_m,
+//            endurance_s, length_m, duration_s, reward, covered_cells, algorithm
+//   waypoint (Point) mission, uav, seq, row, col, lon, lat, altitude_m, kind, reward,
+//            cum_length_m, eta_s
+//   cell     (Polygon, WGS84 outline) mission, row, col, heat, reward, class, covered_by
+//   heatcover_meta (plain table) key, value: schema_version
+//
+// PRAGMA user_version holds the GeoPackage version (10200) as the GeoPackage standard
+// requires; the record's own schema version is heatcover_meta.schema_version.
+//
+// How `plan --record` / `run --record` fill a MissionRecord:
+//   MissionRecord m;
+//   m.command_line = cli::command_line();
+//   m.options_json = <the typed options of every stage as a JSON object>;
+//   m.inputs.push_back(describe_input(heat_path, "heat"));   // and image, labels, model...
+//   m.grid_crs_wkt = heat.grid.crs_wkt;  m.cell_size_m = heat.grid.cell_size_m;
+//   m.routes = <the RoutesDocument that plan writes to routes.geojson>;
+//   m.launch_lonlat = <the --launch points, one per UAV> (optional);
+//   m.cells = cells_from_heat(heat, m.routes, false, "plan");  // optional, big
+//   long long id = append_mission(record_path, m);
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "export/Cells.hpp"
+#include "export/RoutesGeoJson.hpp"
+
+namespace heatcover::out {
+
+constexpr int kMissionRecordSchemaVersion = 1;
+
+struct RecordedInput {
+  std::string role;         // "image", "labels", "model", "heat", "routes", "landcover", "dem"...
+  std::string path;         // as given on the command line ("-" for stdin)
+  long long size_bytes = -1;  // -1 when unknown (stdin)
+  std::string sha256;       // lowercase hex; "" when unknown
+};
+
+// Size and SHA-256 of a file ("-" gives size -1 and an empty digest: hash the bytes
+// yourself with sha256_bytes and fill them in). Throws Error(Input) naming the file.
+RecordedInput describe_input(const std::string& path, const std::string& role,
+                             const std::string& stage = "record");
+
+struct MissionRecord {
+  std::string created_utc;         // ISO 8601 "2026-12-12T06:30:00Z"; "" = now
+  std::string heatcover_version;   // "" = this build's version
+  std::vector<std::string> command_line;
+  std::string options_json;        // a JSON object as text; "" = "{}"
+  std::vector<RecordedInput> inputs;
+  std::string grid_crs_wkt;
+  double cell_size_m = 40;
+  RoutesDocument routes;           // algorithm, totals (R, sigma, length), routes, waypoints
+  // Launch point of each UAV (index = position in routes.uavs); empty = waypoint 0.
+  std::vector<std::pair<double, double>> launch_lonlat;
+  std::vector<CellInfo> cells;     // optional; cells_from_heat() fills it
+};
+
+struct MissionRecordOptions {
+  std::string stage = "record";
+};
+
+// Appends one mission (creates the file as a GeoPackage when absent) in one SQLite
+// transaction: a crash or kill leaves the file as it was before the call. Returns the new
+// mission id. Throws Error(Output) when the file cannot be written, Error(Data) when it
+// exists but is not a heatcover mission record (or has a newer schema).
+long long append_mission(const std::string& record_path, const MissionRecord& mission,
+                         const MissionRecordOptions& options = {});
+
+struct MissionSummary {
+  long long id = 0;
+  std::string created_utc;
+  std::string algorithm;
+  int uav_count = 0;
+  double total_reward = 0;
+  double cover_rate = 0;
+  double total_length_m = 0;
+  std::string inputs;   // "role=path" list
+};
+
+// Reads the record with the SQLite C API (read-only). Throws Error(Input/Data) naming it.
+std::vector<MissionSummary> list_missions(const std::string& record_path,
+                                          const std::string& stage = "missions");
+// One mission as a JSON document: the mission row, inputs, UAVs (and their waypoints when
+// with_waypoints). Throws Error(Data) when the id is not in the record.
+std::string mission_json(const std::string& record_path, long long id, bool with_waypoints,
+                         const std::string& stage = "missions");
+
+}  // namespace heatcover::out

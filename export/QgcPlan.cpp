@@ -1,0 +1,106 @@
+// QGroundControl .plan writer. The JSON is built with GDAL's CPLJSONObject; json-c (which
+// CPLJSONObject wraps) is used directly only for what CPLJSONObject 3.6 cannot do: a null
+// inside an array (QGC writes an unset yaw as null) and the number format.
+#include <cpl_json.h>
+#include <json-c/json.h>
+
+#include <cmath>
+
+#include "export/Writers.hpp"
+
+namespace heatcover::out {
+namespace {
+
+void add_number_or_null(CPLJSONArray& array, double v) {
+  if (std::isfinite(v))
+    array.Add(v);
+  else
+    json_object_array_add(static_cast<json_object*>(array.GetInternalHandle()), nullptr);
+}
+
+CPLJSONObject simple_item(const MissionItem& item, int jump_id, const UavMission& m) {
+  CPLJSONObject o;
+  o.Add("type", "SimpleItem");
+  o.Add("autoContinue", true);
+  o.Add("command", item.command);
+  o.Add("doJumpId", jump_id);
+  o.Add("frame", item.frame);
+  CPLJSONArray params;
+  for (double p : item.params) add_number_or_null(params, p);
+  o.Add("params", params);
+  if (item.has_position()) {
+    // QGC's altitude trio: mode 1 = relative to launch, 2 = absolute (AMSL).
+    o.Add("Altitude", item.params[6]);
+    o.Add("AltitudeMode", m.amsl ? 2 : 1);
+    o.AddNull("AMSLAltAboveTerrain");
+  }
+  return o;
+}
+
+}  // namespace
+
+std::string qgc_plan_text(const UavMission& m, Firmware firmware,
+                          const decltype(RoutesDocument::no_fly)& no_fly) {
+  CPLJSONObject root;
+  root.Add("fileType", "Plan");
+  root.Add("version", 1);
+  root.Add("groundStation", "QGroundControl");
+
+  CPLJSONObject mission;
+  mission.Add("version", 2);
+  mission.Add("firmwareType", firmware == Firmware::Px4 ? mav::kAutopilotPx4 : mav::kAutopilotArduPilot);
+  mission.Add("vehicleType", mav::kTypeQuadrotor);
+  mission.Add("cruiseSpeed", m.speed_mps);
+  mission.Add("hoverSpeed", m.speed_mps);
+  mission.Add("globalPlanAltitudeMode", m.amsl ? 2 : 1);
+  CPLJSONArray home;
+  home.Add(m.home_lat);
+  home.Add(m.home_lon);
+  home.Add(m.home_alt_amsl_m);
+  mission.Add("plannedHomePosition", home);
+  CPLJSONArray items;
+  int jump_id = 1;
+  for (const auto& item : m.items) items.Add(simple_item(item, jump_id++, m));
+  mission.Add("items", items);
+  root.Add("mission", mission);
+
+  // No-fly zones as exclusion polygons (outer rings; QGC polygons are not closed).
+  CPLJSONObject fence;
+  fence.Add("version", 2);
+  fence.Add("circles", CPLJSONArray());
+  CPLJSONArray polygons;
+  for (const auto& zone : no_fly) {
+    if (zone.empty()) continue;
+    auto ring = zone.front();
+    if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+    if (ring.size() < 3) continue;
+    CPLJSONObject poly;
+    poly.Add("inclusion", false);
+    poly.Add("version", 1);
+    CPLJSONArray vertices;
+    for (const auto& [lon, lat] : ring) {
+      CPLJSONArray v;
+      v.Add(lat);
+      v.Add(lon);
+      vertices.Add(v);
+    }
+    poly.Add("polygon", vertices);
+    polygons.Add(poly);
+  }
+  fence.Add("polygons", polygons);
+  root.Add("geoFence", fence);
+
+  CPLJSONObject rally;
+  rally.Add("version", 2);
+  rally.Add("points", CPLJSONArray());
+  root.Add("rallyPoints", rally);
+
+  // 15 significant digits: exact for every value we hold to well under 1e-9 degrees,
+  // without json-c's default 17-digit noise (8.5455939999999995).
+  json_c_set_serialization_double_format("%.15g", JSON_C_OPTION_THREAD);
+  std::string text = root.Format(CPLJSONObject::PrettyFormat::Pretty);
+  json_c_set_serialization_double_format(nullptr, JSON_C_OPTION_THREAD);
+  return text + "\n";
+}
+
+}  // namespace heatcover::out
