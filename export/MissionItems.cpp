@@ -48,10 +48,11 @@ UavMission build_uav_mission(const UavRoute& route, const RoutesDocument& routes
   // Home = the launch waypoint (seq 0, the start cell's centre).
   m.home_lat = route.points.front().lat;
   m.home_lon = route.points.front().lon;
-  m.home_alt_amsl_m = dem ? dem->elevation_m(m.home_lon, m.home_lat) : 0.0;
+  m.home_alt_amsl_m = dem ? std::round(dem->elevation_m(m.home_lon, m.home_lat) * 100) / 100 : 0.0;
   const int frame = m.amsl ? mav::kFrameGlobal : mav::kFrameGlobalRelative;
+  // Centimetres are plenty for an altitude and keep the files free of float noise.
   auto altitude_at = [&](double lon, double lat) {
-    return m.amsl ? dem->elevation_m(lon, lat) + m.altitude_m : m.altitude_m;
+    return std::round((m.amsl ? dem->elevation_m(lon, lat) + m.altitude_m : m.altitude_m) * 100) / 100;
   };
   const double unset = std::numeric_limits<double>::quiet_NaN();
 

@@ -18,6 +18,13 @@ void add_number_or_null(CPLJSONArray& array, double v) {
     json_object_array_add(static_cast<json_object*>(array.GetInternalHandle()), nullptr);
 }
 
+// CPLJSONObject::Add(name, double) serialises with its own 17-digit format while array
+// elements follow json-c's; object members go through json-c too so that "Altitude" and
+// params[6] print identically (QGC compares them).
+void add_double(CPLJSONObject& o, const char* name, double v) {
+  json_object_object_add(static_cast<json_object*>(o.GetInternalHandle()), name, json_object_new_double(v));
+}
+
 CPLJSONObject simple_item(const MissionItem& item, int jump_id, const UavMission& m) {
   CPLJSONObject o;
   o.Add("type", "SimpleItem");
@@ -30,7 +37,7 @@ CPLJSONObject simple_item(const MissionItem& item, int jump_id, const UavMission
   o.Add("params", params);
   if (item.has_position()) {
     // QGC's altitude trio: mode 1 = relative to launch, 2 = absolute (AMSL).
-    o.Add("Altitude", item.params[6]);
+    add_double(o, "Altitude", item.params[6]);
     o.Add("AltitudeMode", m.amsl ? 2 : 1);
     o.AddNull("AMSLAltAboveTerrain");
   }
@@ -50,8 +57,8 @@ std::string qgc_plan_text(const UavMission& m, Firmware firmware,
   mission.Add("version", 2);
   mission.Add("firmwareType", firmware == Firmware::Px4 ? mav::kAutopilotPx4 : mav::kAutopilotArduPilot);
   mission.Add("vehicleType", mav::kTypeQuadrotor);
-  mission.Add("cruiseSpeed", m.speed_mps);
-  mission.Add("hoverSpeed", m.speed_mps);
+  add_double(mission, "cruiseSpeed", m.speed_mps);
+  add_double(mission, "hoverSpeed", m.speed_mps);
   mission.Add("globalPlanAltitudeMode", m.amsl ? 2 : 1);
   CPLJSONArray home;
   home.Add(m.home_lat);
