@@ -14,3 +14,8 @@ heatcover_add_gtest(export_ground_station_tests
   SOURCES GroundStationTest.cpp
   LIBS heatcover_export_fixtures
   LABELS unit)
+
+heatcover_add_gtest(export_ogr_writers_tests
+  SOURCES OgrWritersTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)
