@@ -19,3 +19,8 @@ heatcover_add_gtest(export_ogr_writers_tests
   SOURCES OgrWritersTest.cpp
   LIBS heatcover_export_fixtures
   LABELS unit)
+
+heatcover_add_gtest(export_mission_record_tests
+  SOURCES MissionRecordTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)
