@@ -9,6 +9,7 @@ add_library(heatcover_export STATIC
   MissionItems.cpp
   Dem.cpp
   QgcPlan.cpp
+  JsonText.cpp
   Wpl.cpp
   OgrWriters.cpp
   Cells.cpp

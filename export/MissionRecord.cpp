@@ -5,13 +5,15 @@
 
 #include <cpl_json.h>
 #include <cpl_string.h>
-#include <json-c/json.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "export/JsonText.hpp"
 #include "export/Sha256.hpp"
 #include "export/Sqlite.hpp"
 #include "geo/Gdal.hpp"
@@ -168,7 +170,7 @@ int schema_version_of(GDALDataset* ds) {
 std::string json_array_text(const std::vector<std::string>& items) {
   CPLJSONArray a;
   for (const auto& s : items) a.Add(s);
-  return a.Format(CPLJSONObject::PrettyFormat::Plain);
+  return json_text(a, false);
 }
 
 std::string inputs_json(const std::vector<RecordedInput>& inputs) {
@@ -181,7 +183,7 @@ std::string inputs_json(const std::vector<RecordedInput>& inputs) {
     o.Add("sha256", in.sha256);
     a.Add(o);
   }
-  return a.Format(CPLJSONObject::PrettyFormat::Plain);
+  return json_text(a, false);
 }
 
 // Rolls the transaction back unless commit() was reached.
@@ -203,6 +205,46 @@ class Transaction {
   GDALDataset* ds_;
   bool done_ = false;
 };
+
+// QGIS lists every GeoPackage layer by name: for each mission, three views registered as
+// feature layers ("mission 3 routes", "mission 3 waypoints", "mission 3 cells") over the
+// shared tables, so a mission is one click away without writing a filter.
+void add_mission_layers(const RecordWriter& w, long long id, const RoutesDocument& r, bool with_cells) {
+  double min_x = 180, min_y = 90, max_x = -180, max_y = -90;
+  for (const auto& u : r.uavs)
+    for (const auto& p : u.points) {
+      min_x = std::min(min_x, p.lon);
+      max_x = std::max(max_x, p.lon);
+      min_y = std::min(min_y, p.lat);
+      max_y = std::max(max_y, p.lat);
+    }
+  const bool have_extent = min_x <= max_x;
+  const std::string m = std::to_string(id);
+  struct View {
+    const char* suffix;
+    const char* table;
+    const char* columns;
+    const char* geometry;
+  };
+  std::vector<View> views = {
+      {"routes", "uav", "uav, launch_lon, launch_lat, endurance_m, endurance_s, length_m, duration_s, reward, "
+                        "covered_cells, algorithm", "LINESTRING"},
+      {"waypoints", "waypoint", "uav, seq, row, col, lon, lat, altitude_m, kind, reward, cum_length_m, eta_s",
+       "POINT"}};
+  if (with_cells) views.push_back({"cells", "cell", "row, col, heat, reward, class, covered_by", "POLYGON"});
+  for (const auto& v : views) {
+    const std::string name = "mission_" + m + "_" + v.suffix;
+    w.sql("CREATE VIEW \"" + name + "\" AS SELECT fid, geom, mission, " + v.columns + " FROM \"" + v.table +
+          "\" WHERE mission = " + m);
+    char extent[160] = "NULL, NULL, NULL, NULL";
+    if (have_extent) std::snprintf(extent, sizeof extent, "%.9f, %.9f, %.9f, %.9f", min_x, min_y, max_x, max_y);
+    w.sql("INSERT INTO gpkg_contents (table_name, data_type, identifier, description, last_change, min_x, min_y, "
+          "max_x, max_y, srs_id) VALUES ('" + name + "', 'features', 'mission " + m + " " + v.suffix + "', '" +
+          v.suffix + " of mission " + m + "', strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), " + extent + ", 4326)");
+    w.sql("INSERT INTO gpkg_geometry_columns (table_name, column_name, geometry_type_name, srs_id, z, m) VALUES ('" +
+          name + "', 'geom', '" + v.geometry + "', 4326, 0, 0)");
+  }
+}
 
 }  // namespace
 
@@ -332,6 +374,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     f->SetGeometry(&poly);
     w.add(lc, f);
   }
+  add_mission_layers(w, id, r, !m.cells.empty());
   if (!tx.commit()) w.fail_output("cannot commit the mission");
   geo::clear_gdal_error();
   ds.reset();
@@ -401,7 +444,7 @@ void add_row(CPLJSONObject& o, sqlite3_stmt* s) {
     const std::string name = sqlite3_column_name(s, i);
     switch (sqlite3_column_type(s, i)) {
       case SQLITE_INTEGER: o.Add(name, static_cast<GInt64>(sqlite3_column_int64(s, i))); break;
-      case SQLITE_FLOAT: o.Add(name, sqlite3_column_double(s, i)); break;
+      case SQLITE_FLOAT: add_json_double(o, name.c_str(), sqlite3_column_double(s, i)); break;
       case SQLITE_NULL: o.AddNull(name); break;
       default: o.Add(name, column_text(s, i)); break;
     }
@@ -477,10 +520,7 @@ std::string mission_json(const std::string& path, long long id, bool with_waypoi
     }
     root.Add("uavs", uavs);
   }
-  json_c_set_serialization_double_format("%.15g", JSON_C_OPTION_THREAD);
-  std::string text = root.Format(CPLJSONObject::PrettyFormat::Pretty);
-  json_c_set_serialization_double_format(nullptr, JSON_C_OPTION_THREAD);
-  return text + "\n";
+  return json_text(root) + "\n";
 }
 
 }  // namespace heatcover::out

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "export/JsonText.hpp"
 #include "export/Writers.hpp"
 
 namespace heatcover::out {
@@ -18,12 +19,9 @@ void add_number_or_null(CPLJSONArray& array, double v) {
     json_object_array_add(static_cast<json_object*>(array.GetInternalHandle()), nullptr);
 }
 
-// CPLJSONObject::Add(name, double) serialises with its own 17-digit format while array
-// elements follow json-c's; object members go through json-c too so that "Altitude" and
-// params[6] print identically (QGC compares them).
-void add_double(CPLJSONObject& o, const char* name, double v) {
-  json_object_object_add(static_cast<json_object*>(o.GetInternalHandle()), name, json_object_new_double(v));
-}
+// Object members go through json-c like array elements so that "Altitude" and params[6]
+// print identically (QGC compares them).
+void add_double(CPLJSONObject& o, const char* name, double v) { add_json_double(o, name, v); }
 
 CPLJSONObject simple_item(const MissionItem& item, int jump_id, const UavMission& m) {
   CPLJSONObject o;
@@ -102,12 +100,7 @@ std::string qgc_plan_text(const UavMission& m, Firmware firmware,
   rally.Add("points", CPLJSONArray());
   root.Add("rallyPoints", rally);
 
-  // 15 significant digits: exact for every value we hold to well under 1e-9 degrees,
-  // without json-c's default 17-digit noise (8.5455939999999995).
-  json_c_set_serialization_double_format("%.15g", JSON_C_OPTION_THREAD);
-  std::string text = root.Format(CPLJSONObject::PrettyFormat::Pretty);
-  json_c_set_serialization_double_format(nullptr, JSON_C_OPTION_THREAD);
-  return text + "\n";
+  return json_text(root) + "\n";
 }
 
 }  // namespace heatcover::out

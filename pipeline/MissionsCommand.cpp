@@ -8,6 +8,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "export/JsonText.hpp"
 #include "export/MissionRecord.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
@@ -81,7 +82,7 @@ int missions_command(int argc, char** argv) {
       o.Add("inputs", m.inputs);
       a.Add(o);
     }
-    std::cout << a.Format(CPLJSONObject::PrettyFormat::Pretty) << "\n";
+    std::cout << out::json_text(a) << "\n";
     return 0;
   }
   std::printf("%-4s  %-20s  %-16s  %4s  %10s  %7s  %10s  %s\n", "id", "created_utc", "algorithm", "uavs", "R",

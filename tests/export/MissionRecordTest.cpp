@@ -137,7 +137,7 @@ TEST_F(MissionRecordTest, ListAndShow) {
   EXPECT_EQ(list[0].uav_count, 2);
   EXPECT_NEAR(list[0].total_reward, record.routes.total_reward, 1e-9);
   const std::string json = mission_json(path, 2, true);
-  EXPECT_NE(json.find("\"sha256\":\"" + record.inputs[0].sha256 + "\""), std::string::npos) << json.substr(0, 500);
+  EXPECT_NE(json.find("\"sha256\": \"" + record.inputs[0].sha256 + "\""), std::string::npos) << json.substr(0, 500);
   EXPECT_NE(json.find("\"waypoints\""), std::string::npos);
   try {
     mission_json(path, 9, false);

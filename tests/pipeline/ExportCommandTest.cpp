@@ -1,5 +1,6 @@
 // heatcover export through the real binary: every format, stdin/stdout and pipes, and the
 // bad-input cases (exit code, one-line message naming the file, nothing left behind).
+#include <cpl_json.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -50,10 +51,17 @@ TEST_F(ExportCommandTest, HoverAndFirmwareOptionsReachThePlan) {
                                 "--firmware", "px4", "--speed", "36km/h", "--altitude", "0.05km"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string plan = test::read_file(dir + "/one.plan");
-  EXPECT_NE(plan.find("\"firmwareType\":12"), std::string::npos);
-  EXPECT_NE(plan.find("\"cruiseSpeed\":10"), std::string::npos);
-  EXPECT_NE(plan.find("\"Altitude\":50"), std::string::npos);
-  EXPECT_NE(plan.find("5.0,\n          0.0,\n          0.0,\n          null"), std::string::npos);  // hold 5 s
+  EXPECT_NE(plan.find("\"firmwareType\": 12"), std::string::npos);
+  EXPECT_NE(plan.find("\"cruiseSpeed\": 10"), std::string::npos);
+  EXPECT_NE(plan.find("\"Altitude\": 50"), std::string::npos);
+  // Hold time 5 s in param 1 of every cover waypoint.
+  EXPECT_NE(plan.find("\"command\": 16"), std::string::npos);
+  CPLJSONDocument doc;
+  ASSERT_TRUE(doc.LoadMemory(plan));
+  int holds = 0;
+  for (const auto& item : doc.GetRoot().GetArray("mission/items"))
+    if (item.GetInteger("command") == 16 && item.GetArray("params")[0].ToDouble() == 5.0) ++holds;
+  EXPECT_EQ(holds, 8);  // UAV 1: 9 waypoints, launch + 7 cover hold, 1 transit does not
   expect_valid(dir + "/one.plan");
 }
 
