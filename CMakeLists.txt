@@ -36,7 +36,10 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings apply to our code only; third-party headers come in as SYSTEM.
-set(HEATCOVER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local)
+set(HEATCOVER_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND HEATCOVER_WARNINGS -Wshadow=local)
+endif()
 
 # Where ../shared lives (read-only material used by some integration tests).
 get_filename_component(HEATCOVER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
@@ -47,6 +50,13 @@ add_subdirectory(classify)
 add_subdirectory(plan)
 add_subdirectory(export)
 add_subdirectory(pipeline)
+
+if(HEATCOVER_FUZZ)
+  # Instrument every library for coverage-guided fuzzing (libFuzzer needs clang).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(HEATCOVER_BUILD_TESTS)
   enable_testing()

@@ -61,6 +61,27 @@ std::vector<std::string> normalise_args(int argc, char** argv) {
   return out;
 }
 
+// Boost 1.74's error_with_option_name::what() loops forever when a value contains one of
+// its own placeholders ("%canonical_option%", found by fuzzing), so the message is built
+// here from the option name and the error type instead.
+std::string describe_option_error(const po::error_with_option_name& e) {
+  std::string name = e.get_option_name();
+  for (auto& ch : name)
+    if (ch == '%') ch = '?';
+  if (name.rfind("-", 0) != 0 && !name.empty()) name = "--" + name;
+  const char* what = "invalid option";
+  if (dynamic_cast<const po::unknown_option*>(&e)) what = "unknown option";
+  else if (dynamic_cast<const po::invalid_option_value*>(&e)) what = "invalid value for option";
+  else if (dynamic_cast<const po::ambiguous_option*>(&e)) what = "ambiguous option";
+  else if (dynamic_cast<const po::multiple_occurrences*>(&e)) what = "option given more than once";
+  else if (dynamic_cast<const po::required_option*>(&e)) what = "missing required option";
+  else if (dynamic_cast<const po::invalid_command_line_syntax*>(&e)) what = "missing or malformed value for option";
+  else if (dynamic_cast<const po::invalid_config_file_syntax*>(&e)) what = "bad config file line near option";
+  else if (dynamic_cast<const po::multiple_values*>(&e)) what = "too many values for option";
+  else if (dynamic_cast<const po::validation_error*>(&e)) what = "invalid value for option";
+  return std::string(what) + (name.empty() ? "" : " " + name);
+}
+
 }  // namespace
 
 void add_common_options(po::options_description& desc, CommonOptions& c) {
@@ -94,6 +115,8 @@ ParsedArgs parse(const std::string& command, int argc, char** argv, po::options_
     }
     out.help = out.vm.count("help") > 0;
     if (!out.help) po::notify(out.vm);
+  } catch (const po::error_with_option_name& e) {
+    fail(ExitCode::Usage, command, "", describe_option_error(e) + " (see heatcover " + command + " --help)");
   } catch (const po::error& e) {
     fail(ExitCode::Usage, command, "", std::string(e.what()) + " (see heatcover " + command + " --help)");
   }

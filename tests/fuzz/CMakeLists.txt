@@ -1,0 +1,14 @@
+# libFuzzer targets for the parsers heatcover wrote itself. Build with clang:
+#   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DHEATCOVER_FUZZ=ON -DHEATCOVER_BUILD_TESTS=OFF
+#   scripts/fuzz 60      # runs each target for 60 s
+function(heatcover_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+endfunction()
+
+heatcover_add_fuzzer(fuzz_units SOURCES FuzzUnits.cpp LIBS heatcover_core)
+heatcover_add_fuzzer(fuzz_config_file SOURCES FuzzConfigFile.cpp LIBS heatcover_pipeline)
