@@ -137,7 +137,6 @@ void AtomicOutput::commit() {
       committed_ = true;
       fail(ExitCode::Output, stage_, target_, "cannot move the finished file into place: " + why);
     }
-    fs::remove(temp_ + ".aux.xml", ec);
   }
   unregister_temp(temp_);
   committed_ = true;

@@ -21,7 +21,6 @@ void init_gdal() {
   static std::once_flag once;
   std::call_once(once, [] {
     GDALAllRegister();
-    CPLSetConfigOption("GDAL_PAM_ENABLED", "NO");
     CPLSetConfigOption("CPL_LOG", nullptr);
     CPLSetErrorHandler(collect_error);
   });

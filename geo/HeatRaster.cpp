@@ -3,12 +3,20 @@
 #include <cpl_string.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
+namespace {
+bool file_ok(const std::string& p) {
+  VSIStatBufL st;
+  return VSIStatL(p.c_str(), &st) == 0 && st.st_size > 0;
+}
+}  // namespace
 
 std::optional<std::array<int, 2>> CellGrid::cell_at(double x, double y) const {
   const double c = std::floor((x - origin_x) / cell_size_m);
@@ -86,8 +94,15 @@ HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& opti
     if (cls->RasterIO(GF_Read, 0, 0, cols, rows, h.class_index.data(), cols, rows, GDT_Byte, 0, 0,
                       nullptr) != CE_None)
       fail(ExitCode::Input, stage, path, "cannot read band 2: " + last_gdal_error());
-    if (char** names = cls->GetCategoryNames())
+    if (char** names = cls->GetCategoryNames()) {
       for (int i = 0; names[i]; ++i) h.class_names.emplace_back(names[i]);
+    } else if (const char* count = cls->GetMetadataItem("CLASS_COUNT")) {
+      const int n = std::atoi(count);
+      for (int i = 0; i < n && i < 255; ++i) {
+        const char* name = cls->GetMetadataItem(("CLASS_" + std::to_string(i)).c_str());
+        h.class_names.emplace_back(name ? name : "");
+      }
+    }
   }
   return h;
 }
@@ -135,13 +150,34 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
     CPLStringList names;
     for (const auto& n : h.class_names) names.AddString(n.c_str());
     b2->SetCategoryNames(names.List());
+    // Category names live in the .aux.xml side file (what QGIS and gdalinfo show); the
+    // same names also go into the TIFF's own metadata so they survive a pipe.
+    for (size_t i = 0; i < h.class_names.size(); ++i)
+      b2->SetMetadataItem(("CLASS_" + std::to_string(i)).c_str(), h.class_names[i].c_str());
+    b2->SetMetadataItem("CLASS_COUNT", std::to_string(h.class_names.size()).c_str());
   }
   if (out.is_stdout()) co.SetNameValue("STREAMABLE_OUTPUT", "YES");
   clear_gdal_error();
+  // Category names go to heat.tif.aux.xml (GDAL's PAM side file) for file outputs.
+  const bool side_file = with_classes && !out.is_stdout();
   DatasetPtr tif(drv->CreateCopy(out.temp_path().c_str(), mem.get(), FALSE, co.List(), nullptr, nullptr));
-  if (!tif) fail(ExitCode::Output, stage, path, "cannot write GeoTIFF: " + last_gdal_error());
-  tif.reset();
+  if (tif && side_file) {
+    CPLStringList names;
+    for (const auto& n : h.class_names) names.AddString(n.c_str());
+    tif->GetRasterBand(2)->SetCategoryNames(names.List());
+  }
+  if (tif) tif.reset();
+  const std::string temp_aux = out.temp_path() + ".aux.xml";
+  if (!file_ok(out.temp_path())) {
+    std::remove(temp_aux.c_str());
+    fail(ExitCode::Output, stage, path, "cannot write GeoTIFF: " + last_gdal_error());
+  }
   out.commit();
+  if (side_file) {
+    const std::string aux = path + ".aux.xml";
+    if (std::rename(temp_aux.c_str(), aux.c_str()) != 0) std::remove(temp_aux.c_str());
+  }
+  std::remove(temp_aux.c_str());
 }
 
 }  // namespace heatcover::geo

@@ -49,6 +49,15 @@ std::string temp_dir(const std::string& name) {
   static const std::string root = [] {
     std::string tmpl = (fs::temp_directory_path() / "heatcover-test-XXXXXX").string();
     if (!::mkdtemp(tmpl.data())) std::abort();
+    static std::string keep = tmpl;
+    // Forked children (gtest death tests, system()) must not remove the parent's folder.
+    static const pid_t owner = ::getpid();
+    std::atexit([] {
+      if (::getpid() == owner && !std::getenv("HEATCOVER_KEEP_TEST_FILES")) {
+        std::error_code ec;
+        fs::remove_all(keep, ec);
+      }
+    });
     return tmpl;
   }();
   static unsigned counter = 0;

@@ -15,7 +15,8 @@ struct RunResult {
 RunResult run_shell(const std::string& command_line);
 // Runs the heatcover binary with the given arguments (each quoted for the shell).
 RunResult run_heatcover(const std::vector<std::string>& args, const std::string& stdin_file = "");
-// A fresh, empty temporary folder, removed at exit of the test program.
+// A fresh, empty temporary folder, removed at exit of the test program (kept when
+// HEATCOVER_KEEP_TEST_FILES is set).
 std::string temp_dir(const std::string& name);
 std::string shell_quote(const std::string& s);
 std::string read_file(const std::string& path);
