@@ -2,6 +2,12 @@
 add_library(heatcover_geo STATIC
   Gdal.cpp
   HeatRaster.cpp
+  BandLayout.cpp
+  Georef.cpp
+  GridCrs.cpp
+  PixelSampling.cpp
+  Raster.cpp
+  CellPixels.cpp
 )
 target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
 target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})

@@ -43,6 +43,12 @@ struct RasterInfo {
   CellGrid grid;                     // the cell grid heatcover will use
   std::string grid_crs_name;         // e.g. "WGS 84 / UTM zone 34S"
   std::string grid_crs_reason;       // why this grid CRS was chosen
+  // Added with the implementation (additive):
+  std::string grid_crs_id;           // "EPSG:32634" when the grid CRS has an authority code
+  std::string band_roles_reason;     // how the roles were decided (tags, or band count)
+  std::string mask_kind;             // how valid pixels are known (alpha, no-data, none)
+  int pixels_per_cell = 0;           // CellPixelReader's ppc for this grid
+  bool warped = false;               // true when pixels go through GDAL's warper (CRS differs)
 };
 
 // Opens and validates the image (north-up geotransform, a CRS, non-empty) and decides

@@ -1,0 +1,124 @@
+// describe_raster: validates an image and decides the cell grid (grid CRS, origin, size).
+#include "geo/Raster.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/Error.hpp"
+#include "geo/BandLayout.hpp"
+#include "geo/Gdal.hpp"
+#include "geo/Georef.hpp"
+#include "geo/GridCrs.hpp"
+#include "geo/PixelSampling.hpp"
+
+namespace heatcover::geo {
+namespace {
+
+// ceil() that does not add a cell for a floating-point hair (2560 / 40 = 64, not 65).
+int cells_covering(double length, double cell, const std::string& stage, const std::string& path) {
+  const double n = length / cell;
+  const double c = std::ceil(n - 1e-9 * std::max(1.0, n));
+  if (!(c >= 1) || c > 1e7) fail(ExitCode::Data, stage, path, "cell grid would have " +
+                                                                  std::to_string(c) + " cells on a side");
+  return static_cast<int>(c);
+}
+
+std::string wkt2(const OGRSpatialReference& srs) {
+  char* wkt = nullptr;
+  const char* opts[] = {"FORMAT=WKT2_2019", nullptr};
+  srs.exportToWkt(&wkt, opts);
+  std::string out = wkt ? wkt : "";
+  CPLFree(wkt);
+  return out;
+}
+
+}  // namespace
+
+RasterInfo describe_raster(const std::string& path, const GridOptions& options) {
+  const std::string& stage = options.stage;
+  if (!(options.cell_size_m > 0) || !std::isfinite(options.cell_size_m))
+    fail(ExitCode::Usage, stage, "", "--cell-size must be a positive length, got " +
+                                         std::to_string(options.cell_size_m));
+  DatasetPtr ds = open_raster(path, stage);
+  const Georef g = checked_georef(*ds, path, stage);
+  RasterInfo info;
+  info.path = path;
+  info.width = ds->GetRasterXSize();
+  info.height = ds->GetRasterYSize();
+  info.band_count = ds->GetRasterCount();
+  info.data_type = GDALGetDataTypeName(ds->GetRasterBand(1)->GetRasterDataType());
+  for (int b = 1; b <= info.band_count; ++b)
+    info.band_descriptions.push_back(
+        GDALGetColorInterpretationName(ds->GetRasterBand(b)->GetColorInterpretation()));
+  const BandLayout layout = band_layout(*ds);
+  info.roles = layout.roles;
+  info.band_roles_reason = layout.roles_reason;
+  info.mask_kind = layout.mask_kind;
+  int has_nodata = 0;
+  const double nodata =
+      ds->GetRasterBand(layout.colour_bands.empty() ? 1 : layout.colour_bands[0])->GetNoDataValue(&has_nodata);
+  info.has_nodata = has_nodata != 0;
+  info.nodata = info.has_nodata ? nodata : 0;
+  info.crs_name = g.srs.GetName() ? g.srs.GetName() : srs_label(g.srs);
+  info.crs_wkt = wkt2(g.srs);
+
+  // Centre of the image and its ground pixel size (geodesic, WGS84).
+  const auto& gt = g.gt;
+  const double cx = gt[0] + gt[1] * info.width / 2.0;
+  const double cy = gt[3] + gt[5] * info.height / 2.0;
+  const OGRSpatialReference ll = wgs84();
+  TransformPtr to_ll = make_transform(g.srs, ll, stage);
+  double xs[5] = {cx, cx - gt[1] / 2, cx + gt[1] / 2, cx, cx};
+  double ys[5] = {cy, cy, cy, cy - gt[5] / 2, cy + gt[5] / 2};
+  int ok[5] = {0, 0, 0, 0, 0};
+  if (!to_ll->Transform(5, xs, ys, nullptr, ok) || !(ok[0] && ok[1] && ok[2] && ok[3] && ok[4]))
+    fail(ExitCode::Crs, stage, path, "cannot transform the image centre to WGS84");
+  info.center_lon = xs[0];
+  info.center_lat = ys[0];
+  if (!(std::fabs(info.center_lat) <= 84.0))
+    fail(ExitCode::Crs, stage, path, "image centre latitude outside [-84, 84]: no UTM grid there");
+  info.pixel_size_x_m = geodesic_distance_m(xs[1], ys[1], xs[2], ys[2]);
+  info.pixel_size_y_m = geodesic_distance_m(xs[3], ys[3], xs[4], ys[4]);
+
+  // Grid CRS and extent.
+  const GridCrsChoice choice =
+      choose_grid_crs(g.srs, cx, cy, info.center_lon, info.center_lat, options.target_srs, stage, path);
+  info.crs_is_metric = choice.image_crs_is_metric;
+  info.scale_error = choice.image_scale_error;
+  info.grid_crs_name = choice.name;
+  info.grid_crs_id = srs_label(choice.srs);
+  info.grid_crs_reason = choice.reason;
+
+  CellGrid& grid = info.grid;
+  grid.cell_size_m = options.cell_size_m;
+  grid.crs_wkt = wkt2(choice.srs);
+  const double x0 = gt[0], x1 = gt[0] + gt[1] * info.width;
+  const double y1 = gt[3], y0 = gt[3] + gt[5] * info.height;
+  if (choice.is_image_crs) {
+    grid.origin_x = x0;
+    grid.origin_y = y1;
+    grid.cols = cells_covering(x1 - x0, grid.cell_size_m, stage, path);
+    grid.rows = cells_covering(y1 - y0, grid.cell_size_m, stage, path);
+  } else {
+    TransformPtr to_grid = make_transform(g.srs, choice.srs, stage);
+    double bx0 = 0, by0 = 0, bx1 = 0, by1 = 0;
+    // Footprint edges densified (21 points per edge) so curved edges are inside the bbox.
+    if (!to_grid->TransformBounds(x0, y0, x1, y1, &bx0, &by0, &bx1, &by1, 21))
+      fail(ExitCode::Crs, stage, path, "cannot transform the image footprint to " + info.grid_crs_id +
+                                           (last_gdal_error().empty() ? "" : " (" + last_gdal_error() + ")"));
+    grid.origin_x = bx0;
+    grid.origin_y = by1;
+    grid.cols = cells_covering(bx1 - bx0, grid.cell_size_m, stage, path);
+    grid.rows = cells_covering(by1 - by0, grid.cell_size_m, stage, path);
+  }
+  if (grid.cell_count() > 200'000'000LL)
+    fail(ExitCode::Data, stage, path, "cell grid of " + std::to_string(grid.rows) + " x " +
+                                          std::to_string(grid.cols) + " cells is too large; use a larger --cell-size");
+
+  const PixelSampling sampling = plan_sampling(*ds, g.srs, choice.srs, grid, stage, path);
+  info.pixels_per_cell = sampling.ppc;
+  info.warped = !sampling.same_crs;
+  return info;
+}
+
+}  // namespace heatcover::geo
