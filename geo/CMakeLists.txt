@@ -8,6 +8,10 @@ add_library(heatcover_geo STATIC
   PixelSampling.cpp
   Raster.cpp
   CellPixels.cpp
+  CellStats.cpp
+  CellLayer.cpp
+  Tiler.cpp
+  RasterInfoJson.cpp
 )
 target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
 target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})

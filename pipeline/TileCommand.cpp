@@ -1,12 +1,54 @@
-#include "pipeline/Commands.hpp"
-
+// heatcover tile IMAGE -o CELLS: the cell grid in real coordinates (see geo/Tiler.hpp).
 #include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "core/Units.hpp"
+#include "geo/Tiler.hpp"
+#include "pipeline/Cli.hpp"
+#include "pipeline/Commands.hpp"
 
 namespace heatcover::cli {
 
-// Not written yet: replaced by the real command.
-int tile_command(int, char**) {
-  fail(ExitCode::Internal, "tile", "", "command not available in this build");
+int tile_command(int argc, char** argv) {
+  CommonOptions common;
+  std::string image, output, cell_size = "40m", t_srs;
+  po::options_description desc("Options");
+  desc.add_options()
+      ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)")
+      ("output,o", po::value(&output), "cell grid: .gpkg (grid CRS), .geojson (RFC 7946, WGS84), - = GeoJSON on stdout")
+      ("cell-size", po::value(&cell_size), "cell side on the ground (default 40m; units m, km, ft...)")
+      ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice");
+  add_common_options(desc, common);
+  po::positional_options_description pos;
+  pos.add("image", 1).add("output", 1);
+  const ParsedArgs args = parse("tile", argc, argv, desc, pos, common);
+  if (args.help) {
+    print_help("tile", "[options] IMAGE -o CELLS",
+               "Cuts IMAGE into square cells of --cell-size ground metres in a metric grid CRS and\n"
+               "writes one polygon per cell with row, col, center_x, center_y (grid CRS), lon, lat\n"
+               "(WGS84), valid_fraction and the mean and standard deviation of every band.\n"
+               "-co options are layer creation options of the output driver.",
+               desc);
+    return 0;
+  }
+  if (image.empty()) fail(ExitCode::Usage, "tile", "", "missing IMAGE (see heatcover tile --help)");
+  if (output.empty()) fail(ExitCode::Usage, "tile", "", "missing -o CELLS (see heatcover tile --help)");
+  geo::TileOptions opt;
+  opt.image = image;
+  opt.output = output;
+  opt.format = common.output_format;
+  opt.creation_options = common.creation_options;
+  opt.overwrite = common.overwrite;
+  opt.grid.cell_size_m = parse_length_m(cell_size, "--cell-size");
+  if (!(opt.grid.cell_size_m > 0))
+    fail(ExitCode::Usage, "tile", "", "--cell-size must be positive, got '" + cell_size + "'");
+  opt.grid.target_srs = t_srs;
+  opt.grid.stage = "tile";
+  const geo::TileResult r = geo::tile_image(opt, make_progress(common));
+  log_info("tile", std::to_string(r.info.grid.rows) + " x " + std::to_string(r.info.grid.cols) +
+                       " cells of " + format_length(r.info.grid.cell_size_m) + " in " +
+                       r.info.grid_crs_id + " (" + std::to_string(r.cells_with_data) +
+                       " with data) -> " + (output == "-" ? std::string("stdout") : output));
+  return 0;
 }
 
 }  // namespace heatcover::cli

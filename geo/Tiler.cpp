@@ -1,0 +1,61 @@
+#include "geo/Tiler.hpp"
+
+#include "core/AtomicOutput.hpp"
+#include "core/Error.hpp"
+#include "geo/CellLayer.hpp"
+#include "geo/CellStats.hpp"
+
+namespace heatcover::geo {
+
+TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
+  const std::string& stage = options.grid.stage;
+  TileResult result;
+  // The output target is checked before any pixel is read (CellLayerWriter refuses an
+  // existing file without --overwrite), so a refusal is immediate.
+  check_writable_target(options.output, options.overwrite, stage);
+  result.info = describe_raster(options.image, options.grid);
+  const CellGrid& grid = result.info.grid;
+  CellPixelReader reader(options.image, grid, stage);
+  const int bands = reader.band_count();
+  std::vector<CellFieldDef> fields = {{"valid_fraction", CellFieldDef::Type::Real}};
+  for (int b = 1; b <= bands; ++b) {
+    fields.push_back({"b" + std::to_string(b) + "_mean", CellFieldDef::Type::Real});
+    fields.push_back({"b" + std::to_string(b) + "_std", CellFieldDef::Type::Real});
+  }
+  CellLayerOptions lo;
+  lo.path = options.output;
+  lo.format = options.format;
+  lo.creation_options = options.creation_options;
+  lo.overwrite = options.overwrite;
+  lo.stage = stage;
+  CellLayerWriter writer(lo, grid, fields);
+  result.driver = writer.driver();
+
+  std::vector<CellValue> values(fields.size());
+  report_progress(progress, 0.0, "tiling", stage);
+  for (int row = 0; row < grid.rows; ++row) {
+    const CellRowPixels px = reader.read_row(row);
+    for (int col = 0; col < grid.cols; ++col) {
+      const CellStats s = cell_stats(px, col);
+      values[0] = s.valid_fraction;
+      for (int b = 0; b < bands; ++b) {
+        if (s.valid_count > 0) {
+          values[1 + 2 * b] = s.mean[b];
+          values[2 + 2 * b] = s.stddev[b];
+        } else {
+          values[1 + 2 * b] = std::monostate{};
+          values[2 + 2 * b] = std::monostate{};
+        }
+      }
+      writer.write_cell(row, col, values);
+      if (s.valid_count > 0) ++result.cells_with_data;
+    }
+    report_progress(progress, 0.98 * (row + 1) / grid.rows, "tiling", stage);
+  }
+  writer.commit();
+  result.cells = writer.cells_written();
+  report_progress(progress, 1.0, "done", stage);
+  return result;
+}
+
+}  // namespace heatcover::geo
