@@ -12,6 +12,7 @@ add_library(heatcover_geo STATIC
   CellLayer.cpp
   Tiler.cpp
   RasterInfoJson.cpp
+  StdinRaster.cpp
 )
 target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
 target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})

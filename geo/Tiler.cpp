@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/CellStats.hpp"
+#include "geo/StdinRaster.hpp"
 
 namespace heatcover::geo {
 
@@ -13,9 +14,11 @@ TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
   // The output target is checked before any pixel is read (CellLayerWriter refuses an
   // existing file without --overwrite), so a refusal is immediate.
   check_writable_target(options.output, options.overwrite, stage);
-  result.info = describe_raster(options.image, options.grid);
+  const StdinRaster input(options.image, stage);
+  result.info = describe_raster(input.path(), options.grid);
+  if (options.image == "-") result.info.path = "-";
   const CellGrid& grid = result.info.grid;
-  CellPixelReader reader(options.image, grid, stage);
+  CellPixelReader reader(input.path(), grid, stage);
   const int bands = reader.band_count();
   std::vector<CellFieldDef> fields = {{"valid_fraction", CellFieldDef::Type::Real}};
   for (int b = 1; b <= bands; ++b) {

@@ -5,6 +5,7 @@
 #include "core/Units.hpp"
 #include "geo/Raster.hpp"
 #include "geo/RasterInfoJson.hpp"
+#include "geo/StdinRaster.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 
@@ -37,7 +38,9 @@ int info_command(int argc, char** argv) {
     fail(ExitCode::Usage, "info", "", "--cell-size must be positive, got '" + cell_size + "'");
   grid.target_srs = t_srs;
   grid.stage = "info";
-  const geo::RasterInfo info = geo::describe_raster(image, grid);
+  const geo::StdinRaster input(image, "info");
+  geo::RasterInfo info = geo::describe_raster(input.path(), grid);
+  info.path = image;
   std::cout << geo::raster_info_json(info) << "\n";
   return 0;
 }

@@ -4,6 +4,6 @@ target_include_directories(heatcover_geotestsupport PUBLIC ${CMAKE_SOURCE_DIR} $
 target_link_libraries(heatcover_geotestsupport PUBLIC heatcover_geo)
 
 heatcover_add_gtest(geo_tests
-  SOURCES GridCrsTest.cpp RasterTest.cpp CellPixelsTest.cpp
+  SOURCES GridCrsTest.cpp RasterTest.cpp CellPixelsTest.cpp TilerTest.cpp RasterInfoJsonTest.cpp CellLayerTest.cpp
   LIBS heatcover_geo heatcover_geotestsupport heatcover_testsupport
   LABELS unit)
