@@ -82,12 +82,31 @@ HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& opti
 
   if (ds->GetRasterCount() >= 2) {
     GDALRasterBand* cls = ds->GetRasterBand(2);
-    h.class_index.assign(size_t(rows) * cols, kClassNoData);
-    if (cls->RasterIO(GF_Read, 0, 0, cols, rows, h.class_index.data(), cols, rows, GDT_Byte, 0, 0,
+    // Read as Float32: the band's no-data (-1 in the files classify writes, since a
+    // GeoTIFF has one no-data value for all bands) must not wrap into a valid class.
+    std::vector<float> values(size_t(rows) * cols, -1.0f);
+    if (cls->RasterIO(GF_Read, 0, 0, cols, rows, values.data(), cols, rows, GDT_Float32, 0, 0,
                       nullptr) != CE_None)
       fail(ExitCode::Input, stage, path, "cannot read band 2: " + last_gdal_error());
+    int cls_has_nodata = 0;
+    const double cls_nodata = cls->GetNoDataValue(&cls_has_nodata);
+    h.class_index.assign(values.size(), kClassNoData);
+    for (size_t i = 0; i < values.size(); ++i) {
+      const float v = values[i];
+      if (std::isnan(v) || v < 0 || v >= kClassNoData || (cls_has_nodata && v == float(cls_nodata)))
+        continue;
+      h.class_index[i] = static_cast<uint8_t>(std::lround(v));
+    }
     if (char** names = cls->GetCategoryNames())
       for (int i = 0; names[i]; ++i) h.class_names.emplace_back(names[i]);
+    // Category names need a .aux.xml side file in GeoTIFF; the names are also kept inside
+    // the file as band metadata CLASS_<i>=<name> (GDAL_METADATA tag).
+    if (h.class_names.empty())
+      for (int i = 0; i < 255; ++i) {
+        const char* n = cls->GetMetadataItem(("CLASS_" + std::to_string(i)).c_str());
+        if (!n) break;
+        h.class_names.emplace_back(n);
+      }
   }
   return h;
 }
@@ -126,15 +145,20 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
     fail(ExitCode::Output, stage, path, "cannot write heat band: " + last_gdal_error());
   if (with_classes) {
     GDALRasterBand* b2 = mem->GetRasterBand(2);
-    b2->SetNoDataValue(kClassNoData);
+    // One no-data value per GeoTIFF: cells without a class are -1 in band 2 too.
+    b2->SetNoDataValue(kHeatNoData);
     b2->SetDescription("class");
-    std::vector<float> cls(h.class_index.begin(), h.class_index.end());
+    std::vector<float> cls(h.class_index.size());
+    for (size_t i = 0; i < cls.size(); ++i)
+      cls[i] = h.class_index[i] == kClassNoData ? kHeatNoData : float(h.class_index[i]);
     if (b2->RasterIO(GF_Write, 0, 0, g.cols, g.rows, cls.data(), g.cols, g.rows, GDT_Float32, 0,
                      0, nullptr) != CE_None)
       fail(ExitCode::Output, stage, path, "cannot write class band: " + last_gdal_error());
     CPLStringList names;
     for (const auto& n : h.class_names) names.AddString(n.c_str());
     b2->SetCategoryNames(names.List());
+    for (size_t i = 0; i < h.class_names.size(); ++i)
+      b2->SetMetadataItem(("CLASS_" + std::to_string(i)).c_str(), h.class_names[i].c_str());
   }
   if (out.is_stdout()) co.SetNameValue("STREAMABLE_OUTPUT", "YES");
   clear_gdal_error();

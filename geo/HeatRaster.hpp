@@ -1,8 +1,10 @@
 #pragma once
 // The heat raster: one pixel per cell on the cell grid. Band 1 Float32 heat in [0, 1]
 // with no-data -1; band 2 class index (integral values, Float32 because a GeoTIFF has one
-// data type per file; no-data 255) whose category names are the class names
-// (optional). This is what classify writes and plan reads; an analyst may make one by
+// data type per file; no-data -1 like band 1 because a GeoTIFF has one no-data value per
+// file) whose category names are the class names, also stored inside the file as band
+// metadata CLASS_<index>=<name> (category names alone need a .aux.xml side file)
+// (optional). In memory, class_index holds kClassNoData (255) for cells without a class. This is what classify writes and plan reads; an analyst may make one by
 // hand in QGIS (any single-band raster with values in [0, 1]).
 #include <cstdint>
 #include <string>

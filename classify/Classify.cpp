@@ -1,0 +1,351 @@
+#include "classify/Classify.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "classify/CellsInput.hpp"
+#include "classify/CnnFeatures.hpp"
+#include "classify/HeatProfile.hpp"
+#include "classify/ModelFile.hpp"
+#include "classify/Report.hpp"
+#include "classify/Standardiser.hpp"
+#include "core/AtomicOutput.hpp"
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "geo/Gdal.hpp"
+
+namespace heatcover::classify {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string percent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * v);
+  return buf;
+}
+
+void validate(const ClassifyOptions& o) {
+  const std::string& s = o.stage;
+  if (o.output.empty()) fail(ExitCode::Usage, s, "", "an output heat raster is required (-o HEAT.tif)");
+  if (!o.landcover.empty()) {
+    if (!o.labels.empty() || !o.model_in.empty() || !o.cnn_model.empty() || !o.model_out.empty())
+      fail(ExitCode::Usage, s, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
+    if (!o.image.empty())
+      fail(ExitCode::Usage, s, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
+    return;
+  }
+  if (o.image.empty()) fail(ExitCode::Usage, s, "", "no IMAGE given (or use --landcover LC.tif)");
+  if (o.labels.empty() == o.model_in.empty())
+    fail(ExitCode::Usage, s, "", o.labels.empty() ? "give --labels LABELS to train, or --model MODEL to reuse a trained model"
+                                                  : "give --labels or --model, not both");
+  if (!o.model_in.empty() && !o.model_out.empty())
+    fail(ExitCode::Usage, s, "", "--save-model needs --labels (the loaded model is already saved)");
+  if (!(o.min_valid_fraction > 0 && o.min_valid_fraction <= 1))
+    fail(ExitCode::Usage, s, "", "--min-valid must be in (0, 1]");
+  if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, s, "", "--folds must be between 2 and 20");
+}
+
+// Every output target is checked before the work starts (nothing is written on a refusal).
+std::vector<std::string> output_targets(const ClassifyOptions& o) {
+  std::vector<std::string> t = {o.output};
+  for (const std::string* p : {&o.model_out, &o.report, &o.classes_out})
+    if (!p->empty()) t.push_back(*p);
+  int stdout_count = 0;
+  for (const auto& x : t) stdout_count += x == "-";
+  if (stdout_count > 1) fail(ExitCode::Usage, o.stage, "", "only one output can go to stdout ('-')");
+  for (size_t i = 0; i < t.size(); ++i)
+    for (size_t j = i + 1; j < t.size(); ++j)
+      if (t[i] == t[j] && t[i] != "-") fail(ExitCode::Usage, o.stage, t[i], "used for two outputs");
+  return t;
+}
+
+geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
+  geo::GridOptions g = o.grid;
+  g.stage = o.stage;
+  if (o.cells.empty()) return geo::describe_raster(raster, g).grid;
+  // The grid CRS heatcover would choose for this raster, for cells stored in WGS84.
+  const geo::RasterInfo info = geo::describe_raster(raster, g);
+  return read_cell_grid(o.cells, info.grid.crs_wkt, o.stage);
+}
+
+void write_text(const std::string& text, const std::string& path, const std::string& display,
+                const std::string& stage) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) fail(ExitCode::Output, stage, display, "cannot write");
+}
+
+}  // namespace
+
+CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
+                                   const FeatureOptions& fo, double min_valid_fraction,
+                                   const std::string& cnn_model, int cnn_input_size,
+                                   const std::string& stage, const ProgressFn& progress) {
+  geo::CellPixelReader reader(image, grid, stage);
+  CellFeatures out;
+  out.layout.bands = reader.band_count();
+  out.layout.roles = reader.roles();
+  out.layout.scale = reader.scale();
+  std::unique_ptr<CnnFeatures> cnn;
+  if (!cnn_model.empty()) cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
+  const int n = grid.rows * grid.cols;
+  const int base_dims = base_feature_count(out.layout, fo);
+  cv::Mat base;
+  out.valid_fraction.assign(size_t(n), 0.0f);
+  std::vector<float> vf;
+  for (int r = 0; r < grid.rows; ++r) {
+    report_progress(progress, double(r) / grid.rows, "features", stage);
+    const geo::CellRowPixels px = reader.read_row(r);
+    cv::Mat f = row_features(px, out.layout, fo, &vf);
+    if (cnn) {
+      cv::Mat deep = cnn->features(row_cell_images(px, out.layout));
+      cv::hconcat(f, deep, f);
+    }
+    if (base.empty()) base.create(n, f.cols, CV_32F);
+    f.copyTo(base.rowRange(r * grid.cols, (r + 1) * grid.cols));
+    std::copy(vf.begin(), vf.end(), out.valid_fraction.begin() + size_t(r) * grid.cols);
+  }
+  out.cnn_dims = cnn ? cnn->dims() : 0;
+  if (base.empty()) base.create(0, base_dims, CV_32F);
+  out.usable.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) out.usable[size_t(i)] = out.valid_fraction[size_t(i)] >= min_valid_fraction - 1e-6;
+  out.features = fo.context ? add_context(base, grid.rows, grid.cols, out.usable) : base;
+  report_progress(progress, 1.0, "features", stage);
+  return out;
+}
+
+ClassifyResult classify(const ClassifyOptions& o, const ProgressFn& progress) {
+  const auto t0 = Clock::now();
+  const std::string& stage = o.stage;
+  geo::init_gdal();
+  validate(o);
+  const std::vector<std::string> targets = output_targets(o);
+  for (const auto& t : targets) check_writable_target(t, o.overwrite, stage);
+  if (!o.classes_out.empty()) classes_driver_for(o.classes_out, o.classes_format);
+
+  ClassifyResult res;
+  std::optional<HeatProfile> profile;
+  std::string report_text;
+  std::unique_ptr<ClassifierModel> model_to_save;
+
+  if (!o.landcover.empty()) {
+    const LandCoverTable table = load_landcover_table(o.table, stage);
+    const geo::CellGrid grid = choose_grid(o, o.landcover);
+    LandCoverOptions lo = o.landcover_options;
+    lo.stage = stage;
+    lo.min_valid_fraction = o.min_valid_fraction;
+    res.heat = heat_from_landcover(o.landcover, grid, table, lo, scaled(progress, 0.0, 0.9));
+    res.cells.grid = grid;
+    res.cells.class_names = res.heat.class_names;
+    res.cells.class_index = res.heat.class_index;
+    res.cells.heat = res.heat.heat;
+    res.cells.labelled.assign(res.heat.heat.size(), 0);
+    res.cells.valid_fraction.clear();
+    for (float h : res.heat.heat) res.usable_cells += h >= 0;
+    res.model_classes = res.heat.class_names;
+    res.predicted_per_class.assign(res.model_classes.size(), 0);
+    for (size_t i = 0; i < res.heat.heat.size(); ++i)
+      if (res.heat.heat[i] >= 0) ++res.predicted_per_class[res.heat.class_index[i]];
+    res.summary = std::to_string(res.usable_cells) + " of " + std::to_string(grid.cell_count()) +
+                  " cells from land cover " + o.landcover + " (table " + table.name + ", " +
+                  reduce_name(lo.reduce) + ")";
+  } else {
+    profile = load_profile(o.profile, stage);
+    std::optional<ClassifierModel> loaded;
+    FeatureOptions fo = o.features;
+    if (!o.model_in.empty()) {
+      loaded = load_model(o.model_in, stage);
+      fo = loaded->features;
+      if (loaded->cnn_dims > 0 && o.cnn_model.empty())
+        fail(ExitCode::Usage, stage, o.model_in, "the model uses deep features: give the same --cnn MODEL.onnx");
+      if (loaded->cnn_dims == 0 && !o.cnn_model.empty())
+        fail(ExitCode::Usage, stage, o.model_in, "the model was trained without --cnn; drop --cnn");
+      for (const auto& name : loaded->class_names)
+        if (profile->index_of(name) < 0)
+          fail(ExitCode::Data, stage, o.model_in,
+               "the model predicts class '" + name + "', which the " + profile->name +
+                   " profile does not know (known: " + profile->known_classes() + ")");
+    }
+    const geo::CellGrid grid = choose_grid(o, o.image);
+    const size_t n = size_t(grid.rows) * grid.cols;
+
+    // Labels first: bad labels fail before the (slower) feature pass.
+    std::optional<CellLabels> labels;
+    if (!o.labels.empty()) {
+      LabelOptions lo = o.label_options;
+      lo.stage = stage;
+      labels = read_labels(o.labels, grid, *profile, lo);
+    }
+
+    const auto tf = Clock::now();
+    const int cnn_size = loaded ? (loaded->cnn_input_size > 0 ? loaded->cnn_input_size : o.cnn_input_size) : o.cnn_input_size;
+    CellFeatures cf = compute_cell_features(o.image, grid, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
+                                            scaled(progress, 0.0, labels ? 0.3 : 0.9));
+    res.seconds_features = seconds_since(tf);
+    res.feature_count = cf.features.cols;
+    for (uint8_t u : cf.usable) res.usable_cells += u;
+    if (res.usable_cells == 0)
+      fail(ExitCode::Data, stage, o.image, "no cell has enough valid pixels (valid_fraction >= " +
+                                               std::to_string(o.min_valid_fraction) + ")");
+
+    Standardiser standardiser;
+    cv::Ptr<cv::ml::SVM> svm;
+    std::vector<int> profile_of_label;  // SVM label -> profile index
+    std::vector<int> label_of_cell(n, -1);
+    if (labels) {
+      // SVM labels are the profile classes that occur in the labels, in profile order.
+      std::vector<int> per_profile(profile->entries.size(), 0);
+      int dropped = 0;
+      for (size_t i = 0; i < n; ++i) {
+        if (labels->cell_class[i] < 0) continue;
+        if (!cf.usable[i]) {
+          ++dropped;
+          continue;
+        }
+        ++per_profile[size_t(labels->cell_class[i])];
+      }
+      if (dropped)
+        log_warning(stage, o.labels + ": " + std::to_string(dropped) +
+                               " labelled cells have too few valid pixels and were ignored");
+      std::vector<int> label_of_profile(profile->entries.size(), -1);
+      for (size_t k = 0; k < per_profile.size(); ++k)
+        if (per_profile[k] > 0) {
+          label_of_profile[k] = int(profile_of_label.size());
+          profile_of_label.push_back(int(k));
+          res.model_classes.push_back(profile->entries[k].name);
+          res.labelled_per_class.push_back(per_profile[k]);
+        }
+      if (profile_of_label.size() < 2) {
+        std::string present = res.model_classes.empty() ? "none" : res.model_classes[0];
+        fail(ExitCode::Data, stage, o.labels,
+             "labels cover fewer than 2 classes (" + present + ") inside the image; a classifier needs at least 2");
+      }
+      std::vector<int> train_cells, y;
+      for (size_t i = 0; i < n; ++i)
+        if (labels->cell_class[i] >= 0 && cf.usable[i]) {
+          train_cells.push_back(int(i));
+          label_of_cell[i] = label_of_profile[size_t(labels->cell_class[i])];
+          y.push_back(label_of_cell[i]);
+        }
+      res.labelled_cells = int(train_cells.size());
+      cv::Mat x(int(train_cells.size()), cf.features.cols, CV_32F);
+      for (size_t i = 0; i < train_cells.size(); ++i) cf.features.row(train_cells[i]).copyTo(x.row(int(i)));
+      standardiser = Standardiser::fit(x);
+      const auto tt = Clock::now();
+      const TrainedSvm trained = train_svm(standardiser.apply(x), y, int(profile_of_label.size()), o.svm, &res.cv,
+                                           scaled(progress, 0.3, 0.9));
+      res.seconds_training = seconds_since(tt);
+      svm = trained.svm;
+      res.trained = true;
+      if (!o.model_out.empty()) {
+        model_to_save = std::make_unique<ClassifierModel>();
+        model_to_save->layout = cf.layout;
+        model_to_save->data_type = geo::describe_raster(o.image, geo::GridOptions{o.grid.cell_size_m, o.grid.target_srs, stage}).data_type;
+        model_to_save->features = fo;
+        model_to_save->cnn_dims = cf.cnn_dims;
+        model_to_save->cnn_input_size = cf.cnn_dims ? o.cnn_input_size : 0;
+        model_to_save->profile = profile->name;
+        model_to_save->class_names = res.model_classes;
+        model_to_save->standardiser = standardiser;
+        model_to_save->c = trained.c;
+        model_to_save->gamma = trained.gamma;
+        model_to_save->svm = svm;
+      }
+    } else {
+      check_compatible(*loaded, cf.layout, o.model_in, o.image, stage);
+      if (loaded->standardiser.dims() != cf.features.cols)
+        fail(ExitCode::Data, stage, o.model_in,
+             "the model expects " + std::to_string(loaded->standardiser.dims()) + " features, the image gives " +
+                 std::to_string(cf.features.cols) + " (different --cnn network?)");
+      standardiser = loaded->standardiser;
+      svm = loaded->svm;
+      res.model_classes = loaded->class_names;
+      for (const auto& name : res.model_classes) profile_of_label.push_back(profile->index_of(name));
+      res.labelled_per_class.assign(res.model_classes.size(), 0);
+    }
+
+    // Predict every usable cell; labelled cells keep the analyst's class.
+    std::vector<int> usable_cells;
+    for (size_t i = 0; i < n; ++i)
+      if (cf.usable[i]) usable_cells.push_back(int(i));
+    cv::Mat xu(int(usable_cells.size()), cf.features.cols, CV_32F);
+    for (size_t i = 0; i < usable_cells.size(); ++i) cf.features.row(usable_cells[i]).copyTo(xu.row(int(i)));
+    const std::vector<int> pred = predict_svm(*svm, standardiser.apply(xu));
+    res.heat.grid = grid;
+    res.heat.heat.assign(n, geo::kHeatNoData);
+    res.heat.class_index.assign(n, geo::kClassNoData);
+    res.heat.class_names = profile->class_names();
+    res.cells.labelled.assign(n, 0);
+    res.predicted_per_class.assign(res.model_classes.size(), 0);
+    for (size_t j = 0; j < usable_cells.size(); ++j) {
+      const size_t i = size_t(usable_cells[j]);
+      int label = std::clamp(pred[j], 0, int(res.model_classes.size()) - 1);
+      ++res.predicted_per_class[size_t(label)];
+      if (label_of_cell[i] >= 0) {
+        label = label_of_cell[i];
+        res.cells.labelled[i] = 1;
+      }
+      const int pi = profile_of_label[size_t(label)];
+      res.heat.class_index[i] = uint8_t(pi);
+      res.heat.heat[i] = float(profile->heat(pi));
+    }
+    res.cells.grid = grid;
+    res.cells.class_names = res.heat.class_names;
+    res.cells.class_index = res.heat.class_index;
+    res.cells.heat = res.heat.heat;
+    res.cells.valid_fraction = cf.valid_fraction;
+
+    res.summary = std::to_string(res.usable_cells) + " cells, " + std::to_string(res.feature_count) +
+                  " features";
+    if (res.trained) {
+      char cg[96];
+      std::snprintf(cg, sizeof cg, "C=%g gamma=%.3g", res.cv.c, res.cv.gamma);
+      res.summary += ", " + std::to_string(res.labelled_cells) + " labelled in " +
+                     std::to_string(res.model_classes.size()) + " classes, " + std::to_string(res.cv.folds) +
+                     "-fold CV accuracy " + percent(res.cv.accuracy) + " (balanced " +
+                     percent(res.cv.balanced_accuracy) + "), " + cg;
+    } else {
+      res.summary += ", model " + o.model_in;
+    }
+  }
+  res.seconds_total = seconds_since(t0);
+
+  // Secondary outputs go to temporary files first; the heat raster is written (and
+  // committed) next, then the others are renamed into place.
+  std::vector<std::unique_ptr<AtomicOutput>> pending;
+  if (model_to_save) {
+    pending.push_back(std::make_unique<AtomicOutput>(o.model_out, o.overwrite, stage));
+    save_model(*model_to_save, pending.back()->temp_path(), o.model_out, stage);
+  }
+  if (!o.classes_out.empty()) {
+    pending.push_back(std::make_unique<AtomicOutput>(o.classes_out, o.overwrite, stage));
+    ClassesLayerOptions co;
+    co.format = o.classes_format;
+    co.overwrite = o.overwrite;
+    co.stage = stage;
+    write_cell_classes_to(res.cells, pending.back()->temp_path(), o.classes_out, co);
+  }
+  if (!o.report.empty()) {
+    pending.push_back(std::make_unique<AtomicOutput>(o.report, o.overwrite, stage));
+    write_text(report_json(res, o, profile ? profile->name : o.table), pending.back()->temp_path(), o.report, stage);
+  }
+  geo::HeatWriteOptions wo;
+  wo.stage = stage;
+  wo.overwrite = o.overwrite;
+  wo.creation_options = o.creation_options;
+  geo::write_heat_raster(res.heat, o.output, wo);
+  for (auto& p : pending) p->commit();
+  report_progress(progress, 1.0, "done", stage);
+  return res;
+}
+
+}  // namespace heatcover::classify

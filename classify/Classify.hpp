@@ -1,0 +1,81 @@
+#pragma once
+// `heatcover classify` as a library call: cell features -> SVM (trained on hand labels,
+// or loaded) -> class per cell -> heat by profile; or heat straight from a land-cover
+// raster. Writes the heat GeoTIFF and the optional model, report and classified cells.
+// All outputs are checked before any work and committed together at the end.
+#include <string>
+#include <vector>
+
+#include "classify/ClassesLayer.hpp"
+#include "classify/Features.hpp"
+#include "classify/Labels.hpp"
+#include "classify/LandCover.hpp"
+#include "classify/Svm.hpp"
+#include "core/Progress.hpp"
+#include "geo/HeatRaster.hpp"
+#include "geo/Raster.hpp"
+
+namespace heatcover::classify {
+
+struct ClassifyOptions {
+  std::string image;             // IMAGE (empty with --landcover)
+  std::string labels;            // --labels LABELS (train)
+  LabelOptions label_options;    // --class-field, --labels-layer
+  std::string model_in;          // --model MODEL (predict without labels)
+  std::string cells;             // --cells CELLS from `tile`; empty = tile the image
+  geo::GridOptions grid;         // --cell-size, -t_srs (when tiling here)
+  std::string profile = "fire";  // --profile fire|flood|earthquake|FILE.csv
+  double min_valid_fraction = 0.5;
+  FeatureOptions features;
+  SvmOptions svm;
+  std::string cnn_model;         // --cnn MODEL.onnx
+  int cnn_input_size = 224;      // --cnn-size
+
+  std::string landcover;         // --landcover LC.tif
+  std::string table = "worldcover";  // --table
+  LandCoverOptions landcover_options;  // --reduce
+
+  std::string output;            // -o HEAT.tif ("-" = stdout)
+  std::string model_out;         // --save-model
+  std::string report;            // --report REPORT.json
+  std::string classes_out;       // --classes-out CELLS
+  std::string classes_format;    // -of for --classes-out
+  std::vector<std::string> creation_options;  // -co for the GeoTIFF
+  bool overwrite = false;
+  std::string stage = "classify";
+};
+
+struct ClassifyResult {
+  geo::HeatRaster heat;
+  CellClasses cells;
+  bool trained = false;                 // labels given (CV scores are meaningful)
+  std::vector<std::string> model_classes;  // SVM label -> class name
+  std::vector<int> labelled_per_class;     // per model class
+  std::vector<int> predicted_per_class;    // per model class (all usable cells)
+  CrossValidation cv;
+  int usable_cells = 0;
+  int labelled_cells = 0;
+  int feature_count = 0;
+  double seconds_features = 0, seconds_training = 0, seconds_total = 0;
+  std::string summary;                  // the one-line summary for stderr
+};
+
+// Throws heatcover::Error; writes nothing when it throws.
+ClassifyResult classify(const ClassifyOptions& options, const ProgressFn& progress = no_progress());
+
+// Features of every cell (the same path for training and prediction): base features
+// (+ deep features) of every cell, then neighbour context. usable/valid_fraction get one
+// entry per cell. Exposed for tests.
+struct CellFeatures {
+  cv::Mat features;                  // rows*cols x D, CV_32F
+  std::vector<float> valid_fraction;
+  std::vector<uint8_t> usable;
+  BandLayout layout;
+  int cnn_dims = 0;
+};
+CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
+                                   const FeatureOptions& features, double min_valid_fraction,
+                                   const std::string& cnn_model, int cnn_input_size,
+                                   const std::string& stage, const ProgressFn& progress);
+
+}  // namespace heatcover::classify

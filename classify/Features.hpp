@@ -1,0 +1,56 @@
+#pragma once
+// Handcrafted per-cell features computed with OpenCV from the pixels of each 40 m cell.
+// The same functions serve training and prediction, so a model always sees features
+// computed exactly the way it was trained.
+//
+// Per cell (valid pixels only):
+//   colour   Lab mean and standard deviation (L*, a*, b*); HSV hue histogram weighted by
+//            saturation, saturation and value mean and standard deviation
+//   texture  Sobel gradient magnitude mean and standard deviation, gradient orientation
+//            histogram weighted by magnitude, uniform LBP(8,1) histogram on L*
+//   indices  NDVI and NDWI (McFeeters, green vs NIR) mean and standard deviation, NIR
+//            mean, when the image has a NIR band
+//   context  (add_context) the mean of the base features of the usable 8-neighbours
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+#include "geo/Raster.hpp"
+
+namespace heatcover::classify {
+
+struct FeatureOptions {
+  int hue_bins = 8;         // hue histogram bins (saturation-weighted)
+  int orientation_bins = 8; // gradient orientation bins over [0, 180) degrees
+  bool context = true;      // append the neighbour-mean of the base features
+};
+
+// What the pixels are: how many colour bands, which is which, and the value scale.
+struct BandLayout {
+  int bands = 0;
+  geo::BandRoles roles;
+  double scale = 1.0 / 255.0;  // multiplies raw values into [0, 1]
+  bool has_nir() const { return roles.nir >= 0; }
+  bool has_colour() const { return roles.red >= 0 && roles.green >= 0 && roles.blue >= 0; }
+};
+
+// Number and names of the base features (before context) for a band layout.
+int base_feature_count(const BandLayout& layout, const FeatureOptions& options);
+std::vector<std::string> base_feature_names(const BandLayout& layout, const FeatureOptions& options);
+
+// Base features of one row of cells: a px.cols x base_feature_count() CV_32F matrix.
+// valid_fraction (optional) receives the share of valid pixels of each cell.
+cv::Mat row_features(const geo::CellRowPixels& px, const BandLayout& layout,
+                     const FeatureOptions& options, std::vector<float>* valid_fraction = nullptr);
+
+// The 8-bit RGB image of each cell of a row (ppc x ppc, CV_8UC3 in R,G,B order), for
+// deep feature extractors. Grey images are replicated into the three channels.
+std::vector<cv::Mat> row_cell_images(const geo::CellRowPixels& px, const BandLayout& layout);
+
+// Appends neighbour context: for a rows*cols x D matrix of base features (row-major cell
+// order) returns rows*cols x 2D, the second half being the mean of the usable 8-neighbours
+// (the cell's own features when it has none). usable[i] == 0 marks cells without data.
+cv::Mat add_context(const cv::Mat& base, int rows, int cols, const std::vector<uint8_t>& usable);
+
+}  // namespace heatcover::classify

@@ -1,0 +1,194 @@
+#include "classify/Labels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "geo/Gdal.hpp"
+
+namespace heatcover::classify {
+namespace {
+
+std::unique_ptr<OGRPolygon> cell_polygon(const geo::CellGrid& g, int row, int col) {
+  const geo::XY tl = g.top_left(row, col);
+  const double s = g.cell_size_m;
+  OGRLinearRing ring;
+  ring.addPoint(tl.x, tl.y);
+  ring.addPoint(tl.x + s, tl.y);
+  ring.addPoint(tl.x + s, tl.y - s);
+  ring.addPoint(tl.x, tl.y - s);
+  ring.addPoint(tl.x, tl.y);
+  auto poly = std::make_unique<OGRPolygon>();
+  poly->addRing(&ring);
+  return poly;
+}
+
+// Collects the points and areal parts of any geometry (multi-parts, collections).
+void collect_parts(const OGRGeometry* g, std::vector<const OGRPoint*>& points,
+                   std::vector<const OGRGeometry*>& areas) {
+  if (!g || g->IsEmpty()) return;
+  const auto type = wkbFlatten(g->getGeometryType());
+  if (type == wkbPoint) {
+    points.push_back(g->toPoint());
+  } else if (type == wkbPolygon || type == wkbCurvePolygon || type == wkbMultiPolygon ||
+             type == wkbMultiSurface) {
+    areas.push_back(g);
+  } else if (OGR_GT_IsSubClassOf(type, wkbGeometryCollection)) {
+    for (const OGRGeometry* part : *g->toGeometryCollection()) collect_parts(part, points, areas);
+  }
+}
+
+}  // namespace
+
+int CellLabels::labelled_cells() const {
+  return int(std::count_if(cell_class.begin(), cell_class.end(), [](int c) { return c >= 0; }));
+}
+
+CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const HeatProfile& profile,
+                       const LabelOptions& o) {
+  const std::string& stage = o.stage;
+  geo::DatasetPtr ds = geo::open_vector(path, stage);
+  OGRLayer* layer = nullptr;
+  if (!o.layer.empty()) {
+    layer = ds->GetLayerByName(o.layer.c_str());
+    if (!layer) fail(ExitCode::Data, stage, path, "no layer named '" + o.layer + "'");
+  } else {
+    if (ds->GetLayerCount() < 1) fail(ExitCode::Data, stage, path, "no vector layer");
+    layer = ds->GetLayer(0);
+  }
+  OGRFeatureDefn* defn = layer->GetLayerDefn();
+  int field = defn->GetFieldIndex(o.class_field.c_str());
+  if (field < 0) {
+    std::string names;
+    for (int i = 0; i < defn->GetFieldCount(); ++i)
+      names += (i ? ", " : "") + std::string(defn->GetFieldDefn(i)->GetNameRef());
+    fail(ExitCode::Data, stage, path,
+         "field '" + o.class_field + "' not found (fields: " + (names.empty() ? "none" : names) +
+             "); choose one with --class-field");
+  }
+
+  OGRSpatialReference grid_srs;
+  if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
+    fail(ExitCode::Crs, stage, "", "the grid CRS is not valid WKT");
+  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  geo::TransformPtr transform;
+  if (const OGRSpatialReference* layer_srs = layer->GetSpatialRef()) {
+    OGRSpatialReference src(*layer_srs);
+    src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    if (!src.IsSame(&grid_srs)) transform = geo::make_transform(src, grid_srs, stage);
+  } else {
+    log_warning(stage, path + ": labels have no CRS; assuming the grid CRS");
+  }
+
+  CellLabels out;
+  const size_t n_cells = size_t(grid.rows) * grid.cols;
+  out.cell_class.assign(n_cells, -1);
+  std::vector<uint8_t> conflict(n_cells, 0);
+  std::set<std::string> unknown;
+  const double cell_area = grid.cell_size_m * grid.cell_size_m;
+
+  auto assign = [&](int row, int col, int cls) {
+    const size_t i = size_t(row) * grid.cols + col;
+    if (out.cell_class[i] < 0 && !conflict[i]) out.cell_class[i] = cls;
+    else if (out.cell_class[i] != cls) conflict[i] = 1;
+  };
+
+  layer->ResetReading();
+  for (geo::FeaturePtr f(layer->GetNextFeature()); f; f.reset(layer->GetNextFeature())) {
+    ++out.features;
+    if (!f->IsFieldSetAndNotNull(field) || std::string(f->GetFieldAsString(field)).empty()) {
+      ++out.features_without_class;
+      continue;
+    }
+    const std::string name = f->GetFieldAsString(field);
+    const int cls = profile.index_of(name);
+    if (cls < 0) {
+      unknown.insert(name);
+      continue;
+    }
+    OGRGeometry* geom = f->GetGeometryRef();
+    if (!geom || geom->IsEmpty()) {
+      ++out.features_outside;
+      continue;
+    }
+    std::unique_ptr<OGRGeometry> g(geom->clone());
+    if (transform && g->transform(transform.get()) != OGRERR_NONE)
+      fail(ExitCode::Crs, stage, path,
+           "cannot transform feature " + std::to_string(f->GetFID()) + " to the grid CRS");
+    if (OGR_GT_IsCurve(g->getGeometryType()) || OGR_GT_IsSurface(g->getGeometryType()) ||
+        g->hasCurveGeometry()) {
+      std::unique_ptr<OGRGeometry> linear(g->getLinearGeometry());
+      if (linear) g = std::move(linear);
+    }
+    std::vector<const OGRPoint*> points;
+    std::vector<const OGRGeometry*> areas;
+    collect_parts(g.get(), points, areas);
+    bool touched = false;
+    for (const OGRPoint* p : points) {
+      if (auto rc = grid.cell_at(p->getX(), p->getY())) {
+        assign((*rc)[0], (*rc)[1], cls);
+        touched = true;
+      }
+    }
+    for (const OGRGeometry* a : areas) {
+      OGREnvelope env;
+      a->getEnvelope(&env);
+      const int c0 = std::max(0, int(std::floor((env.MinX - grid.origin_x) / grid.cell_size_m)));
+      const int c1 = std::min(grid.cols - 1, int(std::floor((env.MaxX - grid.origin_x) / grid.cell_size_m)));
+      const int r0 = std::max(0, int(std::floor((grid.origin_y - env.MaxY) / grid.cell_size_m)));
+      const int r1 = std::min(grid.rows - 1, int(std::floor((grid.origin_y - env.MinY) / grid.cell_size_m)));
+      for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+          auto cell = cell_polygon(grid, r, c);
+          geo::clear_gdal_error();
+          std::unique_ptr<OGRGeometry> inter(a->Intersection(cell.get()));
+          if (!inter) continue;
+          double area = 0;
+          const auto t = wkbFlatten(inter->getGeometryType());
+          if (t == wkbPolygon || t == wkbMultiPolygon || OGR_GT_IsSubClassOf(t, wkbGeometryCollection) ||
+              OGR_GT_IsSurface(t))
+            area = OGR_G_Area(OGRGeometry::ToHandle(inter.get()));
+          if (area >= o.min_cover * cell_area - 1e-6) {
+            assign(r, c, cls);
+            touched = true;
+          }
+        }
+      }
+      if (r0 <= r1 && c0 <= c1) touched = true;  // inside the grid, even if covering < half a cell
+    }
+    if (!touched) ++out.features_outside;
+  }
+
+  if (!unknown.empty()) {
+    std::string list;
+    for (const auto& u : unknown) list += (list.empty() ? "'" : ", '") + u + "'";
+    fail(ExitCode::Data, stage, path,
+         "unknown class " + list + " (field '" + o.class_field + "'; the " + profile.name +
+             " profile knows: " + profile.known_classes() + "; use --profile FILE.csv for other classes)");
+  }
+  for (size_t i = 0; i < n_cells; ++i)
+    if (conflict[i]) {
+      out.cell_class[i] = -1;
+      ++out.conflicting_cells;
+    }
+  if (out.features == 0) fail(ExitCode::Data, stage, path, "the label layer has no features");
+  if (out.features_outside == out.features - out.features_without_class && out.features_outside > 0)
+    fail(ExitCode::Data, stage, path,
+         "no label falls inside the image grid (" + std::to_string(out.features_outside) +
+             " features, all outside; check the labels' CRS)");
+  if (out.features_outside > 0)
+    log_warning(stage, path + ": " + std::to_string(out.features_outside) +
+                           " label features lie outside the image grid and were ignored");
+  if (out.features_without_class > 0)
+    log_warning(stage, path + ": " + std::to_string(out.features_without_class) +
+                           " label features have an empty '" + o.class_field + "' and were ignored");
+  if (out.conflicting_cells > 0)
+    log_warning(stage, path + ": " + std::to_string(out.conflicting_cells) +
+                           " cells have labels of different classes and were ignored");
+  return out;
+}
+
+}  // namespace heatcover::classify

@@ -1,0 +1,37 @@
+#pragma once
+// Hand labels: any OGR vector layer (GeoPackage, GeoJSON, Shapefile, KML...) in any CRS,
+// with points or polygons and a class field. A cell is labelled by a point inside it or
+// by a polygon that covers at least half of it (min_cover). Cells that two labels give
+// different classes are dropped with a warning.
+#include <string>
+#include <vector>
+
+#include "classify/HeatProfile.hpp"
+#include "geo/CellGrid.hpp"
+
+namespace heatcover::classify {
+
+struct LabelOptions {
+  std::string class_field = "class";
+  std::string layer;         // layer name; empty = the first layer
+  double min_cover = 0.5;    // share of a cell a polygon must cover
+  std::string stage = "classify";
+};
+
+struct CellLabels {
+  std::vector<int> cell_class;   // rows*cols; profile class index, -1 = unlabelled
+  int features = 0;              // features read
+  int features_outside = 0;      // features touching no cell of the grid
+  int features_without_class = 0;
+  int conflicting_cells = 0;     // cells dropped because labels disagreed
+  int labelled_cells() const;
+};
+
+// Reads the labels and assigns them to the cells of grid. Throws Error(Input) when the
+// file cannot be read, Error(Data) when the class field is missing (the message lists the
+// fields), a class is not in the profile (lists the known classes), or no label falls
+// inside the grid; Error(Crs) when the labels cannot be transformed to the grid CRS.
+CellLabels read_labels(const std::string& path, const geo::CellGrid& grid,
+                       const HeatProfile& profile, const LabelOptions& options);
+
+}  // namespace heatcover::classify

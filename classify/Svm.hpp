@@ -1,0 +1,59 @@
+#pragma once
+// The RBF-kernel SVM (cv::ml::SVM, C-SVC) and the choice of C and gamma by stratified
+// k-fold cross-validation on the labelled cells. Class imbalance is handled with class
+// weights inversely proportional to the class frequencies (cv::ml::SVM::setClassWeights).
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/Progress.hpp"
+
+namespace heatcover::classify {
+
+struct SvmOptions {
+  int folds = 5;
+  // Candidate C values and gamma values; gamma is given as a multiple of 1/D (D = feature
+  // count), the usual scale for standardised features.
+  std::vector<double> c_values = {0.3, 1, 3, 10, 30, 100};
+  std::vector<double> gamma_factors = {0.03, 0.1, 0.3, 1, 3};
+  bool balance_classes = true;
+  uint64_t seed = 20100112;  // fold assignment; fixed for reproducible reports
+};
+
+// Cross-validated scores of the chosen (C, gamma).
+struct CrossValidation {
+  int folds = 0;
+  double accuracy = 0;           // share of labelled cells predicted right when held out
+  double balanced_accuracy = 0;  // mean per-class recall
+  std::vector<std::vector<int>> confusion;  // [true class][predicted class]
+  std::vector<double> precision, recall;    // per class (NaN-free: 0 when undefined)
+  double c = 0, gamma = 0;
+  int candidates = 0;            // (C, gamma) pairs tried
+};
+
+struct TrainedSvm {
+  cv::Ptr<cv::ml::SVM> svm;
+  double c = 0, gamma = 0;
+};
+
+// samples: N x D standardised CV_32F; labels in [0, n_classes). Picks C and gamma by
+// k-fold CV (highest accuracy, ties to higher balanced accuracy, then smaller C), reports
+// the scores in *cv, then trains the final model on every sample.
+TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
+                     const SvmOptions& options, CrossValidation* cv,
+                     const ProgressFn& progress = no_progress());
+
+// One SVM with fixed C and gamma (class weights from the labels when balance is true).
+cv::Ptr<cv::ml::SVM> fit_svm(const cv::Mat& samples, const std::vector<int>& labels,
+                             int n_classes, double c, double gamma, bool balance);
+
+// Predicted class index per row.
+std::vector<int> predict_svm(const cv::ml::SVM& svm, const cv::Mat& samples);
+
+// Stratified fold index per sample (deterministic for a seed).
+std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes, int folds,
+                                  uint64_t seed);
+
+}  // namespace heatcover::classify
