@@ -78,7 +78,7 @@ geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid
   const double y0 = grid.origin_y - grid.rows * grid.cell_size_m;
   CPLStringList args;
   for (const std::string& a :
-       {std::string("-of"), std::string("VRT"), std::string("-r"), std::string("near"), std::string("-b"), std::string("1"),
+       {std::string("-of"), std::string("VRT"), std::string("-r"), std::string("near"),
         std::string("-ot"), std::string("Int32"), std::string("-dstnodata"), std::to_string(kWarpNoData),
         std::string("-t_srs"), grid.crs_wkt, std::string("-te"), exact(grid.origin_x), exact(y0),
         exact(x1), exact(grid.origin_y), std::string("-ts"), std::to_string(width),
@@ -86,7 +86,17 @@ geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid
     args.AddString(a.c_str());
   std::unique_ptr<GDALWarpAppOptions, WarpOptionsDeleter> wo(GDALWarpAppOptionsNew(args.List(), nullptr));
   if (!wo) fail(ExitCode::Internal, stage, path, "bad warp options: " + geo::last_gdal_error());
-  GDALDatasetH in[] = {GDALDataset::ToHandle(src.get())};
+  // Only band 1 holds the codes: a multi-band raster is cut to band 1 first (a VRT).
+  geo::DatasetPtr band1;
+  if (src->GetRasterCount() > 1) {
+    CPLStringList targs;
+    for (const char* a : {"-of", "VRT", "-b", "1"}) targs.AddString(a);
+    GDALTranslateOptions* to = GDALTranslateOptionsNew(targs.List(), nullptr);
+    band1.reset(GDALDataset::FromHandle(GDALTranslate("", GDALDataset::ToHandle(src.get()), to, nullptr)));
+    GDALTranslateOptionsFree(to);
+    if (!band1) fail(ExitCode::Input, stage, path, "cannot read band 1: " + geo::last_gdal_error());
+  }
+  GDALDatasetH in[] = {GDALDataset::ToHandle(band1 ? band1.get() : src.get())};
   geo::clear_gdal_error();
   int usage_error = 0;
   geo::DatasetPtr warped(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, in, wo.get(), &usage_error)));

@@ -1,0 +1,159 @@
+#include "classify/Features.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+using namespace heatcover;
+using namespace heatcover::classify;
+
+namespace {
+
+BandLayout rgbn() {
+  BandLayout l;
+  l.bands = 4;
+  l.roles.red = 0;
+  l.roles.green = 1;
+  l.roles.blue = 2;
+  l.roles.nir = 3;
+  l.scale = 1.0 / 255.0;
+  return l;
+}
+
+// A row of `cols` cells of ppc x ppc pixels; cell c has constant band values v[c].
+geo::CellRowPixels uniform_row(const std::vector<std::array<float, 4>>& v, int ppc, int bands = 4) {
+  geo::CellRowPixels px;
+  px.cols = int(v.size());
+  px.ppc = ppc;
+  px.bands = bands;
+  const int w = px.cols * ppc;
+  px.values.assign(size_t(bands) * ppc * w, 0.0f);
+  px.valid.assign(size_t(ppc) * w, 1);
+  for (int b = 0; b < bands; ++b)
+    for (int y = 0; y < ppc; ++y)
+      for (int x = 0; x < w; ++x) px.values[(size_t(b) * ppc + y) * w + x] = v[size_t(x / ppc)][size_t(b)];
+  return px;
+}
+
+int index_of(const std::vector<std::string>& names, const std::string& n) {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == n) return int(i);
+  return -1;
+}
+
+}  // namespace
+
+TEST(Features, CountAndNamesAgree) {
+  const FeatureOptions o;
+  BandLayout rgb = rgbn();
+  rgb.roles.nir = -1;
+  rgb.bands = 3;
+  EXPECT_EQ(base_feature_count(rgbn(), o), int(base_feature_names(rgbn(), o).size()));
+  EXPECT_EQ(base_feature_count(rgb, o), int(base_feature_names(rgb, o).size()));
+  EXPECT_EQ(base_feature_count(rgbn(), o), base_feature_count(rgb, o) + 5);  // NIR indices
+}
+
+TEST(Features, UniformCellsGiveTheirColourAndIndices) {
+  // Cell 0: vegetation-like (NIR high), cell 1: water-like (NIR low, green > NIR).
+  const auto px = uniform_row({{{40, 120, 40, 200}}, {{20, 60, 90, 10}}}, 8);
+  const FeatureOptions o;
+  std::vector<float> vf;
+  const cv::Mat f = row_features(px, rgbn(), o, &vf);
+  ASSERT_EQ(f.rows, 2);
+  ASSERT_EQ(f.cols, base_feature_count(rgbn(), o));
+  const auto names = base_feature_names(rgbn(), o);
+  EXPECT_FLOAT_EQ(vf[0], 1.0f);
+  // Lab of the cell colour, computed independently through OpenCV on one pixel.
+  cv::Mat one(1, 1, CV_32FC3, cv::Scalar(40 / 255.0, 120 / 255.0, 40 / 255.0));  // B,G,R
+  cv::Mat lab;
+  cv::cvtColor(one, lab, cv::COLOR_BGR2Lab);
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "L_mean")), lab.at<cv::Vec3f>(0, 0)[0] / 100.0f, 1e-5);
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "a_mean")), lab.at<cv::Vec3f>(0, 0)[1] / 100.0f, 1e-5);
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "L_std")), 0.0f, 1e-6);
+  // NDVI = (NIR - R) / (NIR + R), NDWI = (G - NIR) / (G + NIR).
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "ndvi_mean")), (200.0f - 40) / (200 + 40), 1e-5);
+  EXPECT_NEAR(f.at<float>(1, index_of(names, "ndvi_mean")), (10.0f - 20) / (10 + 20), 1e-5);
+  EXPECT_NEAR(f.at<float>(1, index_of(names, "ndwi_mean")), (60.0f - 10) / (60 + 10), 1e-5);
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "nir_mean")), 200.0f / 255.0f, 1e-5);
+  // A flat cell has no gradient inside; its LBP codes are all 255 (every neighbour >=
+  // centre), the uniform pattern with 8 ones, except where the neighbour cell is darker.
+  EXPECT_GT(f.at<float>(0, index_of(names, "lbp_8")), 0.5f);
+}
+
+TEST(Features, TextureSeparatesStripesFromFlat) {
+  auto px = uniform_row({{{100, 100, 100, 100}}, {{100, 100, 100, 100}}}, 8);
+  // Vertical stripes in cell 1: two bright pixel columns, two dark, ...
+  const int w = px.cols * px.ppc;
+  for (int b = 0; b < 4; ++b)
+    for (int y = 0; y < px.ppc; ++y)
+      for (int x = 8; x < 16; ++x)
+        if ((x / 2) % 2 == 0) px.values[(size_t(b) * px.ppc + y) * w + x] = 220;
+  const FeatureOptions o;
+  const cv::Mat f = row_features(px, rgbn(), o);
+  const auto names = base_feature_names(rgbn(), o);
+  const int g = index_of(names, "grad_mean");
+  // Cell 0 only sees the stripe edge along its right border (one pixel column in eight).
+  EXPECT_GT(f.at<float>(1, g), 4 * f.at<float>(0, g));
+  EXPECT_GT(f.at<float>(1, index_of(names, "L_std")), 0.1f);
+  // Vertical stripes: horizontal gradients, orientation near 0 or 180 degrees -> bin 0.
+  EXPECT_GT(f.at<float>(1, index_of(names, "grad_orient_0")), 0.5f);
+}
+
+TEST(Features, InvalidPixelsAreIgnoredAndCounted) {
+  auto px = uniform_row({{{40, 120, 40, 200}}}, 4);
+  // Half the cell is invalid and holds a wildly different colour.
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 2; ++x) {
+      px.valid[size_t(y) * 4 + x] = 0;
+      for (int b = 0; b < 4; ++b) px.values[(size_t(b) * 4 + y) * 4 + x] = 255;
+    }
+  std::vector<float> vf;
+  const FeatureOptions o;
+  const cv::Mat f = row_features(px, rgbn(), o, &vf);
+  EXPECT_FLOAT_EQ(vf[0], 0.5f);
+  const auto names = base_feature_names(rgbn(), o);
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "ndvi_mean")), (200.0f - 40) / 240.0f, 1e-5);
+}
+
+TEST(Features, GreyImageUsesOneBand) {
+  BandLayout grey;
+  grey.bands = 1;
+  grey.roles.gray = 0;
+  grey.scale = 1.0 / 65535.0;
+  geo::CellRowPixels px;
+  px.cols = 1;
+  px.ppc = 4;
+  px.bands = 1;
+  px.values.assign(16, 32768.0f);
+  px.valid.assign(16, 1);
+  const FeatureOptions o;
+  const cv::Mat f = row_features(px, grey, o);
+  const auto names = base_feature_names(grey, o);
+  EXPECT_EQ(f.cols, base_feature_count(grey, o));
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "a_mean")), 0.0f, 1e-3);  // grey: no chroma
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "V_mean")), 32768.0f / 65535.0f, 1e-4);
+  EXPECT_EQ(index_of(names, "ndvi_mean"), -1);
+}
+
+TEST(Features, ContextIsTheMeanOfUsableNeighbours) {
+  // 2 x 3 grid, one feature = cell index; cell 5 unusable.
+  cv::Mat base(6, 1, CV_32F);
+  for (int i = 0; i < 6; ++i) base.at<float>(i) = float(i);
+  const std::vector<uint8_t> usable = {1, 1, 1, 1, 1, 0};
+  const cv::Mat c = add_context(base, 2, 3, usable);
+  ASSERT_EQ(c.cols, 2);
+  EXPECT_FLOAT_EQ(c.at<float>(0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(c.at<float>(0, 1), (1 + 3 + 4) / 3.0f);     // neighbours of (0,0)
+  EXPECT_FLOAT_EQ(c.at<float>(4, 1), (0 + 1 + 2 + 3) / 4.0f); // (1,1) without cell 5
+  EXPECT_FLOAT_EQ(c.at<float>(2, 1), (1 + 4) / 2.0f);         // (0,2) without cell 5
+}
+
+TEST(Features, CellImagesAreRgb) {
+  const auto px = uniform_row({{{200, 100, 50, 0}}}, 4);
+  const auto imgs = row_cell_images(px, rgbn());
+  ASSERT_EQ(imgs.size(), 1u);
+  EXPECT_EQ(imgs[0].type(), CV_8UC3);
+  EXPECT_EQ(imgs[0].at<cv::Vec3b>(0, 0), cv::Vec3b(200, 100, 50));
+}

@@ -1,0 +1,112 @@
+#include "classify/ModelFile.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "classify/Svm.hpp"
+#include "core/Error.hpp"
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+using namespace heatcover::classify;
+
+namespace {
+ClassifierModel trained_model(cv::Mat& probe) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  cv::Mat x(90, 6, CV_32F);
+  std::vector<int> y;
+  for (int i = 0; i < 90; ++i) {
+    for (int d = 0; d < 6; ++d) x.at<float>(i, d) = noise(rng) + (d == i % 3 ? 2.0f : 0.0f);
+    y.push_back(i % 3);
+  }
+  ClassifierModel m;
+  m.layout.bands = 4;
+  m.layout.roles.red = 0;
+  m.layout.roles.green = 1;
+  m.layout.roles.blue = 2;
+  m.layout.roles.nir = 3;
+  m.data_type = "Byte";
+  m.profile = "fire";
+  m.class_names = {"building", "tree", "water"};
+  m.standardiser = Standardiser::fit(x);
+  SvmOptions o;
+  o.c_values = {3};
+  o.gamma_factors = {1};
+  const TrainedSvm t = train_svm(m.standardiser.apply(x), y, 3, o, nullptr);
+  m.svm = t.svm;
+  m.c = t.c;
+  m.gamma = t.gamma;
+  probe = cv::Mat(200, 6, CV_32F);
+  cv::randn(probe, 0.0, 2.0);
+  return m;
+}
+
+ExitCode code_of(const std::function<void()>& f, std::string* what = nullptr) {
+  try {
+    f();
+  } catch (const Error& e) {
+    if (what) *what = e.what();
+    return e.code();
+  }
+  return ExitCode::Ok;
+}
+}  // namespace
+
+class ModelFileFormats : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
+  cv::Mat probe;
+  const ClassifierModel m = trained_model(probe);
+  const std::string path = test::temp_dir("model") + "/model." + GetParam();
+  save_model(m, path, path);
+  const ClassifierModel back = load_model(path);
+  EXPECT_EQ(back.class_names, m.class_names);
+  EXPECT_EQ(back.layout.bands, 4);
+  EXPECT_EQ(back.layout.roles.nir, 3);
+  EXPECT_DOUBLE_EQ(back.c, m.c);
+  EXPECT_DOUBLE_EQ(back.gamma, m.gamma);
+  EXPECT_EQ(cv::norm(back.standardiser.mean, m.standardiser.mean, cv::NORM_INF), 0.0);
+  const auto a = predict_svm(*m.svm, m.standardiser.apply(probe));
+  const auto b = predict_svm(*back.svm, back.standardiser.apply(probe));
+  EXPECT_EQ(a, b);
+  // The decision values, not only the labels, survive the round trip.
+  cv::Mat da, db;
+  m.svm->predict(m.standardiser.apply(probe), da, cv::ml::StatModel::RAW_OUTPUT);
+  back.svm->predict(back.standardiser.apply(probe), db, cv::ml::StatModel::RAW_OUTPUT);
+  EXPECT_EQ(cv::norm(da, db, cv::NORM_INF), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Yaml, ModelFileFormats, ::testing::Values("yml", "json"));
+
+TEST(ModelFile, BandMismatchIsRefused) {
+  cv::Mat probe;
+  const ClassifierModel m = trained_model(probe);
+  BandLayout grey;
+  grey.bands = 1;
+  grey.roles.gray = 0;
+  std::string what;
+  EXPECT_EQ(code_of([&] { check_compatible(m, grey, "m.yml", "pan.tif"); }, &what), ExitCode::Data);
+  EXPECT_NE(what.find("1 band"), std::string::npos) << what;
+  EXPECT_NE(what.find("4 bands (R,G,B,NIR)"), std::string::npos) << what;
+  BandLayout rgb;
+  rgb.bands = 3;
+  rgb.roles.red = 0;
+  rgb.roles.green = 1;
+  rgb.roles.blue = 2;
+  EXPECT_EQ(code_of([&] { check_compatible(m, rgb, "m.yml", "rgb.tif"); }), ExitCode::Data);
+  EXPECT_EQ(code_of([&] { check_compatible(m, m.layout, "m.yml", "same.tif"); }), ExitCode::Ok);
+}
+
+TEST(ModelFile, WrongFilesAndVersionsAreRefused) {
+  const std::string dir = test::temp_dir("model-bad");
+  std::ofstream(dir + "/other.yml") << "%YAML:1.0\n---\nformat: something-else\n";
+  EXPECT_EQ(code_of([&] { load_model(dir + "/other.yml"); }), ExitCode::Data);
+  std::ofstream(dir + "/future.yml") << "%YAML:1.0\n---\nformat: heatcover-classifier\nversion: 99\n";
+  std::string what;
+  EXPECT_EQ(code_of([&] { load_model(dir + "/future.yml"); }, &what), ExitCode::Data);
+  EXPECT_NE(what.find("version 99"), std::string::npos) << what;
+  EXPECT_EQ(code_of([&] { load_model(dir + "/missing.yml"); }), ExitCode::Input);
+}
