@@ -2,6 +2,17 @@
 add_library(heatcover_geo STATIC
   Gdal.cpp
   HeatRaster.cpp
+  BandLayout.cpp
+  Georef.cpp
+  GridCrs.cpp
+  PixelSampling.cpp
+  Raster.cpp
+  CellPixels.cpp
+  CellStats.cpp
+  CellLayer.cpp
+  Tiler.cpp
+  RasterInfoJson.cpp
+  StdinRaster.cpp
 )
 target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
 target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})
