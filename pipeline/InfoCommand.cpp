@@ -10,6 +10,19 @@
 #include "pipeline/Commands.hpp"
 
 namespace heatcover::cli {
+namespace {
+// --cell-size with units; errors carry this command's stage name.
+double cell_size_option(const std::string& text, const std::string& stage) {
+  double m = 0;
+  try {
+    m = parse_length_m(text, "cell-size");
+  } catch (const Error& e) {
+    fail(ExitCode::Usage, stage, "", e.message());
+  }
+  if (!(m > 0)) fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + text + "'");
+  return m;
+}
+}  // namespace
 
 int info_command(int argc, char** argv) {
   CommonOptions common;
@@ -33,9 +46,7 @@ int info_command(int argc, char** argv) {
   }
   if (image.empty()) fail(ExitCode::Usage, "info", "", "missing IMAGE (see heatcover info --help)");
   geo::GridOptions grid;
-  grid.cell_size_m = parse_length_m(cell_size, "--cell-size");
-  if (!(grid.cell_size_m > 0))
-    fail(ExitCode::Usage, "info", "", "--cell-size must be positive, got '" + cell_size + "'");
+  grid.cell_size_m = cell_size_option(cell_size, "info");
   grid.target_srs = t_srs;
   grid.stage = "info";
   const geo::StdinRaster input(image, "info");

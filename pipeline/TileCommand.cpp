@@ -7,6 +7,19 @@
 #include "pipeline/Commands.hpp"
 
 namespace heatcover::cli {
+namespace {
+// --cell-size with units; errors carry this command's stage name.
+double cell_size_option(const std::string& text, const std::string& stage) {
+  double m = 0;
+  try {
+    m = parse_length_m(text, "cell-size");
+  } catch (const Error& e) {
+    fail(ExitCode::Usage, stage, "", e.message());
+  }
+  if (!(m > 0)) fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + text + "'");
+  return m;
+}
+}  // namespace
 
 int tile_command(int argc, char** argv) {
   CommonOptions common;
@@ -38,9 +51,7 @@ int tile_command(int argc, char** argv) {
   opt.format = common.output_format;
   opt.creation_options = common.creation_options;
   opt.overwrite = common.overwrite;
-  opt.grid.cell_size_m = parse_length_m(cell_size, "--cell-size");
-  if (!(opt.grid.cell_size_m > 0))
-    fail(ExitCode::Usage, "tile", "", "--cell-size must be positive, got '" + cell_size + "'");
+  opt.grid.cell_size_m = cell_size_option(cell_size, "tile");
   opt.grid.target_srs = t_srs;
   opt.grid.stage = "tile";
   const geo::TileResult r = geo::tile_image(opt, make_progress(common));
