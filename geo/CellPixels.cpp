@@ -44,8 +44,9 @@ struct GdalStringList {
 struct CellPixelReader::Impl {
   std::string path, stage;
   CellGrid grid;
-  DatasetPtr src;
-  DatasetPtr warped;      // declared after src: closed first
+  OpenedImage image;      // the image (and its --src-nodata VRT)
+  GDALDataset* src = nullptr;
+  DatasetPtr warped;      // declared after the image: closed first
   GDALDataset* read = nullptr;
   Georef georef;
   BandLayout layout;      // of the dataset actually read (the VRT when warped)
@@ -82,7 +83,7 @@ struct CellPixelReader::Impl {
     clear_gdal_error();
     GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(args.list, nullptr);
     if (!opts) fail(ExitCode::Internal, stage, path, "bad warp options (" + last_gdal_error() + ")");
-    GDALDatasetH in[1] = {GDALDataset::ToHandle(src.get())};
+    GDALDatasetH in[1] = {GDALDataset::ToHandle(src)};
     int usage_error = 0;
     GDALDatasetH out = GDALWarp("", nullptr, 1, in, opts, &usage_error);
     GDALWarpAppOptionsFree(opts);
@@ -97,6 +98,10 @@ struct CellPixelReader::Impl {
 };
 
 CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage)
+    : CellPixelReader(path, grid, stage, PixelReadOptions{}) {}
+
+CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage,
+                                 const PixelReadOptions& options)
     : impl_(std::make_unique<Impl>()) {
   init_gdal();
   bound_block_cache();
@@ -106,7 +111,8 @@ CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, 
   m.grid = grid;
   if (grid.rows <= 0 || grid.cols <= 0 || !(grid.cell_size_m > 0))
     fail(ExitCode::Internal, stage, path, "empty cell grid");
-  m.src = open_raster(path, stage);
+  m.image = open_image(path, stage, options.src_nodata);
+  m.src = m.image.get();
   m.georef = checked_georef(*m.src, path, stage);
   m.layout = band_layout(*m.src);
   m.roles = m.layout.roles;
@@ -117,7 +123,7 @@ CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, 
     fail(ExitCode::Crs, stage, path, "the cell grid has no usable CRS");
   grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   m.sampling = plan_sampling(*m.src, m.georef.srs, grid_srs, grid, stage, path);
-  m.read = m.src.get();
+  m.read = m.src;
   if (!m.sampling.same_crs) m.open_warped(grid_srs);
   const int flags = m.read->GetRasterBand(m.layout.colour_bands[0])->GetMaskFlags();
   m.all_valid = (flags & GMF_ALL_VALID) != 0;

@@ -2,6 +2,9 @@
 
 #include <cpl_conv.h>
 #include <cpl_error.h>
+#include <gdal_utils.h>
+
+#include <cstdio>
 
 #include <filesystem>
 #include <mutex>
@@ -54,6 +57,25 @@ DatasetPtr open_raster(const std::string& path, const std::string& stage) {
          "not a raster GDAL can read" + (why.empty() ? std::string() : " (" + why + ")"));
   }
   return ds;
+}
+
+OpenedImage open_image(const std::string& path, const std::string& stage,
+                       const std::optional<double>& src_nodata) {
+  OpenedImage out;
+  out.base = open_raster(path, stage);
+  if (!src_nodata) return out;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", *src_nodata);
+  const char* args[] = {"-of", "VRT", "-a_nodata", buf, nullptr};
+  GDALTranslateOptions* opts = GDALTranslateOptionsNew(const_cast<char**>(args), nullptr);
+  clear_gdal_error();
+  int usage_error = 0;
+  GDALDatasetH vrt = GDALTranslate("", GDALDataset::ToHandle(out.base.get()), opts, &usage_error);
+  GDALTranslateOptionsFree(opts);
+  if (!vrt)
+    fail(ExitCode::Data, stage, path, std::string("cannot apply --src-nodata ") + buf + " (" + last_gdal_error() + ")");
+  out.vrt.reset(GDALDataset::FromHandle(vrt));
+  return out;
 }
 
 DatasetPtr open_vector(const std::string& path, const std::string& stage) {

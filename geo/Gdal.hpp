@@ -7,6 +7,7 @@
 #include <ogrsf_frmts.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace heatcover::geo {
@@ -41,6 +42,15 @@ void clear_gdal_error();
 // Opens a raster for reading; throws Error(Input/Data) naming path and stage.
 // "-" reads from stdin (/vsistdin/).
 DatasetPtr open_raster(const std::string& path, const std::string& stage);
+// Added (additive): opens an image like open_raster; when src_nodata is set, returns a
+// VRT over it that declares that no-data value on every band (base keeps the image open).
+struct OpenedImage {
+  DatasetPtr base;
+  DatasetPtr vrt;  // set when a no-data override applies
+  GDALDataset* get() const { return vrt ? vrt.get() : base.get(); }
+};
+OpenedImage open_image(const std::string& path, const std::string& stage,
+                       const std::optional<double>& src_nodata);
 // Opens a vector dataset for reading; throws Error(Input) naming path and stage.
 DatasetPtr open_vector(const std::string& path, const std::string& stage);
 

@@ -35,11 +35,17 @@ std::string wkt2(const OGRSpatialReference& srs) {
 }  // namespace
 
 RasterInfo describe_raster(const std::string& path, const GridOptions& options) {
+  return describe_raster(path, options, PixelReadOptions{});
+}
+
+RasterInfo describe_raster(const std::string& path, const GridOptions& options,
+                           const PixelReadOptions& read) {
   const std::string& stage = options.stage;
   if (!(options.cell_size_m > 0) || !std::isfinite(options.cell_size_m))
     fail(ExitCode::Usage, stage, "", "--cell-size must be a positive length, got " +
                                          std::to_string(options.cell_size_m));
-  DatasetPtr ds = open_raster(path, stage);
+  const OpenedImage image = open_image(path, stage, read.src_nodata);
+  GDALDataset* ds = image.get();
   const Georef g = checked_georef(*ds, path, stage);
   RasterInfo info;
   info.path = path;

@@ -7,6 +7,7 @@
 // geo/Raster.cpp (grid choice) and geo/CellPixels.cpp (pixel access).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,14 @@ struct GridOptions {
   double cell_size_m = 40.0;
   std::string target_srs;  // -t_srs; empty = automatic (image CRS if metric, else UTM zone)
   std::string stage = "tile";
+};
+
+// Added (additive): how pixels are read (describe_raster and CellPixelReader take the
+// same options so they agree on validity).
+struct PixelReadOptions {
+  // --src-nodata: a no-data value for images whose fill area is not tagged (e.g. black
+  // corners), applied to every band, overriding the image's own. Empty = the image's own.
+  std::optional<double> src_nodata;
 };
 
 // Which band is which (0-based band indices, -1 when absent).
@@ -54,6 +63,8 @@ struct RasterInfo {
 // Opens and validates the image (north-up geotransform, a CRS, non-empty) and decides
 // the cell grid. Throws Error(Input/Data/Crs) naming the file.
 RasterInfo describe_raster(const std::string& path, const GridOptions& options);
+RasterInfo describe_raster(const std::string& path, const GridOptions& options,
+                           const PixelReadOptions& read);
 
 // The pixels of one row of cells, resampled onto the grid CRS when the image is in
 // another CRS. ppc = pixels per cell side. Values are in the image's units (Byte 0..255,
@@ -76,6 +87,8 @@ struct CellRowPixels {
 class CellPixelReader {
  public:
   CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage);
+  CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage,
+                  const PixelReadOptions& options);
   ~CellPixelReader();
   CellPixelReader(const CellPixelReader&) = delete;
   CellPixelReader& operator=(const CellPixelReader&) = delete;

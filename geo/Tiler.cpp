@@ -15,10 +15,10 @@ TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
   // existing file without --overwrite), so a refusal is immediate.
   check_writable_target(options.output, options.overwrite, stage);
   const StdinRaster input(options.image, stage);
-  result.info = describe_raster(input.path(), options.grid);
+  result.info = describe_raster(input.path(), options.grid, options.read);
   if (options.image == "-") result.info.path = "-";
   const CellGrid& grid = result.info.grid;
-  CellPixelReader reader(input.path(), grid, stage);
+  CellPixelReader reader(input.path(), grid, stage, options.read);
   const int bands = reader.band_count();
   std::vector<CellFieldDef> fields = {{"valid_fraction", CellFieldDef::Type::Real}};
   for (int b = 1; b <= bands; ++b) {

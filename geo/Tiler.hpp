@@ -16,6 +16,7 @@ struct TileOptions {
   std::vector<std::string> creation_options;  // -co, layer creation options
   bool overwrite = false;
   GridOptions grid;                           // cell size, -t_srs, stage name
+  PixelReadOptions read;                      // --src-nodata
 };
 
 struct TileResult {

@@ -26,12 +26,13 @@ double cell_size_option(const std::string& text, const std::string& stage) {
 
 int info_command(int argc, char** argv) {
   CommonOptions common;
-  std::string image, cell_size = "40m", t_srs;
+  std::string src_nodata, image, cell_size = "40m", t_srs;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)")
       ("cell-size", po::value(&cell_size), "cell side on the ground (default 40m; units m, km, ft...)")
-      ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice");
+      ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice")
+      ("src-nodata", po::value(&src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill)");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("image", 1);
@@ -46,11 +47,19 @@ int info_command(int argc, char** argv) {
   }
   if (image.empty()) fail(ExitCode::Usage, "info", "", "missing IMAGE (see heatcover info --help)");
   geo::GridOptions grid;
+  geo::PixelReadOptions read;
   grid.cell_size_m = cell_size_option(cell_size, "info");
   grid.target_srs = t_srs;
+  if (!src_nodata.empty()) {
+    try {
+      read.src_nodata = parse_number(src_nodata, "src-nodata");
+    } catch (const Error& e) {
+      fail(ExitCode::Usage, "info", "", e.message());
+    }
+  }
   grid.stage = "info";
   const geo::StdinRaster input(image, "info");
-  geo::RasterInfo info = geo::describe_raster(input.path(), grid);
+  geo::RasterInfo info = geo::describe_raster(input.path(), grid, read);
   info.path = image;
   std::cout << geo::raster_info_json(info) << "\n";
   return 0;

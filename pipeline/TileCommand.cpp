@@ -23,13 +23,14 @@ double cell_size_option(const std::string& text, const std::string& stage) {
 
 int tile_command(int argc, char** argv) {
   CommonOptions common;
-  std::string image, output, cell_size = "40m", t_srs;
+  std::string src_nodata, image, output, cell_size = "40m", t_srs;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)")
       ("output,o", po::value(&output), "cell grid: .gpkg (grid CRS), .geojson (RFC 7946, WGS84), - = GeoJSON on stdout")
       ("cell-size", po::value(&cell_size), "cell side on the ground (default 40m; units m, km, ft...)")
-      ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice");
+      ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice")
+      ("src-nodata", po::value(&src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill)");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("image", 1).add("output", 1);
@@ -53,6 +54,13 @@ int tile_command(int argc, char** argv) {
   opt.overwrite = common.overwrite;
   opt.grid.cell_size_m = cell_size_option(cell_size, "tile");
   opt.grid.target_srs = t_srs;
+  if (!src_nodata.empty()) {
+    try {
+      opt.read.src_nodata = parse_number(src_nodata, "src-nodata");
+    } catch (const Error& e) {
+      fail(ExitCode::Usage, "tile", "", e.message());
+    }
+  }
   opt.grid.stage = "tile";
   const geo::TileResult r = geo::tile_image(opt, make_progress(common));
   log_info("tile", std::to_string(r.info.grid.rows) + " x " + std::to_string(r.info.grid.cols) +

@@ -180,3 +180,27 @@ TEST(CellPixels, RowOutsideGridIsAnError) {
   EXPECT_THROW(reader.read_row(1), Error);
   EXPECT_THROW(reader.read_row(-1), Error);
 }
+
+TEST(CellPixels, SrcNodataOverrideMarksUntaggedFill) {
+  SyntheticRaster r = utm("srcnodata", 80, 40, 1.0);
+  r.bands = 3;
+  // Untagged black fill in the left 20 columns (as an image warped without no-data).
+  r.value = [](int, int x, int) { return x < 20 ? 0.0 : 80.0; };
+  const std::string p = write_raster(r);
+  const RasterInfo plain = describe_raster(p, {});
+  EXPECT_FALSE(plain.has_nodata);
+  {
+    CellPixelReader reader(p, plain.grid, "test");
+    EXPECT_DOUBLE_EQ(cell_stats(reader.read_row(0), 0).valid_fraction, 1.0);
+  }
+  PixelReadOptions read;
+  read.src_nodata = 0.0;
+  const RasterInfo info = describe_raster(p, {}, read);
+  EXPECT_TRUE(info.has_nodata);
+  EXPECT_NE(info.mask_kind.find("no-data value 0"), std::string::npos);
+  CellPixelReader reader(p, info.grid, "test", read);
+  const CellRowPixels px = reader.read_row(0);
+  EXPECT_DOUBLE_EQ(cell_stats(px, 0).valid_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(cell_stats(px, 0).mean[1], 80.0);
+  EXPECT_DOUBLE_EQ(cell_stats(px, 1).valid_fraction, 1.0);
+}

@@ -322,3 +322,32 @@ TEST(TileCommand, BadInputs) {
   EXPECT_EQ(ogrinfo_feature_count(existing), 51 * 65);
   EXPECT_EQ(list_dir(dir).size(), 1u);  // no temporary left beside it
 }
+
+TEST(TileCommand, SrcNodataMarksManilasBlackWedge) {
+  // The Manila scene's top-left wedge is black fill without a no-data tag.
+  const std::string manila = scene(kScenes[6]);
+  auto valid_sum = [&](const std::vector<std::string>& extra, double* top_left) {
+    std::vector<std::string> args = {"tile", manila, "-o", "-", "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = run_heatcover(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    CPLJSONDocument doc;
+    EXPECT_TRUE(doc.LoadMemory(r.out));
+    double sum = 0;
+    for (const auto& f : doc.GetRoot().GetArray("features")) {
+      const double vf = f.GetDouble("properties/valid_fraction");
+      sum += vf;
+      if (f.GetInteger("properties/row") == 0 && f.GetInteger("properties/col") == 0) *top_left = vf;
+    }
+    return sum;
+  };
+  double tl_plain = -1, tl_nodata = -1;
+  const double plain = valid_sum({}, &tl_plain);
+  const double nodata = valid_sum({"--src-nodata", "0"}, &tl_nodata);
+  EXPECT_GT(tl_plain, 0.0);
+  EXPECT_EQ(tl_nodata, 0.0);
+  EXPECT_LT(nodata, plain * 0.95);
+  const RunResult bad = run_heatcover({"tile", manila, "-o", "-", "--src-nodata", "black"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("src-nodata"), std::string::npos);
+}
