@@ -113,6 +113,9 @@ GridCrsChoice choose_grid_crs(const OGRSpatialReference& image_srs, double cx, d
     c.reason = "image CRS " + image_label + " is projected in metres with a scale error of " +
                format_percent(c.image_scale_error) + " (< 1%) at the image centre";
   } else {
+    if (!(std::fabs(center_lat) <= 84.0))
+      fail(ExitCode::Crs, stage, path,
+           "image centre latitude outside [-84, 84]: no UTM zone there; give a polar grid CRS with -t_srs");
     c.srs = utm_zone_for(center_lon, center_lat);
     c.is_image_crs = c.srs.IsSame(&image_srs) != 0;
     if (!image_srs.IsProjected())

@@ -81,8 +81,6 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& options,
     fail(ExitCode::Crs, stage, path, "cannot transform the image centre to WGS84");
   info.center_lon = xs[0];
   info.center_lat = ys[0];
-  if (!(std::fabs(info.center_lat) <= 84.0))
-    fail(ExitCode::Crs, stage, path, "image centre latitude outside [-84, 84]: no UTM grid there");
   info.pixel_size_x_m = geodesic_distance_m(xs[1], ys[1], xs[2], ys[2]);
   info.pixel_size_y_m = geodesic_distance_m(xs[3], ys[3], xs[4], ys[4]);
 

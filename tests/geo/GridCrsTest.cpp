@@ -111,3 +111,11 @@ TEST(GridCrs, TargetSrsOverridesAndMustBeMetric) {
   }
   EXPECT_THROW(choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "EPSG:nonsense", "test", "a.tif"), Error);
 }
+
+TEST(GridCrs, PolarImagesNeedTargetSrs) {
+  const OGRSpatialReference ll = epsg(4326);
+  EXPECT_THROW(choose_grid_crs(ll, 10, 86, 10, 86, "", "test", "a.tif"), Error);
+  // A polar stereographic grid given with -t_srs is accepted.
+  GridCrsChoice c = choose_grid_crs(ll, 10, 86, 10, 86, "EPSG:3413", "test", "a.tif");
+  EXPECT_EQ(srs_label(c.srs), "EPSG:3413");
+}
