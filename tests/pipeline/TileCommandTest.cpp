@@ -300,6 +300,16 @@ TEST(TileCommand, BadInputs) {
   }
   expect_refused({"tile", rotated, "-o", out}, 4, "rotated", dir);
 
+  // A truncated GeoTIFF opens but its pixels cannot be read.
+  const std::string truncated = in + "/truncated.tif";
+  {
+    const std::string bytes = read_file(haiti);
+    FILE* f = std::fopen(truncated.c_str(), "wb");
+    std::fwrite(bytes.data(), 1, bytes.size() / 2, f);
+    std::fclose(f);
+  }
+  expect_refused({"tile", truncated, "-o", out}, 3, truncated + ": cannot read pixels", dir);
+
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "0"}, 2, "cell-size", dir);
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "-40m"}, 2, "cell-size", dir);
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "40 parsecs"}, 2, "cell-size", dir);
