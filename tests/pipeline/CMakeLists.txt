@@ -21,3 +21,9 @@ heatcover_add_gtest(pipeline_missions_command_tests
   SOURCES MissionsCommandTest.cpp
   LIBS heatcover_export_fixtures
   LABELS cli)
+
+# info and tile through the real binary (cli) on the real scenes (integration).
+heatcover_add_gtest(pipeline_info_tile_tests
+  SOURCES InfoCommandTest.cpp TileCommandTest.cpp
+  LIBS heatcover_geo heatcover_testsupport PROJ::proj
+  LABELS cli integration)
