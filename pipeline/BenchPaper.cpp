@@ -300,7 +300,7 @@ void print_sweep(std::ostream& out, const std::vector<plan::SweepPoint>& pts) {
 int bench_paper_command(int argc, char** argv) {
   CommonOptions common;
   plan::PaperBenchOptions o;
-  std::string out_dir, scene, order = "round-robin";
+  std::string out_dir, scene, order = "sequential";
   std::vector<std::string> algorithms;
   bool sweep = false;
   po::options_description desc("Options");
@@ -312,7 +312,7 @@ int bench_paper_command(int argc, char** argv) {
       ("algorithm", po::value(&algorithms)->composing(), "planner to include (repeatable; default: the paper's four)")
       ("r-th", po::value(&o.planner.r_th)->default_value(o.planner.r_th), "SVReC r_th")
       ("box", po::value(&o.planner.box)->default_value(o.planner.box), "SVReC VwRR box")
-      ("order", po::value(&order), "fleet order: round-robin (default) or sequential")
+      ("order", po::value(&order), "fleet order: sequential (default) or round-robin")
       ("sweep", po::bool_switch(&sweep), "also run the r_th / box / order study behind the defaults");
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -323,9 +323,9 @@ int bench_paper_command(int argc, char** argv) {
     return 0;
   }
   if (o.trials < 1 || o.trials > 100000) fail(ExitCode::Usage, "bench", "", "--trials must be between 1 and 100000");
-  if (order == "sequential")
-    o.planner.order = plan::FleetOrder::Sequential;
-  else if (order != "round-robin")
+  if (order == "round-robin")
+    o.planner.order = plan::FleetOrder::RoundRobin;
+  else if (order != "sequential")
     fail(ExitCode::Usage, "bench", "", "--order '" + order + "': expected round-robin or sequential");
   if (!algorithms.empty()) o.algorithms = algorithms;
   for (const auto& a : o.algorithms) plan::make_planner(a);  // unknown names fail before any work

@@ -33,7 +33,7 @@ std::string summary_line(const pipeline::PlannedMission& m) {
 int plan_command(int argc, char** argv) {
   CommonOptions common;
   pipeline::PlanOptions opt;
-  std::string output, order = "round-robin", altitude = "40m", speed = "15m/s", hover = "2s",
+  std::string output, order = "sequential", altitude = "40m", speed = "15m/s", hover = "2s",
                       time_limit = "2s";
   std::vector<std::string> endurance, launch, start_cell;
   po::options_description desc("Options");
@@ -51,7 +51,7 @@ int plan_command(int argc, char** argv) {
       ("hover", po::value(&hover), "hover time over each covered cell (default 2s)")
       ("r-th", po::value(&opt.planner.r_th)->default_value(opt.planner.r_th), "SVReC skip threshold r_th")
       ("box", po::value(&opt.planner.box)->default_value(opt.planner.box), "SVReC VwRR box side in cells (odd)")
-      ("order", po::value(&order), "fleet order: round-robin (default) or sequential")
+      ("order", po::value(&order), "fleet order: sequential (default: each UAV in turn plans its whole route) or round-robin (one step each in turn)")
       ("return", po::bool_switch(&opt.return_to_launch), "every UAV returns to its launch cell (the way back counts)")
       ("time-limit", po::value(&time_limit), "time limit for anytime optimisers (default 2s)");
   add_common_options(desc, common);

@@ -8,6 +8,7 @@ add_library(heatcover_plan STATIC
   ZigZag.cpp
   Greedy.cpp
   VertexIndex.cpp
+  BoxSums.cpp
   Svrec.cpp
   Metrics.cpp
   RandomMaps.cpp

@@ -148,8 +148,8 @@ std::vector<SweepPoint> run_parameter_sweep(const PaperBenchOptions& o, const Pr
   for (FleetOrder order : {FleetOrder::RoundRobin, FleetOrder::Sequential}) {
     for (const auto& a : o.algorithms) {
       if (a == "svrec") {
-        for (double r_th : {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0})
-          for (int box : {1, 3, 5, 7, 9}) points.push_back({r_th, box, order, a, 0, 0, 0});
+        for (double r_th : {0.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0})
+          for (int box : {1, 3, 5, 7, 9, 11, 13}) points.push_back({r_th, box, order, a, 0, 0, 0});
       } else {
         points.push_back({o.planner.r_th, o.planner.box, order, a, 0, 0, 0});
       }

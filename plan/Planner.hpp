@@ -15,14 +15,17 @@ namespace heatcover::plan {
 
 // How several UAVs share the CLOSE set.
 enum class FleetOrder {
-  RoundRobin,  // one step per UAV in turn (default: UAVs spread out as they would in flight)
-  Sequential   // each UAV plans its whole route before the next starts
+  RoundRobin,  // one step per UAV in turn (UAVs spread out as they would in flight)
+  Sequential   // each UAV plans its whole route before the next starts (default: higher R
+               // for every planner in `bench paper --sweep`, see BENCHMARKS.md)
 };
 
 struct PlannerOptions {
-  double r_th = 4.0;  // SVeC threshold (see README for how the default was chosen)
-  int box = 5;        // VwRR box side in cells (odd)
-  FleetOrder order = FleetOrder::RoundRobin;
+  // Defaults chosen with `heatcover bench paper --sweep` (best mean R / bound over all the
+  // paper's columns; BENCHMARKS.md "Planners: the paper's Tables I, II and III").
+  double r_th = 5.0;  // SVeC threshold
+  int box = 11;       // VwRR box side in cells (odd)
+  FleetOrder order = FleetOrder::Sequential;
   uint64_t seed = 1;
   double time_limit_s = 2.0;  // for anytime optimisers
   long max_iterations = -1;   // -1: until time_limit_s; fixed count makes runs reproducible

@@ -45,6 +45,8 @@ class CoveredSet {
   bool covered(Cell c) const { return covered_[size_t(c.row) * cols_ + c.col] != 0; }
   void cover(Cell c) { covered_[size_t(c.row) * cols_ + c.col] = 1; }
   size_t count() const;
+  // Row-major flags (1 = covered), for tight loops over many cells.
+  const uint8_t* data() const { return covered_.data(); }
 
  private:
   int cols_;

@@ -53,7 +53,9 @@ Plan StepPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const Planner
     }
     if (!builders[u].can_move_to(*c))
       fail(ExitCode::Internal, "plan", "", name() + ": a step does not fit the budget");
+    const bool fresh = !covered.covered(*c);
     builders[u].move_to(*c);
+    policy->on_move(u, *c, fresh);
     if ((++total_moves & 1023) == 0)
       report_progress(progress, used_fraction(builders, fleet), name(), "plan");
   };

@@ -17,6 +17,9 @@ class StepPolicy {
   // The next cell for UAV `uav`, or nullopt when it stops. A returned cell must satisfy
   // builder.can_move_to (the driver checks and treats a violation as a bug).
   virtual std::optional<Cell> next(int uav, const RouteBuilder& builder) = 0;
+  // Told after every move (newly_covered: the cell entered the shared CLOSE set), so a
+  // policy can keep incremental structures in step with the fleet.
+  virtual void on_move(int /*uav*/, Cell /*cell*/, bool /*newly_covered*/) {}
 };
 
 class StepPlanner : public Planner {

@@ -5,21 +5,29 @@
 #include <limits>
 
 #include "core/Error.hpp"
+#include "plan/BoxSums.hpp"
 #include "plan/VertexIndex.hpp"
 
 namespace heatcover::plan {
 
 double vwrr_score(const HeatGraph& g, const CoveredSet& covered, Cell c, int box) {
   const int h = std::max(0, box / 2);
+  const int r0 = std::max(0, c.row - h), r1 = std::min(g.rows() - 1, c.row + h);
+  const int c0 = std::max(0, c.col - h), c1 = std::min(g.cols() - 1, c.col + h);
+  const uint8_t* cov = covered.data();
+  const double* rew = g.rewards().data();
   double sum = 0;
   int n = 0;
-  for (int r = c.row - h; r <= c.row + h; ++r)
-    for (int k = c.col - h; k <= c.col + h; ++k) {
-      const Cell x{r, k};
-      if (!g.usable(x) || covered.covered(x)) continue;
-      sum += g.reward(x);
+  for (int r = r0; r <= r1; ++r) {
+    const size_t base = size_t(r) * g.cols();
+    for (int k = c0; k <= c1; ++k) {
+      const size_t i = base + k;
+      if (cov[i]) continue;
+      if (!g.usable(Cell{r, k})) continue;
+      sum += rew[i];
       ++n;
     }
+  }
   return n ? sum / n : -std::numeric_limits<double>::infinity();
 }
 
@@ -41,7 +49,11 @@ class SvrecPolicy : public StepPolicy {
  public:
   SvrecPolicy(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& o, const CoveredSet& covered)
       : g_(g), fleet_(fleet), covered_(covered), r_th_(o.r_th), box_(o.box),
-        index_(g, covered, o.r_th) {}
+        index_(g, covered, o.r_th), boxes_(g, covered) {}
+
+  void on_move(int, Cell c, bool newly_covered) override {
+    if (newly_covered) boxes_.cover(c);
+  }
 
   std::optional<Cell> next(int uav, const RouteBuilder& b) override {
     const Cell here = b.position();
@@ -57,7 +69,7 @@ class SvrecPolicy : public StepPolicy {
     if (n == 0 || sum / n < r_th_) {
       const auto target = index_.nearest(
           here, reach_cells(fleet_.uavs[uav], b), [&](Cell c) { return b.can_move_to(c); },
-          [&](Cell c) { return vwrr_score(g_, covered_, c, box_); });
+          [&](Cell c) { return boxes_.mean(c, box_); });
       if (target) return target;
     }
     std::optional<Cell> best;
@@ -69,11 +81,11 @@ class SvrecPolicy : public StepPolicy {
       if (r < best_r) continue;
       double tie = 0;
       if (r == best_r) {
-        tie = vwrr_score(g_, covered_, c, box_);
+        tie = boxes_.mean(c, box_);
         if (tie <= best_tie) continue;
       }
       if (!b.can_move_to(c)) continue;
-      if (r > best_r) tie = vwrr_score(g_, covered_, c, box_);
+      if (r > best_r) tie = boxes_.mean(c, box_);
       best_r = r;
       best_tie = tie;
       best = c;
@@ -88,6 +100,7 @@ class SvrecPolicy : public StepPolicy {
   double r_th_;
   int box_;
   VertexIndex index_;
+  BoxSums boxes_;  // VwRR means, kept in step through on_move
 };
 
 }  // namespace

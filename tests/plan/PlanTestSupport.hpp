@@ -43,8 +43,17 @@ inline std::string describe(const Route& r) {
   return s.str();
 }
 
+// The options the hand-checked maps were worked out with (r_th 4, box 5, round-robin).
+inline PlannerOptions hand_options() {
+  PlannerOptions o;
+  o.r_th = 4;
+  o.box = 5;
+  o.order = FleetOrder::RoundRobin;
+  return o;
+}
+
 inline Plan run(const std::string& algorithm, const HeatGraph& g, const Fleet& f,
-                PlannerOptions o = {}) {
+                PlannerOptions o = hand_options()) {
   return make_planner(algorithm)->plan(g, f, o, no_progress());
 }
 

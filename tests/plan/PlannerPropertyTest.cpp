@@ -71,7 +71,7 @@ TEST_P(PlannerProperty, InvariantsHoldOnRandomMaps) {
       u.return_to_start = c.variant == 2;
       f.uavs.push_back(u);
     }
-    PlannerOptions o;
+    PlannerOptions o;  // the defaults (r_th, box), with the case's order
     o.order = c.order;
     const Plan p = run(c.algorithm, g, f, o);
     const auto problems = check_plan(g, f, p);

@@ -56,7 +56,7 @@ TEST(Svrec, VwrrBreaksATieTowardTheRicherBox) {
   // neighbours ((6*3 + 2*5.5)/8 = 3.6) must not trigger SVeC: r_th = 1 here.
   const HeatGraph g = HeatGraph::from_rewards(3, 7, r);
   const Fleet f{{uav_at(1, 3, 1)}};
-  PlannerOptions o;
+  PlannerOptions o = hand_options();
   o.r_th = 1;
   o.box = 3;
   Plan p = run("svrec", g, f, o);
@@ -95,7 +95,7 @@ TEST(Svrec, SolvesWeightInterferenceBetweenTwoUavs) {
 TEST(Svrec, RejectsAnEvenBox) {
   const HeatGraph g = row_map({1, 2, 3});
   const Fleet f{{uav_at(0, 0, 2)}};
-  PlannerOptions o;
+  PlannerOptions o = hand_options();
   o.box = 4;
   EXPECT_THROW(run("svrec", g, f, o), heatcover::Error);
 }
