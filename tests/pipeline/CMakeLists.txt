@@ -1,4 +1,9 @@
-# Tests of pipeline/ (one <Source>Test.cpp per source file).
+# Tests of pipeline/ (the CLI). Each command's tests are their own binary.
+heatcover_add_gtest(pipeline_cli_tests
+  SOURCES CliTest.cpp
+  LIBS heatcover_pipeline heatcover_testsupport
+  LABELS unit cli)
+
 heatcover_add_gtest(pipeline_plan_tests
   SOURCES PlanCommandTest.cpp
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport
@@ -6,4 +11,17 @@ heatcover_add_gtest(pipeline_plan_tests
 heatcover_add_gtest(pipeline_bench_tests
   SOURCES BenchPaperTest.cpp
   LIBS heatcover_geo heatcover_testsupport
+  LABELS cli)
+
+heatcover_add_gtest(pipeline_export_command_tests
+  SOURCES ExportCommandTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS cli)
+heatcover_add_gtest(pipeline_render_command_tests
+  SOURCES RenderCommandTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS cli)
+heatcover_add_gtest(pipeline_missions_command_tests
+  SOURCES MissionsCommandTest.cpp
+  LIBS heatcover_export_fixtures
   LABELS cli)
