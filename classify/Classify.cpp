@@ -123,7 +123,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   return out;
 }
 
-ClassifyResult classify(const ClassifyOptions& o, const ProgressFn& progress) {
+ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress) {
   const auto t0 = Clock::now();
   const std::string& stage = o.stage;
   geo::init_gdal();

@@ -61,7 +61,7 @@ struct ClassifyResult {
 };
 
 // Throws heatcover::Error; writes nothing when it throws.
-ClassifyResult classify(const ClassifyOptions& options, const ProgressFn& progress = no_progress());
+ClassifyResult run_classify(const ClassifyOptions& options, const ProgressFn& progress = no_progress());
 
 // Features of every cell (the same path for training and prediction): base features
 // (+ deep features) of every cell, then neighbour context. usable/valid_fraction get one

@@ -125,7 +125,8 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
 
   CPLStringList co;
   for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
-  if (!co.FetchNameValue("COMPRESS")) co.SetNameValue("COMPRESS", "DEFLATE");
+  // GDAL streams only uncompressed TIFF, so stdout gets no default compression.
+  if (!co.FetchNameValue("COMPRESS") && !out.is_stdout()) co.SetNameValue("COMPRESS", "DEFLATE");
   // A GeoTIFF has one data type for all its bands, so the class band is Float32 too,
   // holding integral class indices (README "heat.tif" explains this).
   DatasetPtr mem;

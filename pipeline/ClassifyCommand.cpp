@@ -70,7 +70,7 @@ int classify_command(int argc, char** argv) {
   o.classes_format = common.output_format;
   o.creation_options = common.creation_options;
   o.overwrite = common.overwrite;
-  const classify::ClassifyResult r = classify::classify(o, make_progress(common));
+  const classify::ClassifyResult r = classify::run_classify(o, make_progress(common));
   log_info("classify", r.summary + " -> " + (o.output == "-" ? std::string("stdout") : o.output));
   return 0;
 }

@@ -44,6 +44,7 @@ struct Synth {
     for (int i = 0; i < 16; ++i) px[size_t((r * 4 + i / 4) * 12 + c * 4 + i % 4)] = codes[size_t(i)];
   }
   std::string write(const std::string& path) {
+    geo::init_gdal();
     GDALDriver* d = GetGDALDriverManager()->GetDriverByName("GTiff");
     geo::DatasetPtr ds(d->Create(path.c_str(), 12, 12, 1, GDT_Byte, nullptr));
     double gt[6] = {kX0, 10, 0, kY0, 0, -10};

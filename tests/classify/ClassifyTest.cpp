@@ -1,0 +1,132 @@
+// Integration tests of run_classify() on the real Haiti sample (samples/haiti).
+#include "classify/Classify.hpp"
+
+#include <gtest/gtest.h>
+
+#include "classify/Labels.hpp"
+#include "core/Error.hpp"
+#include "geo/Raster.hpp"
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+using namespace heatcover::classify;
+
+namespace {
+const std::string kImage = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
+const std::string kLabels = std::string(HEATCOVER_SAMPLES) + "/haiti/labels.geojson";
+
+// The labels with split = 'train' / 'test' (ogr2ogr, as an analyst would filter them).
+std::string split(const std::string& which) {
+  static const std::string dir = test::temp_dir("haiti-split");
+  const std::string out = dir + "/" + which + ".geojson";
+  if (!test::file_exists(out)) {
+    const auto r = test::run_shell("ogr2ogr -f GeoJSON -where \"split='" + which + "'\" " + test::shell_quote(out) +
+                                   " " + test::shell_quote(kLabels));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  return out;
+}
+
+ClassifyOptions haiti(const std::string& labels, const std::string& out_dir) {
+  ClassifyOptions o;
+  o.image = kImage;
+  o.labels = labels;
+  o.output = out_dir + "/heat.tif";
+  return o;
+}
+}  // namespace
+
+TEST(ClassifyHaiti, CrossValidatedAccuracyAboveFloor) {
+  const std::string dir = test::temp_dir("haiti-cv");
+  const ClassifyResult r = run_classify(haiti(kLabels, dir));
+  ASSERT_TRUE(r.trained);
+  // Floor 0.92: the paper reports 91% on its scenes; on this sample we measure 96.9%
+  // (BENCHMARKS.md). 0.92 leaves room for OpenCV/libm differences across machines and
+  // still fails when a feature group breaks (without neighbour context: 88%).
+  EXPECT_GE(r.cv.accuracy, 0.92) << r.summary;
+  EXPECT_GE(r.cv.balanced_accuracy, 0.85) << r.summary;
+  EXPECT_EQ(r.cv.folds, 5);
+  // Labelled cells: about 16% of the 3200 cells with data, in the 6 fire-profile classes.
+  EXPECT_GE(r.labelled_cells, 450);
+  EXPECT_EQ(r.model_classes.size(), 6u);
+  int confusion_total = 0;
+  for (const auto& row : r.cv.confusion)
+    for (int v : row) confusion_total += v;
+  EXPECT_EQ(confusion_total, r.labelled_cells);
+  EXPECT_TRUE(test::file_exists(dir + "/heat.tif"));
+}
+
+TEST(ClassifyHaiti, HoldOutRegionsAboveFloor) {
+  // Train on the 'train' polygons and points, score on the 'test' ones: whole regions the
+  // classifier never saw (no neighbour-context leakage across folds).
+  const std::string dir = test::temp_dir("haiti-holdout");
+  const ClassifyResult r = run_classify(haiti(split("train"), dir));
+  const CellLabels test_labels = read_labels(split("test"), r.heat.grid, load_profile("fire"), LabelOptions{});
+  int scored = 0, right = 0;
+  for (size_t i = 0; i < test_labels.cell_class.size(); ++i) {
+    if (test_labels.cell_class[i] < 0 || r.heat.heat[i] < 0) continue;
+    ASSERT_EQ(r.cells.labelled[i], 0) << "a test cell was used for training";
+    ++scored;
+    right += r.heat.class_index[i] == test_labels.cell_class[i];
+  }
+  ASSERT_GE(scored, 150);
+  const double accuracy = double(right) / scored;
+  // Floor 0.75: measured 82% (BENCHMARKS.md). The test regions are spatially separate and
+  // their labels are cell-level judgements (streets inside "dense housing" blocks, roads
+  // narrower than a cell), so this is well below the cross-validated figure.
+  EXPECT_GE(accuracy, 0.75) << right << " of " << scored;
+  RecordProperty("holdout_accuracy", std::to_string(accuracy));
+}
+
+TEST(ClassifyHaiti, HeatRasterIsOnTheImagesCellGrid) {
+  const std::string dir = test::temp_dir("haiti-grid");
+  const ClassifyResult r = run_classify(haiti(kLabels, dir));
+  const geo::RasterInfo info = geo::describe_raster(kImage, geo::GridOptions{});
+  const geo::HeatRaster back = geo::read_heat_raster(dir + "/heat.tif");
+  EXPECT_EQ(back.grid.rows, info.grid.rows);
+  EXPECT_EQ(back.grid.cols, info.grid.cols);
+  EXPECT_DOUBLE_EQ(back.grid.origin_x, info.grid.origin_x);
+  EXPECT_DOUBLE_EQ(back.grid.origin_y, info.grid.origin_y);
+  EXPECT_DOUBLE_EQ(back.grid.cell_size_m, 40.0);
+  EXPECT_EQ(back.class_names, load_profile("fire").class_names());
+  ASSERT_EQ(back.heat.size(), r.heat.heat.size());
+  int nodata = 0;
+  for (size_t i = 0; i < back.heat.size(); ++i) {
+    EXPECT_FLOAT_EQ(back.heat[i], r.heat.heat[i]);
+    EXPECT_EQ(back.class_index[i], r.heat.class_index[i]);
+    if (back.heat[i] < 0) {
+      ++nodata;
+      EXPECT_EQ(back.class_index[i], geo::kClassNoData);
+    } else {
+      EXPECT_LE(back.heat[i], 1.0f);
+      // Heat is the profile's value of the class.
+      EXPECT_FLOAT_EQ(back.heat[i], float(load_profile("fire").heat(back.class_index[i])));
+    }
+  }
+  // 515 x 403 px of 5 m: the last column and row of cells are less than half inside.
+  EXPECT_EQ(nodata, info.grid.rows + info.grid.cols - 1);
+}
+
+TEST(ClassifyHaiti, LabelledCellsKeepTheirLabel) {
+  const std::string dir = test::temp_dir("haiti-keep");
+  const ClassifyResult r = run_classify(haiti(kLabels, dir));
+  const CellLabels l = read_labels(kLabels, r.heat.grid, load_profile("fire"), LabelOptions{});
+  int checked = 0;
+  for (size_t i = 0; i < l.cell_class.size(); ++i)
+    if (l.cell_class[i] >= 0 && r.heat.heat[i] >= 0) {
+      EXPECT_EQ(r.heat.class_index[i], l.cell_class[i]);
+      EXPECT_EQ(r.cells.labelled[i], 1);
+      ++checked;
+    }
+  EXPECT_EQ(checked, r.labelled_cells);
+}
+
+TEST(ClassifyHaiti, NothingIsWrittenWhenLabelsAreBad) {
+  const std::string dir = test::temp_dir("haiti-bad");
+  ClassifyOptions o = haiti(kLabels, dir);
+  o.label_options.class_field = "kind";
+  o.report = dir + "/report.json";
+  o.model_out = dir + "/model.yml";
+  EXPECT_THROW(run_classify(o), Error);
+  EXPECT_TRUE(test::list_dir(dir).empty());
+}

@@ -1,0 +1,341 @@
+// CLI tests of `heatcover classify`: the real binary on the Haiti sample, checked with
+// gdalinfo, ogrinfo and check-outputs.
+#include <gtest/gtest.h>
+
+#include <cpl_json.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "support/TestSupport.hpp"
+
+using namespace heatcover::test;
+
+namespace {
+const std::string kImage = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
+const std::string kLabels = std::string(HEATCOVER_SAMPLES) + "/haiti/labels.geojson";
+
+std::string q(const std::string& s) { return shell_quote(s); }
+
+// gdalinfo -json as a CPLJSON document.
+CPLJSONObject gdalinfo(const std::string& path, const std::string& extra = "") {
+  const RunResult r = run_shell("gdalinfo -json " + extra + " " + q(path));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  CPLJSONDocument doc;
+  EXPECT_TRUE(doc.LoadMemory(r.out));
+  return doc.GetRoot();
+}
+
+// One trained run shared by several tests (training takes a few seconds).
+struct Trained {
+  std::string dir, heat, report, model, cells, err;
+  int code = -1;
+};
+const Trained& trained() {
+  static const Trained t = [] {
+    Trained x;
+    x.dir = temp_dir("classify-cli");
+    x.heat = x.dir + "/heat.tif";
+    x.report = x.dir + "/report.json";
+    x.model = x.dir + "/model.yml";
+    x.cells = x.dir + "/cells.geojson";
+    const RunResult r = run_heatcover({"classify", kImage, "--labels", kLabels, "-o", x.heat, "--report", x.report,
+                                       "--save-model", x.model, "--classes-out", x.cells});
+    x.code = r.exit_code;
+    x.err = r.err;
+    return x;
+  }();
+  return t;
+}
+
+std::string checksums(const std::string& tif) {
+  const RunResult r = run_shell("gdalinfo -checksum " + q(tif) + " | grep Checksum");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.out;
+}
+
+// Runs classify, expects a data error with one line on stderr and no file in out_dir.
+void expect_refused(const std::vector<std::string>& args, const std::string& out_dir, const std::string& needle,
+                    int code = 4) {
+  const RunResult r = run_heatcover(args);
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("ERROR: classify: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  EXPECT_TRUE(list_dir(out_dir).empty()) << "left behind: " << (list_dir(out_dir).empty() ? "" : list_dir(out_dir)[0]);
+}
+
+// The values of one band, row-major (gdal_translate -of XYZ).
+std::vector<double> band_values(const std::string& tif, int band) {
+  const RunResult r = run_shell("gdal_translate -q -b " + std::to_string(band) + " -of XYZ " + q(tif) + " /vsistdout/");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::vector<double> v;
+  std::istringstream in(r.out);
+  double x, y, z;
+  while (in >> x >> y >> z) v.push_back(z);
+  return v;
+}
+
+// The labelled flag of every cell of a classes-out layer, row-major.
+std::vector<double> labelled_flags(const std::string& cells) {
+  const RunResult r = run_shell("ogr2ogr -f CSV /vsistdout/ " + q(cells) +
+                                " -sql \"SELECT labelled FROM cells ORDER BY row, col\" | tail -n +2");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::string text = r.out;  // CSV values come quoted: "0"
+  text.erase(std::remove(text.begin(), text.end(), '"'), text.end());
+  std::replace(text.begin(), text.end(), ',', ' ');
+  std::vector<double> v;
+  std::istringstream in(text);
+  double f;
+  while (in >> f) v.push_back(f);
+  return v;
+}
+
+std::string write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST(ClassifyCommand, TrainsAndWritesAHeatRasterOnTheCellGrid) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  // One summary line on stderr with the CV accuracy, C and gamma.
+  EXPECT_TRUE(std::regex_search(t.err, std::regex("CV accuracy [0-9.]+% .*C=[0-9.e+-]+ gamma=[0-9.e+-]+"))) << t.err;
+  const CPLJSONObject info = gdalinfo(t.heat, "-stats");
+  EXPECT_EQ(info.GetArray("size")[0].ToInteger(), 65);
+  EXPECT_EQ(info.GetArray("size")[1].ToInteger(), 51);
+  const CPLJSONArray gt = info.GetArray("geoTransform");
+  EXPECT_DOUBLE_EQ(gt[0].ToDouble(), 792988.0);
+  EXPECT_DOUBLE_EQ(gt[1].ToDouble(), 40.0);
+  EXPECT_DOUBLE_EQ(gt[3].ToDouble(), 2050382.0);
+  EXPECT_DOUBLE_EQ(gt[5].ToDouble(), -40.0);
+  EXPECT_NE(info.GetObj("coordinateSystem").GetString("wkt").find("UTM zone 18N"), std::string::npos);
+  const CPLJSONArray bands = info.GetArray("bands");
+  ASSERT_EQ(bands.Size(), 2);
+  EXPECT_EQ(bands[0].GetString("type"), "Float32");
+  EXPECT_DOUBLE_EQ(bands[0].GetDouble("noDataValue"), -1.0);
+  EXPECT_GE(bands[0].GetDouble("minimum"), 0.2);
+  EXPECT_LE(bands[0].GetDouble("maximum"), 1.0);
+  EXPECT_EQ(bands[1].GetString("description"), "class");
+  EXPECT_EQ(bands[1].GetObj("metadata").GetObj("").GetString("CLASS_0"), "building");
+  EXPECT_EQ(bands[1].GetObj("metadata").GetObj("").GetString("CLASS_5"), "water");
+}
+
+TEST(ClassifyCommand, ReportHoldsCountsAccuracyConfusionAndParameters) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  CPLJSONDocument doc;
+  ASSERT_TRUE(doc.Load(t.report));
+  const CPLJSONObject r = doc.GetRoot();
+  const CPLJSONObject cv = r.GetObj("cross_validation");
+  EXPECT_GE(cv.GetDouble("accuracy"), 0.92);
+  EXPECT_GT(cv.GetDouble("C"), 0);
+  EXPECT_GT(cv.GetDouble("gamma"), 0);
+  EXPECT_EQ(cv.GetInteger("folds"), 5);
+  const CPLJSONArray classes = r.GetArray("classes");
+  ASSERT_EQ(classes.Size(), 6);
+  int labelled = 0;
+  for (int i = 0; i < classes.Size(); ++i) {
+    labelled += classes[i].GetInteger("labelled_cells");
+    EXPECT_GE(classes[i].GetDouble("recall"), 0.0);
+    EXPECT_LE(classes[i].GetDouble("precision"), 1.0);
+  }
+  EXPECT_EQ(labelled, r.GetObj("grid").GetInteger("labelled_cells"));
+  const CPLJSONArray m = cv.GetObj("confusion_matrix").GetArray("matrix");
+  ASSERT_EQ(m.Size(), 6);
+  int total = 0, diagonal = 0;
+  for (int i = 0; i < m.Size(); ++i)
+    for (int j = 0; j < m[i].ToArray().Size(); ++j) {
+      total += m[i].ToArray()[j].ToInteger();
+      if (i == j) diagonal += m[i].ToArray()[j].ToInteger();
+    }
+  EXPECT_EQ(total, labelled);
+  EXPECT_NEAR(double(diagonal) / total, cv.GetDouble("accuracy"), 1e-9);
+}
+
+TEST(ClassifyCommand, ClassesOutHasClassHeatRewardLabelled) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const RunResult o = run_shell("ogrinfo -ro -al -so " + q(t.cells));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("Feature Count: 3315"), std::string::npos) << o.out;
+  for (const char* f : {"class: String", "heat: Real", "reward: Real", "labelled: Integer(Boolean)", "row: Integer"})
+    EXPECT_NE(o.out.find(f), std::string::npos) << f << "\n" << o.out;
+  // Rewards follow the paper: r = 10 for heat 1, 10 h - 2 otherwise.
+  const RunResult sql = run_shell("ogrinfo -ro -q " + q(t.cells) +
+                                  " -dialect SQLite -sql \"SELECT COUNT(*) AS bad FROM cells WHERE heat IS NOT NULL AND "
+                                  "NOT ((heat = 1 AND reward = 10) OR (heat < 1 AND ABS(reward - (10*heat-2)) < 1e-6))\"");
+  ASSERT_EQ(sql.exit_code, 0) << sql.err;
+  EXPECT_NE(sql.out.find("bad (Integer) = 0"), std::string::npos) << sql.out;
+  const RunResult lab = run_shell("ogrinfo -ro -q " + q(t.cells) + " -sql \"SELECT COUNT(*) AS n FROM cells WHERE labelled = 1\"");
+  EXPECT_TRUE(std::regex_search(lab.out, std::regex("n \\(Integer\\) = [45][0-9][0-9]"))) << lab.out;
+  const RunResult check = run_shell(q(HEATCOVER_CHECK_OUTPUTS) + " " + q(t.cells) + " " + q(t.heat));
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+}
+
+TEST(ClassifyCommand, SavedModelGivesIdenticalPredictions) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string out = t.dir + "/from-model.tif";
+  const RunResult r = run_heatcover({"classify", kImage, "--model", t.model, "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("model "), std::string::npos) << r.err;
+  // The training run keeps the analyst's class on labelled cells; everywhere else both
+  // runs must predict the same class and heat.
+  const std::vector<double> trained_cls = band_values(t.heat, 2), model_cls = band_values(out, 2);
+  const std::vector<double> trained_heat = band_values(t.heat, 1), model_heat = band_values(out, 1);
+  const std::vector<double> labelled = labelled_flags(t.cells);
+  ASSERT_EQ(trained_cls.size(), 3315u);
+  ASSERT_EQ(model_cls.size(), trained_cls.size());
+  ASSERT_EQ(labelled.size(), trained_cls.size());
+  int compared = 0, differ = 0;
+  for (size_t i = 0; i < trained_cls.size(); ++i) {
+    if (labelled[i] != 0) continue;
+    ++compared;
+    differ += trained_cls[i] != model_cls[i] || trained_heat[i] != model_heat[i];
+  }
+  EXPECT_GT(compared, 2500);
+  EXPECT_EQ(differ, 0);
+}
+
+TEST(ClassifyCommand, LabelsInAnotherCrsAndFormatGiveTheSameResult) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string dir = temp_dir("classify-crs");
+  const std::string gpkg = dir + "/labels-3857.gpkg";
+  ASSERT_EQ(run_shell("ogr2ogr -t_srs EPSG:3857 " + q(gpkg) + " " + q(kLabels)).exit_code, 0);
+  const RunResult r = run_heatcover({"classify", kImage, "--labels", gpkg, "-o", dir + "/heat.tif"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(checksums(dir + "/heat.tif"), checksums(t.heat));
+}
+
+TEST(ClassifyCommand, HeatToStdoutIsAStreamableGeoTiff) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string dir = temp_dir("classify-stdout");
+  const RunResult r = run_shell(q(HEATCOVER_BIN) + " classify -q " + q(kImage) + " --model " + q(t.model) +
+                                " -o - > " + q(dir + "/piped.tif"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const CPLJSONObject info = gdalinfo(dir + "/piped.tif");
+  EXPECT_EQ(info.GetArray("size")[0].ToInteger(), 65);
+}
+
+TEST(ClassifyCommand, ExistingOutputIsNotReplacedWithoutOverwrite) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string dir = temp_dir("classify-exists");
+  const std::string out = write_text(dir + "/heat.tif", "mine");
+  const RunResult r = run_heatcover({"classify", kImage, "--model", t.model, "-o", out});
+  EXPECT_EQ(r.exit_code, 7) << r.err;
+  EXPECT_EQ(read_file(out), "mine");
+  EXPECT_EQ(run_heatcover({"classify", kImage, "--model", t.model, "-o", out, "--overwrite"}).exit_code, 0);
+  EXPECT_NE(read_file(out), "mine");
+}
+
+TEST(ClassifyCommand, BadLabelsAreRefusedWithOneLine) {
+  const std::string in = temp_dir("classify-bad-in");
+  const std::string out = temp_dir("classify-bad-out");
+  const std::vector<std::string> outputs = {"-o", out + "/heat.tif", "--report", out + "/r.json", "--classes-out",
+                                            out + "/c.gpkg", "--save-model", out + "/m.yml"};
+  auto run = [&](const std::string& labels, std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = {"classify", kImage, "--labels", labels};
+    a.insert(a.end(), outputs.begin(), outputs.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  // No class field.
+  const std::string nofield = in + "/nofield.geojson";
+  ASSERT_EQ(run_shell("ogr2ogr -sql \"SELECT split, note FROM labels\" " + q(nofield) + " " + q(kLabels)).exit_code, 0);
+  expect_refused(run(nofield), out, "field 'class' not found (fields: split, note)");
+  // An unknown class.
+  const std::string unknown = in + "/unknown.geojson";
+  ASSERT_EQ(run_shell("ogr2ogr -dialect SQLite -sql \"SELECT CASE WHEN class = 'tree' THEN 'forest' ELSE class END AS class, "
+                      "geometry FROM labels\" " +
+                      q(unknown) + " " + q(kLabels)).exit_code, 0);
+  expect_refused(run(unknown), out, "unknown class 'forest'");
+  expect_refused(run(unknown), out, "building, road, bare, grass, tree, water");
+  // Labels outside the image (the same polygons moved 50 km east).
+  const std::string outside = in + "/outside.geojson";
+  ASSERT_EQ(run_shell("ogr2ogr -s_srs EPSG:32618 -t_srs EPSG:4326 -dialect SQLite -sql "
+                      "\"SELECT class, ShiftCoords(ST_Transform(geometry, 32618), 50000, 0) AS geometry FROM labels\" " +
+                      q(outside) + " " + q(kLabels)).exit_code, 0);
+  expect_refused(run(outside), out, "no label falls inside the image grid");
+  // Fewer than two classes.
+  const std::string one = in + "/one.geojson";
+  ASSERT_EQ(run_shell("ogr2ogr -where \"class='tree'\" " + q(one) + " " + q(kLabels)).exit_code, 0);
+  expect_refused(run(one), out, "fewer than 2 classes");
+  // A missing labels file is an input error.
+  expect_refused(run(in + "/none.geojson"), out, "no such file", 3);
+}
+
+TEST(ClassifyCommand, ModelForThreeBandsIsRefusedOnOneBand) {
+  const std::string dir = temp_dir("classify-bands");
+  const std::string rgb = dir + "/rgb.tif", pan = dir + "/pan.tif", model = dir + "/rgb-model.yml";
+  ASSERT_EQ(run_shell("gdal_translate -q -b 1 -b 2 -b 3 " + q(kImage) + " " + q(rgb)).exit_code, 0);
+  ASSERT_EQ(run_shell("gdal_translate -q -b 1 -colorinterp gray " + q(kImage) + " " + q(pan)).exit_code, 0);
+  ASSERT_EQ(run_heatcover({"classify", rgb, "--labels", kLabels, "-o", dir + "/rgb-heat.tif", "--save-model", model}).exit_code, 0);
+  const std::string out = temp_dir("classify-bands-out");
+  expect_refused({"classify", pan, "--model", model, "-o", out + "/heat.tif"}, out,
+                 "has 1 band (grey) but the model");
+  expect_refused({"classify", kImage, "--model", model, "-o", out + "/heat.tif"}, out, "3 bands (R,G,B)");
+}
+
+TEST(ClassifyCommand, UsageErrors) {
+  const std::string out = temp_dir("classify-usage");
+  expect_refused({"classify", kImage, "-o", out + "/h.tif"}, out, "--labels", 2);
+  expect_refused({"classify", kImage, "--labels", kLabels}, out, "-o HEAT.tif", 2);
+  expect_refused({"classify", kImage, "--labels", kLabels, "-o", out + "/h.tif", "--profile", "volcano"}, out,
+                 "volcano", 2);
+}
+
+TEST(ClassifyCommand, FloodProfileChangesHeatNotClasses) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string dir = temp_dir("classify-flood");
+  const RunResult r = run_heatcover({"classify", kImage, "--model", t.model, "--profile", "flood", "-o", dir + "/h.tif"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> cls = band_values(dir + "/h.tif", 2), heat = band_values(dir + "/h.tif", 1);
+  const std::map<int, double> flood = {{0, 1.0}, {1, 0.8}, {2, 0.7}, {3, 0.5}, {4, 0.4}, {5, 0.3}};
+  int checked = 0;
+  for (size_t i = 0; i < cls.size(); ++i) {
+    if (cls[i] < 0) continue;
+    // Flood profile order: building, water, road, bare, grass, tree.
+    EXPECT_NEAR(heat[i], flood.at(int(cls[i])), 1e-6);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3200);
+}
+
+TEST(ClassifyCommand, LandCoverRasterGivesExactHeats) {
+  const std::string dir = temp_dir("classify-lc");
+  // A 12 x 12 WorldCover-coded grid of 10 m pixels (3 x 3 cells of 40 m) as ASCII grid.
+  std::string asc = "ncols 12\nnrows 12\nxllcorner 600000\nyllcorner 3999880\ncellsize 10\nNODATA_value 0\n";
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 12; ++x) {
+      const int r = y / 4, c = x / 4, i = (y % 4) * 4 + x % 4;
+      int code = 80;
+      if (r == 0 && c == 0) code = 50;
+      if (r == 0 && c == 1) code = i < 10 ? 10 : 80;
+      if (r == 1 && c == 1) code = i < 7 ? 0 : 60;
+      asc += std::to_string(code) + (x == 11 ? "\n" : " ");
+    }
+  }
+  write_text(dir + "/lc.asc", asc);
+  ASSERT_EQ(run_shell("gdal_translate -q -a_srs EPSG:32633 -ot Byte " + q(dir + "/lc.asc") + " " + q(dir + "/lc.tif")).exit_code, 0);
+  const RunResult r = run_heatcover({"classify", "--landcover", dir + "/lc.tif", "-o", dir + "/heat.tif", "--reduce",
+                                     "mean", "--classes-out", dir + "/cells.gpkg"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> heat = band_values(dir + "/heat.tif", 1);
+  ASSERT_EQ(heat.size(), 9u);
+  EXPECT_NEAR(heat[0], 1.0, 1e-7);
+  EXPECT_NEAR(heat[1], (10 * 0.4 + 6 * 0.2) / 16, 1e-7);
+  EXPECT_NEAR(heat[4], 0.6, 1e-7);
+  EXPECT_NEAR(heat[8], 0.2, 1e-7);
+  const RunResult o = run_shell("ogrinfo -ro -q " + q(dir + "/cells.gpkg") + " -sql \"SELECT class FROM cells WHERE row = 0 AND col = 1\"");
+  EXPECT_NE(o.out.find("class (String) = tree"), std::string::npos) << o.out;
+}
