@@ -240,9 +240,16 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       cv::Mat x(int(train_cells.size()), cf.features.cols, CV_32F);
       for (size_t i = 0; i < train_cells.size(); ++i) cf.features.row(train_cells[i]).copyTo(x.row(int(i)));
       standardiser = Standardiser::fit(x);
+      // Cross-validation folds by spatial blocks of cells (see SvmOptions::block_cells).
+      std::vector<int> blocks;
+      if (o.svm.block_cells > 0)
+        for (int i : train_cells) {
+          const int r = i / grid.cols, c = i % grid.cols;
+          blocks.push_back((r / o.svm.block_cells) * (grid.cols / o.svm.block_cells + 1) + c / o.svm.block_cells);
+        }
       const auto tt = Clock::now();
       const TrainedSvm trained = train_svm(standardiser.apply(x), y, int(profile_of_label.size()), o.svm, &res.cv,
-                                           scaled(progress, 0.3, 0.9));
+                                           scaled(progress, 0.3, 0.9), blocks.empty() ? nullptr : &blocks);
       res.seconds_training = seconds_since(tt);
       svm = trained.svm;
       res.trained = true;

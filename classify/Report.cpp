@@ -42,12 +42,16 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
   if (r.trained) {
     CPLJSONObject cv;
     cv.Add("folds", r.cv.folds);
+    cv.Add("fold_block_cells", o.svm.block_cells);
     cv.Add("accuracy", r.cv.accuracy);
     cv.Add("balanced_accuracy", r.cv.balanced_accuracy);
     cv.Add("C", r.cv.c);
     cv.Add("gamma", r.cv.gamma);
     cv.Add("candidates", r.cv.candidates);
-    cv.Add("selection", "stratified k-fold grid search over C and gamma; the accuracy is that of the chosen pair");
+    cv.Add("selection", o.svm.block_cells > 0
+                                 ? "k-fold over spatial blocks of cells, grid search over C and gamma; the accuracy is that of the chosen pair"
+                                 : "stratified k-fold over single cells, grid search over C and gamma; the accuracy is that of the chosen pair "
+                                   "(optimistic: neighbouring labelled cells share context features; --cv-block 4 gives a spatial estimate)");
     CPLJSONObject confusion;
     CPLJSONArray names;
     for (const auto& n : r.model_classes) names.Add(n);

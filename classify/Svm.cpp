@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <random>
@@ -63,6 +64,38 @@ std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes,
   return fold;
 }
 
+std::vector<int> group_folds(const std::vector<int>& labels, const std::vector<int>& groups,
+                             int n_classes, int folds, uint64_t seed) {
+  std::map<int, std::vector<int>> members;
+  for (size_t i = 0; i < groups.size(); ++i) members[groups[i]].push_back(int(i));
+  std::vector<std::pair<int, std::vector<int>>> order(members.begin(), members.end());
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  // Larger groups first so the greedy balance has small ones left to even things out.
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+  std::vector<std::vector<int>> per_fold(size_t(folds), std::vector<int>(size_t(n_classes), 0));
+  std::vector<int> size(size_t(folds), 0);
+  std::vector<int> fold(labels.size(), 0);
+  for (const auto& [group, idx] : order) {
+    (void)group;
+    std::vector<int> count(size_t(n_classes), 0);
+    for (int i : idx) ++count[size_t(labels[size_t(i)])];
+    const int major = int(std::max_element(count.begin(), count.end()) - count.begin());
+    int best = 0;
+    for (int f = 1; f < folds; ++f)
+      if (per_fold[size_t(f)][size_t(major)] < per_fold[size_t(best)][size_t(major)] ||
+          (per_fold[size_t(f)][size_t(major)] == per_fold[size_t(best)][size_t(major)] && size[size_t(f)] < size[size_t(best)]))
+        best = f;
+    for (int i : idx) {
+      fold[size_t(i)] = best;
+      ++per_fold[size_t(best)][size_t(labels[size_t(i)])];
+      ++size[size_t(best)];
+    }
+  }
+  return fold;
+}
+
 cv::Ptr<cv::ml::SVM> fit_svm(const cv::Mat& samples, const std::vector<int>& labels,
                              int n_classes, double c, double gamma, bool balance) {
   auto svm = cv::ml::SVM::create();
@@ -100,7 +133,8 @@ std::vector<int> predict_svm(const cv::ml::SVM& svm, const cv::Mat& samples) {
 }
 
 TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
-                     const SvmOptions& o, CrossValidation* cv, const ProgressFn& progress) {
+                     const SvmOptions& o, CrossValidation* cv, const ProgressFn& progress,
+                     const std::vector<int>* groups) {
   const int n = samples.rows;
   const int dims = samples.cols;
   std::vector<int> count(size_t(n_classes), 0);
@@ -113,7 +147,8 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
   // unless a class has a single cell.
   (void)smallest;
   const int folds = std::max(2, std::min(o.folds, n));
-  const std::vector<int> fold = stratified_folds(labels, n_classes, folds, o.seed);
+  const std::vector<int> fold = groups ? group_folds(labels, *groups, n_classes, folds, o.seed)
+                                       : stratified_folds(labels, n_classes, folds, o.seed);
 
   std::vector<std::vector<int>> train_idx(static_cast<size_t>(folds)), test_idx(static_cast<size_t>(folds));
   for (int i = 0; i < n; ++i)

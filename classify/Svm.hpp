@@ -19,6 +19,10 @@ struct SvmOptions {
   std::vector<double> c_values = {0.3, 1, 3, 10, 30, 100};
   std::vector<double> gamma_factors = {0.03, 0.1, 0.3, 1, 3};
   bool balance_classes = true;
+  // Folds are made of square blocks of block_cells x block_cells cells (0 = cell by cell).
+  // Neighbouring labelled cells share most of their context features; splitting them
+  // across folds inflates the accuracy and favours over-fitted C/gamma.
+  int block_cells = 0;
   uint64_t seed = 20100112;  // fold assignment; fixed for reproducible reports
 };
 
@@ -41,9 +45,13 @@ struct TrainedSvm {
 // samples: N x D standardised CV_32F; labels in [0, n_classes). Picks C and gamma by
 // k-fold CV (highest accuracy, ties to higher balanced accuracy, then smaller C), reports
 // the scores in *cv, then trains the final model on every sample.
+// groups (optional, one id per sample): samples of one group always share a fold
+// (spatial blocks of cells, so neighbouring cells of one labelled polygon -- which share
+// most of their context features -- never sit on both sides of a split).
 TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
                      const SvmOptions& options, CrossValidation* cv,
-                     const ProgressFn& progress = no_progress());
+                     const ProgressFn& progress = no_progress(),
+                     const std::vector<int>* groups = nullptr);
 
 // One SVM with fixed C and gamma (class weights from the labels when balance is true).
 cv::Ptr<cv::ml::SVM> fit_svm(const cv::Mat& samples, const std::vector<int>& labels,
@@ -55,5 +63,9 @@ std::vector<int> predict_svm(const cv::ml::SVM& svm, const cv::Mat& samples);
 // Stratified fold index per sample (deterministic for a seed).
 std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes, int folds,
                                   uint64_t seed);
+// Group k-fold: whole groups go to folds, shuffled, each to the fold that has the fewest
+// samples of the group's majority class so far (approximate stratification).
+std::vector<int> group_folds(const std::vector<int>& labels, const std::vector<int>& groups,
+                             int n_classes, int folds, uint64_t seed);
 
 }  // namespace heatcover::classify

@@ -31,6 +31,7 @@ int classify_command(int argc, char** argv) {
       ("t_srs", po::value(&o.grid.target_srs), "grid CRS when tiling here (projected, metres)")
       ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
       ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
+      ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = single cells)")
       ("seed", po::value(&o.svm.seed)->default_value(o.svm.seed), "seed of the fold assignment")
       ("no-context", po::bool_switch(&no_context), "do not append the neighbour-cell features")
       ("no-balance", po::bool_switch(&no_balance), "do not weight classes by inverse frequency")

@@ -41,6 +41,28 @@ TEST(Svm, StratifiedFoldsAreBalanced) {
   EXPECT_EQ(fold, stratified_folds(labels, 2, 5, 7));  // deterministic
 }
 
+TEST(Svm, GroupFoldsKeepGroupsTogether) {
+  std::vector<int> labels, groups;
+  for (int g = 0; g < 20; ++g)
+    for (int i = 0; i < 6; ++i) {
+      labels.push_back(g % 2);
+      groups.push_back(g);
+    }
+  const auto fold = group_folds(labels, groups, 2, 5, 3);
+  std::vector<int> size(5, 0);
+  for (size_t i = 0; i < labels.size(); ++i) {
+    EXPECT_EQ(fold[i], fold[size_t(groups[i]) * 6]) << "group " << groups[i] << " split across folds";
+    ++size[size_t(fold[i])];
+  }
+  for (int s : size) EXPECT_EQ(s, 24);  // 4 groups of 6 per fold
+  cv::Mat x(int(labels.size()), 4, CV_32F);
+  cv::randn(x, 0.0, 1.0);
+  for (size_t i = 0; i < labels.size(); ++i) x.at<float>(int(i), 0) += labels[i] ? 6.0f : 0.0f;
+  CrossValidation cv;
+  train_svm(x, labels, 2, SvmOptions{}, &cv, heatcover::no_progress(), &groups);
+  EXPECT_GT(cv.accuracy, 0.95);
+}
+
 TEST(Svm, SeparableClassesGetPerfectCrossValidation) {
   cv::Mat x;
   std::vector<int> y;
