@@ -16,8 +16,9 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
-geo::CellGrid read_cell_grid(const std::string& path, const std::string& fallback_crs_wkt,
+geo::CellGrid read_cell_grid(const std::string& path, const geo::CellGrid& image_grid,
                              const std::string& stage) {
+  const std::string& fallback_crs_wkt = image_grid.crs_wkt;
   geo::DatasetPtr ds = geo::open_vector(path, stage);
   if (ds->GetLayerCount() < 1) fail(ExitCode::Data, stage, path, "no layer in the cell grid file");
   OGRLayer* layer = ds->GetLayer(0);
@@ -55,12 +56,23 @@ geo::CellGrid read_cell_grid(const std::string& path, const std::string& fallbac
     std::unique_ptr<OGRGeometry> copy(g->clone());
     if (to_grid && copy->transform(to_grid.get()) != OGRERR_NONE)
       fail(ExitCode::Crs, stage, path, "cannot transform the cells to the grid CRS");
-    OGREnvelope e;
-    copy->getEnvelope(&e);
-    const double s = 0.5 * ((e.MaxX - e.MinX) + (e.MaxY - e.MinY));
+    // Corners transform exactly; edges written in WGS84 do not stay axis-aligned, so use
+    // the corners' mean (the centre) and the area (side^2), not the envelope.
+    const OGRPolygon* poly = wkbFlatten(copy->getGeometryType()) == wkbPolygon ? copy->toPolygon() : nullptr;
+    const OGRLinearRing* ring = poly ? poly->getExteriorRing() : nullptr;
+    if (!ring || ring->getNumPoints() < 4) continue;
+    const int corners = ring->getNumPoints() - 1;
+    double cx = 0, cy = 0;
+    for (int k = 0; k < corners; ++k) {
+      cx += ring->getX(k);
+      cy += ring->getY(k);
+    }
+    cx /= corners;
+    cy /= corners;
+    const double s = std::sqrt(poly->get_Area());
     sizes.push_back(s);
-    ox.push_back(e.MinX - c * s);
-    oy.push_back(e.MaxY + r * s);
+    ox.push_back(cx - (c + 0.5) * s);
+    oy.push_back(cy + (r + 0.5) * s);
   }
   if (sizes.empty()) fail(ExitCode::Data, stage, path, "the cell grid has no cells");
   geo::CellGrid g;
@@ -75,6 +87,16 @@ geo::CellGrid read_cell_grid(const std::string& path, const std::string& fallbac
   for (double s : sizes)
     if (std::fabs(s - g.cell_size_m) > 0.01 * g.cell_size_m)
       fail(ExitCode::Data, stage, path, "cells are not squares of one size");
+  if (!projected) {
+    if (std::fabs(g.origin_x - image_grid.origin_x) < 0.5 && std::fabs(g.origin_y - image_grid.origin_y) < 0.5 &&
+        std::fabs(g.cell_size_m - image_grid.cell_size_m) < 1e-3) {
+      g.origin_x = image_grid.origin_x;
+      g.origin_y = image_grid.origin_y;
+      g.cell_size_m = image_grid.cell_size_m;
+    }
+    g.crs_wkt = image_grid.crs_wkt;
+    return g;
+  }
   char* wkt = nullptr;
   const char* opts[] = {"FORMAT=WKT2_2019", nullptr};
   grid_srs.exportToWkt(&wkt, opts);

@@ -73,7 +73,7 @@ geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
   if (o.cells.empty()) return geo::describe_raster(raster, g).grid;
   // The grid CRS heatcover would choose for this raster, for cells stored in WGS84.
   const geo::RasterInfo info = geo::describe_raster(raster, g);
-  return read_cell_grid(o.cells, info.grid.crs_wkt, o.stage);
+  return read_cell_grid(o.cells, info.grid, o.stage);
 }
 
 void write_text(const std::string& text, const std::string& path, const std::string& display,
