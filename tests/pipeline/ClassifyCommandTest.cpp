@@ -339,3 +339,15 @@ TEST(ClassifyCommand, LandCoverRasterGivesExactHeats) {
   const RunResult o = run_shell("ogrinfo -ro -q " + q(dir + "/cells.gpkg") + " -sql \"SELECT class FROM cells WHERE row = 0 AND col = 1\"");
   EXPECT_NE(o.out.find("class (String) = tree"), std::string::npos) << o.out;
 }
+
+TEST(ClassifyCommand, CellsLayerGivesTheSameGrid) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string dir = temp_dir("classify-cells");
+  // The classes-out GeoJSON (WGS84) is a cell layer like tile's: reuse it as --cells.
+  ASSERT_EQ(run_heatcover({"classify", kImage, "--model", t.model, "--cells", t.cells, "-o", dir + "/a.tif"}).exit_code, 0);
+  ASSERT_EQ(run_heatcover({"classify", kImage, "--model", t.model, "-o", dir + "/b.tif"}).exit_code, 0);
+  EXPECT_EQ(checksums(dir + "/a.tif"), checksums(dir + "/b.tif"));
+  const CPLJSONObject info = gdalinfo(dir + "/a.tif");
+  EXPECT_DOUBLE_EQ(info.GetArray("geoTransform")[0].ToDouble(), 792988.0);
+}
