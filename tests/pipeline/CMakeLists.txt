@@ -31,3 +31,7 @@ heatcover_add_gtest(pipeline_info_tile_tests
   SOURCES InfoCommandTest.cpp TileCommandTest.cpp
   LIBS heatcover_geo heatcover_testsupport PROJ::proj
   LABELS cli integration)
+heatcover_add_gtest(classify_command_tests
+  SOURCES ClassifyCommandTest.cpp
+  LIBS heatcover_testsupport GDAL::GDAL
+  LABELS cli)
