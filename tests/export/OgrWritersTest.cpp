@@ -171,9 +171,10 @@ TEST_F(OgrWritersTest, GeoJsonCopyFilteredByUav) {
   std::map<std::pair<int, int>, OGRPoint> pts = read_points(path);
   ASSERT_EQ(pts.size(), routes.uavs[1].points.size());
   for (const auto& p : routes.uavs[1].points) {
+    // routes.geojson stores 6 decimals (RFC 7946 precision advice): half a unit of rounding.
     const OGRPoint& q = pts[std::make_pair(2, p.seq)];
-    EXPECT_NEAR(q.getX(), p.lon, 1e-7);
-    EXPECT_NEAR(q.getY(), p.lat, 1e-7);
+    EXPECT_NEAR(q.getX(), p.lon, 5.01e-7);
+    EXPECT_NEAR(q.getY(), p.lat, 5.01e-7);
   }
   // Fleet totals of the copy are the selected UAV's.
   const std::string text = test::read_file(path);

@@ -3,9 +3,13 @@
 #include <cpl_json.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <sstream>
 
 #include "export/ExportFixtures.hpp"
+#include "export/RoutesGeoJson.hpp"
+#include "geo/Gdal.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -130,6 +134,78 @@ TEST_F(ExportCommandTest, ExistingOutputNeedsOverwrite) {
   r = run_heatcover({"export", routes, "-o", dir + "/p.plan"});
   EXPECT_EQ(r.exit_code, 7) << r.err;
   EXPECT_FALSE(test::file_exists(dir + "/p-uav1.plan"));
+}
+
+// The acceptance check: waypoint coordinates in .plan, .waypoints, KML and GPX match
+// routes.geojson (as the reader returns it) to 1e-7 degrees, hold times match --hover.
+TEST_F(ExportCommandTest, EveryFormatMatchesTheRoutesFile) {
+  const out::RoutesDocument doc = out::read_routes_geojson(routes);
+  for (const char* ext : {"plan", "waypoints", "kml", "gpx"}) {
+    const auto r = run_heatcover({"export", routes, "-o", dir + "/all." + ext, "--hover", "4s"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const auto& u : doc.uavs) {
+    const std::string k = std::to_string(u.uav);
+    // .plan: NAV_WAYPOINT items in order.
+    CPLJSONDocument plan;
+    ASSERT_TRUE(plan.Load(dir + "/all-uav" + k + ".plan"));
+    std::vector<std::array<double, 3>> got;  // lat, lon, hold
+    for (const auto& item : plan.GetRoot().GetArray("mission/items"))
+      if (item.GetInteger("command") == 16) {
+        const auto p = item.GetArray("params");
+        got.push_back({p[4].ToDouble(), p[5].ToDouble(), p[0].ToDouble()});
+      }
+    ASSERT_EQ(got.size(), u.points.size());
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_NEAR(got[i][0], u.points[i].lat, 1e-7);
+      EXPECT_NEAR(got[i][1], u.points[i].lon, 1e-7);
+      EXPECT_EQ(got[i][2], u.points[i].kind == "transit" ? 0.0 : 4.0);
+    }
+    // .waypoints: rows with command 16 after home.
+    std::istringstream in(test::read_file(dir + "/all-uav" + k + ".waypoints"));
+    std::string line;
+    std::getline(in, line);
+    got.clear();
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::istringstream ls(line);
+      std::string cell;
+      while (std::getline(ls, cell, '\t')) f.push_back(cell);
+      ASSERT_EQ(f.size(), 12u);
+      if (f[0] != "0" && f[3] == "16") got.push_back({std::stod(f[8]), std::stod(f[9]), std::stod(f[4])});
+    }
+    ASSERT_EQ(got.size(), u.points.size());
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_NEAR(got[i][0], u.points[i].lat, 1e-7);
+      EXPECT_NEAR(got[i][1], u.points[i].lon, 1e-7);
+      EXPECT_EQ(got[i][2], u.points[i].kind == "transit" ? 0.0 : 4.0);
+    }
+  }
+  // KML and GPX through OGR's readers.
+  for (const char* ext : {"kml", "gpx"}) {
+    geo::DatasetPtr ds(GDALDataset::Open((dir + "/all." + ext).c_str(), GDAL_OF_VECTOR));
+    ASSERT_TRUE(ds) << ext;
+    size_t n = 0;
+    for (auto* layer : ds->GetLayers()) {
+      // GPX extensions come back prefixed with their namespace ("heatcover_uav").
+      const std::string prefix = std::string(ext) == "gpx" ? "heatcover_" : "";
+      const int iu = layer->GetLayerDefn()->GetFieldIndex((prefix + "uav").c_str());
+      const int is = layer->GetLayerDefn()->GetFieldIndex((prefix + "seq").c_str());
+      if (iu < 0 || is < 0) continue;
+      for (auto& f : *layer) {
+        const OGRGeometry* g = f->GetGeometryRef();
+        if (!g || wkbFlatten(g->getGeometryType()) != wkbPoint || !f->IsFieldSetAndNotNull(is)) continue;
+        const auto& p = doc.uavs.at(f->GetFieldAsInteger(iu) - 1).points.at(f->GetFieldAsInteger(is));
+        EXPECT_NEAR(g->toPoint()->getX(), p.lon, 1e-7) << ext;
+        EXPECT_NEAR(g->toPoint()->getY(), p.lat, 1e-7) << ext;
+        EXPECT_EQ(f->GetFieldAsDouble((prefix + "hold_s").c_str()), p.kind == "transit" ? 0.0 : 4.0) << ext;
+        ++n;
+      }
+    }
+    size_t expected = 0;
+    for (const auto& u : doc.uavs) expected += u.points.size();
+    EXPECT_EQ(n, expected) << ext;
+  }
 }
 
 TEST_F(ExportCommandTest, Help) {
