@@ -34,6 +34,8 @@ heatcover_add_gtest(pipeline_info_tile_tests
 heatcover_add_gtest(classify_command_tests
   SOURCES ClassifyCommandTest.cpp
   LIBS heatcover_testsupport GDAL::GDAL
+  LABELS cli)
+
 heatcover_add_gtest(pipeline_bench_top_tests
   SOURCES BenchTopTest.cpp
   LIBS heatcover_testsupport
