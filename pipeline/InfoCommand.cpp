@@ -1,12 +1,68 @@
-#include "pipeline/Commands.hpp"
+// heatcover info IMAGE: what heatcover will do with a raster, as JSON on stdout.
+#include <iostream>
 
 #include "core/Error.hpp"
+#include "core/Units.hpp"
+#include "geo/Raster.hpp"
+#include "geo/RasterInfoJson.hpp"
+#include "geo/StdinRaster.hpp"
+#include "pipeline/Cli.hpp"
+#include "pipeline/Commands.hpp"
 
 namespace heatcover::cli {
+namespace {
+// --cell-size with units; errors carry this command's stage name.
+double cell_size_option(const std::string& text, const std::string& stage) {
+  double m = 0;
+  try {
+    m = parse_length_m(text, "cell-size");
+  } catch (const Error& e) {
+    fail(ExitCode::Usage, stage, "", e.message());
+  }
+  if (!(m > 0)) fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + text + "'");
+  return m;
+}
+}  // namespace
 
-// Not written yet: replaced by the real command.
-int info_command(int, char**) {
-  fail(ExitCode::Internal, "info", "", "command not available in this build");
+int info_command(int argc, char** argv) {
+  CommonOptions common;
+  std::string src_nodata, image, cell_size = "40m", t_srs;
+  po::options_description desc("Options");
+  desc.add_options()
+      ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)")
+      ("cell-size", po::value(&cell_size), "cell side on the ground (default 40m; units m, km, ft...)")
+      ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice")
+      ("src-nodata", po::value(&src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill)");
+  add_common_options(desc, common);
+  po::positional_options_description pos;
+  pos.add("image", 1);
+  const ParsedArgs args = parse("info", argc, argv, desc, pos, common);
+  if (args.help) {
+    print_help("info", "[options] IMAGE",
+               "Prints, as JSON on stdout, what heatcover will do with IMAGE: size, bands and their\n"
+               "roles (R, G, B, NIR, gray, alpha), data type, CRS, the grid CRS and why, ground pixel\n"
+               "size, the cell grid (origin, rows x cols) and how valid pixels are known.",
+               desc);
+    return 0;
+  }
+  if (image.empty()) fail(ExitCode::Usage, "info", "", "missing IMAGE (see heatcover info --help)");
+  geo::GridOptions grid;
+  geo::PixelReadOptions read;
+  grid.cell_size_m = cell_size_option(cell_size, "info");
+  grid.target_srs = t_srs;
+  if (!src_nodata.empty()) {
+    try {
+      read.src_nodata = parse_number(src_nodata, "src-nodata");
+    } catch (const Error& e) {
+      fail(ExitCode::Usage, "info", "", e.message());
+    }
+  }
+  grid.stage = "info";
+  const geo::StdinRaster input(image, "info");
+  geo::RasterInfo info = geo::describe_raster(input.path(), grid, read);
+  info.path = image;
+  std::cout << geo::raster_info_json(info) << "\n";
+  return 0;
 }
 
 }  // namespace heatcover::cli

@@ -1,8 +1,41 @@
-# Tests of pipeline/ (one <Source>Test.cpp per source file).
+# Tests of pipeline/ (the CLI). Each command's tests are their own binary.
+heatcover_add_gtest(pipeline_cli_tests
+  SOURCES CliTest.cpp
+  LIBS heatcover_pipeline heatcover_testsupport
+  LABELS unit cli)
+
 heatcover_add_gtest(pipeline_plan_tests
   SOURCES PlanCommandTest.cpp
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport
   LABELS cli)
+heatcover_add_gtest(pipeline_bench_tests
+  SOURCES BenchPaperTest.cpp
+  LIBS heatcover_geo heatcover_testsupport
+  LABELS cli)
+
+heatcover_add_gtest(pipeline_export_command_tests
+  SOURCES ExportCommandTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS cli)
+heatcover_add_gtest(pipeline_render_command_tests
+  SOURCES RenderCommandTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS cli)
+heatcover_add_gtest(pipeline_missions_command_tests
+  SOURCES MissionsCommandTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS cli)
+
+# info and tile through the real binary (cli) on the real scenes (integration).
+heatcover_add_gtest(pipeline_info_tile_tests
+  SOURCES InfoCommandTest.cpp TileCommandTest.cpp
+  LIBS heatcover_geo heatcover_testsupport PROJ::proj
+  LABELS cli integration)
+heatcover_add_gtest(classify_command_tests
+  SOURCES ClassifyCommandTest.cpp
+  LIBS heatcover_testsupport GDAL::GDAL
+  LABELS cli)
+
 heatcover_add_gtest(pipeline_bench_top_tests
   SOURCES BenchTopTest.cpp
   LIBS heatcover_testsupport
