@@ -35,11 +35,17 @@ std::string wkt2(const OGRSpatialReference& srs) {
 }  // namespace
 
 RasterInfo describe_raster(const std::string& path, const GridOptions& options) {
+  return describe_raster(path, options, PixelReadOptions{});
+}
+
+RasterInfo describe_raster(const std::string& path, const GridOptions& options,
+                           const PixelReadOptions& read) {
   const std::string& stage = options.stage;
   if (!(options.cell_size_m > 0) || !std::isfinite(options.cell_size_m))
     fail(ExitCode::Usage, stage, "", "--cell-size must be a positive length, got " +
                                          std::to_string(options.cell_size_m));
-  DatasetPtr ds = open_raster(path, stage);
+  const OpenedImage image = open_image(path, stage, read.src_nodata);
+  GDALDataset* ds = image.get();
   const Georef g = checked_georef(*ds, path, stage);
   RasterInfo info;
   info.path = path;
@@ -75,8 +81,6 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& options) 
     fail(ExitCode::Crs, stage, path, "cannot transform the image centre to WGS84");
   info.center_lon = xs[0];
   info.center_lat = ys[0];
-  if (!(std::fabs(info.center_lat) <= 84.0))
-    fail(ExitCode::Crs, stage, path, "image centre latitude outside [-84, 84]: no UTM grid there");
   info.pixel_size_x_m = geodesic_distance_m(xs[1], ys[1], xs[2], ys[2]);
   info.pixel_size_y_m = geodesic_distance_m(xs[3], ys[3], xs[4], ys[4]);
 
