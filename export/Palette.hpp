@@ -1,6 +1,7 @@
 #pragma once
 // Colours shared by KML styles and the quick-look PNG, so a UAV has the same colour
-// everywhere. A qualitative palette (Tableau 10) distinct on a heat colour scale.
+// everywhere. UAVs get cool, saturated colours (no reds, oranges or yellows) so that they
+// stand out on the yellow-orange-red heat scale.
 #include <array>
 #include <cstdio>
 #include <string>
@@ -12,10 +13,10 @@ struct Rgb {
 };
 
 inline Rgb uav_colour(int uav) {
-  static const std::array<Rgb, 10> kPalette = {{{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
-                                                 {214, 39, 40}, {148, 103, 189}, {140, 86, 75},
-                                                 {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
-                                                 {23, 190, 207}}};
+  static const std::array<Rgb, 10> kPalette = {{{31, 119, 180}, {44, 160, 44}, {148, 103, 189},
+                                                 {23, 190, 207}, {227, 119, 194}, {0, 0, 140},
+                                                 {70, 70, 70}, {0, 128, 128}, {120, 200, 90},
+                                                 {100, 60, 160}}};
   return kPalette[static_cast<size_t>((uav - 1) % 10 + 10) % 10];
 }
 
@@ -26,11 +27,11 @@ inline std::string ogr_colour(Rgb c, unsigned char alpha = 255) {
   return buf;
 }
 
-// The heat colour scale (shared by the cells of the KML and the quick look): dark blue
-// (0, nobody) through yellow to dark red (1, people in danger).
+// The heat colour scale (shared by the cells of the KML and the quick look), ColorBrewer
+// YlOrRd: pale yellow (0, nobody) through orange to dark red (1, people in danger).
 inline Rgb heat_colour(double heat) {
-  static const std::array<Rgb, 5> kStops = {{{49, 54, 149}, {116, 173, 209}, {254, 224, 144},
-                                              {244, 109, 67}, {165, 0, 38}}};
+  static const std::array<Rgb, 5> kStops = {{{255, 255, 204}, {254, 217, 118}, {253, 141, 60},
+                                              {227, 26, 28}, {128, 0, 38}}};
   if (!(heat > 0)) return kStops[0];
   if (heat >= 1) return kStops[4];
   const double t = heat * 4;

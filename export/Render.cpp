@@ -16,7 +16,7 @@ namespace heatcover::out {
 namespace {
 
 cv::Scalar bgr(Rgb c) { return cv::Scalar(c.b, c.g, c.r); }
-const cv::Scalar kBlack(0, 0, 0), kWhite(255, 255, 255), kGrey(90, 90, 90);
+const cv::Scalar kBlack(0, 0, 0), kWhite(255, 255, 255), kGrey(90, 90, 90), kNoData(185, 185, 185);
 const int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& colour,
@@ -85,7 +85,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   for (int r = 0; r < g.rows; ++r)
     for (int c = 0; c < g.cols; ++c) {
       const float h = heat.heat[static_cast<size_t>(r) * g.cols + c];
-      const cv::Scalar colour = h >= 0 ? bgr(heat_colour(h)) : cv::Scalar(225, 225, 225);
+      const cv::Scalar colour = h >= 0 ? bgr(heat_colour(h)) : kNoData;
       cv::rectangle(map, cv::Rect(c * s, r * s, s, s), colour, cv::FILLED);
     }
   cv::rectangle(img, cv::Rect(origin.x - 1, origin.y - 1, map_w + 2, map_h + 2), kGrey, 1);
@@ -102,16 +102,17 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
                "UAV " + std::to_string(u.uav) + " waypoint " + std::to_string(p.seq) + " (row " +
                    std::to_string(p.row) + ", col " + std::to_string(p.col) +
                    ") is outside the heat raster: routes and raster do not belong together");
-    // Routes: a dark casing under the colour keeps them visible on every heat colour.
+    // Routes: a black and white casing under the colour keeps them visible on every heat.
     for (const auto& u : routes->uavs) {
       std::vector<cv::Point> pts;
       for (const auto& p : u.points) pts.push_back(centre(p));
-      cv::polylines(img, pts, false, kBlack, line_w + 2, cv::LINE_AA);
+      cv::polylines(img, pts, false, kBlack, line_w + 4, cv::LINE_AA);
+      cv::polylines(img, pts, false, kWhite, line_w + 2, cv::LINE_AA);
       cv::polylines(img, pts, false, bgr(uav_colour(u.uav)), line_w, cv::LINE_AA);
-      // Cover waypoints as small dots (where the UAV hovers), transit points unmarked.
-      if (s >= 6)
+      // Cover waypoints as small white dots (where the UAV hovers); transit points unmarked.
+      if (s >= 8)
         for (const auto& p : u.points)
-          if (p.kind == "cover") cv::circle(img, centre(p), std::max(1, line_w - 1), kWhite, cv::FILLED, cv::LINE_AA);
+          if (p.kind == "cover") cv::circle(img, centre(p), 1, kWhite, cv::FILLED, cv::LINE_AA);
     }
     // Launch points on top: a white-bordered triangle with the UAV number.
     for (const auto& u : routes->uavs) {
@@ -119,8 +120,9 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
       const cv::Point c = centre(u.points.front());
       const int R = 11;
       std::vector<cv::Point> tri{{c.x, c.y - R}, {c.x - R, c.y + R * 3 / 4}, {c.x + R, c.y + R * 3 / 4}};
+      cv::polylines(img, tri, true, kBlack, 5, cv::LINE_AA);
+      cv::polylines(img, tri, true, kWhite, 3, cv::LINE_AA);
       cv::fillConvexPoly(img, tri, bgr(uav_colour(u.uav)), cv::LINE_AA);
-      cv::polylines(img, tri, true, kBlack, 2, cv::LINE_AA);
       halo_text(img, std::to_string(u.uav), {c.x + R + 2, c.y - 4}, 0.55, 2);
     }
   }
@@ -168,7 +170,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   const int px = origin.x + map_w + margin + 10;
   int py = title_h + 10;
   text(img, "Heat (people in danger)", {px, py}, 0.55, kBlack, 1);
-  py += 12;
+  py += 16;
   const int bar_h = 200, bar_w = 26;
   for (int i = 0; i < bar_h; ++i) {
     const double h = 1.0 - static_cast<double>(i) / (bar_h - 1);
@@ -182,7 +184,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
     text(img, labels[k], {px + bar_w + 9, y + 5}, 0.45, kBlack);
   }
   py += bar_h + 20;
-  cv::rectangle(img, cv::Rect(px, py - 10, 14, 14), cv::Scalar(225, 225, 225), cv::FILLED);
+  cv::rectangle(img, cv::Rect(px, py - 10, 14, 14), kNoData, cv::FILLED);
   cv::rectangle(img, cv::Rect(px, py - 10, 14, 14), kGrey, 1);
   text(img, "no data", {px + 22, py + 2}, 0.45, kBlack);
   py += 30;
@@ -191,7 +193,8 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
     py += 22;
     for (const auto& u : routes->uavs) {
       if (py > height - 15) break;
-      cv::line(img, {px, py - 5}, {px + 30, py - 5}, kBlack, line_w + 2, cv::LINE_AA);
+      cv::line(img, {px, py - 5}, {px + 30, py - 5}, kBlack, line_w + 4, cv::LINE_AA);
+      cv::line(img, {px, py - 5}, {px + 30, py - 5}, kWhite, line_w + 2, cv::LINE_AA);
       cv::line(img, {px, py - 5}, {px + 30, py - 5}, bgr(uav_colour(u.uav)), line_w, cv::LINE_AA);
       text(img,
            "UAV " + std::to_string(u.uav) + ": " + length_label(std::round(u.length_m)) + ", " +
@@ -225,8 +228,9 @@ void render_quicklook(const std::string& heat_path, const RoutesDocument* routes
   std::vector<uchar> png;
   if (!cv::imencode(".png", image, png)) fail(ExitCode::Output, options.stage, png_path, "cannot encode PNG");
   FILE* f = std::fopen(out.temp_path().c_str(), "wb");
-  if (!f || std::fwrite(png.data(), 1, png.size(), f) != png.size() || std::fclose(f) != 0)
-    fail(ExitCode::Output, options.stage, png_path, "cannot write PNG");
+  if (!f) fail(ExitCode::Output, options.stage, png_path, "cannot write PNG");
+  const bool written = std::fwrite(png.data(), 1, png.size(), f) == png.size();
+  if ((std::fclose(f) != 0) || !written) fail(ExitCode::Output, options.stage, png_path, "cannot write PNG");
   out.commit();
 }
 
