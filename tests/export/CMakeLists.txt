@@ -24,3 +24,13 @@ heatcover_add_gtest(export_mission_record_tests
   SOURCES MissionRecordTest.cpp
   LIBS heatcover_export_fixtures
   LABELS unit)
+
+heatcover_add_gtest(export_dem_tests
+  SOURCES DemTest.cpp
+  LIBS heatcover_export heatcover_testsupport
+  LABELS unit)
+
+heatcover_add_gtest(export_render_tests
+  SOURCES RenderTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)
