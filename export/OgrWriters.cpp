@@ -168,7 +168,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     route->SetStyleString(("@route_uav" + k).c_str());
     OGRLineString line;
     for (const auto& p : u->points) line.addPoint(p.lon, p.lat, waypoint_altitude_m(p, altitude, options, dem));
-    route->SetGeometry(&line);
+    if (line.getNumPoints() >= 2) route->SetGeometry(&line);  // a UAV that never left launch has no line
     w.add(l, route);
 
     for (const auto& p : u->points) {
@@ -313,7 +313,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
     f->SetField("duration_s", u->duration_s);
     OGRLineString line;
     for (const auto& p : u->points) line.addPoint(p.lon, p.lat);
-    f->SetGeometry(&line);
+    if (line.getNumPoints() >= 2) f->SetGeometry(&line);
     w.add(rl, f);
   }
 

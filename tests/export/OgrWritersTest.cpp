@@ -181,6 +181,21 @@ TEST_F(OgrWritersTest, GeoJsonCopyFilteredByUav) {
   EXPECT_NE(text.find("\"uav_count\": 1"), std::string::npos) << text.substr(0, 400);
 }
 
+// A UAV that stays at its launch cell (one waypoint) has no route line but its waypoint.
+TEST_F(OgrWritersTest, SingleWaypointUav) {
+  routes.uavs[2].points.resize(1);
+  for (const char* ext : {"kml", "gpx", "gpkg"}) {
+    const std::string path = dir + "/one." + ext;
+    export_routes(routes, path, {});
+    expect_checks_pass(path);
+  }
+  ExportOptions o;
+  o.uav = 3;
+  export_routes(routes, dir + "/one.plan", o);
+  std::string log;
+  EXPECT_EQ(test::check_outputs(dir + "/one.plan", &log), 0) << log;
+}
+
 TEST_F(OgrWritersTest, StdoutAndFormatOption) {
   ExportOptions o;
   o.format = ExportFormat::Kml;
