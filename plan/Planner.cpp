@@ -1,6 +1,7 @@
 #include "plan/Planner.hpp"
 
 #include "core/Error.hpp"
+#include "plan/Best.hpp"
 #include "plan/HeuristicGreedy.hpp"
 #include "plan/NaiveGreedy.hpp"
 #include "plan/Svrec.hpp"
@@ -8,9 +9,13 @@
 
 namespace heatcover::plan {
 
-std::vector<std::string> planner_names() { return {"zigzag", "greedy", "heuristic-greedy", "svrec"}; }
+// "best" first: it is the default algorithm.
+std::vector<std::string> planner_names() {
+  return {"best", "zigzag", "greedy", "heuristic-greedy", "svrec"};
+}
 
 std::unique_ptr<Planner> make_planner(const std::string& name) {
+  if (name == "best") return std::make_unique<BestPlanner>();
   if (name == "zigzag") return std::make_unique<ZigZag>();
   if (name == "greedy") return std::make_unique<NaiveGreedy>();
   if (name == "heuristic-greedy") return std::make_unique<HeuristicGreedy>();
