@@ -40,3 +40,7 @@ heatcover_add_gtest(pipeline_bench_top_tests
   SOURCES BenchTopTest.cpp
   LIBS heatcover_testsupport
   LABELS cli)
+heatcover_add_gtest(pipeline_export_haiti_tests
+  SOURCES ExportHaitiTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS integration)
