@@ -44,3 +44,7 @@ heatcover_add_gtest(pipeline_plan_constraints_tests
   SOURCES PlanConstraintsTest.cpp
   LIBS heatcover_geo heatcover_plan heatcover_testsupport
   LABELS cli)
+heatcover_add_gtest(pipeline_export_haiti_tests
+  SOURCES ExportHaitiTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS integration)
