@@ -77,7 +77,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   OGRSpatialReference wgs = geo::wgs84();
   CPLStringList lco;
   lco.SetNameValue("RFC7946", "YES");
-  lco.SetNameValue("COORDINATE_PRECISION", "6");  // RFC 7946 11.2: ~10 cm, well inside 0.5 m
+  lco.SetNameValue("COORDINATE_PRECISION", "7");  // 1 cm: exports match this file to 1e-7 degrees
   lco.SetNameValue("NATIVE_MEDIA_TYPE", "application/vnd.geo+json");
   lco.SetNameValue("NATIVE_DATA", collection_members(doc).Format(CPLJSONObject::PrettyFormat::Plain).c_str());
   OGRLayer* layer = ds->CreateLayer("routes", &wgs, wkbUnknown, lco.List());

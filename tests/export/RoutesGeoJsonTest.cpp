@@ -78,9 +78,9 @@ TEST(RoutesGeoJson, RoundTripKeepsEveryField) {
       EXPECT_EQ(a.col, b.col);
       EXPECT_EQ(a.kind, b.kind);
       EXPECT_DOUBLE_EQ(a.reward, b.reward);
-      // Six decimals are written (RFC 7946: about 10 cm).
-      EXPECT_NEAR(a.lon, b.lon, 5.1e-7);
-      EXPECT_NEAR(a.lat, b.lat, 5.1e-7);
+      // Seven decimals are written (1 cm).
+      EXPECT_NEAR(a.lon, b.lon, 5.1e-8);
+      EXPECT_NEAR(a.lat, b.lat, 5.1e-8);
     }
   ASSERT_EQ(back.no_fly.size(), 1u);
   EXPECT_EQ(back.no_fly[0][0].size(), 4u);
