@@ -61,6 +61,9 @@ bool RouteBuilder::can_move_to(Cell c) const {
   const double len = length_ + step_length(position(), c);
   const int cov = covered_count_ + (covered_.covered(c) ? 0 : 1);
   const double back = uav_.return_to_start ? step_length(c, uav_.start) : 0.0;
+  // The way home is the straight leg close_loop appends, so it must be clear of no-fly cells
+  // too (conservative: a planner with detours around no-fly zones can relax this).
+  if (uav_.return_to_start && g_.has_blocked() && !g_.segment_clear(c, uav_.start)) return false;
   return uav_.budget.fits(len + back, cov);
 }
 

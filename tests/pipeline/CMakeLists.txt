@@ -8,6 +8,10 @@ heatcover_add_gtest(pipeline_plan_tests
   SOURCES PlanCommandTest.cpp
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport
   LABELS cli)
+heatcover_add_gtest(pipeline_plan_mission_tests
+  SOURCES PlanMissionTest.cpp
+  LIBS heatcover_pipeline heatcover_testsupport
+  LABELS unit)
 heatcover_add_gtest(pipeline_bench_tests
   SOURCES BenchPaperTest.cpp
   LIBS heatcover_geo heatcover_testsupport

@@ -21,7 +21,7 @@ struct Case {
   MapKind kind;
   int uavs;
   FleetOrder order;
-  int variant;  // 0 length budget, 1 time budget, 2 return to start, 3 no-fly cells
+  int variant;  // 0 length budget, 1 time budget, 2 return to start, 3 no-fly cells, 4 return + no-fly
 };
 
 std::string case_name(const Case& c) {
@@ -53,7 +53,7 @@ TEST_P(PlannerProperty, InvariantsHoldOnRandomMaps) {
   const Case c = GetParam();
   for (uint64_t seed = 1; seed <= 6; ++seed) {
     HeatGraph g = random_heat_graph(30, 40, c.kind, seed);
-    if (c.variant == 3) {
+    if (c.variant >= 3) {
       std::vector<uint8_t> blocked(30 * 40, 0);
       for (int r = 8; r < 20; ++r) blocked[r * 40 + 15] = 1;  // a wall with gaps at both ends
       for (int col = 25; col < 32; ++col) blocked[22 * 40 + col] = 1;
@@ -68,7 +68,7 @@ TEST_P(PlannerProperty, InvariantsHoldOnRandomMaps) {
       } else {
         u.budget.max_length_cells = 60 + 13 * double(seed) + 0.5;
       }
-      u.return_to_start = c.variant == 2;
+      u.return_to_start = c.variant == 2 || c.variant == 4;
       f.uavs.push_back(u);
     }
     PlannerOptions o;  // the defaults (r_th, box), with the case's order
@@ -90,7 +90,7 @@ TEST_P(PlannerProperty, InvariantsHoldOnRandomMaps) {
         EXPECT_LE(m.uavs[u].duration_s, f.uavs[u].budget.max_time_s + 1e-6);
       else
         EXPECT_LE(m.uavs[u].length_cells, f.uavs[u].budget.max_length_cells + 1e-9);
-      if (c.variant == 2) {
+      if (f.uavs[u].return_to_start) {
         EXPECT_EQ(p.routes[u].waypoints.back().cell, f.uavs[u].start);
       }
     }
@@ -106,7 +106,7 @@ std::vector<Case> all_cases() {
     for (MapKind k : {MapKind::Independent, MapKind::Clustered})
       for (int n : {1, 4})
         for (FleetOrder o : {FleetOrder::RoundRobin, FleetOrder::Sequential})
-          for (int v = 0; v < 4; ++v) {
+          for (int v = 0; v < 5; ++v) {
             if (n == 1 && o == FleetOrder::Sequential) continue;  // same as round-robin
             out.push_back({a, k, n, o, v});
           }

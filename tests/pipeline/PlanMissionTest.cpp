@@ -1,0 +1,109 @@
+// pipeline::plan_mission as a library call (no binary): a heat raster file (and one in memory), the
+// fleet it builds, and the routes document's coordinates, lengths and times.
+#include "pipeline/PlanMission.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/Error.hpp"
+#include "geo/Gdal.hpp"
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+
+namespace {
+
+geo::HeatRaster heat_10x12() {
+  geo::HeatRaster h;
+  OGRSpatialReference srs;
+  srs.importFromEPSG(32618);
+  char* wkt = nullptr;
+  srs.exportToWkt(&wkt);
+  h.grid.crs_wkt = wkt;
+  CPLFree(wkt);
+  h.grid.origin_x = 780000;
+  h.grid.origin_y = 2040000;
+  h.grid.cell_size_m = 40;
+  h.grid.rows = 10;
+  h.grid.cols = 12;
+  for (int i = 0; i < 120; ++i) h.heat.push_back(float((i * 7) % 5) / 4.0f);
+  h.heat[0] = geo::kHeatNoData;
+  return h;
+}
+
+pipeline::PlanOptions options() {
+  pipeline::PlanOptions o;
+  o.heat_path = "heat.tif";  // replaced where a file is read
+  o.uavs = 2;
+  o.endurance = {heatcover::Budget{heatcover::Budget::Kind::Length, 800}};
+  o.start_cells = {{5, 5}, {2, 9}};
+  return o;
+}
+
+}  // namespace
+
+TEST(PlanMission, PlansFromARasterFile) {
+  geo::init_gdal();
+  auto o = options();
+  o.heat_path = test::temp_dir("plan-mission") + "/heat.tif";
+  geo::write_heat_raster(heat_10x12(), o.heat_path, {});
+  const auto m = pipeline::plan_mission(o, no_progress());
+  ASSERT_EQ(m.fleet.uavs.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.fleet.uavs[0].budget.max_length_cells, 20);  // 800 m / 40 m
+  EXPECT_EQ(m.fleet.uavs[1].start, (plan::Cell{2, 9}));
+  EXPECT_TRUE(plan::check_plan(m.graph, m.fleet, m.plan).empty());
+  ASSERT_EQ(m.routes.uavs.size(), 2u);
+  EXPECT_EQ(m.routes.algorithm, "svrec");
+  EXPECT_DOUBLE_EQ(m.routes.total_reward, m.metrics.total_reward);
+  EXPECT_EQ(m.graph.vertex_count(), 119);
+  // Waypoint 0 of UAV 1 is at the centre of cell (5, 5), in WGS84.
+  OGRSpatialReference utm;
+  utm.importFromEPSG(32618);
+  utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  auto to_utm = geo::make_transform(geo::wgs84(), utm, "test");
+  const auto& p0 = m.routes.uavs[0].points[0];
+  double x = p0.lon, y = p0.lat;
+  ASSERT_TRUE(to_utm->Transform(1, &x, &y));
+  EXPECT_NEAR(x, 780000 + 5.5 * 40, 0.01);
+  EXPECT_NEAR(y, 2040000 - 5.5 * 40, 0.01);
+  for (const auto& u : m.routes.uavs) {
+    EXPECT_LE(u.length_m, 800 + 1e-6);
+    EXPECT_NEAR(u.points.back().cum_length_m, u.length_m, 1e-6);
+    EXPECT_DOUBLE_EQ(u.endurance_m, 800);
+  }
+}
+
+TEST(PlanMission, FleetErrorsAreInfeasibleOrUsage) {
+  const geo::HeatRaster h = heat_10x12();
+  auto code = [&](pipeline::PlanOptions o) {
+    try {
+      pipeline::plan_mission(h, o, no_progress());
+    } catch (const Error& e) {
+      return e.code();
+    }
+    return ExitCode::Ok;
+  };
+  auto o = options();
+  o.start_cells = {{0, 0}, {1, 1}};  // (0,0) is no-data
+  EXPECT_EQ(code(o), ExitCode::Infeasible);
+  o = options();
+  o.start_cells = {{10, 0}};
+  EXPECT_EQ(code(o), ExitCode::Infeasible);
+  o = options();
+  o.endurance = {heatcover::Budget{heatcover::Budget::Kind::Length, 60}};
+  o.return_to_launch = true;  // one step there and back needs 80 m
+  EXPECT_EQ(code(o), ExitCode::Infeasible);
+  o = options();
+  o.launch_lonlat = {{-72.3, 18.4}};
+  EXPECT_EQ(code(o), ExitCode::Usage);  // both --launch and --start-cell
+  o.start_cells.clear();
+  EXPECT_EQ(code(o), ExitCode::Infeasible);  // far outside the raster
+  o = options();
+  o.algorithm = "nope";
+  EXPECT_EQ(code(o), ExitCode::Usage);
+  o = options();
+  o.start_cells.clear();  // random start cells from the seed, always usable
+  o.seed = 99;
+  EXPECT_EQ(code(o), ExitCode::Ok);
+}
