@@ -11,6 +11,9 @@ add_library(heatcover_pipeline STATIC
   ExportCommand.cpp
   RenderCommand.cpp
   RunCommand.cpp
+  RunMission.cpp
+  StageOptions.cpp
+  MissionRecording.cpp
   MissionsCommand.cpp
   BenchCommand.cpp
   BenchPaper.cpp

@@ -1,12 +1,77 @@
-#include "pipeline/Commands.hpp"
-
+// heatcover run IMAGE --labels LABELS -o DIR: tile, classify, plan and export in one
+// process (pipeline/RunMission.hpp), with the options of every stage.
 #include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "core/Units.hpp"
+#include "pipeline/Cli.hpp"
+#include "pipeline/Commands.hpp"
+#include "pipeline/RunMission.hpp"
+#include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
 
-// Not written yet: replaced by the real command.
-int run_command(int, char**) {
-  fail(ExitCode::Internal, "run", "", "command not available in this build");
+int run_command(int argc, char** argv) {
+  CommonOptions common;
+  ClassifyCli c;
+  PlanCli p;
+  pipeline::RunOptions o;
+  std::string firmware = "ardupilot";
+  po::options_description desc("Options");
+  desc.add_options()
+      ("image", po::value(&o.image), "input raster (GeoTIFF or anything GDAL reads)")
+      ("output,o", po::value(&o.output_dir), "output folder (created; its files are replaced only with --overwrite)");
+  po::options_description classify_desc("Classify");
+  add_classify_options(classify_desc, c, StageScope::Run);
+  po::options_description plan_desc("Plan");
+  add_plan_options(plan_desc, p, StageScope::Run);
+  po::options_description export_desc("Export");
+  export_desc.add_options()
+      ("firmware", po::value(&firmware), "autopilot of the .plan files: ardupilot (default) or px4")
+      ("amsl", po::bool_switch(&o.export_options.amsl), "terrain-following absolute altitudes: DEM elevation + --altitude (needs --dem)")
+      ("dem", po::value(&o.export_options.dem_path), "ground elevation raster (any GDAL raster, metres)");
+  desc.add(classify_desc).add(plan_desc).add(export_desc);
+  add_common_options(desc, common);
+  po::positional_options_description pos;
+  pos.add("image", 1);
+  const ParsedArgs args = parse("run", argc, argv, desc, pos, common);
+  if (args.help) {
+    print_help("run", "IMAGE (--labels LABELS | --model MODEL | --landcover LC.tif) -o DIR [options]",
+               "Tiles IMAGE into cells, classifies them into heat, plans the fleet's routes and exports\n"
+               "them, all into DIR: cells.gpkg, classes.gpkg, heat.tif, routes.geojson, routes.kml,\n"
+               "uav<K>.plan, uav<K>.waypoints, quicklook.png, report.json and mission.sqlite (each run\n"
+               "appends one mission to it; --record FILE appends to another record too).",
+               desc);
+    return 0;
+  }
+  finish_classify_options(c, args.vm, common, "run");
+  finish_plan_options(p, args.vm, "run");
+  o.classify = c.options;
+  o.plan = p.options;
+  o.launch_file = p.launch_file;
+  if (!p.record.empty()) o.records.push_back(p.record);
+  if (firmware == "px4")
+    o.export_options.firmware = out::Firmware::Px4;
+  else if (firmware != "ardupilot")
+    fail(ExitCode::Usage, "run", "", "--firmware '" + firmware + "': expected ardupilot or px4");
+  if (o.export_options.amsl && o.export_options.dem_path.empty())
+    fail(ExitCode::Usage, "run", "", "--amsl needs --dem FILE");
+  o.overwrite = common.overwrite;
+  o.creation_options = common.creation_options;
+
+  const pipeline::RunResult r = pipeline::run_mission(o, make_progress(common));
+  const auto& cls = r.classification;
+  log_info("run", std::to_string(r.mission.graph.vertex_count()) + " cells with data in a " +
+                      std::to_string(r.mission.heat.grid.rows) + " x " +
+                      std::to_string(r.mission.heat.grid.cols) + " grid of " +
+                      format_length(r.mission.heat.grid.cell_size_m) + " cells");
+  std::string classes;
+  for (size_t k = 0; k < cls.model_classes.size() && k < cls.predicted_per_class.size(); ++k)
+    classes += (classes.empty() ? "" : ", ") + cls.model_classes[k] + " " +
+               std::to_string(cls.predicted_per_class[k]);
+  if (!classes.empty()) log_info("run", "classes: " + classes);
+  for (const auto& line : plan_summary_lines(r.mission)) log_info("run", line);
+  log_info("run", "mission " + std::to_string(r.mission_id) + " recorded; outputs in " + o.output_dir);
+  return 0;
 }
 
 }  // namespace heatcover::cli

@@ -52,3 +52,8 @@ heatcover_add_gtest(pipeline_export_haiti_tests
   SOURCES ExportHaitiTest.cpp
   LIBS heatcover_export_fixtures
   LABELS integration)
+
+heatcover_add_gtest(pipeline_run_tests
+  SOURCES RunCommandTest.cpp
+  LIBS heatcover_testsupport
+  LABELS cli integration)

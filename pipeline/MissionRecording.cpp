@@ -1,0 +1,74 @@
+#include "pipeline/MissionRecording.hpp"
+
+#include <cpl_json.h>
+
+#include "pipeline/Cli.hpp"
+
+namespace heatcover::pipeline {
+
+std::string plan_options_json(const PlanOptions& o, const std::string& extra_members) {
+  CPLJSONObject j;
+  j.Add("algorithm", o.algorithm);
+  j.Add("uavs", o.uavs);
+  CPLJSONArray budgets;
+  for (const auto& b : o.endurance) {
+    CPLJSONObject e;
+    e.Add(b.kind == Budget::Kind::Length ? "length_m" : "duration_s", b.value);
+    budgets.Add(e);
+  }
+  j.Add("endurance", budgets);
+  CPLJSONArray launches;
+  for (const auto& l : o.launch_lonlat) {
+    CPLJSONArray p;
+    p.Add(l.first);
+    p.Add(l.second);
+    launches.Add(p);
+  }
+  j.Add("launch_lonlat", launches);
+  CPLJSONArray starts;
+  for (const auto& s : o.start_cells) {
+    CPLJSONArray p;
+    p.Add(s.first);
+    p.Add(s.second);
+    starts.Add(p);
+  }
+  j.Add("start_cells", starts);
+  j.Add("seed", static_cast<GInt64>(o.seed));
+  j.Add("altitude_m", o.altitude_m);
+  j.Add("speed_mps", o.speed_mps);
+  j.Add("hover_s", o.hover_s);
+  j.Add("return_to_launch", o.return_to_launch);
+  j.Add("no_fly", o.no_fly_path);
+  j.Add("r_th", o.planner.r_th);
+  j.Add("box", o.planner.box);
+  j.Add("order", o.planner.order == plan::FleetOrder::Sequential ? "sequential" : "round-robin");
+  j.Add("time_limit_s", o.planner.time_limit_s);
+  j.Add("max_iterations", static_cast<GInt64>(o.planner.max_iterations));
+  std::string text = j.Format(CPLJSONObject::PrettyFormat::Plain);
+  if (!extra_members.empty() && text.size() >= 2) {
+    text.pop_back();  // the closing brace
+    text += ", " + extra_members + " }";
+  }
+  return text;
+}
+
+out::MissionRecord make_mission_record(const PlannedMission& m, const PlanOptions& options,
+                                       const RecordInputs& inputs, const std::string& options_json) {
+  out::MissionRecord r;
+  r.command_line = cli::command_line();
+  r.options_json = options_json;
+  for (const auto& [role, path] : inputs.files)
+    if (!path.empty()) r.inputs.push_back(out::describe_input(path, role, options.stage));
+  r.grid_crs_wkt = m.heat.grid.crs_wkt;
+  r.cell_size_m = m.heat.grid.cell_size_m;
+  r.routes = m.routes;
+  if (options.launch_lonlat.size() == m.routes.uavs.size()) {
+    r.launch_lonlat = options.launch_lonlat;
+  } else if (options.launch_lonlat.size() == 1) {
+    r.launch_lonlat.assign(m.routes.uavs.size(), options.launch_lonlat.front());
+  }
+  r.cells = out::cells_from_heat(m.heat, m.routes, false, options.stage);
+  return r;
+}
+
+}  // namespace heatcover::pipeline

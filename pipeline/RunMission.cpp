@@ -1,0 +1,221 @@
+#include "pipeline/RunMission.hpp"
+
+#include <unistd.h>
+
+#include <cpl_json.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/AtomicOutput.hpp"
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "export/MissionRecord.hpp"
+#include "geo/Tiler.hpp"
+#include "pipeline/MissionRecording.hpp"
+
+namespace fs = std::filesystem;
+
+namespace heatcover::pipeline {
+namespace {
+
+const char* kStage = "run";
+
+// The hidden working folder beside DIR; removed on every path but success.
+class WorkFolder {
+ public:
+  explicit WorkFolder(const fs::path& target) {
+    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    path_ = parent / ("." + target.filename().string() + ".run-" + std::to_string(::getpid()));
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+    if (!fs::create_directories(path_, ec))
+      fail(ExitCode::Output, kStage, target.string(), "cannot create a working folder beside it: " + ec.message());
+  }
+  ~WorkFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) fail(ExitCode::Output, kStage, path, "cannot write");
+}
+
+// report.json: the classification report (when there was training) and the plan totals.
+std::string run_report(const std::string& classify_report_path, const PlannedMission& m,
+                       const std::vector<std::string>& files) {
+  CPLJSONObject root;
+  root.Add("heatcover_version", HEATCOVER_VERSION);
+  CPLJSONDocument doc;
+  if (!classify_report_path.empty() && fs::exists(classify_report_path) &&
+      doc.Load(classify_report_path))
+    root.Add("classify", doc.GetRoot());
+  CPLJSONObject plan;
+  plan.Add("algorithm", m.plan.algorithm);
+  plan.Add("uavs", static_cast<int>(m.fleet.uavs.size()));
+  plan.Add("total_reward", m.metrics.total_reward);
+  plan.Add("cover_rate", m.metrics.cover_rate);
+  plan.Add("covered_cells", m.metrics.covered_cells);
+  plan.Add("cells", m.graph.vertex_count());
+  plan.Add("total_length_m", m.metrics.total_length_m);
+  plan.Add("upper_bound", m.metrics.upper_bound);
+  plan.Add("bound_ratio", m.metrics.bound_ratio);
+  CPLJSONArray uavs;
+  for (size_t u = 0; u < m.metrics.uavs.size(); ++u) {
+    const auto& um = m.metrics.uavs[u];
+    CPLJSONObject j;
+    j.Add("uav", static_cast<int>(u + 1));
+    j.Add("start_row", m.fleet.uavs[u].start.row);
+    j.Add("start_col", m.fleet.uavs[u].start.col);
+    j.Add("reward", um.reward);
+    j.Add("covered_cells", um.covered_cells);
+    j.Add("length_m", um.length_m);
+    j.Add("duration_s", um.duration_s);
+    uavs.Add(j);
+  }
+  plan.Add("per_uav", uavs);
+  root.Add("plan", plan);
+  CPLJSONArray out;
+  for (const auto& f : files) out.Add(f);
+  root.Add("files", out);
+  return root.Format(CPLJSONObject::PrettyFormat::Pretty) + "\n";
+}
+
+}  // namespace
+
+std::vector<std::string> run_output_names(int uav_count) {
+  std::vector<std::string> names = {"cells.gpkg", "classes.gpkg", "heat.tif", "routes.geojson",
+                                    "routes.kml"};
+  for (int k = 1; k <= uav_count; ++k) names.push_back("uav" + std::to_string(k) + ".plan");
+  for (int k = 1; k <= uav_count; ++k) names.push_back("uav" + std::to_string(k) + ".waypoints");
+  names.insert(names.end(), {"quicklook.png", "report.json", "mission.sqlite"});
+  return names;
+}
+
+RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
+  if (o.output_dir.empty()) fail(ExitCode::Usage, kStage, "", "no output folder given (-o DIR)");
+  if (o.image.empty() && o.classify.landcover.empty())
+    fail(ExitCode::Usage, kStage, "", "no image given (heatcover run IMAGE --labels LABELS -o DIR)");
+  const fs::path dir(o.output_dir);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    fail(ExitCode::Output, kStage, o.output_dir, "exists and is not a folder");
+  // Refuse before any work: files run would replace (mission.sqlite is appended to).
+  if (fs::is_directory(dir, ec) && !o.overwrite) {
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name != "mission.sqlite" && name[0] != '.')
+        fail(ExitCode::Output, kStage, o.output_dir,
+             "folder is not empty (holds " + name + "); use --overwrite to replace heatcover's files in it");
+    }
+  }
+  for (const auto& r : o.records) check_writable_target(r, true, kStage);
+
+  WorkFolder work(dir);
+  RunResult result;
+
+  // 1. tile: the cell grid with per-band statistics (what classify reuses).
+  const bool have_image = !o.image.empty();
+  if (have_image) {
+    geo::TileOptions t;
+    t.image = o.image;
+    t.output = work.file("cells.gpkg");
+    t.grid = o.classify.grid;
+    t.grid.stage = "tile";
+    geo::tile_image(t, scaled(progress, 0.0, 0.15));
+  }
+  report_progress(progress, 0.15, "tiled", kStage);
+
+  // 2. classify onto the same grid (classify derives it from the image exactly as tile
+  // does, so run and the shell pipe classify -> plan -> export give the same heat).
+  classify::ClassifyOptions c = o.classify;
+  c.image = o.image;
+  c.output = work.file("heat.tif");
+  c.classes_out = work.file("classes.gpkg");
+  c.classes_format.clear();
+  const std::string classify_report = work.file("classify-report.json");
+  c.report = (c.labels.empty() ? std::string() : classify_report);
+  c.overwrite = false;
+  c.stage = "classify";
+  result.classification = classify::run_classify(c, scaled(progress, 0.15, 0.5));
+  log_info("classify", result.classification.summary);
+
+  // 3. plan on the heat raster just written.
+  PlanOptions p = o.plan;
+  p.heat_path = work.file("heat.tif");
+  p.stage = "plan";
+  result.mission = plan_mission(p, scaled(progress, 0.5, 0.85));
+  out::RoutesWriteOptions wo;
+  wo.stage = "plan";
+  write_routes_geojson(result.mission.routes, work.file("routes.geojson"), wo);
+  // Export what the file says (coordinates rounded as written), so every format matches
+  // routes.geojson exactly, as it does when the stages are chained through files or pipes.
+  result.mission.routes = out::read_routes_geojson(work.file("routes.geojson"), "export");
+
+  // 4. export for QGIS and the ground stations, and the quick look.
+  out::ExportAllOptions ea;
+  ea.export_options = o.export_options;
+  ea.export_options.stage = "export";
+  ea.export_options.heat_path = work.file("heat.tif");
+  ea.export_options.overwrite = false;
+  out::export_all(result.mission.routes, work.path().string(), ea);
+  report_progress(progress, 0.92, "exported", kStage);
+
+  // 5. the mission record: DIR/mission.sqlite keeps the missions of earlier runs.
+  const std::vector<std::string> names = run_output_names(int(result.mission.routes.uavs.size()));
+  const std::string existing_record = (dir / "mission.sqlite").string();
+  if (fs::exists(existing_record, ec)) fs::copy_file(existing_record, work.file("mission.sqlite"), ec);
+  if (ec) fail(ExitCode::Output, kStage, existing_record, "cannot copy the mission record: " + ec.message());
+  RecordInputs inputs;
+  inputs.files = {{"image", o.image},           {"labels", o.classify.labels},
+                  {"model", o.classify.model_in}, {"landcover", o.classify.landcover},
+                  {"no-fly", o.plan.no_fly_path}, {"launch-file", o.launch_file}};
+  CPLJSONObject extra, classify_json;
+  classify_json.Add("profile", o.classify.profile);
+  classify_json.Add("cell_size_m", o.classify.grid.cell_size_m);
+  classify_json.Add("class_field", o.classify.label_options.class_field);
+  classify_json.Add("folds", o.classify.svm.folds);
+  extra.Add("classify", classify_json);
+  extra.Add("output_dir", dir.string());
+  std::string extra_text = extra.Format(CPLJSONObject::PrettyFormat::Plain);
+  extra_text = extra_text.substr(1, extra_text.size() - 2);  // members only, without { }
+  const std::string options_json = plan_options_json(p, extra_text);
+  const out::MissionRecord record = make_mission_record(result.mission, p, inputs, options_json);
+  out::MissionRecordOptions ro;
+  ro.stage = "record";
+  result.mission_id = out::append_mission(work.file("mission.sqlite"), record, ro);
+
+  write_text(work.file("report.json"), run_report(classify_report, result.mission, names));
+  fs::remove(classify_report, ec);
+
+  // 6. move everything into DIR (each rename is atomic), then the extra records.
+  report_progress(progress, 0.97, "moving into place", kStage);
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) fail(ExitCode::Output, kStage, o.output_dir, "cannot create the folder");
+  for (const auto& name : names) {
+    const fs::path from = work.path() / name;
+    if (!fs::exists(from, ec)) continue;
+    fs::rename(from, dir / name, ec);
+    if (ec) fail(ExitCode::Output, kStage, (dir / name).string(), "cannot move into place: " + ec.message());
+    result.files.push_back((dir / name).string());
+    // heat.tif's class names travel in its side file.
+    if (name == "heat.tif" && fs::exists(from.string() + ".aux.xml", ec))
+      fs::rename(from.string() + ".aux.xml", (dir / name).string() + ".aux.xml", ec);
+  }
+  for (const auto& r : o.records) {
+    if (fs::equivalent(r, dir / "mission.sqlite", ec)) continue;
+    out::append_mission(r, record, ro);
+  }
+  report_progress(progress, 1.0, "done", kStage);
+  return result;
+}
+
+}  // namespace heatcover::pipeline

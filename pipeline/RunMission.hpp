@@ -1,0 +1,40 @@
+#pragma once
+// `heatcover run` as a library call: tile, classify, plan and export in one process,
+// everything into one output folder, plus the mission record. The folder's files are
+// built in a hidden sibling folder and moved into place only when every stage succeeded,
+// so a failure or Ctrl-C leaves the folder as it was.
+#include <string>
+#include <vector>
+
+#include "classify/Classify.hpp"
+#include "core/Progress.hpp"
+#include "export/Export.hpp"
+#include "pipeline/PlanMission.hpp"
+
+namespace heatcover::pipeline {
+
+struct RunOptions {
+  std::string image;                    // IMAGE (optional with a land-cover raster)
+  std::string output_dir;               // -o DIR
+  classify::ClassifyOptions classify;   // labels / model / landcover and their options
+  PlanOptions plan;                     // fleet, budgets, launches, algorithm
+  out::ExportOptions export_options;    // firmware, DEM
+  std::vector<std::string> records;     // extra mission records to append to (--record)
+  std::string launch_file;              // recorded as an input when given
+  bool overwrite = false;
+  std::vector<std::string> creation_options;
+};
+
+struct RunResult {
+  classify::ClassifyResult classification;
+  PlannedMission mission;
+  long long mission_id = 0;             // id in DIR/mission.sqlite
+  std::vector<std::string> files;       // what is in DIR now
+};
+
+// The files run writes into DIR (names only), in a fixed order.
+std::vector<std::string> run_output_names(int uav_count);
+
+RunResult run_mission(const RunOptions& options, const ProgressFn& progress);
+
+}  // namespace heatcover::pipeline

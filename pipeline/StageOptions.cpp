@@ -1,0 +1,145 @@
+#include "pipeline/StageOptions.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/Error.hpp"
+#include "core/Units.hpp"
+#include "geo/MissionVectors.hpp"
+
+namespace heatcover::cli {
+namespace {
+
+plan::FleetOrder parse_order(const std::string& s, const std::string& stage) {
+  if (s == "round-robin") return plan::FleetOrder::RoundRobin;
+  if (s == "sequential") return plan::FleetOrder::Sequential;
+  fail(ExitCode::Usage, stage, "", "--order '" + s + "': expected round-robin or sequential");
+}
+
+}  // namespace
+
+void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope) {
+  classify::ClassifyOptions& o = c.options;
+  if (scope == StageScope::Command) {
+    desc.add_options()
+        ("image", po::value(&o.image), "input raster (GeoTIFF or anything GDAL reads)")
+        ("output,o", po::value(&o.output), "heat raster (GeoTIFF, one pixel per cell; - = stdout, streamable)")
+        ("save-model", po::value(&o.model_out), "save the trained model (OpenCV FileStorage: .yml, or .json)")
+        ("report", po::value(&o.report), "write REPORT.json: labelled cells per class, cross-validated accuracy, confusion matrix, C, gamma")
+        ("classes-out", po::value(&o.classes_out), "write the cells with class, heat, reward, labelled (.gpkg, .geojson, ...; -of sets the format)")
+        ("cells", po::value(&o.cells), "reuse the cell grid written by heatcover tile (default: tile IMAGE here)")
+        ("seed", po::value(&o.svm.seed)->default_value(o.svm.seed), "seed of the fold assignment");
+  }
+  desc.add_options()
+      ("labels", po::value(&o.labels), "hand labels: points or polygons in any OGR vector format and CRS")
+      ("class-field", po::value(&o.label_options.class_field)->default_value("class"), "label field holding the class name")
+      ("labels-layer", po::value(&o.label_options.layer), "layer of LABELS to read (default: the first)")
+      ("model", po::value(&o.model_in), "classify with a model saved by --save-model (no labels needed)")
+      ("profile", po::value(&o.profile)->default_value("fire"), "class -> heat: fire, flood, earthquake or a class,heat CSV file")
+      ("cell-size", po::value(&c.cell_size), "cell side on the ground when tiling here (default 40m)")
+      ("t_srs", po::value(&o.grid.target_srs), "grid CRS when tiling here (projected, metres)")
+      ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
+      ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
+      ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = single cells)")
+      ("no-context", po::bool_switch(&c.no_context), "do not append the neighbour-cell features")
+      ("no-balance", po::bool_switch(&c.no_balance), "do not weight classes by inverse frequency")
+      ("cnn", po::value(&o.cnn_model), "ONNX network whose output is appended to the features (OpenCV DNN)")
+      ("cnn-size", po::value(&o.cnn_input_size)->default_value(224), "input side of the --cnn network in pixels")
+      ("landcover", po::value(&o.landcover), "heat from a land-cover raster instead of IMAGE (no training)")
+      ("table", po::value(&o.table)->default_value("worldcover"), "land-cover code -> heat: worldcover or a code,heat[,name] CSV file")
+      ("reduce", po::value(&c.reduce), "land-cover codes in a cell -> heat: majority (default), mean (of heats) or max");
+}
+
+void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
+                             const std::string& stage) {
+  classify::ClassifyOptions& o = c.options;
+  o.grid.cell_size_m = parse_length_m(c.cell_size, "cell-size");
+  if (!(o.grid.cell_size_m > 0))
+    fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + c.cell_size + "'");
+  o.grid.stage = stage;
+  if (!c.reduce.empty()) o.landcover_options.reduce = classify::parse_reduce(c.reduce);
+  if (vm.count("reduce") && o.landcover.empty())
+    fail(ExitCode::Usage, stage, "", "--reduce applies to --landcover only");
+  if (vm.count("table") && !vm["table"].defaulted() && o.landcover.empty())
+    fail(ExitCode::Usage, stage, "", "--table applies to --landcover only (use --profile for labels)");
+  o.features.context = !c.no_context;
+  o.svm.balance_classes = !c.no_balance;
+  o.classes_format = common.output_format;
+  o.creation_options = common.creation_options;
+  o.overwrite = common.overwrite;
+}
+
+void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scope) {
+  pipeline::PlanOptions& opt = p.options;
+  if (scope == StageScope::Command) {
+    desc.add_options()
+        ("input", po::value(&opt.heat_path), "heat raster (GeoTIFF, one pixel per cell, heat in [0,1]); - = stdin");
+  }
+  desc.add_options()
+      ("uavs", po::value(&opt.uavs), "number of UAVs (default: 1, or the count of repeated --launch/--start-cell/--endurance)")
+      ("endurance", po::value(&p.endurance)->composing(), "per-UAV budget: a length (10.8km) or a flight time (25min); once for all, or once per UAV")
+      ("algorithm", po::value(&opt.algorithm)->default_value("best"), "best (the optimiser, default), zigzag, greedy, heuristic-greedy or svrec")
+      ("launch", po::value(&p.launch)->composing(), "launch point lon,lat (WGS84); once for all, or once per UAV")
+      ("launch-file", po::value(&p.launch_file), "launch sites: points in any OGR format and CRS, optional integer field 'uavs'")
+      ("start-cell", po::value(&p.start_cell)->composing(), "start cell row,col; once for all, or once per UAV")
+      ("seed", po::value(&opt.seed)->default_value(1), "seed for random start cells and the optimiser")
+      ("altitude", po::value(&p.altitude), "flight altitude above launch (default 40m)")
+      ("speed", po::value(&p.speed), "cruise speed (default 15m/s)")
+      ("hover", po::value(&p.hover), "hover time over each covered cell (default 2s)")
+      ("r-th", po::value(&opt.planner.r_th)->default_value(opt.planner.r_th), "SVReC skip threshold r_th")
+      ("box", po::value(&opt.planner.box)->default_value(opt.planner.box), "SVReC VwRR box side in cells (odd)")
+      ("order", po::value(&p.order), "fleet order: sequential (default: each UAV in turn plans its whole route) or round-robin (one step each in turn)")
+      ("return", po::bool_switch(&opt.return_to_launch), "every UAV returns to its launch cell (the way back counts)")
+      ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
+      ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
+      ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
+      ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)");
+}
+
+void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage) {
+  pipeline::PlanOptions& opt = p.options;
+  opt.stage = stage;
+  for (const auto& e : p.endurance) opt.endurance.push_back(parse_budget(e, "endurance"));
+  for (const auto& l : p.launch) opt.launch_lonlat.push_back(parse_lonlat(l, "launch"));
+  for (const auto& s : p.start_cell) opt.start_cells.push_back(parse_rowcol(s, "start-cell"));
+  if (!p.launch_file.empty()) {
+    // One launch point per UAV from the file (a site's `uavs` field repeats it).
+    if (!p.launch.empty()) fail(ExitCode::Usage, stage, "", "give --launch or --launch-file, not both");
+    opt.launch_lonlat = geo::launch_points_per_uav(geo::read_launch_file(p.launch_file, stage));
+  }
+  if (!vm.count("uavs")) {
+    size_t n = 1;
+    for (size_t k : {p.endurance.size(), opt.launch_lonlat.size(), p.start_cell.size()}) n = std::max(n, k);
+    opt.uavs = int(n);
+  }
+  opt.altitude_m = parse_length_m(p.altitude, "altitude");
+  opt.speed_mps = parse_speed_mps(p.speed, "speed");
+  opt.hover_s = parse_duration_s(p.hover, "hover");
+  opt.planner.order = parse_order(p.order, stage);
+  opt.planner.time_limit_s = parse_duration_s(p.time_limit, "time-limit");
+  // --iterations alone: a fixed amount of work, the same plan on every machine.
+  if (vm.count("iterations") && !vm.count("time-limit")) opt.planner.time_limit_s = 0;
+  opt.planner.seed = opt.seed;
+}
+
+std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
+  std::vector<std::string> lines;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%s, %zu UAV%s: R = %.1f (%.1f%% of the bound %.1f), sigma = %.1f%% (%d of %d cells), length = %s",
+                m.plan.algorithm.c_str(), m.fleet.uavs.size(), m.fleet.uavs.size() == 1 ? "" : "s",
+                m.metrics.total_reward, 100 * m.metrics.bound_ratio, m.metrics.upper_bound,
+                100 * m.metrics.cover_rate, m.metrics.covered_cells, m.graph.vertex_count(),
+                format_length(m.metrics.total_length_m).c_str());
+  lines.emplace_back(buf);
+  for (size_t u = 0; u < m.fleet.uavs.size(); ++u) {
+    const auto& um = m.metrics.uavs[u];
+    std::snprintf(buf, sizeof buf, "uav %zu: start row %d col %d, R = %.1f, %d cells, %s, %s", u + 1,
+                  m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
+                  format_length(um.length_m).c_str(), format_duration(um.duration_s).c_str());
+    lines.emplace_back(buf);
+  }
+  return lines;
+}
+
+}  // namespace heatcover::cli

@@ -1,0 +1,46 @@
+#pragma once
+// Command-line options of the classify and plan stages, declared once and used by their
+// own commands and by `run` (which takes the options of every stage).
+#include <string>
+#include <vector>
+
+#include "classify/Classify.hpp"
+#include "pipeline/Cli.hpp"
+#include "pipeline/PlanMission.hpp"
+
+namespace heatcover::cli {
+
+// What the options of `classify` bind to before they are checked.
+struct ClassifyCli {
+  classify::ClassifyOptions options;
+  std::string cell_size = "40m";
+  std::string reduce = "majority";
+  bool no_context = false;
+  bool no_balance = false;
+};
+
+// Which options a stage declares: a command declares all of them, `run` leaves out the
+// per-stage inputs and outputs (it names those files itself) and shared ones (--seed).
+enum class StageScope { Command, Run };
+
+void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope);
+// Parses the units and checks combinations; stage names the command in errors.
+void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
+                             const std::string& stage);
+
+struct PlanCli {
+  pipeline::PlanOptions options;
+  std::string order = "sequential", altitude = "40m", speed = "15m/s", hover = "2s",
+              time_limit = "2s";
+  std::vector<std::string> endurance, launch, start_cell;
+  std::string launch_file;
+  std::string record;  // --record FILE.sqlite
+};
+
+void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scope);
+void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage);
+
+// The stderr lines that close `plan` and `run`: fleet totals, then one line per UAV.
+std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m);
+
+}  // namespace heatcover::cli

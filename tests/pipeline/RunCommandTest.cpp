@@ -1,0 +1,129 @@
+// heatcover run on the bundled Haiti sample: every output readable by its real client,
+// the mission record consistent, the shell pipe equal to run, nothing left on failure.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+
+namespace {
+const std::string kImage = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
+const std::string kLabels = std::string(HEATCOVER_SAMPLES) + "/haiti/labels.geojson";
+const std::string kLaunch = std::string(HEATCOVER_SAMPLES) + "/haiti/launch.geojson";
+
+// A fixed amount of optimiser work, so run and the pipe make the same plan.
+std::vector<std::string> run_args(const std::string& dir) {
+  return {"run", kImage, "--labels", kLabels, "--launch-file", kLaunch, "--endurance", "8km",
+          "--iterations", "300", "-q", "-o", dir};
+}
+
+std::string q(const std::string& s) { return test::shell_quote(s); }
+}  // namespace
+
+TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
+  const std::string dir = test::temp_dir("run") + "/mission";
+  auto r = test::run_heatcover(run_args(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "stdout must carry data only";
+  const std::vector<std::string> expected = {
+      "cells.gpkg", "classes.gpkg", "heat.tif", "heat.tif.aux.xml", "mission.sqlite", "quicklook.png",
+      "report.json", "routes.geojson", "routes.kml", "uav1.plan", "uav1.waypoints", "uav2.plan",
+      "uav2.waypoints", "uav3.plan", "uav3.waypoints", "uav4.plan", "uav4.waypoints", "uav5.plan",
+      "uav5.waypoints", "uav6.plan", "uav6.waypoints"};
+  EXPECT_EQ(test::list_dir(dir), expected);
+  std::string files;
+  for (const auto& f : {"routes.geojson", "routes.kml", "uav1.plan", "uav6.plan", "uav1.waypoints",
+                        "uav6.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif"})
+    files += " " + q(dir + "/" + f);
+  auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + files);
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  auto info = test::run_shell("ogrinfo -ro -so " + q(dir + "/mission.sqlite"));
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("GPKG"), std::string::npos) << info.out;
+  auto png = test::run_shell("gdalinfo " + q(dir + "/quicklook.png"));
+  EXPECT_EQ(png.exit_code, 0);
+  EXPECT_NE(png.out.find("Driver: PNG"), std::string::npos);
+  // The summary names R, sigma and every UAV.
+  auto loud = test::run_heatcover({"run", kImage, "--labels", kLabels, "--launch-file", kLaunch,
+                                   "--endurance", "8km", "--iterations", "300", "-o", dir + "2"});
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_NE(loud.err.find("R = "), std::string::npos);
+  EXPECT_NE(loud.err.find("sigma = "), std::string::npos);
+  EXPECT_NE(loud.err.find("uav 6:"), std::string::npos);
+}
+
+TEST(RunCommand, MissionRecordAddsUpAndTwoRunsGiveTwoMissions) {
+  const std::string base = test::temp_dir("run");
+  const std::string record = base + "/all.sqlite";
+  for (const char* name : {"/a", "/b"}) {
+    auto args = run_args(base + name);
+    args.insert(args.end(), {"--record", record});
+    auto r = test::run_heatcover(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  auto count = test::run_shell("sqlite3 " + q(record) + " 'select count(*) from mission'");
+  EXPECT_EQ(count.out, "2\n");
+  // R of each mission equals the sum of its launch and cover waypoint rewards.
+  auto sums = test::run_shell(
+      "sqlite3 " + q(record) +
+      " \"select m.id, round(m.total_reward, 3) = round((select sum(reward) from waypoint w where "
+      "w.mission = m.id and w.kind in ('launch','cover')), 3) from mission m\"");
+  EXPECT_EQ(sums.out, "1|1\n2|1\n") << sums.err;
+  // Which input (by SHA-256) each mission came from.
+  auto sha = test::run_shell("sqlite3 " + q(record) +
+                             " \"select count(distinct sha256) from input where role = 'image'\"");
+  EXPECT_EQ(sha.out, "1\n");
+  auto integrity = test::run_shell("sqlite3 " + q(record) + " 'pragma integrity_check'");
+  EXPECT_EQ(integrity.out, "ok\n");
+  // Each run's own folder holds its mission too.
+  auto own = test::run_shell("sqlite3 " + q(base + "/a/mission.sqlite") + " 'select count(*) from mission'");
+  EXPECT_EQ(own.out, "1\n");
+}
+
+TEST(RunCommand, ShellPipeGivesTheSameRoutesAsRun) {
+  const std::string base = test::temp_dir("run");
+  auto r = test::run_heatcover(run_args(base + "/run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string bin = q(HEATCOVER_BIN);
+  const std::string pipe = bin + " classify " + q(kImage) + " --labels " + q(kLabels) + " -o - -q | " + bin +
+                           " plan - --launch-file " + q(kLaunch) +
+                           " --endurance 8km --iterations 300 -q -o - | tee " + q(base + "/routes.geojson") +
+                           " | " + bin + " export - -q --heat " + q(base + "/run/heat.tif") + " -o " +
+                           q(base + "/routes.kml");
+  auto p = test::run_shell("bash -c " + q("set -o pipefail; " + pipe));
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(test::read_file(base + "/routes.geojson"), test::read_file(base + "/run/routes.geojson"));
+  // run's KML carries the covered cells too, as export does when given the heat raster.
+  EXPECT_EQ(test::read_file(base + "/routes.kml"), test::read_file(base + "/run/routes.kml"));
+}
+
+TEST(RunCommand, FailureLeavesNothingAndAFullFolderNeedsOverwrite) {
+  const std::string base = test::temp_dir("run");
+  // Labels whose class is not in the profile: classify fails after tiling.
+  const std::string bad = base + "/bad.geojson";
+  test::run_shell("sed 's/\"building\"/\"castle\"/' " + q(kLabels) + " > " + q(bad));
+  auto r = test::run_heatcover({"run", kImage, "--labels", bad, "--endurance", "8km", "--launch-file",
+                                kLaunch, "-q", "-o", base + "/out"});
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("castle"), std::string::npos) << r.err;
+  EXPECT_EQ(test::list_dir(base), std::vector<std::string>{"bad.geojson"});
+
+  auto ok = test::run_heatcover(run_args(base + "/out"));
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const std::string before = test::read_file(base + "/out/routes.geojson");
+  auto again = test::run_heatcover(run_args(base + "/out"));
+  EXPECT_EQ(again.exit_code, 7);
+  EXPECT_NE(again.err.find("--overwrite"), std::string::npos) << again.err;
+  EXPECT_EQ(test::read_file(base + "/out/routes.geojson"), before);
+  auto args = run_args(base + "/out");
+  args.push_back("--overwrite");
+  auto replaced = test::run_heatcover(args);
+  ASSERT_EQ(replaced.exit_code, 0) << replaced.err;
+  // The record keeps the earlier mission; no working folder is left beside the output.
+  auto count = test::run_shell("sqlite3 " + q(base + "/out/mission.sqlite") + " 'select count(*) from mission'");
+  EXPECT_EQ(count.out, "2\n");
+  EXPECT_EQ(test::list_dir(base), (std::vector<std::string>{"bad.geojson", "out"}));
+}
