@@ -189,16 +189,17 @@ TEST(PlanCommand, TimeBudgetAndReturn) {
 TEST(PlanCommand, PipesGiveTheSameRoutesAsFiles) {
   const std::string dir = test::temp_dir("plan-pipe");
   const std::string file_out = dir + "/routes.geojson";
-  const auto a = run_heatcover({"plan", heat_file(), "-o", file_out, "--uavs", "2", "--endurance", "2km"});
+  // The default optimiser is reproducible for a fixed iteration count (not a time limit).
+  const auto a = run_heatcover({"plan", heat_file(), "-o", file_out, "--uavs", "2", "--endurance", "2km", "--iterations", "100"});
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const auto b = run_shell("cat " + shell_quote(heat_file()) + " | " + shell_quote(HEATCOVER_BIN) +
-                           " plan - -o - --uavs 2 --endurance 2km -q");
+                           " plan - -o - --uavs 2 --endurance 2km --iterations 100 -q");
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_TRUE(b.err.empty()) << b.err;  // -q
   EXPECT_EQ(b.out, test::read_file(file_out));
   // Deterministic: the same command gives the same bytes.
   const std::string again = dir + "/again.geojson";
-  ASSERT_EQ(run_heatcover({"plan", heat_file(), "-o", again, "--uavs", "2", "--endurance", "2km"}).exit_code, 0);
+  ASSERT_EQ(run_heatcover({"plan", heat_file(), "-o", again, "--uavs", "2", "--endurance", "2km", "--iterations", "100"}).exit_code, 0);
   EXPECT_EQ(test::read_file(again), test::read_file(file_out));
 }
 
