@@ -208,20 +208,22 @@ TEST_F(ExportCommandTest, EveryFormatMatchesTheRoutesFile) {
   }
 }
 
-// plan | export through a real pipe gives the same files as going through routes.geojson.
+// plan | export through a real pipe gives the same files as exporting the routes that went
+// through the pipe (tee keeps a copy), so the pipe changes nothing.
 TEST_F(ExportCommandTest, PipeFromPlanEqualsFiles) {
   const std::string bin = shell_quote(HEATCOVER_BIN), heat = shell_quote(dir + "/heat.tif");
-  const std::string plan = " plan " + heat + " --uavs 2 --endurance 600m --start-cell 1,1 --start-cell 6,6 -q";
-  auto r = run_shell(bin + plan + " -o - | " + bin + " export - -o " + shell_quote(dir + "/piped.kml") + " -q");
+  const std::string plan =
+      " plan " + heat + " --uavs 2 --endurance 600m --start-cell 1,1 --start-cell 6,6 --algorithm svrec -q -o - | tee ";
+  auto r = run_shell(bin + plan + shell_quote(dir + "/a.geojson") + " | " + bin + " export - -o " +
+                     shell_quote(dir + "/piped.kml") + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_shell(bin + plan + " -o - | " + bin + " export - -o " + shell_quote(dir + "/piped.waypoints") + " -q");
+  r = run_shell(bin + plan + shell_quote(dir + "/b.geojson") + " | " + bin + " export - -o " +
+                shell_quote(dir + "/piped.waypoints") + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_shell(bin + plan + " -o " + shell_quote(dir + "/planned.geojson"));
+  r = run_heatcover({"export", dir + "/a.geojson", "-o", dir + "/file.kml", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* ext : {"kml", "waypoints"}) {
-    r = run_heatcover({"export", dir + "/planned.geojson", "-o", dir + "/file." + ext, "-q"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
+  r = run_heatcover({"export", dir + "/b.geojson", "-o", dir + "/file.waypoints", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test::read_file(dir + "/piped.kml"), test::read_file(dir + "/file.kml"));
   for (const char* k : {"1", "2"}) {
     const std::string piped = test::read_file(dir + "/piped-uav" + k + ".waypoints");
