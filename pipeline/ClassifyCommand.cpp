@@ -52,7 +52,8 @@ int classify_command(int argc, char** argv) {
                "and maps each class to a heat by --profile. A cell is labelled by a point inside it\n"
                "or a polygon covering at least half of it. With --landcover the heat comes from an\n"
                "existing land-cover raster through a code -> heat table. Writes HEAT.tif: band 1\n"
-               "heat (Float32, no-data -1), band 2 class index (category names = classes).\n"
+               "heat (Float32, no-data -1), band 2 class index (class names as category names and\n"
+               "CLASS_<i> metadata).\n"
                "-co options go to the GeoTIFF driver; -of sets the --classes-out format.",
                desc);
     return 0;
