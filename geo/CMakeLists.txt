@@ -13,6 +13,7 @@ add_library(heatcover_geo STATIC
   Tiler.cpp
   RasterInfoJson.cpp
   StdinRaster.cpp
+  MissionVectors.cpp
 )
 target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
 target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})
