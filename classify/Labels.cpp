@@ -59,6 +59,8 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
     if (ds->GetLayerCount() < 1) fail(ExitCode::Data, stage, path, "no vector layer");
     layer = ds->GetLayer(0);
   }
+  if (layer->GetFeatureCount(TRUE) == 0)
+    fail(ExitCode::Data, stage, path, std::string("the label layer '") + layer->GetName() + "' is empty (no features)");
   OGRFeatureDefn* defn = layer->GetLayerDefn();
   int field = defn->GetFieldIndex(o.class_field.c_str());
   if (field < 0) {
@@ -88,6 +90,10 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   out.cell_class.assign(n_cells, -1);
   std::vector<uint8_t> conflict(n_cells, 0);
   std::set<std::string> unknown;
+  // Lines and other non-areal geometries cannot label a cell; self-intersecting polygons are
+  // repaired (OGR MakeValid) because GEOS refuses to intersect them.
+  int wrong_type = 0, repaired = 0;
+  std::set<std::string> wrong_type_names;
   const double cell_area = grid.cell_size_m * grid.cell_size_m;
 
   auto assign = [&](int row, int col, int cls) {
@@ -123,9 +129,21 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
       std::unique_ptr<OGRGeometry> linear(g->getLinearGeometry());
       if (linear) g = std::move(linear);
     }
+    if (wkbFlatten(g->getGeometryType()) != wkbPoint && !g->IsValid()) {
+      std::unique_ptr<OGRGeometry> fixed(g->MakeValid());
+      if (fixed && !fixed->IsEmpty()) {
+        g = std::move(fixed);
+        ++repaired;
+      }
+    }
     std::vector<const OGRPoint*> points;
     std::vector<const OGRGeometry*> areas;
     collect_parts(g.get(), points, areas);
+    if (points.empty() && areas.empty()) {
+      ++wrong_type;
+      wrong_type_names.insert(OGRGeometryTypeToName(geom->getGeometryType()));
+      continue;
+    }
     bool touched = false;
     for (const OGRPoint* p : points) {
       if (auto rc = grid.cell_at(p->getX(), p->getY())) {
@@ -175,7 +193,19 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
       ++out.conflicting_cells;
     }
   if (out.features == 0) fail(ExitCode::Data, stage, path, "the label layer has no features");
-  if (out.features_outside == out.features - out.features_without_class && out.features_outside > 0)
+  std::string type_list;
+  for (const auto& t : wrong_type_names) type_list += (type_list.empty() ? "" : ", ") + t;
+  if (wrong_type > 0 && wrong_type == out.features - out.features_without_class)
+    fail(ExitCode::Data, stage, path,
+         "no point or polygon labels (geometry type " + type_list +
+             "); label cells with points inside them or polygons covering them");
+  if (wrong_type > 0)
+    log_warning(stage, path + ": " + std::to_string(wrong_type) + " label features of geometry type " +
+                           type_list + " were ignored (only points and polygons label cells)");
+  if (repaired > 0)
+    log_warning(stage, path + ": " + std::to_string(repaired) +
+                           " invalid (e.g. self-intersecting) label polygons were repaired with MakeValid");
+  if (out.features_outside == out.features - out.features_without_class - wrong_type && out.features_outside > 0)
     fail(ExitCode::Data, stage, path,
          "no label falls inside the image grid (" + std::to_string(out.features_outside) +
              " features, all outside; check the labels' CRS)");
