@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <unistd.h>
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
@@ -268,8 +269,17 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
   if (!fs::exists(path, ec)) create_record(path, stage);
   else if (fs::is_directory(path, ec)) fail(ExitCode::Output, stage, path, "is a directory, not a mission record");
 
+  // SQLite writes the file and a journal beside it: say so instead of "not a record".
+  if (::access(path.c_str(), W_OK) != 0)
+    fail(ExitCode::Output, stage, path, "is read-only; cannot add a mission (copy it or choose another --record)");
+  const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  if (::access(folder.c_str(), W_OK) != 0)
+    fail(ExitCode::Output, stage, path, "its folder is read-only; SQLite cannot write its journal there");
+
   geo::clear_gdal_error();
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, kGpkgOnly));
+  if (!ds && geo::last_gdal_error().find("locked") != std::string::npos)
+    fail(ExitCode::Output, stage, path, "is locked by another process (waited 5 s); try again when it is done");
   if (!ds)
     fail(ExitCode::Data, stage, path,
          "not a heatcover mission record (not a GeoPackage GDAL can update" +
@@ -399,6 +409,8 @@ SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& 
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
     const std::string msg = sqlite3_errmsg(db);
+    if (msg.find("locked") != std::string::npos)
+      fail(ExitCode::Input, stage, path, "is locked by another process (waited 5 s); try again when it is done");
     if (msg.find("no such table") != std::string::npos || msg.find("not a database") != std::string::npos)
       fail(ExitCode::Data, stage, path, "not a heatcover mission record (" + msg + ")");
     fail(ExitCode::Data, stage, path, "query failed: " + msg);
