@@ -43,6 +43,14 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
   const std::string& st = o.stage;
   plan::Fleet fleet;
   std::vector<plan::Cell> starts;
+  // Every UAV covers at least its start cell, so more UAVs than cells cannot all be used.
+  int usable_cells = 0;
+  for (int r = 0; r < graph.rows(); ++r)
+    for (int c = 0; c < graph.cols(); ++c) usable_cells += graph.usable({r, c}) ? 1 : 0;
+  if (o.uavs > usable_cells)
+    fail(ExitCode::Infeasible, st, o.heat_path,
+         std::to_string(o.uavs) + " UAVs but only " + std::to_string(usable_cells) +
+             " cells with heat to fly over; use at most " + std::to_string(usable_cells) + " UAVs");
   if (!o.launch_lonlat.empty()) {
     OGRSpatialReference grid_srs;
     if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
