@@ -3,7 +3,9 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 #include <mutex>
 
 #include "core/Error.hpp"
@@ -37,6 +39,30 @@ void clear_gdal_error() {
   CPLErrorReset();
 }
 
+namespace {
+// A truncated file opens (its header is at the start) and fails only when the missing pixels
+// are read, possibly after outputs were started. Reading the last block of band 1 at open
+// time reports it at once, for every command. Skipped for stdin (not seekable) and for
+// drivers whose blocks are huge (decoding them would cost as much as the whole image).
+void probe_last_block(GDALDataset& ds, const std::string& path, const std::string& stage) {
+  if (path == "-" || ds.GetRasterCount() < 1 || ds.GetRasterXSize() < 1 || ds.GetRasterYSize() < 1) return;
+  GDALRasterBand* band = ds.GetRasterBand(1);
+  int bx = 0, by = 0;
+  band->GetBlockSize(&bx, &by);
+  const size_t bytes = size_t(std::max(bx, 1)) * size_t(std::max(by, 1)) *
+                       size_t(GDALGetDataTypeSizeBytes(band->GetRasterDataType()));
+  if (bx < 1 || by < 1 || bytes > (size_t(64) << 20)) return;
+  const int nbx = (ds.GetRasterXSize() + bx - 1) / bx, nby = (ds.GetRasterYSize() + by - 1) / by;
+  std::vector<unsigned char> buf(bytes);
+  clear_gdal_error();
+  if (band->ReadBlock(nbx - 1, nby - 1, buf.data()) != CE_None) {
+    const std::string why = last_gdal_error();
+    fail(ExitCode::Input, stage, path,
+         "cannot read its pixels (truncated or damaged file?)" + (why.empty() ? std::string() : ": " + why));
+  }
+}
+}  // namespace
+
 DatasetPtr open_raster(const std::string& path, const std::string& stage) {
   init_gdal();
   namespace fs = std::filesystem;
@@ -53,6 +79,7 @@ DatasetPtr open_raster(const std::string& path, const std::string& stage) {
     fail(ExitCode::Input, stage, path,
          "not a raster GDAL can read" + (why.empty() ? std::string() : " (" + why + ")"));
   }
+  probe_last_block(*ds, path, stage);
   return ds;
 }
 
