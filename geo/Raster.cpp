@@ -1,7 +1,9 @@
 // describe_raster: validates an image and decides the cell grid (grid CRS, origin, size).
 #include "geo/Raster.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/Error.hpp"
@@ -79,6 +81,15 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& options) 
     fail(ExitCode::Crs, stage, path, "image centre latitude outside [-84, 84]: no UTM grid there");
   info.pixel_size_x_m = geodesic_distance_m(xs[1], ys[1], xs[2], ys[2]);
   info.pixel_size_y_m = geodesic_distance_m(xs[3], ys[3], xs[4], ys[4]);
+  // Cells much smaller than a pixel carry no information and make grids of millions of
+  // cells out of a small image (a unit typo like --cell-size 0.5 instead of 50).
+  const double pixel_m = std::min(info.pixel_size_x_m, info.pixel_size_y_m);
+  if (options.cell_size_m * 2 < pixel_m) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "--cell-size %g m is smaller than half the ground pixel (%.3g m); use cells of at least one pixel",
+                  options.cell_size_m, pixel_m);
+    fail(ExitCode::Usage, stage, path, buf);
+  }
 
   // Grid CRS and extent.
   const GridCrsChoice choice =
