@@ -55,6 +55,11 @@ TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
     }
     report_progress(progress, 0.98 * (row + 1) / grid.rows, "tiling", stage);
   }
+  // A grid without one valid pixel is almost always a wrong no-data value or an empty
+  // export; refuse it rather than hand on a grid that classify and plan cannot use.
+  if (result.cells_with_data == 0)
+    fail(ExitCode::Data, stage, options.image,
+         "every pixel is no-data or transparent (check the no-data value: gdalinfo -stats)");
   writer.commit();
   result.cells = writer.cells_written();
   report_progress(progress, 1.0, "done", stage);
