@@ -1,0 +1,198 @@
+#include "RobustnessSupport.hpp"
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace heatcover::test {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+// FNV-1a over the file's bytes (enough to see a change; not a security hash).
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned long long h = 1469598103934665603ULL;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 1099511628211ULL;
+    }
+  }
+  return std::to_string(h);
+}
+
+std::vector<std::string> error_lines(const std::string& err) {
+  std::vector<std::string> out;
+  std::istringstream in(err);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("ERROR:", 0) == 0) out.push_back(line);
+  return out;
+}
+
+}  // namespace
+
+BoundedRun run_bounded(const std::vector<std::string>& args, const std::string& shell_prefix, int kill_after_s) {
+  std::string cmd = shell_prefix + " timeout -s KILL " + std::to_string(kill_after_s) + " " + shell_quote(HEATCOVER_BIN);
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  cmd += " </dev/null";
+  const auto t0 = std::chrono::steady_clock::now();
+  BoundedRun b;
+  b.r = run_shell(cmd);
+  b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return b;
+}
+
+std::map<std::string, std::string> folder_state(const std::string& dir) {
+  std::map<std::string, std::string> state;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator(); ++it) {
+    const auto rel = fs::relative(it->path(), dir).string();
+    if (it->is_directory(ec)) {
+      state[rel + "/"] = "dir";
+      continue;
+    }
+    state[rel] = std::to_string(it->file_size(ec)) + ":" + file_hash(it->path().string());
+  }
+  return state;
+}
+
+::testing::AssertionResult finished_cleanly(const BoundedRun& run) {
+  if (run.timed_out())
+    return ::testing::AssertionFailure() << "timed out (killed); stderr: " << run.r.err;
+  if (run.seconds >= 10)
+    return ::testing::AssertionFailure() << "took " << run.seconds << " s (limit 10 s); stderr: " << run.r.err;
+  if (run.r.exit_code > 128 && run.r.exit_code != 130)
+    return ::testing::AssertionFailure() << "ended by signal " << run.r.exit_code - 128 << "; stderr: " << run.r.err;
+  for (const char* s : {"AddressSanitizer", "LeakSanitizer", "runtime error:", "UndefinedBehaviorSanitizer"})
+    if (run.r.err.find(s) != std::string::npos)
+      return ::testing::AssertionFailure() << "sanitizer report: " << run.r.err;
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult refused(const BoundedRun& run, int code, const std::vector<std::string>& words) {
+  if (auto ok = finished_cleanly(run); !ok) return ok;
+  if (run.r.exit_code != code)
+    return ::testing::AssertionFailure() << "exit " << run.r.exit_code << ", expected " << code
+                                         << "; stderr: " << run.r.err;
+  const auto lines = error_lines(run.r.err);
+  if (lines.size() != 1)
+    return ::testing::AssertionFailure() << lines.size() << " ERROR lines, expected 1; stderr: " << run.r.err;
+  const std::string l = lower(lines[0]);
+  for (const auto& w : words)
+    if (l.find(lower(w)) == std::string::npos)
+      return ::testing::AssertionFailure() << "message lacks '" << w << "': " << lines[0];
+  if (!run.r.out.empty() && code != 0)
+    return ::testing::AssertionFailure() << "refused but wrote to stdout: " << run.r.out.substr(0, 200);
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult refused_without_trace(const std::string& dir, const std::vector<std::string>& args,
+                                                 int code, const std::vector<std::string>& words) {
+  const auto before = folder_state(dir);
+  const BoundedRun run = run_bounded(args, "cd " + shell_quote(dir) + " &&");
+  const auto after = folder_state(dir);
+  if (auto ok = refused(run, code, words); !ok) return ok;
+  if (before != after) {
+    std::string diff;
+    for (const auto& [k, v] : after)
+      if (!before.count(k)) diff += " created " + k;
+      else if (before.at(k) != v) diff += " changed " + k;
+    for (const auto& [k, v] : before)
+      if (!after.count(k)) diff += " removed " + k;
+    return ::testing::AssertionFailure() << "files touched:" << diff;
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult succeeds(const std::vector<std::string>& args) {
+  const BoundedRun run = run_bounded(args);
+  if (auto ok = finished_cleanly(run); !ok) return ok;
+  if (run.r.exit_code != 0)
+    return ::testing::AssertionFailure() << "exit " << run.r.exit_code << "; stderr: " << run.r.err;
+  return ::testing::AssertionSuccess();
+}
+
+bool command_has_option(const std::string& command, const std::string& option) {
+  const RunResult r = run_heatcover({command, "--help"});
+  return r.out.find(option) != std::string::npos || r.err.find(option) != std::string::npos;
+}
+
+std::string sample_image() { return std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif"; }
+std::string sample_labels() { return std::string(HEATCOVER_SAMPLES) + "/haiti/labels.geojson"; }
+
+void make_raster(const std::string& path, const RasterSpec& s) {
+  GDALAllRegister();
+  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+  char** opts = nullptr;
+  for (const auto& o : s.options) opts = CSLAddString(opts, o.c_str());
+  GDALDataset* ds = drv->Create(path.c_str(), s.width, s.height, s.bands, GDALGetDataTypeByName(s.type.c_str()), opts);
+  CSLDestroy(opts);
+  if (!ds) throw std::runtime_error("cannot create " + path);
+  if (s.set_geotransform) {
+    double gt[6];
+    std::copy(s.geotransform.begin(), s.geotransform.end(), gt);
+    ds->SetGeoTransform(gt);
+  }
+  if (!s.srs.empty()) {
+    OGRSpatialReference srs;
+    srs.SetFromUserInput(s.srs.c_str());
+    ds->SetSpatialRef(&srs);
+  }
+  for (int b = 1; b <= s.bands; ++b) {
+    GDALRasterBand* band = ds->GetRasterBand(b);
+    if (s.has_nodata) band->SetNoDataValue(s.nodata);
+    if (s.fill != 0) band->Fill(s.fill);
+  }
+  GDALClose(ds);
+}
+
+void make_heat(const std::string& path, int rows, int cols, const std::vector<float>& heat,
+               const std::vector<double>& geotransform, const std::string& srs_text) {
+  GDALAllRegister();
+  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+  GDALDataset* ds = drv->Create(path.c_str(), cols, rows, 1, GDT_Float32, nullptr);
+  if (!ds) throw std::runtime_error("cannot create " + path);
+  double gt[6];
+  std::copy(geotransform.begin(), geotransform.end(), gt);
+  ds->SetGeoTransform(gt);
+  if (!srs_text.empty()) {
+    OGRSpatialReference srs;
+    srs.SetFromUserInput(srs_text.c_str());
+    ds->SetSpatialRef(&srs);
+  }
+  GDALRasterBand* band = ds->GetRasterBand(1);
+  band->SetNoDataValue(-1);
+  std::vector<float> buf(heat);
+  if (band->RasterIO(GF_Write, 0, 0, cols, rows, buf.data(), cols, rows, GDT_Float32, 0, 0) != CE_None)
+    throw std::runtime_error("cannot write " + path);
+  GDALClose(ds);
+}
+
+void make_good_heat(const std::string& path, int rows, int cols) {
+  std::vector<float> h(size_t(rows) * cols);
+  const float levels[] = {0.2f, 0.4f, 0.6f, 0.8f, 1.0f};
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) h[size_t(r) * cols + c] = levels[(r * 7 + c * 3) % 5];
+  make_heat(path, rows, cols, h);
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+}  // namespace heatcover::test
