@@ -127,7 +127,11 @@ CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid
     m.in_transaction = true;
 }
 
-CellLayerWriter::~CellLayerWriter() = default;
+CellLayerWriter::~CellLayerWriter() {
+  // Not committed (an error or Ctrl-C): roll back first, so that closing the dataset does
+  // not finish the pending rows of a file that is about to be removed.
+  if (impl_ && impl_->ds && impl_->in_transaction) impl_->ds->RollbackTransaction();
+}
 
 const std::string& CellLayerWriter::driver() const { return impl_->driver; }
 bool CellLayerWriter::is_wgs84() const { return impl_->wgs84_out; }
