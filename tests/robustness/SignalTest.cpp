@@ -1,0 +1,124 @@
+// Ctrl-C (SIGINT) and SIGTERM during a long command: exit 130 within a second or so, no
+// temporary file left, the previous output (replaced only with --overwrite) intact.
+// SIGKILL during mission-record writes: scripts/kill-loop (a short loop runs here).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "RobustnessSupport.hpp"
+
+namespace fs = std::filesystem;
+using namespace heatcover::test;
+
+namespace {
+
+struct Interrupted {
+  int exit_code = -1;
+  double latency_s = -1;  // from the signal to the end of the process
+  std::string err;
+};
+
+// Starts `command` in dir with stderr to err.txt, waits until stderr shows progress
+// ("10" of 0...10...20) or max 30 s, sends `signal`, and waits for the process.
+Interrupted interrupt_when_running(const std::string& dir, const std::string& command, const std::string& signal) {
+  const std::string script =
+      // `cd` first: `cd D && cmd &` would background a subshell and $! would not be heatcover.
+      "cd " + shell_quote(dir) + " || exit 9; " + command + " 2>err.txt & p=$!; "
+      "for i in $(seq 1 300); do grep -q '10' err.txt 2>/dev/null && break; sleep 0.1; done; "
+      "t0=$(date +%s%N); kill -" + signal + " $p; wait $p; rc=$?; t1=$(date +%s%N); "
+      "echo $rc $(( (t1 - t0) / 1000000 ))";
+  const RunResult r = run_shell(script);
+  Interrupted out;
+  std::istringstream in(r.out);
+  long ms = -1;
+  in >> out.exit_code >> ms;
+  out.latency_s = ms / 1000.0;
+  out.err = read_file(dir + "/err.txt");
+  return out;
+}
+
+std::vector<std::string> temporaries(const std::string& dir) {
+  std::vector<std::string> t;
+  for (const auto& name : list_dir(dir))
+    if (name.find(".tmp-") != std::string::npos) t.push_back(name);
+  return t;
+}
+
+// A 2000 x 2000 heat raster: planning 50 UAVs over it takes several seconds.
+class Signals : public ::testing::TestWithParam<std::string> {
+ protected:
+  static void SetUpTestSuite() {
+    shared_ = temp_dir("signals");
+    std::vector<float> h(2000u * 2000u);
+    for (size_t i = 0; i < h.size(); ++i) h[i] = 0.2f + 0.2f * float((i * 2654435761u >> 7) % 5);
+    make_heat(shared_ + "/big-heat.tif", 2000, 2000, h, {700000, 40, 0, 2100000, 0, -40});
+    // A 10 x 10 mosaic of the sample (5150 x 4030 px) through a VRT: tiling it takes seconds.
+    std::string vrt = "<VRTDataset rasterXSize=\"5150\" rasterYSize=\"4030\">\n"
+                      "<SRS>EPSG:32618</SRS><GeoTransform>792988, 5, 0, 2050382, 0, -5</GeoTransform>\n";
+    for (int b = 1; b <= 4; ++b) {
+      vrt += "<VRTRasterBand dataType=\"Byte\" band=\"" + std::to_string(b) + "\">\n";
+      for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j)
+          vrt += "<SimpleSource><SourceFilename>" + sample_image() + "</SourceFilename><SourceBand>" +
+                 std::to_string(b) + "</SourceBand><SrcRect xOff=\"0\" yOff=\"0\" xSize=\"515\" ySize=\"403\"/>"
+                 "<DstRect xOff=\"" + std::to_string(j * 515) + "\" yOff=\"" + std::to_string(i * 403) +
+                 "\" xSize=\"515\" ySize=\"403\"/></SimpleSource>\n";
+      vrt += "</VRTRasterBand>\n";
+    }
+    write_text(shared_ + "/mosaic.vrt", vrt + "</VRTDataset>\n");
+  }
+  static inline std::string shared_;
+};
+
+TEST_P(Signals, PlanStopsCleanlyAndKeepsPreviousOutput) {
+  const std::string dir = temp_dir("signal-plan");
+  write_text(dir + "/routes.geojson", "{\"previous\":true}\n");
+  const auto r = interrupt_when_running(
+      dir, shell_quote(HEATCOVER_BIN) + " plan " + shell_quote(shared_ + "/big-heat.tif") +
+               " -o routes.geojson --overwrite --progress --uavs 50 --endurance 200km",
+      GetParam());
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  // One second is the target; the margin covers a loaded 2-core CI machine.
+  EXPECT_LT(r.latency_s, 2.0) << r.err;
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_EQ(read_file(dir + "/routes.geojson"), "{\"previous\":true}\n");
+  EXPECT_TRUE(temporaries(dir).empty());
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"err.txt", "routes.geojson"}));
+}
+
+TEST_P(Signals, TileStopsCleanlyAndKeepsPreviousOutput) {
+  const std::string dir = temp_dir("signal-tile");
+  write_text(dir + "/cells.gpkg", "previous cells\n");
+  const auto r = interrupt_when_running(
+      dir, shell_quote(HEATCOVER_BIN) + " tile " + shell_quote(shared_ + "/mosaic.vrt") +
+               " -o cells.gpkg --overwrite --progress",
+      GetParam());
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_LT(r.latency_s, 2.0) << r.err;
+  EXPECT_EQ(read_file(dir + "/cells.gpkg"), "previous cells\n");
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"cells.gpkg", "err.txt"}));
+}
+
+TEST_P(Signals, PlanToStdoutLeavesNoTemporaryInTmpdir) {
+  const std::string dir = temp_dir("signal-stdout");
+  fs::create_directories(dir + "/tmp");
+  const auto r = interrupt_when_running(
+      dir, "TMPDIR=" + shell_quote(dir + "/tmp") + " " + shell_quote(HEATCOVER_BIN) + " plan " +
+               shell_quote(shared_ + "/big-heat.tif") + " -o - --progress --uavs 50 --endurance 200km >out.json",
+      GetParam());
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_TRUE(list_dir(dir + "/tmp").empty());
+  EXPECT_EQ(fs::file_size(dir + "/out.json"), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sig, Signals, ::testing::Values("INT", "TERM"));
+
+TEST(KillLoop, RecordSurvivesTenSigkills) {
+  const RunResult r = run_shell("HEATCOVER=" + shell_quote(HEATCOVER_BIN) + " " +
+                                shell_quote(std::string(HEATCOVER_SOURCE_DIR) + "/scripts/kill-loop") + " 10");
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("record valid every time"), std::string::npos) << r.err << r.out;
+}
+
+}  // namespace
