@@ -47,6 +47,13 @@ if(NOT DEFINED HEATCOVER_SHARED_DIR)
   get_filename_component(HEATCOVER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 endif()
 
+if(HEATCOVER_FUZZ)
+  # Instrument every library for coverage-guided fuzzing (libFuzzer needs clang). This must
+  # come before the libraries are added: add_compile_options only affects later targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(geo)
 add_subdirectory(classify)
@@ -55,9 +62,6 @@ add_subdirectory(export)
 add_subdirectory(pipeline)
 
 if(HEATCOVER_FUZZ)
-  # Instrument every library for coverage-guided fuzzing (libFuzzer needs clang).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
-  add_link_options(-fsanitize=address,undefined)
   add_subdirectory(tests/fuzz)
 endif()
 

@@ -12,3 +12,5 @@ endfunction()
 
 heatcover_add_fuzzer(fuzz_units SOURCES FuzzUnits.cpp LIBS heatcover_core)
 heatcover_add_fuzzer(fuzz_config_file SOURCES FuzzConfigFile.cpp LIBS heatcover_pipeline)
+heatcover_add_fuzzer(fuzz_heat_profile SOURCES FuzzHeatProfile.cpp LIBS heatcover_classify)
+heatcover_add_fuzzer(fuzz_routes_geojson SOURCES FuzzRoutesGeoJson.cpp LIBS heatcover_export)
