@@ -8,9 +8,16 @@ add_library(heatcover_plan STATIC
   ZigZag.cpp
   Greedy.cpp
   VertexIndex.cpp
+  BoxSums.cpp
   Svrec.cpp
   Metrics.cpp
   RandomMaps.cpp
+  PaperBench.cpp
+  Orienteering.cpp
+  OrienteeringSearch.cpp
+  Top.cpp
+  Transit.cpp
+  Best.cpp
 )
 target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

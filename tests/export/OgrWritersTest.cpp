@@ -171,13 +171,29 @@ TEST_F(OgrWritersTest, GeoJsonCopyFilteredByUav) {
   std::map<std::pair<int, int>, OGRPoint> pts = read_points(path);
   ASSERT_EQ(pts.size(), routes.uavs[1].points.size());
   for (const auto& p : routes.uavs[1].points) {
+    // routes.geojson stores 6 decimals (RFC 7946 precision advice): half a unit of rounding.
     const OGRPoint& q = pts[std::make_pair(2, p.seq)];
-    EXPECT_NEAR(q.getX(), p.lon, 1e-7);
-    EXPECT_NEAR(q.getY(), p.lat, 1e-7);
+    EXPECT_NEAR(q.getX(), p.lon, 5.01e-7);
+    EXPECT_NEAR(q.getY(), p.lat, 5.01e-7);
   }
   // Fleet totals of the copy are the selected UAV's.
   const std::string text = test::read_file(path);
   EXPECT_NE(text.find("\"uav_count\": 1"), std::string::npos) << text.substr(0, 400);
+}
+
+// A UAV that stays at its launch cell (one waypoint) has no route line but its waypoint.
+TEST_F(OgrWritersTest, SingleWaypointUav) {
+  routes.uavs[2].points.resize(1);
+  for (const char* ext : {"kml", "gpx", "gpkg"}) {
+    const std::string path = dir + "/one." + ext;
+    export_routes(routes, path, {});
+    expect_checks_pass(path);
+  }
+  ExportOptions o;
+  o.uav = 3;
+  export_routes(routes, dir + "/one.plan", o);
+  std::string log;
+  EXPECT_EQ(test::check_outputs(dir + "/one.plan", &log), 0) << log;
 }
 
 TEST_F(OgrWritersTest, StdoutAndFormatOption) {

@@ -8,3 +8,7 @@ heatcover_add_gtest(geo_tests
           HeatRasterTest.cpp
   LIBS heatcover_geo heatcover_geotestsupport heatcover_testsupport
   LABELS unit)
+heatcover_add_gtest(geo_mission_vectors_tests
+  SOURCES MissionVectorsTest.cpp
+  LIBS heatcover_geo heatcover_plan heatcover_testsupport
+  LABELS unit)

@@ -8,6 +8,14 @@ heatcover_add_gtest(pipeline_plan_tests
   SOURCES PlanCommandTest.cpp
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport
   LABELS cli)
+heatcover_add_gtest(pipeline_plan_mission_tests
+  SOURCES PlanMissionTest.cpp
+  LIBS heatcover_pipeline heatcover_testsupport
+  LABELS unit)
+heatcover_add_gtest(pipeline_bench_tests
+  SOURCES BenchPaperTest.cpp
+  LIBS heatcover_geo heatcover_testsupport
+  LABELS cli)
 
 heatcover_add_gtest(pipeline_export_command_tests
   SOURCES ExportCommandTest.cpp
@@ -21,3 +29,26 @@ heatcover_add_gtest(pipeline_missions_command_tests
   SOURCES MissionsCommandTest.cpp
   LIBS heatcover_export_fixtures
   LABELS cli)
+
+# info and tile through the real binary (cli) on the real scenes (integration).
+heatcover_add_gtest(pipeline_info_tile_tests
+  SOURCES InfoCommandTest.cpp TileCommandTest.cpp
+  LIBS heatcover_geo heatcover_testsupport PROJ::proj
+  LABELS cli integration)
+heatcover_add_gtest(classify_command_tests
+  SOURCES ClassifyCommandTest.cpp
+  LIBS heatcover_testsupport GDAL::GDAL
+  LABELS cli)
+
+heatcover_add_gtest(pipeline_bench_top_tests
+  SOURCES BenchTopTest.cpp
+  LIBS heatcover_testsupport
+  LABELS cli)
+heatcover_add_gtest(pipeline_plan_constraints_tests
+  SOURCES PlanConstraintsTest.cpp
+  LIBS heatcover_geo heatcover_plan heatcover_testsupport
+  LABELS cli)
+heatcover_add_gtest(pipeline_export_haiti_tests
+  SOURCES ExportHaitiTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS integration)
