@@ -14,6 +14,7 @@
 #include <mutex>
 #include <set>
 
+#include "core/Cancel.hpp"
 #include "core/Error.hpp"
 
 namespace fs = std::filesystem;
@@ -118,6 +119,8 @@ AtomicOutput::~AtomicOutput() {
 
 void AtomicOutput::commit() {
   if (committed_) return;
+  // Ctrl-C during writing: the user asked to stop, so the previous file stays in place.
+  if (cancel_requested()) fail(ExitCode::Interrupted, stage_, target_, "interrupted");
   std::error_code ec;
   if (!fs::exists(temp_, ec))
     fail(ExitCode::Internal, stage_, target_, "nothing was written to the temporary file");

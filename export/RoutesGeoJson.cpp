@@ -12,6 +12,7 @@
 #include <map>
 
 #include "core/AtomicOutput.hpp"
+#include "core/Cancel.hpp"
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
 
@@ -124,6 +125,8 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     create(line.get());
   }
   for (const UavRoute& u : doc.uavs) {
+    // Hundreds of thousands of waypoints take seconds to write: honour Ctrl-C per UAV.
+    if (cancel_requested()) fail(ExitCode::Interrupted, stage, path, "interrupted");
     for (const RoutePoint& p : u.points) {
       geo::FeaturePtr f(OGRFeature::CreateFeature(layer->GetLayerDefn()));
       f->SetField("uav", p.uav);
