@@ -1,5 +1,9 @@
 #include "pipeline/PlanMission.hpp"
 
+#include <ogr_geometry.h>
+
+#include <memory>
+
 #include <cmath>
 
 #include "core/Cancel.hpp"
@@ -138,6 +142,22 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
   doc.hover_s = o.hover_s;
   doc.altitude_m = o.altitude_m;
   doc.return_to_launch = o.return_to_launch;
+  // No-fly polygons travel with the routes so exports can write them as geofences.
+  for (const auto& wkt : m.no_fly_wkt) {
+    OGRGeometry* g = nullptr;
+    if (OGRGeometryFactory::createFromWkt(wkt.c_str(), nullptr, &g) != OGRERR_NONE || !g) continue;
+    std::unique_ptr<OGRGeometry> owned(g);
+    const OGRPolygon* poly = dynamic_cast<const OGRPolygon*>(owned.get());
+    if (!poly || !poly->getExteriorRing()) continue;
+    std::vector<std::vector<std::pair<double, double>>> rings;
+    for (int r = -1; r < poly->getNumInteriorRings(); ++r) {
+      const OGRLinearRing* ring = r < 0 ? poly->getExteriorRing() : poly->getInteriorRing(r);
+      std::vector<std::pair<double, double>> pts;
+      for (int i = 0; i < ring->getNumPoints(); ++i) pts.emplace_back(ring->getX(i), ring->getY(i));
+      rings.push_back(std::move(pts));
+    }
+    doc.no_fly.push_back(std::move(rings));
+  }
   for (size_t u = 0; u < m.plan.routes.size(); ++u) {
     const plan::Route& r = m.plan.routes[u];
     const plan::Uav& uav = m.fleet.uavs[u];
@@ -189,8 +209,11 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   PlannedMission m;
   m.heat = std::move(heat);
   m.graph = plan::HeatGraph(m.heat.grid.rows, m.heat.grid.cols, m.heat.heat);
-  if (!o.no_fly_path.empty())
-    m.graph.set_blocked(geo::read_no_fly(o.no_fly_path, m.heat.grid, o.stage).blocked);
+  if (!o.no_fly_path.empty()) {
+    geo::NoFlyZones zones = geo::read_no_fly(o.no_fly_path, m.heat.grid, o.stage);
+    m.graph.set_blocked(zones.blocked);
+    m.no_fly_wkt = std::move(zones.wgs84_wkt);
+  }
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
   report_progress(progress, 0.05, "planning", o.stage);
   m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));

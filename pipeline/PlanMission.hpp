@@ -44,6 +44,7 @@ struct PlannedMission {
   plan::Fleet fleet;
   plan::Plan plan;
   plan::PlanMetrics metrics;
+  std::vector<std::string> no_fly_wkt;  // --no-fly polygons in WGS84 (for geofences)
   out::RoutesDocument routes;
 };
 

@@ -127,3 +127,22 @@ TEST(RunCommand, FailureLeavesNothingAndAFullFolderNeedsOverwrite) {
   EXPECT_EQ(count.out, "2\n");
   EXPECT_EQ(test::list_dir(base), (std::vector<std::string>{"bad.geojson", "out"}));
 }
+
+TEST(RunCommand, NoFlyZonesReachTheGroundStationAsGeofenceExclusions) {
+  const std::string base = test::temp_dir("run");
+  const std::string zone = base + "/nofly.geojson";
+  test::run_shell("printf '%s' " +
+                  q("{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"properties\":{},"
+                    "\"geometry\":{\"type\":\"Polygon\",\"coordinates\":[[[-72.222,18.52],[-72.215,18.52],"
+                    "[-72.215,18.515],[-72.222,18.515],[-72.222,18.52]]]}}]}") +
+                  " > " + q(zone));
+  auto args = run_args(base + "/out");
+  args.insert(args.end(), {"--no-fly", zone});
+  auto r = test::run_heatcover(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string plan = test::read_file(base + "/out/uav1.plan");
+  EXPECT_NE(plan.find("\"inclusion\": false"), std::string::npos) << plan.substr(0, 400);
+  EXPECT_NE(test::read_file(base + "/out/routes.geojson").find("\"no_fly\""), std::string::npos);
+  auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + " " + q(base + "/out/uav1.plan"));
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+}

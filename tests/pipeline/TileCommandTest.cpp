@@ -308,7 +308,7 @@ TEST(TileCommand, BadInputs) {
     std::fwrite(bytes.data(), 1, bytes.size() / 2, f);
     std::fclose(f);
   }
-  expect_refused({"tile", truncated, "-o", out}, 3, truncated + ": cannot read pixels", dir);
+  expect_refused({"tile", truncated, "-o", out}, 3, truncated + ": cannot read its pixels", dir);
 
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "0"}, 2, "cell-size", dir);
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "-40m"}, 2, "cell-size", dir);
