@@ -99,12 +99,19 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   if (!cnn_model.empty()) cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
   const int n = grid.rows * grid.cols;
   const int base_dims = base_feature_count(out.layout, fo);
-  cv::Mat base;
+  cv::Mat base, window;
   out.valid_fraction.assign(size_t(n), 0.0f);
   std::vector<float> vf;
+  // Window features need the rows above and below: keep three rows of pixels.
+  std::optional<geo::CellRowPixels> prev, cur, next;
+  if (grid.rows > 0) next = reader.read_row(0);
   for (int r = 0; r < grid.rows; ++r) {
     report_progress(progress, double(r) / grid.rows, "features", stage);
-    const geo::CellRowPixels px = reader.read_row(r);
+    prev = std::move(cur);
+    cur = std::move(next);
+    next.reset();
+    if (r + 1 < grid.rows) next = reader.read_row(r + 1);
+    const geo::CellRowPixels& px = *cur;
     cv::Mat f = row_features(px, out.layout, fo, &vf);
     if (cnn) {
       cv::Mat deep = cnn->features(row_cell_images(px, out.layout));
@@ -112,6 +119,11 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
     }
     if (base.empty()) base.create(n, f.cols, CV_32F);
     f.copyTo(base.rowRange(r * grid.cols, (r + 1) * grid.cols));
+    if (fo.window) {
+      const cv::Mat wf = window_features(prev ? &*prev : nullptr, px, next ? &*next : nullptr, out.layout, fo);
+      if (window.empty()) window.create(n, wf.cols, CV_32F);
+      wf.copyTo(window.rowRange(r * grid.cols, (r + 1) * grid.cols));
+    }
     std::copy(vf.begin(), vf.end(), out.valid_fraction.begin() + size_t(r) * grid.cols);
   }
   out.cnn_dims = cnn ? cnn->dims() : 0;
@@ -119,6 +131,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   out.usable.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) out.usable[size_t(i)] = out.valid_fraction[size_t(i)] >= min_valid_fraction - 1e-6;
   out.features = fo.context ? add_context(base, grid.rows, grid.cols, out.usable) : base;
+  if (fo.window && !window.empty()) cv::hconcat(out.features, window, out.features);
   report_progress(progress, 1.0, "features", stage);
   return out;
 }

@@ -224,3 +224,201 @@ cv::Mat add_context(const cv::Mat& base, int rows, int cols, const std::vector<u
 }
 
 }  // namespace heatcover::classify
+
+// ---- window (multi-scale shape) features -------------------------------------------------
+namespace heatcover::classify {
+namespace {
+
+// One channel of a row strip (L* in [0, 1], or NDVI) plus its validity, stacked for the
+// rows above, at and below the current row (3 ppc tall; missing rows are invalid).
+struct WindowStrip {
+  cv::Mat lightness, ndvi, a, b;  // CV_32F, 3ppc x cols*ppc
+  cv::Mat valid;                  // CV_8U
+};
+
+void fill_rows(const geo::CellRowPixels* px, const BandLayout& layout, int y0, WindowStrip& s) {
+  if (!px) return;
+  const int ppc = px->ppc, w = px->cols * ppc;
+  const cv::Mat bgr = strip_bgr(*px, layout);
+  cv::Mat lab;
+  cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);
+  const size_t plane = size_t(ppc) * w;
+  const float sc = static_cast<float>(layout.scale);
+  for (int y = 0; y < ppc; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * w + x;
+      if (!px->valid[i]) continue;
+      const cv::Vec3f l = lab.at<cv::Vec3f>(y, x);
+      s.lightness.at<float>(y0 + y, x) = l[0] / 100.0f;
+      s.a.at<float>(y0 + y, x) = l[1] / 100.0f;
+      s.b.at<float>(y0 + y, x) = l[2] / 100.0f;
+      s.valid.at<uint8_t>(y0 + y, x) = 1;
+      if (layout.has_nir()) {
+        const float vn = px->values[size_t(layout.roles.nir) * plane + i] * sc;
+        const float vr = px->values[size_t(layout.roles.red) * plane + i] * sc;
+        s.ndvi.at<float>(y0 + y, x) = vn + vr > 1e-6f ? (vn - vr) / (vn + vr) : 0.0f;
+      }
+    }
+  }
+}
+
+double quantile(std::vector<float>& v, double q) {
+  if (v.empty()) return 0.0;
+  const size_t k = std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+
+// Coherence of the summed structure tensor: 1 = every gradient along one direction.
+double coherence(double jxx, double jyy, double jxy) {
+  const double tr = jxx + jyy;
+  return tr > 1e-12 ? std::sqrt((jxx - jyy) * (jxx - jyy) + 4 * jxy * jxy) / tr : 0.0;
+}
+
+constexpr float kEdgeThreshold = 0.25f;  // Sobel magnitude on L* in [0, 1]: a clear edge
+constexpr float kTopHatThreshold = 0.08f;  // a blob 8 L* units brighter than its surround
+
+}  // namespace
+
+int window_feature_count(const BandLayout& layout) { return int(window_feature_names(layout).size()); }
+
+std::vector<std::string> window_feature_names(const BandLayout& layout) {
+  std::vector<std::string> n = {"cell_L_p10", "cell_L_p50", "cell_L_p90", "cell_edge_density",
+                                "cell_coherence", "cell_tophat_mean", "cell_tophat_fraction",
+                                "cell_line_mean", "cell_line_excess", "cell_line_dominance",
+                                "win_L_mean", "win_L_std", "win_L_p10", "win_L_p90", "win_a_mean",
+                                "win_b_mean", "win_edge_density", "win_coherence", "win_tophat_fraction",
+                                "win_line_excess", "win_line_dominance"};
+  if (layout.has_nir())
+    for (const char* s : {"cell_ndvi_p10", "cell_ndvi_p50", "cell_ndvi_p90", "win_ndvi_mean", "win_ndvi_std"})
+      n.push_back(s);
+  return n;
+}
+
+cv::Mat window_features(const geo::CellRowPixels* prev, const geo::CellRowPixels& cur,
+                        const geo::CellRowPixels* next, const BandLayout& layout,
+                        const FeatureOptions& o) {
+  const int ppc = cur.ppc, cols = cur.cols, w = cols * ppc, h = 3 * ppc;
+  const int dims = window_feature_count(layout);
+  cv::Mat out(cols, dims, CV_32F, cv::Scalar(0));
+  if (cols == 0 || ppc == 0) return out;
+  WindowStrip s;
+  s.lightness = cv::Mat(h, w, CV_32F, cv::Scalar(0));
+  s.ndvi = cv::Mat(h, w, CV_32F, cv::Scalar(0));
+  s.a = cv::Mat(h, w, CV_32F, cv::Scalar(0));
+  s.b = cv::Mat(h, w, CV_32F, cv::Scalar(0));
+  s.valid = cv::Mat(h, w, CV_8U, cv::Scalar(0));
+  fill_rows(prev, layout, 0, s);
+  fill_rows(&cur, layout, ppc, s);
+  fill_rows(next, layout, 2 * ppc, s);
+
+  cv::Mat gx, gy;
+  cv::Sobel(s.lightness, gx, CV_32F, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(s.lightness, gy, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+  // Small bright blobs (houses): white top-hat with a 3 x 3 square.
+  cv::Mat opened, tophat;
+  cv::morphologyEx(s.lightness, opened, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  tophat = s.lightness - opened;
+  // Bright long lines (roads): opening with a line element in 4 directions; the largest
+  // response survives along a road of any of these directions, not on blobs.
+  const int len = std::max(3, o.line_length_px | 1);
+  std::array<cv::Mat, 4> lines;
+  {
+    cv::Mat hor = cv::Mat::ones(1, len, CV_8U), ver = cv::Mat::ones(len, 1, CV_8U);
+    cv::Mat diag = cv::Mat::eye(len, len, CV_8U), anti;
+    cv::flip(diag, anti, 1);
+    const cv::Mat se[4] = {hor, ver, diag, anti};
+    for (int k = 0; k < 4; ++k)
+      cv::morphologyEx(s.lightness, lines[size_t(k)], cv::MORPH_OPEN, se[k], {-1, -1}, 1, cv::BORDER_REPLICATE);
+  }
+  cv::Mat line_max = lines[0].clone();
+  for (int k = 1; k < 4; ++k) cv::max(line_max, lines[size_t(k)], line_max);
+  // Background lightness: what a line stands out from.
+  cv::Mat background;
+  cv::morphologyEx(s.lightness, background, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {len, len}));
+
+  struct Acc {
+    std::vector<float> l, nd;
+    double sl = 0, sl2 = 0, sa = 0, sb = 0, snd = 0, snd2 = 0;
+    double jxx = 0, jyy = 0, jxy = 0, top = 0, line = 0, excess = 0;
+    std::array<double, 4> dir{};
+    int n = 0, edges = 0, tophats = 0;
+  };
+  auto add = [&](Acc& a, int y, int x) {
+    const float l = s.lightness.at<float>(y, x);
+    a.l.push_back(l);
+    a.sl += l;
+    a.sl2 += double(l) * l;
+    a.sa += s.a.at<float>(y, x);
+    a.sb += s.b.at<float>(y, x);
+    const float nd = s.ndvi.at<float>(y, x);
+    a.nd.push_back(nd);
+    a.snd += nd;
+    a.snd2 += double(nd) * nd;
+    const double dx = gx.at<float>(y, x), dy = gy.at<float>(y, x);
+    a.jxx += dx * dx;
+    a.jyy += dy * dy;
+    a.jxy += dx * dy;
+    a.edges += std::sqrt(dx * dx + dy * dy) > kEdgeThreshold;
+    const float t = tophat.at<float>(y, x);
+    a.top += t;
+    a.tophats += t > kTopHatThreshold;
+    const float lm = line_max.at<float>(y, x);
+    a.line += lm;
+    a.excess += std::max(0.0f, lm - background.at<float>(y, x));
+    for (int k = 0; k < 4; ++k) a.dir[size_t(k)] += lines[size_t(k)].at<float>(y, x) - background.at<float>(y, x);
+    ++a.n;
+  };
+  auto dominance = [](const Acc& a) {
+    const auto [lo, hi] = std::minmax_element(a.dir.begin(), a.dir.end());
+    return a.n ? (*hi - *lo) / a.n : 0.0;
+  };
+
+  for (int c = 0; c < cols; ++c) {
+    Acc cell, win;
+    for (int y = 0; y < h; ++y) {
+      for (int x = std::max(0, (c - 1) * ppc); x < std::min(w, (c + 2) * ppc); ++x) {
+        if (!s.valid.at<uint8_t>(y, x)) continue;
+        add(win, y, x);
+        if (y >= ppc && y < 2 * ppc && x >= c * ppc && x < (c + 1) * ppc) add(cell, y, x);
+      }
+    }
+    if (cell.n == 0) continue;
+    float* f = out.ptr<float>(c);
+    int k = 0;
+    const double cn = cell.n, wn = win.n;
+    f[k++] = float(quantile(cell.l, 0.1));
+    f[k++] = float(quantile(cell.l, 0.5));
+    f[k++] = float(quantile(cell.l, 0.9));
+    f[k++] = float(cell.edges / cn);
+    f[k++] = float(coherence(cell.jxx, cell.jyy, cell.jxy));
+    f[k++] = float(cell.top / cn);
+    f[k++] = float(cell.tophats / cn);
+    f[k++] = float(cell.line / cn);
+    f[k++] = float(cell.excess / cn);
+    f[k++] = float(dominance(cell));
+    const double wm = win.sl / wn;
+    f[k++] = float(wm);
+    f[k++] = float(std::sqrt(std::max(0.0, win.sl2 / wn - wm * wm)));
+    f[k++] = float(quantile(win.l, 0.1));
+    f[k++] = float(quantile(win.l, 0.9));
+    f[k++] = float(win.sa / wn);
+    f[k++] = float(win.sb / wn);
+    f[k++] = float(win.edges / wn);
+    f[k++] = float(coherence(win.jxx, win.jyy, win.jxy));
+    f[k++] = float(win.tophats / wn);
+    f[k++] = float(win.excess / wn);
+    f[k++] = float(dominance(win));
+    if (layout.has_nir()) {
+      f[k++] = float(quantile(cell.nd, 0.1));
+      f[k++] = float(quantile(cell.nd, 0.5));
+      f[k++] = float(quantile(cell.nd, 0.9));
+      const double nm = win.snd / wn;
+      f[k++] = float(nm);
+      f[k++] = float(std::sqrt(std::max(0.0, win.snd2 / wn - nm * nm)));
+    }
+  }
+  return out;
+}
+
+}  // namespace heatcover::classify

@@ -11,6 +11,13 @@
 //   indices  NDVI and NDWI (McFeeters, green vs NIR) mean and standard deviation, NIR
 //            mean, when the image has a NIR band
 //   context  (add_context) the mean of the base features of the usable 8-neighbours
+//   window   (window_features) shape and scale features from the pixels of the cell and of
+//            its 3 x 3-cell window: lightness and NDVI percentiles, edge density,
+//            structure-tensor coherence (one dominant direction = a road), bright small
+//            blobs (white top-hat, buildings) against bright long lines (opening with
+//            line elements in 4 directions, roads), the same colour statistics over the
+//            whole window. At 5 m pixels a cell is 8 x 8 pixels: a road is a 1-2 pixel
+//            line that continues into the neighbours, houses are 1-4 pixel blobs.
 #include <opencv2/core.hpp>
 
 #include <string>
@@ -24,6 +31,8 @@ struct FeatureOptions {
   int hue_bins = 8;         // hue histogram bins (saturation-weighted)
   int orientation_bins = 8; // gradient orientation bins over [0, 180) degrees
   bool context = true;      // append the neighbour-mean of the base features
+  bool window = true;       // append the window (multi-scale shape) features
+  int line_length_px = 7;   // line structuring element length for the road response
 };
 
 // What the pixels are: how many colour bands, which is which, and the value scale.
@@ -47,6 +56,14 @@ cv::Mat row_features(const geo::CellRowPixels& px, const BandLayout& layout,
 // The 8-bit RGB image of each cell of a row (ppc x ppc, CV_8UC3 in R,G,B order), for
 // deep feature extractors. Grey images are replicated into the three channels.
 std::vector<cv::Mat> row_cell_images(const geo::CellRowPixels& px, const BandLayout& layout);
+
+// Window features of the cells of row `cur`; prev/next are the rows above and below
+// (nullptr at the image edge). Returns cur.cols x window_feature_count() CV_32F.
+int window_feature_count(const BandLayout& layout);
+std::vector<std::string> window_feature_names(const BandLayout& layout);
+cv::Mat window_features(const geo::CellRowPixels* prev, const geo::CellRowPixels& cur,
+                        const geo::CellRowPixels* next, const BandLayout& layout,
+                        const FeatureOptions& options);
 
 // Appends neighbour context: for a rows*cols x D matrix of base features (row-major cell
 // order) returns rows*cols x 2D, the second half being the mean of the usable 8-neighbours

@@ -37,7 +37,8 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     fs << "data_type" << m.data_type;
     fs << "features" << "{"
        << "hue_bins" << m.features.hue_bins << "orientation_bins" << m.features.orientation_bins
-       << "context" << int(m.features.context) << "cnn_dims" << m.cnn_dims
+       << "context" << int(m.features.context) << "window" << int(m.features.window)
+       << "line_length_px" << m.features.line_length_px << "cnn_dims" << m.cnn_dims
        << "cnn_input_size" << m.cnn_input_size << "}";
     fs << "profile" << m.profile;
     fs << "class_names" << "[";
@@ -83,6 +84,9 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
     f["orientation_bins"] >> m.features.orientation_bins;
     f["context"] >> context;
     m.features.context = context != 0;
+    // Models saved before the window features existed have no such key: without them.
+    m.features.window = !f["window"].empty() && int(f["window"]) != 0;
+    if (!f["line_length_px"].empty()) f["line_length_px"] >> m.features.line_length_px;
     f["cnn_dims"] >> m.cnn_dims;
     f["cnn_input_size"] >> m.cnn_input_size;
     fs["profile"] >> m.profile;

@@ -16,8 +16,8 @@ struct SvmOptions {
   int folds = 5;
   // Candidate C values and gamma values; gamma is given as a multiple of 1/D (D = feature
   // count), the usual scale for standardised features.
-  std::vector<double> c_values = {0.3, 1, 3, 10, 30, 100};
-  std::vector<double> gamma_factors = {0.03, 0.1, 0.3, 1, 3};
+  std::vector<double> c_values = {0.1, 0.3, 1, 3, 10, 30, 100, 300, 1000};
+  std::vector<double> gamma_factors = {0.01, 0.03, 0.1, 0.3, 1, 3};
   bool balance_classes = true;
   // Folds are made of square blocks of block_cells x block_cells cells (0 = cell by cell).
   // Neighbouring labelled cells share most of their context features; splitting them

@@ -13,7 +13,7 @@ int classify_command(int argc, char** argv) {
   CommonOptions common;
   classify::ClassifyOptions o;
   std::string cell_size = "40m", reduce = "majority";
-  bool no_context = false, no_balance = false;
+  bool no_context = false, no_window = false, no_balance = false;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&o.image), "input raster (GeoTIFF or anything GDAL reads)")
@@ -34,6 +34,7 @@ int classify_command(int argc, char** argv) {
       ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = single cells)")
       ("seed", po::value(&o.svm.seed)->default_value(o.svm.seed), "seed of the fold assignment")
       ("no-context", po::bool_switch(&no_context), "do not append the neighbour-cell features")
+      ("no-window", po::bool_switch(&no_window), "do not append the 3 x 3-cell window shape features")
       ("no-balance", po::bool_switch(&no_balance), "do not weight classes by inverse frequency")
       ("cnn", po::value(&o.cnn_model), "ONNX network whose output is appended to the features (OpenCV DNN)")
       ("cnn-size", po::value(&o.cnn_input_size)->default_value(224), "input side of the --cnn network in pixels")
@@ -68,6 +69,7 @@ int classify_command(int argc, char** argv) {
   if (args.vm["table"].defaulted() == false && o.landcover.empty())
     fail(ExitCode::Usage, "classify", "", "--table applies to --landcover only (use --profile for labels)");
   o.features.context = !no_context;
+  o.features.window = !no_window;
   o.svm.balance_classes = !no_balance;
   o.classes_format = common.output_format;
   o.creation_options = common.creation_options;

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""Scores `heatcover classify` on the Haiti sample with labels it never trained on.
+
+  region     train on split=train cells, score on split=test cells
+  groups     leave one label group out (each rectangle / each run of road points):
+             train on all other groups, score on the held-out one
+
+Cells come from labels_cells.csv (the same cells labels.geojson labels). Prints the
+accuracy and per-class right/scored. Run with Debian's python3 (python3-gdal):
+  /usr/bin/python3 samples/haiti/eval_holdout.py build/pipeline/heatcover [region|groups|all] [extra classify args]
+"""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+from osgeo import gdal, ogr
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CLASSES = ["building", "road", "bare", "grass", "tree", "water"]  # fire profile order
+
+
+def read_groups():
+    groups, current = [], None
+    for r in csv.reader(open(os.path.join(HERE, "labels_cells.csv"))):
+        if not r or r[0].startswith("#"):
+            continue
+        kind, cls, split, r0, c0, r1, c1, note = r
+        if kind == "rect":
+            cells = [(a, b) for a in range(int(r0), int(r1) + 1) for b in range(int(c0), int(c1) + 1)]
+            current = None
+            groups.append({"name": note, "class": cls, "split": split, "cells": cells, "rows": [r]})
+        else:
+            if current is None or note or current["split"] != split or current["class"] != cls:
+                current = {"name": note or "points", "class": cls, "split": split, "cells": [], "rows": []}
+                groups.append(current)
+            current["cells"].append((int(r0), int(c0)))
+            current["rows"].append(r)
+    return groups
+
+
+def classify(exe, label_groups, tmp, extra):
+    # The training labels: the features of labels.geojson that belong to the kept groups.
+    src = ogr.Open(os.path.join(HERE, "labels.geojson"))
+    layer = src.GetLayer(0)
+    out_path = os.path.join(tmp, "train.geojson")
+    if os.path.exists(out_path):
+        os.remove(out_path)
+    drv = ogr.GetDriverByName("GeoJSON")
+    out = drv.CreateDataSource(out_path)
+    ol = out.CreateLayer("labels", layer.GetSpatialRef(), ogr.wkbUnknown)
+    defn = layer.GetLayerDefn()
+    for i in range(defn.GetFieldCount()):
+        ol.CreateField(defn.GetFieldDefn(i))
+    fids = set()
+    for g in label_groups:
+        fids.update(g.get("fids", []))
+    for f in layer:
+        if f.GetFID() in fids:
+            ol.CreateFeature(f)
+    out = None
+    src = None
+    heat = os.path.join(tmp, "heat.tif")
+    subprocess.run([exe, "classify", os.path.join(HERE, "rgbn.tif"), "--labels", out_path, "-o", heat,
+                    "--overwrite", "-q"] + extra, check=True)
+    ds = gdal.Open(heat)  # keep the dataset alive while its band is read
+    band = ds.GetRasterBand(2).ReadAsArray()
+    ds = None
+    return band
+
+
+def assign_fids(groups):
+    # Features of labels.geojson are written in CSV order, one per CSV line.
+    fid = 0
+    for g in groups:
+        g["fids"] = list(range(fid, fid + len(g["rows"])))
+        fid += len(g["rows"])
+
+
+def score(band, groups, tally):
+    for g in groups:
+        k = CLASSES.index(g["class"])
+        for (r, c) in g["cells"]:
+            p = int(band[r, c])
+            if p == 255:
+                continue
+            t = tally.setdefault(g["class"], [0, 0])
+            t[1] += 1
+            t[0] += p == k
+    return tally
+
+
+def report(title, tally):
+    right = sum(v[0] for v in tally.values())
+    total = sum(v[1] for v in tally.values())
+    per = ", ".join("%s %d/%d" % (c, tally[c][0], tally[c][1]) for c in CLASSES if c in tally)
+    print("%s: %.1f%% (%d/%d) [%s]" % (title, 100.0 * right / max(total, 1), right, total, per))
+    return right / max(total, 1)
+
+
+def main():
+    exe = sys.argv[1]
+    mode = sys.argv[2] if len(sys.argv) > 2 else "all"
+    extra = sys.argv[3:]
+    groups = read_groups()
+    assign_fids(groups)
+    with tempfile.TemporaryDirectory() as tmp:
+        if mode in ("region", "all"):
+            band = classify(exe, [g for g in groups if g["split"] == "train"], tmp, extra)
+            report("region hold-out (train -> test)", score(band, [g for g in groups if g["split"] == "test"], {}))
+        if mode in ("groups", "all"):
+            tally = {}
+            for i, g in enumerate(groups):
+                others = [h for j, h in enumerate(groups) if j != i]
+                if not any(h["class"] == g["class"] for h in others):
+                    continue  # a class with a single group cannot be held out
+                band = classify(exe, others, tmp, extra)
+                t = score(band, [g], {})
+                r, n = t[g["class"]] if g["class"] in t else (0, 0)
+                print("  %-45s %-9s %3d/%3d" % (g["name"][:45], g["class"], r, n), flush=True)
+                for k, v in t.items():
+                    a = tally.setdefault(k, [0, 0]); a[0] += v[0]; a[1] += v[1]
+            report("leave-one-group-out", tally)
+
+
+if __name__ == "__main__":
+    main()
