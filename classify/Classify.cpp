@@ -84,6 +84,35 @@ void write_text(const std::string& text, const std::string& path, const std::str
   if (!out) fail(ExitCode::Output, stage, display, "cannot write");
 }
 
+// Connected regions (8-neighbours) of labelled cells of one class: one hand-drawn polygon
+// or one run of road points each, the unit an analyst labels.
+std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, int rows, int cols) {
+  std::vector<int> region(label_of_cell.size(), -1);
+  int next = 0;
+  std::vector<int> stack;
+  for (int start = 0; start < rows * cols; ++start) {
+    if (label_of_cell[size_t(start)] < 0 || region[size_t(start)] >= 0) continue;
+    region[size_t(start)] = next;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const int r = i / cols, c = i % cols;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+          const int j = rr * cols + cc;
+          if (region[size_t(j)] >= 0 || label_of_cell[size_t(j)] != label_of_cell[size_t(i)]) continue;
+          region[size_t(j)] = next;
+          stack.push_back(j);
+        }
+    }
+    ++next;
+  }
+  return region;
+}
+
 }  // namespace
 
 CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
@@ -255,7 +284,12 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       standardiser = Standardiser::fit(x);
       // Cross-validation folds by spatial blocks of cells (see SvmOptions::block_cells).
       std::vector<int> blocks;
-      if (o.svm.block_cells > 0)
+      if (o.svm.region_folds && o.svm.block_cells <= 0) {
+        blocks = labelled_regions(label_of_cell, grid.rows, grid.cols);
+        std::vector<int> per_train;
+        for (int i : train_cells) per_train.push_back(blocks[size_t(i)]);
+        blocks = per_train;
+      } else if (o.svm.block_cells > 0)
         for (int i : train_cells) {
           const int r = i / grid.cols, c = i % grid.cols;
           blocks.push_back((r / o.svm.block_cells) * (grid.cols / o.svm.block_cells + 1) + c / o.svm.block_cells);
@@ -332,7 +366,10 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       res.summary += ", " + std::to_string(res.labelled_cells) + " labelled in " +
                      std::to_string(res.model_classes.size()) + " classes, " + std::to_string(res.cv.folds) +
                      "-fold CV accuracy " + percent(res.cv.accuracy) + " (balanced " +
-                     percent(res.cv.balanced_accuracy) + "), " + cg;
+                     percent(res.cv.balanced_accuracy) + "), " +
+                     (res.cv.grouped ? std::string(o.svm.block_cells > 0 ? "block" : "region") + " CV " +
+                                           percent(res.cv.selection_accuracy) + ", "
+                                     : std::string()) + cg;
     } else {
       res.summary += ", model " + o.model_in;
     }

@@ -43,13 +43,19 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     CPLJSONObject cv;
     cv.Add("folds", r.cv.folds);
     cv.Add("fold_block_cells", o.svm.block_cells);
+    cv.Add("fold_by_labelled_region", o.svm.region_folds && o.svm.block_cells <= 0);
+    if (r.cv.grouped) {
+      cv.Add("selection_accuracy", r.cv.selection_accuracy);
+      cv.Add("selection_balanced_accuracy", r.cv.selection_balanced_accuracy);
+    }
     cv.Add("accuracy", r.cv.accuracy);
     cv.Add("balanced_accuracy", r.cv.balanced_accuracy);
     cv.Add("C", r.cv.c);
     cv.Add("gamma", r.cv.gamma);
     cv.Add("candidates", r.cv.candidates);
-    cv.Add("selection", o.svm.block_cells > 0
-                                 ? "k-fold over spatial blocks of cells, grid search over C and gamma; the accuracy is that of the chosen pair"
+    cv.Add("selection", o.svm.region_folds && o.svm.block_cells <= 0 ? "grid search over C and gamma scored by k-fold over whole labelled regions (connected cells of one class; selection_accuracy); accuracy and the confusion matrix are the stratified cell-wise k-fold of the chosen pair"
+                        : o.svm.block_cells > 0
+                                 ? "grid search over C and gamma scored by k-fold over spatial blocks of cells (selection_accuracy); accuracy and the confusion matrix are the stratified cell-wise k-fold of the chosen pair"
                                  : "stratified k-fold over single cells, grid search over C and gamma; the accuracy is that of the chosen pair "
                                    "(optimistic: neighbouring labelled cells share context features; --cv-block 4 gives a spatial estimate)");
     CPLJSONObject confusion;

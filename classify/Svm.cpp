@@ -217,11 +217,31 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
     if (da > 1e-12 || (std::fabs(da) <= 1e-12 && (db > 1e-12 || (std::fabs(db) <= 1e-12 && c.c < best->c))))
       best = &c;
   }
+  Score reported = best->score;
+  if (groups) {
+    // Cell-wise k-fold of the chosen pair, comparable with runs without groups.
+    const std::vector<int> cell_fold = stratified_folds(labels, n_classes, folds, o.seed);
+    std::vector<std::vector<int>> confusion(size_t(n_classes), std::vector<int>(size_t(n_classes), 0));
+    for (int f = 0; f < folds; ++f) {
+      std::vector<int> tr, te, ytr;
+      for (int i = 0; i < n; ++i) (cell_fold[size_t(i)] == f ? te : tr).push_back(i);
+      if (te.empty()) continue;
+      for (int i : tr) ytr.push_back(labels[size_t(i)]);
+      auto svm = fit_svm(rows_of(samples, tr), ytr, n_classes, best->c, best->gamma, o.balance_classes);
+      const std::vector<int> pred = predict_svm(*svm, rows_of(samples, te));
+      for (size_t i = 0; i < pred.size(); ++i)
+        ++confusion[size_t(labels[size_t(te[i])])][size_t(std::clamp(pred[i], 0, n_classes - 1))];
+    }
+    reported = score_of(confusion);
+  }
   if (cv) {
     cv->folds = folds;
-    cv->accuracy = best->score.accuracy;
-    cv->balanced_accuracy = best->score.balanced;
-    cv->confusion = best->score.confusion;
+    cv->grouped = groups != nullptr;
+    cv->selection_accuracy = best->score.accuracy;
+    cv->selection_balanced_accuracy = best->score.balanced;
+    cv->accuracy = reported.accuracy;
+    cv->balanced_accuracy = reported.balanced;
+    cv->confusion = reported.confusion;
     cv->c = best->c;
     cv->gamma = best->gamma;
     cv->candidates = int(cands.size());
@@ -230,10 +250,10 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
     for (int k = 0; k < n_classes; ++k) {
       long long predicted = 0, actual = 0;
       for (int j = 0; j < n_classes; ++j) {
-        predicted += best->score.confusion[size_t(j)][size_t(k)];
-        actual += best->score.confusion[size_t(k)][size_t(j)];
+        predicted += reported.confusion[size_t(j)][size_t(k)];
+        actual += reported.confusion[size_t(k)][size_t(j)];
       }
-      const int tp = best->score.confusion[size_t(k)][size_t(k)];
+      const int tp = reported.confusion[size_t(k)][size_t(k)];
       cv->precision[size_t(k)] = predicted ? double(tp) / double(predicted) : 0.0;
       cv->recall[size_t(k)] = actual ? double(tp) / double(actual) : 0.0;
     }

@@ -23,12 +23,22 @@ struct SvmOptions {
   // Neighbouring labelled cells share most of their context features; splitting them
   // across folds inflates the accuracy and favours over-fitted C/gamma.
   int block_cells = 0;
+  // Folds made of whole labelled regions (connected cells of one class: a polygon, a run
+  // of road points); overrides block_cells. The held-out region is never seen, the way a
+  // cell nobody labelled is not.
+  bool region_folds = true;
   uint64_t seed = 20100112;  // fold assignment; fixed for reproducible reports
 };
 
 // Cross-validated scores of the chosen (C, gamma).
 struct CrossValidation {
   int folds = 0;
+  // The scores that chose (C, gamma): over the grouped folds (labelled regions or blocks)
+  // when groups were given, else the same as accuracy / balanced_accuracy. A held-out
+  // region is what a cell nobody labelled looks like, so this is the generalisation
+  // estimate; accuracy below is the usual cell-wise k-fold of the chosen pair.
+  bool grouped = false;
+  double selection_accuracy = 0, selection_balanced_accuracy = 0;
   double accuracy = 0;           // share of labelled cells predicted right when held out
   double balanced_accuracy = 0;  // mean per-class recall
   std::vector<std::vector<int>> confusion;  // [true class][predicted class]
@@ -46,8 +56,10 @@ struct TrainedSvm {
 // k-fold CV (highest accuracy, ties to higher balanced accuracy, then smaller C), reports
 // the scores in *cv, then trains the final model on every sample.
 // groups (optional, one id per sample): samples of one group always share a fold
-// (spatial blocks of cells, so neighbouring cells of one labelled polygon -- which share
-// most of their context features -- never sit on both sides of a split).
+// (labelled regions or spatial blocks of cells, so neighbouring cells of one labelled
+// polygon -- which share most of their window and context features -- never sit on both
+// sides of a split). With groups the choice uses the grouped folds, and *cv also gets the
+// cell-wise k-fold scores of the chosen pair (accuracy, confusion, precision, recall).
 TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
                      const SvmOptions& options, CrossValidation* cv,
                      const ProgressFn& progress = no_progress(),

@@ -13,7 +13,7 @@ int classify_command(int argc, char** argv) {
   CommonOptions common;
   classify::ClassifyOptions o;
   std::string cell_size = "40m", reduce = "majority";
-  bool no_context = false, no_window = false, no_balance = false;
+  bool no_context = false, no_window = false, cv_cells = false, no_balance = false;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&o.image), "input raster (GeoTIFF or anything GDAL reads)")
@@ -31,6 +31,7 @@ int classify_command(int argc, char** argv) {
       ("t_srs", po::value(&o.grid.target_srs), "grid CRS when tiling here (projected, metres)")
       ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
       ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
+      ("cv-cells", po::bool_switch(&cv_cells), "choose C and gamma with folds of single cells instead of whole labelled regions")
       ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = single cells)")
       ("seed", po::value(&o.svm.seed)->default_value(o.svm.seed), "seed of the fold assignment")
       ("no-context", po::bool_switch(&no_context), "do not append the neighbour-cell features")
@@ -70,6 +71,7 @@ int classify_command(int argc, char** argv) {
     fail(ExitCode::Usage, "classify", "", "--table applies to --landcover only (use --profile for labels)");
   o.features.context = !no_context;
   o.features.window = !no_window;
+  o.svm.region_folds = !cv_cells;
   o.svm.balance_classes = !no_balance;
   o.classes_format = common.output_format;
   o.creation_options = common.creation_options;

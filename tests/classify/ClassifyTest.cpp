@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "classify/Labels.hpp"
 #include "core/Error.hpp"
 #include "geo/Raster.hpp"
@@ -40,12 +42,16 @@ TEST(ClassifyHaiti, CrossValidatedAccuracyAboveFloor) {
   const std::string dir = test::temp_dir("haiti-cv");
   const ClassifyResult r = run_classify(haiti(kLabels, dir));
   ASSERT_TRUE(r.trained);
-  // Floor 0.92: the paper reports 91% on its scenes; on this sample we measure 96.9%
-  // (BENCHMARKS.md). 0.92 leaves room for OpenCV/libm differences across machines and
-  // still fails when a feature group breaks (without neighbour context: 88%).
+  // Floor 0.92: the paper reports 91% on its scenes; on this sample the cell-wise k-fold
+  // of the chosen (C, gamma) measures 96.4% (BENCHMARKS.md). 0.92 leaves room for
+  // OpenCV/libm differences across machines and still fails when a feature group breaks.
   EXPECT_GE(r.cv.accuracy, 0.92) << r.summary;
   EXPECT_GE(r.cv.balanced_accuracy, 0.85) << r.summary;
   EXPECT_EQ(r.cv.folds, 5);
+  // C and gamma are chosen on folds of whole labelled regions (the default).
+  EXPECT_TRUE(r.cv.grouped);
+  EXPECT_GT(r.cv.selection_accuracy, 0.5);
+  EXPECT_LT(r.cv.selection_accuracy, r.cv.accuracy);  // a held-out region is harder
   // Labelled cells: about 16% of the 3200 cells with data, in the 6 fire-profile classes.
   EXPECT_GE(r.labelled_cells, 450);
   EXPECT_EQ(r.model_classes.size(), 6u);
@@ -71,11 +77,32 @@ TEST(ClassifyHaiti, HoldOutRegionsAboveFloor) {
   }
   ASSERT_GE(scored, 150);
   const double accuracy = double(right) / scored;
-  // Floor 0.75: measured 82% (BENCHMARKS.md). The test regions are spatially separate and
-  // their labels are cell-level judgements (streets inside "dense housing" blocks, roads
-  // narrower than a cell), so this is well below the cross-validated figure.
-  EXPECT_GE(accuracy, 0.75) << right << " of " << scored;
+  // Floor 0.89: measured 91.8% (156 of 170, BENCHMARKS.md; samples/haiti/eval_holdout.py
+  // gives the same figure through the CLI). The test regions are spatially separate;
+  // most remaining errors are large flat roofs and plazas of the test housing block
+  // called road. Without the window features or with C/gamma chosen on single-cell folds
+  // the figure falls to 77-84%, below this floor.
+  EXPECT_GE(accuracy, 0.89) << right << " of " << scored;
   RecordProperty("holdout_accuracy", std::to_string(accuracy));
+}
+
+TEST(ClassifyHaiti, RegionFoldsChooseSmootherModelsThanCellFolds) {
+  // Choosing C and gamma on single-cell folds rewards memorising a labelled polygon
+  // (its cells share their window features); region folds do not. Both runs train on the
+  // same 'train' labels; only the fold scheme differs.
+  const std::string dir = test::temp_dir("haiti-folds");
+  ClassifyOptions cells = haiti(split("train"), dir + "/c");
+  cells.svm.region_folds = false;
+  ClassifyOptions regions = haiti(split("train"), dir + "/r");
+  std::filesystem::create_directories(dir + "/c");
+  std::filesystem::create_directories(dir + "/r");
+  const ClassifyResult rc = run_classify(cells);
+  const ClassifyResult rr = run_classify(regions);
+  EXPECT_FALSE(rc.cv.grouped);
+  EXPECT_TRUE(rr.cv.grouped);
+  EXPECT_DOUBLE_EQ(rc.cv.selection_accuracy, rc.cv.accuracy);
+  EXPECT_LE(rr.cv.c, rc.cv.c);
+  EXPECT_LT(rr.cv.selection_accuracy, rc.cv.selection_accuracy);
 }
 
 TEST(ClassifyHaiti, HeatRasterIsOnTheImagesCellGrid) {

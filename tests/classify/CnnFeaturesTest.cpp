@@ -63,7 +63,8 @@ TEST(CnnFeatures, ClassifyWithCnnTrainsSavesAndReloads) {
   BandLayout l;
   l.bands = 4;
   l.roles = {0, 1, 2, 3, -1, -1};
-  EXPECT_EQ(r.feature_count, 2 * (base_feature_count(l, fo) + 8));  // (handcrafted + deep) x context
+  // (handcrafted + deep) x context, then the window features.
+  EXPECT_EQ(r.feature_count, 2 * (base_feature_count(l, fo) + 8) + window_feature_count(l));
   EXPECT_GE(r.cv.accuracy, 0.9);
   // Reuse without --cnn is refused; with it the run succeeds.
   ClassifyOptions p;

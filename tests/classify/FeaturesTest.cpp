@@ -157,3 +157,74 @@ TEST(Features, CellImagesAreRgb) {
   EXPECT_EQ(imgs[0].type(), CV_8UC3);
   EXPECT_EQ(imgs[0].at<cv::Vec3b>(0, 0), cv::Vec3b(200, 100, 50));
 }
+
+namespace {
+// Three rows of 3 cells of 8 x 8 grey-green pixels (a field); bright(x, y) in the
+// 24 x 24-pixel window says which pixels are bright grey (road, roof).
+struct Window {
+  geo::CellRowPixels rows[3];
+};
+template <class Bright>
+Window field_window(Bright bright) {
+  Window w;
+  const int ppc = 8;
+  for (int r = 0; r < 3; ++r) {
+    w.rows[r] = uniform_row({{{60, 90, 50, 160}}, {{60, 90, 50, 160}}, {{60, 90, 50, 160}}}, ppc);
+    const int width = 3 * ppc;
+    for (int y = 0; y < ppc; ++y)
+      for (int x = 0; x < width; ++x)
+        if (bright(x, r * ppc + y))
+          for (int b = 0; b < 4; ++b) w.rows[r].values[(size_t(b) * ppc + y) * width + x] = b == 3 ? 150.0f : 200.0f;
+  }
+  return w;
+}
+float feature(const cv::Mat& f, int col, const std::string& name) {
+  return f.at<float>(col, index_of(window_feature_names(rgbn()), name));
+}
+}  // namespace
+
+TEST(Features, WindowCountAndNamesAgree) {
+  EXPECT_EQ(window_feature_count(rgbn()), int(window_feature_names(rgbn()).size()));
+  BandLayout grey;
+  grey.bands = 1;
+  grey.roles.gray = 0;
+  EXPECT_EQ(window_feature_count(grey) + 5, window_feature_count(rgbn()));  // no NDVI
+}
+
+TEST(Features, WindowFeaturesSeparateARoadFromHouses) {
+  // Road: a 2-pixel vertical bright line through the whole window. Houses: 2 x 2-pixel
+  // bright blobs on a 4-pixel lattice (as many bright pixels per cell as the road has).
+  const Window road = field_window([](int x, int) { return x == 11 || x == 12; });
+  const Window houses = field_window([](int x, int y) { return x % 4 < 2 && y % 4 < 2; });
+  const FeatureOptions o;
+  const cv::Mat fr = window_features(&road.rows[0], road.rows[1], &road.rows[2], rgbn(), o);
+  const cv::Mat fh = window_features(&houses.rows[0], houses.rows[1], &houses.rows[2], rgbn(), o);
+  ASSERT_EQ(fr.rows, 3);
+  ASSERT_EQ(fr.cols, window_feature_count(rgbn()));
+  // The middle cell: the road survives the line opening, the blobs do not.
+  EXPECT_GT(feature(fr, 1, "cell_line_excess"), 3 * feature(fh, 1, "cell_line_excess") + 0.01f);
+  EXPECT_GT(feature(fr, 1, "cell_line_dominance"), feature(fh, 1, "cell_line_dominance"));
+  // Small blobs are white top-hat pixels; a 2-pixel line is removed by the 3x3 opening
+  // too, but with one direction: the gradients of the road are coherent.
+  EXPECT_GT(feature(fh, 1, "cell_tophat_fraction"), 0.1f);
+  EXPECT_GT(feature(fr, 1, "cell_coherence"), 0.9f);
+  EXPECT_LT(feature(fh, 1, "cell_coherence"), 0.5f);
+  // Percentiles and NDVI are per cell: the field cell left of the road has no bright
+  // pixel, the road cell's 90th percentile is the road's lightness.
+  EXPECT_LT(feature(fr, 0, "cell_L_p90"), feature(fr, 1, "cell_L_p90"));
+  EXPECT_GT(feature(fr, 0, "cell_ndvi_p50"), 0.3f);
+}
+
+TEST(Features, WindowFeaturesAtTheImageEdgeUseWhatExists) {
+  // No rows above and below (a one-row image): the features come from the row itself and
+  // match those of a window whose missing rows are invalid pixels.
+  const Window road = field_window([](int x, int) { return x == 11; });
+  const FeatureOptions o;
+  const cv::Mat alone = window_features(nullptr, road.rows[1], nullptr, rgbn(), o);
+  geo::CellRowPixels none = road.rows[0];
+  std::fill(none.valid.begin(), none.valid.end(), uint8_t(0));
+  const cv::Mat padded = window_features(&none, road.rows[1], &none, rgbn(), o);
+  ASSERT_EQ(alone.size(), padded.size());
+  for (int c = 0; c < alone.cols; ++c) EXPECT_FLOAT_EQ(alone.at<float>(1, c), padded.at<float>(1, c)) << c;
+  EXPECT_GT(feature(alone, 1, "win_L_mean"), feature(alone, 1, "cell_L_p10"));
+}

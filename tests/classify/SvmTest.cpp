@@ -72,7 +72,7 @@ TEST(Svm, SeparableClassesGetPerfectCrossValidation) {
   const TrainedSvm t = train_svm(s.apply(x), y, 3, SvmOptions{}, &cv);
   EXPECT_DOUBLE_EQ(cv.accuracy, 1.0);
   EXPECT_EQ(cv.folds, 5);
-  EXPECT_EQ(cv.candidates, 30);
+  EXPECT_EQ(cv.candidates, 54);  // 9 C x 6 gamma
   ASSERT_EQ(cv.confusion.size(), 3u);
   EXPECT_EQ(cv.confusion[1][1], 40);
   EXPECT_GT(t.c, 0);
