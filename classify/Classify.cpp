@@ -84,6 +84,35 @@ void write_text(const std::string& text, const std::string& path, const std::str
   if (!out) fail(ExitCode::Output, stage, display, "cannot write");
 }
 
+// Connected regions (8-neighbours) of labelled cells of one class: one hand-drawn polygon
+// or one run of road points each, the unit an analyst labels.
+std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, int rows, int cols) {
+  std::vector<int> region(label_of_cell.size(), -1);
+  int next = 0;
+  std::vector<int> stack;
+  for (int start = 0; start < rows * cols; ++start) {
+    if (label_of_cell[size_t(start)] < 0 || region[size_t(start)] >= 0) continue;
+    region[size_t(start)] = next;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      const int r = i / cols, c = i % cols;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+          const int j = rr * cols + cc;
+          if (region[size_t(j)] >= 0 || label_of_cell[size_t(j)] != label_of_cell[size_t(i)]) continue;
+          region[size_t(j)] = next;
+          stack.push_back(j);
+        }
+    }
+    ++next;
+  }
+  return region;
+}
+
 }  // namespace
 
 CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
@@ -99,12 +128,19 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   if (!cnn_model.empty()) cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
   const int n = grid.rows * grid.cols;
   const int base_dims = base_feature_count(out.layout, fo);
-  cv::Mat base;
+  cv::Mat base, window;
   out.valid_fraction.assign(size_t(n), 0.0f);
   std::vector<float> vf;
+  // Window features need the rows above and below: keep three rows of pixels.
+  std::optional<geo::CellRowPixels> prev, cur, next;
+  if (grid.rows > 0) next = reader.read_row(0);
   for (int r = 0; r < grid.rows; ++r) {
     report_progress(progress, double(r) / grid.rows, "features", stage);
-    const geo::CellRowPixels px = reader.read_row(r);
+    prev = std::move(cur);
+    cur = std::move(next);
+    next.reset();
+    if (r + 1 < grid.rows) next = reader.read_row(r + 1);
+    const geo::CellRowPixels& px = *cur;
     cv::Mat f = row_features(px, out.layout, fo, &vf);
     if (cnn) {
       cv::Mat deep = cnn->features(row_cell_images(px, out.layout));
@@ -112,6 +148,11 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
     }
     if (base.empty()) base.create(n, f.cols, CV_32F);
     f.copyTo(base.rowRange(r * grid.cols, (r + 1) * grid.cols));
+    if (fo.window) {
+      const cv::Mat wf = window_features(prev ? &*prev : nullptr, px, next ? &*next : nullptr, out.layout, fo);
+      if (window.empty()) window.create(n, wf.cols, CV_32F);
+      wf.copyTo(window.rowRange(r * grid.cols, (r + 1) * grid.cols));
+    }
     std::copy(vf.begin(), vf.end(), out.valid_fraction.begin() + size_t(r) * grid.cols);
   }
   out.cnn_dims = cnn ? cnn->dims() : 0;
@@ -119,6 +160,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   out.usable.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) out.usable[size_t(i)] = out.valid_fraction[size_t(i)] >= min_valid_fraction - 1e-6;
   out.features = fo.context ? add_context(base, grid.rows, grid.cols, out.usable) : base;
+  if (fo.window && !window.empty()) cv::hconcat(out.features, window, out.features);
   report_progress(progress, 1.0, "features", stage);
   return out;
 }
@@ -242,7 +284,12 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       standardiser = Standardiser::fit(x);
       // Cross-validation folds by spatial blocks of cells (see SvmOptions::block_cells).
       std::vector<int> blocks;
-      if (o.svm.block_cells > 0)
+      if (o.svm.region_folds && o.svm.block_cells <= 0) {
+        blocks = labelled_regions(label_of_cell, grid.rows, grid.cols);
+        std::vector<int> per_train;
+        for (int i : train_cells) per_train.push_back(blocks[size_t(i)]);
+        blocks = per_train;
+      } else if (o.svm.block_cells > 0)
         for (int i : train_cells) {
           const int r = i / grid.cols, c = i % grid.cols;
           blocks.push_back((r / o.svm.block_cells) * (grid.cols / o.svm.block_cells + 1) + c / o.svm.block_cells);
@@ -319,7 +366,10 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       res.summary += ", " + std::to_string(res.labelled_cells) + " labelled in " +
                      std::to_string(res.model_classes.size()) + " classes, " + std::to_string(res.cv.folds) +
                      "-fold CV accuracy " + percent(res.cv.accuracy) + " (balanced " +
-                     percent(res.cv.balanced_accuracy) + "), " + cg;
+                     percent(res.cv.balanced_accuracy) + "), " +
+                     (res.cv.grouped ? std::string(o.svm.block_cells > 0 ? "block" : "region") + " CV " +
+                                           percent(res.cv.selection_accuracy) + ", "
+                                     : std::string()) + cg;
     } else {
       res.summary += ", model " + o.model_in;
     }

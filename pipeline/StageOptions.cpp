@@ -40,8 +40,10 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("t_srs", po::value(&o.grid.target_srs), "grid CRS when tiling here (projected, metres)")
       ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
       ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
+      ("cv-cells", po::bool_switch(&c.cv_cells), "choose C and gamma with folds of single cells instead of whole labelled regions")
       ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = single cells)")
       ("no-context", po::bool_switch(&c.no_context), "do not append the neighbour-cell features")
+      ("no-window", po::bool_switch(&c.no_window), "do not append the 3 x 3-cell window shape features")
       ("no-balance", po::bool_switch(&c.no_balance), "do not weight classes by inverse frequency")
       ("cnn", po::value(&o.cnn_model), "ONNX network whose output is appended to the features (OpenCV DNN)")
       ("cnn-size", po::value(&o.cnn_input_size)->default_value(224), "input side of the --cnn network in pixels")
@@ -63,6 +65,8 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   if (vm.count("table") && !vm["table"].defaulted() && o.landcover.empty())
     fail(ExitCode::Usage, stage, "", "--table applies to --landcover only (use --profile for labels)");
   o.features.context = !c.no_context;
+  o.features.window = !c.no_window;
+  o.svm.region_folds = !c.cv_cells;
   o.svm.balance_classes = !c.no_balance;
   o.classes_format = common.output_format;
   o.creation_options = common.creation_options;

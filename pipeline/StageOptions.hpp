@@ -16,6 +16,8 @@ struct ClassifyCli {
   std::string cell_size = "40m";
   std::string reduce = "majority";
   bool no_context = false;
+  bool no_window = false;
+  bool cv_cells = false;
   bool no_balance = false;
 };
 
