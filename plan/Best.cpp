@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <memory>
 
 #include "core/Cancel.hpp"
@@ -40,6 +41,41 @@ bool route_fits(const HeatGraph& g, const Uav& uav, const Route& r) {
   return uav.budget.fits(route_length_cells(r), route_covered_cells(r));
 }
 
+// Node cap on huge maps (see Best.hpp): setup time and memory stay bounded.
+constexpr size_t kMaxNodes = 200000;
+
+// The rewarding cells nearest the starting plan's waypoints and the launches (8-neighbour
+// breadth-first order), at most `cap` of them; empty when every rewarding cell fits.
+std::vector<uint8_t> nearest_cells(const HeatGraph& g, const Fleet& fleet, const std::optional<Plan>& start,
+                                   const std::vector<uint8_t>& is_launch, size_t cap) {
+  auto rewarding = [&](Cell c) { return g.usable(c) && g.reward(c) > 0 && !is_launch[g.index(c)]; };
+  size_t total = 0;
+  for (int r = 0; r < g.rows(); ++r)
+    for (int c = 0; c < g.cols(); ++c) total += rewarding({r, c});
+  if (total <= cap) return {};
+  std::vector<uint8_t> keep(size_t(g.rows()) * g.cols(), 0), seen(keep.size(), 0);
+  std::deque<Cell> queue;
+  auto push = [&](Cell c) {
+    if (!g.inside(c) || seen[g.index(c)]) return;
+    seen[g.index(c)] = 1;
+    queue.push_back(c);
+  };
+  for (const auto& uav : fleet.uavs) push(uav.start);
+  if (start)
+    for (const auto& route : start->routes)
+      for (const auto& w : route.waypoints) push(w.cell);
+  size_t kept = 0;
+  while (!queue.empty() && kept < cap) {
+    const Cell c = queue.front();
+    queue.pop_front();
+    if (rewarding(c)) keep[g.index(c)] = 1, ++kept;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc)
+        if (dr || dc) push({c.row + dr, c.col + dc});
+  }
+  return keep;
+}
+
 }  // namespace
 
 Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& options,
@@ -58,6 +94,12 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
     is_launch[i] = 1;
   }
 
+  size_t start_cover = 0;
+  if (start)
+    for (const auto& route : start->routes) start_cover += size_t(route_covered_cells(route));
+  const std::vector<uint8_t> near_start =
+      nearest_cells(g, fleet, start, is_launch, std::max(kMaxNodes, 2 * start_cover + 1000));
+
   std::vector<OrienteeringProblem::Node> nodes;
   std::vector<Cell> cells;
   std::vector<int> node_of(size_t(g.rows()) * g.cols(), -1);
@@ -65,6 +107,7 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
     for (int c = 0; c < g.cols(); ++c) {
       const Cell cell{r, c};
       if (!g.usable(cell) || g.reward(cell) <= 0 || is_launch[g.index(cell)]) continue;
+      if (!near_start.empty() && !near_start[g.index(cell)]) continue;
       node_of[g.index(cell)] = int(nodes.size());
       nodes.push_back({double(c), double(r), g.reward(cell)});
       cells.push_back(cell);
@@ -194,13 +237,19 @@ Plan BestPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const Planner
                        const ProgressFn& progress) const {
   // The starting plan: SVReC's once the paper planners are registered; otherwise the
   // optimiser's own greedy insertion.
+  // The time limit covers the starting plan too.
+  const auto t0 = std::chrono::steady_clock::now();
   std::optional<Plan> start;
   for (const auto& n : planner_names())
     if (n == "svrec") {
       start = make_planner("svrec")->plan(graph, fleet, options, no_progress());
       break;
     }
-  return plan_best(graph, fleet, options, progress, start);
+  PlannerOptions rest = options;
+  if (rest.time_limit_s > 0)
+    rest.time_limit_s = std::max(0.01, rest.time_limit_s - std::chrono::duration<double>(
+                                                               std::chrono::steady_clock::now() - t0).count());
+  return plan_best(graph, fleet, rest, progress, start);
 }
 
 }  // namespace heatcover::plan

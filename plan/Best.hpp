@@ -11,6 +11,9 @@
 // units, or the shortest flyable detour (plan/Transit.hpp) when the segment touches a
 // no-fly cell, the detour's cells becoming transit waypoints. With a time budget a
 // covered cell costs its hover time; with return_to_start the way home is counted.
+// Huge maps: the nodes are capped at max(200000, 2 x the starting plan's cover cells),
+// keeping the rewarding cells nearest the starting routes and launches, so setup stays
+// bounded (a 2000 x 2000 map with 50 UAVs) while the search keeps its neighbourhood.
 #include <optional>
 
 #include "plan/Planner.hpp"

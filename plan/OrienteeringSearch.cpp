@@ -13,11 +13,18 @@
 // Candidate positions come from neighbour lists, so on a grid with tens of thousands of
 // rewarding cells an evaluation touches only nearby route positions; with complete lists
 // (TOP instances) every position is tried.
+//
+// Every loop that can run long (greedy repair over a huge pool, local search over a whole
+// fleet's routes) polls stop() between moves, so the time limit and Ctrl-C hold in every
+// phase, the first local search from the starting plan included; a stop leaves a feasible
+// state, so the best solution so far is returned.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 
+#include "core/Cancel.hpp"
 #include "plan/Orienteering.hpp"
 
 namespace heatcover::plan {
@@ -106,6 +113,21 @@ class Search {
   }
 
   double score() const { return score_; }
+
+  // Stop polling: `work` counts elementary evaluations since the last poll; the stop
+  // function (clock, cancel flag, progress callback) runs about every kPollWork of them,
+  // i.e. well under a millisecond apart. Once it says stop, every loop winds down.
+  void set_stop(std::function<bool()> fn) { stop_fn_ = std::move(fn); }
+  bool stop(size_t work = 1) {
+    if (stopped_) return true;
+    work_ += work;
+    if (work_ < kPollWork) return false;
+    work_ = 0;
+    if (stop_fn_ && stop_fn_()) stopped_ = true;
+    return stopped_;
+  }
+  bool stopped() const { return stopped_; }
+
   double total_length() const {
     double t = 0;
     for (double l : len_) t += l;
@@ -216,12 +238,13 @@ class Search {
       for (int k = 0; k < m; ++k) cache[i * m + k] = best_in_route(cand[i], k);
     };
     for (size_t i = 0; i < cand.size(); ++i) {
-      fill(i);
+      if (!stop(size_t(m))) fill(i);  // unfilled entries are skipped: the loop below stops
       factor[i] = noise > 0 ? 1.0 + noise * (2 * rng_.uniform() - 1) : 1.0;
       if (!full_) slot_[cand[i]] = int(i);
     }
     int count = 0;
     for (;;) {
+      if (stop(cand.size() * size_t(m) + 1)) break;
       double best_val = -1;
       size_t bi = 0;
       int bk = -1;
@@ -280,7 +303,7 @@ class Search {
   bool two_opt(int k) {
     bool any = false;
     auto& s = seq_[k];
-    for (bool improved = true; improved;) {
+    for (bool improved = true; improved && !stop(s.size());) {
       improved = false;
       for (size_t i = 0; i + 2 < s.size() && !improved; ++i) {
         const int a = s[i], b = s[i + 1];
@@ -319,6 +342,7 @@ class Search {
   bool two_opt_near(const std::vector<int>& nodes) {
     bool any = false;
     for (int t : nodes) {
+      if (stop(16)) break;
       for (int guard = 0; guard < 8; ++guard) {
         const int k = route_of_[t];
         if (k < 0) break;
@@ -367,6 +391,7 @@ class Search {
   bool relocate(const std::vector<int>& nodes) {
     bool any = false;
     for (int u : nodes) {
+      if (stop(size_t(p_.vehicle_count()))) break;
       if (!p_.is_customer(u) || route_of_[u] < 0) continue;
       const int k = route_of_[u], pos = pos_of_[u];
       const auto& s = seq_[k];
@@ -410,6 +435,7 @@ class Search {
       return false;
     };
     for (int u : nodes) {
+      if (stop(near(u).empty() ? size_t(kNear) * p_.vehicle_count() : near(u).size())) break;
       if (!p_.is_customer(u) || route_of_[u] < 0) continue;
       const auto& nb = near(u);
       if (full_ && nb.empty()) {
@@ -446,6 +472,7 @@ class Search {
     std::vector<Top3> top(m);
     std::vector<int> vs;
     for (int u : unvisited) {
+      if (stop(32)) break;
       if (route_of_[u] >= 0 || p_.score(u) <= 0) continue;
       const double su = p_.score(u);
       for (auto& t : top) t = Top3{};
@@ -608,7 +635,7 @@ class Search {
   void local_search(std::vector<int> touched, const std::vector<int>& routes) {
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    for (int round = 0; round < 4; ++round) {
+    for (int round = 0; round < 4 && !stop(); ++round) {
       bool changed = false;
       if (full_) {
         for (int k : routes) changed |= two_opt(k);
@@ -759,6 +786,10 @@ class Search {
   std::vector<std::vector<int>> buckets_;
   uint32_t stamp_id_ = 0;
   double score_ = 0;
+  static constexpr size_t kPollWork = 4096;
+  std::function<bool()> stop_fn_;
+  size_t work_ = 0;
+  bool stopped_ = false;
 };
 
 bool better(double s1, double l1, double s2, double l2) {
@@ -777,7 +808,28 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
   const bool init_ok = orienteering_feasible(p, init);
   if (!init_ok) init = OrienteeringSolution{std::vector<std::vector<int>>(p.vehicle_count()), 0};
 
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  long it = 0, since_best = 0;
+  auto last_report = t0;
+  const bool timed = options.time_limit_s > 0;
+  // Polled from inside every phase (see Search::stop): the limit, Ctrl-C, the callback.
+  auto should_stop = [&] {
+    if (cancel_requested()) return true;
+    double frac = options.max_iterations > 0 ? double(it) / double(options.max_iterations) : 0.0;
+    if (timed) {
+      const double e = elapsed();
+      if (e >= options.time_limit_s) return true;
+      frac = std::max(frac, e / options.time_limit_s);
+    }
+    if (options.keep_going && Clock::now() - last_report > std::chrono::milliseconds(50)) {
+      last_report = Clock::now();
+      if (!options.keep_going(frac)) return true;
+    }
+    return false;
+  };
+
   Search s(p, options.seed);
+  s.set_stop(should_stop);
   s.load(init);
   std::vector<int> all_routes(p.vehicle_count());
   for (int k = 0; k < p.vehicle_count(); ++k) all_routes[k] = k;
@@ -786,11 +838,11 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
     for (int k = 0; k < p.vehicle_count(); ++k) touched.push_back(p.start_node(k));
     s.local_search(touched, all_routes);
     // Sparse mode: grow every route into unvisited areas while its budget allows.
-    for (bool grown = !s.full(); grown;) {
+    for (bool grown = !s.full(); grown && !s.stopped();) {
       grown = false;
       for (int k = 0; k < p.vehicle_count(); ++k) grown |= s.extend(k);
     }
-    if (!s.full()) s.local_search(s.visited_nodes(), all_routes);
+    if (!s.full() && !s.stopped()) s.local_search(s.visited_nodes(), all_routes);
   }
   auto best = s.snapshot();
   double best_len = s.total_length();
@@ -802,11 +854,8 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
   for (int u = 0; u < p.customer_count(); ++u)
     if (p.score(u) > 0 && s.reach_any(u)) reachable_score += p.score(u);
 
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  long it = 0, since_best = 0;
-  auto last_report = t0;
-  const bool timed = options.time_limit_s > 0;
   for (;; ++it) {
+    if (s.stopped()) break;
     if (options.max_iterations >= 0 && it >= options.max_iterations) break;
     if (best.score >= reachable_score - 1e-9) break;
     if (!timed && options.max_iterations < 0) break;

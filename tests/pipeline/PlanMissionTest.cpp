@@ -47,6 +47,10 @@ TEST(PlanMission, PlansFromARasterFile) {
   geo::init_gdal();
   auto o = options();
   o.heat_path = test::temp_dir("plan-mission") + "/heat.tif";
+  // The default planner is the optimiser; a fixed iteration count keeps the run short
+  // and reproducible.
+  o.planner.time_limit_s = 0;
+  o.planner.max_iterations = 200;
   geo::write_heat_raster(heat_10x12(), o.heat_path, {});
   const auto m = pipeline::plan_mission(o, no_progress());
   ASSERT_EQ(m.fleet.uavs.size(), 2u);
@@ -54,7 +58,7 @@ TEST(PlanMission, PlansFromARasterFile) {
   EXPECT_EQ(m.fleet.uavs[1].start, (plan::Cell{2, 9}));
   EXPECT_TRUE(plan::check_plan(m.graph, m.fleet, m.plan).empty());
   ASSERT_EQ(m.routes.uavs.size(), 2u);
-  EXPECT_EQ(m.routes.algorithm, "svrec");
+  EXPECT_EQ(m.routes.algorithm, "best");
   EXPECT_DOUBLE_EQ(m.routes.total_reward, m.metrics.total_reward);
   EXPECT_EQ(m.graph.vertex_count(), 119);
   // Waypoint 0 of UAV 1 is at the centre of cell (5, 5), in WGS84.

@@ -3,9 +3,11 @@
 // SVReC on the same input, and it is reproducible for a seed and an iteration count.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <set>
 
+#include "core/Cancel.hpp"
 #include "plan/Best.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/RandomMaps.hpp"
@@ -190,4 +192,53 @@ TEST(Best, StopsWhenTheCallerCancels) {
 TEST(Best, RegisteredAsDefaultAlgorithm) {
   EXPECT_EQ(planner_names().front(), "best");
   EXPECT_EQ(make_planner("best")->name(), "best");
+}
+
+// A huge map and a short limit: every phase (setup, the first repair and local search
+// from SVReC's plan, the timed loop) honours the limit; the plan is valid and >= SVReC.
+// The bound is generous (10 x the limit plus setup slack) for a loaded machine; the
+// speed itself is measured by `bench best`.
+TEST(Best, HugeMapHonoursTheTimeLimit) {
+  HeatGraph g = random_heat_graph(1200, 1200, MapKind::Independent, 5);
+  const std::vector<Cell> starts = random_start_cells(g, 30, 7);
+  Fleet f;
+  for (const Cell& s : starts) {
+    Uav u;
+    u.start = s;
+    u.budget.max_length_cells = 3000;
+    f.uavs.push_back(u);
+  }
+  const Plan sv = make_planner("svrec")->plan(g, f, opts(0), no_progress());
+  PlannerOptions o;
+  o.time_limit_s = 0.3;
+  o.seed = 3;
+  BestStats st;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Plan best = plan_best(g, f, o, no_progress(), sv, &st);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 10 * o.time_limit_s);
+  expect_valid(g, f, best);
+  EXPECT_GE(reward(best), reward(sv) - 1e-9);
+}
+
+// Ctrl-C (the cancel flag) ends the search at once, even without a time limit.
+TEST(Best, CancelStopsAnUnlimitedSearch) {
+  HeatGraph g = random_heat_graph(300, 300, MapKind::Clustered, 9);
+  const std::vector<Cell> starts = random_start_cells(g, 6, 4);
+  Fleet f;
+  for (const Cell& s : starts) {
+    Uav u;
+    u.start = s;
+    u.budget.max_length_cells = 400;
+    f.uavs.push_back(u);
+  }
+  const Plan sv = make_planner("svrec")->plan(g, f, opts(0), no_progress());
+  request_cancel();
+  const auto t0 = std::chrono::steady_clock::now();
+  const Plan best = plan_best(g, f, opts(100000000), no_progress(), sv);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  reset_cancel();
+  EXPECT_LT(seconds, 2.0);
+  expect_valid(g, f, best);
+  EXPECT_GE(reward(best), reward(sv) - 1e-9);
 }
