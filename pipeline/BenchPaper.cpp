@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/AtomicOutput.hpp"
+#include "core/Units.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "geo/HeatRaster.hpp"
@@ -40,6 +41,9 @@ std::string fmt(const char* f, double v) {
 }
 
 std::string pretty_algorithm(const std::string& a) {
+  const std::string suffix = "+return";
+  if (a.size() > suffix.size() && a.compare(a.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return pretty_algorithm(a.substr(0, a.size() - suffix.size())) + " (return)";
   if (a == "zigzag") return "Zig-Zag";
   if (a == "greedy") return "Na-Greedy";
   if (a == "heuristic-greedy") return "Heu-Greedy";
@@ -302,6 +306,7 @@ int bench_paper_command(int argc, char** argv) {
   plan::PaperBenchOptions o;
   std::string out_dir, scene, order = "sequential";
   std::vector<std::string> algorithms;
+  std::string time_limit = "2s";
   bool sweep = false;
   po::options_description desc("Options");
   desc.add_options()
@@ -313,12 +318,14 @@ int bench_paper_command(int argc, char** argv) {
       ("r-th", po::value(&o.planner.r_th)->default_value(o.planner.r_th), "SVReC r_th")
       ("box", po::value(&o.planner.box)->default_value(o.planner.box), "SVReC VwRR box")
       ("order", po::value(&order), "fleet order: sequential (default) or round-robin")
+      ("return", po::bool_switch(&o.return_variants), "also every algorithm with each UAV returning to its start")
+      ("time-limit", po::value(&time_limit), "time per plan of anytime planners such as best (default 2s)")
       ("sweep", po::bool_switch(&sweep), "also run the r_th / box / order study behind the defaults");
   add_common_options(desc, common);
   po::positional_options_description pos;
   ParsedArgs args = parse("bench paper", argc, argv, desc, pos, common);
   if (args.help) {
-    print_help("bench paper", "[-o DIR] [--trials N] [--seed S] [--scene HEAT.tif] [--sweep]",
+    print_help("bench paper", "[-o DIR] [--trials N] [--seed S] [--scene HEAT.tif] [--return] [--time-limit T] [--sweep]",
                "Reproduces the paper's Tables I, II and III (markdown on stdout).", desc);
     return 0;
   }
@@ -328,6 +335,8 @@ int bench_paper_command(int argc, char** argv) {
   else if (order != "sequential")
     fail(ExitCode::Usage, "bench", "", "--order '" + order + "': expected round-robin or sequential");
   if (!algorithms.empty()) o.algorithms = algorithms;
+  o.planner.time_limit_s = parse_duration_s(time_limit, "time-limit");
+  if (o.planner.time_limit_s <= 0) fail(ExitCode::Usage, "bench", "", "--time-limit must be positive");
   for (const auto& a : o.algorithms) plan::make_planner(a);  // unknown names fail before any work
   if (!scene.empty()) o.scene = scene_from_raster(scene);
   std::vector<std::string> targets;

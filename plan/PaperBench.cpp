@@ -95,7 +95,14 @@ PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& p
   const auto t0 = Clock::now();
   const std::vector<PaperSetting> settings = paper_settings();
   std::vector<std::unique_ptr<Planner>> planners;
-  for (const auto& a : o.algorithms) planners.push_back(make_planner(a));
+  std::vector<std::string> names;
+  std::vector<uint8_t> returns;  // per column: the fleet returns to its starts
+  for (int ret = 0; ret <= (o.return_variants ? 1 : 0); ++ret)
+    for (const auto& a : o.algorithms) {
+      planners.push_back(make_planner(a));
+      names.push_back(ret ? a + "+return" : a);
+      returns.push_back(uint8_t(ret));
+    }
   std::vector<std::vector<Samples>> samples(settings.size(), std::vector<Samples>(planners.size()));
   const double total = double(settings.size()) * o.trials;
   double done = 0;
@@ -103,8 +110,11 @@ PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& p
     const PaperSetting& s = settings[si];
     for (int t = 0; t < o.trials; ++t) {
       const HeatGraph g = map_for(s, o, t);
-      const Fleet f = fleet_for(s, g, o, t);
+      const Fleet f_open = fleet_for(s, g, o, t);
+      Fleet f_return = f_open;
+      for (auto& u : f_return.uavs) u.return_to_start = true;
       for (size_t a = 0; a < planners.size(); ++a) {
+        const Fleet& f = returns[a] ? f_return : f_open;
         const auto p0 = Clock::now();
         const Plan plan = planners[a]->plan(g, f, o.planner, no_progress());
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
@@ -131,7 +141,7 @@ PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& p
       const Samples& x = samples[si][a];
       PaperCell c;
       c.setting = settings[si];
-      c.algorithm = o.algorithms[a];
+      c.algorithm = names[a];
       c.sigma = make_stat(x.sigma);
       c.reward = make_stat(x.reward);
       c.bound_ratio = make_stat(x.ratio);

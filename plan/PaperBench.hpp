@@ -55,6 +55,9 @@ struct PaperBenchOptions {
   PlannerOptions planner;
   HeatGraph scene;  // empty (0 x 0): scene_standin()
   double speed_mps = 15, hover_s = 2, cell_size_m = 40;
+  // Also every algorithm with Uav::return_to_start on the same maps and starts, as a
+  // column named "<algorithm>+return" (the way home counts against d_m).
+  bool return_variants = false;
 };
 
 inline const std::vector<double>& table3_targets() {

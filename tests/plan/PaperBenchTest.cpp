@@ -56,3 +56,29 @@ TEST(PaperBench, StatIsMeanAndSampleStd) {
   EXPECT_EQ(s.count, 4);
   EXPECT_EQ(make_stat({}).count, 0);
 }
+
+TEST(PaperBench, ReturnVariantsAreExtraColumnsOnTheSameMaps) {
+  PaperBenchOptions o;
+  o.trials = 1;
+  o.algorithms = {"greedy", "svrec"};
+  o.return_variants = true;
+  const auto r = run_paper_bench(o, heatcover::no_progress());
+  const auto settings = paper_settings();
+  ASSERT_EQ(r.cells.size(), settings.size() * 4);
+  int cheaper = 0;
+  for (const auto& open : r.cells) {
+    if (open.algorithm.find('+') != std::string::npos) continue;
+    const PaperCell* ret = nullptr;
+    for (const auto& c : r.cells)
+      if (c.algorithm == open.algorithm + "+return" && c.setting.map == open.setting.map &&
+          c.setting.uavs == open.setting.uavs && c.setting.d_m == open.setting.d_m &&
+          c.setting.kind == open.setting.kind && c.setting.rows == open.setting.rows)
+        ret = &c;
+    ASSERT_NE(ret, nullptr) << open.algorithm;
+    // The way home costs budget: never above the bound, and below the open path on some
+    // of the paper's columns (a loop cannot always be as rich as an open path).
+    EXPECT_LE(ret->bound_ratio.mean, 1.0 + 1e-9);
+    cheaper += ret->reward.mean < open.reward.mean - 1e-9;
+  }
+  EXPECT_GT(cheaper, 0);
+}
