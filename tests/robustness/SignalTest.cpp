@@ -71,12 +71,15 @@ class Signals : public ::testing::TestWithParam<std::string> {
   static inline std::string shared_;
 };
 
+// The paper planners abort on a signal. The optimiser `best` is anytime by design: a signal
+// during its search ends the search and the best plan so far is written (exit 0); that
+// behaviour is tested in tests/plan/BestTest.cpp.
 TEST_P(Signals, PlanStopsCleanlyAndKeepsPreviousOutput) {
   const std::string dir = temp_dir("signal-plan");
   write_text(dir + "/routes.geojson", "{\"previous\":true}\n");
   const auto r = interrupt_when_running(
       dir, shell_quote(HEATCOVER_BIN) + " plan " + shell_quote(shared_ + "/big-heat.tif") +
-               " -o routes.geojson --overwrite --progress --uavs 50 --endurance 200km",
+               " -o routes.geojson --overwrite --progress --uavs 50 --endurance 200km --algorithm svrec",
       GetParam());
   EXPECT_EQ(r.exit_code, 130) << r.err;
   // One second is the target; the margin covers a loaded 2-core CI machine.
@@ -105,7 +108,7 @@ TEST_P(Signals, PlanToStdoutLeavesNoTemporaryInTmpdir) {
   fs::create_directories(dir + "/tmp");
   const auto r = interrupt_when_running(
       dir, "TMPDIR=" + shell_quote(dir + "/tmp") + " " + shell_quote(HEATCOVER_BIN) + " plan " +
-               shell_quote(shared_ + "/big-heat.tif") + " -o - --progress --uavs 50 --endurance 200km >out.json",
+               shell_quote(shared_ + "/big-heat.tif") + " -o - --progress --uavs 50 --endurance 200km --algorithm svrec >out.json",
       GetParam());
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_TRUE(list_dir(dir + "/tmp").empty());
