@@ -74,7 +74,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   if (g.rows <= 0 || g.cols <= 0) fail(ExitCode::Data, options.stage, "", "the heat raster is empty");
   const int s = std::max(1, std::min(40, options.map_size_px / std::max(g.rows, g.cols)));
   const int map_w = g.cols * s, map_h = g.rows * s;
-  const int margin = 20, title_h = 70, panel_w = 300;
+  const int margin = 20, title_h = 70, panel_w = 360;  // room for "UAV 10: 10.00 km, 999 cells, R 9999"
   const int width = margin + map_w + margin + panel_w;
   const int height = std::max(title_h + map_h + margin, title_h + 560);
   cv::Mat img(height, width, CV_8UC3, kWhite);
