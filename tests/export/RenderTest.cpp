@@ -22,7 +22,7 @@ TEST(Render, CellsRoutesAndLegend) {
   o.map_size_px = 400;  // 20 px per cell
   const cv::Mat img = render_quicklook_image(heat, &routes, o);
   ASSERT_EQ(img.type(), CV_8UC3);
-  EXPECT_EQ(img.cols, 20 + 20 * 20 + 20 + 300);
+  EXPECT_EQ(img.cols, 20 + 20 * 20 + 20 + 360);  // margins, map, legend panel
   // Map origin is (20, 70); a cell no route touches shows its heat colour at its centre.
   const int r = 9, c = 15;
   const float h = heat.heat[r * 20 + c];
