@@ -18,6 +18,17 @@ plan::FleetOrder parse_order(const std::string& s, const std::string& stage) {
 
 }  // namespace
 
+double cell_size_option(const std::string& text, const std::string& stage) {
+  double m = 0;
+  try {
+    m = parse_length_m(text, "cell-size");
+  } catch (const Error& e) {
+    fail(ExitCode::Usage, stage, "", e.message());
+  }
+  if (!(m > 0)) fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + text + "'");
+  return m;
+}
+
 void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope) {
   classify::ClassifyOptions& o = c.options;
   if (scope == StageScope::Command) {
@@ -55,9 +66,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
 void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
                              const std::string& stage) {
   classify::ClassifyOptions& o = c.options;
-  o.grid.cell_size_m = parse_length_m(c.cell_size, "cell-size");
-  if (!(o.grid.cell_size_m > 0))
-    fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + c.cell_size + "'");
+  o.grid.cell_size_m = cell_size_option(c.cell_size, stage);
   o.grid.stage = stage;
   if (!c.reduce.empty()) o.landcover_options.reduce = classify::parse_reduce(c.reduce);
   if (vm.count("reduce") && o.landcover.empty())

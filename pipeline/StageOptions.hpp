@@ -10,6 +10,9 @@
 
 namespace heatcover::cli {
 
+// --cell-size with units, positive; errors carry the command's stage name.
+double cell_size_option(const std::string& text, const std::string& stage);
+
 // What the options of `classify` bind to before they are checked.
 struct ClassifyCli {
   classify::ClassifyOptions options;

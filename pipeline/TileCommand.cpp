@@ -5,22 +5,9 @@
 #include "geo/Tiler.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
+#include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
-namespace {
-// --cell-size with units; errors carry this command's stage name.
-double cell_size_option(const std::string& text, const std::string& stage) {
-  double m = 0;
-  try {
-    m = parse_length_m(text, "cell-size");
-  } catch (const Error& e) {
-    fail(ExitCode::Usage, stage, "", e.message());
-  }
-  if (!(m > 0)) fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + text + "'");
-  return m;
-}
-}  // namespace
-
 int tile_command(int argc, char** argv) {
   CommonOptions common;
   std::string src_nodata, image, output, cell_size = "40m", t_srs;
