@@ -21,7 +21,7 @@ namespace heatcover::cli {
 int bench_best_command(int argc, char** argv) {
   CommonOptions common;
   int trials = 3;
-  std::string time_limit = "2s", sizes_text = "50,100,300";
+  std::string time_limit = "2s", sizes_text = "50,100,300", kinds_text = "random,clustered", fleets_text = "1,6";
   uint64_t seed = 1;
   bool ret = false;
   long iterations = -1;
@@ -29,6 +29,8 @@ int bench_best_command(int argc, char** argv) {
   desc.add_options()
       ("trials", po::value(&trials)->default_value(3), "maps per row (new map and start cells each)")
       ("sizes", po::value(&sizes_text)->default_value(sizes_text), "map sides, comma-separated")
+      ("kinds", po::value(&kinds_text)->default_value(kinds_text), "map kinds: random, clustered")
+      ("fleets", po::value(&fleets_text)->default_value(fleets_text), "fleet sizes: 1, 6 (the paper's)")
       ("time-limit", po::value(&time_limit), "optimiser time per plan (default 2s)")
       ("iterations", po::value(&iterations), "optimiser iterations per plan instead (reproducible)")
       ("seed", po::value(&seed)->default_value(1), "base seed of maps and start cells")
@@ -52,6 +54,26 @@ int bench_best_command(int argc, char** argv) {
       sizes.push_back(int(v));
     }
   }
+  std::vector<plan::MapKind> kinds;
+  {
+    std::stringstream ss(kinds_text);
+    std::string t;
+    while (std::getline(ss, t, ',')) {
+      if (t == "random") kinds.push_back(plan::MapKind::Independent);
+      else if (t == "clustered") kinds.push_back(plan::MapKind::Clustered);
+      else fail(ExitCode::Usage, "bench", "", "--kinds: unknown map kind '" + t + "' (random, clustered)");
+    }
+  }
+  std::vector<int> fleets;
+  {
+    std::stringstream ss(fleets_text);
+    std::string t;
+    while (std::getline(ss, t, ',')) {
+      const double v = parse_number(t, "fleets");
+      if (v != 1 && v != 6) fail(ExitCode::Usage, "bench", "", "--fleets: the paper's budgets exist for 1 and 6 UAVs");
+      fleets.push_back(int(v));
+    }
+  }
   plan::PlannerOptions o;
   o.time_limit_s = parse_duration_s(time_limit, "time-limit");
   if (args.vm.count("iterations")) {
@@ -65,15 +87,16 @@ int bench_best_command(int argc, char** argv) {
     return n == 1 ? std::vector<double>{1100, 2100} : std::vector<double>{1800, 4200};
   };
   using Clock = std::chrono::steady_clock;
-  std::cout << "| map | kind | n | d_m | SVReC R | best R | mean ratio | min ratio | best s |\n"
-               "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout << "| map | kind | n | d_m | SVReC R | best R | mean ratio | min ratio | best s | iterations |\n"
+               "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   double all_sv = 0, all_best = 0, all_min = 1e300;
   int rows = 0;
   for (int size : sizes)
-    for (auto kind : {plan::MapKind::Independent, plan::MapKind::Clustered})
-      for (int n : {1, 6})
+    for (auto kind : kinds)
+      for (int n : fleets)
         for (double d_m : budgets(size, n)) {
           double sv_sum = 0, best_sum = 0, ratio_sum = 0, ratio_min = 1e300, secs = 0;
+          long iters = 0;
           for (int t = 0; t < trials; ++t) {
             if (cancel_requested()) fail(ExitCode::Interrupted, "bench", "", "interrupted");
             const uint64_t s = seed * 1000003ULL + uint64_t(size) * 101 + uint64_t(t);
@@ -89,7 +112,9 @@ int bench_best_command(int argc, char** argv) {
             o.seed = s;
             const plan::Plan sv = plan::make_planner("svrec")->plan(g, f, o, no_progress());
             const auto t0 = Clock::now();
-            const plan::Plan best = plan::plan_best(g, f, o, no_progress(), sv);
+            plan::BestStats stats;
+            const plan::Plan best = plan::plan_best(g, f, o, no_progress(), sv, &stats);
+            iters += stats.iterations;
             secs += std::chrono::duration<double>(Clock::now() - t0).count();
             if (!plan::check_plan(g, f, best).empty())
               fail(ExitCode::Internal, "bench", "", "best made an invalid plan: " + plan::check_plan(g, f, best)[0]);
@@ -102,9 +127,9 @@ int bench_best_command(int argc, char** argv) {
             ratio_min = std::min(ratio_min, ratio);
           }
           char buf[256];
-          std::snprintf(buf, sizeof buf, "| %dx%d | %s | %d | %g | %.1f | %.1f | %.3f | %.3f | %.2f |\n", size, size,
+          std::snprintf(buf, sizeof buf, "| %dx%d | %s | %d | %g | %.1f | %.1f | %.3f | %.3f | %.2f | %ld |\n", size, size,
                         kind == plan::MapKind::Independent ? "random" : "clustered", n, d_m, sv_sum / trials,
-                        best_sum / trials, ratio_sum / trials, ratio_min, secs / trials);
+                        best_sum / trials, ratio_sum / trials, ratio_min, secs / trials, iters / trials);
           std::cout << buf << std::flush;
           all_sv += sv_sum;
           all_best += best_sum;

@@ -21,13 +21,6 @@ OrienteeringProblem::OrienteeringProblem(std::vector<Node> customers,
   }
 }
 
-double OrienteeringProblem::located_dist(int a, int b) const {
-  if (oracle_) return oracle_->length(a, b);
-  const double dx = nodes_[a].x - nodes_[b].x, dy = nodes_[a].y - nodes_[b].y;
-  if (dx == 0 || dy == 0) return std::fabs(dx + dy);  // exact like plan::step_length
-  return std::sqrt(dx * dx + dy * dy);
-}
-
 double OrienteeringProblem::straight_dist(int a, int b) const {
   if (a == b || free_end_[a] || free_end_[b]) return 0;
   const double dx = nodes_[a].x - nodes_[b].x, dy = nodes_[a].y - nodes_[b].y;

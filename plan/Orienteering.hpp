@@ -8,6 +8,7 @@
 // Node ids: customers first (0 .. customer_count-1), then two depot nodes per vehicle
 // (start, end). A vehicle without a fixed end gets a "free" end node whose distance to
 // every node is 0, so the same route code handles open paths and closed tours.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -94,7 +95,13 @@ class OrienteeringProblem {
   bool neighbours_complete() const { return complete_; }
 
  private:
-  double located_dist(int a, int b) const;
+  // Inline: the search evaluates hundreds of thousands of distances per second.
+  double located_dist(int a, int b) const {
+    if (oracle_) return oracle_->length(a, b);
+    const double dx = nodes_[a].x - nodes_[b].x, dy = nodes_[a].y - nodes_[b].y;
+    if (dx == 0 || dy == 0) return std::fabs(dx + dy);  // exact like plan::step_length
+    return std::sqrt(dx * dx + dy * dy);
+  }
 
   int customers_ = 0;
   std::vector<Node> nodes_;

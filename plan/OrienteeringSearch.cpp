@@ -147,6 +147,7 @@ class Search {
     ++cnt_[k];
     score_ += p_.score(u);
     index_route(k, pos);
+    mark(s[pos - 1]), mark(u), mark(s[pos + 1]);
   }
   void remove_node(int u) {
     const int k = route_of_[u], pos = pos_of_[u];
@@ -158,6 +159,7 @@ class Search {
     route_of_[u] = -1;
     pos_of_[u] = -1;
     index_route(k, pos);
+    mark(s[pos - 1]), mark(s[pos]);
   }
 
   // Cost of an insertion in "fraction of the vehicle's budget" so that length and time
@@ -315,7 +317,8 @@ class Search {
           if (delta < -1e-7) {
             std::reverse(s.begin() + i + 1, s.begin() + j + 1);
             len_[k] += delta;
-            index_route(k, int(i + 1));
+            index_range(k, int(i + 1), int(j));
+            mark(a), mark(b), mark(c), mark(d);
             return true;
           }
           return false;
@@ -372,7 +375,8 @@ class Search {
               if (delta < -1e-7) {
                 std::reverse(s.begin() + lo, s.begin() + hi + 1);
                 len_[k] += delta;
-                index_route(k, lo);
+                index_range(k, lo, hi);
+                mark(s[lo - 1]), mark(s[lo]), mark(s[hi]), mark(s[hi + 1]);
                 improved = true;
                 break;
               }
@@ -397,6 +401,7 @@ class Search {
       const auto& s = seq_[k];
       const double gain = p_.dist(s[pos - 1], u) + p_.dist(u, s[pos + 1]) - p_.dist(s[pos - 1], s[pos + 1]);
       if (gain < 1e-7) continue;
+      const size_t marked = dirty_.size();
       remove_node(u);
       Insertion best = best_insertion(u, true);
       if (best.route >= 0 && best.delta < gain - 1e-7) {
@@ -404,6 +409,7 @@ class Search {
         any = true;
       } else {
         insert_at(u, k, pos);
+        dirty_.resize(marked);  // put back where it was: nothing changed
       }
     }
     return any;
@@ -430,6 +436,8 @@ class Search {
         len_[kw] += dw;
         route_of_[w] = ku, pos_of_[w] = pu;
         route_of_[u] = kw, pos_of_[u] = pw;
+        mark(u), mark(w);
+        mark(seq_[ku][pu - 1]), mark(seq_[ku][pu + 1]), mark(seq_[kw][pw - 1]), mark(seq_[kw][pw + 1]);
         return true;
       }
       return false;
@@ -631,35 +639,60 @@ class Search {
     return out;
   }
 
-  // Local search around `touched` nodes (all visited nodes when full).
+  // Local search around `touched` nodes (all visited nodes when full). Sparse lists: the
+  // first round works on `touched`, later rounds only on the nodes whose route edges the
+  // previous moves changed (and the insertions), so a round costs what it changed.
   void local_search(std::vector<int> touched, const std::vector<int>& routes) {
+    if (!full_) return local_search_sparse(std::move(touched));
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     for (int round = 0; round < 4 && !stop(); ++round) {
       bool changed = false;
-      if (full_) {
-        for (int k : routes) changed |= two_opt(k);
-      } else {
-        changed |= two_opt_near(touched);
-      }
-      std::vector<int> nodes = full_ ? visited_nodes() : touched;
+      for (int k : routes) changed |= two_opt(k);
+      std::vector<int> nodes = visited_nodes();
       changed |= relocate(nodes);
       if (p_.vehicle_count() > 1) changed |= swap_between(nodes);
-      if (full_) {
-        for (int k : routes) changed |= two_opt(k);
-      } else {
-        changed |= two_opt_near(touched);
-      }
+      for (int k : routes) changed |= two_opt(k);
       std::vector<int> near = unvisited_near(nodes);
-      std::vector<int> ins;
-      changed |= repair(near, 0.0, &ins) > 0;
-      std::sort(near.begin(), near.end(), [&](int a, int b) {
-        return p_.score(a) != p_.score(b) ? p_.score(a) > p_.score(b) : a < b;
-      });
+      changed |= repair(near, 0.0) > 0;
+      sort_by_score(near);
       changed |= replace(near);
-      if (!full_) touched.insert(touched.end(), ins.begin(), ins.end());
       if (!changed) break;
     }
+  }
+
+  void local_search_sparse(std::vector<int> active) {
+    track_ = true;
+    for (int round = 0; round < 6 && !active.empty() && !stop(); ++round) {
+      std::sort(active.begin(), active.end());
+      active.erase(std::unique(active.begin(), active.end()), active.end());
+      dirty_.clear();
+      bool changed = two_opt_near(active);
+      changed |= relocate(active);
+      if (p_.vehicle_count() > 1) changed |= swap_between(active);
+      if (changed) {
+        std::vector<int> again = dirty_;
+        two_opt_near(again);
+      }
+      std::vector<int> around = active;
+      around.insert(around.end(), dirty_.begin(), dirty_.end());
+      std::vector<int> near = unvisited_near(around);
+      std::vector<int> ins;
+      changed |= repair(near, 0.0, &ins) > 0;
+      sort_by_score(near);
+      changed |= replace(near);
+      if (!changed) break;
+      active = dirty_;
+      active.insert(active.end(), ins.begin(), ins.end());
+    }
+    track_ = false;
+    dirty_.clear();
+  }
+
+  void sort_by_score(std::vector<int>& v) const {
+    std::sort(v.begin(), v.end(), [&](int a, int b) {
+      return p_.score(a) != p_.score(b) ? p_.score(a) > p_.score(b) : a < b;
+    });
   }
 
   // ---- destroy operators; return the removed nodes ----
@@ -761,6 +794,15 @@ class Search {
     const auto& s = seq_[k];
     for (size_t i = size_t(std::max(0, from)); i < s.size(); ++i) route_of_[s[i]] = k, pos_of_[s[i]] = int(i);
   }
+  // Nodes whose route edges changed since dirty_ was last cleared (sparse local search).
+  void mark(int u) {
+    if (track_) dirty_.push_back(u);
+  }
+  // After a reversal only the reversed positions change.
+  void index_range(int k, int lo, int hi) {
+    const auto& s = seq_[k];
+    for (int i = lo; i <= hi; ++i) route_of_[s[i]] = k, pos_of_[s[i]] = i;
+  }
   void recompute(int k) {
     const auto& s = seq_[k];
     double l = 0;
@@ -785,6 +827,8 @@ class Search {
   int bw_ = 0, bh_ = 0;
   std::vector<std::vector<int>> buckets_;
   uint32_t stamp_id_ = 0;
+  bool track_ = false;
+  std::vector<int> dirty_;
   double score_ = 0;
   static constexpr size_t kPollWork = 4096;
   std::function<bool()> stop_fn_;

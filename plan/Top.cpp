@@ -98,7 +98,10 @@ std::map<std::string, double> read_top_bks(const std::string& path) {
       std::istringstream ls(line);
       if (!(ls >> name >> score)) fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": expected 'name score'");
     }
-    bks[base_name(name)] = score;
+    const std::string key = base_name(name);
+    if (key.empty()) fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": empty instance name");
+    if (!std::isfinite(score)) fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": score is not a finite number");
+    bks[key] = score;
   }
   return bks;
 }

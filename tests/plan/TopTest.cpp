@@ -118,3 +118,18 @@ TEST(Top, FixedIterationsAreReproducibleAndFeasible) {
   check_solution(inst, a);
   EXPECT_GE(a.score, 0.95 * 495);
 }
+
+// Found by tests/fuzz/FuzzTopInstance: a name ending in '/' gave an empty key.
+TEST(Top, BksRefusesEmptyNames) {
+  const std::string dir = test::temp_dir("top_bks_bad");
+  {
+    std::ofstream f(dir + "/bks.txt");
+    f << "p4.4.e 183\n6.30/ 7.9\n";
+  }
+  try {
+    read_top_bks(dir + "/bks.txt");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2: empty instance name"), std::string::npos) << e.what();
+  }
+}
