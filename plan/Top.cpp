@@ -36,9 +36,12 @@ TopInstance read_top_instance(const std::string& path) {
       fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": " + what);
     };
     if (first == "n") {
-      if (!(ls >> n) || n < 2) bad("expected 'n <points>' with at least 2 points");
+      // Limits: the solver keeps a dense distance matrix of points + 2 x vehicles.
+      if (!(ls >> n) || n < 2 || n > kMaxTopPoints)
+        bad("expected 'n <points>' with 2 to " + std::to_string(kMaxTopPoints) + " points");
     } else if (first == "m") {
-      if (!(ls >> inst.vehicles) || inst.vehicles < 1) bad("expected 'm <vehicles>' >= 1");
+      if (!(ls >> inst.vehicles) || inst.vehicles < 1 || inst.vehicles > kMaxTopVehicles)
+        bad("expected 'm <vehicles>' from 1 to " + std::to_string(kMaxTopVehicles));
       have_m = true;
     } else if (first == "tmax") {
       if (!(ls >> inst.tmax) || !std::isfinite(inst.tmax) || inst.tmax < 0) bad("expected 'tmax <budget>' >= 0");

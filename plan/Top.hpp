@@ -17,6 +17,11 @@ struct TopPoint {
   double x = 0, y = 0, score = 0;
 };
 
+// Reader limits (Chao's instances have at most 102 points and 4 vehicles): the solver
+// keeps a dense distance matrix, so memory grows with the square of points + 2 x vehicles.
+constexpr int kMaxTopPoints = 5000;
+constexpr int kMaxTopVehicles = 100;
+
 struct TopInstance {
   std::string name;  // file name without ".txt", e.g. "p4.2.a"
   int vehicles = 0;

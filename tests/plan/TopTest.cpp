@@ -133,3 +133,20 @@ TEST(Top, BksRefusesEmptyNames) {
     EXPECT_NE(std::string(e.what()).find("line 2: empty instance name"), std::string::npos) << e.what();
   }
 }
+
+// Found by tests/fuzz/FuzzTopInstance: 'm 50800' asked for a 10^10-entry distance matrix.
+TEST(Top, RefusesHugeFleetsAndPointCounts) {
+  const std::string dir = test::temp_dir("top_huge");
+  for (const std::string header : {"n 3\nm 50800\ntmax 5\n", "n 900000\nm 1\ntmax 5\n"}) {
+    {
+      std::ofstream f(dir + "/p9.1.a.txt");
+      f << header << "0 0 0\n1 1 3\n2 2 0\n";
+    }
+    try {
+      read_top_instance(dir + "/p9.1.a.txt");
+      FAIL() << "expected an error for " << header;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("line "), std::string::npos) << e.what();
+    }
+  }
+}
