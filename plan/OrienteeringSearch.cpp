@@ -23,7 +23,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <cstdlib>
 
 #include "core/Cancel.hpp"
 #include "plan/Orienteering.hpp"
@@ -921,9 +920,7 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
       std::vector<int> pool = s.unvisited_near(std::vector<int>{});
       if (s.repair(pool, 0.0) == 0 && s.full()) break;
     }
-    static const int QCAP = getenv("HC_QCAP") ? atoi(getenv("HC_QCAP")) : 40;
-    static const double TF = getenv("HC_TF") ? atof(getenv("HC_TF")) : 0.5;
-    const int qmax = std::max(2, std::min(QCAP, int(0.25 * visited) + 1));
+    const int qmax = std::max(2, std::min(40, int(0.25 * visited) + 1));
     const int q = 1 + s.rng().below(qmax);
     const int op = s.rng().below(p.vehicle_count() > 1 ? 5 : 4);
     std::vector<int> removed = s.destroy(op, q);
@@ -970,7 +967,7 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
     // Temperature: a fraction of the average customer score (tuned on Chao sets 4-7 and
     // on random grids), falling linearly to zero.
     const double avg = best.score / std::max(1, visited);
-    const double temp = std::max(1e-9, (s.full() ? 2.0 : TF) * avg * (1.0 - frac));
+    const double temp = std::max(1e-9, (s.full() ? 2.0 : 0.5) * avg * (1.0 - frac));
     bool accept = better(sc, ln, cur_score, cur_len) || (sc >= cur_score - 1e-9 && s.rng().uniform() < 0.1);
     if (!accept && sc < cur_score) accept = s.rng().uniform() < std::exp((sc - cur_score) / temp);
     if (since_best > 2000 + 20 * visited) {
