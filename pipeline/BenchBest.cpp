@@ -2,6 +2,7 @@
 // (plan/RandomMaps.hpp) with the paper's budgets, the same start cells for both, and the
 // optimiser started from SVReC's plan. Prints mean R of each, the mean and the smallest
 // per-map ratio, and wall times (markdown).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -87,8 +88,8 @@ int bench_best_command(int argc, char** argv) {
     return n == 1 ? std::vector<double>{1100, 2100} : std::vector<double>{1800, 4200};
   };
   using Clock = std::chrono::steady_clock;
-  std::cout << "| map | kind | n | d_m | SVReC R | best R | mean ratio | min ratio | best s | iterations |\n"
-               "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout << "| map | kind | n | d_m | SVReC R | start R | best R | mean ratio | min ratio | best s | iterations |\n"
+               "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   double all_sv = 0, all_best = 0, all_min = 1e300;
   int rows = 0;
   for (int size : sizes)
@@ -97,6 +98,7 @@ int bench_best_command(int argc, char** argv) {
         for (double d_m : budgets(size, n)) {
           double sv_sum = 0, best_sum = 0, ratio_sum = 0, ratio_min = 1e300, secs = 0;
           long iters = 0;
+          double start_sum = 0;
           for (int t = 0; t < trials; ++t) {
             if (cancel_requested()) fail(ExitCode::Interrupted, "bench", "", "interrupted");
             const uint64_t s = seed * 1000003ULL + uint64_t(size) * 101 + uint64_t(t);
@@ -111,9 +113,17 @@ int bench_best_command(int argc, char** argv) {
             }
             o.seed = s;
             const plan::Plan sv = plan::make_planner("svrec")->plan(g, f, o, no_progress());
+            // As --algorithm best does: the better of SVReC and the look-ahead walk, then
+            // the search in what is left of the time limit.
             const auto t0 = Clock::now();
+            const plan::Plan start = plan::best_starting_plan(g, f, o);
+            plan::PlannerOptions rest = o;
+            if (rest.time_limit_s > 0)
+              rest.time_limit_s =
+                  std::max(0.01, rest.time_limit_s - std::chrono::duration<double>(Clock::now() - t0).count());
             plan::BestStats stats;
-            const plan::Plan best = plan::plan_best(g, f, o, no_progress(), sv, &stats);
+            const plan::Plan best = plan::plan_best(g, f, rest, no_progress(), start, &stats);
+            start_sum += plan::compute_metrics(g, f, start).total_reward;
             iters += stats.iterations;
             secs += std::chrono::duration<double>(Clock::now() - t0).count();
             if (!plan::check_plan(g, f, best).empty())
@@ -127,9 +137,9 @@ int bench_best_command(int argc, char** argv) {
             ratio_min = std::min(ratio_min, ratio);
           }
           char buf[256];
-          std::snprintf(buf, sizeof buf, "| %dx%d | %s | %d | %g | %.1f | %.1f | %.3f | %.3f | %.2f | %ld |\n", size, size,
+          std::snprintf(buf, sizeof buf, "| %dx%d | %s | %d | %g | %.1f | %.1f | %.1f | %.3f | %.3f | %.2f | %ld |\n", size, size,
                         kind == plan::MapKind::Independent ? "random" : "clustered", n, d_m, sv_sum / trials,
-                        best_sum / trials, ratio_sum / trials, ratio_min, secs / trials, iters / trials);
+                        start_sum / trials, best_sum / trials, ratio_sum / trials, ratio_min, secs / trials, iters / trials);
           std::cout << buf << std::flush;
           all_sv += sv_sum;
           all_best += best_sum;

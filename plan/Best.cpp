@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <cmath>
 #include <memory>
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "plan/Lookahead.hpp"
 #include "plan/Orienteering.hpp"
+#include "plan/Svrec.hpp"
 #include "plan/Transit.hpp"
 
 namespace heatcover::plan {
@@ -233,18 +236,69 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
   return out;
 }
 
+namespace {
+
+// Look-ahead walks tried as starting plans, most useful first (greedy selection on the
+// bench best maps: heatcover bench best --iterations 0 with each depth and rate alone).
+struct WalkSetting {
+  int depth;
+  double rate;
+};
+constexpr WalkSetting kWalks[] = {{4, 4.0}, {5, 4.0}, {5, 6.0}, {3, 5.0}, {3, 6.0}, {4, 3.0}};
+// Without a time limit (a fixed iteration count), the first ones only, so runs repeat.
+constexpr size_t kUntimedWalks = 4;
+// Share of the time limit the starting plans may use; the search gets the rest.
+constexpr double kStartShare = 0.3;
+
+}  // namespace
+
+Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  Plan best = Svrec().plan(graph, fleet, options, no_progress());
+  double best_r = plan_reward(best);
+  const bool timed = options.time_limit_s > 0;
+  const double share_s = kStartShare * options.time_limit_s;
+  // The walk is chaotic in depth and rate (a small change sends a UAV another way), so
+  // several settings are tried and the richest plan kept. With a time limit, a walk whose
+  // predicted cost (seconds per planned move, measured on the walks so far, x8 per depth
+  // level) would overrun the share is skipped, and one that overruns anyway is abandoned.
+  double moves = 0;
+  for (const auto& r : best.routes) moves += double(r.waypoints.size());
+  double s_per_move_depth3 = 0;  // measured cost, normalised to depth 3
+  size_t tried = 0;
+  for (const WalkSetting& w : kWalks) {
+    if (!timed && tried >= kUntimedWalks) break;
+    ++tried;
+    if (timed) {
+      const double scale = std::pow(8.0, w.depth - 3);
+      const double predicted = s_per_move_depth3 > 0 ? s_per_move_depth3 * scale * moves : 0;
+      if (elapsed() + predicted > share_s) continue;
+    }
+    LookaheadOptions lo;
+    lo.depth = w.depth;
+    lo.rate = w.rate;
+    const double w0 = elapsed();
+    const ProgressFn deadline = [&](double, const std::string&) { return !timed || elapsed() <= share_s; };
+    try {
+      Plan walk = Lookahead(lo).plan(graph, fleet, options, deadline);
+      const double r = plan_reward(walk);
+      if (r > best_r + 1e-9) best = std::move(walk), best_r = r;
+    } catch (const Error& e) {
+      if (e.code() != ExitCode::Interrupted || cancel_requested()) throw;  // Ctrl-C: stop
+    }
+    const double spent = elapsed() - w0;
+    if (moves > 0) s_per_move_depth3 = std::max(s_per_move_depth3, spent / moves / std::pow(8.0, w.depth - 3));
+  }
+  return best;
+}
+
 Plan BestPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options,
                        const ProgressFn& progress) const {
-  // The starting plan: SVReC's once the paper planners are registered; otherwise the
-  // optimiser's own greedy insertion.
   // The time limit covers the starting plan too.
   const auto t0 = std::chrono::steady_clock::now();
-  std::optional<Plan> start;
-  for (const auto& n : planner_names())
-    if (n == "svrec") {
-      start = make_planner("svrec")->plan(graph, fleet, options, no_progress());
-      break;
-    }
+  const std::optional<Plan> start = best_starting_plan(graph, fleet, options);
   PlannerOptions rest = options;
   if (rest.time_limit_s > 0)
     rest.time_limit_s = std::max(0.01, rest.time_limit_s - std::chrono::duration<double>(

@@ -33,6 +33,10 @@ Plan plan_best(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions&
                const ProgressFn& progress, const std::optional<Plan>& start = std::nullopt,
                BestStats* stats = nullptr);
 
+// The plan `best` starts from: the better (total reward) of SVReC's and the look-ahead
+// walk's (plan/Lookahead.hpp) on the same input.
+Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options);
+
 class BestPlanner : public Planner {
  public:
   std::string name() const override { return "best"; }

@@ -10,6 +10,7 @@ add_library(heatcover_plan STATIC
   VertexIndex.cpp
   BoxSums.cpp
   Svrec.cpp
+  Lookahead.cpp
   Metrics.cpp
   RandomMaps.cpp
   PaperBench.cpp

@@ -69,7 +69,7 @@ class OrienteeringProblem {
   double score(int id) const { return nodes_[id].score; }
 
   // Travel length between two nodes (0 to or from a free end).
-  double dist(int a, int b) const {
+  [[gnu::always_inline]] double dist(int a, int b) const {
     if (a == b || free_end_[a] || free_end_[b]) return 0;
     if (!matrix_.empty()) return matrix_[size_t(a) * nodes_.size() + b];
     return located_dist(a, b);
@@ -96,7 +96,7 @@ class OrienteeringProblem {
 
  private:
   // Inline: the search evaluates hundreds of thousands of distances per second.
-  double located_dist(int a, int b) const {
+  [[gnu::always_inline]] double located_dist(int a, int b) const {
     if (oracle_) return oracle_->length(a, b);
     const double dx = nodes_[a].x - nodes_[b].x, dy = nodes_[a].y - nodes_[b].y;
     if (dx == 0 || dy == 0) return std::fabs(dx + dy);  // exact like plan::step_length

@@ -175,6 +175,14 @@ class Search {
   }
 
   bool fits(int k, double len, int cnt) const { return p_.vehicle(k).budget.fits(len, cnt); }
+  // Length route k could still grow by, for one more visit (time budgets included).
+  double slack(int k) const {
+    const auto& b = p_.vehicle(k).budget;
+    double sl = b.max_length - len_[k];
+    if (std::isfinite(b.max_time) && b.time_per_length > 0)
+      sl = std::min(sl, (b.max_time - (cnt_[k] + 1 + b.base_visits) * b.time_per_visit) / b.time_per_length - len_[k]);
+    return sl;
+  }
 
   // near_only: with complete lists, only the edges next to u's nearest kNear nodes
   // (used by relocation, where a far position never shortens anything).
@@ -225,6 +233,7 @@ class Search {
   // insertions stay until their edge breaks (then recomputed lazily), candidates near the
   // inserted node are recomputed at once, and its unvisited neighbours join the pool.
   int repair(std::vector<int> pool, double noise, std::vector<int>* inserted = nullptr) {
+    if (!full_) return repair_sparse(std::move(pool), noise, inserted);
     const int m = p_.vehicle_count();
     ++stamp_id_;
     std::vector<int> cand;
@@ -295,6 +304,84 @@ class Search {
     }
     if (!full_)
       for (int u : cand) slot_[u] = -1;
+    return count;
+  }
+
+  // Sparse lists: the same greedy rule through a max-heap of (value, candidate, route)
+  // entries, checked lazily when popped: an entry whose edge is gone or whose route no
+  // longer fits is recomputed and pushed again. A node's value changes only that way or
+  // when a neighbour is inserted next to it (then its entry for that route is pushed
+  // anew), so a pick costs O(log pool) instead of a scan of the whole pool.
+  struct HeapEntry {
+    double value;
+    int node, route;
+    uint32_t version;
+    bool operator<(const HeapEntry& o) const {
+      if (value != o.value) return value < o.value;
+      if (node != o.node) return node > o.node;
+      return route > o.route;
+    }
+  };
+  int repair_sparse(std::vector<int> pool, double noise, std::vector<int>* inserted) {
+    const int m = p_.vehicle_count();
+    ++stamp_id_;
+    if (factor_.size() != size_t(p_.node_count())) factor_.assign(p_.node_count(), 1.0);
+    if (version_.size() != size_t(p_.node_count()) * m) version_.assign(size_t(p_.node_count()) * m, 0);
+    std::vector<HeapEntry> heap;
+    auto push = [&](int u, int k) {
+      const Insertion c = best_in_route(u, k);
+      const uint32_t ver = ++version_[size_t(u) * m + k];
+      if (c.route < 0) return;
+      heap.push_back({p_.score(u) * factor_[u] / (resource(k, c.delta) + 1e-6), u, k, ver});
+      std::push_heap(heap.begin(), heap.end());
+    };
+    std::vector<uint8_t> seen_route(m, 0);
+    auto add = [&](int u) {
+      if (route_of_[u] >= 0 || stamp_[u] == stamp_id_ || p_.score(u) <= 0 || !p_.is_customer(u)) return;
+      stamp_[u] = stamp_id_;
+      factor_[u] = noise > 0 ? 1.0 + noise * (2 * rng_.uniform() - 1) : 1.0;
+      if (stop(size_t(m))) return;
+      // Only routes with a node among u's neighbours can take u (sparse positions).
+      for (int v : p_.neighbours(u)) {
+        const int k = route_of_[v];
+        if (k >= 0 && !seen_route[k]) seen_route[k] = 1, push(u, k);
+      }
+      for (int v : p_.neighbours(u))
+        if (route_of_[v] >= 0) seen_route[route_of_[v]] = 0;
+    };
+    for (int u : pool) add(u);
+    int count = 0;
+    while (!heap.empty() && !stop(8)) {
+      std::pop_heap(heap.begin(), heap.end());
+      const HeapEntry e = heap.back();
+      heap.pop_back();
+      const int u = e.node, k = e.route;
+      if (route_of_[u] >= 0 || e.version != version_[size_t(u) * m + k]) continue;  // taken or stale
+      Insertion c = best_in_route(u, k);
+      const double value = c.route < 0 ? -1 : p_.score(u) * factor_[u] / (resource(k, c.delta) + 1e-6);
+      if (c.route < 0 || value < e.value - 1e-12) {  // changed since pushed: requeue
+        ++version_[size_t(u) * m + k];
+        if (c.route >= 0) {
+          heap.push_back({value, u, k, version_[size_t(u) * m + k]});
+          std::push_heap(heap.begin(), heap.end());
+        }
+        continue;
+      }
+      insert_at(u, k, c.pos);
+      ++count;
+      if (inserted) inserted->push_back(u);
+      // A route without slack takes nothing more (a collinear cell at most): do not flood
+      // the pool with u's neighbours then.
+      if (slack(k) < 1e-3) continue;
+      for (int v : p_.neighbours(u)) {
+        if (!p_.is_customer(v) || route_of_[v] >= 0 || p_.score(v) <= 0) continue;
+        if (stamp_[v] == stamp_id_) {
+          push(v, k);  // u's new edges may be v's best place now
+        } else {
+          add(v);
+        }
+      }
+    }
     return count;
   }
 
@@ -827,6 +914,8 @@ class Search {
   int bw_ = 0, bh_ = 0;
   std::vector<std::vector<int>> buckets_;
   uint32_t stamp_id_ = 0;
+  std::vector<double> factor_;     // repair_sparse(): noise factor per node
+  std::vector<uint32_t> version_;  // repair_sparse(): heap entry version per (node, route)
   bool track_ = false;
   std::vector<int> dirty_;
   double score_ = 0;

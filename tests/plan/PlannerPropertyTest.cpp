@@ -102,7 +102,7 @@ TEST_P(PlannerProperty, InvariantsHoldOnRandomMaps) {
 
 std::vector<Case> all_cases() {
   std::vector<Case> out;
-  for (const std::string a : {"zigzag", "greedy", "heuristic-greedy", "svrec"})
+  for (const std::string a : {"zigzag", "greedy", "heuristic-greedy", "svrec", "lookahead"})
     for (MapKind k : {MapKind::Independent, MapKind::Clustered})
       for (int n : {1, 4})
         for (FleetOrder o : {FleetOrder::RoundRobin, FleetOrder::Sequential})
