@@ -30,7 +30,7 @@ int bench_best_command(int argc, char** argv) {
   desc.add_options()
       ("trials", po::value(&trials)->default_value(3), "maps per row (new map and start cells each)")
       ("sizes", po::value(&sizes_text)->default_value(sizes_text), "map sides, comma-separated")
-      ("kinds", po::value(&kinds_text)->default_value(kinds_text), "map kinds: random, clustered")
+      ("kinds", po::value(&kinds_text)->default_value(kinds_text), "map kinds: random, clustered, continuous (uniform heat)")
       ("fleets", po::value(&fleets_text)->default_value(fleets_text), "fleet sizes: 1, 6 (the paper's)")
       ("time-limit", po::value(&time_limit), "optimiser time per plan (default 2s)")
       ("iterations", po::value(&iterations), "optimiser iterations per plan instead (reproducible)")
@@ -62,7 +62,8 @@ int bench_best_command(int argc, char** argv) {
     while (std::getline(ss, t, ',')) {
       if (t == "random") kinds.push_back(plan::MapKind::Independent);
       else if (t == "clustered") kinds.push_back(plan::MapKind::Clustered);
-      else fail(ExitCode::Usage, "bench", "", "--kinds: unknown map kind '" + t + "' (random, clustered)");
+      else if (t == "continuous") kinds.push_back(plan::MapKind::Continuous);
+      else fail(ExitCode::Usage, "bench", "", "--kinds: unknown map kind '" + t + "' (random, clustered, continuous)");
     }
   }
   std::vector<int> fleets;
@@ -138,7 +139,7 @@ int bench_best_command(int argc, char** argv) {
           }
           char buf[256];
           std::snprintf(buf, sizeof buf, "| %dx%d | %s | %d | %g | %.1f | %.1f | %.1f | %.3f | %.3f | %.2f | %ld |\n", size, size,
-                        kind == plan::MapKind::Independent ? "random" : "clustered", n, d_m, sv_sum / trials,
+                        kind == plan::MapKind::Independent ? "random" : kind == plan::MapKind::Clustered ? "clustered" : "continuous", n, d_m, sv_sum / trials,
                         start_sum / trials, best_sum / trials, ratio_sum / trials, ratio_min, secs / trials, iters / trials);
           std::cout << buf << std::flush;
           all_sv += sv_sum;

@@ -243,8 +243,10 @@ namespace {
 struct WalkSetting {
   int depth;
   double rate;
+  bool round_robin;  // fleets only: UAVs take steps in turn instead of one after another
 };
-constexpr WalkSetting kWalks[] = {{4, 4.0}, {5, 4.0}, {5, 6.0}, {3, 5.0}, {3, 6.0}, {4, 3.0}};
+constexpr WalkSetting kWalks[] = {{4, 4.0, false}, {5, 4.0, false}, {4, 4.0, true}, {5, 6.0, false},
+                                  {3, 5.0, false}, {5, 4.0, true},  {3, 6.0, false}, {4, 3.0, false}};
 // Without a time limit (a fixed iteration count), the first ones only, so runs repeat.
 constexpr size_t kUntimedWalks = 4;
 // Share of the time limit the starting plans may use; the search gets the rest.
@@ -269,6 +271,7 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
   double s_per_move_depth3 = 0;  // measured cost, normalised to depth 3
   size_t tried = 0;
   for (const WalkSetting& w : kWalks) {
+    if (w.round_robin && fleet.uavs.size() < 2) continue;  // the same walk as sequential
     if (!timed && tried >= kUntimedWalks) break;
     ++tried;
     if (timed) {
@@ -282,7 +285,9 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
     const double w0 = elapsed();
     const ProgressFn deadline = [&](double, const std::string&) { return !timed || elapsed() <= share_s; };
     try {
-      Plan walk = Lookahead(lo).plan(graph, fleet, options, deadline);
+      PlannerOptions wo = options;
+      if (w.round_robin) wo.order = FleetOrder::RoundRobin;
+      Plan walk = Lookahead(lo).plan(graph, fleet, wo, deadline);
       const double r = plan_reward(walk);
       if (r > best_r + 1e-9) best = std::move(walk), best_r = r;
     } catch (const Error& e) {

@@ -3,10 +3,13 @@
 // orienteering problem.
 //
 // One iteration: remove q customers (random, a route segment, a spatial cluster, the
-// worst score-per-length, or a whole route), re-insert greedily by score per resource
-// used (with noise), then local search on what changed: 2-opt and relocation within and
-// between routes (shorter routes free budget), 1-1 swaps between routes, insertion of
-// unvisited customers and replacement of a visited customer by a better unvisited one.
+// worst score-per-length, or a whole route) or, on grids, re-walk a stretch of a route
+// with a beam search (Search::rewalk); re-insert greedily by score per resource used
+// (with noise), then local search on what changed: 2-opt and relocation within and
+// between routes (shorter routes free budget), 1-1 swaps and (grids) tail exchanges
+// between routes, insertion of unvisited customers and replacement of a visited customer
+// by a better unvisited one. On grids the local search rounds after the first revisit only
+// the nodes whose route edges changed, and repair keeps its candidates in a lazy max-heap.
 // Acceptance: simulated annealing on the score with a linearly falling temperature, and
 // a return to the best solution after a run of non-improving iterations.
 //
@@ -545,6 +548,66 @@ class Search {
     return any;
   }
 
+  // 2-opt* between two routes (sparse lists): for edge (a, b) of route k1 and a node c
+  // near a in route k2 with edge (c, d), the routes swap the customers after a and after
+  // c, each keeping its own end (its launch with --return, or a free end). Applied when
+  // the fleet's length falls and both routes fit; untangles routes that cross.
+  bool tail_exchange(const std::vector<int>& nodes) {
+    bool any = false;
+    for (int a : nodes) {
+      if (stop(16)) break;
+      const int k1 = route_of_[a];
+      if (k1 < 0 || !p_.is_customer(a)) continue;
+      for (int c : p_.neighbours(a)) {
+        const int k2 = route_of_[c];
+        if (k2 < 0 || k2 == k1 || !p_.is_customer(c)) continue;
+        const auto& s1 = seq_[k1];
+        const auto& s2 = seq_[k2];
+        const int i = pos_of_[a], j = pos_of_[c];
+        const int n1 = int(s1.size()), n2 = int(s2.size());
+        const int e1 = s1[n1 - 1], e2 = s2[n2 - 1];
+        // Tails: s1[i+1 .. n1-2] and s2[j+1 .. n2-2] (customers only).
+        const int b = s1[i + 1], d = s2[j + 1];          // first of each tail, or the end
+        const int x = n1 - 2 > i ? s1[n1 - 2] : a;       // last customer of route 1
+        const int y = n2 - 2 > j ? s2[n2 - 2] : c;
+        const bool t1 = n1 - 2 > i, t2 = n2 - 2 > j;      // non-empty tails
+        if (!t1 && !t2) continue;
+        const double old_edges = p_.dist(a, b) + p_.dist(c, d) + (t1 ? p_.dist(x, e1) : 0) + (t2 ? p_.dist(y, e2) : 0);
+        const double new1 = t2 ? p_.dist(a, d) + p_.dist(y, e1) : p_.dist(a, e1);
+        const double new2 = t1 ? p_.dist(c, b) + p_.dist(x, e2) : p_.dist(c, e2);
+        const double old_close = (t1 ? 0 : p_.dist(a, e1)) + (t2 ? 0 : p_.dist(c, e2));
+        const double delta = new1 + new2 - old_edges - old_close;
+        if (delta > -1e-7) continue;
+        // Exact lengths: the tails' inner lengths move with them.
+        auto inner = [&](const std::vector<int>& sq, int from, int last) {
+          double l = 0;
+          for (int t = from; t < last; ++t) l += p_.dist(sq[t], sq[t + 1]);
+          return l;
+        };
+        const double in1 = t1 ? inner(s1, i + 1, n1 - 2) : 0, in2 = t2 ? inner(s2, j + 1, n2 - 2) : 0;
+        const double pre1 = len_[k1] - in1 - (t1 ? p_.dist(a, b) + p_.dist(x, e1) : p_.dist(a, e1));
+        const double pre2 = len_[k2] - in2 - (t2 ? p_.dist(c, d) + p_.dist(y, e2) : p_.dist(c, e2));
+        const double l1 = pre1 + new1 + in2, l2 = pre2 + new2 + in1;
+        const int c1 = i + (n2 - 2 - j), c2 = j + (n1 - 2 - i);
+        if (!fits(k1, l1, c1) || !fits(k2, l2, c2)) continue;
+        std::vector<int> ns1(s1.begin(), s1.begin() + i + 1), ns2(s2.begin(), s2.begin() + j + 1);
+        ns1.insert(ns1.end(), s2.begin() + j + 1, s2.end() - 1);
+        ns2.insert(ns2.end(), s1.begin() + i + 1, s1.end() - 1);
+        ns1.push_back(e1);
+        ns2.push_back(e2);
+        seq_[k1] = std::move(ns1);
+        seq_[k2] = std::move(ns2);
+        len_[k1] = l1, len_[k2] = l2;
+        cnt_[k1] = c1, cnt_[k2] = c2;
+        index_route(k1, i), index_route(k2, j);
+        mark(a), mark(b), mark(c), mark(d);
+        any = true;
+        break;  // a's route changed: go on with the next node
+      }
+    }
+    return any;
+  }
+
   // An unvisited customer u replaces a visited v of lower score in v's route when the route
   // still fits: u goes into v's place or onto one of the three cheapest edges for u that do
   // not touch v (net of v's removal). Candidate edges and v's: every edge and every
@@ -757,6 +820,7 @@ class Search {
       bool changed = two_opt_near(active);
       changed |= relocate(active);
       if (p_.vehicle_count() > 1) changed |= swap_between(active);
+      if (p_.vehicle_count() > 1) changed |= tail_exchange(active);
       if (changed) {
         std::vector<int> again = dirty_;
         two_opt_near(again);
@@ -851,6 +915,104 @@ class Search {
     }
     for (int v : removed) remove_node(v);
     return removed;
+  }
+
+  // ---- segment re-walk (sparse lists: grids) ----
+  // Cuts the customers between positions i and j of one route (nodes a = s[i], b = s[j])
+  // and re-plans that stretch as a path from a to b through unvisited customers with a
+  // beam search over the neighbour lists, within the stretch's old length plus the route's
+  // slack. States are ranked by score - rate x (length + distance to b), with `rate` the
+  // solution's score per unit of length, times a little noise; the richest complete path
+  // (then the shortest) replaces the stretch. On a grid this re-routes a piece of a walk
+  // cell by cell, which insertions one at a time rarely find. Returns the inserted nodes.
+  std::vector<int> rewalk(int q, std::vector<int>* removed_out) {
+    std::vector<int> out;
+    const std::vector<int> vis = visited_nodes();
+    if (vis.empty()) return out;
+    const int u0 = vis[rng_.below(int(vis.size()))];
+    const int k = route_of_[u0];
+    const int n = int(seq_[k].size());
+    const int len = std::max(1, std::min(q, n - 2));
+    const int i = std::max(0, std::min(pos_of_[u0] - 1, n - 2 - len));
+    const int j = i + len + 1;
+    const int a = seq_[k][i], b = seq_[k][j];
+    for (int t = j - 1; t > i; --t) {
+      const int v = seq_[k][t];
+      removed_out->push_back(v);
+      remove_node(v);
+    }
+    // The route now flies a -> b directly; a new stretch of length L with c customers
+    // makes it base_len + L long with base_cnt + c visits, which must fit.
+    const double base_len = len_[k] - p_.dist(a, b);
+    const int base_cnt = cnt_[k];
+    const double budget = p_.dist(a, b) + std::max(0.0, slack(k));  // a bound for pruning
+    const double rate = score_ > 0 ? std::max(0.1, total_score_rate()) : 1.0;
+    struct State {
+      std::vector<int> path;
+      double len = 0, score = 0, key = 0;
+    };
+    std::vector<State> beam(1);
+    State best;
+    bool have_best = false;
+    if (p_.dist(a, b) <= budget) have_best = true, best.len = p_.dist(a, b);
+    const int max_depth = 2 * len + 6;
+    constexpr size_t kWidth = 10;
+    std::vector<State> next;
+    for (int depth = 0; depth < max_depth && !beam.empty(); ++depth) {
+      if (stop(beam.size() * 16)) break;
+      next.clear();
+      for (const State& st : beam) {
+        const int last = st.path.empty() ? a : st.path.back();
+        for (int v : p_.neighbours(last)) {
+          if (!p_.is_customer(v) || route_of_[v] >= 0 || p_.score(v) <= 0) continue;
+          if (std::find(st.path.begin(), st.path.end(), v) != st.path.end()) continue;
+          const double nl = st.len + p_.dist(last, v);
+          const double to_b = p_.dist(v, b);
+          if (nl + to_b > budget || !fits(k, base_len + nl + to_b, base_cnt + int(st.path.size()) + 1)) continue;
+          State ns;
+          ns.path = st.path;
+          ns.path.push_back(v);
+          ns.len = nl;
+          ns.score = st.score + p_.score(v);
+          ns.key = (ns.score - rate * (nl + to_b)) * (1.0 + 0.05 * (2 * rng_.uniform() - 1));
+          next.push_back(std::move(ns));
+        }
+      }
+      if (next.empty()) break;
+      const size_t keep = std::min(kWidth, next.size());
+      std::partial_sort(next.begin(), next.begin() + keep, next.end(),
+                        [](const State& x, const State& y) { return x.key > y.key; });
+      next.resize(keep);
+      // The same last node reached twice: keep the better-ranked state only.
+      beam.clear();
+      for (auto& st : next) {
+        bool dup = false;
+        for (const auto& o : beam) dup |= o.path.back() == st.path.back();
+        if (dup) continue;
+        const double total = st.len + p_.dist(st.path.back(), b);
+        if (!have_best || st.score > best.score + 1e-9 || (st.score > best.score - 1e-9 && total < best.len - 1e-9)) {
+          best = st;
+          best.len = total;
+          have_best = true;
+        }
+        beam.push_back(std::move(st));
+      }
+    }
+    if (!have_best) {  // cannot happen (the direct edge a-b was part of the old stretch)
+      for (auto it = removed_out->rbegin(); it != removed_out->rend(); ++it) insert_at(*it, k, pos_of_[b]);
+      removed_out->clear();
+      return out;
+    }
+    for (int v : best.path) {
+      insert_at(v, k, pos_of_[b]);
+      out.push_back(v);
+    }
+    return out;
+  }
+
+  double total_score_rate() const {
+    const double l = total_length();
+    return l > 0 ? score_ / l : 0;
   }
 
   // ---- snapshots ----
@@ -1011,14 +1173,23 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
     }
     const int qmax = std::max(2, std::min(40, int(0.25 * visited) + 1));
     const int q = 1 + s.rng().below(qmax);
+    // Grids (sparse lists) re-walk a stretch of a route (Search::rewalk) in half of the
+    // iterations (1/3 and 1/2 measured alike, 1/2 slightly ahead on bench best); otherwise
+    // destroy q customers and repair greedily.
+    const bool rewalk = !s.full() && s.rng().below(2) == 0;
     const int op = s.rng().below(p.vehicle_count() > 1 ? 5 : 4);
-    std::vector<int> removed = s.destroy(op, q);
+    std::vector<int> removed;
+    std::vector<int> ins;
+    if (rewalk) {
+      ins = s.rewalk(q, &removed);
+    } else {
+      removed = s.destroy(op, q);
+    }
     std::vector<int> touched = removed;
     std::vector<int> pool = s.unvisited_near(removed);
     if (!s.full()) {
       pool.insert(pool.end(), removed.begin(), removed.end());
     }
-    std::vector<int> ins;
     // Noise level drawn per iteration: mostly near-greedy, sometimes nearly random order
     // (needed when the optimum packs customers in an order no ratio rule prefers).
     const double noises[3] = {0.1, 0.3, 0.9};

@@ -17,6 +17,10 @@ std::vector<float> random_heat(int rows, int cols, MapKind kind, uint64_t seed) 
     for (auto& h : heat) h = kLevels[rng.below(5)];
     return heat;
   }
+  if (kind == MapKind::Continuous) {
+    for (auto& h : heat) h = float(rng.uniform());
+    return heat;
+  }
   std::vector<double> field(n, 0.0);
   const long bumps = std::max(1L, long(n / 100));
   for (long b = 0; b < bumps; ++b) {

@@ -7,6 +7,9 @@
 //    sigma uniform in [2, 6] cells, amplitude uniform in [0.5, 1]) plus 10% white noise, cut
 //    at its 20/40/60/80% quantiles into the five levels, so hot cells form regions and the
 //    level shares equal the independent map's.
+//  - continuous: every cell draws its heat uniformly from [0, 1] (r = 10 h - 2 spread over
+//    [-2, 8] with r = 10 only at h = 1), a stand-in for unquantised classifier output; used
+//    by `bench best --kinds continuous` to check the optimiser on rewards without ties.
 // Random numbers come from std::mt19937_64 with our own integer/real mapping, so a seed
 // gives the same map with every standard library.
 #include <cstdint>
@@ -17,7 +20,7 @@
 
 namespace heatcover::plan {
 
-enum class MapKind { Independent, Clustered };
+enum class MapKind { Independent, Clustered, Continuous };
 
 std::vector<float> random_heat(int rows, int cols, MapKind kind, uint64_t seed);
 HeatGraph random_heat_graph(int rows, int cols, MapKind kind, uint64_t seed);

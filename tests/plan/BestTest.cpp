@@ -134,7 +134,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{50, 3, 300, MapKind::Independent, false, true, false},
                       Case{40, 2, 200, MapKind::Independent, true, true, true},
                       Case{40, 1, 150, MapKind::Clustered, false, false, true},
-                      Case{60, 6, 600, MapKind::Clustered, true, false, true}));
+                      Case{60, 6, 600, MapKind::Clustered, true, false, true},
+                      Case{60, 6, 900, MapKind::Continuous, true, true, false},
+                      Case{60, 6, 1200, MapKind::Continuous, false, false, true}));
 
 TEST(Best, ImprovesOnSvrecOnAPaperSetting) {
   // 50 x 50, n = 1, d_m = 250 (paper, Table I): a real improvement, not just a copy.

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <map>
 
 using namespace heatcover::plan;
@@ -46,4 +48,20 @@ TEST(RandomMaps, StartCellsAreUsableAndDistinct) {
     EXPECT_TRUE(g.usable(s[i]));
     for (size_t j = 0; j < i; ++j) EXPECT_FALSE(s[i] == s[j]);
   }
+}
+
+TEST(RandomMaps, ContinuousHeatIsUniformAndSeeded) {
+  const auto a = random_heat(60, 60, MapKind::Continuous, 4);
+  EXPECT_EQ(a, random_heat(60, 60, MapKind::Continuous, 4));
+  EXPECT_NE(a, random_heat(60, 60, MapKind::Continuous, 5));
+  double sum = 0;
+  std::set<float> distinct;
+  for (float h : a) {
+    ASSERT_GE(h, 0.0f);
+    ASSERT_LE(h, 1.0f);
+    sum += h;
+    distinct.insert(h);
+  }
+  EXPECT_NEAR(sum / a.size(), 0.5, 0.03);
+  EXPECT_GT(distinct.size(), a.size() * 9 / 10);  // no quantised levels
 }
