@@ -119,7 +119,9 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
                                    const FeatureOptions& fo, double min_valid_fraction,
                                    const std::string& cnn_model, int cnn_input_size,
                                    const std::string& stage, const ProgressFn& progress) {
-  geo::CellPixelReader reader(image, grid, stage);
+  geo::PixelReadOptions read;
+  read.max_pixels_per_cell = fo.max_pixels_per_cell;
+  geo::CellPixelReader reader(image, grid, stage, read);
   CellFeatures out;
   out.layout.bands = reader.band_count();
   out.layout.roles = reader.roles();

@@ -33,6 +33,9 @@ struct FeatureOptions {
   bool context = true;      // append the neighbour-mean of the base features
   bool window = true;       // append the window (multi-scale shape) features
   int line_length_px = 7;   // line structuring element length for the road response
+  // Samples per cell side the features are computed from (finer imagery is averaged down
+  // while reading); 0 = the image's own resolution. Stored in the model file.
+  int max_pixels_per_cell = 32;
 };
 
 // What the pixels are: how many colour bands, which is which, and the value scale.

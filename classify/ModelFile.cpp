@@ -38,7 +38,8 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     fs << "features" << "{"
        << "hue_bins" << m.features.hue_bins << "orientation_bins" << m.features.orientation_bins
        << "context" << int(m.features.context) << "window" << int(m.features.window)
-       << "line_length_px" << m.features.line_length_px << "cnn_dims" << m.cnn_dims
+       << "line_length_px" << m.features.line_length_px
+       << "max_pixels_per_cell" << m.features.max_pixels_per_cell << "cnn_dims" << m.cnn_dims
        << "cnn_input_size" << m.cnn_input_size << "}";
     fs << "profile" << m.profile;
     fs << "class_names" << "[";
@@ -87,6 +88,9 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
     // Models saved before the window features existed have no such key: without them.
     m.features.window = !f["window"].empty() && int(f["window"]) != 0;
     if (!f["line_length_px"].empty()) f["line_length_px"] >> m.features.line_length_px;
+    // Models saved before the cap read every pixel.
+    m.features.max_pixels_per_cell = 0;
+    if (!f["max_pixels_per_cell"].empty()) f["max_pixels_per_cell"] >> m.features.max_pixels_per_cell;
     f["cnn_dims"] >> m.cnn_dims;
     f["cnn_input_size"] >> m.cnn_input_size;
     fs["profile"] >> m.profile;

@@ -123,6 +123,7 @@ CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, 
     fail(ExitCode::Crs, stage, path, "the cell grid has no usable CRS");
   grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   m.sampling = plan_sampling(*m.src, m.georef.srs, grid_srs, grid, stage, path);
+  if (options.max_pixels_per_cell > 0) m.sampling.ppc = std::min(m.sampling.ppc, options.max_pixels_per_cell);
   m.read = m.src;
   if (!m.sampling.same_crs) m.open_warped(grid_srs);
   const int flags = m.read->GetRasterBand(m.layout.colour_bands[0])->GetMaskFlags();

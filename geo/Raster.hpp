@@ -28,6 +28,10 @@ struct PixelReadOptions {
   // --src-nodata: a no-data value for images whose fill area is not tagged (e.g. black
   // corners), applied to every band, overriding the image's own. Empty = the image's own.
   std::optional<double> src_nodata;
+  // Read at most this many samples per cell side (GDAL average resampling of the finer
+  // pixels); 0 = the image's own resolution up to kMaxPixelsPerCell. Bounds the work per
+  // cell on very fine imagery (0.3 m pixels give 133 per 40 m cell side).
+  int max_pixels_per_cell = 0;
 };
 
 // Which band is which (0-based band indices, -1 when absent).

@@ -55,6 +55,8 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = single cells)")
       ("no-context", po::bool_switch(&c.no_context), "do not append the neighbour-cell features")
       ("no-window", po::bool_switch(&c.no_window), "do not append the 3 x 3-cell window shape features")
+      ("max-pixels-per-cell", po::value(&o.features.max_pixels_per_cell)->default_value(o.features.max_pixels_per_cell),
+       "compute features from at most N x N samples per cell (finer imagery is averaged down while reading; 0 = every pixel)")
       ("no-balance", po::bool_switch(&c.no_balance), "do not weight classes by inverse frequency")
       ("cnn", po::value(&o.cnn_model), "ONNX network whose output is appended to the features (OpenCV DNN)")
       ("cnn-size", po::value(&o.cnn_input_size)->default_value(224), "input side of the --cnn network in pixels")
@@ -75,6 +77,8 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
     fail(ExitCode::Usage, stage, "", "--table applies to --landcover only (use --profile for labels)");
   o.features.context = !c.no_context;
   o.features.window = !c.no_window;
+  if (o.features.max_pixels_per_cell < 0 || o.features.max_pixels_per_cell > 128)
+    fail(ExitCode::Usage, stage, "", "--max-pixels-per-cell must be from 1 to 128, or 0 for every pixel");
   o.svm.region_folds = !c.cv_cells;
   o.svm.balance_classes = !c.no_balance;
   o.classes_format = common.output_format;

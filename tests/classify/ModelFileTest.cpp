@@ -59,11 +59,14 @@ class ModelFileFormats : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   cv::Mat probe;
-  const ClassifierModel m = trained_model(probe);
+  ClassifierModel m = trained_model(probe);
+  m.features.max_pixels_per_cell = 24;
   const std::string path = test::temp_dir("model") + "/model." + GetParam();
   save_model(m, path, path);
   const ClassifierModel back = load_model(path);
   EXPECT_EQ(back.class_names, m.class_names);
+  // The features are computed the same way when the model is applied.
+  EXPECT_EQ(back.features.max_pixels_per_cell, 24);
   EXPECT_EQ(back.layout.bands, 4);
   EXPECT_EQ(back.layout.roles.nir, 3);
   EXPECT_DOUBLE_EQ(back.c, m.c);

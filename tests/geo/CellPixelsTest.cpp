@@ -204,3 +204,25 @@ TEST(CellPixels, SrcNodataOverrideMarksUntaggedFill) {
   EXPECT_DOUBLE_EQ(cell_stats(px, 0).mean[1], 80.0);
   EXPECT_DOUBLE_EQ(cell_stats(px, 1).valid_fraction, 1.0);
 }
+
+TEST(CellPixels, MaxPixelsPerCellAveragesFinePixels) {
+  // 0.5 m pixels: 80 per 40 m cell side; a pixel checkerboard of 0 and 200 averages to 100
+  // when read at 20 samples per side (4 x 4 pixels each), and the cell mean is the same.
+  SyntheticRaster r = utm("fine", 160, 80, 0.5);
+  r.value = [](int, int x, int y) { return ((x + y) % 2) ? 200 : 0; };
+  const std::string p = write_raster(r);
+  const RasterInfo info = describe_raster(p, {});
+  ASSERT_EQ(info.grid.cols, 2);
+  CellPixelReader full(p, info.grid, "test");
+  EXPECT_EQ(full.pixels_per_cell(), 80);
+  PixelReadOptions capped;
+  capped.max_pixels_per_cell = 20;
+  CellPixelReader reader(p, info.grid, "test", capped);
+  ASSERT_EQ(reader.pixels_per_cell(), 20);
+  const CellRowPixels px = reader.read_row(0);
+  ASSERT_EQ(px.ppc, 20);
+  for (int y = 0; y < 20; y += 3)
+    for (int x = 0; x < 20; x += 3) EXPECT_NEAR(px.value(0, 1, y, x), 100.0, 1e-6);
+  EXPECT_NEAR(cell_stats(px, 0).mean[0], cell_stats(full.read_row(0), 0).mean[0], 1e-6);
+  EXPECT_DOUBLE_EQ(cell_stats(px, 0).valid_fraction, 1.0);
+}
