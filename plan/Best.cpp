@@ -282,6 +282,7 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
     LookaheadOptions lo;
     lo.depth = w.depth;
     lo.rate = w.rate;
+    if (timed) lo.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share_s));
     const double w0 = elapsed();
     const ProgressFn deadline = [&](double, const std::string&) { return !timed || elapsed() <= share_s; };
     try {

@@ -11,12 +11,17 @@ namespace heatcover::plan {
 namespace {
 
 constexpr double kDiagonal = 1.4142135623730951;
+// Jump targets whose look-ahead is evaluated before the next one in reach is taken (the
+// search then costs at most this many look-aheads). 128: starting-plan ratio 1.144, 512:
+// 1.154, 2048: 1.153 but seconds per walk on dense 100 x 100 maps with 6 UAVs.
+constexpr int kJumpTries = 512;
 
 class LookaheadPolicy : public StepPolicy {
  public:
   LookaheadPolicy(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& o, const LookaheadOptions& lo,
                   const CoveredSet& covered)
       : g_(g), fleet_(fleet), covered_(covered), box_(o.box), depth_(std::max(1, lo.depth)), rate_(lo.rate),
+        jump_gain_(lo.jump_gain), deadline_(lo.deadline),
         index_(g, covered, o.r_th), boxes_(g, covered), on_path_(size_t(g.rows()) * g.cols(), 0) {}
 
   void on_move(int, Cell c, bool newly_covered) override {
@@ -24,6 +29,8 @@ class LookaheadPolicy : public StepPolicy {
   }
 
   std::optional<Cell> next(int uav, const RouteBuilder& b) override {
+    // Past the deadline the walk stops (its plan is then incomplete; callers discard it).
+    if ((++moves_ & 63) == 0 && past_deadline()) return std::nullopt;
     const Cell here = b.position();
     const Budget& bu = fleet_.uavs[uav].budget;
     const double reach = reach_cells(bu, b);
@@ -45,7 +52,26 @@ class LookaheadPolicy : public StepPolicy {
       best = c, best_value = value, best_tie = tie;
     }
     if (best) return best;
-    // Nothing nearby is worth its length: jump like SVeC.
+    // Nothing nearby is worth its length: jump like SVeC, to the nearest vertex with
+    // r >= r_th from which a path is worth at least jump_gain x rate over the rate (so the
+    // walk does not hop between lone cells left in swept ground); else to the nearest.
+    // The look-ahead is tried on the kJumpTries nearest targets only; after them the next
+    // one in reach is taken, so a jump out of swept ground costs a bounded search.
+    if (past_deadline()) return std::nullopt;
+    const double min_value = jump_gain_ * rate_;
+    int tries = 0;
+    const auto good = index_.nearest(
+        here, reach,
+        [&](Cell c) {
+          if (!b.can_move_to(c)) return false;
+          if (++tries > kJumpTries || ((tries & 63) == 0 && past_deadline())) return true;
+          on_path_[g_.index(c)] = 1;
+          const double v = g_.reward(c) - rate_ + deeper(c, depth_ - 1, reach - 1);
+          on_path_[g_.index(c)] = 0;
+          return v >= min_value;
+        },
+        [&](Cell c) { return boxes_.mean(c, box_); });
+    if (good) return good;
     const auto target = index_.nearest(
         here, reach, [&](Cell c) { return b.can_move_to(c); }, [&](Cell c) { return boxes_.mean(c, box_); });
     if (target) return target;
@@ -59,6 +85,8 @@ class LookaheadPolicy : public StepPolicy {
   }
 
  private:
+  bool past_deadline() const { return deadline_ && std::chrono::steady_clock::now() > *deadline_; }
+
   static double reach_cells(const Budget& bu, const RouteBuilder& b) {
     double reach = bu.max_length_cells - b.length_cells();
     if (std::isfinite(bu.max_time_s)) {
@@ -97,6 +125,9 @@ class LookaheadPolicy : public StepPolicy {
   int box_;
   int depth_;
   double rate_;
+  double jump_gain_;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  long moves_ = 0;
   VertexIndex index_;
   BoxSums boxes_;
   std::vector<uint8_t> on_path_;  // cells of the path being explored
