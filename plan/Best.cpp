@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <cmath>
+#include <deque>
 #include <memory>
 
 #include "core/Cancel.hpp"
@@ -238,8 +238,10 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
 
 namespace {
 
-// Look-ahead walks tried as starting plans, most useful first (greedy selection on the
-// bench best maps: heatcover bench best --iterations 0 with each depth and rate alone).
+// Look-ahead walks tried as starting plans, most useful first: the sequential ones by a
+// greedy selection on the bench best maps (heatcover bench best --iterations 0 with each
+// depth and rate alone), the round-robin ones (fleets only) added after them because
+// they won on some dense 6-UAV maps (mean starting ratio 1.101 -> 1.107 on those rows).
 struct WalkSetting {
   int depth;
   double rate;

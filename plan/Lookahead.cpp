@@ -66,7 +66,8 @@ class LookaheadPolicy : public StepPolicy {
           if (!b.can_move_to(c)) return false;
           if (++tries > kJumpTries || ((tries & 63) == 0 && past_deadline())) return true;
           on_path_[g_.index(c)] = 1;
-          const double v = g_.reward(c) - rate_ + deeper(c, depth_ - 1, reach - 1);
+          const double jump = std::hypot(double(c.row - here.row), double(c.col - here.col));
+          const double v = g_.reward(c) - rate_ + deeper(c, depth_ - 1, reach - jump);
           on_path_[g_.index(c)] = 0;
           return v >= min_value;
         },
