@@ -1,5 +1,6 @@
 // KML (LIBKML driver), GPX (GPX driver) and GeoPackage (GPKG driver) writers. GDAL's
 // drivers do the XML/SQLite work; we decide the layers, fields and styles.
+#include <cpl_conv.h>
 #include <cpl_string.h>
 #include <ogr_featurestyle.h>
 
@@ -103,6 +104,12 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
                const DemSampler* dem) {
   ExportOptions o = options;
   o.creation_options.insert(o.creation_options.begin(), "NAME=heatcover routes (" + routes.algorithm + ")");
+  // ExtendedData as <Data name><value> instead of a Schema with SimpleData: GDAL 3.6's
+  // LIBKML writer slows down with the square of the placemarks in SchemaData mode
+  // (5000 waypoints: 9.9 s against 0.7 s; a 50-UAV mission of 240 000 waypoints did not
+  // finish in hours). Google Earth and QGIS read both. Outlives the writer: the document is
+  // serialised when it closes.
+  CPLConfigOptionSetter untyped_data("LIBKML_USE_SIMPLEFIELD", "NO", false);
   VectorWriter w("LIBKML", path, target, o);
   const double altitude = effective_altitude_m(routes, options);
   const double hover = effective_hover_s(routes, options);

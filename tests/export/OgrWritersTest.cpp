@@ -85,7 +85,11 @@ TEST_F(OgrWritersTest, KmlHasStylesFoldersExtendedDataAndAltitudeMode) {
   for (int k = 1; k <= 3; ++k) EXPECT_NE(kml.find("<name>UAV " + std::to_string(k) + "</name>"), std::string::npos);
   EXPECT_NE(kml.find("<Folder"), std::string::npos);
   EXPECT_NE(kml.find("<ExtendedData>"), std::string::npos);
-  EXPECT_NE(kml.find("<SimpleData name=\"kind\">transit</SimpleData>"), std::string::npos);
+  // Untyped <Data> elements, not a Schema with SimpleData (which GDAL's LIBKML writer
+  // handles in time quadratic in the placemarks; see OgrWriters.cpp).
+  EXPECT_NE(kml.find("<Data name=\"kind\">\n            <value>transit</value>"), std::string::npos);
+  EXPECT_EQ(kml.find("<SimpleData"), std::string::npos);
+  EXPECT_EQ(kml.find("<Schema "), std::string::npos);
   EXPECT_NE(kml.find("<altitudeMode>relativeToGround</altitudeMode>"), std::string::npos);
   EXPECT_NE(kml.find("Covered cells"), std::string::npos);
   EXPECT_NE(kml.find("No-fly zones"), std::string::npos);
