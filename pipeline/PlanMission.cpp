@@ -16,6 +16,10 @@
 namespace heatcover::pipeline {
 namespace {
 
+// Exported numbers to the millimetre, millisecond and thousandth of a reward point: heat is
+// stored as float, so raw sums read 1996.0000004768372 in an attribute table.
+double tidy(double x) { return std::round(x * 1000.0) / 1000.0; }
+
 std::string where_uav(size_t i) { return "uav " + std::to_string(i + 1); }
 
 void validate(const PlanOptions& o) {
@@ -134,9 +138,9 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
 
   out::RoutesDocument doc;
   doc.algorithm = m.plan.algorithm;
-  doc.total_reward = m.metrics.total_reward;
+  double total_reward = 0;
   doc.cover_rate = m.metrics.cover_rate;
-  doc.total_length_m = m.metrics.total_length_m;
+  double total_length_m = 0;
   doc.cell_size_m = grid.cell_size_m;
   doc.speed_mps = o.speed_mps;
   doc.hover_s = o.hover_s;
@@ -164,12 +168,11 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     out::UavRoute ur;
     ur.uav = int(u) + 1;
     ur.algorithm = m.plan.algorithm;
-    ur.length_m = m.metrics.uavs[u].length_m;
-    ur.endurance_m = std::isfinite(uav.budget.max_length_cells) ? uav.budget.max_length_cells * grid.cell_size_m : 0;
-    ur.endurance_s = std::isfinite(uav.budget.max_time_s) ? uav.budget.max_time_s : 0;
-    ur.reward = m.metrics.uavs[u].reward;
+    ur.length_m = tidy(m.metrics.uavs[u].length_m);
+    ur.endurance_m = std::isfinite(uav.budget.max_length_cells) ? tidy(uav.budget.max_length_cells * grid.cell_size_m) : 0;
+    ur.endurance_s = std::isfinite(uav.budget.max_time_s) ? tidy(uav.budget.max_time_s) : 0;
     ur.covered_cells = m.metrics.uavs[u].covered_cells;
-    ur.duration_s = m.metrics.uavs[u].duration_s;
+    ur.duration_s = tidy(m.metrics.uavs[u].duration_s);
     const std::vector<double> eta = plan::waypoint_eta_s(r, uav.budget);
     std::vector<double> xs, ys;
     xs.reserve(r.waypoints.size());
@@ -193,13 +196,21 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
       p.lon = xs[i];
       p.lat = ys[i];
       p.kind = plan::waypoint_kind_name(w.kind);
-      p.reward = w.reward;
-      p.cum_length_m = cum * grid.cell_size_m;
-      p.eta_s = eta[i];
+      p.reward = tidy(w.reward);
+      ur.reward += p.reward;
+      p.cum_length_m = tidy(cum * grid.cell_size_m);
+      p.eta_s = tidy(eta[i]);
       ur.points.push_back(p);
     }
+    // R as the sum of the rounded waypoint rewards, so every table that lists waypoints
+    // adds up to the route and fleet totals it also lists.
+    ur.reward = tidy(ur.reward);
+    total_reward += ur.reward;
+    total_length_m += ur.length_m;
     doc.uavs.push_back(std::move(ur));
   }
+  doc.total_reward = tidy(total_reward);
+  doc.total_length_m = tidy(total_length_m);
   return doc;
 }
 

@@ -175,7 +175,8 @@ TEST(PlanCommand, TimeBudgetAndReturn) {
   const auto& u = doc.uavs[0];
   EXPECT_DOUBLE_EQ(u.endurance_s, 240);
   EXPECT_LE(u.duration_s, 240 + 1e-6);
-  EXPECT_NEAR(u.duration_s, u.length_m / 10 + 3 * u.covered_cells, 1e-6);
+  // Exported to the millimetre and the millisecond.
+  EXPECT_NEAR(u.duration_s, u.length_m / 10 + 3 * u.covered_cells, 1e-3);
   EXPECT_GT(u.duration_s, 200);  // the budget is used, not wasted
   EXPECT_EQ(u.points.back().row, 15);
   EXPECT_EQ(u.points.back().col, 20);
