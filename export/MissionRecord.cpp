@@ -262,12 +262,13 @@ RecordedInput describe_input(const std::string& path, const std::string& role, c
   return in;
 }
 
-long long append_mission(const std::string& path, const MissionRecord& m, const MissionRecordOptions& options) {
-  const std::string& stage = options.stage;
-  geo::init_gdal();
+namespace {
+
+// Opens an existing record for update after the checks that give the user a reason
+// (directory, read-only file or folder, lock, not a record, newer schema).
+geo::DatasetPtr open_record_for_append(const std::string& path, const std::string& stage) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) create_record(path, stage);
-  else if (fs::is_directory(path, ec)) fail(ExitCode::Output, stage, path, "is a directory, not a mission record");
+  if (fs::is_directory(path, ec)) fail(ExitCode::Output, stage, path, "is a directory, not a mission record");
 
   // SQLite writes the file and a journal beside it: say so instead of "not a record".
   if (::access(path.c_str(), W_OK) != 0)
@@ -290,6 +291,24 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     fail(ExitCode::Data, stage, path,
          "mission record schema " + std::to_string(version) + " is newer than this heatcover (" +
              std::to_string(kMissionRecordSchemaVersion) + ")");
+  return ds;
+}
+
+}  // namespace
+
+void check_record_appendable(const std::string& path, const std::string& stage) {
+  geo::init_gdal();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return;  // append_mission creates it
+  open_record_for_append(path, stage);
+}
+
+long long append_mission(const std::string& path, const MissionRecord& m, const MissionRecordOptions& options) {
+  const std::string& stage = options.stage;
+  geo::init_gdal();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) create_record(path, stage);
+  geo::DatasetPtr ds = open_record_for_append(path, stage);
   RecordWriter w(ds.get(), path, stage);
   OGRLayer* lm = w.layer("mission");
   OGRLayer* li = w.layer("input");

@@ -2,6 +2,9 @@
 
 #include <gdal_alg.h>
 
+#include <cerrno>
+#include <cstdlib>
+
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
 
@@ -98,6 +101,7 @@ std::vector<LaunchSite> read_launch_file(const std::string& path, const std::str
   TransformPtr to_wgs = make_transform(layer_srs(layer), wgs84(), stage);
   const int uavs_field = layer->GetLayerDefn()->GetFieldIndex("uavs");
   std::vector<LaunchSite> sites;
+  long total_uavs = 0;
   layer->ResetReading();
   for (auto& feature : *layer) {
     const OGRGeometry* g = feature->GetGeometryRef();
@@ -110,11 +114,22 @@ std::vector<LaunchSite> read_launch_file(const std::string& path, const std::str
     if (!to_wgs->Transform(1, &x, &y)) fail(ExitCode::Crs, stage, path, "cannot transform a launch point to WGS84");
     LaunchSite s{x, y, 1};
     if (uavs_field >= 0 && feature->IsFieldSetAndNotNull(uavs_field)) {
-      s.uavs = feature->GetFieldAsInteger(uavs_field);
-      if (s.uavs < 1)
+      // Read as text and parse whole: "many", "2.5" or 1e8 are refused, not read as 0, 2 or
+      // a hundred million UAVs.
+      const std::string text = feature->GetFieldAsString(uavs_field);
+      char* end = nullptr;
+      errno = 0;
+      const long n = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || errno == ERANGE || n < 1 || n > kMaxUavs)
         fail(ExitCode::Data, stage, path,
-             "feature " + std::to_string(feature->GetFID()) + ": field 'uavs' must be at least 1");
+             "feature " + std::to_string(feature->GetFID()) + ": field 'uavs' is '" + text +
+                 "', expected a whole number from 1 to " + std::to_string(kMaxUavs));
+      s.uavs = int(n);
     }
+    total_uavs += s.uavs;
+    if (total_uavs > kMaxUavs)
+      fail(ExitCode::Data, stage, path,
+           "the launch sites' 'uavs' add up to more than " + std::to_string(kMaxUavs) + " UAVs");
     sites.push_back(s);
   }
   if (sites.empty()) fail(ExitCode::Data, stage, path, "no launch point found");

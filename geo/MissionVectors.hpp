@@ -30,12 +30,16 @@ struct NoFlyZones {
 // is taken as WGS84 (GeoJSON's rule).
 NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage);
 
+// The largest fleet heatcover plans for (`--uavs` and a launch file's `uavs` sum alike).
+constexpr int kMaxUavs = 10000;
+
 struct LaunchSite {
   double lon = 0, lat = 0;
   int uavs = 1;
 };
 
-// Throws Error: Input, Data (no point, non-point geometry, uavs < 1), Crs.
+// Throws Error: Input, Data (no point, non-point geometry, `uavs` not a whole number from 1
+// to kMaxUavs, or the sites' total above kMaxUavs), Crs.
 std::vector<LaunchSite> read_launch_file(const std::string& path, const std::string& stage);
 
 // One lon/lat per UAV: each site repeated `uavs` times, in file order.

@@ -24,7 +24,8 @@ std::string where_uav(size_t i) { return "uav " + std::to_string(i + 1); }
 
 void validate(const PlanOptions& o) {
   const std::string& st = o.stage;
-  if (o.uavs < 1 || o.uavs > 10000) fail(ExitCode::Usage, st, "", "--uavs must be between 1 and 10000");
+  if (o.uavs < 1 || o.uavs > geo::kMaxUavs)
+    fail(ExitCode::Usage, st, "", "--uavs must be between 1 and " + std::to_string(geo::kMaxUavs));
   if (o.endurance.empty()) fail(ExitCode::Usage, st, "", "--endurance is required (a length like 10.8km or a time like 25min)");
   if (o.endurance.size() != 1 && int(o.endurance.size()) != o.uavs)
     fail(ExitCode::Usage, st, "", "--endurance given " + std::to_string(o.endurance.size()) +
@@ -224,6 +225,14 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
     geo::NoFlyZones zones = geo::read_no_fly(o.no_fly_path, m.heat.grid, o.stage);
     m.graph.set_blocked(zones.blocked);
     m.no_fly_wkt = std::move(zones.wgs84_wkt);
+    // A zone that misses the grid is usually a CRS mix-up (lon/lat swapped, a layer without
+    // its .prj): the plan is valid but the operator should know nothing was avoided.
+    if (zones.blocked_cells == 0)
+      log_warning(o.stage, o.no_fly_path + ": no no-fly polygon touches the grid (" + std::to_string(zones.polygons) +
+                               " polygons, 0 cells blocked); check the zones' CRS");
+    else
+      log_info(o.stage, "no-fly: " + std::to_string(zones.polygons) + " polygons, " +
+                            std::to_string(zones.blocked_cells) + " cells blocked");
   }
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
   report_progress(progress, 0.05, "planning", o.stage);

@@ -117,7 +117,11 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
              "folder is not empty (holds " + name + "); use --overwrite to replace heatcover's files in it");
     }
   }
-  for (const auto& r : o.records) check_writable_target(r, true, kStage);
+  for (const auto& r : o.records) {
+    check_writable_target(r, true, kStage);
+    out::check_record_appendable(r, "record");
+  }
+  out::check_record_appendable((dir / "mission.sqlite").string(), "record");
 
   WorkFolder work(dir);
   RunResult result;

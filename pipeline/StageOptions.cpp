@@ -18,6 +18,8 @@ plan::FleetOrder parse_order(const std::string& s, const std::string& stage) {
 
 }  // namespace
 
+constexpr double kMaxCellSizeM = 10000;
+
 double cell_size_option(const std::string& text, const std::string& stage) {
   double m = 0;
   try {
@@ -26,6 +28,10 @@ double cell_size_option(const std::string& text, const std::string& stage) {
     fail(ExitCode::Usage, stage, "", e.message());
   }
   if (!(m > 0)) fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + text + "'");
+  // A search cell is what one UAV pass sees; beyond 10 km it is a unit typo (10km for 10m),
+  // and the cell corners leave the grid CRS's area of use.
+  if (m > kMaxCellSizeM)
+    fail(ExitCode::Usage, stage, "", "--cell-size '" + text + "' is more than 10 km; cells are search cells (default 40m)");
   return m;
 }
 
@@ -134,6 +140,7 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   opt.hover_s = parse_duration_s(p.hover, "hover");
   opt.planner.order = parse_order(p.order, stage);
   opt.planner.time_limit_s = parse_duration_s(p.time_limit, "time-limit");
+  if (!(opt.planner.time_limit_s >= 0)) fail(ExitCode::Usage, stage, "", "--time-limit must not be negative");
   // --iterations alone: a fixed amount of work, the same plan on every machine.
   if (vm.count("iterations") && !vm.count("time-limit")) opt.planner.time_limit_s = 0;
   opt.planner.seed = opt.seed;

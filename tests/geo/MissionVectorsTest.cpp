@@ -235,6 +235,23 @@ TEST(MissionVectors, BadFilesAreDataErrors) {
     EXPECT_EQ(e.code(), ExitCode::Data);
     EXPECT_NE(std::string(e.what()).find("uavs"), std::string::npos) << e.what();
   }
+  // Counts that are not whole numbers from 1 to kMaxUavs, alone or added up, are refused
+  // (not read as 0, 2 or a hundred million UAVs).
+  for (const std::string uavs : {"\"many\"", "2.5", "100000000", "6000},\"geometry\":{\"type\":\"Point\",\"coordinates\":[-72.3,18.5]}},{\"type\":\"Feature\",\"properties\":{\"uavs\":6000"}) {
+    {
+      std::ofstream f(dir + "/counts.geojson");
+      f << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"uavs":)" << uavs
+        << R"(},"geometry":{"type":"Point","coordinates":[-72.3,18.5]}}]})";
+    }
+    try {
+      read_launch_file(dir + "/counts.geojson", "plan");
+      ADD_FAILURE() << "accepted uavs " << uavs;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::Data);
+      EXPECT_NE(std::string(e.what()).find("uavs"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(std::to_string(kMaxUavs)), std::string::npos) << e.what();
+    }
+  }
   try {
     read_launch_file(dir + "/missing.gpkg", "plan");
     FAIL();

@@ -225,6 +225,7 @@ TEST(PlanCommand, BadInputsFailCleanly) {
       {{}, 2, "--endurance is required"},
       {{"--endurance", "1km", "--box", "4"}, 2, "--box"},
       {{"--endurance", "1km", "--order", "random"}, 2, "--order"},
+      {{"--endurance", "1km", "--time-limit", "-1s"}, 2, "--time-limit must not be negative"},
   };
   for (const auto& c : cases) {
     std::vector<std::string> args = {"plan", heat_file(), "-o", out};
@@ -246,6 +247,19 @@ TEST(PlanCommand, BadInputsFailCleanly) {
   EXPECT_EQ(e.exit_code, 7);
   EXPECT_EQ(test::read_file(out), "keep\n");
   EXPECT_EQ(run_heatcover({"plan", heat_file(), "-o", out, "--endurance", "1km", "--overwrite"}).exit_code, 0);
+}
+
+// No-fly zones that miss the grid (a CRS mix-up) still give a plan, with a warning.
+TEST(PlanCommand, NoFlyZonesOffTheGridAreReported) {
+  const std::string dir = test::temp_dir("plan-nofly-off");
+  const std::string zones = dir + "/zones.geojson";
+  test::run_shell("echo '{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"properties\":{},"
+                  "\"geometry\":{\"type\":\"Polygon\",\"coordinates\":[[[0,0],[1,0],[1,1],[0,1],[0,0]]]}}]}' > " +
+                  shell_quote(zones));
+  const auto r = run_heatcover({"plan", heat_file(), "-o", dir + "/routes.geojson", "--endurance", "1km", "--no-fly", zones});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("no no-fly polygon touches the grid"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("zones.geojson"), std::string::npos) << r.err;
 }
 
 TEST(PlanCommand, HelpListsTheOptions) {

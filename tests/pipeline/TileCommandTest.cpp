@@ -313,6 +313,7 @@ TEST(TileCommand, BadInputs) {
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "0"}, 2, "cell-size", dir);
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "-40m"}, 2, "cell-size", dir);
   expect_refused({"tile", haiti, "-o", out, "--cell-size", "40 parsecs"}, 2, "cell-size", dir);
+  expect_refused({"tile", haiti, "-o", out, "--cell-size", "40km"}, 2, "10 km", dir);  // 40m mistyped
   expect_refused({"tile", haiti, "-o", out, "-t_srs", "EPSG:4326"}, 5, "not a projected CRS", dir);
   expect_refused({"tile", haiti, "-o", dir + "/cells.txt"}, 2, "extension", dir);
   expect_refused({"tile", haiti}, 2, "missing -o", dir);

@@ -153,6 +153,23 @@ TEST_F(BadRecord, RecordIsADirectory) {
   EXPECT_TRUE(refused_without_trace(dir_, add_to("rec.sqlite"), 7, {"rec.sqlite", "directory"}));
 }
 
+// A bad --record is refused before any work: no routes file, no run folder.
+TEST_F(BadRecord, PlanAndRunCheckTheRecordFirst) {
+  write_text(dir_ + "/notes.sqlite", "mission log, written by hand\n");
+  EXPECT_TRUE(refused_without_trace(dir_, {"plan", shared_ + "/heat.tif", "-o", "routes.geojson", "--endurance", "2km",
+                                           "--record", "notes.sqlite"},
+                                    4, {"notes.sqlite", "not a heatcover mission record"}));
+  EXPECT_TRUE(refused_without_trace(dir_, {"run", sample_image(), "--labels", sample_labels(), "-o", "out",
+                                           "--endurance", "2km", "--record", "notes.sqlite"},
+                                    4, {"notes.sqlite", "not a heatcover mission record"}));
+  // The run folder's own record is checked first too.
+  fs::create_directories(dir_ + "/out");
+  write_text(dir_ + "/out/mission.sqlite", "not a record\n");
+  EXPECT_TRUE(refused_without_trace(dir_, {"run", sample_image(), "--labels", sample_labels(), "-o", "out",
+                                           "--endurance", "2km"},
+                                    4, {"mission.sqlite", "not a heatcover mission record"}));
+}
+
 TEST_F(BadRecord, RoutesFileBroken) {
   write_text(dir_ + "/routes.geojson", "{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\"");
   EXPECT_TRUE(refused_without_trace(dir_, {"missions", "rec.sqlite", "--add", "routes.geojson"}, 3, {"routes.geojson"}));
