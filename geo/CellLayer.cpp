@@ -66,6 +66,7 @@ struct CellLayerWriter::Impl {
   int base_fields = 6;
   long long written = 0;
   bool in_transaction = false;
+  bool index_on_commit = false;  // GeoPackage: R-tree built in commit(), not on close
 
   Impl(const CellLayerOptions& o, const CellGrid& g, std::vector<CellFieldDef> e, std::string drv)
       : options(o), grid(g), extra(std::move(e)), driver(std::move(drv)),
@@ -102,6 +103,13 @@ CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid
     if (eq == std::string::npos || eq == 0)
       fail(ExitCode::Usage, stage, options.path, "-co expects NAME=VALUE, got '" + kv + "'");
     lco.SetNameValue(kv.substr(0, eq).c_str(), kv.substr(eq + 1).c_str());
+  }
+  // GDAL builds a GeoPackage's R-tree when the file is closed, also when it is about to be
+  // removed: Ctrl-C on a grid of millions of cells then waited many seconds. The index is
+  // built in commit() instead, so an abandoned file closes at once.
+  if (drv_name == "GPKG" && !lco.FetchNameValue("SPATIAL_INDEX")) {
+    lco.SetNameValue("SPATIAL_INDEX", "NO");
+    m.index_on_commit = true;
   }
   OGRSpatialReference* layer_srs = m.wgs84_out ? &m.ll : &m.grid_srs;
   clear_gdal_error();
@@ -196,6 +204,14 @@ void CellLayerWriter::commit() {
   if (m.in_transaction && m.ds->CommitTransaction() != OGRERR_NONE)
     fail(ExitCode::Output, m.options.stage, m.options.path, "cannot commit the cells (" + last_gdal_error() + ")");
   m.in_transaction = false;
+  if (m.index_on_commit) {
+    clear_gdal_error();
+    const std::string sql = "SELECT CreateSpatialIndex('" + std::string(m.layer->GetName()) + "', '" +
+                            m.layer->GetGeometryColumn() + "')";
+    m.ds->ReleaseResultSet(m.ds->ExecuteSQL(sql.c_str(), nullptr, nullptr));
+    if (!last_gdal_error().empty())
+      fail(ExitCode::Output, m.options.stage, m.options.path, "cannot index the cells (" + last_gdal_error() + ")");
+  }
   clear_gdal_error();
   GDALDataset* raw = m.ds.release();
   GDALClose(GDALDataset::ToHandle(raw));

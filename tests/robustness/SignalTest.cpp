@@ -103,6 +103,24 @@ TEST_P(Signals, TileStopsCleanlyAndKeepsPreviousOutput) {
   EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"cells.gpkg", "err.txt"}));
 }
 
+// A grid of 6.25 million cells (a sparse 20000 x 20000 px GeoTIFF of 5 m pixels): stopped at
+// 10%, 600 000 cells are already in the GeoPackage. GDAL used to build their R-tree while
+// closing the abandoned file (70 s for 25 million cells); the index is now built only on
+// success. SIGINT only: SIGTERM takes the same path (TileStopsCleanly...).
+TEST(SignalsOnHugeGrids, TileOfMillionsOfCellsStopsAtOnce) {
+  const std::string dir = temp_dir("signal-tile-huge");
+  RasterSpec s;
+  s.width = s.height = 20000;
+  s.fill = 0;
+  s.options = {"SPARSE_OK=TRUE", "TILED=YES", "BLOCKXSIZE=1024", "BLOCKYSIZE=1024"};
+  make_raster(dir + "/huge.tif", s);
+  const auto r = interrupt_when_running(dir, shell_quote(HEATCOVER_BIN) + " tile huge.tif -o cells.gpkg --progress",
+                                        "INT");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_LT(r.latency_s, 2.0) << r.err;
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"err.txt", "huge.tif"}));
+}
+
 TEST_P(Signals, PlanToStdoutLeavesNoTemporaryInTmpdir) {
   const std::string dir = temp_dir("signal-stdout");
   fs::create_directories(dir + "/tmp");
