@@ -122,6 +122,9 @@ std::string read_text_file(const std::string& path, const std::string& stage) {
   if (!in) fail(ExitCode::Input, stage, path, "cannot open the table file");
   std::ostringstream s;
   s << in.rdbuf();
+  // A NUL byte never occurs in a CSV table: say "binary" instead of quoting garbage.
+  if (s.str().find('\0') != std::string::npos)
+    fail(ExitCode::Data, stage, path, "is a binary file, not a CSV table (class,heat or code,heat[,name])");
   return s.str();
 }
 

@@ -188,6 +188,7 @@ struct Reader {
   std::pair<double, double> position(const CPLJSONArray& a, const std::string& where) const {
     if (!a.IsValid() || a.Size() < 2) bad(where + ": position is not [lon, lat]");
     const double lon = a[0].ToDouble(NAN), lat = a[1].ToDouble(NAN);
+    if (!std::isfinite(lon) || !std::isfinite(lat)) bad(where + ": position is not a pair of numbers");
     if (!(lon >= -180 && lon <= 180 && lat >= -90 && lat <= 90))
       bad(where + ": position outside lon [-180, 180] / lat [-90, 90]");
     return {lon, lat};
@@ -207,8 +208,18 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
   }
   CPLJSONDocument json;
   geo::clear_gdal_error();
-  if (!json.Load(vsi))
-    fail(ExitCode::Input, stage, path, "not a JSON file (" + geo::last_gdal_error() + ")");
+  {
+    // Read whole so that a UTF-8 byte-order mark (Windows editors write one) can be skipped.
+    GByte* bytes = nullptr;
+    vsi_l_offset size = 0;
+    if (!VSIIngestFile(nullptr, vsi.c_str(), &bytes, &size, -1))
+      fail(ExitCode::Input, stage, path, "cannot read the file (" + geo::last_gdal_error() + ")");
+    std::string text(reinterpret_cast<const char*>(bytes), size_t(size));
+    VSIFree(bytes);
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+    if (!json.LoadMemory(text))
+      fail(ExitCode::Input, stage, path, "not a JSON file (" + geo::last_gdal_error() + ")");
+  }
   const CPLJSONObject root = json.GetRoot();
   if (root.GetString("type") != "FeatureCollection") rd.bad("not a GeoJSON FeatureCollection");
   if (!root.GetObj("heatcover_routes").IsValid())
@@ -250,6 +261,7 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
   if (!features.IsValid()) rd.bad("no 'features' array");
   std::map<int, UavRoute> routes;
   std::map<int, std::vector<RoutePoint>> points;
+  std::map<int, std::vector<std::pair<double, double>>> line_points;
   for (int i = 0; i < features.Size(); ++i) {
     const std::string where = "feature " + std::to_string(i);
     const CPLJSONObject f = features[i];
@@ -271,6 +283,9 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
       u.reward = rd.number(props, "reward", where);
       u.covered_cells = rd.integer(props, "covered_cells", where);
       u.duration_s = rd.number(props, "duration_s", where);
+      const CPLJSONArray coords = geom.GetArray("coordinates");
+      if (!coords.IsValid()) rd.bad(where + ": the route line has no coordinates");
+      for (int k = 0; k < coords.Size(); ++k) line_points[uav].push_back(rd.position(coords[k].ToArray(), where));
       routes[uav] = u;
     } else if (gtype == "Point") {
       RoutePoint p;
@@ -305,6 +320,19 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
         rd.bad("uav " + std::to_string(uav) + ": waypoint seq " + std::to_string(k) +
                " is missing or repeated");
     if (pts.empty()) rd.bad("uav " + std::to_string(uav) + ": no waypoints");
+    // Exports are made from the waypoints; a line edited apart from them (in QGIS, say) would
+    // show one route on the map and fly another.
+    const auto& line = line_points[uav];
+    const bool single = pts.size() == 1 && line.size() == 2;  // zero-length line at the launch
+    if (line.size() != pts.size() && !single)
+      rd.bad("uav " + std::to_string(uav) + ": the route line has " + std::to_string(line.size()) +
+             " positions but there are " + std::to_string(pts.size()) + " waypoints");
+    for (size_t k = 0; k < line.size(); ++k) {
+      const RoutePoint& w = pts[single ? 0 : k];
+      if (std::fabs(line[k].first - w.lon) > 1e-6 || std::fabs(line[k].second - w.lat) > 1e-6)
+        rd.bad("uav " + std::to_string(uav) + ": the route line's position " + std::to_string(k) +
+               " is not at waypoint " + std::to_string(w.seq));
+    }
     route.points = std::move(pts);
     doc.uavs.push_back(std::move(route));
   }

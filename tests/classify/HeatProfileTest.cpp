@@ -64,6 +64,19 @@ TEST(HeatProfile, CsvFileWithHeaderCommentsAndCrlf) {
   EXPECT_DOUBLE_EQ(p.heat(p.index_of("tent")), 0.9);
 }
 
+TEST(HeatProfile, BinaryFileIsNamedAsSuch) {
+  const std::string dir = test::temp_dir("profile-binary");
+  const std::string path = dir + "/model.gpkg";
+  std::ofstream(path, std::ios::binary) << std::string("SQLite format 3\0\x10\x00\x01", 19) << ",0.5\n";
+  try {
+    load_profile(path);
+    FAIL() << "accepted a binary file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Data);
+    EXPECT_NE(std::string(e.what()).find("binary file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(HeatProfile, BadTablesAreRefused) {
   EXPECT_EQ(code_of([] { parse_profile_csv("class,heat\nroad,1.5\n", "t.csv"); }), ExitCode::Data);
   EXPECT_EQ(code_of([] { parse_profile_csv("road,abc\n", "t.csv"); }), ExitCode::Data);

@@ -151,3 +151,35 @@ TEST(RoutesGeoJson, ReaderRefusesOtherGeoJson) {
     EXPECT_EQ(e.code(), ExitCode::Input);
   }
 }
+
+// Saved again by a Windows editor: a UTF-8 byte-order mark in front is accepted.
+TEST(RoutesGeoJson, ReaderSkipsAByteOrderMark) {
+  const std::string dir = test::temp_dir("routes-bom");
+  write_routes_geojson(sample_document(), dir + "/routes.geojson", {});
+  std::ofstream(dir + "/bom.geojson") << "\xEF\xBB\xBF" << test::read_file(dir + "/routes.geojson");
+  const RoutesDocument doc = read_routes_geojson(dir + "/bom.geojson");
+  EXPECT_EQ(doc.uavs.size(), sample_document().uavs.size());
+}
+
+// Exports are made from the waypoints: a route line that no longer matches them (moved in
+// an editor, or with a NaN position) is refused instead of flying another route than shown.
+TEST(RoutesGeoJson, ReaderRefusesALineApartFromItsWaypoints) {
+  const std::string dir = test::temp_dir("routes-line");
+  write_routes_geojson(sample_document(), dir + "/routes.geojson", {});
+  const std::string text = test::read_file(dir + "/routes.geojson");
+  const auto line = text.find("\"LineString\", \"coordinates\": [ [ ");
+  ASSERT_NE(line, std::string::npos) << text.substr(0, 2000);
+  const size_t first = line + std::string("\"LineString\", \"coordinates\": [ [ ").size();
+  for (const std::string replacement : {"1.5", "NaN"}) {
+    std::string moved = text;
+    moved.replace(first, moved.find(',', first) - first, replacement);
+    std::ofstream(dir + "/moved.geojson") << moved;
+    try {
+      read_routes_geojson(dir + "/moved.geojson");
+      ADD_FAILURE() << "accepted a line starting at " << replacement;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::Data) << e.what();
+      EXPECT_NE(std::string(e.what()).find("moved.geojson"), std::string::npos) << e.what();
+    }
+  }
+}
