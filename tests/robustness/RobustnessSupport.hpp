@@ -12,6 +12,10 @@
 
 namespace heatcover::test {
 
+// Time bounds are for a Release build; HEATCOVER_TEST_TIME_SCALE (scripts/sanitize sets 5)
+// stretches them for sanitizer builds, which run several times slower.
+double time_scale();
+
 struct BoundedRun {
   RunResult r;
   double seconds = 0;

@@ -83,7 +83,7 @@ TEST_P(Signals, PlanStopsCleanlyAndKeepsPreviousOutput) {
       GetParam());
   EXPECT_EQ(r.exit_code, 130) << r.err;
   // One second is the target; the margin covers a loaded 2-core CI machine.
-  EXPECT_LT(r.latency_s, 2.0) << r.err;
+  EXPECT_LT(r.latency_s, 2.0 * time_scale()) << r.err;
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
   EXPECT_EQ(read_file(dir + "/routes.geojson"), "{\"previous\":true}\n");
   EXPECT_TRUE(temporaries(dir).empty());
@@ -98,7 +98,7 @@ TEST_P(Signals, TileStopsCleanlyAndKeepsPreviousOutput) {
                " -o cells.gpkg --overwrite --progress",
       GetParam());
   EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_LT(r.latency_s, 2.0) << r.err;
+  EXPECT_LT(r.latency_s, 2.0 * time_scale()) << r.err;
   EXPECT_EQ(read_file(dir + "/cells.gpkg"), "previous cells\n");
   EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"cells.gpkg", "err.txt"}));
 }
@@ -117,7 +117,7 @@ TEST(SignalsOnHugeGrids, TileOfMillionsOfCellsStopsAtOnce) {
   const auto r = interrupt_when_running(dir, shell_quote(HEATCOVER_BIN) + " tile huge.tif -o cells.gpkg --progress",
                                         "INT");
   EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_LT(r.latency_s, 2.0) << r.err;
+  EXPECT_LT(r.latency_s, 2.0 * time_scale()) << r.err;
   EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"err.txt", "huge.tif"}));
 }
 
