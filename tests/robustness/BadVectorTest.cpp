@@ -150,9 +150,9 @@ TEST_F(BadLabels, HundredMegabyteLabelFileFinishesInBoundedTime) {
 
 // --- no-fly zones and launch files (plan) ------------------------------------------------
 
-// GTEST_SKIP must be in the test body to end the test; these options are still being added.
+// The option must be in `plan --help`: a build without it fails these tests (never skips).
 #define REQUIRE_PLAN_OPTION(option) \
-  if (!command_has_option("plan", option)) GTEST_SKIP() << "plan has no " << option << " option in this build"
+  ASSERT_TRUE(command_has_option("plan", option)) << "plan has no " << option << " option"
 
 class BadPlanVectors : public ::testing::Test {
  protected:

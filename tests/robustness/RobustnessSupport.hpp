@@ -43,7 +43,7 @@ std::map<std::string, std::string> folder_state(const std::string& dir);
 // Runs args and checks success (exit 0) within the bounds.
 ::testing::AssertionResult succeeds(const std::vector<std::string>& args);
 
-// True when `heatcover <command> --help` lists the option (for options still being added).
+// True when `heatcover <command> --help` lists the option.
 bool command_has_option(const std::string& command, const std::string& option);
 
 // The bundled Haiti sample (UTM 18N, 515 x 403 px of 5 m, 4 bands) and its labels.
