@@ -9,6 +9,11 @@ namespace heatcover::classify {
 std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const std::string& profile_name) {
   CPLJSONDocument doc;
   CPLJSONObject root = doc.GetRoot();
+  // An empty GeoJSON FeatureCollection with the report as foreign members (RFC 7946 6.1):
+  // QGIS, GDAL and GeoJSON checkers open every .json of an output folder as GeoJSON, and
+  // jq reads the members as before.
+  root.Add("type", "FeatureCollection");
+  root.Add("features", CPLJSONArray());
   root.Add("report_version", 1);
   root.Add("mode", !o.landcover.empty() ? "landcover" : (r.trained ? "train" : "model"));
   root.Add("image", !o.landcover.empty() ? o.landcover : o.image);

@@ -52,20 +52,28 @@ void write_text(const std::string& path, const std::string& text) {
 // report.json: the classification report (when there was training) and the plan totals.
 std::string run_report(const std::string& classify_report_path, const PlannedMission& m,
                        const std::vector<std::string>& files) {
+  // Like the classify report: an empty FeatureCollection carrying the report (see
+  // classify/Report.cpp), so that the folder opens cleanly in QGIS and GeoJSON checkers.
   CPLJSONObject root;
+  root.Add("type", "FeatureCollection");
+  root.Add("features", CPLJSONArray());
   root.Add("heatcover_version", HEATCOVER_VERSION);
   CPLJSONDocument doc;
   if (!classify_report_path.empty() && fs::exists(classify_report_path) &&
-      doc.Load(classify_report_path))
-    root.Add("classify", doc.GetRoot());
+      doc.Load(classify_report_path)) {
+    CPLJSONObject classify = doc.GetRoot();
+    classify.Delete("type");
+    classify.Delete("features");
+    root.Add("classify", classify);
+  }
   CPLJSONObject plan;
   plan.Add("algorithm", m.plan.algorithm);
   plan.Add("uavs", static_cast<int>(m.fleet.uavs.size()));
-  plan.Add("total_reward", m.metrics.total_reward);
+  plan.Add("total_reward", m.routes.total_reward);  // the routes' rounded figures
   plan.Add("cover_rate", m.metrics.cover_rate);
   plan.Add("covered_cells", m.metrics.covered_cells);
   plan.Add("cells", m.graph.vertex_count());
-  plan.Add("total_length_m", m.metrics.total_length_m);
+  plan.Add("total_length_m", m.routes.total_length_m);
   plan.Add("upper_bound", m.metrics.upper_bound);
   plan.Add("bound_ratio", m.metrics.bound_ratio);
   CPLJSONArray uavs;
@@ -75,10 +83,10 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
     j.Add("uav", static_cast<int>(u + 1));
     j.Add("start_row", m.fleet.uavs[u].start.row);
     j.Add("start_col", m.fleet.uavs[u].start.col);
-    j.Add("reward", um.reward);
+    j.Add("reward", m.routes.uavs[u].reward);
     j.Add("covered_cells", um.covered_cells);
-    j.Add("length_m", um.length_m);
-    j.Add("duration_s", um.duration_s);
+    j.Add("length_m", m.routes.uavs[u].length_m);
+    j.Add("duration_s", m.routes.uavs[u].duration_s);
     uavs.Add(j);
   }
   plan.Add("per_uav", uavs);

@@ -36,7 +36,7 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   EXPECT_EQ(test::list_dir(dir), expected);
   std::string files;
   for (const auto& f : {"routes.geojson", "routes.kml", "uav1.plan", "uav6.plan", "uav1.waypoints",
-                        "uav6.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif"})
+                        "uav6.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif", "report.json"})
     files += " " + q(dir + "/" + f);
   auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + files);
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
