@@ -69,15 +69,15 @@ struct MissionRecordOptions {
   std::string stage = "record";
 };
 
+// Throws what append_mission would before writing anything (a directory, a read-only file or
+// folder, a lock, not a mission record, a newer schema); a missing file passes (it is
+// created on append). Lets `plan` and `run` refuse a bad --record before any work.
+void check_record_appendable(const std::string& record_path, const std::string& stage = "record");
+
 // Appends one mission (creates the file as a GeoPackage when absent) in one SQLite
 // transaction: a crash or kill leaves the file as it was before the call. Returns the new
 // mission id. Throws Error(Output) when the file cannot be written, Error(Data) when it
 // exists but is not a heatcover mission record (or has a newer schema).
-// Throws what append_mission would before writing anything (a directory, a read-only file or
-// folder, a lock, not a mission record, a newer schema); a missing file passes (it is
-// created on append). Lets `run` refuse a bad --record before it does any work.
-void check_record_appendable(const std::string& record_path, const std::string& stage = "record");
-
 long long append_mission(const std::string& record_path, const MissionRecord& mission,
                          const MissionRecordOptions& options = {});
 
