@@ -84,6 +84,11 @@ void check_writable_target(const std::string& target, bool overwrite, const std:
   const fs::path t(target);
   if (fs::is_directory(t, ec))
     fail(ExitCode::Output, stage, target, "is a directory, expected a file name");
+  // The rename of an atomic write would replace a device node or a pipe (-o /dev/stdout,
+  // /dev/null) by a plain file, for every user of the system when run as root.
+  if (fs::exists(t, ec) && !fs::is_regular_file(t, ec))
+    fail(ExitCode::Output, stage, target,
+         "is not a regular file (a device, pipe or socket); write to a file, or use -o - for stdout");
   if (fs::exists(t, ec) && !overwrite)
     fail(ExitCode::Output, stage, target, "already exists (use --overwrite to replace it)");
   const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");

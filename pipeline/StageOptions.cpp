@@ -141,6 +141,8 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   opt.planner.order = parse_order(p.order, stage);
   opt.planner.time_limit_s = parse_duration_s(p.time_limit, "time-limit");
   if (!(opt.planner.time_limit_s >= 0)) fail(ExitCode::Usage, stage, "", "--time-limit must not be negative");
+  if (vm.count("iterations") && opt.planner.max_iterations < 0)
+    fail(ExitCode::Usage, stage, "", "--iterations must not be negative");
   // --iterations alone: a fixed amount of work, the same plan on every machine.
   if (vm.count("iterations") && !vm.count("time-limit")) opt.planner.time_limit_s = 0;
   opt.planner.seed = opt.seed;

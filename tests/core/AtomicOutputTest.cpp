@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <fstream>
 
 #include "core/Error.hpp"
@@ -51,6 +54,26 @@ TEST(AtomicOutput, ExistingTargetNeedsOverwrite) {
     EXPECT_NE(std::string(e.what()).find(target), std::string::npos);
   }
   EXPECT_EQ(read_file(target), "mine");
+}
+
+// -o /dev/stdout --overwrite as root once replaced the device link by a plain file.
+TEST(AtomicOutput, DevicesAndPipesAreNeverReplaced) {
+  const std::string dir = temp_dir("atomic-special");
+  const std::string fifo = dir + "/pipe.geojson", link = dir + "/null.geojson";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_symlink("/dev/null", link);
+  for (const std::string& target : {fifo, link}) {
+    try {
+      AtomicOutput out(target, true, "plan");
+      FAIL() << target;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::Output);
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"null.geojson", "pipe.geojson"}));
 }
 
 TEST(AtomicOutput, MissingFolderIsRefusedBeforeWriting) {

@@ -226,6 +226,7 @@ TEST(PlanCommand, BadInputsFailCleanly) {
       {{"--endurance", "1km", "--box", "4"}, 2, "--box"},
       {{"--endurance", "1km", "--order", "random"}, 2, "--order"},
       {{"--endurance", "1km", "--time-limit", "-1s"}, 2, "--time-limit must not be negative"},
+      {{"--endurance", "1km", "--iterations", "-5"}, 2, "--iterations must not be negative"},
   };
   for (const auto& c : cases) {
     std::vector<std::string> args = {"plan", heat_file(), "-o", out};
