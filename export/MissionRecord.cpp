@@ -297,6 +297,7 @@ geo::DatasetPtr open_record_for_append(const std::string& path, const std::strin
 }  // namespace
 
 void check_record_appendable(const std::string& path, const std::string& stage) {
+  check_writable_target(path, true, stage);  // a directory or device; a missing folder
   geo::init_gdal();
   std::error_code ec;
   if (!fs::exists(path, ec)) return;  // append_mission creates it

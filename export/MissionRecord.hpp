@@ -69,9 +69,10 @@ struct MissionRecordOptions {
   std::string stage = "record";
 };
 
-// Throws what append_mission would before writing anything (a directory, a read-only file or
-// folder, a lock, not a mission record, a newer schema); a missing file passes (it is
-// created on append). Lets `plan` and `run` refuse a bad --record before any work.
+// Throws what append_mission would before writing anything (a directory or device, a missing
+// or read-only folder, a read-only file, a lock, not a mission record, a newer schema); a
+// missing file in a writable folder passes (it is created on append). Lets `plan` and `run`
+// refuse a bad --record before any work.
 void check_record_appendable(const std::string& record_path, const std::string& stage = "record");
 
 // Appends one mission (creates the file as a GeoPackage when absent) in one SQLite

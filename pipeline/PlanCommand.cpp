@@ -35,10 +35,7 @@ int plan_command(int argc, char** argv) {
 
   // Refuse an existing output before any work is done.
   check_writable_target(output, common.overwrite, "plan");
-  if (!p.record.empty()) {
-    check_writable_target(p.record, true, "plan");
-    out::check_record_appendable(p.record, "plan");
-  }
+  if (!p.record.empty()) out::check_record_appendable(p.record, "plan");
   const ProgressFn progress = make_progress(common);
   const pipeline::PlannedMission m = pipeline::plan_mission(opt, progress);
   out::RoutesWriteOptions wo;

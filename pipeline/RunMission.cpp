@@ -125,11 +125,9 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
              "folder is not empty (holds " + name + "); use --overwrite to replace heatcover's files in it");
     }
   }
-  for (const auto& r : o.records) {
-    check_writable_target(r, true, kStage);
-    out::check_record_appendable(r, "record");
-  }
-  out::check_record_appendable((dir / "mission.sqlite").string(), "record");
+  for (const auto& r : o.records) out::check_record_appendable(r, kStage);
+  // The run folder's own record, when an earlier run left one (the folder may not exist yet).
+  if (fs::exists(dir / "mission.sqlite", ec)) out::check_record_appendable((dir / "mission.sqlite").string(), kStage);
 
   WorkFolder work(dir);
   RunResult result;
