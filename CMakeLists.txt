@@ -41,12 +41,6 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND HEATCOVER_WARNINGS -Wshadow=local)
 endif()
 
-# Where ../shared lives (read-only material used by some integration tests).
-# -DHEATCOVER_SHARED_DIR=... overrides it (a worktree outside the usual layout).
-if(NOT DEFINED HEATCOVER_SHARED_DIR)
-  get_filename_component(HEATCOVER_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
-endif()
-
 if(HEATCOVER_FUZZ)
   # Instrument every library for coverage-guided fuzzing (libFuzzer needs clang). This must
   # come before the libraries are added: add_compile_options only affects later targets.

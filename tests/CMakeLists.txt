@@ -3,7 +3,8 @@
 set(HEATCOVER_BIN $<TARGET_FILE:heatcover>)
 set(HEATCOVER_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(HEATCOVER_SAMPLES ${CMAKE_SOURCE_DIR}/samples)
-set(HEATCOVER_CHECK_OUTPUTS ${HEATCOVER_SHARED_DIR}/tools/check-outputs/check)
+# The output checker, copied from shared/tools (tests/tools/PROVENANCE.md).
+set(HEATCOVER_CHECK_OUTPUTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/check-outputs/check)
 
 # heatcover_add_gtest(NAME SOURCES ... LIBS ... LABELS ...)
 function(heatcover_add_gtest name)

@@ -1,7 +1,6 @@
 #include "ExportFixtures.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 #include "geo/Gdal.hpp"
 #include "plan/HeatGraph.hpp"
@@ -107,16 +106,8 @@ std::string write_sample_inputs(const std::string& dir, int uavs) {
   return dir;
 }
 
-std::string check_outputs_tool() {
-  // The build passes ../shared relative to the source tree; HEATCOVER_SHARED_DIR in the
-  // environment points elsewhere when the checkout is not beside shared/.
-  if (file_exists(HEATCOVER_CHECK_OUTPUTS)) return HEATCOVER_CHECK_OUTPUTS;
-  const char* shared = std::getenv("HEATCOVER_SHARED_DIR");
-  return shared ? std::string(shared) + "/tools/check-outputs/check" : std::string(HEATCOVER_CHECK_OUTPUTS);
-}
-
 int check_outputs(const std::string& path, std::string* log) {
-  const RunResult r = run_shell(shell_quote(check_outputs_tool()) + " " + shell_quote(path) + " 2>&1");
+  const RunResult r = run_shell(shell_quote(std::string(HEATCOVER_CHECK_OUTPUTS)) + " " + shell_quote(path) + " 2>&1");
   if (log) *log = r.out + r.err;
   return r.exit_code;
 }

@@ -18,9 +18,8 @@ out::RoutesDocument sample_routes(const geo::HeatRaster& heat, int uavs = 2);
 // Writes heat to dir/heat.tif and routes to dir/routes.geojson; returns dir.
 std::string write_sample_inputs(const std::string& dir, int uavs = 2);
 
-// Path of shared/tools/check-outputs/check (HEATCOVER_SHARED_DIR overrides the build's).
-std::string check_outputs_tool();
-// Runs the shared check-outputs tool on path; returns its exit code, output in *log.
+// Runs check-outputs (tests/tools/check-outputs, a copy of the shared tool) on path; returns
+// its exit code, output in *log.
 int check_outputs(const std::string& path, std::string* log = nullptr);
 
 // The copy of a real ground-station sample file in tests/data/gcs-samples.

@@ -6,7 +6,6 @@
 #include <ogrsf_frmts.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <regex>
 
 #include "geo/Gdal.hpp"
@@ -26,14 +25,6 @@ const char* const kScenes[] = {
     "netherlands_aerial_deepforest/test_tiled.tif",
     "manila_oam_deepforest/5b90f92da0d7280005fab355_4310.tif",
 };
-
-// The check-outputs tool: $HEATCOVER_SHARED_DIR/tools/check-outputs/check when the
-// variable is set (worktrees whose ../shared is elsewhere), else the configured path.
-std::string check_outputs_tool() {
-  const char* shared = std::getenv("HEATCOVER_SHARED_DIR");
-  if (shared && *shared) return std::string(shared) + "/tools/check-outputs/check";
-  return HEATCOVER_CHECK_OUTPUTS;
-}
 
 std::string scene(const std::string& rel) { return std::string(HEATCOVER_TEST_DATA) + "/imagery/" + rel; }
 
@@ -189,7 +180,7 @@ TEST(TileCommand, CheckOutputsAcceptsEveryScene) {
     }
     ++i;
   }
-  const RunResult c = run_shell(shell_quote(check_outputs_tool()) + files);
+  const RunResult c = run_shell(shell_quote(std::string(HEATCOVER_CHECK_OUTPUTS)) + files);
   EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
   EXPECT_NE((c.out + c.err).find("0 errors"), std::string::npos) << c.out << c.err;
 }
