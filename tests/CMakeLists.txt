@@ -5,10 +5,20 @@ set(HEATCOVER_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(HEATCOVER_SAMPLES ${CMAKE_SOURCE_DIR}/samples)
 # The output checker, copied from shared/tools (tests/tools/PROVENANCE.md).
 set(HEATCOVER_CHECK_OUTPUTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/check-outputs/check)
+# Files made once per build and shared by test programs (support/HaitiFixture.hpp).
+set(HEATCOVER_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+# No test passes or fails on wall-clock time. A hang is caught by this kill timeout, far
+# beyond what any test needs on a loaded 2-core machine (tests/robustness bound each
+# command at 300 s too); ctest reports such a test as "Timeout".
+set(HEATCOVER_TEST_TIMEOUT_S 900)
 
-# heatcover_add_gtest(NAME SOURCES ... LIBS ... LABELS ...)
+# heatcover_add_gtest(NAME SOURCES ... LIBS ... LABELS ... [FIXTURES haiti])
+# LABELS: unit (no binary run), cli, integration, robustness, and `long` for the programs
+# whose tests train on or run the whole pipeline over real scenes; every other program is
+# labelled `quick`, so `ctest -L quick` is the inner loop (the README's command runs all).
+# FIXTURES: CTest fixtures the tests need (haiti: the trained sample, support/HaitiFixture.hpp).
 function(heatcover_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;FIXTURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -20,13 +30,35 @@ function(heatcover_add_gtest name)
     HEATCOVER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     HEATCOVER_CHECK_OUTPUTS="${HEATCOVER_CHECK_OUTPUTS}")
   add_dependencies(${name} heatcover)
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  set(labels ${T_LABELS})
+  if(NOT "long" IN_LIST labels)
+    list(APPEND labels quick)
+  endif()
+  # List-valued properties (several labels) do not survive gtest_discover_tests' PROPERTIES;
+  # a script run by ctest after the discovered tests are defined sets them on each test.
+  gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
+  set(props "LABELS \"${labels}\" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}")
+  if(T_FIXTURES)
+    string(APPEND props " FIXTURES_REQUIRED \"${T_FIXTURES}\"")
+  endif()
+  file(WRITE "${script}" "foreach(t IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES ${props})\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
 
-add_library(heatcover_testsupport STATIC support/TestSupport.cpp)
+add_library(heatcover_testsupport STATIC support/TestSupport.cpp support/HaitiFixture.cpp)
 target_include_directories(heatcover_testsupport PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heatcover_testsupport PUBLIC heatcover_core GTest::gtest)
-target_compile_definitions(heatcover_testsupport PRIVATE HEATCOVER_BIN="$<TARGET_FILE:heatcover>")
+target_compile_definitions(heatcover_testsupport PRIVATE HEATCOVER_BIN="$<TARGET_FILE:heatcover>"
+  HEATCOVER_SAMPLES="${HEATCOVER_SAMPLES}" HEATCOVER_FIXTURE_DIR="${HEATCOVER_FIXTURE_DIR}")
+
+# The CTest fixture `haiti`: trains the sample once before the tests that need it.
+add_executable(heatcover_make_fixtures support/MakeFixtures.cpp)
+target_link_libraries(heatcover_make_fixtures PRIVATE heatcover_testsupport)
+add_dependencies(heatcover_make_fixtures heatcover)
+add_test(NAME fixture.haiti COMMAND heatcover_make_fixtures)
+set_tests_properties(fixture.haiti PROPERTIES FIXTURES_SETUP haiti TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
+  LABELS "quick;fixture")
 
 add_subdirectory(core)
 add_subdirectory(geo)

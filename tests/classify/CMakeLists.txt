@@ -9,7 +9,7 @@ heatcover_add_gtest(classify_tests
 heatcover_add_gtest(classify_integration_tests
   SOURCES ClassifyTest.cpp
   LIBS heatcover_classify heatcover_testsupport
-  LABELS integration)
+  LABELS integration long)
 
 # --cnn is tested with a tiny ONNX network built at test time by Debian's python3-onnx.
 # Debian's interpreter is preferred (a python3 earlier on PATH may lack the module).
@@ -29,7 +29,7 @@ if(HEATCOVER_PYTHON_ONNX)
   heatcover_add_gtest(classify_cnn_tests
     SOURCES CnnFeaturesTest.cpp
     LIBS heatcover_classify heatcover_testsupport
-    LABELS integration)
+    LABELS integration long)
   target_compile_definitions(classify_cnn_tests PRIVATE HEATCOVER_PYTHON_ONNX="${HEATCOVER_PYTHON_ONNX}")
 else()
   message(STATUS "classify: python3 with onnx not found (apt-get install python3-onnx): the --cnn tests are not built")

@@ -107,7 +107,8 @@ TEST(ClassifyHaiti, RegionFoldsChooseSmootherModelsThanCellFolds) {
 
 TEST(ClassifyHaiti, HeatRasterIsOnTheImagesCellGrid) {
   const std::string dir = test::temp_dir("haiti-grid");
-  const ClassifyResult r = run_classify(haiti(kLabels, dir));
+  // The smaller 'test' label set: the grid does not depend on the labels, training it is cheap.
+  const ClassifyResult r = run_classify(haiti(split("test"), dir));
   const geo::RasterInfo info = geo::describe_raster(kImage, geo::GridOptions{});
   const geo::HeatRaster back = geo::read_heat_raster(dir + "/heat.tif");
   EXPECT_EQ(back.grid.rows, info.grid.rows);
@@ -136,8 +137,8 @@ TEST(ClassifyHaiti, HeatRasterIsOnTheImagesCellGrid) {
 
 TEST(ClassifyHaiti, LabelledCellsKeepTheirLabel) {
   const std::string dir = test::temp_dir("haiti-keep");
-  const ClassifyResult r = run_classify(haiti(kLabels, dir));
-  const CellLabels l = read_labels(kLabels, r.heat.grid, load_profile("fire"), LabelOptions{});
+  const ClassifyResult r = run_classify(haiti(split("test"), dir));
+  const CellLabels l = read_labels(split("test"), r.heat.grid, load_profile("fire"), LabelOptions{});
   int checked = 0;
   for (size_t i = 0; i < l.cell_class.size(); ++i)
     if (l.cell_class[i] >= 0 && r.heat.heat[i] >= 0) {

@@ -34,11 +34,12 @@ heatcover_add_gtest(pipeline_missions_command_tests
 heatcover_add_gtest(pipeline_info_tile_tests
   SOURCES InfoCommandTest.cpp TileCommandTest.cpp
   LIBS heatcover_geo heatcover_testsupport PROJ::proj
-  LABELS cli integration)
+  LABELS cli integration long)
 heatcover_add_gtest(classify_command_tests
   SOURCES ClassifyCommandTest.cpp
   LIBS heatcover_testsupport GDAL::GDAL
-  LABELS cli)
+  LABELS cli long
+  FIXTURES haiti)
 
 heatcover_add_gtest(pipeline_bench_top_tests
   SOURCES BenchTopTest.cpp
@@ -51,9 +52,11 @@ heatcover_add_gtest(pipeline_plan_constraints_tests
 heatcover_add_gtest(pipeline_export_haiti_tests
   SOURCES ExportHaitiTest.cpp
   LIBS heatcover_export_fixtures
-  LABELS integration)
+  LABELS integration long
+  FIXTURES haiti)
 
 heatcover_add_gtest(pipeline_run_tests
   SOURCES RunCommandTest.cpp
   LIBS heatcover_testsupport
-  LABELS cli integration)
+  LABELS cli integration long
+  FIXTURES haiti)

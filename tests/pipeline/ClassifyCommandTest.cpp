@@ -5,11 +5,13 @@
 #include <cpl_json.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
 
+#include "support/HaitiFixture.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover::test;
@@ -29,23 +31,27 @@ CPLJSONObject gdalinfo(const std::string& path, const std::string& extra = "") {
   return doc.GetRoot();
 }
 
-// One trained run shared by several tests (training takes a few seconds).
+// The trained run shared by the tests that read its outputs: the CTest fixture `haiti`
+// (support/HaitiFixture.hpp) trains the sample once per build for every test program.
 struct Trained {
   std::string dir, heat, report, model, cells, err;
   int code = -1;
 };
 const Trained& trained() {
   static const Trained t = [] {
+    const HaitiFixture& f = haiti();
     Trained x;
-    x.dir = temp_dir("classify-cli");
-    x.heat = x.dir + "/heat.tif";
-    x.report = x.dir + "/report.json";
-    x.model = x.dir + "/model.yml";
-    x.cells = x.dir + "/cells.geojson";
-    const RunResult r = run_heatcover({"classify", kImage, "--labels", kLabels, "-o", x.heat, "--report", x.report,
-                                       "--save-model", x.model, "--classes-out", x.cells});
-    x.code = r.exit_code;
-    x.err = r.err;
+    x.dir = temp_dir("classify-cli");  // copies: gdalinfo -stats writes heat.tif.aux.xml beside them
+    const auto copy = [&](const std::string& from, const std::string& name) {
+      std::filesystem::copy_file(from, x.dir + "/" + name);
+      return x.dir + "/" + name;
+    };
+    x.heat = copy(f.heat, "heat.tif");
+    x.report = copy(f.report, "report.json");
+    x.model = copy(f.model, "model.yml");
+    x.cells = copy(f.classes, "cells.geojson");
+    x.err = f.classify_stderr;
+    x.code = 0;  // haiti() stops the program when classify fails
     return x;
   }();
   return t;
@@ -278,7 +284,8 @@ TEST(ClassifyCommand, ModelForThreeBandsIsRefusedOnOneBand) {
   const std::string rgb = dir + "/rgb.tif", pan = dir + "/pan.tif", model = dir + "/rgb-model.yml";
   ASSERT_EQ(run_shell("gdal_translate -q -b 1 -b 2 -b 3 " + q(kImage) + " " + q(rgb)).exit_code, 0);
   ASSERT_EQ(run_shell("gdal_translate -q -b 1 -colorinterp gray " + q(kImage) + " " + q(pan)).exit_code, 0);
-  ASSERT_EQ(run_heatcover({"classify", rgb, "--labels", kLabels, "-o", dir + "/rgb-heat.tif", "--save-model", model}).exit_code, 0);
+  // The fewer labels of the fixture: this test is about the band check, not the training.
+  ASSERT_EQ(run_heatcover({"classify", rgb, "--labels", haiti().small_labels, "-o", dir + "/rgb-heat.tif", "--save-model", model}).exit_code, 0);
   const std::string out = temp_dir("classify-bands-out");
   expect_refused({"classify", pan, "--model", model, "-o", out + "/heat.tif"}, out,
                  "has 1 band (grey) but the model");

@@ -2,8 +2,11 @@
 // record; every output passes check-outputs, the ground-station files match routes.geojson.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "export/ExportFixtures.hpp"
 #include "export/RoutesGeoJson.hpp"
+#include "support/HaitiFixture.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -13,11 +16,9 @@ namespace {
 
 TEST(ExportHaiti, EveryOutputOfARealScenePassesTheChecks) {
   const std::string dir = test::temp_dir("haiti-export");
-  const std::string scene = std::string(HEATCOVER_SAMPLES) + "/haiti";
-  auto r = run_heatcover({"classify", scene + "/rgbn.tif", "--labels", scene + "/labels.geojson", "-o",
-                          dir + "/heat.tif", "-q"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_heatcover({"plan", dir + "/heat.tif", "--uavs", "6", "--endurance", "3km", "-o", dir + "/routes.geojson", "-q"});
+  // The sample's heat raster, classified once per build (support/HaitiFixture.hpp).
+  std::filesystem::copy_file(test::haiti().heat, dir + "/heat.tif");
+  auto r = run_heatcover({"plan", dir + "/heat.tif", "--uavs", "6", "--endurance", "3km", "-o", dir + "/routes.geojson", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<std::string> files;
   for (const char* ext : {"kml", "gpx", "gpkg", "plan", "waypoints"}) {

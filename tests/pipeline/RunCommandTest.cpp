@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "support/HaitiFixture.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -14,9 +15,11 @@ const std::string kImage = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
 const std::string kLabels = std::string(HEATCOVER_SAMPLES) + "/haiti/labels.geojson";
 const std::string kLaunch = std::string(HEATCOVER_SAMPLES) + "/haiti/launch.geojson";
 
-// A fixed amount of optimiser work, so run and the pipe make the same plan.
+// A fixed amount of optimiser work, so run and the pipe make the same plan. The model is
+// the sample's, trained once per build (support/HaitiFixture.hpp): training itself is
+// tested by the first test here and by the classify tests.
 std::vector<std::string> run_args(const std::string& dir) {
-  return {"run", kImage, "--labels", kLabels, "--launch-file", kLaunch, "--endurance", "8km",
+  return {"run", kImage, "--model", test::haiti().model, "--launch-file", kLaunch, "--endurance", "8km",
           "--iterations", "300", "-q", "-o", dir};
 }
 
@@ -25,7 +28,8 @@ std::string q(const std::string& s) { return test::shell_quote(s); }
 
 TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   const std::string dir = test::temp_dir("run") + "/mission";
-  auto r = test::run_heatcover(run_args(dir));
+  auto r = test::run_heatcover({"run", kImage, "--labels", kLabels, "--launch-file", kLaunch, "--endurance", "8km",
+                                "--iterations", "300", "-q", "-o", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << "stdout must carry data only";
   const std::vector<std::string> expected = {
@@ -47,7 +51,7 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   EXPECT_EQ(png.exit_code, 0);
   EXPECT_NE(png.out.find("Driver: PNG"), std::string::npos);
   // The summary names R, sigma and every UAV.
-  auto loud = test::run_heatcover({"run", kImage, "--labels", kLabels, "--launch-file", kLaunch,
+  auto loud = test::run_heatcover({"run", kImage, "--model", test::haiti().model, "--launch-file", kLaunch,
                                    "--endurance", "8km", "--iterations", "300", "-o", dir + "2"});
   ASSERT_EQ(loud.exit_code, 0) << loud.err;
   EXPECT_NE(loud.err.find("R = "), std::string::npos);
@@ -88,7 +92,7 @@ TEST(RunCommand, ShellPipeGivesTheSameRoutesAsRun) {
   auto r = test::run_heatcover(run_args(base + "/run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string bin = q(HEATCOVER_BIN);
-  const std::string pipe = bin + " classify " + q(kImage) + " --labels " + q(kLabels) + " -o - -q | " + bin +
+  const std::string pipe = bin + " classify " + q(kImage) + " --model " + q(test::haiti().model) + " -o - -q | " + bin +
                            " plan - --launch-file " + q(kLaunch) +
                            " --endurance 8km --iterations 300 -q -o - | tee " + q(base + "/routes.geojson") +
                            " | " + bin + " export - -q --heat " + q(base + "/run/heat.tif") + " -o " +

@@ -167,18 +167,38 @@ TEST_P(TileScene, TrueFortyMetreCellsCoveringTheImage) {
 
 INSTANTIATE_TEST_SUITE_P(RealScenes, TileScene, ::testing::ValuesIn(kScenes));
 
+// Every scene's GeoPackage, and a GeoJSON for each way to the grid CRS (projected UTM in
+// WGS84 and NAD83, geographic to UTM south, World Mercator to UTM, a national grid) pass
+// check-outputs. check-outputs' GeoJSON checks take about 1 s of CPU per 1000 cells, so
+// the two largest scenes (10 647 and 13 715 cells) are cut to their top-left ninth with
+// gdal_translate -srcwin first: the crop keeps the scene's CRS and georeferencing, which is
+// what the GeoJSON path depends on. The 2009 NAIP tile shares the 2020 tile's CRS.
 TEST(TileCommand, CheckOutputsAcceptsEveryScene) {
   const std::string dir = temp_dir("tile-check");
   std::string files;
   int i = 0;
   for (const char* s : kScenes) {
-    for (const char* ext : {".geojson", ".gpkg"}) {
-      const std::string out = dir + "/scene" + std::to_string(i) + ext;
-      const RunResult r = run_heatcover({"tile", scene(s), "-o", out, "-q"});
-      ASSERT_EQ(r.exit_code, 0) << r.err;
-      files += " " + shell_quote(out);
+    const std::string name = s;
+    const std::string tag = "scene" + std::to_string(i++);
+    const std::string gpkg = dir + "/" + tag + ".gpkg";
+    const RunResult r = run_heatcover({"tile", scene(s), "-o", gpkg, "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    files += " " + shell_quote(gpkg);
+    if (name.find("20090818") != std::string::npos) continue;
+    std::string image = scene(s);
+    if (name.find("20200831") != std::string::npos || name.find("swellendam") != std::string::npos) {
+      const CPLJSONObject info = info_json(image);
+      const long w = info.GetObj("size").GetLong("width"), h = info.GetObj("size").GetLong("height");
+      image = dir + "/" + tag + "-crop.tif";
+      const RunResult crop = run_shell("gdal_translate -q -srcwin 0 0 " + std::to_string(w / 3) + " " +
+                                       std::to_string(h / 3) + " " + shell_quote(scene(s)) + " " + shell_quote(image));
+      ASSERT_EQ(crop.exit_code, 0) << crop.err;
     }
-    ++i;
+    const std::string geojson = dir + "/" + tag + ".geojson";
+    const RunResult g = run_heatcover({"tile", image, "-o", geojson, "-q"});
+    ASSERT_EQ(g.exit_code, 0) << g.err;
+    EXPECT_GT(ogrinfo_feature_count(geojson), 0) << name;
+    files += " " + shell_quote(geojson);
   }
   const RunResult c = run_shell(shell_quote(std::string(HEATCOVER_CHECK_OUTPUTS)) + files);
   EXPECT_EQ(c.exit_code, 0) << c.out << c.err;

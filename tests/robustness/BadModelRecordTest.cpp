@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "RobustnessSupport.hpp"
+#include "support/HaitiFixture.hpp"
 
 namespace fs = std::filesystem;
 using namespace heatcover::test;
@@ -16,12 +17,8 @@ namespace {
 
 class BadModel : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    shared_ = temp_dir("model");
-    const auto r = run_bounded({"classify", "-q", sample_image(), "--labels", sample_labels(), "-o",
-                                shared_ + "/heat.tif", "--save-model", shared_ + "/model.yml"});
-    ASSERT_EQ(r.r.exit_code, 0) << r.r.err;
-  }
+  // The sample's model, trained once per build (support/HaitiFixture.hpp).
+  static void SetUpTestSuite() { shared_ = haiti().dir; }
   void SetUp() override {
     dir_ = temp_dir("bad-model");
     model_text_ = read_file(shared_ + "/model.yml");

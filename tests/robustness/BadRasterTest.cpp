@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "RobustnessSupport.hpp"
+#include "support/HaitiFixture.hpp"
 
 namespace fs = std::filesystem;
 using namespace heatcover::test;
@@ -169,7 +170,8 @@ class UnusualRaster : public ::testing::Test {
   void all_commands_work(const std::string& image) {
     EXPECT_TRUE(succeeds({"info", image}));
     EXPECT_TRUE(succeeds({"tile", "-q", image, "-o", image + ".cells.gpkg"}));
-    EXPECT_TRUE(succeeds({"classify", "-q", image, "--labels", sample_labels(), "-o", image + ".heat.tif"}));
+    // The fixture's smaller label set: these tests are about reading the image, not training.
+    EXPECT_TRUE(succeeds({"classify", "-q", image, "--labels", haiti().small_labels, "-o", image + ".heat.tif"}));
     EXPECT_TRUE(file_exists(image + ".cells.gpkg"));
     EXPECT_TRUE(file_exists(image + ".heat.tif"));
   }

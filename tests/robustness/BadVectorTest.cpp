@@ -6,6 +6,7 @@
 #include <random>
 
 #include "RobustnessSupport.hpp"
+#include "support/HaitiFixture.hpp"
 
 namespace fs = std::filesystem;
 using namespace heatcover::test;
@@ -105,12 +106,13 @@ TEST_F(BadLabels, SingleClass) {
 }
 
 TEST_F(BadLabels, OtherCrsWorks) {
+  // The fixture's smaller label set: this is about reading the CRS, not about training.
   ASSERT_EQ(run_shell("ogr2ogr -f GPKG -t_srs EPSG:3857 " + shell_quote(at("l3857.gpkg")) + " " +
-                      shell_quote(sample_labels())).exit_code, 0);
+                      shell_quote(haiti().small_labels)).exit_code, 0);
   EXPECT_TRUE(succeeds({"classify", "-q", sample_image(), "--labels", at("l3857.gpkg"), "-o", at("heat.tif")}));
 }
 
-TEST_F(BadLabels, HundredMegabyteLabelFileFinishesInBoundedTime) {
+TEST_F(BadLabels, HundredMegabyteLabelFileGivesAClearOutcome) {
   // About 100 MB of point labels (random points, two classes) inside the sample.
   const std::string path = at("big.geojson");
   {
@@ -131,9 +133,9 @@ TEST_F(BadLabels, HundredMegabyteLabelFileFinishesInBoundedTime) {
     out << "]}\n";
   }
   ASSERT_GE(fs::file_size(path), 100u << 20);
-  // Parsing 100 MB of GeoJSON takes OGR about 3 s of CPU; on a loaded 2-core machine the
-  // wall time varies, so this case is bounded at 60 s rather than 10 s.
-  const auto run = run_bounded({"classify", sample_image(), "--labels", path, "-o", at("heat.tif")}, "", 60);
+  // Parsing 100 MB of GeoJSON takes OGR about 3 s of CPU; a reader that went quadratic
+  // would hang and be killed after kHangTimeoutS (reported as a hang, not as slow).
+  const auto run = run_bounded({"classify", sample_image(), "--labels", path, "-o", at("heat.tif")});
   ASSERT_FALSE(run.timed_out()) << run.r.err;
   ASSERT_LT(run.r.exit_code, 128) << run.r.err;
   // Random points label cells of both classes everywhere: conflicting cells are dropped and

@@ -6,6 +6,12 @@ target_compile_options(heatcover_robustness_support PRIVATE ${HEATCOVER_WARNINGS
 target_compile_definitions(heatcover_robustness_support PRIVATE
   HEATCOVER_BIN="$<TARGET_FILE:heatcover>" HEATCOVER_SAMPLES="${HEATCOVER_SAMPLES}")
 
-foreach(t BadRasterTest BadVectorTest BadPlanInputTest BadModelRecordTest SignalTest DeterminismTest)
-  heatcover_add_gtest(robustness_${t} SOURCES ${t}.cpp LIBS heatcover_robustness_support LABELS robustness)
+foreach(t BadRasterTest BadVectorTest BadPlanInputTest BadModelRecordTest)
+  heatcover_add_gtest(robustness_${t} SOURCES ${t}.cpp LIBS heatcover_robustness_support LABELS robustness
+    FIXTURES haiti)
+endforeach()
+# Signals on multi-second commands and repeated whole trainings: long.
+foreach(t SignalTest DeterminismTest)
+  heatcover_add_gtest(robustness_${t} SOURCES ${t}.cpp LIBS heatcover_robustness_support LABELS robustness long
+    FIXTURES haiti)
 endforeach()

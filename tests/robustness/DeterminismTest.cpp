@@ -1,26 +1,43 @@
 // The same inputs, options and seed give byte-identical heat rasters and routes.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "RobustnessSupport.hpp"
+#include "support/HaitiFixture.hpp"
 
 using namespace heatcover::test;
 
 namespace {
 
+// The second run is the CTest fixture's (support/HaitiFixture.hpp): the same command in
+// another process, earlier, so one training here is compared with another.
 TEST(Determinism, ClassifyGivesIdenticalHeatRaster) {
-  const std::string a = temp_dir("det-a"), b = temp_dir("det-b");
-  for (const auto& d : {a, b})
-    ASSERT_TRUE(succeeds({"classify", "-q", sample_image(), "--labels", sample_labels(), "-o", d + "/heat.tif",
-                          "--classes-out", d + "/classes.geojson", "--seed", "11"}));
-  const std::string ha = read_file(a + "/heat.tif"), hb = read_file(b + "/heat.tif");
+  const HaitiFixture& f = haiti();
+  const std::string a = temp_dir("det-a");
+  ASSERT_TRUE(succeeds({"classify", f.image, "--labels", f.labels, "-o", a + "/heat.tif", "--report",
+                        a + "/report.json", "--save-model", a + "/model.yml", "--classes-out", a + "/classes.geojson"}));
+  const std::string ha = read_file(a + "/heat.tif"), hb = read_file(f.heat);
   ASSERT_GT(ha.size(), 1000u);
   EXPECT_TRUE(ha == hb) << "heat.tif differs between two identical runs";
-  EXPECT_EQ(read_file(a + "/classes.geojson"), read_file(b + "/classes.geojson"));
+  EXPECT_EQ(read_file(a + "/classes.geojson"), read_file(f.classes));
+  EXPECT_EQ(read_file(a + "/model.yml"), read_file(f.model));
+}
+
+// A fold seed of the user's (--seed) gives one answer too (fewer labels: cheap to train twice).
+TEST(Determinism, ClassifyWithAnotherFoldSeedIsIdenticalToo) {
+  const HaitiFixture& f = haiti();
+  const std::string a = temp_dir("det-seed");
+  for (const char* n : {"1", "2"})
+    ASSERT_TRUE(succeeds({"classify", "-q", f.image, "--labels", f.small_labels, "-o", a + "/h" + n + ".tif",
+                          "--classes-out", a + "/c" + n + ".geojson", "--seed", "11"}));
+  EXPECT_TRUE(read_file(a + "/h1.tif") == read_file(a + "/h2.tif"));
+  EXPECT_EQ(read_file(a + "/c1.geojson"), read_file(a + "/c2.geojson"));
 }
 
 TEST(Determinism, PlanGivesIdenticalRoutesForEveryAlgorithm) {
   const std::string dir = temp_dir("det-plan");
-  ASSERT_TRUE(succeeds({"classify", "-q", sample_image(), "--labels", sample_labels(), "-o", dir + "/heat.tif"}));
+  std::filesystem::copy_file(haiti().heat, dir + "/heat.tif");
   const RunResult algos = run_heatcover({"plan", "--help"});
   for (const std::string algo : {"zigzag", "greedy", "heuristic-greedy", "svrec"}) {
     std::string first;

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -46,21 +45,13 @@ std::vector<std::string> error_lines(const std::string& err) {
 
 }  // namespace
 
-double time_scale() {
-  const char* v = std::getenv("HEATCOVER_TEST_TIME_SCALE");
-  const double s = v ? std::atof(v) : 1.0;
-  return s >= 1.0 ? s : 1.0;
-}
-
 BoundedRun run_bounded(const std::vector<std::string>& args, const std::string& shell_prefix, int kill_after_s) {
-  const int kill_s = int(kill_after_s * time_scale());
-  std::string cmd = shell_prefix + " timeout -s KILL " + std::to_string(kill_s) + " " + shell_quote(HEATCOVER_BIN);
+  std::string cmd = shell_prefix + " timeout -s KILL " + std::to_string(kill_after_s) + " " + shell_quote(HEATCOVER_BIN);
   for (const auto& a : args) cmd += " " + shell_quote(a);
   cmd += " </dev/null";
-  const auto t0 = std::chrono::steady_clock::now();
   BoundedRun b;
+  b.kill_after_s = kill_after_s;
   b.r = run_shell(cmd);
-  b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return b;
 }
 
@@ -80,10 +71,7 @@ std::map<std::string, std::string> folder_state(const std::string& dir) {
 
 ::testing::AssertionResult finished_cleanly(const BoundedRun& run) {
   if (run.timed_out())
-    return ::testing::AssertionFailure() << "timed out (killed); stderr: " << run.r.err;
-  if (run.seconds >= 10 * time_scale())
-    return ::testing::AssertionFailure() << "took " << run.seconds << " s (limit " << 10 * time_scale()
-                                         << " s); stderr: " << run.r.err;
+    return ::testing::AssertionFailure() << "hung: killed after " << run.kill_after_s << " s; stderr: " << run.r.err;
   if (run.r.exit_code > 128 && run.r.exit_code != 130)
     return ::testing::AssertionFailure() << "ended by signal " << run.r.exit_code - 128 << "; stderr: " << run.r.err;
   for (const char* s : {"AddressSanitizer", "LeakSanitizer", "runtime error:", "UndefinedBehaviorSanitizer"})

@@ -12,24 +12,25 @@
 
 namespace heatcover::test {
 
-// Time bounds are for a Release build; HEATCOVER_TEST_TIME_SCALE (scripts/sanitize sets 5)
-// stretches them for sanitizer builds, which run several times slower.
-double time_scale();
+// No check here depends on how fast the machine is: a run is bounded only by a kill
+// timeout (kHangTimeoutS, far beyond any expected run on a loaded 2-core machine or under
+// the sanitizers), and a killed run is reported as a hang. Speed lives in BENCHMARKS.md.
+constexpr int kHangTimeoutS = 300;
 
 struct BoundedRun {
   RunResult r;
-  double seconds = 0;
+  int kill_after_s = 0;
   bool timed_out() const { return r.exit_code == 124 || r.exit_code == 137; }
 };
 
 // heatcover with args under `timeout -s KILL <kill_after_s>` (shell_prefix goes before, e.g. "cd D &&").
 BoundedRun run_bounded(const std::vector<std::string>& args, const std::string& shell_prefix = "",
-                       int kill_after_s = 20);
+                       int kill_after_s = kHangTimeoutS);
 
 // Name -> size:hash of every file under dir (recursively), to detect created/changed files.
 std::map<std::string, std::string> folder_state(const std::string& dir);
 
-// The checks every run shares: finished in < 10 s, no signal, no sanitizer report.
+// The checks every run shares: not killed as a hang, no signal, no sanitizer report.
 ::testing::AssertionResult finished_cleanly(const BoundedRun& run);
 
 // A refused input: exit `code`, exactly one "ERROR:" line on stderr, containing every
@@ -40,7 +41,7 @@ std::map<std::string, std::string> folder_state(const std::string& dir);
 ::testing::AssertionResult refused_without_trace(const std::string& dir, const std::vector<std::string>& args,
                                                  int code, const std::vector<std::string>& words);
 
-// Runs args and checks success (exit 0) within the bounds.
+// Runs args and checks success (exit 0), not killed as a hang.
 ::testing::AssertionResult succeeds(const std::vector<std::string>& args);
 
 // True when `heatcover <command> --help` lists the option.

@@ -1,8 +1,14 @@
-// Ctrl-C (SIGINT) and SIGTERM during a long command: exit 130 within a second or so, no
-// temporary file left, the previous output (replaced only with --overwrite) intact.
+// Ctrl-C (SIGINT) and SIGTERM during a long command: exit 130 promptly, no temporary file
+// left, the previous output (replaced only with --overwrite) intact.
+// "Promptly" is a ratio measured in the same run, never absolute seconds: the signal is sent
+// once the command has shown 10% progress, after `before_s`; finishing would take about
+// 9 x before_s more, so a command that honours the signal ends in well under 2 x before_s
+// (kLatencyRatio). A loaded machine slows both figures alike. The latencies themselves are
+// benchmarks (BENCHMARKS.md, "Interrupting a command"; scripts/bench-signals).
 // SIGKILL during mission-record writes: scripts/kill-loop (a short loop runs here).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -13,27 +19,43 @@ using namespace heatcover::test;
 
 namespace {
 
+constexpr double kLatencyRatio = 2.0;
+
 struct Interrupted {
   int exit_code = -1;
+  double before_s = -1;   // from the start to the signal (10% progress shown)
   double latency_s = -1;  // from the signal to the end of the process
   std::string err;
 };
+
+// The latency as a share of the time the command had run: < kLatencyRatio when it stopped.
+::testing::AssertionResult stopped_promptly(const Interrupted& r) {
+  if (r.before_s <= 0 || r.latency_s < 0)
+    return ::testing::AssertionFailure() << "no timing recorded; stderr: " << r.err;
+  if (r.latency_s >= kLatencyRatio * r.before_s)
+    return ::testing::AssertionFailure() << "ended " << r.latency_s << " s after the signal, more than "
+                                         << kLatencyRatio << " x the " << r.before_s
+                                         << " s it had run (it did not stop, it finished); stderr: " << r.err;
+  return ::testing::AssertionSuccess();
+}
 
 // Starts `command` in dir with stderr to err.txt, waits until stderr shows progress
 // ("10" of 0...10...20) or max 30 s, sends `signal`, and waits for the process.
 Interrupted interrupt_when_running(const std::string& dir, const std::string& command, const std::string& signal) {
   const std::string script =
       // `cd` first: `cd D && cmd &` would background a subshell and $! would not be heatcover.
-      "cd " + shell_quote(dir) + " || exit 9; " + command + " 2>err.txt & p=$!; "
-      "for i in $(seq 1 300); do grep -q '10' err.txt 2>/dev/null && break; sleep 0.1; done; "
+      "cd " + shell_quote(dir) + " || exit 9; ts=$(date +%s%N); " + command + " 2>err.txt & p=$!; "
+      "for i in $(seq 1 3000); do grep -q '10' err.txt 2>/dev/null && break; sleep 0.05; done; "
       "t0=$(date +%s%N); kill -" + signal + " $p; wait $p; rc=$?; t1=$(date +%s%N); "
-      "echo $rc $(( (t1 - t0) / 1000000 ))";
+      "echo $rc $(( (t0 - ts) / 1000000 )) $(( (t1 - t0) / 1000000 ))";
   const RunResult r = run_shell(script);
   Interrupted out;
   std::istringstream in(r.out);
-  long ms = -1;
-  in >> out.exit_code >> ms;
+  long before_ms = -1, ms = -1;
+  in >> out.exit_code >> before_ms >> ms;
+  out.before_s = before_ms / 1000.0;
   out.latency_s = ms / 1000.0;
+  std::fprintf(stderr, "signal latency: %.3f s after %.3f s of work\n", out.latency_s, out.before_s);
   out.err = read_file(dir + "/err.txt");
   return out;
 }
@@ -82,8 +104,7 @@ TEST_P(Signals, PlanStopsCleanlyAndKeepsPreviousOutput) {
                " -o routes.geojson --overwrite --progress --uavs 50 --endurance 200km --algorithm svrec",
       GetParam());
   EXPECT_EQ(r.exit_code, 130) << r.err;
-  // One second is the target; the margin covers a loaded 2-core CI machine.
-  EXPECT_LT(r.latency_s, 2.0 * time_scale()) << r.err;
+  EXPECT_TRUE(stopped_promptly(r));
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
   EXPECT_EQ(read_file(dir + "/routes.geojson"), "{\"previous\":true}\n");
   EXPECT_TRUE(temporaries(dir).empty());
@@ -98,7 +119,7 @@ TEST_P(Signals, TileStopsCleanlyAndKeepsPreviousOutput) {
                " -o cells.gpkg --overwrite --progress",
       GetParam());
   EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_LT(r.latency_s, 2.0 * time_scale()) << r.err;
+  EXPECT_TRUE(stopped_promptly(r));
   EXPECT_EQ(read_file(dir + "/cells.gpkg"), "previous cells\n");
   EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"cells.gpkg", "err.txt"}));
 }
@@ -117,7 +138,7 @@ TEST(SignalsOnHugeGrids, TileOfMillionsOfCellsStopsAtOnce) {
   const auto r = interrupt_when_running(dir, shell_quote(HEATCOVER_BIN) + " tile huge.tif -o cells.gpkg --progress",
                                         "INT");
   EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_LT(r.latency_s, 2.0 * time_scale()) << r.err;
+  EXPECT_TRUE(stopped_promptly(r));
   EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"err.txt", "huge.tif"}));
 }
 

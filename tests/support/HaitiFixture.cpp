@@ -1,0 +1,94 @@
+#include "support/HaitiFixture.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "support/TestSupport.hpp"
+
+namespace fs = std::filesystem;
+
+namespace heatcover::test {
+namespace {
+
+[[noreturn]] void die(const std::string& what) {
+  std::fprintf(stderr, "Haiti fixture: %s\n", what.c_str());
+  std::exit(99);
+}
+
+// The binary the files come from: path, size and modification time.
+std::string binary_stamp() {
+  struct stat st {};
+  if (::stat(HEATCOVER_BIN, &st) != 0) die(std::string("cannot stat ") + HEATCOVER_BIN);
+  return std::string(HEATCOVER_BIN) + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) +
+         "." + std::to_string(st.st_mtim.tv_nsec) + "\n";
+}
+
+// An exclusive lock on a file, released by the destructor.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) die("cannot lock " + path);
+  }
+  ~FileLock() { ::close(fd_); }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+void make(const HaitiFixture& f, const std::string& stamp_path, const std::string& stamp) {
+  const std::string work = f.dir + "/.making";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const RunResult small = run_shell("ogr2ogr -f GeoJSON -where \"split = 'test'\" " + shell_quote(work + "/small.geojson") +
+                                    " " + shell_quote(f.labels));
+  if (small.exit_code != 0) die("ogr2ogr: " + small.err);
+  const RunResult r = run_heatcover({"classify", f.image, "--labels", f.labels, "-o", work + "/heat.tif", "--report",
+                                     work + "/report.json", "--save-model", work + "/model.yml", "--classes-out",
+                                     work + "/classes.geojson"});
+  if (r.exit_code != 0) die("classify exit " + std::to_string(r.exit_code) + ": " + r.err);
+  std::ofstream(work + "/classify.stderr") << r.err;
+  fs::remove(stamp_path);
+  for (const auto& e : fs::directory_iterator(work)) fs::rename(e.path(), fs::path(f.dir) / e.path().filename());
+  fs::remove_all(work);
+  std::ofstream(stamp_path) << stamp;
+}
+
+}  // namespace
+
+const HaitiFixture& haiti() {
+  static const HaitiFixture fixture = [] {
+    HaitiFixture f;
+    const std::string samples = HEATCOVER_SAMPLES;
+    f.image = samples + "/haiti/rgbn.tif";
+    f.labels = samples + "/haiti/labels.geojson";
+    f.launch = samples + "/haiti/launch.geojson";
+    f.dir = std::string(HEATCOVER_FIXTURE_DIR) + "/haiti";
+    f.small_labels = f.dir + "/small.geojson";
+    f.model = f.dir + "/model.yml";
+    f.heat = f.dir + "/heat.tif";
+    f.report = f.dir + "/report.json";
+    f.classes = f.dir + "/classes.geojson";
+    std::error_code ec;
+    fs::create_directories(f.dir, ec);
+    if (ec) die("cannot create " + f.dir + ": " + ec.message());
+    const std::string stamp_path = f.dir + "/STAMP", stamp = binary_stamp();
+    {
+      FileLock lock(std::string(HEATCOVER_FIXTURE_DIR) + "/haiti.lock");
+      if (read_file(stamp_path) != stamp) make(f, stamp_path, stamp);
+    }
+    f.classify_stderr = read_file(f.dir + "/classify.stderr");
+    return f;
+  }();
+  return fixture;
+}
+
+}  // namespace heatcover::test

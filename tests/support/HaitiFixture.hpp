@@ -1,0 +1,33 @@
+#pragma once
+// The bundled Haiti sample (UTM 18N, 515 x 403 px of 5 m, 4 bands, 3200 cells) trained
+// once per build of heatcover and shared by every test program that needs a trained
+// model, a heat raster or a report but does not test training itself.
+//
+// CTest runs every test in its own process, so a static "train once" in a test program
+// would still train once per test. Instead the CTest fixture `haiti` (the test
+// fixture.haiti, FIXTURES_SETUP) writes the files into the build tree; tests that use
+// them declare FIXTURES_REQUIRED haiti (heatcover_add_gtest(... FIXTURES haiti)).
+// Run directly (a gtest binary outside ctest), haiti() makes the files itself. Either way
+// they are made under a file lock, stamped with the heatcover binary they came from, and
+// made again when the binary changes, so no test reads a model of an older build.
+#include <string>
+
+namespace heatcover::test {
+
+struct HaitiFixture {
+  std::string image;         // samples/haiti/rgbn.tif
+  std::string labels;        // samples/haiti/labels.geojson (57 regions, 507 cells, 6 classes)
+  std::string small_labels;  // the labels' split=test regions only: trains in a fraction of the time
+  std::string launch;        // samples/haiti/launch.geojson
+  std::string dir;           // the fixture folder (read-only for tests: copy before changing)
+  // From `classify IMAGE --labels LABELS -o heat.tif --report report.json --save-model
+  // model.yml --classes-out classes.geojson` (defaults otherwise):
+  std::string model, heat, report, classes;
+  std::string classify_stderr;  // what that classify printed
+};
+
+// Makes the files if they are missing or stale, then returns their paths; aborts the test
+// program with a message when heatcover fails on the sample.
+const HaitiFixture& haiti();
+
+}  // namespace heatcover::test
