@@ -15,7 +15,11 @@ add_library(heatcover_plan STATIC
   RandomMaps.cpp
   PaperBench.cpp
   Orienteering.cpp
-  OrienteeringSearch.cpp
+  orienteering/State.cpp
+  orienteering/Insertion.cpp
+  orienteering/LocalSearch.cpp
+  orienteering/Destroy.cpp
+  orienteering/Driver.cpp
   Top.cpp
   Transit.cpp
   Best.cpp

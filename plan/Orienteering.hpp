@@ -140,7 +140,8 @@ struct OrienteeringStats {
   double initial_score = 0;
 };
 
-// Iterated local search with adaptive destroy/repair (see Orienteering.cpp): starts from
+// Iterated local search with destroy/repair perturbations and simulated-annealing
+// acceptance (plan/orienteering/: one file per phase, Driver.cpp the loop): starts from
 // `initial` (may be empty routes; must be feasible), returns the best feasible solution
 // found, never worse than `initial`. Deterministic for a given seed and iteration count.
 OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const OrienteeringSolution& initial,

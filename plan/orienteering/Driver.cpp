@@ -1,0 +1,204 @@
+// Driver of the orienteering optimiser behind `--algorithm best` and `bench top`: an
+// iterated local search with destroy/repair perturbations (an ALNS without adaptive
+// weights) for the team orienteering problem. The phases live beside this file
+// (Search.hpp lists them); the loop's constants are SearchParams (Acceptance.hpp).
+//
+// One iteration: remove q customers (random, a route segment, a spatial cluster, the
+// worst score-per-length, or a whole route) or, on grids, re-walk a stretch of a route
+// with a beam search (Search::rewalk); re-insert greedily by score per resource used
+// (with noise), then local search on what changed: 2-opt and relocation within and
+// between routes (shorter routes free budget), 1-1 swaps and (grids) tail exchanges
+// between routes, insertion of unvisited customers and replacement of a visited customer
+// by a better unvisited one. On grids the local search rounds after the first revisit only
+// the nodes whose route edges changed, and repair keeps its candidates in a lazy max-heap.
+// Acceptance: simulated annealing on the score with a linearly falling temperature, and
+// a return to the best solution after a run of non-improving iterations.
+//
+// Candidate positions come from neighbour lists, so on a grid with tens of thousands of
+// rewarding cells an evaluation touches only nearby route positions; with complete lists
+// (TOP instances) every position is tried.
+//
+// Every loop that can run long (greedy repair over a huge pool, local search over a whole
+// fleet's routes) polls stop() between moves, so the time limit and Ctrl-C hold in every
+// phase, the first local search from the starting plan included; a stop leaves a feasible
+// state, so the best solution so far is returned.
+#include <chrono>
+
+#include "core/Cancel.hpp"
+#include "plan/orienteering/Acceptance.hpp"
+#include "plan/orienteering/Search.hpp"
+
+namespace heatcover::plan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// When the search ends: the time limit or the progress callback (throttled to one call
+// per report interval). One rule for the polls inside every phase (Search::stop, which
+// also checks Ctrl-C) and for the check at the top of each iteration.
+class StopRule {
+ public:
+  StopRule(const OrienteeringOptions& options, const orienteering::SearchParams& params, const long& iteration)
+      : options_(options), params_(params), iteration_(iteration), t0_(Clock::now()), last_report_(t0_) {}
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+  // Sets *frac to the share of the iteration or time budget used (the larger); true when
+  // the time is up or the callback says stop.
+  bool due(double* frac) {
+    *frac = options_.max_iterations > 0 ? double(iteration_) / double(options_.max_iterations) : 0.0;
+    if (options_.time_limit_s > 0) {
+      const double e = elapsed_s();
+      if (e >= options_.time_limit_s) return true;
+      *frac = std::max(*frac, e / options_.time_limit_s);
+    }
+    if (options_.keep_going && Clock::now() - last_report_ > std::chrono::milliseconds(params_.report_interval_ms)) {
+      last_report_ = Clock::now();
+      if (!options_.keep_going(*frac)) return true;
+    }
+    return false;
+  }
+
+ private:
+  const OrienteeringOptions& options_;
+  const orienteering::SearchParams& params_;
+  const long& iteration_;
+  Clock::time_point t0_, last_report_;
+};
+
+}  // namespace
+
+OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const OrienteeringSolution& initial,
+                                        const OrienteeringOptions& options, OrienteeringStats* stats) {
+  using orienteering::Search;
+  const orienteering::SearchParams params;
+  long it = 0, since_best = 0;
+  StopRule rule(options, params, it);
+  OrienteeringSolution init = initial;
+  init.routes.resize(p.vehicle_count());
+  init.score = orienteering_score(p, init);
+  const bool init_ok = orienteering_feasible(p, init);
+  if (!init_ok) init = OrienteeringSolution{std::vector<std::vector<int>>(p.vehicle_count()), 0};
+
+  const bool timed = options.time_limit_s > 0;
+  // Polled from inside every phase (see Search::stop): Ctrl-C, the limit, the callback.
+  auto should_stop = [&] {
+    if (cancel_requested()) return true;
+    double frac = 0;
+    return rule.due(&frac);
+  };
+
+  Search s(p, options.seed);
+  s.set_stop(should_stop);
+  s.load(init);
+  std::vector<int> all_routes(p.vehicle_count());
+  for (int k = 0; k < p.vehicle_count(); ++k) all_routes[k] = k;
+  {
+    std::vector<int> touched = s.visited_nodes();
+    for (int k = 0; k < p.vehicle_count(); ++k) touched.push_back(p.start_node(k));
+    s.local_search(touched, all_routes);
+    // Sparse mode: grow every route into unvisited areas while its budget allows.
+    for (bool grown = !s.full(); grown && !s.stopped();) {
+      grown = false;
+      for (int k = 0; k < p.vehicle_count(); ++k) grown |= s.extend(k);
+    }
+    if (!s.full() && !s.stopped()) s.local_search(s.visited_nodes(), all_routes);
+  }
+  auto best = s.snapshot();
+  double best_len = s.total_length();
+  auto cur = best;
+  double cur_score = s.score(), cur_len = best_len;
+
+  // Every reachable customer visited: nothing left to gain.
+  double reachable_score = 0;
+  for (int u = 0; u < p.customer_count(); ++u)
+    if (p.score(u) > 0 && s.reach_any(u)) reachable_score += p.score(u);
+
+  for (;; ++it) {
+    if (s.stopped()) break;
+    if (options.max_iterations >= 0 && it >= options.max_iterations) break;
+    if (best.score >= reachable_score - 1e-9) break;
+    if (!timed && options.max_iterations < 0) break;
+    double frac = 0;
+    if (rule.due(&frac)) break;
+    const int visited = s.visited_count();
+    if (visited == 0 && it > 0) {
+      // Nothing fits at all; keep trying insertions only.
+      std::vector<int> pool = s.unvisited_near(std::vector<int>{});
+      if (s.repair(pool, 0.0) == 0 && s.full()) break;
+    }
+    const int qmax = std::max(2, std::min(params.max_destroy, int(params.destroy_share * visited) + 1));
+    const int q = 1 + s.rng().below(qmax);
+    // Grids (sparse lists) re-walk a stretch of a route (Search::rewalk) in one iteration
+    // of params.rewalk_one_in; otherwise destroy q customers and repair greedily.
+    const bool rewalk = !s.full() && s.rng().below(params.rewalk_one_in) == 0;
+    const int op = s.rng().below(p.vehicle_count() > 1 ? 5 : 4);
+    std::vector<int> removed;
+    std::vector<int> ins;
+    if (rewalk) {
+      ins = s.rewalk(q, &removed);
+    } else {
+      removed = s.destroy(op, q);
+    }
+    std::vector<int> touched = removed;
+    std::vector<int> pool = s.unvisited_near(removed);
+    if (!s.full()) {
+      pool.insert(pool.end(), removed.begin(), removed.end());
+    }
+    s.repair(pool, params.noise_levels[s.rng().below(3)], &ins);
+    if (!s.full()) s.extend(s.rng().below(p.vehicle_count()), &ins);
+    touched.insert(touched.end(), ins.begin(), ins.end());
+    // Route neighbours of the removal sites are where 2-opt/relocation can now gain.
+    std::vector<int> routes;
+    if (s.full()) {
+      routes = all_routes;
+    } else {
+      std::vector<uint8_t> mark(p.vehicle_count(), 0);
+      for (int u : touched)
+        if (s.route_of(u) >= 0) mark[s.route_of(u)] = 1;
+      for (int u : removed)
+        for (int v : p.neighbours(u))
+          if (s.route_of(v) >= 0) {
+            mark[s.route_of(v)] = 1;
+            touched.push_back(v);
+          }
+      for (int k = 0; k < p.vehicle_count(); ++k)
+        if (mark[k]) routes.push_back(k);
+    }
+    s.local_search(touched, routes);
+
+    const double sc = s.score(), ln = s.total_length();
+    if (orienteering::better(sc, ln, best.score, best_len)) {
+      best = s.snapshot();
+      best_len = ln;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    // Simulated annealing on the score; ties broken by length (Acceptance.hpp).
+    const double temp = orienteering::temperature(params, s.full(), best.score, visited, frac);
+    const bool accept = orienteering::accept(s.rng(), params, sc, ln, cur_score, cur_len, temp);
+    if (since_best > params.restart_after + params.restart_per_visit * visited) {
+      s.restore(best);
+      cur = best;
+      cur_score = best.score, cur_len = best_len;
+      since_best = 0;
+    } else if (accept) {
+      cur = s.snapshot();
+      cur_score = sc, cur_len = ln;
+    } else {
+      s.restore(cur);
+    }
+  }
+  s.restore(best);
+  OrienteeringSolution out = s.extract();
+  // Guard: never return anything infeasible or worse than the start.
+  if (!orienteering_feasible(p, out) || out.score < init.score - 1e-9) out = init;
+  out.score = orienteering_score(p, out);
+  if (stats) {
+    stats->iterations = it;
+    stats->seconds = rule.elapsed_s();
+    stats->initial_score = init.score;
+  }
+  return out;
+}
+
+}  // namespace heatcover::plan
