@@ -174,11 +174,12 @@ bool Search::tail_exchange(const std::vector<int>& nodes) {
       const int y = n2 - 2 > j ? s2[n2 - 2] : c;
       const bool t1 = n1 - 2 > i, t2 = n2 - 2 > j;      // non-empty tails
       if (!t1 && !t2) continue;
+      // An empty tail's edge (a, b) is (a, e1) itself (b is the end), so old_edges holds
+      // each route's closing edge exactly once.
       const double old_edges = p_.dist(a, b) + p_.dist(c, d) + (t1 ? p_.dist(x, e1) : 0) + (t2 ? p_.dist(y, e2) : 0);
       const double new1 = t2 ? p_.dist(a, d) + p_.dist(y, e1) : p_.dist(a, e1);
       const double new2 = t1 ? p_.dist(c, b) + p_.dist(x, e2) : p_.dist(c, e2);
-      const double old_close = (t1 ? 0 : p_.dist(a, e1)) + (t2 ? 0 : p_.dist(c, e2));
-      const double delta = new1 + new2 - old_edges - old_close;
+      const double delta = new1 + new2 - old_edges;
       if (delta > -1e-7) continue;
       // Exact lengths: the tails' inner lengths move with them.
       auto inner = [&](const std::vector<int>& sq, int from, int last) {

@@ -1,6 +1,6 @@
 # Tests of plan/ (one <Source>Test.cpp per source file).
 heatcover_add_gtest(plan_opt_tests
-  SOURCES OrienteeringTest.cpp TopTest.cpp TransitTest.cpp BestTest.cpp LookaheadTest.cpp
+  SOURCES OrienteeringTest.cpp OrienteeringMovesTest.cpp TopTest.cpp TransitTest.cpp BestTest.cpp LookaheadTest.cpp
   LIBS heatcover_plan heatcover_testsupport
   LABELS unit)
 heatcover_add_gtest(plan_tests
