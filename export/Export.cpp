@@ -28,6 +28,21 @@ std::string lower(std::string s) {
   return s;
 }
 
+// "uav3" or "uav3-riverbed": the launch site's name as lower-case ASCII letters and digits
+// joined by '-', at most 40 characters, so the name is safe on every file system.
+std::string uav_file_stem(const UavRoute& u) {
+  std::string slug;
+  for (unsigned char ch : u.site) {
+    if (std::isalnum(ch) && ch < 128)
+      slug += static_cast<char>(std::tolower(ch));
+    else if (!slug.empty() && slug.back() != '-')
+      slug += '-';
+    if (slug.size() >= 40) break;
+  }
+  while (!slug.empty() && slug.back() == '-') slug.pop_back();
+  return "uav" + std::to_string(u.uav) + (slug.empty() ? "" : "-" + slug);
+}
+
 bool single_file(ExportFormat f) { return f != ExportFormat::Plan && f != ExportFormat::Waypoints; }
 
 // OGR drivers choose their behaviour from the file name (LIBKML makes a folder for a name
@@ -116,6 +131,14 @@ ExportFormat export_format_from_name(const std::string& name, const std::string&
        "unknown export format '" + name + "' (formats: kml, gpx, plan, waypoints, gpkg, geojson)");
 }
 
+MissionEnd mission_end_from_name(const std::string& name, const std::string& stage) {
+  const std::string n = lower(name);
+  if (n == "land") return MissionEnd::Land;
+  if (n == "loiter") return MissionEnd::Loiter;
+  if (n == "rtl" || n == "return") return MissionEnd::Rtl;
+  fail(ExitCode::Usage, stage, "", "--end '" + name + "': expected land, loiter or rtl");
+}
+
 ExportFormat export_format_from_path(const std::string& path, const std::string& stage) {
   const std::string ext = file_extension(path);
   if (ext.empty())
@@ -184,7 +207,7 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
       const std::string ext = t.extension().string().empty() ? std::string(".") + export_format_extension(fmt)
                                                              : t.extension().string();
       for (const auto* u : uavs)
-        targets.push_back((t.parent_path() / (t.stem().string() + "-uav" + std::to_string(u->uav) + ext)).string());
+        targets.push_back((t.parent_path() / (t.stem().string() + "-" + uav_file_stem(*u) + ext)).string());
     }
   }
   AtomicOutputSet set(targets, options.overwrite, options.stage);
@@ -206,8 +229,8 @@ std::vector<std::string> export_all(const RoutesDocument& routes, const std::str
   const auto dem = open_dem(options);
   const fs::path dir(folder);
   std::vector<std::string> targets{(dir / "routes.kml").string()};
-  for (const auto* u : uavs) targets.push_back((dir / ("uav" + std::to_string(u->uav) + ".plan")).string());
-  for (const auto* u : uavs) targets.push_back((dir / ("uav" + std::to_string(u->uav) + ".waypoints")).string());
+  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u) + ".plan")).string());
+  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u) + ".waypoints")).string());
   const bool quicklook = all.quicklook && !options.heat_path.empty();
   if (quicklook) targets.push_back((dir / "quicklook.png").string());
 

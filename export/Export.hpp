@@ -13,6 +13,11 @@ namespace heatcover::out {
 
 enum class ExportFormat { Kml, Gpx, Plan, Waypoints, Gpkg, GeoJson };
 enum class Firmware { ArduPilot, Px4 };
+// How a ground-station mission ends after its last waypoint (--end). Rtl flies home in a
+// straight line, so it is only allowed when the routes budgeted that way back.
+enum class MissionEnd { Land, Loiter, Rtl };
+// "land", "loiter", "rtl" -> MissionEnd; throws Error(Usage) otherwise.
+MissionEnd mission_end_from_name(const std::string& name, const std::string& stage = "export");
 
 // "kml", "LIBKML", "gpx", "plan", "qgc", "waypoints", "wpl", "gpkg", "geojson"... -> format.
 // Throws Error(Usage) naming the text when it is none of them.
@@ -33,6 +38,12 @@ struct ExportOptions {
   bool amsl = false;                       // terrain-following absolute altitudes (needs dem_path)
   std::string dem_path;                    // any GDAL raster of ground elevation in metres
   Firmware firmware = Firmware::ArduPilot;
+  // Unset: rtl for routes that end at their launch with the return budgeted, land otherwise.
+  // Rtl on an open route (planned with --no-return) is refused.
+  std::optional<MissionEnd> end;
+  // --camera: one MAV_CMD_IMAGE_START_CAPTURE (2000, one image) after every launch and cover
+  // waypoint, taken during its hover (as QGroundControl's Survey writes hover-and-capture).
+  bool camera_trigger = false;
   std::string heat_path;                   // heat raster: adds the cells layer (gpkg, kml)
   std::vector<std::string> creation_options;  // -co, passed to the OGR driver (kml, gpx, gpkg)
 };

@@ -17,6 +17,24 @@ double effective_hover_s(const RoutesDocument& r, const ExportOptions& o) {
   return o.hover_s ? *o.hover_s : r.hover_s;
 }
 
+bool return_budgeted(const UavRoute& route, const RoutesDocument& routes) {
+  if (!routes.return_to_launch || route.points.empty()) return false;
+  const RoutePoint& a = route.points.front();
+  const RoutePoint& b = route.points.back();
+  return a.row == b.row && a.col == b.col;
+}
+
+MissionEnd effective_end(const UavRoute& route, const RoutesDocument& routes, const ExportOptions& options) {
+  const bool budgeted = return_budgeted(route, routes);
+  if (!options.end) return budgeted ? MissionEnd::Rtl : MissionEnd::Land;
+  if (*options.end == MissionEnd::Rtl && !budgeted)
+    fail(ExitCode::Usage, options.stage, "",
+         "--end rtl: UAV " + std::to_string(route.uav) +
+             "'s route does not end at its launch with the way back budgeted (planned with --no-return); "
+             "use --end land or --end loiter, or plan with the return");
+  return *options.end;
+}
+
 double hold_time_s(const std::string& kind, double hover_s) {
   return kind == "transit" ? 0.0 : hover_s;
 }
@@ -41,7 +59,7 @@ UavMission build_uav_mission(const UavRoute& route, const RoutesDocument& routes
   if (options.amsl && !dem) fail(ExitCode::Usage, options.stage, "", "--amsl needs --dem FILE");
   UavMission m;
   m.uav = route.uav;
-  m.altitude_m = effective_altitude_m(routes, options);
+  m.altitude_m = effective_altitude_m(routes, options) + route.layer_m;
   m.speed_mps = effective_speed_mps(routes, options);
   m.hover_s = effective_hover_s(routes, options);
   m.amsl = options.amsl;
@@ -75,12 +93,29 @@ UavMission build_uav_mission(const UavRoute& route, const RoutesDocument& routes
     // hold, acceptance radius (0 = autopilot default), pass radius, yaw (unset = keep heading)
     wp.params = {hold_time_s(p.kind, m.hover_s), 0, 0, unset, p.lat, p.lon, altitude_at(p.lon, p.lat)};
     m.items.push_back(wp);
+    if (options.camera_trigger && p.kind != "transit") {
+      MissionItem shot;
+      shot.command = mav::kCmdImageStartCapture;
+      shot.frame = mav::kFrameMission;
+      shot.params = {0, 0, 1, unset, unset, unset, unset};  // all cameras, no interval, one image
+      m.items.push_back(shot);
+    }
   }
 
-  MissionItem rtl;
-  rtl.command = mav::kCmdReturnToLaunch;
-  rtl.frame = mav::kFrameMission;
-  m.items.push_back(rtl);
+  const MissionEnd end = effective_end(route, routes, options);
+  MissionItem last;
+  if (end == MissionEnd::Rtl) {
+    last.command = mav::kCmdReturnToLaunch;
+    last.frame = mav::kFrameMission;
+  } else {
+    const RoutePoint& p = route.points.back();
+    last.frame = frame;
+    if (end == MissionEnd::Land)  // abort altitude, precision land off, -, yaw unset
+      last.command = mav::kCmdLand, last.params = {0, 0, 0, unset, p.lat, p.lon, 0};
+    else  // -, -, radius (0 = autopilot default), yaw unset
+      last.command = mav::kCmdLoiterUnlimited, last.params = {0, 0, 0, unset, p.lat, p.lon, altitude_at(p.lon, p.lat)};
+  }
+  m.items.push_back(last);
   return m;
 }
 

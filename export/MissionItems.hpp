@@ -6,8 +6,11 @@
 //   takeoff (22) at the launch point to the altitude
 //   change speed (178): ground speed = --speed
 //   one waypoint (16) per route waypoint (launch included), hold = --hover on launch and
-//     cover waypoints, 0 on transit
-//   return to launch (20)
+//     cover waypoints, 0 on transit; with --camera each launch and cover waypoint is followed
+//     by an image capture (2000: camera 0, interval 0, one image), taken during the hold
+//   the end (--end): return to launch (20) when the return was budgeted (the default for
+//     such routes: the last waypoint is then the launch), else land (21, the default) or
+//     loiter (17) at the last waypoint; never an unbudgeted return
 //
 // Altitudes: relative to the launch point (frame 3, GLOBAL_RELATIVE_ALT) by default;
 // with --amsl, DEM elevation at each waypoint + altitude (frame 0, GLOBAL = AMSL).
@@ -22,9 +25,12 @@ namespace heatcover::out {
 
 namespace mav {
 constexpr int kCmdWaypoint = 16;
+constexpr int kCmdLoiterUnlimited = 17;
 constexpr int kCmdReturnToLaunch = 20;
+constexpr int kCmdLand = 21;
 constexpr int kCmdTakeoff = 22;
 constexpr int kCmdChangeSpeed = 178;
+constexpr int kCmdImageStartCapture = 2000;
 constexpr int kFrameGlobal = 0;          // altitude AMSL
 constexpr int kFrameMission = 2;         // no position
 constexpr int kFrameGlobalRelative = 3;  // altitude above home
@@ -66,6 +72,11 @@ std::vector<const UavRoute*> selected_uavs(const RoutesDocument& routes, const E
 double effective_altitude_m(const RoutesDocument& routes, const ExportOptions& options);
 double effective_speed_mps(const RoutesDocument& routes, const ExportOptions& options);
 double effective_hover_s(const RoutesDocument& routes, const ExportOptions& options);
+
+// True when the route was planned with the return budgeted and ends at its launch cell.
+bool return_budgeted(const UavRoute& route, const RoutesDocument& routes);
+// options.end, or its default for the route; throws Error(Usage) for rtl on an open route.
+MissionEnd effective_end(const UavRoute& route, const RoutesDocument& routes, const ExportOptions& options);
 
 // Hold time of a waypoint of this kind.
 double hold_time_s(const std::string& kind, double hover_s);

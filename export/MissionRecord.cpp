@@ -378,7 +378,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
       g->SetField("col", p.col);
       g->SetField("lon", p.lon);
       g->SetField("lat", p.lat);
-      g->SetField("altitude_m", r.altitude_m);
+      g->SetField("altitude_m", r.altitude_m + u.layer_m);
       g->SetField("kind", p.kind.c_str());
       g->SetField("reward", p.reward);
       g->SetField("cum_length_m", p.cum_length_m);

@@ -117,18 +117,18 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
 
   // Shared styles in the Document, referenced by styleUrl.
   OGRStyleTable styles;
-  const std::string launch_icon = "http://maps.google.com/mapfiles/kml/shapes/airports.png";
-  const std::string dot_icon = "http://maps.google.com/mapfiles/kml/shapes/placemark_circle.png";
+  // No icon URL: field laptops are offline, so points keep the viewer's built-in marker,
+  // coloured and scaled per UAV and kind (launch larger, transit half-transparent).
   for (const auto* u : uavs) {
     const std::string k = std::to_string(u->uav);
     const Rgb c = uav_colour(u->uav);
     styles.AddStyle(("route_uav" + k).c_str(), ("PEN(c:" + ogr_colour(c) + ",w:4px)").c_str());
     styles.AddStyle(("cover_uav" + k).c_str(),
-                    ("SYMBOL(id:\"" + dot_icon + "\",c:" + ogr_colour(c) + ",s:0.8)").c_str());
+                    ("SYMBOL(c:" + ogr_colour(c) + ",s:0.8)").c_str());
     styles.AddStyle(("transit_uav" + k).c_str(),
-                    ("SYMBOL(id:\"" + dot_icon + "\",c:" + ogr_colour(c, 128) + ",s:0.5)").c_str());
+                    ("SYMBOL(c:" + ogr_colour(c, 128) + ",s:0.5)").c_str());
     styles.AddStyle(("launch_uav" + k).c_str(),
-                    ("SYMBOL(id:\"" + launch_icon + "\",c:" + ogr_colour(c) + ",s:1.2)").c_str());
+                    ("SYMBOL(c:" + ogr_colour(c) + ",s:1.2)").c_str());
   }
   styles.AddStyle("no_fly", "PEN(c:#FF0000FF,w:3px);BRUSH(fc:#FF000060)");
   for (int b = 0; b < 5; ++b)
@@ -174,7 +174,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     route->SetField("reward", u->reward);
     route->SetStyleString(("@route_uav" + k).c_str());
     OGRLineString line;
-    for (const auto& p : u->points) line.addPoint(p.lon, p.lat, waypoint_altitude_m(p, altitude, options, dem));
+    for (const auto& p : u->points) line.addPoint(p.lon, p.lat, waypoint_altitude_m(p, altitude + u->layer_m, options, dem));
     if (line.getNumPoints() >= 2) route->SetGeometry(&line);  // a UAV that never left launch has no line
     w.add(l, route);
 
@@ -191,7 +191,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
       f->SetField("cum_length_m", p.cum_length_m);
       f->SetField("eta_s", p.eta_s);
       f->SetField("hold_s", hold_time_s(p.kind, hover));
-      const double alt = waypoint_altitude_m(p, altitude, options, dem);
+      const double alt = waypoint_altitude_m(p, altitude + u->layer_m, options, dem);
       f->SetField("altitude_m", alt);
       f->SetStyleString(("@" + p.kind + "_uav" + k).c_str());
       OGRPoint pt(p.lon, p.lat, alt);
@@ -274,7 +274,7 @@ void write_gpx(const RoutesDocument& routes, const std::vector<const UavRoute*>&
       f->SetField("route_name", uav_name(u->uav).c_str());
       f->SetField("name", (uav_name(u->uav) + " #" + std::to_string(p.seq)).c_str());
       f->SetField("type", p.kind.c_str());
-      const double alt = waypoint_altitude_m(p, altitude, options, dem);
+      const double alt = waypoint_altitude_m(p, altitude + u->layer_m, options, dem);
       // <ele> is an elevation above sea level: written only when the altitude is AMSL.
       if (options.amsl) f->SetField("ele", alt);
       f->SetField("uav", u->uav);
@@ -340,7 +340,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
       f->SetField("cum_length_m", p.cum_length_m);
       f->SetField("eta_s", p.eta_s);
       f->SetField("hold_s", hold_time_s(p.kind, hover));
-      f->SetField("altitude_m", waypoint_altitude_m(p, altitude, options, dem));
+      f->SetField("altitude_m", waypoint_altitude_m(p, altitude + u->layer_m, options, dem));
       OGRPoint pt(p.lon, p.lat);
       f->SetGeometry(&pt);
       w.add(pl, f);

@@ -43,6 +43,8 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
   o.Add("hover_s", doc.hover_s);
   o.Add("altitude_m", doc.altitude_m);
   o.Add("return_to_launch", doc.return_to_launch);
+  if (!doc.vehicle.empty()) o.Add("vehicle", doc.vehicle);
+  if (doc.min_separation_m >= 0) o.Add("min_separation_m", doc.min_separation_m);
   CPLJSONArray zones;
   for (const auto& polygon : doc.no_fly) {
     CPLJSONArray rings;
@@ -91,6 +93,12 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   add_field(layer, "length_m", OFTReal, stage, path);
   add_field(layer, "endurance_m", OFTReal, stage, path);
   add_field(layer, "endurance_s", OFTReal, stage, path);
+  add_field(layer, "reserve_m", OFTReal, stage, path);
+  add_field(layer, "reserve_s", OFTReal, stage, path);
+  add_field(layer, "site", OFTString, stage, path);
+  add_field(layer, "farthest_m", OFTReal, stage, path);
+  add_field(layer, "layer_m", OFTReal, stage, path);
+  add_field(layer, "start_s", OFTReal, stage, path);
   add_field(layer, "reward", OFTReal, stage, path);
   add_field(layer, "covered_cells", OFTInteger, stage, path);
   add_field(layer, "duration_s", OFTReal, stage, path);
@@ -113,6 +121,12 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     line->SetField("length_m", u.length_m);
     line->SetField("endurance_m", u.endurance_m);
     line->SetField("endurance_s", u.endurance_s);
+    if (u.reserve_m > 0) line->SetField("reserve_m", u.reserve_m);
+    if (u.reserve_s > 0) line->SetField("reserve_s", u.reserve_s);
+    if (!u.site.empty()) line->SetField("site", u.site.c_str());
+    line->SetField("farthest_m", u.farthest_m);
+    line->SetField("layer_m", u.layer_m);
+    line->SetField("start_s", u.start_s);
     line->SetField("reward", u.reward);
     line->SetField("covered_cells", u.covered_cells);
     line->SetField("duration_s", u.duration_s);
@@ -239,6 +253,8 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
   doc.hover_s = rd.number(root, "hover_s", "collection", false, 2);
   doc.altitude_m = rd.number(root, "altitude_m", "collection", false, 40);
   doc.return_to_launch = root.GetBool("return_to_launch", false);
+  doc.vehicle = root.GetString("vehicle", "");
+  doc.min_separation_m = rd.number(root, "min_separation_m", "collection", false, -1);
   const CPLJSONArray zones = root.GetArray("no_fly");
   if (zones.IsValid()) {
     for (int z = 0; z < zones.Size(); ++z) {
@@ -280,6 +296,14 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
       u.length_m = rd.number(props, "length_m", where);
       u.endurance_m = rd.number(props, "endurance_m", where, false);
       u.endurance_s = rd.number(props, "endurance_s", where, false);
+      u.reserve_m = rd.number(props, "reserve_m", where, false);
+      u.reserve_s = rd.number(props, "reserve_s", where, false);
+      if (u.reserve_m < 0 || u.reserve_s < 0) rd.bad(where + ": a reserve must not be negative");
+      u.site = rd.text(props, "site", where, false);
+      u.farthest_m = rd.number(props, "farthest_m", where, false);
+      u.layer_m = rd.number(props, "layer_m", where, false);
+      u.start_s = rd.number(props, "start_s", where, false);
+      if (u.start_s < 0) rd.bad(where + ": start_s must not be negative");
       u.reward = rd.number(props, "reward", where);
       u.covered_cells = rd.integer(props, "covered_cells", where);
       u.duration_s = rd.number(props, "duration_s", where);

@@ -24,6 +24,12 @@ struct UavRoute {
   double length_m = 0;
   double endurance_m = 0;    // length budget (0 when the budget is a duration)
   double endurance_s = 0;    // time budget (0 when the budget is a length)
+  double reserve_m = 0;      // kept back from endurance_m (--reserve), 0 with a time budget
+  double reserve_s = 0;      // kept back from endurance_s, 0 with a length budget
+  std::string site;          // the launch site's `name` (launch file), empty without one
+  double farthest_m = 0;     // the largest ground distance of a waypoint from the launch
+  double layer_m = 0;        // altitude above the fleet's altitude_m (--altitude-step layers)
+  double start_s = 0;        // take-off on the mission clock (--stagger); etas include it
   double reward = 0;
   int covered_cells = 0;
   double duration_s = 0;
@@ -40,6 +46,10 @@ struct RoutesDocument {
   double hover_s = 2;
   double altitude_m = 40;
   bool return_to_launch = false;
+  std::string vehicle;        // the flight-time model's profile name (empty: not recorded)
+  // Smallest horizontal distance between two UAVs on one altitude layer at one time
+  // (plan/Separation.hpp); negative when no two UAVs share a layer while airborne.
+  double min_separation_m = -1;
   std::vector<UavRoute> uavs;
   // No-fly zones as WGS84 rings (outer ring first), exported as geofence exclusions.
   std::vector<std::vector<std::vector<std::pair<double, double>>>> no_fly;

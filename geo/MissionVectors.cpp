@@ -100,6 +100,7 @@ std::vector<LaunchSite> read_launch_file(const std::string& path, const std::str
   OGRLayer* layer = ds->GetLayer(0);
   TransformPtr to_wgs = make_transform(layer_srs(layer), wgs84(), stage);
   const int uavs_field = layer->GetLayerDefn()->GetFieldIndex("uavs");
+  const int name_field = layer->GetLayerDefn()->GetFieldIndex("name");
   std::vector<LaunchSite> sites;
   long total_uavs = 0;
   layer->ResetReading();
@@ -112,7 +113,8 @@ std::vector<LaunchSite> read_launch_file(const std::string& path, const std::str
     const OGRPoint* p = g->toPoint();
     double x = p->getX(), y = p->getY();
     if (!to_wgs->Transform(1, &x, &y)) fail(ExitCode::Crs, stage, path, "cannot transform a launch point to WGS84");
-    LaunchSite s{x, y, 1};
+    LaunchSite s{x, y, 1, {}};
+    if (name_field >= 0 && feature->IsFieldSetAndNotNull(name_field)) s.name = feature->GetFieldAsString(name_field);
     if (uavs_field >= 0 && feature->IsFieldSetAndNotNull(uavs_field)) {
       // Read as text and parse whole: "many", "2.5" or 1e8 are refused, not read as 0, 2 or
       // a hundred million UAVs.

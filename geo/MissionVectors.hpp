@@ -36,6 +36,7 @@ constexpr int kMaxUavs = 10000;
 struct LaunchSite {
   double lon = 0, lat = 0;
   int uavs = 1;
+  std::string name;  // optional field 'name' (empty when absent)
 };
 
 // Throws Error: Input, Data (no point, non-point geometry, `uavs` not a whole number from 1

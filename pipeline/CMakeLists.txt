@@ -7,6 +7,8 @@ add_library(heatcover_pipeline STATIC
   TileCommand.cpp
   ClassifyCommand.cpp
   PlanMission.cpp
+  FlightBudget.cpp
+  VehicleProfileFile.cpp
   PlanCommand.cpp
   ExportCommand.cpp
   RenderCommand.cpp

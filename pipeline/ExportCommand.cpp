@@ -13,7 +13,7 @@ namespace heatcover::cli {
 int export_command(int argc, char** argv) {
   const std::string stage = "export";
   CommonOptions common;
-  std::string input, output, altitude, speed, hover, firmware = "ardupilot";
+  std::string input, output, altitude, speed, hover, end, firmware = "ardupilot";
   out::ExportOptions o;
   o.stage = stage;
   po::options_description desc("Options");
@@ -27,6 +27,8 @@ int export_command(int argc, char** argv) {
       ("firmware", po::value(&firmware), "autopilot of .plan files: ardupilot (default) or px4")
       ("speed", po::value(&speed), "cruise speed, e.g. 15 or 54km/h (default: the routes file's)")
       ("hover", po::value(&hover), "hold time on launch and cover waypoints, e.g. 2s (default: the routes file's)")
+      ("end", po::value(&end), "after the last waypoint of .plan/.waypoints: rtl (default when the return was budgeted), land (default for open routes) or loiter; rtl is refused for open routes")
+      ("camera", po::bool_switch(&o.camera_trigger), ".plan/.waypoints: take one image (MAV_CMD_IMAGE_START_CAPTURE) at the launch and every covered cell")
       ("heat", po::value(&o.heat_path), "heat raster: adds the cells layer (.gpkg: all cells; .kml: covered cells)");
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -47,6 +49,7 @@ int export_command(int argc, char** argv) {
   if (!altitude.empty()) o.altitude_m = parse_length_m(altitude, "altitude");
   if (!speed.empty()) o.speed_mps = parse_speed_mps(speed, "speed");
   if (!hover.empty()) o.hover_s = parse_duration_s(hover, "hover");
+  if (!end.empty()) o.end = out::mission_end_from_name(end, stage);
   if (firmware == "ardupilot" || firmware == "apm") o.firmware = out::Firmware::ArduPilot;
   else if (firmware == "px4") o.firmware = out::Firmware::Px4;
   else fail(ExitCode::Usage, stage, "", "--firmware must be ardupilot or px4, got '" + firmware + "'");

@@ -2,6 +2,8 @@
 
 #include <cpl_json.h>
 
+#include <cmath>
+
 #include "pipeline/Cli.hpp"
 
 namespace heatcover::pipeline {
@@ -38,6 +40,24 @@ std::string plan_options_json(const PlanOptions& o, const std::string& extra_mem
   j.Add("speed_mps", o.speed_mps);
   j.Add("hover_s", o.hover_s);
   j.Add("return_to_launch", o.return_to_launch);
+  j.Add("reserve", format_reserve(o.reserve));
+  j.Add("max_range_m", o.max_range_m);
+  j.Add("altitude_step_m", o.altitude_step_m);
+  j.Add("stagger_s", o.stagger_s);
+  j.Add("min_separation_m", o.min_separation_m);
+  CPLJSONObject v;
+  v.Add("name", o.vehicle.name);
+  const auto num = [&](const char* key, double x) {
+    if (std::isfinite(x)) v.Add(key, x); else v.AddNull(key);  // null = instant (the paper's model)
+  };
+  num("accel_mps2", o.vehicle.accel_mps2);
+  num("decel_mps2", o.vehicle.decel_mps2);
+  num("climb_mps", o.vehicle.climb_mps);
+  num("descent_mps", o.vehicle.descent_mps);
+  num("takeoff_s", o.vehicle.takeoff_s);
+  num("landing_s", o.vehicle.landing_s);
+  num("turn_speed_mps", o.vehicle.turn_speed_mps);
+  j.Add("vehicle", v);
   j.Add("no_fly", o.no_fly_path);
   j.Add("r_th", o.planner.r_th);
   j.Add("box", o.planner.box);
@@ -57,6 +77,16 @@ out::MissionRecord make_mission_record(const PlannedMission& m, const PlanOption
   out::MissionRecord r;
   r.command_line = cli::command_line();
   r.options_json = options_json;
+  // The plan's minimum separation (what --min-separation checks) beside the options.
+  if (r.options_json.size() >= 2 && r.options_json.back() == '}') {
+    CPLJSONObject sep;
+    sep.Add("min_m", m.routes.min_separation_m);
+    sep.Add("uav_a", m.separation.a + 1);
+    sep.Add("uav_b", m.separation.b + 1);
+    sep.Add("time_s", m.separation.time_s);
+    r.options_json.pop_back();
+    r.options_json += std::string(r.options_json.find(':') == std::string::npos ? "" : ", ") + "\"separation\": " + sep.Format(CPLJSONObject::PrettyFormat::Plain) + " }";
+  }
   for (const auto& [role, path] : inputs.files)
     if (!path.empty()) r.inputs.push_back(out::describe_input(path, role, options.stage));
   r.grid_crs_wkt = m.heat.grid.crs_wkt;

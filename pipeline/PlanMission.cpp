@@ -2,6 +2,7 @@
 
 #include <ogr_geometry.h>
 
+#include <algorithm>
 #include <memory>
 
 #include <cmath>
@@ -32,6 +33,9 @@ void validate(const PlanOptions& o) {
                                       " times for " + std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
   for (const auto& b : o.endurance)
     if (!(b.value > 0)) fail(ExitCode::Usage, st, "", "--endurance must be positive");
+  for (size_t i = 0; i < o.endurance.size(); ++i)
+    budget_after_reserve(o.endurance[i], o.reserve, o.speed_mps > 0 ? o.speed_mps : 1, st,
+                         o.endurance.size() == 1 ? std::string("every UAV") : where_uav(i));
   if (!o.launch_lonlat.empty() && !o.start_cells.empty())
     fail(ExitCode::Usage, st, "", "give --launch or --start-cell, not both");
   const size_t nl = o.launch_lonlat.size(), ns = o.start_cells.size();
@@ -44,12 +48,79 @@ void validate(const PlanOptions& o) {
   if (!(o.speed_mps > 0)) fail(ExitCode::Usage, st, "", "--speed must be positive");
   if (!(o.hover_s >= 0)) fail(ExitCode::Usage, st, "", "--hover must not be negative");
   if (!(o.altitude_m > 0)) fail(ExitCode::Usage, st, "", "--altitude must be positive");
+  if ((o.camera_hfov_deg > 0) != (o.camera_vfov_deg > 0))
+    fail(ExitCode::Usage, st, "", "give both --camera-hfov and --camera-vfov");
+  for (double fov : {o.camera_hfov_deg, o.camera_vfov_deg})
+    if (!(fov >= 0 && fov < 180)) fail(ExitCode::Usage, st, "", "a camera field of view must be between 0 and 180 degrees");
+  if (!(o.altitude_step_m >= 0) || !std::isfinite(o.altitude_step_m)) fail(ExitCode::Usage, st, "", "--altitude-step must not be negative");
+  if (!(o.stagger_s >= 0) || !std::isfinite(o.stagger_s)) fail(ExitCode::Usage, st, "", "--stagger must not be negative");
+  if (!(o.min_separation_m >= 0) || !std::isfinite(o.min_separation_m)) fail(ExitCode::Usage, st, "", "--min-separation must not be negative");
+  if (!(o.max_range_m >= 0) || !std::isfinite(o.max_range_m)) fail(ExitCode::Usage, st, "", "--max-range must be positive");
+  if (const std::string bad = plan::profile_problem(o.vehicle); !bad.empty())
+    fail(ExitCode::Usage, st, "", "vehicle profile '" + o.vehicle.name + "': " + bad);
   if (!std::isfinite(o.planner.r_th)) fail(ExitCode::Usage, st, "", "--r-th must be a number");
   if (o.planner.box < 1 || o.planner.box % 2 == 0)
     fail(ExitCode::Usage, st, "", "--box must be an odd number of cells (1, 3, 5, ...)");
 }
 
+// --max-range: blocks the cells farther than the range from any UAV's launch cell.
+void limit_range(PlannedMission& m, const PlanOptions& o) {
+  const plan::HeatGraph& g = m.graph;
+  const double factor = m.fleet.uavs.front().budget.ground_factor;
+  const double cell = m.heat.grid.cell_size_m;
+  std::vector<plan::Cell> starts;
+  for (const auto& u : m.fleet.uavs)
+    if (std::find(starts.begin(), starts.end(), u.start) == starts.end()) starts.push_back(u.start);
+  for (size_t a = 0; a < starts.size(); ++a)
+    for (size_t b = a + 1; b < starts.size(); ++b) {
+      const double d = std::hypot(starts[a].row - starts[b].row, starts[a].col - starts[b].col) * cell * factor;
+      if (d > o.max_range_m)
+        fail(ExitCode::Infeasible, o.stage, o.heat_path,
+             "--max-range " + format_length(o.max_range_m) + ": two launch sites are " + format_length(d) +
+                 " apart; with several sites only cells in range of every site are planned, so the range "
+                 "must cover the distance between the sites (or plan each site on its own)");
+    }
+  std::vector<uint8_t> blocked(size_t(g.rows()) * g.cols(), 0);
+  long newly = 0;
+  for (int r = 0; r < g.rows(); ++r)
+    for (int c = 0; c < g.cols(); ++c) {
+      const plan::Cell cell_rc{r, c};
+      uint8_t& b = blocked[size_t(g.index(cell_rc))];
+      b = g.blocked(cell_rc) ? 1 : 0;
+      if (b) continue;
+      for (const auto& s : starts)
+        if (std::hypot(r - s.row, c - s.col) * cell * factor > o.max_range_m) b = 1;
+      if (b && g.in_graph(cell_rc)) ++newly;
+    }
+  m.graph.set_blocked(blocked);
+  log_info(o.stage, "--max-range " + format_length(o.max_range_m) + ": " + std::to_string(newly) +
+                        " cells with heat beyond range are not planned");
+}
+
 }  // namespace
+
+plan::Separation fleet_separation(const PlannedMission& m) {
+  std::vector<plan::FlightTrack> tracks;
+  const geo::CellGrid& grid = m.heat.grid;
+  for (size_t u = 0; u < m.plan.routes.size() && u < m.routes.uavs.size(); ++u) {
+    const plan::Uav& uav = m.fleet.uavs[u];
+    const out::UavRoute& ur = m.routes.uavs[u];
+    plan::FlightTrack t;
+    t.altitude_m = uav.budget.altitude_m;
+    t.start_s = uav.start_s;
+    t.end_s = uav.start_s + m.metrics.uavs[u].duration_s;
+    for (size_t i = 0; i < m.plan.routes[u].waypoints.size(); ++i) {
+      const plan::Waypoint& w = m.plan.routes[u].waypoints[i];
+      const geo::XY c = grid.center(w.cell.row, w.cell.col);
+      t.x_m.push_back(c.x);
+      t.y_m.push_back(c.y);
+      t.eta_s.push_back(uav.start_s + (i < ur.points.size() ? ur.points[i].eta_s - ur.start_s : 0.0));
+      t.hold_s.push_back(w.kind == plan::WaypointKind::Transit ? 0.0 : uav.budget.hover_s);
+    }
+    tracks.push_back(std::move(t));
+  }
+  return plan::min_separation(tracks);
+}
 
 plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, const PlanOptions& o) {
   const std::string& st = o.stage;
@@ -101,23 +172,41 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
     starts = plan::random_start_cells(graph, o.uavs, o.seed);
     if (starts.empty()) fail(ExitCode::Infeasible, st, o.heat_path, "no usable cell to start from");
   }
+  const double ground_factor = ground_length_factor(grid, st, o.heat_path);
+  std::vector<plan::Cell> placed;
   for (int i = 0; i < o.uavs; ++i) {
     plan::Uav u;
     u.start = starts.size() == 1 ? starts[0] : starts[size_t(i)];
+    // The k-th UAV at this launch cell: its layer and take-off time.
+    const long k = std::count(placed.begin(), placed.end(), u.start);
+    placed.push_back(u.start);
+    u.layer_m = double(k) * o.altitude_step_m;
+    u.start_s = double(k) * o.stagger_s;
+    const double altitude = o.altitude_m + u.layer_m;
     const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[size_t(i)];
+    // The planner's budget: the endurance less the reserve, with grid lengths scaled to the
+    // longest ground length a grid step can have (what the autopilot flies).
+    const heatcover::Budget usable = budget_after_reserve(e, o.reserve, o.speed_mps, st, where_uav(size_t(i)));
     u.budget.cell_size_m = grid.cell_size_m;
     u.budget.speed_mps = o.speed_mps;
     u.budget.hover_s = o.hover_s;
     if (e.kind == heatcover::Budget::Kind::Length)
-      u.budget.max_length_cells = e.value / grid.cell_size_m;
+      u.budget.max_length_cells = usable.value / (grid.cell_size_m * ground_factor);
     else
-      u.budget.max_time_s = e.value;
+      u.budget.max_time_s = usable.value;
+    u.budget.ground_factor = ground_factor;
+    u.budget.accel_mps2 = o.vehicle.accel_mps2;
+    u.budget.decel_mps2 = o.vehicle.decel_mps2;
+    u.budget.turn_speed_mps = o.vehicle.turn_speed_mps;
+    u.budget.altitude_m = altitude;
+    u.budget.departure_s = plan::departure_s(o.vehicle, altitude);
+    u.budget.arrival_s = plan::arrival_s(o.vehicle, altitude);
     u.return_to_start = o.return_to_launch;
     // One step to a side neighbour (and back, with --return) must fit.
     const double one_step = o.return_to_launch ? 2.0 : 1.0;
     if (!u.budget.fits(one_step, 2)) {
       const double need_m = one_step * grid.cell_size_m;
-      const double need_s = one_step * grid.cell_size_m / o.speed_mps + 2 * o.hover_s;
+      const double need_s = u.budget.time_s(one_step, 2);
       fail(ExitCode::Infeasible, st, o.heat_path,
            where_uav(size_t(i)) + ": endurance " +
                (e.kind == heatcover::Budget::Kind::Length ? format_length(e.value) : format_duration(e.value)) +
@@ -147,6 +236,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
   doc.hover_s = o.hover_s;
   doc.altitude_m = o.altitude_m;
   doc.return_to_launch = o.return_to_launch;
+  doc.vehicle = o.vehicle.name;
   // No-fly polygons travel with the routes so exports can write them as geofences.
   for (const auto& wkt : m.no_fly_wkt) {
     OGRGeometry* g = nullptr;
@@ -170,8 +260,18 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     ur.uav = int(u) + 1;
     ur.algorithm = m.plan.algorithm;
     ur.length_m = tidy(m.metrics.uavs[u].length_m);
-    ur.endurance_m = std::isfinite(uav.budget.max_length_cells) ? tidy(uav.budget.max_length_cells * grid.cell_size_m) : 0;
-    ur.endurance_s = std::isfinite(uav.budget.max_time_s) ? tidy(uav.budget.max_time_s) : 0;
+    {
+      const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[u];
+      const double kept = e.value - budget_after_reserve(e, o.reserve, o.speed_mps, o.stage, where_uav(u)).value;
+      const bool length = e.kind == heatcover::Budget::Kind::Length;
+      ur.endurance_m = length ? tidy(e.value) : 0;
+      ur.endurance_s = length ? 0 : tidy(e.value);
+      ur.reserve_m = length ? tidy(kept) : 0;
+      ur.reserve_s = length ? 0 : tidy(kept);
+    }
+    if (u < o.launch_site_names.size()) ur.site = o.launch_site_names[u];
+    ur.layer_m = tidy(uav.layer_m);
+    ur.start_s = tidy(uav.start_s);
     ur.covered_cells = m.metrics.uavs[u].covered_cells;
     ur.duration_s = tidy(m.metrics.uavs[u].duration_s);
     const std::vector<double> eta = plan::waypoint_eta_s(r, uav.budget);
@@ -185,6 +285,10 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     }
     if (!xs.empty() && !to_wgs->Transform(int(xs.size()), xs.data(), ys.data()))
       fail(ExitCode::Crs, o.stage, o.heat_path, "cannot transform waypoints to WGS84");
+    for (const auto& w : r.waypoints)
+      ur.farthest_m = std::max(ur.farthest_m, std::hypot(w.cell.row - uav.start.row, w.cell.col - uav.start.col) *
+                                                   grid.cell_size_m * uav.budget.ground_factor);
+    ur.farthest_m = tidy(ur.farthest_m);
     double cum = 0;
     for (size_t i = 0; i < r.waypoints.size(); ++i) {
       const plan::Waypoint& w = r.waypoints[i];
@@ -200,7 +304,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
       p.reward = tidy(w.reward);
       ur.reward += p.reward;
       p.cum_length_m = tidy(cum * grid.cell_size_m);
-      p.eta_s = tidy(eta[i]);
+      p.eta_s = tidy(uav.start_s + eta[i]);
       ur.points.push_back(p);
     }
     // R as the sum of the rounded waypoint rewards, so every table that lists waypoints
@@ -235,6 +339,11 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
                             std::to_string(zones.blocked_cells) + " cells blocked");
   }
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
+  if (o.camera_hfov_deg > 0) {
+    const std::string w = camera_footprint_warning(o.camera_hfov_deg, o.camera_vfov_deg, o.altitude_m, m.heat.grid.cell_size_m);
+    if (!w.empty()) log_warning(o.stage, w);
+  }
+  if (o.max_range_m > 0) limit_range(m, o);
   report_progress(progress, 0.05, "planning", o.stage);
   m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
   // Anytime optimiser: Ctrl-C during the search ends it with the best plan so far, which
@@ -249,6 +358,18 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
     fail(ExitCode::Internal, o.stage, o.heat_path, o.algorithm + " made an invalid plan: " + problems.front());
   m.metrics = plan::compute_metrics(m.graph, m.fleet, m.plan);
   m.routes = make_routes_document(m, o);
+  m.separation = fleet_separation(m);
+  m.routes.min_separation_m = m.separation.shared_layer && std::isfinite(m.separation.min_m) ? tidy(m.separation.min_m)
+                                                                                                : -1;
+  if (o.min_separation_m > 0 && m.separation.shared_layer && m.separation.min_m < o.min_separation_m) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "--min-separation %s: uav %d and uav %d are %.1f m apart on one altitude layer at t = %.0f s; "
+                  "give UAVs sharing a launch --altitude-step or --stagger",
+                  format_length(o.min_separation_m).c_str(), m.separation.a + 1, m.separation.b + 1,
+                  m.separation.min_m, m.separation.time_s);
+    fail(ExitCode::Infeasible, o.stage, o.heat_path, buf);
+  }
   report_progress(progress, 1.0, "planned", o.stage);
   return m;
 }

@@ -12,8 +12,11 @@
 #include "core/Units.hpp"
 #include "export/RoutesGeoJson.hpp"
 #include "geo/HeatRaster.hpp"
+#include "pipeline/FlightBudget.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/Planner.hpp"
+#include "plan/Separation.hpp"
+#include "plan/VehicleModel.hpp"
 
 namespace heatcover::pipeline {
 
@@ -26,11 +29,34 @@ struct PlanOptions {
   // UAV or one per UAV; with neither, random usable cells drawn from `seed`.
   std::vector<std::pair<double, double>> launch_lonlat;
   std::vector<std::pair<int, int>> start_cells;
+  // Per UAV, the `name` of its launch site (--launch-file), for file names; may be empty.
+  std::vector<std::string> launch_site_names;
   uint64_t seed = 1;
   double altitude_m = 40;
   double speed_mps = 15;
   double hover_s = 2;
-  bool return_to_launch = false;
+  // The rest of the flight-time model (acceleration, climb, take-off, turns): times,
+  // eta_s and duration_s come from it (plan/VehicleModel.hpp); its cruise speed and hover
+  // are speed_mps and hover_s above. plan::VehicleProfile{} is the paper's model.
+  plan::VehicleProfile vehicle = plan::default_quadcopter();
+  // Every route ends at its launch cell and the way back counts (the default: a mission
+  // flown as exported ends at home within its budget). false = the paper's open routes.
+  bool return_to_launch = true;
+  // Kept back from every endurance (--reserve 20%, 1km, 3min).
+  Reserve reserve;
+  // --max-range: no waypoint farther (ground metres) from its UAV's launch cell centre; 0 =
+  // no limit. With several launch sites, only cells within range of every site are
+  // planned (the intersection of the range disks, convex, so straight legs stay in range).
+  double max_range_m = 0;
+  // --camera-hfov / --camera-vfov (degrees, 0 = not given): warns when the footprint at
+  // altitude_m does not contain a cell.
+  double camera_hfov_deg = 0, camera_vfov_deg = 0;
+  // UAVs sharing a launch cell: the k-th (0-based, in UAV order) flies at altitude_m +
+  // k x altitude_step_m and takes off k x stagger_s after the first.
+  double altitude_step_m = 0;
+  double stagger_s = 0;
+  // Refuse (ExitCode::Infeasible) a plan whose minimum separation is below this; 0 = none.
+  double min_separation_m = 0;
   // --no-fly: polygons (any OGR layer, any CRS) rasterised with ALL_TOUCHED onto the grid
   // (geo/MissionVectors.hpp); no waypoint in, and no segment through, a no-fly cell.
   std::string no_fly_path;
@@ -46,6 +72,7 @@ struct PlannedMission {
   plan::PlanMetrics metrics;
   std::vector<std::string> no_fly_wkt;  // --no-fly polygons in WGS84 (for geofences)
   out::RoutesDocument routes;
+  plan::Separation separation;  // between UAVs on one layer at one time
 };
 
 // Reads options.heat_path and plans. Throws Error: Usage (bad option values), Input/Data/
@@ -58,6 +85,10 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& options, co
 // Builds the fleet (start cells, budgets) for a graph on `grid`; exposed for tests.
 plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid,
                        const PlanOptions& options);
+
+// The minimum separation of the planned fleet (plan/Separation.hpp), from the routes'
+// etas and the cell centres in the grid CRS.
+plan::Separation fleet_separation(const PlannedMission& mission);
 
 // The routes document (WGS84 coordinates of cell centres, per-waypoint lengths and times,
 // fleet totals from the independent metrics).

@@ -15,7 +15,7 @@ int run_command(int argc, char** argv) {
   ClassifyCli c;
   PlanCli p;
   pipeline::RunOptions o;
-  std::string firmware = "ardupilot";
+  std::string firmware = "ardupilot", end;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&o.image), "input raster (GeoTIFF or anything GDAL reads)")
@@ -28,7 +28,9 @@ int run_command(int argc, char** argv) {
   export_desc.add_options()
       ("firmware", po::value(&firmware), "autopilot of the .plan files: ardupilot (default) or px4")
       ("amsl", po::bool_switch(&o.export_options.amsl), "terrain-following absolute altitudes: DEM elevation + --altitude (needs --dem)")
-      ("dem", po::value(&o.export_options.dem_path), "ground elevation raster (any GDAL raster, metres)");
+      ("dem", po::value(&o.export_options.dem_path), "ground elevation raster (any GDAL raster, metres)")
+      ("camera", po::bool_switch(&o.export_options.camera_trigger), "take one image (MAV_CMD_IMAGE_START_CAPTURE) at the launch and every covered cell")
+      ("end", po::value(&end), "after the last waypoint: rtl (default with the return), land (default with --no-return) or loiter");
   desc.add(classify_desc).add(plan_desc).add(export_desc);
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -53,6 +55,10 @@ int run_command(int argc, char** argv) {
     o.export_options.firmware = out::Firmware::Px4;
   else if (firmware != "ardupilot")
     fail(ExitCode::Usage, "run", "", "--firmware '" + firmware + "': expected ardupilot or px4");
+  if (!end.empty()) o.export_options.end = out::mission_end_from_name(end, "run");
+  // Refused before any work: an unbudgeted return home.
+  if (o.export_options.end == out::MissionEnd::Rtl && !o.plan.return_to_launch)
+    fail(ExitCode::Usage, "run", "", "--end rtl with --no-return: the way home would not be budgeted; use --end land or --end loiter");
   if (o.export_options.amsl && o.export_options.dem_path.empty())
     fail(ExitCode::Usage, "run", "", "--amsl needs --dem FILE");
   o.overwrite = common.overwrite;

@@ -1,11 +1,13 @@
 #include "pipeline/StageOptions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/Error.hpp"
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
+#include "pipeline/VehicleProfileFile.hpp"
 
 namespace heatcover::cli {
 namespace {
@@ -107,12 +109,21 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("start-cell", po::value(&p.start_cell)->composing(), "start cell row,col; once for all, or once per UAV")
       ("seed", po::value(&opt.seed)->default_value(1), "seed for random start cells and the optimiser")
       ("altitude", po::value(&p.altitude), "flight altitude above launch (default 40m)")
-      ("speed", po::value(&p.speed), "cruise speed (default 15m/s)")
-      ("hover", po::value(&p.hover), "hover time over each covered cell (default 2s)")
+      ("speed", po::value(&p.speed), "cruise speed (default: the vehicle profile's, 15m/s)")
+      ("hover", po::value(&p.hover), "hover time over each covered cell (default: the vehicle profile's, 2s)")
+      ("vehicle", po::value(&p.vehicle), "flight-time model: a vehicle profile FILE (INI or JSON), quadcopter (default) or paper (length / speed + hover)")
       ("r-th", po::value(&opt.planner.r_th)->default_value(opt.planner.r_th), "SVReC skip threshold r_th")
       ("box", po::value(&opt.planner.box)->default_value(opt.planner.box), "SVReC VwRR box side in cells (odd)")
       ("order", po::value(&p.order), "fleet order: sequential (default: each UAV in turn plans its whole route) or round-robin (one step each in turn)")
-      ("return", po::bool_switch(&opt.return_to_launch), "every UAV returns to its launch cell (the way back counts)")
+      ("return", po::bool_switch(&p.with_return), "every UAV returns to its launch cell, the way back counted (the default)")
+      ("no-return", po::bool_switch(&p.no_return), "open routes (the paper's): the way home is not budgeted; ground-station files then end with --end land or loiter")
+      ("max-range", po::value(&p.max_range), "radio range / line of sight: no waypoint farther than this from its UAV's launch (e.g. 1.5km)")
+      ("altitude-step", po::value(&p.altitude_step), "UAVs sharing a launch fly on layers: the k-th (from 0) at --altitude + k x this (e.g. 5m)")
+      ("stagger", po::value(&p.stagger), "UAVs sharing a launch take off one after the other, this far apart (e.g. 30s)")
+      ("min-separation", po::value(&p.min_separation), "refuse (exit 6) a plan where two UAVs on one altitude layer come closer than this at the same time (e.g. 20m)")
+      ("camera-hfov", po::value(&p.camera_hfov), "camera horizontal field of view (e.g. 84deg): warns when the footprint at --altitude is smaller than a cell")
+      ("camera-vfov", po::value(&p.camera_vfov), "camera vertical field of view (e.g. 62deg)")
+      ("reserve", po::value(&p.reserve), "kept back from every endurance: a share (20%), a length (1km) or a flight time (3min); default 0")
       ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
       ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
       ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
@@ -128,16 +139,49 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   if (!p.launch_file.empty()) {
     // One launch point per UAV from the file (a site's `uavs` field repeats it).
     if (!p.launch.empty()) fail(ExitCode::Usage, stage, "", "give --launch or --launch-file, not both");
-    opt.launch_lonlat = geo::launch_points_per_uav(geo::read_launch_file(p.launch_file, stage));
+    const auto sites = geo::read_launch_file(p.launch_file, stage);
+    opt.launch_lonlat = geo::launch_points_per_uav(sites);
+    for (const auto& s : sites)
+      for (int i = 0; i < s.uavs; ++i) opt.launch_site_names.push_back(s.name);
   }
   if (!vm.count("uavs")) {
     size_t n = 1;
     for (size_t k : {p.endurance.size(), opt.launch_lonlat.size(), p.start_cell.size()}) n = std::max(n, k);
     opt.uavs = int(n);
   }
+  if (p.with_return && p.no_return) fail(ExitCode::Usage, stage, "", "give --return or --no-return, not both");
+  opt.return_to_launch = !p.no_return;
+  opt.reserve = pipeline::parse_reserve(p.reserve, stage);
+  auto angle = [&](const std::string& text, const char* option) {
+    std::string t = text;
+    if (t.size() > 3 && t.compare(t.size() - 3, 3, "deg") == 0) t.erase(t.size() - 3);
+    double v = 0;
+    try {
+      v = parse_number(t, option);
+    } catch (const Error&) {
+      fail(ExitCode::Usage, stage, "", std::string("--") + option + " '" + text + "': expected degrees, like 84deg");
+    }
+    if (!(v > 0 && v < 180)) fail(ExitCode::Usage, stage, "", std::string("--") + option + " must be between 0 and 180 degrees");
+    return v;
+  };
+  if (!p.camera_hfov.empty()) opt.camera_hfov_deg = angle(p.camera_hfov, "camera-hfov");
+  if (!p.camera_vfov.empty()) opt.camera_vfov_deg = angle(p.camera_vfov, "camera-vfov");
+  if ((opt.camera_hfov_deg > 0) != (opt.camera_vfov_deg > 0))
+    fail(ExitCode::Usage, stage, "", "give both --camera-hfov and --camera-vfov");
+  if (!p.altitude_step.empty()) opt.altitude_step_m = parse_length_m(p.altitude_step, "altitude-step");
+  if (!p.stagger.empty()) opt.stagger_s = parse_duration_s(p.stagger, "stagger");
+  if (!p.min_separation.empty()) opt.min_separation_m = parse_length_m(p.min_separation, "min-separation");
+  if (!p.max_range.empty()) {
+    opt.max_range_m = parse_length_m(p.max_range, "max-range");
+    if (!(opt.max_range_m > 0)) fail(ExitCode::Usage, stage, "", "--max-range must be positive");
+  }
   opt.altitude_m = parse_length_m(p.altitude, "altitude");
-  opt.speed_mps = parse_speed_mps(p.speed, "speed");
-  opt.hover_s = parse_duration_s(p.hover, "hover");
+  if (!p.vehicle.empty()) opt.vehicle = pipeline::read_vehicle_profile(p.vehicle, stage);
+  opt.speed_mps = vm.count("speed") ? parse_speed_mps(p.speed, "speed") : opt.vehicle.cruise_speed_mps;
+  opt.hover_s = vm.count("hover") ? parse_duration_s(p.hover, "hover") : opt.vehicle.hover_s;
+  // The profile's turn speed cannot exceed the cruise speed set here.
+  opt.vehicle.cruise_speed_mps = opt.speed_mps;
+  opt.vehicle.hover_s = opt.hover_s;
   opt.planner.order = parse_order(p.order, stage);
   opt.planner.time_limit_s = parse_duration_s(p.time_limit, "time-limit");
   if (!(opt.planner.time_limit_s >= 0)) fail(ExitCode::Usage, stage, "", "--time-limit must not be negative");
@@ -158,12 +202,39 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
                 100 * m.metrics.cover_rate, m.metrics.covered_cells, m.graph.vertex_count(),
                 format_length(m.metrics.total_length_m).c_str());
   lines.emplace_back(buf);
+  {
+    // How the budget was made honest: the way home and the reserve.
+    const auto& r = m.routes;
+    std::string reserve;
+    if (!r.uavs.empty() && r.uavs[0].reserve_m > 0) reserve = format_length(r.uavs[0].reserve_m);
+    if (!r.uavs.empty() && r.uavs[0].reserve_s > 0) reserve = format_duration(r.uavs[0].reserve_s);
+    lines.emplace_back(std::string(r.return_to_launch ? "every route ends at its launch, the way back budgeted"
+                                                      : "open routes (--no-return): the way home is not budgeted") +
+                       "; reserve " + (reserve.empty() ? "none" : reserve + " of every endurance") +
+                       "; flight times from the " + (r.vehicle.empty() ? std::string("paper") : r.vehicle) +
+                       " vehicle model");
+    char sep[200];
+    if (m.separation.shared_layer && std::isfinite(m.separation.min_m))
+      std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: %.1f m (uav %d and uav %d at t = %.0f s)",
+                    m.separation.min_m, m.separation.a + 1, m.separation.b + 1, m.separation.time_s);
+    else if (m.separation.shared_layer)
+      std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: more than 10 km");
+    else
+      std::snprintf(sep, sizeof sep, "minimum separation: no two UAVs on one altitude layer at the same time");
+    lines.emplace_back(sep);
+  }
   for (size_t u = 0; u < m.fleet.uavs.size(); ++u) {
     const auto& um = m.metrics.uavs[u];
-    std::snprintf(buf, sizeof buf, "uav %zu: start row %d col %d, R = %.1f, %d cells, %s, %s", u + 1,
-                  m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
-                  format_length(um.length_m).c_str(), format_duration(um.duration_s).c_str());
-    lines.emplace_back(buf);
+    const double farthest = u < m.routes.uavs.size() ? m.routes.uavs[u].farthest_m : 0;
+    std::snprintf(buf, sizeof buf, "uav %zu: start row %d col %d, R = %.1f, %d cells, %s, %s, farthest %s from launch",
+                  u + 1, m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
+                  format_length(um.length_m).c_str(), format_duration(um.duration_s).c_str(),
+                  format_length(farthest).c_str());
+    std::string line = buf;
+    const auto& uav = m.fleet.uavs[u];
+    if (uav.layer_m != 0 || uav.start_s != 0)
+      line += ", at " + format_length(uav.budget.altitude_m) + ", take-off at +" + format_duration(uav.start_s);
+    lines.emplace_back(line);
   }
   return lines;
 }

@@ -40,6 +40,10 @@ struct PlanCli {
   std::vector<std::string> endurance, launch, start_cell;
   std::string launch_file;
   std::string record;  // --record FILE.sqlite
+  bool with_return = false, no_return = false;
+  std::string reserve = "0";
+  std::string vehicle;  // --vehicle FILE or built-in name
+  std::string max_range, camera_hfov, camera_vfov, altitude_step, stagger, min_separation;
 };
 
 void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scope);

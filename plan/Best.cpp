@@ -123,8 +123,8 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
     v.has_end = uav.return_to_start;
     v.end_x = v.start_x, v.end_y = v.start_y;
     v.budget.max_length = uav.budget.max_length_cells;
-    v.budget.max_time = uav.budget.max_time_s;
-    v.budget.time_per_length = uav.budget.cell_size_m / uav.budget.speed_mps;
+    v.budget.max_time = uav.budget.max_time_s - uav.budget.departure_s - uav.budget.arrival_s;
+    v.budget.time_per_length = uav.budget.time_per_cell_s();
     v.budget.time_per_visit = uav.budget.hover_s;
     v.budget.base_visits = first_at_launch[k] ? 1 : 0;
     vehicles.push_back(v);

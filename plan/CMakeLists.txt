@@ -19,6 +19,8 @@ add_library(heatcover_plan STATIC
   Top.cpp
   Transit.cpp
   Best.cpp
+  VehicleModel.cpp
+  Separation.cpp
 )
 target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

@@ -1,7 +1,11 @@
 #pragma once
 // A fleet of endurance-limited UAVs. A budget is a length (the paper's d_m, in cell
-// units) or a flight time; a route's time is length_m / speed + hover * covered cells
-// (the launch cell counts as covered). Every planner asks Budget::fits before a step.
+// units) or a flight time. Flight times come from the vehicle model (plan/VehicleModel.hpp):
+// the budget check uses its bound time_s(length, covered); with the default fields
+// (instant acceleration, no take-off or landing time) it is the paper's
+// length / speed + hover * covered cells (the launch cell counts as covered). Every planner
+// asks Budget::fits before a step.
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -17,9 +21,28 @@ struct Budget {
   double cell_size_m = 40.0;
   double speed_mps = 15.0;
   double hover_s = 2.0;
+  // Ground metres flown per grid metre (>= the largest scale of a grid step; 1 on a grid
+  // whose metres are ground metres). Times are ground length / speed.
+  double ground_factor = 1.0;
+  // The vehicle model beyond speed and hover (VehicleModel.hpp); infinite = instant.
+  double accel_mps2 = std::numeric_limits<double>::infinity();
+  double decel_mps2 = std::numeric_limits<double>::infinity();
+  double turn_speed_mps = std::numeric_limits<double>::infinity();
+  double departure_s = 0;  // take-off and climb
+  double arrival_s = 0;    // descent and landing
+  double altitude_m = 40;
 
+  // The most a stop-and-go adds to one leg; each leg is at least one cell long, so the
+  // bound charges it per cell of length.
+  double stop_s() const {
+    return speed_mps * ((std::isfinite(accel_mps2) ? 1 / accel_mps2 : 0) +
+                        (std::isfinite(decel_mps2) ? 1 / decel_mps2 : 0)) / 2;
+  }
+  // Seconds per cell of route length in the bound (cruise plus the stop-and-go charge).
+  double time_per_cell_s() const { return cell_size_m * ground_factor / speed_mps + stop_s(); }
+  // An upper bound of the model's flight time for any route of this length and cover.
   double time_s(double length_cells, int covered_cells) const {
-    return length_cells * cell_size_m / speed_mps + hover_s * covered_cells;
+    return departure_s + arrival_s + length_cells * time_per_cell_s() + hover_s * covered_cells;
   }
   // Small tolerance so that d_m = 90 admits exactly 90 unit steps despite rounding.
   bool fits(double length_cells, int covered_cells) const {
@@ -34,6 +57,10 @@ struct Uav {
   Budget budget;
   // --return: the route must end at start, and the way back counts against the budget.
   bool return_to_start = false;
+  // Altitude layer above the fleet's altitude and take-off time on the mission clock, for
+  // UAVs that share a launch (--altitude-step, --stagger); budget.altitude_m includes it.
+  double layer_m = 0;
+  double start_s = 0;
 };
 
 struct Fleet {

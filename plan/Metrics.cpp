@@ -39,7 +39,7 @@ PlanMetrics compute_metrics(const HeatGraph& g, const Fleet& fleet, const Plan& 
     }
     um.length_cells = segment_sum(r);
     um.length_m = um.length_cells * b.cell_size_m;
-    um.duration_s = um.length_m / b.speed_mps + b.hover_s * um.covered_cells;
+    um.duration_s = route_flight_times(r, b).duration_s;
     m.total_reward += um.reward;
     m.total_length_m += um.length_m;
     m.uavs.push_back(um);
@@ -83,20 +83,32 @@ double reward_upper_bound(const HeatGraph& g, const Fleet& fleet) {
   return s;
 }
 
-std::vector<double> waypoint_eta_s(const Route& route, const Budget& b) {
-  std::vector<double> eta;
-  eta.reserve(route.waypoints.size());
-  double len = 0;
-  int hovered = 0;
-  for (size_t i = 0; i < route.waypoints.size(); ++i) {
-    if (i > 0) {
-      if (covers(route.waypoints[i - 1])) ++hovered;
-      len += step_length(route.waypoints[i - 1].cell, route.waypoints[i].cell);
-    }
-    eta.push_back(len * b.cell_size_m / b.speed_mps + hovered * b.hover_s);
-  }
-  return eta;
+VehicleProfile budget_vehicle(const Budget& b) {
+  VehicleProfile v;
+  v.cruise_speed_mps = b.speed_mps;
+  v.accel_mps2 = b.accel_mps2;
+  v.decel_mps2 = b.decel_mps2;
+  v.turn_speed_mps = b.turn_speed_mps;
+  v.hover_s = b.hover_s;
+  // Departure and arrival as fixed times (climb and descent already folded in).
+  v.takeoff_s = b.departure_s;
+  v.landing_s = b.arrival_s;
+  return v;
 }
+
+FlightTimes route_flight_times(const Route& route, const Budget& b) {
+  std::vector<FlightPoint> pts;
+  pts.reserve(route.waypoints.size());
+  for (size_t i = 0; i < route.waypoints.size(); ++i) {
+    FlightPoint p;
+    p.hover = covers(route.waypoints[i]);
+    if (i > 0) p.leg_m = step_length(route.waypoints[i - 1].cell, route.waypoints[i].cell) * b.cell_size_m * b.ground_factor;
+    pts.push_back(p);
+  }
+  return flight_times(pts, budget_vehicle(b), 0.0);
+}
+
+std::vector<double> waypoint_eta_s(const Route& route, const Budget& b) { return route_flight_times(route, b).eta_s; }
 
 std::vector<double> time_to_reward(const HeatGraph& g, const Fleet& fleet, const Plan& plan,
                                    const std::vector<double>& targets) {

@@ -9,6 +9,7 @@
 #include "plan/Fleet.hpp"
 #include "plan/HeatGraph.hpp"
 #include "plan/Route.hpp"
+#include "plan/VehicleModel.hpp"
 
 namespace heatcover::plan {
 
@@ -17,7 +18,7 @@ struct UavMetrics {
   int covered_cells = 0;     // launch + cover waypoints
   double length_cells = 0;   // sum of straight segments
   double length_m = 0;
-  double duration_s = 0;     // length / speed + hover x covered cells
+  double duration_s = 0;     // the vehicle model's flight time (route_flight_times)
 };
 
 struct PlanMetrics {
@@ -40,9 +41,14 @@ long max_cells(const Budget& b);
 // Sum of the largest sum_i max_cells(budget_i) positive rewards: no plan can collect more.
 double reward_upper_bound(const HeatGraph& g, const Fleet& fleet);
 
-// Arrival time (s) at each waypoint of a route: cumulative length / speed + hover x the
-// cells covered (hovered over) before it.
+// The route flown with the budget's vehicle model (plan/VehicleModel.hpp): arrival time (s)
+// at each waypoint and the duration from take-off to landing. With the paper's model
+// (instant acceleration, no take-off or landing time) eta = cumulative length / speed +
+// hover x the cells covered before it, duration = length / speed + hover x covered cells.
+FlightTimes route_flight_times(const Route& route, const Budget& budget);
 std::vector<double> waypoint_eta_s(const Route& route, const Budget& budget);
+// The budget's model as a profile (departure and arrival as take-off and landing times).
+VehicleProfile budget_vehicle(const Budget& budget);
 
 // For each target R: the first time (s) at which the fleet's accumulated reward reaches
 // it, a cell's reward counting when its hover ends; NaN when it is never reached.

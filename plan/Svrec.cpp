@@ -40,7 +40,7 @@ double reach_cells(const Uav& u, const RouteBuilder& b) {
   double reach = bu.max_length_cells - b.length_cells();
   if (std::isfinite(bu.max_time_s)) {
     const double left_s = bu.max_time_s - bu.time_s(b.length_cells(), b.covered_cells() + 1);
-    reach = std::min(reach, left_s * bu.speed_mps / bu.cell_size_m);
+    reach = std::min(reach, left_s / bu.time_per_cell_s());
   }
   return reach;
 }

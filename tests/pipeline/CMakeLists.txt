@@ -9,7 +9,7 @@ heatcover_add_gtest(pipeline_plan_tests
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport
   LABELS cli)
 heatcover_add_gtest(pipeline_plan_mission_tests
-  SOURCES PlanMissionTest.cpp
+  SOURCES PlanMissionTest.cpp VehicleProfileTest.cpp
   LIBS heatcover_pipeline heatcover_testsupport
   LABELS unit)
 heatcover_add_gtest(pipeline_bench_tests
@@ -56,4 +56,10 @@ heatcover_add_gtest(pipeline_export_haiti_tests
 heatcover_add_gtest(pipeline_run_tests
   SOURCES RunCommandTest.cpp
   LIBS heatcover_testsupport
+  LABELS cli integration)
+
+# Ground-station files measured with their own geodesic against endurance - reserve.
+heatcover_add_gtest(pipeline_fly_tests
+  SOURCES FlyAsExportedTest.cpp
+  LIBS heatcover_testsupport GDAL::GDAL PROJ::proj
   LABELS cli integration)

@@ -1,0 +1,213 @@
+// Missions flown as exported stay within their budget: every .plan and .waypoints that
+// `run` and `plan` + `export` write on the Haiti sample, read back with their own parsers
+// (GDAL's JSON reader, a TAB split) and measured independently of the planner (PROJ's
+// WGS84 geodesic and a great circle on the mean-radius sphere), flies home -> waypoints ->
+// home (or -> landing) within endurance minus reserve.
+#include <geodesic.h>
+#include <gtest/gtest.h>
+
+#include <cpl_json.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+
+namespace {
+const std::string kImage = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
+const std::string kLabels = std::string(HEATCOVER_SAMPLES) + "/haiti/labels.geojson";
+const std::string kLaunch = std::string(HEATCOVER_SAMPLES) + "/haiti/launch.geojson";
+
+struct Flight {
+  double home_lat = 0, home_lon = 0;
+  std::vector<std::pair<double, double>> path;  // lat, lon of the positioned items, in order
+  int last_command = 0;
+};
+
+double haversine_m(double lat1, double lon1, double lat2, double lon2) {
+  const double d = M_PI / 180, r = 6371008.8;
+  const double a = std::pow(std::sin((lat2 - lat1) * d / 2), 2) +
+                   std::cos(lat1 * d) * std::cos(lat2 * d) * std::pow(std::sin((lon2 - lon1) * d / 2), 2);
+  return 2 * r * std::asin(std::sqrt(a));
+}
+double geodesic_m(double lat1, double lon1, double lat2, double lon2) {
+  static geod_geodesic g = [] {
+    geod_geodesic x;
+    geod_init(&x, 6378137, 1 / 298.257223563);
+    return x;
+  }();
+  double s = 0;
+  geod_inverse(&g, lat1, lon1, lat2, lon2, &s, nullptr, nullptr);
+  return s;
+}
+
+// The horizontal length flown: from home through every positioned item; RTL (20) flies
+// back to home, LAND (21) and LOITER (17) end where they are.
+double flown_m(const Flight& f, double (*dist)(double, double, double, double)) {
+  double len = 0, lat = f.home_lat, lon = f.home_lon;
+  for (const auto& [la, lo] : f.path) {
+    len += dist(lat, lon, la, lo);
+    lat = la, lon = lo;
+  }
+  if (f.last_command == 20) len += dist(lat, lon, f.home_lat, f.home_lon);
+  return len;
+}
+
+Flight read_plan(const std::string& path) {
+  CPLJSONDocument doc;
+  EXPECT_TRUE(doc.Load(path)) << path;
+  const CPLJSONObject mission = doc.GetRoot().GetObj("mission");
+  Flight f;
+  const CPLJSONArray home = mission.GetArray("plannedHomePosition");
+  f.home_lat = home[0].ToDouble();
+  f.home_lon = home[1].ToDouble();
+  const CPLJSONArray items = mission.GetArray("items");
+  for (int i = 0; i < items.Size(); ++i) {
+    const int cmd = items[i].GetInteger("command");
+    const CPLJSONArray p = items[i].GetArray("params");
+    if (cmd == 16 || cmd == 21 || cmd == 17) f.path.emplace_back(p[4].ToDouble(), p[5].ToDouble());
+    f.last_command = cmd;
+  }
+  return f;
+}
+
+Flight read_waypoints(const std::string& path) {
+  std::istringstream in(test::read_file(path));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "QGC WPL 110");
+  Flight f;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, '\t')) v.push_back(std::stod(field));
+    EXPECT_EQ(v.size(), 12u) << line;
+    if (v.size() != 12) continue;
+    const int seq = int(v[0]), cmd = int(v[3]);
+    if (seq == 0) {
+      f.home_lat = v[8], f.home_lon = v[9];
+      continue;
+    }
+    if (cmd == 16 || cmd == 21 || cmd == 17) f.path.emplace_back(v[8], v[9]);
+    f.last_command = cmd;
+  }
+  return f;
+}
+
+// Every ground-station file in dir flies within limit_m; returns how many were checked.
+int check_folder(const std::string& dir, double limit_m, int expected_end) {
+  int n = 0;
+  for (const auto& name : test::list_dir(dir)) {
+    const bool plan = name.size() > 5 && name.substr(name.size() - 5) == ".plan";
+    const bool wpl = name.size() > 10 && name.substr(name.size() - 10) == ".waypoints";
+    if (!plan && !wpl) continue;
+    const Flight f = plan ? read_plan(dir + "/" + name) : read_waypoints(dir + "/" + name);
+    EXPECT_GT(f.path.size(), 2u) << name;
+    EXPECT_EQ(f.last_command, expected_end) << name;
+    const double geo = flown_m(f, geodesic_m), gc = flown_m(f, haversine_m);
+    EXPECT_LE(geo, limit_m) << name << " flies " << geo << " m (WGS84 geodesic)";
+    EXPECT_LE(gc, limit_m) << name << " flies " << gc << " m (great circle)";
+    // The budget is used, not thrown away.
+    EXPECT_GT(geo, 0.8 * limit_m) << name;
+    ++n;
+  }
+  return n;
+}
+
+class FlyAsExported : public ::testing::Test {
+ protected:
+  // One classification of the sample for the whole program: run's own outputs (default
+  // return, 20% reserve), and its heat raster for the plan + export cases.
+  static void SetUpTestSuite() {
+    dir_ = new std::string(test::temp_dir("fly") + "/run");
+    auto r = test::run_heatcover({"run", kImage, "--labels", kLabels, "--launch-file", kLaunch, "--endurance",
+                                  "8km", "--reserve", "20%", "--iterations", "200", "-q", "-o", *dir_});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static std::string* dir_;
+};
+std::string* FlyAsExported::dir_ = nullptr;
+
+TEST_F(FlyAsExported, RunDefaultsReturnHomeWithinEnduranceLessReserve) {
+  // Six UAVs, each with a .plan and a .waypoints named after its launch site.
+  EXPECT_EQ(check_folder(*dir_, 8000 * 0.8, 20), 12);
+  EXPECT_TRUE(test::file_exists(*dir_ + "/uav1-north-river-bed-beside-the-road-bridge.plan"));
+  EXPECT_TRUE(test::file_exists(*dir_ + "/uav6-south-river-bed.waypoints"));
+}
+
+TEST_F(FlyAsExported, OpenRoutesLandAtTheLastWaypointAndRefuseAnUnbudgetedReturn) {
+  const std::string base = test::temp_dir("fly-open");
+  const std::string routes = base + "/routes.geojson";
+  auto p = test::run_heatcover({"plan", *dir_ + "/heat.tif", "-o", routes, "--launch-file", kLaunch, "--endurance",
+                                "2km", "--reserve", "300m", "--no-return", "--iterations", "200", "-q"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  ASSERT_EQ(test::run_shell("mkdir -p " + test::shell_quote(base + "/open")).exit_code, 0);
+  for (const char* ext : {"plan", "waypoints"}) {
+    auto e = test::run_heatcover({"export", routes, "-o", base + "/open/m." + ext, "-q"});
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+  }
+  // Open: home -> waypoints, then a landing at the last waypoint.
+  EXPECT_EQ(check_folder(base + "/open", 1700, 21), 12);
+  // Loiter on request, also within the budget (the loiter itself is the operator's call).
+  ASSERT_EQ(test::run_shell("mkdir -p " + test::shell_quote(base + "/loiter")).exit_code, 0);
+  auto l = test::run_heatcover({"export", routes, "-o", base + "/loiter/m.plan", "--end", "loiter", "-q"});
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  EXPECT_EQ(check_folder(base + "/loiter", 1700, 17), 6);
+  // RTL on an open route would fly an unbudgeted way home: refused, nothing written.
+  auto rtl = test::run_heatcover({"export", routes, "-o", base + "/rtl.plan", "--end", "rtl"});
+  EXPECT_EQ(rtl.exit_code, 2);
+  EXPECT_NE(rtl.err.find("--end rtl"), std::string::npos) << rtl.err;
+  EXPECT_EQ(std::count(rtl.err.begin(), rtl.err.end(), '\n'), 1) << rtl.err;
+  EXPECT_EQ(test::list_dir(base).size(), 3u);  // routes.geojson, open, loiter
+}
+
+TEST_F(FlyAsExported, ATimeBudgetWithAReturnAndALengthReserve) {
+  // 10 min at 15 m/s with hover: the flown length is at most (600 s - 60 s) x 15 m/s.
+  const std::string base = test::temp_dir("fly-time");
+  const std::string routes = base + "/routes.geojson";
+  auto p = test::run_heatcover({"plan", *dir_ + "/heat.tif", "-o", routes, "--launch-file", kLaunch, "--endurance",
+                                "10min", "--reserve", "900m", "--iterations", "200", "-q"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  ASSERT_EQ(test::run_shell("mkdir -p " + test::shell_quote(base + "/gcs")).exit_code, 0);
+  auto e = test::run_heatcover({"export", routes, "-o", base + "/gcs/m.waypoints", "-q"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  int n = 0;
+  for (const auto& name : test::list_dir(base + "/gcs")) {
+    const Flight f = read_waypoints(base + "/gcs/" + name);
+    EXPECT_EQ(f.last_command, 20);
+    EXPECT_LE(flown_m(f, geodesic_m), 540 * 15.0) << name;
+    EXPECT_LE(flown_m(f, haversine_m), 540 * 15.0) << name;
+    ++n;
+  }
+  EXPECT_EQ(n, 6);
+}
+
+TEST(FlyOptions, BadReserveAndEndAreRefusedWithOneLine) {
+  const std::string base = test::temp_dir("fly-bad");
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--reserve", "100%"}, {"--reserve", "-5%"}, {"--reserve", "lots"},
+        {"--reserve", "9km"}, {"--return", "--no-return"}}) {
+    std::vector<std::string> args = {"plan", kImage, "-o", base + "/r.geojson", "--endurance", "8km"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto r = test::run_heatcover(args);
+    EXPECT_EQ(r.exit_code, 2) << extra[0] << " " << extra.back() << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("ERROR: plan: ", 0), 0u) << r.err;
+  }
+  auto r = test::run_heatcover({"run", kImage, "--labels", kLabels, "--endurance", "8km", "--no-return", "--end",
+                                "rtl", "-o", base + "/out"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  auto e = test::run_heatcover({"run", kImage, "--labels", kLabels, "--endurance", "8km", "--end", "home", "-o",
+                                base + "/out"});
+  EXPECT_EQ(e.exit_code, 2) << e.err;
+  EXPECT_EQ(test::list_dir(base).size(), 0u);
+}
+
+}  // namespace
