@@ -54,7 +54,13 @@ TEST(PlanMission, PlansFromARasterFile) {
   geo::write_heat_raster(heat_10x12(), o.heat_path, {});
   const auto m = pipeline::plan_mission(o, no_progress());
   ASSERT_EQ(m.fleet.uavs.size(), 2u);
-  EXPECT_DOUBLE_EQ(m.fleet.uavs[0].budget.max_length_cells, 20);  // 800 m / 40 m
+  // 800 m / 40 m, scaled to the longest ground length of a grid step (geodesic or great
+  // circle; near 18.4 N the sphere's north-south metre is 0.46% longer than the ellipsoid's).
+  const double factor = m.fleet.uavs[0].budget.ground_factor;
+  EXPECT_GT(factor, 1.0);
+  EXPECT_LT(factor, 1.006);
+  EXPECT_DOUBLE_EQ(m.fleet.uavs[0].budget.max_length_cells, 800 / (40 * factor));
+  EXPECT_TRUE(m.fleet.uavs[0].return_to_start);  // the default
   EXPECT_EQ(m.fleet.uavs[1].start, (plan::Cell{2, 9}));
   EXPECT_TRUE(plan::check_plan(m.graph, m.fleet, m.plan).empty());
   ASSERT_EQ(m.routes.uavs.size(), 2u);
