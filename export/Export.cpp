@@ -28,20 +28,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-// "uav3" or "uav3-riverbed": the launch site's name as lower-case ASCII letters and digits
-// joined by '-', at most 40 characters, so the name is safe on every file system.
-std::string uav_file_stem(const UavRoute& u) {
-  std::string slug;
-  for (unsigned char ch : u.site) {
-    if (std::isalnum(ch) && ch < 128)
-      slug += static_cast<char>(std::tolower(ch));
-    else if (!slug.empty() && slug.back() != '-')
-      slug += '-';
-    if (slug.size() >= 40) break;
-  }
-  while (!slug.empty() && slug.back() == '-') slug.pop_back();
-  return "uav" + std::to_string(u.uav) + (slug.empty() ? "" : "-" + slug);
-}
 
 bool single_file(ExportFormat f) { return f != ExportFormat::Plan && f != ExportFormat::Waypoints; }
 
@@ -110,6 +96,19 @@ std::unique_ptr<DemSampler> open_dem(const ExportOptions& options) {
 }
 
 }  // namespace
+
+std::string uav_file_stem(const UavRoute& u) {
+  std::string slug;
+  for (unsigned char ch : u.site) {
+    if (std::isalnum(ch) && ch < 128)
+      slug += static_cast<char>(std::tolower(ch));
+    else if (!slug.empty() && slug.back() != '-')
+      slug += '-';
+    if (slug.size() >= 40) break;
+  }
+  while (!slug.empty() && slug.back() == '-') slug.pop_back();
+  return "uav" + std::to_string(u.uav) + (slug.empty() ? "" : "-" + slug);
+}
 
 void write_text_file(const std::string& path, const std::string& text, const std::string& stage,
                      const std::string& target) {

@@ -55,6 +55,10 @@ struct ExportOptions {
 std::vector<std::string> export_routes(const RoutesDocument& routes, const std::string& target,
                                        const ExportOptions& options);
 
+// "uav3", or "uav3-riverbed" when the route has a launch site name: the name as lower-case
+// ASCII letters and digits joined by '-', at most 40 characters (safe on every file system).
+std::string uav_file_stem(const UavRoute& route);
+
 // What `run` writes into its output folder: routes.kml, uav<K>.plan, uav<K>.waypoints and,
 // when heat_path is set, quicklook.png (rendered from the heat raster and the routes).
 struct ExportAllOptions {

@@ -99,11 +99,11 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
 
 }  // namespace
 
-std::vector<std::string> run_output_names(int uav_count) {
+std::vector<std::string> run_output_names(const out::RoutesDocument& routes) {
   std::vector<std::string> names = {"cells.gpkg", "classes.gpkg", "heat.tif", "routes.geojson",
                                     "routes.kml"};
-  for (int k = 1; k <= uav_count; ++k) names.push_back("uav" + std::to_string(k) + ".plan");
-  for (int k = 1; k <= uav_count; ++k) names.push_back("uav" + std::to_string(k) + ".waypoints");
+  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u) + ".plan");
+  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u) + ".waypoints");
   names.insert(names.end(), {"quicklook.png", "report.json", "mission.sqlite"});
   return names;
 }
@@ -180,7 +180,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   report_progress(progress, 0.92, "exported", kStage);
 
   // 5. the mission record: DIR/mission.sqlite keeps the missions of earlier runs.
-  const std::vector<std::string> names = run_output_names(int(result.mission.routes.uavs.size()));
+  const std::vector<std::string> names = run_output_names(result.mission.routes);
   const std::string existing_record = (dir / "mission.sqlite").string();
   if (fs::exists(existing_record, ec)) fs::copy_file(existing_record, work.file("mission.sqlite"), ec);
   if (ec) fail(ExitCode::Output, kStage, existing_record, "cannot copy the mission record: " + ec.message());

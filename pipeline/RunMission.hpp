@@ -33,7 +33,7 @@ struct RunResult {
 };
 
 // The files run writes into DIR (names only), in a fixed order.
-std::vector<std::string> run_output_names(int uav_count);
+std::vector<std::string> run_output_names(const out::RoutesDocument& routes);
 
 RunResult run_mission(const RunOptions& options, const ProgressFn& progress);
 

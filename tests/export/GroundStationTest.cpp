@@ -118,7 +118,10 @@ TEST_F(GroundStationTest, PlanPerUavRoundTripsCoordinatesAndHoldTimes) {
     EXPECT_DOUBLE_EQ(items[0].p[6], 40);
     EXPECT_EQ(items[1].command, 178);
     EXPECT_DOUBLE_EQ(items[1].p[1], 15);
-    EXPECT_EQ(items.back().command, 20);
+    // An open route (planned without the return): it lands at its last waypoint.
+    EXPECT_EQ(items.back().command, 21);
+    EXPECT_NEAR(items.back().p[4], u.points.back().lat, 1e-7);
+    EXPECT_NEAR(items.back().p[5], u.points.back().lon, 1e-7);
     for (size_t i = 0; i < u.points.size(); ++i) {
       const Parsed& it = items[i + 2];
       const RoutePoint& p = u.points[i];
@@ -186,7 +189,8 @@ TEST_F(GroundStationTest, WaypointsRoundTripWithHomeOnRowZero) {
     EXPECT_NEAR(std::stod(rows[0][8]), u.points[0].lat, 1e-7);
     EXPECT_EQ(rows[1][3], "22");
     EXPECT_EQ(rows[2][3], "178");
-    EXPECT_EQ(rows.back()[3], "20");
+    EXPECT_EQ(rows.back()[3], "21");  // an open route lands at its last waypoint
+    EXPECT_NEAR(std::stod(rows.back()[8]), u.points.back().lat, 1e-7);
     for (size_t i = 0; i < u.points.size(); ++i) {
       const auto& r = rows[i + 3];
       EXPECT_EQ(r[3], "16");
@@ -281,6 +285,73 @@ TEST(GroundStationSamples, RealFilesPassAndBrokenOnesFail) {
   }
   // The legacy item encoding (4 params + coordinate) is refused on purpose.
   EXPECT_NE(check_outputs(test::gcs_sample("qgc_SectionTest_legacy_mission_v2.plan")), 0);
+}
+
+// How a mission ends: RTL only when the return was budgeted; land or loiter otherwise.
+TEST_F(GroundStationTest, TheEndFollowsTheBudgetedReturn) {
+  // Open routes: land by default, loiter on request, RTL refused and nothing written.
+  ExportOptions o;
+  o.uav = 1;
+  o.end = MissionEnd::Loiter;
+  export_routes(routes, dir + "/loiter.plan", o);
+  auto items = parse_plan_items(dir + "/loiter.plan", nullptr);
+  EXPECT_EQ(items.back().command, 17);
+  EXPECT_DOUBLE_EQ(items.back().p[6], 40);
+  EXPECT_NEAR(items.back().p[4], routes.uavs[0].points.back().lat, 1e-7);
+  o.end = MissionEnd::Rtl;
+  try {
+    export_routes(routes, dir + "/rtl.plan", o);
+    ADD_FAILURE() << "rtl on an open route was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage);
+    EXPECT_NE(e.message().find("--no-return"), std::string::npos) << e.message();
+  }
+  EXPECT_FALSE(test::file_exists(dir + "/rtl.plan"));
+  // A route that returns to its launch with the return budgeted: RTL by default, land on request.
+  RoutesDocument closed = routes;
+  closed.return_to_launch = true;
+  RoutePoint home = closed.uavs[0].points.front();
+  home.kind = "transit";
+  home.reward = 0;
+  home.seq = int(closed.uavs[0].points.size());
+  closed.uavs[0].points.push_back(home);
+  o.end.reset();
+  export_routes(closed, dir + "/closed.waypoints", o);
+  const std::string wpl = test::read_file(dir + "/closed.waypoints");
+  EXPECT_NE(wpl.find("\t0\t2\t20\t"), std::string::npos) << wpl;
+  o.end = MissionEnd::Land;
+  export_routes(closed, dir + "/closed-land.plan", o);
+  EXPECT_EQ(parse_plan_items(dir + "/closed-land.plan", nullptr).back().command, 21);
+  // UAV 2 did not come home: still open, RTL still refused for it.
+  o.uav = 2;
+  o.end = MissionEnd::Rtl;
+  EXPECT_THROW(export_routes(closed, dir + "/u2.plan", o), Error);
+}
+
+TEST_F(GroundStationTest, CameraTriggersAtLaunchAndCoverWaypoints) {
+  ExportOptions o;
+  o.uav = 1;
+  o.camera_trigger = true;
+  export_routes(routes, dir + "/camera.plan", o);
+  const auto items = parse_plan_items(dir + "/camera.plan", nullptr);
+  int shots = 0;
+  for (size_t i = 0; i < items.size(); ++i)
+    if (items[i].command == 2000) {
+      ++shots;
+      EXPECT_EQ(items[i].frame, 2);          // no position
+      EXPECT_EQ(items[i - 1].command, 16);   // right after its waypoint, during the hold
+      EXPECT_GT(items[i - 1].p[0], 0);       // which is a hover, not a transit
+      EXPECT_DOUBLE_EQ(items[i].p[2], 1);    // one image
+    }
+  EXPECT_EQ(shots, routes.uavs[0].covered_cells);
+  std::string log;
+  EXPECT_EQ(check_outputs(dir + "/camera.plan", &log), 0) << log;
+  // The same items in the .waypoints.
+  export_routes(routes, dir + "/camera.waypoints", o);
+  const std::string wpl = test::read_file(dir + "/camera.waypoints");
+  size_t n = 0;
+  for (size_t at = wpl.find("\t2000\t"); at != std::string::npos; at = wpl.find("\t2000\t", at + 1)) ++n;
+  EXPECT_EQ(int(n), routes.uavs[0].covered_cells);
 }
 
 // Our reader-side expectations hold on the reference plan too: 7 params, lat/lon in 5-6.

@@ -167,24 +167,44 @@ TEST(PlanCommand, LaunchPointsAndOgrinfo) {
 TEST(PlanCommand, TimeBudgetAndReturn) {
   const geo::HeatRaster heat = make_heat();
   const std::string out = test::temp_dir("plan-time") + "/routes.geojson";
+  // The paper's time model: length / speed + hover x covered cells.
   const auto r = run_heatcover({"plan", heat_file(), "-o", out, "--endurance", "4min", "--start-cell",
-                                "15,20", "--return", "--speed", "10m/s", "--hover", "3s"});
+                                "15,20", "--return", "--speed", "10m/s", "--hover", "3s", "--vehicle", "paper"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   check_routes(out, heat);
   const auto doc = out::read_routes_geojson(out);
   const auto& u = doc.uavs[0];
   EXPECT_DOUBLE_EQ(u.endurance_s, 240);
   EXPECT_LE(u.duration_s, 240 + 1e-6);
-  // Exported to the millimetre and the millisecond.
-  EXPECT_NEAR(u.duration_s, u.length_m / 10 + 3 * u.covered_cells, 1e-3);
+  // Exported to the millimetre and the millisecond; times are ground lengths (at most 0.6%
+  // more than grid lengths) / speed.
+  EXPECT_GE(u.duration_s, u.length_m / 10 + 3 * u.covered_cells - 1e-3);
+  EXPECT_LE(u.duration_s, 1.006 * u.length_m / 10 + 3 * u.covered_cells + 1e-3);
   EXPECT_GT(u.duration_s, 200);  // the budget is used, not wasted
   EXPECT_EQ(u.points.back().row, 15);
   EXPECT_EQ(u.points.back().col, 20);
   EXPECT_TRUE(doc.return_to_launch);
+  EXPECT_EQ(doc.vehicle, "paper");
   EXPECT_DOUBLE_EQ(doc.speed_mps, 10);
   EXPECT_DOUBLE_EQ(doc.hover_s, 3);
   // eta of the last waypoint = the route's duration minus the last hover (none: transit).
-  EXPECT_NEAR(u.points.back().eta_s, u.duration_s, 1e-6);
+  EXPECT_NEAR(u.points.back().eta_s, u.duration_s, 1e-3);
+
+  // The default quadcopter: take-off, climb, stop-and-go at every cell, descent and landing
+  // all come out of the same 4 minutes, so fewer cells fit.
+  const std::string quad = test::temp_dir("plan-time") + "/quad.geojson";
+  const auto q = run_heatcover({"plan", heat_file(), "-o", quad, "--endurance", "4min", "--start-cell", "15,20",
+                                "--speed", "10m/s", "--hover", "3s"});
+  ASSERT_EQ(q.exit_code, 0) << q.err;
+  const auto qd = out::read_routes_geojson(quad);
+  const auto& v = qd.uavs[0];
+  EXPECT_EQ(qd.vehicle, "quadcopter");
+  EXPECT_LE(v.duration_s, 240 + 1e-6);
+  EXPECT_LT(v.covered_cells, u.covered_cells);
+  // Take-off 5 s + climb 40 m at 2.5 m/s before waypoint 0; descent at 1.5 m/s + landing 10 s after the last.
+  EXPECT_NEAR(v.points.front().eta_s, 21, 1e-3);
+  EXPECT_NEAR(v.duration_s - v.points.back().eta_s, 40 / 1.5 + 10, 2e-3);
+  EXPECT_GT(v.duration_s, v.length_m / 10 + 3 * v.covered_cells + 21 + 36);
 }
 
 TEST(PlanCommand, PipesGiveTheSameRoutesAsFiles) {

@@ -30,13 +30,18 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   EXPECT_TRUE(r.out.empty()) << "stdout must carry data only";
   const std::vector<std::string> expected = {
       "cells.gpkg", "classes.gpkg", "heat.tif", "heat.tif.aux.xml", "mission.sqlite", "quicklook.png",
-      "report.json", "routes.geojson", "routes.kml", "uav1.plan", "uav1.waypoints", "uav2.plan",
-      "uav2.waypoints", "uav3.plan", "uav3.waypoints", "uav4.plan", "uav4.waypoints", "uav5.plan",
-      "uav5.waypoints", "uav6.plan", "uav6.waypoints"};
+      "report.json", "routes.geojson", "routes.kml",
+      // Named after the launch sites of the launch file.
+      "uav1-north-river-bed-beside-the-road-bridge.plan", "uav1-north-river-bed-beside-the-road-bridge.waypoints",
+      "uav2-north-river-bed-beside-the-road-bridge.plan", "uav2-north-river-bed-beside-the-road-bridge.waypoints",
+      "uav3-north-river-bed-beside-the-road-bridge.plan", "uav3-north-river-bed-beside-the-road-bridge.waypoints",
+      "uav4-south-river-bed.plan", "uav4-south-river-bed.waypoints", "uav5-south-river-bed.plan",
+      "uav5-south-river-bed.waypoints", "uav6-south-river-bed.plan", "uav6-south-river-bed.waypoints"};
   EXPECT_EQ(test::list_dir(dir), expected);
   std::string files;
-  for (const auto& f : {"routes.geojson", "routes.kml", "uav1.plan", "uav6.plan", "uav1.waypoints",
-                        "uav6.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif", "report.json"})
+  for (const auto& f : {"routes.geojson", "routes.kml", "uav1-north-river-bed-beside-the-road-bridge.plan",
+                        "uav6-south-river-bed.plan", "uav1-north-river-bed-beside-the-road-bridge.waypoints",
+                        "uav6-south-river-bed.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif", "report.json"})
     files += " " + q(dir + "/" + f);
   auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + files);
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
@@ -140,9 +145,9 @@ TEST(RunCommand, NoFlyZonesReachTheGroundStationAsGeofenceExclusions) {
   args.insert(args.end(), {"--no-fly", zone});
   auto r = test::run_heatcover(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string plan = test::read_file(base + "/out/uav1.plan");
+  const std::string plan = test::read_file(base + "/out/uav1-north-river-bed-beside-the-road-bridge.plan");
   EXPECT_NE(plan.find("\"inclusion\": false"), std::string::npos) << plan.substr(0, 400);
   EXPECT_NE(test::read_file(base + "/out/routes.geojson").find("\"no_fly\""), std::string::npos);
-  auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + " " + q(base + "/out/uav1.plan"));
+  auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + " " + q(base + "/out/uav1-north-river-bed-beside-the-road-bridge.plan"));
   EXPECT_EQ(check.exit_code, 0) << check.out;
 }
