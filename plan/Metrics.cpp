@@ -55,8 +55,9 @@ long max_cells(const Budget& b) {
   long k = std::numeric_limits<long>::max();
   if (std::isfinite(b.max_length_cells)) k = long(std::floor(b.max_length_cells + 1e-9)) + 1;
   if (std::isfinite(b.max_time_s)) {
-    const double step_s = b.cell_size_m / b.speed_mps;
-    const double kt = std::floor((b.max_time_s + step_s + 1e-9) / (step_s + b.hover_s));
+    // k cells need k - 1 legs of at least one cell each in the budget's bound (Fleet.hpp).
+    const double step_s = b.time_per_cell_s();
+    const double kt = std::floor((b.max_time_s - b.departure_s - b.arrival_s + step_s + 1e-9) / (step_s + b.hover_s));
     k = std::min(k, long(std::max(0.0, kt)));
   }
   return std::max(0L, k);

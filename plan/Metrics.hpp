@@ -35,7 +35,7 @@ PlanMetrics compute_metrics(const HeatGraph& g, const Fleet& fleet, const Plan& 
 
 // The most cells a UAV's budget can cover: floor(d_m) + 1 for a length budget (every move
 // is at least one cell long), and for a time budget the largest k with
-// (k - 1) x cell / speed + k x hover <= T.
+// take-off + landing + (k - 1) x time_per_cell + k x hover <= T (the budget's bound).
 long max_cells(const Budget& b);
 
 // Sum of the largest sum_i max_cells(budget_i) positive rewards: no plan can collect more.

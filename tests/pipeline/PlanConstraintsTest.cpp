@@ -115,7 +115,7 @@ TEST(PlanConstraints, NoFlyReturnTimeBudgetLaunchFile) {
     const std::string out = f.dir + "/routes-" + algorithm + ".geojson";
     const auto r = run_heatcover({"plan", f.heat, "-o", out, "--algorithm", algorithm, "--launch-file", f.sites,
                                   "--no-fly", f.nofly, "--return", "--endurance", "8min", "--iterations", "60",
-                                  "--overwrite", "-q"});
+                                  "--vehicle", "paper", "--overwrite", "-q"});
     ASSERT_EQ(r.exit_code, 0) << algorithm << ": " << r.err;
     const auto chk = run_shell(std::string(HEATCOVER_CHECK_OUTPUTS) + " " + shell_quote(out));
     EXPECT_EQ(chk.exit_code, 0) << chk.out << chk.err;
@@ -146,15 +146,17 @@ TEST(PlanConstraints, NoFlyReturnTimeBudgetLaunchFile) {
         seg.addPoint(ls.getX(i), ls.getY(i));
         for (const auto& z : zones) EXPECT_FALSE(z->Intersects(&seg)) << algorithm << " uav " << uav << " segment " << i;
       }
-      // Time budget: length / 15 m/s + 2 s per covered cell within 8 min.
+      // Time budget (the paper's model): ground length / 15 m/s + 2 s per covered cell within
+      // 8 min; the ground length is at most 0.6% above the grid length near 18.4 N.
       const double dur = feat->GetFieldAsDouble("duration_s");
       const double len = ls.get_Length();
       const int cells = feat->GetFieldAsInteger("covered_cells");
       // Coordinates are stored at 1e-7 degrees (RFC 7946 precision): a few cm per vertex.
       const double tol = 0.5 + 2e-4 * len;
       EXPECT_NEAR(len, feat->GetFieldAsDouble("length_m"), tol);
-      EXPECT_NEAR(dur, feat->GetFieldAsDouble("length_m") / 15.0 + 2.0 * cells, 0.01);
-      EXPECT_NEAR(dur, len / 15.0 + 2.0 * cells, tol / 15.0);
+      EXPECT_GE(dur, feat->GetFieldAsDouble("length_m") / 15.0 + 2.0 * cells - 0.01);
+      EXPECT_LE(dur, 1.006 * feat->GetFieldAsDouble("length_m") / 15.0 + 2.0 * cells + 0.01);
+      EXPECT_GE(dur, len / 15.0 + 2.0 * cells - tol / 15.0);
       EXPECT_LE(dur, 480 + 1e-6) << algorithm << " uav " << uav;
     }
     EXPECT_EQ(lines, 3) << algorithm;  // 2 + 1 UAVs from the launch file
