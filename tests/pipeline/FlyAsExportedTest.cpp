@@ -189,17 +189,136 @@ TEST_F(FlyAsExported, ATimeBudgetWithAReturnAndALengthReserve) {
   EXPECT_EQ(n, 6);
 }
 
+// The routes' own figures, read with GDAL's JSON reader (not the planner's reader).
+struct Leg {
+  double lat, lon, eta, hold;
+};
+struct Uav {
+  double layer = 0, start = 0, end = 0;
+  std::vector<Leg> pts;
+};
+std::vector<Uav> read_routes(const std::string& path, double hover_s, double* min_sep) {
+  CPLJSONDocument doc;
+  EXPECT_TRUE(doc.Load(path));
+  const CPLJSONObject root = doc.GetRoot();
+  *min_sep = root.GetDouble("min_separation_m", -1);
+  std::vector<Uav> uavs;
+  const CPLJSONArray f = root.GetArray("features");
+  for (int i = 0; i < f.Size(); ++i) {
+    const CPLJSONObject p = f[i].GetObj("properties");
+    const size_t k = size_t(p.GetInteger("uav") - 1);
+    if (uavs.size() <= k) uavs.resize(k + 1);
+    const CPLJSONArray c = f[i].GetObj("geometry").GetArray("coordinates");
+    if (f[i].GetObj("geometry").GetString("type") == "LineString") {
+      uavs[k].layer = p.GetDouble("layer_m");
+      uavs[k].start = p.GetDouble("start_s");
+      uavs[k].end = uavs[k].start + p.GetDouble("duration_s");
+    } else {
+      uavs[k].pts.push_back({c[1].ToDouble(), c[0].ToDouble(), p.GetDouble("eta_s"),
+                             p.GetString("kind") == "transit" ? 0.0 : hover_s});
+    }
+  }
+  return uavs;
+}
+
+TEST_F(FlyAsExported, RangeLayersStaggerSeparationAndCamera) {
+  const std::string base = test::temp_dir("fly-sep");
+  const std::string routes = base + "/routes.geojson";
+  auto p = test::run_heatcover({"plan", *dir_ + "/heat.tif", "-o", routes, "--launch-file", kLaunch, "--endurance",
+                                "4km", "--max-range", "1.2km", "--altitude-step", "5m", "--stagger", "30s",
+                                "--camera-hfov", "84deg", "--camera-vfov", "62deg", "--iterations", "200"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  // 84 x 62 degrees from 40 m sees 72.0 x 48.1 m: a 40 m cell at 45 degrees needs 56.6 m.
+  EXPECT_NE(p.err.find("72.0 x 48.1 m"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("fly at 47.1 m or higher"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("farthest"), std::string::npos) << p.err;
+  double min_sep = -1;
+  const auto uavs = read_routes(routes, 2, &min_sep);
+  ASSERT_EQ(uavs.size(), 6u);
+  for (size_t k = 0; k < 6; ++k) {
+    // Three UAVs per site: layers 0, 5, 10 m and take-offs 30 s apart.
+    EXPECT_DOUBLE_EQ(uavs[k].layer, 5.0 * (k % 3)) << k;
+    EXPECT_DOUBLE_EQ(uavs[k].start, 30.0 * (k % 3)) << k;
+    EXPECT_NEAR(uavs[k].pts.front().eta, uavs[k].start + 5 + (40 + uavs[k].layer) / 2.5, 1e-3);
+    // Every waypoint within 1.2 km of the launch, measured on the sphere.
+    for (const auto& w : uavs[k].pts)
+      EXPECT_LE(haversine_m(uavs[k].pts[0].lat, uavs[k].pts[0].lon, w.lat, w.lon), 1200.0) << k;
+  }
+  // The minimum separation recomputed here: same layer only, positions interpolated in time.
+  auto at = [](const Uav& u, double t, double& lat, double& lon) {
+    if (t < u.start || t > u.end) return false;
+    size_t i = 0;
+    while (i + 1 < u.pts.size() && u.pts[i + 1].eta <= t) ++i;
+    const Leg& a = u.pts[i];
+    if (t <= a.eta + a.hold || i + 1 == u.pts.size() || t < a.eta) {
+      lat = a.lat, lon = a.lon;
+      return true;
+    }
+    const Leg& b = u.pts[i + 1];
+    const double f = (t - a.eta - a.hold) / (b.eta - a.eta - a.hold);
+    lat = a.lat + f * (b.lat - a.lat), lon = a.lon + f * (b.lon - a.lon);
+    return true;
+  };
+  double mine = 1e9, t_end = 0;
+  for (const auto& u : uavs) t_end = std::max(t_end, u.end);
+  for (double t = 0; t <= t_end; t += 0.25)
+    for (size_t a = 0; a < 6; ++a)
+      for (size_t b = a + 1; b < 6; ++b) {
+        double la1, lo1, la2, lo2;
+        if (uavs[a].layer != uavs[b].layer || !at(uavs[a], t, la1, lo1) || !at(uavs[b], t, la2, lo2)) continue;
+        mine = std::min(mine, haversine_m(la1, lo1, la2, lo2));
+      }
+  ASSERT_GT(min_sep, 0);
+  EXPECT_NEAR(mine, min_sep, 8.0);  // both sampled; 15 m/s closing speeds
+  // Asking for more than that refuses the plan and writes nothing; asking for less plans.
+  const std::string strict = base + "/strict.geojson";
+  auto r = test::run_heatcover({"plan", *dir_ + "/heat.tif", "-o", strict, "--launch-file", kLaunch, "--endurance",
+                                "4km", "--max-range", "1.2km", "--altitude-step", "5m", "--stagger", "30s",
+                                "--iterations", "200", "--min-separation", std::to_string(min_sep + 10) + "m"});
+  EXPECT_EQ(r.exit_code, 6) << r.err;
+  EXPECT_NE(r.err.find("--min-separation"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::file_exists(strict));
+  // Without layers or stagger, UAVs sharing a launch take off together: 0 m.
+  auto together = test::run_heatcover({"plan", *dir_ + "/heat.tif", "-o", strict, "--launch-file", kLaunch,
+                                       "--endurance", "4km", "--iterations", "50", "--min-separation", "20m"});
+  EXPECT_EQ(together.exit_code, 6) << together.err;
+  // Each UAV's layer reaches the ground station files.
+  ASSERT_EQ(test::run_shell("mkdir -p " + test::shell_quote(base + "/gcs")).exit_code, 0);
+  auto e = test::run_heatcover({"export", routes, "-o", base + "/gcs/m.plan", "--camera", "-q"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const Flight f3 = read_plan(base + "/gcs/m-uav3-north-river-bed-beside-the-road-bridge.plan");
+  CPLJSONDocument d3;
+  ASSERT_TRUE(d3.Load(base + "/gcs/m-uav3-north-river-bed-beside-the-road-bridge.plan"));
+  const CPLJSONArray items = d3.GetRoot().GetObj("mission").GetArray("items");
+  int shots = 0;
+  for (int i = 0; i < items.Size(); ++i) {
+    if (items[i].GetInteger("command") == 16) {
+      EXPECT_DOUBLE_EQ(items[i].GetArray("params")[6].ToDouble(), 50);
+    }
+    shots += items[i].GetInteger("command") == 2000;
+  }
+  EXPECT_GT(shots, 10);
+  EXPECT_EQ(f3.last_command, 20);
+  // Range beyond the distance between the sites is refused (exit 6): the sites are ~1 km apart.
+  auto far = test::run_heatcover({"plan", *dir_ + "/heat.tif", "-o", strict, "--launch-file", kLaunch,
+                                  "--endurance", "4km", "--max-range", "500m"});
+  EXPECT_EQ(far.exit_code, 6) << far.err;
+  EXPECT_FALSE(test::file_exists(strict));
+}
+
 TEST(FlyOptions, BadReserveAndEndAreRefusedWithOneLine) {
   const std::string base = test::temp_dir("fly-bad");
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{"--reserve", "100%"}, {"--reserve", "-5%"}, {"--reserve", "lots"},
-        {"--reserve", "9km"}, {"--return", "--no-return"}}) {
+        {"--reserve", "9km"}, {"--return", "--no-return"}, {"--max-range", "0"}, {"--max-range", "far"},
+        {"--altitude-step", "-5m"}, {"--stagger", "soon"}, {"--min-separation", "-1m"},
+        {"--camera-hfov", "84deg"}, {"--camera-hfov", "190deg", "--camera-vfov", "62deg"}}) {
     std::vector<std::string> args = {"plan", kImage, "-o", base + "/r.geojson", "--endurance", "8km"};
     args.insert(args.end(), extra.begin(), extra.end());
     auto r = test::run_heatcover(args);
     EXPECT_EQ(r.exit_code, 2) << extra[0] << " " << extra.back() << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_EQ(r.err.rfind("ERROR: plan: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("ERROR: ", 0), 0u) << r.err;
   }
   auto r = test::run_heatcover({"run", kImage, "--labels", kLabels, "--endurance", "8km", "--no-return", "--end",
                                 "rtl", "-o", base + "/out"});
