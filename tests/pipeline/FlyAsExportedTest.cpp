@@ -140,6 +140,13 @@ TEST_F(FlyAsExported, RunDefaultsReturnHomeWithinEnduranceLessReserve) {
   EXPECT_EQ(check_folder(*dir_, 8000 * 0.8, 20), 12);
   EXPECT_TRUE(test::file_exists(*dir_ + "/uav1-north-river-bed-beside-the-road-bridge.plan"));
   EXPECT_TRUE(test::file_exists(*dir_ + "/uav6-south-river-bed.waypoints"));
+  // Offline-safe KML: nothing to fetch (the only URL is the KML namespace).
+  const std::string kml = test::read_file(*dir_ + "/routes.kml");
+  EXPECT_EQ(kml.find("<href>"), std::string::npos);
+  size_t urls = 0;
+  for (size_t at = kml.find("http"); at != std::string::npos; at = kml.find("http", at + 1)) ++urls;
+  EXPECT_EQ(urls, 1u);
+  EXPECT_NE(kml.find("http://www.opengis.net/kml/2.2"), std::string::npos);
 }
 
 TEST_F(FlyAsExported, OpenRoutesLandAtTheLastWaypointAndRefuseAnUnbudgetedReturn) {
