@@ -232,8 +232,8 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
                   format_length(farthest).c_str());
     std::string line = buf;
     const auto& uav = m.fleet.uavs[u];
-    if (uav.layer_m != 0 || uav.start_s != 0)
-      line += ", at " + format_length(uav.budget.altitude_m) + ", take-off at +" + format_duration(uav.start_s);
+    if (uav.layer_m != 0) line += ", at " + format_length(uav.budget.altitude_m);
+    if (uav.start_s != 0) line += ", take-off at +" + format_duration(uav.start_s);
     lines.emplace_back(line);
   }
   return lines;
