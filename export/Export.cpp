@@ -28,6 +28,7 @@ std::string lower(std::string s) {
   return s;
 }
 
+
 bool single_file(ExportFormat f) { return f != ExportFormat::Plan && f != ExportFormat::Waypoints; }
 
 // OGR drivers choose their behaviour from the file name (LIBKML makes a folder for a name
@@ -96,6 +97,19 @@ std::unique_ptr<DemSampler> open_dem(const ExportOptions& options) {
 
 }  // namespace
 
+std::string uav_file_stem(const UavRoute& u) {
+  std::string slug;
+  for (unsigned char ch : u.site) {
+    if (std::isalnum(ch) && ch < 128)
+      slug += static_cast<char>(std::tolower(ch));
+    else if (!slug.empty() && slug.back() != '-')
+      slug += '-';
+    if (slug.size() >= 40) break;
+  }
+  while (!slug.empty() && slug.back() == '-') slug.pop_back();
+  return "uav" + std::to_string(u.uav) + (slug.empty() ? "" : "-" + slug);
+}
+
 void write_text_file(const std::string& path, const std::string& text, const std::string& stage,
                      const std::string& target) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -114,6 +128,14 @@ ExportFormat export_format_from_name(const std::string& name, const std::string&
   if (n == "geojson" || n == "json") return ExportFormat::GeoJson;
   fail(ExitCode::Usage, stage, "",
        "unknown export format '" + name + "' (formats: kml, gpx, plan, waypoints, gpkg, geojson)");
+}
+
+MissionEnd mission_end_from_name(const std::string& name, const std::string& stage) {
+  const std::string n = lower(name);
+  if (n == "land") return MissionEnd::Land;
+  if (n == "loiter") return MissionEnd::Loiter;
+  if (n == "rtl" || n == "return") return MissionEnd::Rtl;
+  fail(ExitCode::Usage, stage, "", "--end '" + name + "': expected land, loiter or rtl");
 }
 
 ExportFormat export_format_from_path(const std::string& path, const std::string& stage) {
@@ -184,7 +206,7 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
       const std::string ext = t.extension().string().empty() ? std::string(".") + export_format_extension(fmt)
                                                              : t.extension().string();
       for (const auto* u : uavs)
-        targets.push_back((t.parent_path() / (t.stem().string() + "-uav" + std::to_string(u->uav) + ext)).string());
+        targets.push_back((t.parent_path() / (t.stem().string() + "-" + uav_file_stem(*u) + ext)).string());
     }
   }
   AtomicOutputSet set(targets, options.overwrite, options.stage);
@@ -206,8 +228,8 @@ std::vector<std::string> export_all(const RoutesDocument& routes, const std::str
   const auto dem = open_dem(options);
   const fs::path dir(folder);
   std::vector<std::string> targets{(dir / "routes.kml").string()};
-  for (const auto* u : uavs) targets.push_back((dir / ("uav" + std::to_string(u->uav) + ".plan")).string());
-  for (const auto* u : uavs) targets.push_back((dir / ("uav" + std::to_string(u->uav) + ".waypoints")).string());
+  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u) + ".plan")).string());
+  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u) + ".waypoints")).string());
   const bool quicklook = all.quicklook && !options.heat_path.empty();
   if (quicklook) targets.push_back((dir / "quicklook.png").string());
 
