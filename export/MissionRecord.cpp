@@ -2,6 +2,7 @@
 // GeoPackage QGIS opens, with spatial indexes kept up to date by GDAL's triggers) inside
 // one SQLite transaction per mission, and read with the SQLite C API.
 #include "export/MissionRecord.hpp"
+#include "export/QgisStyles.hpp"
 
 #include <cpl_json.h>
 #include <cpl_string.h>
@@ -152,6 +153,12 @@ void create_record(const std::string& path, const std::string& stage) {
           std::to_string(kMissionRecordSchemaVersion) + "')");
     for (const char* t : {"input", "uav", "waypoint", "cell"})
       w.sql(std::string("CREATE INDEX ") + t + "_mission_idx ON \"" + t + "\" (mission)");
+    // QGIS default styles of the shared layers (any UAV number: colours from the data).
+    add_layer_styles(ds.get(),
+                     {{"uav", "geom", "heatcover routes", routes_qml({}), "heatcover: one colour per UAV", true},
+                      {"waypoint", "geom", "heatcover waypoints", waypoints_qml(), "heatcover: waypoints by kind", true},
+                      {"cell", "geom", "heatcover heat", cells_heat_qml(), "heatcover: cells by heat", true}},
+                     stage, path);
     ds.reset();
   }
   out.commit();
@@ -210,7 +217,8 @@ class Transaction {
 // QGIS lists every GeoPackage layer by name: for each mission, three views registered as
 // feature layers ("mission 3 routes", "mission 3 waypoints", "mission 3 cells") over the
 // shared tables, so a mission is one click away without writing a filter.
-void add_mission_layers(const RecordWriter& w, long long id, const RoutesDocument& r, bool with_cells) {
+void add_mission_layers(const RecordWriter& w, GDALDataset* ds, long long id, const RoutesDocument& r, bool with_cells,
+                        const std::string& path, const std::string& stage) {
   double min_x = 180, min_y = 90, max_x = -180, max_y = -90;
   for (const auto& u : r.uavs)
     for (const auto& p : u.points) {
@@ -245,6 +253,17 @@ void add_mission_layers(const RecordWriter& w, long long id, const RoutesDocumen
     w.sql("INSERT INTO gpkg_geometry_columns (table_name, column_name, geometry_type_name, srs_id, z, m) VALUES ('" +
           name + "', 'geom', '" + v.geometry + "', 4326, 0, 0)");
   }
+  // Their QGIS default styles (export/QgisStyles.hpp), in the mission's transaction.
+  std::vector<int> uavs;
+  for (const auto& u : r.uavs) uavs.push_back(u.uav);
+  std::vector<LayerStyle> styles = {
+      {"mission_" + m + "_routes", "geom", "heatcover routes", routes_qml(uavs), "heatcover: one colour per UAV", true},
+      {"mission_" + m + "_waypoints", "geom", "heatcover waypoints", waypoints_qml(), "heatcover: waypoints by kind",
+       true}};
+  if (with_cells)
+    styles.push_back({"mission_" + m + "_cells", "geom", "heatcover heat", cells_heat_qml(), "heatcover: cells by heat",
+                      true});
+  add_layer_styles(ds, styles, stage, path);
 }
 
 }  // namespace
@@ -404,7 +423,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     f->SetGeometry(&poly);
     w.add(lc, f);
   }
-  add_mission_layers(w, id, r, !m.cells.empty());
+  add_mission_layers(w, ds.get(), id, r, !m.cells.empty(), path, stage);
   if (!tx.commit()) w.fail_output("cannot commit the mission");
   geo::clear_gdal_error();
   ds.reset();

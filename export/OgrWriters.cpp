@@ -11,6 +11,7 @@
 #include "export/Cells.hpp"
 #include "export/Dem.hpp"
 #include "export/Palette.hpp"
+#include "export/QgisStyles.hpp"
 #include "export/Writers.hpp"
 #include "geo/Gdal.hpp"
 
@@ -385,6 +386,11 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
       w.add(l, f);
     }
   }
+  // QGIS default styles (export/QgisStyles.hpp), in the same transaction.
+  std::vector<int> uav_numbers;
+  for (const auto* u : uavs) uav_numbers.push_back(u->uav);
+  add_layer_styles(w.dataset(), export_gpkg_styles(uav_numbers, !routes.no_fly.empty(), !options.heat_path.empty()),
+                   options.stage, target);
   if (w.dataset()->CommitTransaction() != OGRERR_NONE)
     fail(ExitCode::Output, options.stage, target, "cannot commit: " + geo::last_gdal_error());
   w.close();

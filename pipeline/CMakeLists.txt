@@ -15,6 +15,7 @@ add_library(heatcover_pipeline STATIC
   StageOptions.cpp
   MissionRecording.cpp
   MissionsCommand.cpp
+  QgisOutputs.cpp
   BenchCommand.cpp
   BenchPaper.cpp
   BenchSpeed.cpp

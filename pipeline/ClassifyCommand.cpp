@@ -6,6 +6,7 @@
 #include "core/Units.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
+#include "pipeline/QgisOutputs.hpp"
 #include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
@@ -36,6 +37,7 @@ int classify_command(int argc, char** argv) {
   }
   finish_classify_options(c, args.vm, common, "classify");
   const classify::ClassifyResult r = classify::run_classify(o, make_progress(common));
+  pipeline::style_classify_outputs(o, r);
   log_info("classify", r.summary + " -> " + (o.output == "-" ? std::string("stdout") : o.output));
   return 0;
 }

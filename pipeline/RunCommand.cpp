@@ -37,9 +37,9 @@ int run_command(int argc, char** argv) {
   if (args.help) {
     print_help("run", "IMAGE (--labels LABELS | --model MODEL | --landcover LC.tif) -o DIR [options]",
                "Tiles IMAGE into cells, classifies them into heat, plans the fleet's routes and exports\n"
-               "them, all into DIR: cells.gpkg, classes.gpkg, heat.tif, routes.geojson, routes.kml,\n"
-               "uav<K>.plan, uav<K>.waypoints, quicklook.png, report.json and mission.sqlite (each run\n"
-               "appends one mission to it; --record FILE appends to another record too).",
+               "them, all into DIR: cells.gpkg, classes.gpkg, heat.tif (+ heat.qml QGIS style),\n"
+               "routes.geojson, routes.kml, uav<K>.plan, uav<K>.waypoints, quicklook.png, report.json and\n"
+               "mission.gpkg (each run appends one mission to it; --record FILE appends to another record too).",
                desc);
     return 0;
   }

@@ -13,6 +13,7 @@
 #include "export/MissionRecord.hpp"
 #include "geo/Tiler.hpp"
 #include "pipeline/MissionRecording.hpp"
+#include "pipeline/QgisOutputs.hpp"
 
 namespace fs = std::filesystem;
 
@@ -20,6 +21,9 @@ namespace heatcover::pipeline {
 namespace {
 
 const char* kStage = "run";
+// The run folder's own record: a GeoPackage, so named .gpkg (GDAL warns about a GeoPackage
+// application_id in a file with another extension every time QGIS opens it).
+const char* kRecordName = "mission.gpkg";
 
 // The hidden working folder beside DIR; removed on every path but success.
 class WorkFolder {
@@ -100,11 +104,11 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
 }  // namespace
 
 std::vector<std::string> run_output_names(int uav_count) {
-  std::vector<std::string> names = {"cells.gpkg", "classes.gpkg", "heat.tif", "routes.geojson",
-                                    "routes.kml"};
+  std::vector<std::string> names = {"cells.gpkg", "classes.gpkg", "heat.tif", "heat.qml", "heat.class.qml",
+                                    "routes.geojson", "routes.kml"};
   for (int k = 1; k <= uav_count; ++k) names.push_back("uav" + std::to_string(k) + ".plan");
   for (int k = 1; k <= uav_count; ++k) names.push_back("uav" + std::to_string(k) + ".waypoints");
-  names.insert(names.end(), {"quicklook.png", "report.json", "mission.sqlite"});
+  names.insert(names.end(), {"quicklook.png", "report.json", kRecordName});
   return names;
 }
 
@@ -116,18 +120,18 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     fail(ExitCode::Output, kStage, o.output_dir, "exists and is not a folder");
-  // Refuse before any work: files run would replace (mission.sqlite is appended to).
+  // Refuse before any work: files run would replace (mission.gpkg is appended to).
   if (fs::is_directory(dir, ec) && !o.overwrite) {
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string name = e.path().filename().string();
-      if (name != "mission.sqlite" && name[0] != '.')
+      if (name != kRecordName && name[0] != '.')
         fail(ExitCode::Output, kStage, o.output_dir,
              "folder is not empty (holds " + name + "); use --overwrite to replace heatcover's files in it");
     }
   }
   for (const auto& r : o.records) out::check_record_appendable(r, kStage);
   // The run folder's own record, when an earlier run left one (the folder may not exist yet).
-  if (fs::exists(dir / "mission.sqlite", ec)) out::check_record_appendable((dir / "mission.sqlite").string(), kStage);
+  if (fs::exists(dir / kRecordName, ec)) out::check_record_appendable((dir / kRecordName).string(), kStage);
 
   WorkFolder work(dir);
   RunResult result;
@@ -140,7 +144,8 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
     t.output = work.file("cells.gpkg");
     t.grid = o.classify.grid;
     t.grid.stage = "tile";
-    geo::tile_image(t, scaled(progress, 0.0, 0.15));
+    const geo::TileResult tiled = geo::tile_image(t, scaled(progress, 0.0, 0.15));
+    style_cell_grid(t.output, tiled.driver, "tile");
   }
   report_progress(progress, 0.15, "tiled", kStage);
 
@@ -156,6 +161,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   c.overwrite = false;
   c.stage = "classify";
   result.classification = classify::run_classify(c, scaled(progress, 0.15, 0.5));
+  style_classify_outputs(c, result.classification);
   log_info("classify", result.classification.summary);
 
   // 3. plan on the heat raster just written.
@@ -179,10 +185,10 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   out::export_all(result.mission.routes, work.path().string(), ea);
   report_progress(progress, 0.92, "exported", kStage);
 
-  // 5. the mission record: DIR/mission.sqlite keeps the missions of earlier runs.
+  // 5. the mission record: DIR/mission.gpkg keeps the missions of earlier runs.
   const std::vector<std::string> names = run_output_names(int(result.mission.routes.uavs.size()));
-  const std::string existing_record = (dir / "mission.sqlite").string();
-  if (fs::exists(existing_record, ec)) fs::copy_file(existing_record, work.file("mission.sqlite"), ec);
+  const std::string existing_record = (dir / kRecordName).string();
+  if (fs::exists(existing_record, ec)) fs::copy_file(existing_record, work.file(kRecordName), ec);
   if (ec) fail(ExitCode::Output, kStage, existing_record, "cannot copy the mission record: " + ec.message());
   RecordInputs inputs;
   inputs.files = {{"image", o.image},           {"labels", o.classify.labels},
@@ -201,7 +207,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   const out::MissionRecord record = make_mission_record(result.mission, p, inputs, options_json);
   out::MissionRecordOptions ro;
   ro.stage = "record";
-  result.mission_id = out::append_mission(work.file("mission.sqlite"), record, ro);
+  result.mission_id = out::append_mission(work.file(kRecordName), record, ro);
 
   write_text(work.file("report.json"), run_report(classify_report, result.mission, names));
   fs::remove(classify_report, ec);
@@ -221,7 +227,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
       fs::rename(from.string() + ".aux.xml", (dir / name).string() + ".aux.xml", ec);
   }
   for (const auto& r : o.records) {
-    if (fs::equivalent(r, dir / "mission.sqlite", ec)) continue;
+    if (fs::equivalent(r, dir / kRecordName, ec)) continue;
     out::append_mission(r, record, ro);
   }
   report_progress(progress, 1.0, "done", kStage);

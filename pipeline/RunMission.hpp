@@ -28,7 +28,7 @@ struct RunOptions {
 struct RunResult {
   classify::ClassifyResult classification;
   PlannedMission mission;
-  long long mission_id = 0;             // id in DIR/mission.sqlite
+  long long mission_id = 0;             // id in DIR/mission.gpkg
   std::vector<std::string> files;       // what is in DIR now
 };
 

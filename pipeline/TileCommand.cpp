@@ -5,6 +5,7 @@
 #include "geo/Tiler.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
+#include "pipeline/QgisOutputs.hpp"
 #include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
@@ -50,6 +51,7 @@ int tile_command(int argc, char** argv) {
   }
   opt.grid.stage = "tile";
   const geo::TileResult r = geo::tile_image(opt, make_progress(common));
+  pipeline::style_cell_grid(output, r.driver, "tile");
   log_info("tile", std::to_string(r.info.grid.rows) + " x " + std::to_string(r.info.grid.cols) +
                        " cells of " + format_length(r.info.grid.cell_size_m) + " in " +
                        r.info.grid_crs_id + " (" + std::to_string(r.cells_with_data) +

@@ -1,0 +1,20 @@
+#include "pipeline/QgisOutputs.hpp"
+
+#include "classify/ClassesLayer.hpp"
+#include "export/QgisStyles.hpp"
+
+namespace heatcover::pipeline {
+
+void style_cell_grid(const std::string& path, const std::string& driver, const std::string& stage) {
+  if (path == "-" || driver != "GPKG") return;
+  out::add_layer_styles(path, out::grid_styles(), stage);
+}
+
+void style_classify_outputs(const classify::ClassifyOptions& o, const classify::ClassifyResult& r) {
+  out::write_heat_styles(o.output, r.heat.class_names, o.overwrite, o.stage);
+  if (!o.classes_out.empty() && o.classes_out != "-" &&
+      classify::classes_driver_for(o.classes_out, o.classes_format) == "GPKG")
+    out::add_layer_styles(o.classes_out, out::classes_styles(r.heat.class_names), o.stage);
+}
+
+}  // namespace heatcover::pipeline
