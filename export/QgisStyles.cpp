@@ -271,11 +271,17 @@ std::string routes_qml(const std::vector<int>& uavs) {
 }
 
 std::string waypoints_qml() {
-  // Launch: a white-bordered triangle in the UAV colour (as in the quick look); cover: a small
-  // dot in the UAV colour with a white ring (where the UAV hovers); transit: a tiny grey dot.
-  const std::string syms = marker("0", "triangle", rgba(uav_colour(1)), 4.2, "255,255,255,255", 0.5, true) +
-                           marker("1", "circle", rgba(uav_colour(1)), 1.6, "255,255,255,255", 0.3, true) +
-                           marker("2", "circle", "90,90,90,200", 0.9, "255,255,255,0", 0, false);
+  // As in the quick look: launch = a white-bordered triangle in the UAV colour; cover = a small
+  // white dot (where the UAV hovers); transit = a tiny grey dot.
+  // Symbol levels: launch triangles (pass 2) over cover dots (pass 1) over transit (pass 0).
+  auto on_pass = [](std::string sym, const char* pass) {
+    const std::string from = "pass=\"0\"";
+    sym.replace(sym.find(from), from.size(), std::string("pass=\"") + pass + "\"");
+    return sym;
+  };
+  const std::string syms = on_pass(marker("0", "triangle", rgba(uav_colour(1)), 4.2, "0,0,0,255", 0.4, true), "2") +
+                           on_pass(marker("1", "circle", "255,255,255,255", 0.9, "0,0,0,160", 0.15, false), "1") +
+                           marker("2", "circle", "90,90,90,200", 0.5, "255,255,255,0", 0, false);
   const std::string r =
       "<renderer-v2 type=\"categorizedSymbol\" attr=\"kind\" forceraster=\"0\" symbollevels=\"1\" "
       "enableorderby=\"0\" referencescale=\"-1\"><categories>"
@@ -283,8 +289,7 @@ std::string waypoints_qml() {
       "<category render=\"true\" value=\"cover\" symbol=\"1\" label=\"cover (hover)\"/>"
       "<category render=\"true\" value=\"transit\" symbol=\"2\" label=\"transit\"/>"
       "</categories><symbols>" + syms + "</symbols><source-symbol>" +
-      marker("0", "circle", rgba(uav_colour(1)), 1.6, "255,255,255,255", 0.3, true) +
-      "</source-symbol><rotation/><sizescale/></renderer-v2>";
+      marker("0", "circle", "255,255,255,255", 0.9, "0,0,0,160", 0.15, false) + "</source-symbol><rotation/><sizescale/></renderer-v2>";
   return document(r, 0);
 }
 

@@ -129,6 +129,8 @@ def run_heatcover(args, feedback, binary=None):
             proc.send_signal(signal.SIGINT)  # heatcover cleans up and exits
     reader.join(5)
     out_thread.join(5)
+    proc.stdout.close()
+    proc.stderr.close()
     _report(reader, feedback)
     if cancelled:
         raise QgsProcessingException("heatcover was cancelled (SIGINT); nothing was written")

@@ -29,19 +29,29 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << "stdout must carry data only";
   const std::vector<std::string> expected = {
-      "cells.gpkg", "classes.gpkg", "heat.tif", "heat.tif.aux.xml", "mission.sqlite", "quicklook.png",
+      "cells.gpkg", "classes.gpkg", "heat.class.qml", "heat.qml", "heat.tif", "heat.tif.aux.xml", "mission.gpkg",
+      "quicklook.png",
       "report.json", "routes.geojson", "routes.kml", "uav1.plan", "uav1.waypoints", "uav2.plan",
       "uav2.waypoints", "uav3.plan", "uav3.waypoints", "uav4.plan", "uav4.waypoints", "uav5.plan",
       "uav5.waypoints", "uav6.plan", "uav6.waypoints"};
   EXPECT_EQ(test::list_dir(dir), expected);
   std::string files;
   for (const auto& f : {"routes.geojson", "routes.kml", "uav1.plan", "uav6.plan", "uav1.waypoints",
-                        "uav6.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif", "report.json"})
+                        "uav6.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif", "report.json", "mission.gpkg"})
     files += " " + q(dir + "/" + f);
   auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + files);
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
-  auto info = test::run_shell("ogrinfo -ro -so " + q(dir + "/mission.sqlite"));
+  auto info = test::run_shell("ogrinfo -ro -so " + q(dir + "/mission.gpkg"));
   EXPECT_EQ(info.exit_code, 0) << info.err;
+  // Named .gpkg: GDAL no longer warns about the GeoPackage application_id on open.
+  EXPECT_EQ(info.err, "") << info.err;
+  // Every GeoPackage carries QGIS default styles (export/QgisStyles.hpp).
+  for (const char* gpkg : {"cells.gpkg", "classes.gpkg", "mission.gpkg"}) {
+    auto styles = test::run_shell("sqlite3 " + q(dir + "/" + gpkg) +
+                                  " \"SELECT COUNT(*) FROM layer_styles WHERE useAsDefault = 1\"");
+    EXPECT_EQ(styles.exit_code, 0) << gpkg << styles.err;
+    EXPECT_NE(styles.out, "0\n") << gpkg;
+  }
   EXPECT_NE(info.out.find("GPKG"), std::string::npos) << info.out;
   auto png = test::run_shell("gdalinfo " + q(dir + "/quicklook.png"));
   EXPECT_EQ(png.exit_code, 0);
@@ -79,7 +89,7 @@ TEST(RunCommand, MissionRecordAddsUpAndTwoRunsGiveTwoMissions) {
   auto integrity = test::run_shell("sqlite3 " + q(record) + " 'pragma integrity_check'");
   EXPECT_EQ(integrity.out, "ok\n");
   // Each run's own folder holds its mission too.
-  auto own = test::run_shell("sqlite3 " + q(base + "/a/mission.sqlite") + " 'select count(*) from mission'");
+  auto own = test::run_shell("sqlite3 " + q(base + "/a/mission.gpkg") + " 'select count(*) from mission'");
   EXPECT_EQ(own.out, "1\n");
 }
 
@@ -123,7 +133,7 @@ TEST(RunCommand, FailureLeavesNothingAndAFullFolderNeedsOverwrite) {
   auto replaced = test::run_heatcover(args);
   ASSERT_EQ(replaced.exit_code, 0) << replaced.err;
   // The record keeps the earlier mission; no working folder is left beside the output.
-  auto count = test::run_shell("sqlite3 " + q(base + "/out/mission.sqlite") + " 'select count(*) from mission'");
+  auto count = test::run_shell("sqlite3 " + q(base + "/out/mission.gpkg") + " 'select count(*) from mission'");
   EXPECT_EQ(count.out, "2\n");
   EXPECT_EQ(test::list_dir(base), (std::vector<std::string>{"bad.geojson", "out"}));
 }

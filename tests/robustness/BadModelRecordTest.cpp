@@ -164,10 +164,10 @@ TEST_F(BadRecord, PlanAndRunCheckTheRecordFirst) {
                                     4, {"notes.sqlite", "not a heatcover mission record"}));
   // The run folder's own record is checked first too.
   fs::create_directories(dir_ + "/out");
-  write_text(dir_ + "/out/mission.sqlite", "not a record\n");
+  write_text(dir_ + "/out/mission.gpkg", "not a record\n");
   EXPECT_TRUE(refused_without_trace(dir_, {"run", sample_image(), "--labels", sample_labels(), "-o", "out",
                                            "--endurance", "2km"},
-                                    4, {"mission.sqlite", "not a heatcover mission record"}));
+                                    4, {"mission.gpkg", "not a heatcover mission record"}));
 }
 
 TEST_F(BadRecord, RoutesFileBroken) {

@@ -1,0 +1,336 @@
+#!/usr/bin/python3
+"""heatcover's outputs in real QGIS, headless (ctest label `qgis`).
+
+One `heatcover run` on the bundled Haiti sample (fixed --iterations, short endurance), then:
+- heat.tif loads with heat.qml: a pseudocolour renderer on band 1 with the quick look's ramp;
+  heat.class.qml gives a paletted renderer on band 2 with the class names;
+- every layer of every GeoPackage (cells, classes, mission record, export -o x.gpkg) is valid
+  and comes up with its default style from layer_styles (renderer type and symbol checked);
+- no GDAL or QGIS warning while opening any output (QGIS's message log, GDAL's error handler,
+  and gdalinfo/ogrinfo stderr);
+- the Processing provider (qgis/heatcover_provider): heatcover:plan and heatcover:export through
+  processing.run() give the CLI's routes, heatcover:tile the run's grid;
+- scripts/qgis-project writes mission.qgz; it opens with every layer valid, in the grid CRS,
+  with relative paths, and its print layout renders to PNG.
+
+Usage: qgis_test.py HEATCOVER_BIN SOURCE_DIR WORK_DIR [SCREENSHOT_PNG]
+Fails (never skips) when QGIS is missing: scripts/install-deps installs it.
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+import zipfile
+
+HEATCOVER, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+SCREENSHOT = sys.argv[4] if len(sys.argv) > 4 else ""
+os.environ["QT_QPA_PLATFORM"] = "offscreen"
+os.environ.setdefault("XDG_RUNTIME_DIR", "/tmp/runtime-%d" % os.getuid())
+os.makedirs(os.environ["XDG_RUNTIME_DIR"], mode=0o700, exist_ok=True)
+
+FAILURES = []
+T0 = time.time()
+
+
+def check(cond, what):
+    if cond:
+        print("ok   " + what)
+    else:
+        print("FAIL " + what)
+        FAILURES.append(what)
+    return cond
+
+
+def run(cmd, **kw):
+    p = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, **kw)
+    if p.returncode != 0:
+        print(p.stderr)
+        raise SystemExit("command failed (%d): %s" % (p.returncode, " ".join(map(str, cmd))))
+    return p
+
+
+try:
+    from osgeo import gdal, ogr
+    from qgis.core import (QgsApplication, QgsCoordinateReferenceSystem, QgsLayoutExporter,
+                           QgsMessageLog, QgsProject, QgsRasterLayer, QgsVectorLayer, Qgis)
+except ImportError as e:  # a failure, not a skip: install-deps installs QGIS
+    raise SystemExit("QGIS Python bindings missing (%s): run scripts/install-deps" % e)
+
+gdal.UseExceptions()
+HAITI = os.path.join(SOURCE, "samples", "haiti")
+shutil.rmtree(WORK, ignore_errors=True)
+os.makedirs(WORK)
+OUT = os.path.join(WORK, "run")
+
+# A small no-fly zone in the sample's top-left corner, away from the launch sites.
+info = gdal.Info(os.path.join(HAITI, "rgbn.tif"), format="json")
+(x0, y0), (x1, y1) = info["wgs84Extent"]["coordinates"][0][0], info["wgs84Extent"]["coordinates"][0][2]
+lo, la = min(x0, x1), max(y0, y1)
+w, h = abs(x1 - x0), abs(y1 - y0)
+ring = [[lo + w * 0.05, la - h * 0.05], [lo + w * 0.15, la - h * 0.05], [lo + w * 0.15, la - h * 0.2],
+        [lo + w * 0.05, la - h * 0.2], [lo + w * 0.05, la - h * 0.05]]
+NOFLY = os.path.join(WORK, "nofly.geojson")
+with open(NOFLY, "w") as f:
+    json.dump({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}}]}, f)
+
+PLAN_OPTS = ["--launch-file", os.path.join(HAITI, "launch.geojson"), "--endurance", "2km", "--iterations", "20",
+             "--no-fly", NOFLY]
+run([HEATCOVER, "run", os.path.join(HAITI, "rgbn.tif"), "--labels", os.path.join(HAITI, "labels.geojson"),
+     "-o", OUT, "-q"] + PLAN_OPTS)
+run([HEATCOVER, "export", os.path.join(OUT, "routes.geojson"), "-o", os.path.join(WORK, "x.gpkg"),
+     "--heat", os.path.join(OUT, "heat.tif"), "-q"])
+print("heatcover run + export: %.1f s" % (time.time() - T0))
+
+check(os.path.exists(os.path.join(OUT, "mission.gpkg")) and not os.path.exists(os.path.join(OUT, "mission.sqlite")),
+      "run writes mission.gpkg (not mission.sqlite)")
+for name in ("heat.qml", "heat.class.qml"):
+    check(os.path.exists(os.path.join(OUT, name)), "run writes " + name)
+
+# ---- GDAL/OGR clients: nothing on stderr when opening any output ------------------------
+for name in sorted(os.listdir(OUT)):
+    path = os.path.join(OUT, name)
+    if name.endswith((".gpkg", ".geojson", ".kml")):
+        p = subprocess.run(["ogrinfo", "-ro", "-so", "-al", path], capture_output=True, text=True)
+    elif name.endswith(".tif"):
+        p = subprocess.run(["gdalinfo", path], capture_output=True, text=True)
+    else:
+        continue
+    check(p.returncode == 0 and p.stderr.strip() == "", "no GDAL warning opening %s (%s)" % (name, p.stderr.strip()))
+
+# ---- QGIS ---------------------------------------------------------------------------------
+QgsApplication.setPrefixPath("/usr", True)
+app = QgsApplication([], False)
+app.initQgis()
+messages = []
+
+
+def on_message(message, tag, level):
+    if level >= Qgis.Warning:
+        messages.append("%s: %s" % (tag, message))
+
+
+QgsApplication.messageLog().messageReceived.connect(on_message)
+
+# heat.tif with heat.qml (QGIS loads <name>.qml by itself)
+heat = QgsRasterLayer(os.path.join(OUT, "heat.tif"), "heat")
+check(heat.isValid(), "heat.tif is a valid raster layer")
+r = heat.renderer()
+check(r.type() == "singlebandpseudocolor", "heat.tif renderer is singlebandpseudocolor (got %s)" % r.type())
+if r.type() == "singlebandpseudocolor":
+    check(r.band() == 1, "pseudocolour on band 1")
+    items = r.shader().rasterShaderFunction().colorRampItemList()
+    got = [(round(i.value, 3), i.color.name(), i.label) for i in items]
+    want = [(0.0, "#ffffcc", "0.0  none"), (0.25, "#fed976", "0.25"), (0.5, "#fd8d3c", "0.5"),
+            (0.75, "#e31a1c", "0.75"), (1.0, "#800026", "1.0  highest")]
+    check(got == want, "heat ramp is the quick look's YlOrRd with its legend labels (got %s)" % got)
+    check(r.classificationMin() == 0 and r.classificationMax() == 1, "heat ramp spans 0..1")
+    check(not r.nodataColor().isValid() or r.nodataColor().alpha() == 0, "no-data is transparent")
+ds = gdal.Open(os.path.join(OUT, "heat.tif"))
+md = ds.GetRasterBand(2).GetMetadata()
+class_names = [md["CLASS_%d" % i] for i in range(int(md.get("CLASS_COUNT", 0)))]
+check(ds.GetRasterBand(1).GetDescription() == "heat", "band 1 is described as heat")
+ds = None
+classes = QgsRasterLayer(os.path.join(OUT, "heat.tif"), "classes")
+msg, ok = classes.loadNamedStyle(os.path.join(OUT, "heat.class.qml"))
+cr = classes.renderer()
+check(ok and cr.type() == "paletted" and cr.band() == 2, "heat.class.qml: paletted renderer on band 2 (%s)" % msg)
+if cr.type() == "paletted":
+    labels = [c.label for c in cr.classes()]
+    check(labels == class_names and len(labels) > 0, "class band palette labels are the class names %s" % labels)
+
+# every GeoPackage layer with its default style
+def gpkg_layers(path):
+    d = ogr.Open(path)
+    names = []
+    for i in range(d.GetLayerCount()):
+        lyr = d.GetLayerByIndex(i)
+        if lyr.GetGeomType() != ogr.wkbNone:
+            names.append(lyr.GetName())
+    return names
+
+
+EXPECTED = {  # layer -> (renderer type, attribute or symbol-layer check)
+    ("cells.gpkg", "cells"): ("singleSymbol", "grid"),
+    ("classes.gpkg", "cells"): ("graduatedSymbol", "heat"),
+    ("x.gpkg", "routes"): ("categorizedSymbol", "uav"),
+    ("x.gpkg", "waypoints"): ("categorizedSymbol", "kind"),
+    ("x.gpkg", "cells"): ("graduatedSymbol", "heat"),
+    ("x.gpkg", "no_fly"): ("singleSymbol", "hatch"),
+    ("mission.gpkg", "uav"): ("singleSymbol", "route"),
+    ("mission.gpkg", "waypoint"): ("categorizedSymbol", "kind"),
+    ("mission.gpkg", "cell"): ("graduatedSymbol", "heat"),
+    ("mission.gpkg", "mission_1_routes"): ("categorizedSymbol", "uav"),
+    ("mission.gpkg", "mission_1_waypoints"): ("categorizedSymbol", "kind"),
+    ("mission.gpkg", "mission_1_cells"): ("graduatedSymbol", "heat"),
+}
+seen = set()
+for path in [os.path.join(OUT, n) for n in ("cells.gpkg", "classes.gpkg", "mission.gpkg")] + \
+        [os.path.join(WORK, "x.gpkg")]:
+    base = os.path.basename(path)
+    for name in gpkg_layers(path):
+        layer = QgsVectorLayer("%s|layername=%s" % (path, name), name, "ogr")
+        check(layer.isValid(), "%s %s is a valid layer" % (base, name))
+        want = EXPECTED.get((base, name))
+        if not check(want is not None, "%s %s has an expected style" % (base, name)):
+            continue
+        seen.add((base, name))
+        rend = layer.renderer()
+        check(rend.type() == want[0], "%s %s default style: %s (got %s)" % (base, name, want[0], rend.type()))
+        kind = want[1]
+        if rend.type() in ("categorizedSymbol", "graduatedSymbol"):
+            check(rend.classAttribute() == kind, "%s %s classified by %s" % (base, name, kind))
+        if rend.type() == "categorizedSymbol" and kind == "uav":
+            cats = rend.categories()
+            check(len(cats) == 6 and [c.symbol().symbolLayer(2).color().name() for c in cats[:2]] ==
+                  ["#1f77b4", "#2ca02c"], "%s %s: one category per UAV in the quick-look colours" % (base, name))
+            classes_ = [sl.layerType() for sl in cats[0].symbol().symbolLayers()]
+            check("MarkerLine" in classes_, "%s %s: direction arrows (%s)" % (base, name, classes_))
+        if rend.type() == "categorizedSymbol" and kind == "kind":
+            cat_list = rend.categories()
+            cats = {c.value(): c.symbol().symbolLayer(0).shape() for c in cat_list}
+            from qgis.core import QgsSimpleMarkerSymbolLayerBase as M
+            check(cats.get("launch") == M.Triangle, "%s %s: launch waypoints are triangles" % (base, name))
+        if rend.type() == "graduatedSymbol":
+            ranges = rend.ranges()  # heat_colour(0.95) of export/Palette.hpp
+            check(len(ranges) == 10 and ranges[-1].symbol().color().name() == "#940524",
+                  "%s %s: ten heat ranges on the quick-look ramp (last %s)"
+                  % (base, name, ranges[-1].symbol().color().name() if ranges else None))
+        if kind == "hatch":
+            sym = rend.symbol()
+            check([sl.layerType() for sl in sym.symbolLayers()] == ["SimpleFill", "LinePatternFill"],
+                  "%s %s: no-fly zones hatched" % (base, name))
+        if kind == "route":
+            sym = rend.symbol()
+            check("MarkerLine" in [sl.layerType() for sl in sym.symbolLayers()],
+                  "%s %s: routes with direction arrows" % (base, name))
+        if kind == "grid":
+            sym = rend.symbol()
+            check(sym.symbolLayer(0).color().alpha() == 0, "%s %s: grid outlines only" % (base, name))
+check(seen == set(EXPECTED), "every expected GeoPackage layer was found (missing %s)" % (set(EXPECTED) - seen))
+check(not messages, "no warning in QGIS's message log opening the outputs (%s)" % messages[:5])
+print("QGIS loading: %.1f s" % (time.time() - T0))
+
+# ---- Processing provider ------------------------------------------------------------------
+sys.path.insert(0, "/usr/share/qgis/python/plugins")
+sys.path.insert(0, os.path.join(SOURCE, "qgis"))
+import processing  # noqa: E402
+from processing.core.Processing import Processing  # noqa: E402
+from qgis.core import QgsProcessingFeedback  # noqa: E402
+
+Processing.initialize()
+os.environ["HEATCOVER_BIN"] = HEATCOVER
+from heatcover_provider.provider import HeatcoverProvider  # noqa: E402
+from heatcover_provider.runner import progress_percent  # noqa: E402
+
+provider = HeatcoverProvider()
+check(QgsApplication.processingRegistry().addProvider(provider), "heatcover provider registers")
+check(sorted(a.name() for a in provider.algorithms()) == ["classify", "export", "plan", "run", "tile"],
+      "provider has tile, classify, plan, export, run")
+check(progress_percent("0...10...20.") == 22.5 and progress_percent("0...10...20...30...40...50...60...70...80"
+                                                                        "...90...100 - done.") == 100.0,
+      "progress parser reads heatcover's 0...10...20")
+
+
+class Feedback(QgsProcessingFeedback):
+    def __init__(self):
+        super().__init__()
+        self.progress_values, self.info = [], []
+        self.progressChanged.connect(self.progress_values.append)
+
+    def pushConsoleInfo(self, info):  # noqa: N802
+        self.info.append(info)
+
+
+fb = Feedback()
+routes_qgis = os.path.join(WORK, "routes-qgis.geojson")
+res = processing.run("heatcover:plan", {
+    "HEAT": os.path.join(OUT, "heat.tif"), "UAVS": 6, "ENDURANCE_M": 2000, "ALGORITHM": 0,
+    "LAUNCH_FILE": os.path.join(HAITI, "launch.geojson"), "NO_FLY": NOFLY, "ITERATIONS": 20,
+    "OUTPUT": routes_qgis}, feedback=fb)
+check(res["OUTPUT"] == routes_qgis, "heatcover:plan returns its output")
+
+
+def route_lines(path):
+    with open(path) as f:
+        doc = json.load(f)
+    return [(f["properties"]["uav"], f["geometry"]["coordinates"]) for f in doc["features"]
+            if f["geometry"]["type"] == "LineString"], doc["total_reward"]
+
+
+check(route_lines(routes_qgis) == route_lines(os.path.join(OUT, "routes.geojson")),
+      "heatcover:plan through processing.run gives the CLI run's routes")
+check(fb.progress_values and max(fb.progress_values) == 100, "plan progress reached the feedback (%s)"
+      % fb.progress_values[-3:])
+check(any(i.startswith("plan:") for i in fb.info), "heatcover's log lines shown in the Processing log")
+
+gpkg_qgis = os.path.join(WORK, "x-qgis.gpkg")
+processing.run("heatcover:export", {"ROUTES": routes_qgis, "HEAT": os.path.join(OUT, "heat.tif"),
+                                    "OUTPUT": gpkg_qgis}, feedback=Feedback())
+lyr = QgsVectorLayer(gpkg_qgis + "|layername=routes", "r", "ogr")
+check(lyr.isValid() and lyr.featureCount() == 6 and lyr.renderer().type() == "categorizedSymbol",
+      "heatcover:export writes a styled GeoPackage")
+
+cells_qgis = os.path.join(WORK, "cells-qgis.gpkg")
+processing.run("heatcover:tile", {"IMAGE": os.path.join(HAITI, "rgbn.tif"), "CELL_SIZE": 40, "OUTPUT": cells_qgis},
+               feedback=Feedback())
+a = QgsVectorLayer(cells_qgis + "|layername=cells", "a", "ogr")
+b = QgsVectorLayer(os.path.join(OUT, "cells.gpkg") + "|layername=cells", "b", "ogr")
+check(a.isValid() and a.featureCount() == b.featureCount() > 0, "heatcover:tile gives run's cell grid")
+
+try:
+    processing.run("heatcover:plan", {"HEAT": os.path.join(OUT, "heat.tif"), "ENDURANCE_M": 2000,
+                                      "LAUNCH_FILE": NOFLY, "OUTPUT": os.path.join(WORK, "bad.geojson")},
+                   feedback=Feedback())
+    check(False, "a heatcover error fails the algorithm")
+except Exception as e:  # QgsProcessingException
+    check("ERROR" in str(e), "heatcover's error line is shown verbatim (%s)" % str(e).strip()[:120])
+print("Processing: %.1f s" % (time.time() - T0))
+
+messages.clear()
+# ---- mission.qgz --------------------------------------------------------------------------
+p = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "scripts", "qgis-project"), OUT],
+                   capture_output=True, text=True)
+check(p.returncode == 0, "scripts/qgis-project succeeds (%s)" % p.stderr.strip()[-300:])
+qgz = os.path.join(OUT, "mission.qgz")
+if check(os.path.exists(qgz), "mission.qgz written"):
+    with zipfile.ZipFile(qgz) as z:
+        qgs = z.read([n for n in z.namelist() if n.endswith(".qgs")][0]).decode()
+    check("/tmp/" not in qgs and WORK not in qgs, "mission.qgz stores relative paths only")
+    # Open a copy elsewhere: relative paths make the folder movable.
+    moved = os.path.join(WORK, "moved")
+    shutil.copytree(OUT, moved)
+    project = QgsProject.instance()
+    check(project.read(os.path.join(moved, "mission.qgz")), "mission.qgz opens in QGIS")
+    layers = list(project.mapLayers().values())
+    check(len(layers) >= 7 and all(l.isValid() for l in layers),
+          "every project layer is valid (%s)" % [(l.name(), l.isValid()) for l in layers])
+    check(project.crs() == QgsRasterLayer(os.path.join(OUT, "heat.tif"), "h").crs(), "project CRS is the grid CRS")
+    groups = [g.name() for g in project.layerTreeRoot().children() if g.nodeType() == 0]
+    check(groups == ["Mission", "Heat", "Grid"], "layer groups %s" % groups)
+    layouts = project.layoutManager().layouts()
+    if check(len(layouts) == 1, "one print layout"):
+        layout = layouts[0]
+        kinds = sorted({type(i).__name__ for i in layout.items()})
+        for k in ("QgsLayoutItemMap", "QgsLayoutItemLegend", "QgsLayoutItemScaleBar", "QgsLayoutItemPicture",
+                  "QgsLayoutItemLabel"):
+            check(k in kinds, "layout has a %s" % k)
+        png = os.path.join(WORK, "layout.png")
+        from qgis.PyQt.QtCore import QSize
+        image = QgsLayoutExporter(layout).renderPageToImage(0, QSize(), 100)
+        check(not image.isNull() and image.save(png, "PNG") and os.path.getsize(png) > 20000, "layout renders to PNG")
+        # The map shows the heat ramp: its darkest red (heat 1) and some route colour.
+        colours = {image.pixelColor(x, y).name() for x in range(60, 760, 4) for y in range(80, 780, 4)}
+        check("#800026" in colours, "rendered map shows the heat ramp")
+        check(any(c in colours for c in ("#1f77b4", "#2ca02c", "#9467bd")), "rendered map shows UAV colours")
+        if SCREENSHOT:
+            shutil.copy(png, SCREENSHOT)
+print("Project: %.1f s" % (time.time() - T0))
+
+project_messages = [m for m in messages if not m.startswith("Processing")]
+check(not project_messages, "no warning in QGIS's message log opening mission.qgz (%s)" % project_messages[:5])
+print("%d failures, %.1f s" % (len(FAILURES), time.time() - T0))
+sys.stdout.flush()
+os._exit(1 if FAILURES else 0)  # QGIS with Processing may crash in its exit path; the checks are done
