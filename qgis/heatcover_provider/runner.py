@@ -7,6 +7,7 @@ import shutil
 import signal
 import subprocess
 import threading
+import time
 
 from qgis.core import QgsProcessingException, QgsSettings
 
@@ -114,7 +115,7 @@ def run_heatcover(args, feedback, binary=None):
     out_chunks = []
     out_thread = threading.Thread(target=lambda: out_chunks.append(proc.stdout.read()), daemon=True)
     out_thread.start()
-    cancelled = False
+    cancelled = None  # time of the first SIGINT
     while True:
         try:
             proc.wait(timeout=0.1)
@@ -124,15 +125,25 @@ def run_heatcover(args, feedback, binary=None):
         _report(reader, feedback)
         if finished:
             break
-        if feedback is not None and feedback.isCanceled() and not cancelled:
-            cancelled = True
-            proc.send_signal(signal.SIGINT)  # heatcover cleans up and exits
+        if feedback is not None and feedback.isCanceled():
+            if cancelled is None:
+                # heatcover cleans up and exits 130; the optimiser `best` instead ends its
+                # search and writes the best plan so far (exit 0).
+                cancelled = time.monotonic()
+                proc.send_signal(signal.SIGINT)
+            elif time.monotonic() - cancelled > 5:
+                proc.send_signal(signal.SIGINT)  # a second Ctrl-C aborts the optimiser too
+                cancelled = time.monotonic()
     reader.join(5)
     out_thread.join(5)
     proc.stdout.close()
     proc.stderr.close()
     _report(reader, feedback)
-    if cancelled:
+    if cancelled is not None and proc.returncode == 0:
+        if feedback is not None:
+            feedback.pushInfo("Cancelled: heatcover ended the search early and wrote the best plan found so far")
+        return "".join(out_chunks)
+    if cancelled is not None:
         raise QgsProcessingException("heatcover was cancelled (SIGINT); nothing was written")
     if proc.returncode != 0:
         errors = [l for l in reader.all_lines if l.startswith("ERROR")] or reader.all_lines[-1:]

@@ -34,3 +34,8 @@ heatcover_add_gtest(export_render_tests
   SOURCES RenderTest.cpp
   LIBS heatcover_export_fixtures
   LABELS unit)
+
+heatcover_add_gtest(export_qgis_styles_tests
+  SOURCES QgisStylesTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)

@@ -287,6 +287,36 @@ try:
     check(False, "a heatcover error fails the algorithm")
 except Exception as e:  # QgsProcessingException
     check("ERROR" in str(e), "heatcover's error line is shown verbatim (%s)" % str(e).strip()[:120])
+# Cancel sends SIGINT. tile stops, removes its partial output and the algorithm fails with
+# "cancelled"; the optimiser (plan --algorithm best) is anytime: it ends its search and writes
+# the best plan so far, which the algorithm returns.
+import threading  # noqa: E402
+
+
+class CancelAtFirstProgress(Feedback):
+    def __init__(self, at):
+        super().__init__()
+        self.at = at
+        self.progressChanged.connect(lambda p: self.cancel() if p >= self.at else None)
+
+
+fb = CancelAtFirstProgress(5)
+cancelled_out = os.path.join(WORK, "cancelled.gpkg")
+try:
+    processing.run("heatcover:tile", {"IMAGE": os.path.join(HAITI, "rgbn.tif"), "CELL_SIZE": 5,
+                                      "OUTPUT": cancelled_out}, feedback=fb)
+    check(False, "a cancelled tile fails")
+except Exception as e:
+    check("cancelled" in str(e), "Cancel is reported (%s)" % str(e).strip()[:100])
+check(not os.path.exists(cancelled_out), "Cancel stops heatcover tile, nothing written")
+fb = Feedback()
+anytime_out = os.path.join(WORK, "anytime.geojson")
+threading.Timer(1.0, fb.cancel).start()
+processing.run("heatcover:plan", {"HEAT": os.path.join(OUT, "heat.tif"), "UAVS": 6, "ENDURANCE_M": 2000,
+                                  "LAUNCH_FILE": os.path.join(HAITI, "launch.geojson"), "ITERATIONS": 0,
+                                  "TIME_LIMIT_S": 60, "OUTPUT": anytime_out}, feedback=fb)
+check(os.path.exists(anytime_out) and len(route_lines(anytime_out)[0]) == 6,
+      "Cancel during the optimiser's search returns the best plan so far")
 print("Processing: %.1f s" % (time.time() - T0))
 
 messages.clear()
