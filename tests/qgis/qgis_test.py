@@ -321,6 +321,20 @@ print("Processing: %.1f s" % (time.time() - T0))
 
 messages.clear()
 # ---- mission.qgz --------------------------------------------------------------------------
+# Bad input: one line, heatcover's exit codes, nothing written.
+bad = os.path.join(WORK, "not-a-run")
+os.makedirs(bad)
+p = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "scripts", "qgis-project"), bad],
+                   capture_output=True, text=True)
+check(p.returncode == 3 and p.stderr.count("\n") == 1 and p.stderr.startswith("ERROR: qgis-project: ")
+      and os.listdir(bad) == [], "qgis-project on a folder without a run: one ERROR line, exit 3 (%r)" % p.stderr)
+shutil.copy(os.path.join(OUT, "heat.tif"), bad)
+with open(os.path.join(bad, "mission.gpkg"), "w") as f:
+    f.write("not a record\n")
+p = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "scripts", "qgis-project"), bad],
+                   capture_output=True, text=True)
+check(p.returncode == 4 and "not a heatcover mission record" in p.stderr and p.stderr.count("\n") == 1
+      and not os.path.exists(os.path.join(bad, "mission.qgz")), "qgis-project on a broken record: exit 4 (%r)" % p.stderr)
 p = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "scripts", "qgis-project"), OUT],
                    capture_output=True, text=True)
 check(p.returncode == 0, "scripts/qgis-project succeeds (%s)" % p.stderr.strip()[-300:])
