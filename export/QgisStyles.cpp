@@ -99,10 +99,12 @@ std::string document(const std::string& body, int geometry_type) {
   return o + "</qgis>\n";
 }
 
-// The UAV colour as a QGIS expression over "uav" (any UAV number).
+// The UAV colour as a QGIS expression over "uav" (any UAV number). QGIS 3.22 has only the
+// searched CASE WHEN ... form.
 std::string uav_colour_expression() {
-  std::string e = "CASE ((\"uav\" - 1) % 10 + 10) % 10";
-  for (int k = 0; k < 10; ++k) e += " WHEN " + std::to_string(k) + " THEN '" + rgba(uav_colour(k + 1)) + "'";
+  std::string e = "CASE";
+  for (int k = 0; k < 10; ++k)
+    e += " WHEN ((\"uav\" - 1) % 10 + 10) % 10 = " + std::to_string(k) + " THEN '" + rgba(uav_colour(k + 1)) + "'";
   return e + " ELSE '0,0,0,255' END";
 }
 

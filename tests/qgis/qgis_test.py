@@ -53,6 +53,8 @@ def run(cmd, **kw):
 
 try:
     from osgeo import gdal, ogr
+    from qgis.PyQt.QtGui import QColor
+    from qgis.core import (QgsExpressionContext, QgsExpressionContextUtils, QgsSymbolLayer)
     from qgis.core import (QgsApplication, QgsCoordinateReferenceSystem, QgsLayoutExporter,
                            QgsMessageLog, QgsProject, QgsRasterLayer, QgsVectorLayer, Qgis)
 except ImportError as e:  # a failure, not a skip: install-deps installs QGIS
@@ -193,6 +195,16 @@ for path in [os.path.join(OUT, n) for n in ("cells.gpkg", "classes.gpkg", "missi
             cats = {c.value(): c.symbol().symbolLayer(0).shape() for c in cat_list}
             from qgis.core import QgsSimpleMarkerSymbolLayerBase as M
             check(cats.get("launch") == M.Triangle, "%s %s: launch waypoints are triangles" % (base, name))
+            # Launch triangles in the UAV's colour: the data-defined colour evaluates per feature.
+            launch_sym = [c for c in cat_list if c.value() == "launch"][0].symbol()
+            prop = launch_sym.symbolLayer(0).dataDefinedProperties().property(QgsSymbolLayer.PropertyFillColor)
+            ctx = QgsExpressionContext(QgsExpressionContextUtils.globalProjectLayerScopes(layer))
+            got = {}
+            for feat in layer.getFeatures("\"kind\" = 'launch'"):
+                ctx.setFeature(feat)
+                got[feat["uav"]] = prop.valueAsColor(ctx, QColor())[0].name()
+            check(got.get(1) == "#1f77b4" and got.get(4) == "#17becf",
+                  "%s %s: launch triangles in the UAV colours (%s)" % (base, name, got))
         if rend.type() == "graduatedSymbol":
             ranges = rend.ranges()  # heat_colour(0.95) of export/Palette.hpp
             check(len(ranges) == 10 and ranges[-1].symbol().color().name() == "#940524",
@@ -206,6 +218,14 @@ for path in [os.path.join(OUT, n) for n in ("cells.gpkg", "classes.gpkg", "missi
             sym = rend.symbol()
             check("MarkerLine" in [sl.layerType() for sl in sym.symbolLayers()],
                   "%s %s: routes with direction arrows" % (base, name))
+            prop = sym.symbolLayer(2).dataDefinedProperties().property(QgsSymbolLayer.PropertyStrokeColor)
+            ctx = QgsExpressionContext(QgsExpressionContextUtils.globalProjectLayerScopes(layer))
+            got = {}
+            for feat in layer.getFeatures():
+                ctx.setFeature(feat)
+                got[feat["uav"]] = prop.valueAsColor(ctx, QColor())[0].name()
+            check(got.get(2) == "#2ca02c" and got.get(6) == "#00008c",
+                  "%s %s: the shared routes table colours each UAV (%s)" % (base, name, got))
         if kind == "grid":
             sym = rend.symbol()
             check(sym.symbolLayer(0).color().alpha() == 0, "%s %s: grid outlines only" % (base, name))
