@@ -468,9 +468,15 @@ std::string class_qml_path(const std::string& raster_path) {
 void write_heat_styles(const std::string& raster_path, const std::vector<std::string>& class_names, bool overwrite,
                        const std::string& stage) {
   if (raster_path.empty() || raster_path == "-") return;
-  write_text_atomically(raster_qml_path(raster_path), heat_band_qml(), overwrite, stage);
-  if (!class_names.empty())
-    write_text_atomically(class_qml_path(raster_path), class_band_qml(class_names), overwrite, stage);
+  // Called after the raster is in place: an existing style (perhaps the analyst's own) is
+  // kept rather than failing a command whose raster is already written.
+  std::error_code ec;
+  auto write = [&](const std::string& path, const std::string& qml) {
+    if (!overwrite && std::filesystem::exists(path, ec)) return;
+    write_text_atomically(path, qml, overwrite, stage);
+  };
+  write(raster_qml_path(raster_path), heat_band_qml());
+  if (!class_names.empty()) write(class_qml_path(raster_path), class_band_qml(class_names));
 }
 
 }  // namespace heatcover::out

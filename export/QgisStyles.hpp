@@ -57,7 +57,8 @@ std::vector<LayerStyle> export_gpkg_styles(const std::vector<int>& uavs, bool wi
 std::string raster_qml_path(const std::string& raster_path);
 std::string class_qml_path(const std::string& raster_path);
 // Writes heat.qml (and heat.class.qml when the raster has class names) beside a heat
-// raster, each atomically. Nothing for "-".
+// raster, each atomically. Nothing for "-". Without overwrite an existing style file is
+// kept (the raster is written before its styles; a command must not fail after it).
 void write_heat_styles(const std::string& raster_path, const std::vector<std::string>& class_names,
                        bool overwrite, const std::string& stage);
 

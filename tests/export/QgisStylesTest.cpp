@@ -110,13 +110,16 @@ TEST(QgisStyles, HeatStylesBesideTheRasterAndNeverOverAnExistingFile) {
   write_heat_styles(dir + "/heat.tif", {"building", "road"}, false, "classify");
   EXPECT_TRUE(std::filesystem::exists(dir + "/heat.qml"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/heat.class.qml"));
-  // Without overwrite an existing style is refused, and nothing else is left behind.
-  try {
-    write_heat_styles(dir + "/heat.tif", {"building"}, false, "classify");
-    ADD_FAILURE() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::Output);
-  }
+  // Without overwrite an existing style (the analyst's own) is kept; with it, replaced.
+  { std::ofstream(dir + "/heat.class.qml") << "mine"; }
+  write_heat_styles(dir + "/heat.tif", {"building"}, false, "classify");
+  EXPECT_EQ(test::list_dir(dir).size(), 2u);
+  std::string text;
+  { std::ifstream in(dir + "/heat.class.qml"); std::getline(in, text); }
+  EXPECT_EQ(text, "mine");
+  write_heat_styles(dir + "/heat.tif", {"building"}, true, "classify");
+  { std::ifstream in(dir + "/heat.class.qml"); std::getline(in, text); }
+  EXPECT_NE(text, "mine");
   EXPECT_EQ(test::list_dir(dir).size(), 2u);
   // No class names: no class style. stdout: nothing.
   const std::string dir2 = test::temp_dir("qgis-heat-styles-1band");
