@@ -24,6 +24,17 @@ const char* kStage = "run";
 // The run folder's own record: a GeoPackage, so named .gpkg (GDAL warns about a GeoPackage
 // application_id in a file with another extension every time QGIS opens it).
 const char* kRecordName = "mission.gpkg";
+// The name earlier versions gave it: a folder holding only that record still continues it
+// (copied into mission.gpkg; the old file is left as it was).
+const char* kLegacyRecordName = "mission.sqlite";
+
+// The record this run continues: DIR/mission.gpkg, else a legacy DIR/mission.sqlite; "" if none.
+fs::path earlier_record(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir / kRecordName, ec)) return dir / kRecordName;
+  if (fs::exists(dir / kLegacyRecordName, ec)) return dir / kLegacyRecordName;
+  return {};
+}
 
 // The hidden working folder beside DIR; removed on every path but success.
 class WorkFolder {
@@ -124,14 +135,14 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   if (fs::is_directory(dir, ec) && !o.overwrite) {
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string name = e.path().filename().string();
-      if (name != kRecordName && name[0] != '.')
+      if (name != kRecordName && name != kLegacyRecordName && name[0] != '.')
         fail(ExitCode::Output, kStage, o.output_dir,
              "folder is not empty (holds " + name + "); use --overwrite to replace heatcover's files in it");
     }
   }
   for (const auto& r : o.records) out::check_record_appendable(r, kStage);
   // The run folder's own record, when an earlier run left one (the folder may not exist yet).
-  if (fs::exists(dir / kRecordName, ec)) out::check_record_appendable((dir / kRecordName).string(), kStage);
+  if (!earlier_record(dir).empty()) out::check_record_appendable(earlier_record(dir).string(), kStage);
 
   WorkFolder work(dir);
   RunResult result;
@@ -187,8 +198,9 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
 
   // 5. the mission record: DIR/mission.gpkg keeps the missions of earlier runs.
   const std::vector<std::string> names = run_output_names(int(result.mission.routes.uavs.size()));
-  const std::string existing_record = (dir / kRecordName).string();
-  if (fs::exists(existing_record, ec)) fs::copy_file(existing_record, work.file(kRecordName), ec);
+  const std::string existing_record = earlier_record(dir).string();
+  ec.clear();
+  if (!existing_record.empty()) fs::copy_file(existing_record, work.file(kRecordName), ec);
   if (ec) fail(ExitCode::Output, kStage, existing_record, "cannot copy the mission record: " + ec.message());
   RecordInputs inputs;
   inputs.files = {{"image", o.image},           {"labels", o.classify.labels},

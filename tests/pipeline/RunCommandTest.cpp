@@ -2,6 +2,8 @@
 // the mission record consistent, the shell pipe equal to run, nothing left on failure.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <string>
 #include <vector>
 
@@ -71,9 +73,19 @@ TEST(RunCommand, MissionRecordAddsUpAndTwoRunsGiveTwoMissions) {
   for (const char* name : {"/a", "/b"}) {
     auto args = run_args(base + name);
     args.insert(args.end(), {"--record", record});
+    if (std::string(name) == "/b") {
+      // A folder holding a record under the name earlier versions used (mission.sqlite):
+      // the run continues it in mission.gpkg and leaves the old file as it was.
+      std::filesystem::create_directories(base + name);
+      std::filesystem::copy_file(record, base + name + "/mission.sqlite");
+    }
     auto r = test::run_heatcover(args);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
+  auto legacy = test::run_shell("sqlite3 " + q(base + "/b/mission.sqlite") + " 'select count(*) from mission'");
+  EXPECT_EQ(legacy.out, "1\n");
+  auto continued = test::run_shell("sqlite3 " + q(base + "/b/mission.gpkg") + " 'select count(*) from mission'");
+  EXPECT_EQ(continued.out, "2\n");
   auto count = test::run_shell("sqlite3 " + q(record) + " 'select count(*) from mission'");
   EXPECT_EQ(count.out, "2\n");
   // R of each mission equals the sum of its launch and cover waypoint rewards.
