@@ -253,7 +253,15 @@ void add_mission_layers(const RecordWriter& w, GDALDataset* ds, long long id, co
     w.sql("INSERT INTO gpkg_geometry_columns (table_name, column_name, geometry_type_name, srs_id, z, m) VALUES ('" +
           name + "', 'geom', '" + v.geometry + "', 4326, 0, 0)");
   }
-  // Their QGIS default styles (export/QgisStyles.hpp), in the mission's transaction.
+  // Their QGIS default styles (export/QgisStyles.hpp), in the mission's transaction; a record
+  // made before heatcover wrote styles also gets the shared layers' styles.
+  if (!ds->GetLayerByName("layer_styles")) {
+    add_layer_styles(ds,
+                     {{"uav", "geom", "heatcover routes", routes_qml({}), "heatcover: one colour per UAV", true},
+                      {"waypoint", "geom", "heatcover waypoints", waypoints_qml(), "heatcover: waypoints by kind", true},
+                      {"cell", "geom", "heatcover heat", cells_heat_qml(), "heatcover: cells by heat", true}},
+                     stage, path);
+  }
   std::vector<int> uavs;
   for (const auto& u : r.uavs) uavs.push_back(u.uav);
   std::vector<LayerStyle> styles = {

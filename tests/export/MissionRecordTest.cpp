@@ -210,3 +210,19 @@ TEST_F(MissionRecordTest, SurvivesSigkillDuringAppend) {
 }
 
 }  // namespace
+
+TEST_F(MissionRecordTest, CarriesQgisDefaultStylesForEveryLayer) {
+  ASSERT_EQ(append_mission(path, record), 1);
+  EXPECT_EQ(sql(path, "SELECT group_concat(f_table_name || ':' || useAsDefault, ' ') FROM layer_styles"),
+            "uav:1 waypoint:1 cell:1 mission_1_routes:1 mission_1_waypoints:1 mission_1_cells:1");
+  EXPECT_EQ(sql(path, "SELECT data_type FROM gpkg_contents WHERE table_name = 'layer_styles'"), "attributes");
+  // A record written before styles existed gets them with its next mission.
+  ASSERT_EQ(test::run_shell("sqlite3 " + test::shell_quote(path) +
+                            " \"DROP TABLE layer_styles; DELETE FROM gpkg_contents WHERE table_name = 'layer_styles';"
+                            " DELETE FROM gpkg_ogr_contents WHERE table_name = 'layer_styles'\"")
+                .exit_code,
+            0);
+  ASSERT_EQ(append_mission(path, record), 2);
+  EXPECT_EQ(sql(path, "SELECT group_concat(f_table_name, ' ') FROM layer_styles"),
+            "uav waypoint cell mission_2_routes mission_2_waypoints mission_2_cells");
+}
