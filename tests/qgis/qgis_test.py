@@ -55,8 +55,8 @@ try:
     from osgeo import gdal, ogr
     from qgis.PyQt.QtGui import QColor
     from qgis.core import (QgsExpressionContext, QgsExpressionContextUtils, QgsSymbolLayer)
-    from qgis.core import (QgsApplication, QgsCoordinateReferenceSystem, QgsLayoutExporter,
-                           QgsMessageLog, QgsProject, QgsRasterLayer, QgsVectorLayer, Qgis)
+    from qgis.core import (QgsApplication, QgsLayoutExporter,
+                           QgsProject, QgsRasterLayer, QgsVectorLayer, Qgis)
 except ImportError as e:  # a failure, not a skip: install-deps installs QGIS
     raise SystemExit("QGIS Python bindings missing (%s): run scripts/install-deps" % e)
 
