@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """heatcover's outputs in real QGIS, headless (ctest label `qgis`).
 
-One `heatcover run` on the bundled Haiti sample (fixed --iterations, short endurance), then:
+One run on the bundled Haiti sample (fixed --iterations, short endurance), made through
+processing.run("heatcover:run") and compared with the CLI's routes for the same options, then:
 - heat.tif loads with heat.qml: a pseudocolour renderer on band 1 with the quick look's ramp;
   heat.class.qml gives a paletted renderer on band 2 with the class names;
 - every layer of every GeoPackage (cells, classes, mission record, export -o x.gpkg) is valid
@@ -9,7 +10,7 @@ One `heatcover run` on the bundled Haiti sample (fixed --iterations, short endur
 - no GDAL or QGIS warning while opening any output (QGIS's message log, GDAL's error handler,
   and gdalinfo/ogrinfo stderr);
 - the Processing provider (qgis/heatcover_provider): heatcover:plan and heatcover:export through
-  processing.run() give the CLI's routes, heatcover:tile the run's grid;
+  processing.run() give the CLI's routes, heatcover:tile the run's grid; errors and Cancel;
 - scripts/qgis-project writes mission.qgz; it opens with every layer valid, in the grid CRS,
   with relative paths, and its print layout renders to PNG.
 
@@ -78,13 +79,78 @@ with open(NOFLY, "w") as f:
     json.dump({"type": "FeatureCollection", "features": [
         {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}}]}, f)
 
+# ---- QGIS ---------------------------------------------------------------------------------
+QgsApplication.setPrefixPath("/usr", True)
+app = QgsApplication([], False)
+app.initQgis()
+messages = []
+
+
+def on_message(message, tag, level):
+    if level >= Qgis.Warning:
+        messages.append("%s: %s" % (tag, message))
+
+
+QgsApplication.messageLog().messageReceived.connect(on_message)
+
+# ---- Processing provider ------------------------------------------------------------------
+sys.path.insert(0, "/usr/share/qgis/python/plugins")
+sys.path.insert(0, os.path.join(SOURCE, "qgis"))
+import processing  # noqa: E402
+from processing.core.Processing import Processing  # noqa: E402
+from qgis.core import QgsProcessingFeedback  # noqa: E402
+
+Processing.initialize()
+os.environ["HEATCOVER_BIN"] = HEATCOVER
+from heatcover_provider.provider import HeatcoverProvider  # noqa: E402
+from heatcover_provider.runner import progress_percent  # noqa: E402
+
+provider = HeatcoverProvider()
+check(QgsApplication.processingRegistry().addProvider(provider), "heatcover provider registers")
+check(sorted(a.name() for a in provider.algorithms()) == ["classify", "export", "plan", "run", "tile"],
+      "provider has tile, classify, plan, export, run")
+check(progress_percent("0...10...20.") == 22.5 and progress_percent("0...10...20...30...40...50...60...70...80"
+                                                                        "...90...100 - done.") == 100.0,
+      "progress parser reads heatcover's 0...10...20")
+
+
+class Feedback(QgsProcessingFeedback):
+    def __init__(self):
+        super().__init__()
+        self.progress_values, self.info = [], []
+        self.progressChanged.connect(self.progress_values.append)
+
+    def pushConsoleInfo(self, info):  # noqa: N802
+        self.info.append(info)
+
+
+def route_lines(path):
+    with open(path) as f:
+        doc = json.load(f)
+    return [(f["properties"]["uav"], f["geometry"]["coordinates"]) for f in doc["features"]
+            if f["geometry"]["type"] == "LineString"], doc["total_reward"]
+
+
 PLAN_OPTS = ["--launch-file", os.path.join(HAITI, "launch.geojson"), "--endurance", "2km", "--iterations", "20",
              "--no-fly", NOFLY]
-run([HEATCOVER, "run", os.path.join(HAITI, "rgbn.tif"), "--labels", os.path.join(HAITI, "labels.geojson"),
-     "-o", OUT, "-q"] + PLAN_OPTS)
+# The one run (the only SVM training of this program), through processing.run("heatcover:run").
+fb = Feedback()
+res = processing.run("heatcover:run", {
+    "IMAGE": os.path.join(HAITI, "rgbn.tif"), "LABELS": os.path.join(HAITI, "labels.geojson"),
+    "LAUNCH_FILE": os.path.join(HAITI, "launch.geojson"), "NO_FLY": NOFLY, "UAVS": 6, "ENDURANCE_M": 2000,
+    "ITERATIONS": 20, "OUTPUT": OUT}, feedback=fb)
+check(res["OUTPUT"] == OUT and res["MISSION_ID"] == 1, "heatcover:run returns its folder and mission id (%s)" % res)
+check(fb.progress_values and max(fb.progress_values) == 100, "run progress reached the feedback")
+# The CLI with the same options on that heat raster plans the same routes (run and
+# plan agree exactly: RunCommand.ShellPipeGivesTheSameRoutesAsRun).
+run([HEATCOVER, "plan", os.path.join(OUT, "heat.tif"), "-o", os.path.join(WORK, "routes-cli.geojson"), "-q",
+     "--uavs", "6"] + PLAN_OPTS)
 run([HEATCOVER, "export", os.path.join(OUT, "routes.geojson"), "-o", os.path.join(WORK, "x.gpkg"),
      "--heat", os.path.join(OUT, "heat.tif"), "-q"])
-print("heatcover run + export: %.1f s" % (time.time() - T0))
+print("heatcover run (processing) + plan + export: %.1f s" % (time.time() - T0))
+check(route_lines(os.path.join(OUT, "routes.geojson")) == route_lines(os.path.join(WORK, "routes-cli.geojson")),
+      "heatcover:run writes the CLI's routes for the same options")
+messages.clear()  # Processing's own notes on GRASS/SAGA/OTB; the outputs are checked from here
 
 check(os.path.exists(os.path.join(OUT, "mission.gpkg")) and not os.path.exists(os.path.join(OUT, "mission.sqlite")),
       "run writes mission.gpkg (not mission.sqlite)")
@@ -102,19 +168,6 @@ for name in sorted(os.listdir(OUT)):
         continue
     check(p.returncode == 0 and p.stderr.strip() == "", "no GDAL warning opening %s (%s)" % (name, p.stderr.strip()))
 
-# ---- QGIS ---------------------------------------------------------------------------------
-QgsApplication.setPrefixPath("/usr", True)
-app = QgsApplication([], False)
-app.initQgis()
-messages = []
-
-
-def on_message(message, tag, level):
-    if level >= Qgis.Warning:
-        messages.append("%s: %s" % (tag, message))
-
-
-QgsApplication.messageLog().messageReceived.connect(on_message)
 
 # heat.tif with heat.qml (QGIS loads <name>.qml by itself)
 heat = QgsRasterLayer(os.path.join(OUT, "heat.tif"), "heat")
@@ -234,36 +287,6 @@ check(not messages, "no warning in QGIS's message log opening the outputs (%s)" 
 print("QGIS loading: %.1f s" % (time.time() - T0))
 
 # ---- Processing provider ------------------------------------------------------------------
-sys.path.insert(0, "/usr/share/qgis/python/plugins")
-sys.path.insert(0, os.path.join(SOURCE, "qgis"))
-import processing  # noqa: E402
-from processing.core.Processing import Processing  # noqa: E402
-from qgis.core import QgsProcessingFeedback  # noqa: E402
-
-Processing.initialize()
-os.environ["HEATCOVER_BIN"] = HEATCOVER
-from heatcover_provider.provider import HeatcoverProvider  # noqa: E402
-from heatcover_provider.runner import progress_percent  # noqa: E402
-
-provider = HeatcoverProvider()
-check(QgsApplication.processingRegistry().addProvider(provider), "heatcover provider registers")
-check(sorted(a.name() for a in provider.algorithms()) == ["classify", "export", "plan", "run", "tile"],
-      "provider has tile, classify, plan, export, run")
-check(progress_percent("0...10...20.") == 22.5 and progress_percent("0...10...20...30...40...50...60...70...80"
-                                                                        "...90...100 - done.") == 100.0,
-      "progress parser reads heatcover's 0...10...20")
-
-
-class Feedback(QgsProcessingFeedback):
-    def __init__(self):
-        super().__init__()
-        self.progress_values, self.info = [], []
-        self.progressChanged.connect(self.progress_values.append)
-
-    def pushConsoleInfo(self, info):  # noqa: N802
-        self.info.append(info)
-
-
 fb = Feedback()
 routes_qgis = os.path.join(WORK, "routes-qgis.geojson")
 res = processing.run("heatcover:plan", {
@@ -271,13 +294,6 @@ res = processing.run("heatcover:plan", {
     "LAUNCH_FILE": os.path.join(HAITI, "launch.geojson"), "NO_FLY": NOFLY, "ITERATIONS": 20,
     "OUTPUT": routes_qgis}, feedback=fb)
 check(res["OUTPUT"] == routes_qgis, "heatcover:plan returns its output")
-
-
-def route_lines(path):
-    with open(path) as f:
-        doc = json.load(f)
-    return [(f["properties"]["uav"], f["geometry"]["coordinates"]) for f in doc["features"]
-            if f["geometry"]["type"] == "LineString"], doc["total_reward"]
 
 
 check(route_lines(routes_qgis) == route_lines(os.path.join(OUT, "routes.geojson")),
