@@ -17,6 +17,7 @@ add_library(heatcover_pipeline STATIC
   StageOptions.cpp
   MissionRecording.cpp
   MissionsCommand.cpp
+  QgisOutputs.cpp
   BenchCommand.cpp
   BenchPaper.cpp
   BenchSpeed.cpp

@@ -2,6 +2,8 @@
 // the mission record consistent, the shell pipe equal to run, nothing left on failure.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <string>
 #include <vector>
 
@@ -33,8 +35,8 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << "stdout must carry data only";
   const std::vector<std::string> expected = {
-      "cells.gpkg", "classes.gpkg", "heat.tif", "heat.tif.aux.xml", "mission.sqlite", "quicklook.png",
-      "report.json", "routes.geojson", "routes.kml",
+      "cells.gpkg", "classes.gpkg", "heat.class.qml", "heat.qml", "heat.tif", "heat.tif.aux.xml", "mission.gpkg",
+      "quicklook.png", "report.json", "routes.geojson", "routes.kml",
       // Named after the launch sites of the launch file.
       "uav1-north-river-bed-beside-the-road-bridge.plan", "uav1-north-river-bed-beside-the-road-bridge.waypoints",
       "uav2-north-river-bed-beside-the-road-bridge.plan", "uav2-north-river-bed-beside-the-road-bridge.waypoints",
@@ -45,12 +47,22 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   std::string files;
   for (const auto& f : {"routes.geojson", "routes.kml", "uav1-north-river-bed-beside-the-road-bridge.plan",
                         "uav6-south-river-bed.plan", "uav1-north-river-bed-beside-the-road-bridge.waypoints",
-                        "uav6-south-river-bed.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif", "report.json"})
+                        "uav6-south-river-bed.waypoints", "cells.gpkg", "classes.gpkg", "heat.tif", "report.json",
+                        "mission.gpkg"})
     files += " " + q(dir + "/" + f);
   auto check = test::run_shell(q(HEATCOVER_CHECK_OUTPUTS) + files);
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
-  auto info = test::run_shell("ogrinfo -ro -so " + q(dir + "/mission.sqlite"));
+  auto info = test::run_shell("ogrinfo -ro -so " + q(dir + "/mission.gpkg"));
   EXPECT_EQ(info.exit_code, 0) << info.err;
+  // Named .gpkg: GDAL no longer warns about the GeoPackage application_id on open.
+  EXPECT_EQ(info.err, "") << info.err;
+  // Every GeoPackage carries QGIS default styles (export/QgisStyles.hpp).
+  for (const char* gpkg : {"cells.gpkg", "classes.gpkg", "mission.gpkg"}) {
+    auto styles = test::run_shell("sqlite3 " + q(dir + "/" + gpkg) +
+                                  " \"SELECT COUNT(*) FROM layer_styles WHERE useAsDefault = 1\"");
+    EXPECT_EQ(styles.exit_code, 0) << gpkg << styles.err;
+    EXPECT_NE(styles.out, "0\n") << gpkg;
+  }
   EXPECT_NE(info.out.find("GPKG"), std::string::npos) << info.out;
   auto png = test::run_shell("gdalinfo " + q(dir + "/quicklook.png"));
   EXPECT_EQ(png.exit_code, 0);
@@ -70,9 +82,19 @@ TEST(RunCommand, MissionRecordAddsUpAndTwoRunsGiveTwoMissions) {
   for (const char* name : {"/a", "/b"}) {
     auto args = run_args(base + name);
     args.insert(args.end(), {"--record", record});
+    if (std::string(name) == "/b") {
+      // A folder holding a record under the name earlier versions used (mission.sqlite):
+      // the run continues it in mission.gpkg and leaves the old file as it was.
+      std::filesystem::create_directories(base + name);
+      std::filesystem::copy_file(record, base + name + "/mission.sqlite");
+    }
     auto r = test::run_heatcover(args);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
+  auto legacy = test::run_shell("sqlite3 " + q(base + "/b/mission.sqlite") + " 'select count(*) from mission'");
+  EXPECT_EQ(legacy.out, "1\n");
+  auto continued = test::run_shell("sqlite3 " + q(base + "/b/mission.gpkg") + " 'select count(*) from mission'");
+  EXPECT_EQ(continued.out, "2\n");
   auto count = test::run_shell("sqlite3 " + q(record) + " 'select count(*) from mission'");
   EXPECT_EQ(count.out, "2\n");
   // R of each mission equals the sum of its launch and cover waypoint rewards.
@@ -88,7 +110,7 @@ TEST(RunCommand, MissionRecordAddsUpAndTwoRunsGiveTwoMissions) {
   auto integrity = test::run_shell("sqlite3 " + q(record) + " 'pragma integrity_check'");
   EXPECT_EQ(integrity.out, "ok\n");
   // Each run's own folder holds its mission too.
-  auto own = test::run_shell("sqlite3 " + q(base + "/a/mission.sqlite") + " 'select count(*) from mission'");
+  auto own = test::run_shell("sqlite3 " + q(base + "/a/mission.gpkg") + " 'select count(*) from mission'");
   EXPECT_EQ(own.out, "1\n");
 }
 
@@ -132,7 +154,7 @@ TEST(RunCommand, FailureLeavesNothingAndAFullFolderNeedsOverwrite) {
   auto replaced = test::run_heatcover(args);
   ASSERT_EQ(replaced.exit_code, 0) << replaced.err;
   // The record keeps the earlier mission; no working folder is left beside the output.
-  auto count = test::run_shell("sqlite3 " + q(base + "/out/mission.sqlite") + " 'select count(*) from mission'");
+  auto count = test::run_shell("sqlite3 " + q(base + "/out/mission.gpkg") + " 'select count(*) from mission'");
   EXPECT_EQ(count.out, "2\n");
   EXPECT_EQ(test::list_dir(base), (std::vector<std::string>{"bad.geojson", "out"}));
 }
