@@ -169,7 +169,10 @@ TEST_F(MissionRecordTest, SurvivesSigkillDuringAppend) {
   MissionRecord large = record;
   large.cells = cells_from_heat(big, record.routes, false, "test");
   int interrupted = 0;
-  for (int delay_ms : {150, 400, 800}) {
+  // Each kill lands a while after the append's transaction has opened (its journal file
+  // exists): waiting for that instead of a fixed delay keeps the test independent of the
+  // machine's speed.
+  for (int delay_ms : {0, 30, 120}) {
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
@@ -180,11 +183,19 @@ TEST_F(MissionRecordTest, SurvivesSigkillDuringAppend) {
       }
       _exit(0);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    const bool journal = test::file_exists(path + "-journal") || test::file_exists(path + "-wal");
-    kill(pid, SIGKILL);
     int status = 0;
-    waitpid(pid, &status, 0);
+    bool exited = false, journal = false;
+    while (!exited && !journal) {
+      journal = test::file_exists(path + "-journal") || test::file_exists(path + "-wal");
+      exited = waitpid(pid, &status, WNOHANG) == pid;
+      if (!exited && !journal) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    if (journal) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    journal = test::file_exists(path + "-journal") || test::file_exists(path + "-wal");
+    if (!exited) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+    }
     const bool killed = WIFSIGNALED(status);
     if (killed && journal) ++interrupted;
     EXPECT_EQ(sql(path, "PRAGMA integrity_check"), "ok");

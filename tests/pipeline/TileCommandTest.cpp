@@ -170,9 +170,10 @@ INSTANTIATE_TEST_SUITE_P(RealScenes, TileScene, ::testing::ValuesIn(kScenes));
 // Every scene's GeoPackage, and a GeoJSON for each way to the grid CRS (projected UTM in
 // WGS84 and NAD83, geographic to UTM south, World Mercator to UTM, a national grid) pass
 // check-outputs. check-outputs' GeoJSON checks take about 1 s of CPU per 1000 cells, so
-// the two largest scenes (10 647 and 13 715 cells) are cut to their top-left ninth with
-// gdal_translate -srcwin first: the crop keeps the scene's CRS and georeferencing, which is
-// what the GeoJSON path depends on. The 2009 NAIP tile shares the 2020 tile's CRS.
+// scenes of more than 1000 cells (Haiti 3315, NAIP 10 647, Swellendam 13 715) are cut to a
+// top-left window of about 1000 cells with gdal_translate -srcwin first: the crop keeps
+// the scene's CRS and georeferencing, which is what the GeoJSON path depends on. The 2009
+// NAIP tile shares the 2020 tile's CRS.
 TEST(TileCommand, CheckOutputsAcceptsEveryScene) {
   const std::string dir = temp_dir("tile-check");
   std::string files;
@@ -186,12 +187,15 @@ TEST(TileCommand, CheckOutputsAcceptsEveryScene) {
     files += " " + shell_quote(gpkg);
     if (name.find("20090818") != std::string::npos) continue;
     std::string image = scene(s);
-    if (name.find("20200831") != std::string::npos || name.find("swellendam") != std::string::npos) {
-      const CPLJSONObject info = info_json(image);
-      const long w = info.GetObj("size").GetLong("width"), h = info.GetObj("size").GetLong("height");
+    const CPLJSONObject info = info_json(image);
+    const double cells = double(info.GetObj("grid").GetLong("cells"));
+    if (cells > 1000) {
+      const double side = std::sqrt(1000 / cells);
+      const long w = long(info.GetObj("size").GetLong("width") * side);
+      const long h = long(info.GetObj("size").GetLong("height") * side);
       image = dir + "/" + tag + "-crop.tif";
-      const RunResult crop = run_shell("gdal_translate -q -srcwin 0 0 " + std::to_string(w / 3) + " " +
-                                       std::to_string(h / 3) + " " + shell_quote(scene(s)) + " " + shell_quote(image));
+      const RunResult crop = run_shell("gdal_translate -q -srcwin 0 0 " + std::to_string(w) + " " + std::to_string(h) +
+                                       " " + shell_quote(scene(s)) + " " + shell_quote(image));
       ASSERT_EQ(crop.exit_code, 0) << crop.err;
     }
     const std::string geojson = dir + "/" + tag + ".geojson";

@@ -125,20 +125,26 @@ TEST_F(BadRecord, ReadOnly) {
 
 TEST_F(BadRecord, LockedByAnotherProcess) {
   const std::string rec = make_record("locked.sqlite");
-  // The sqlite3 client holds an exclusive lock while it runs `.shell sleep`.
-  const std::string pid_file = dir_ + "/../locker.pid";
-  ASSERT_EQ(run_shell("sqlite3 " + shell_quote(rec) + " 'BEGIN EXCLUSIVE;' 'SELECT count(*) FROM mission;' '.shell sleep 15' "
-                      ">/dev/null 2>&1 & echo $! > " + shell_quote(pid_file)).exit_code, 0);
-  ::usleep(500000);
-  const std::string locker = read_file(pid_file);
-  ASSERT_FALSE(locker.empty());
+  // The sqlite3 client holds an exclusive lock while its `.shell` command waits for a
+  // release file; the test waits until the lock is really held (a busy machine may start
+  // sqlite3 late), never a fixed time, and releases it by creating the file (the client
+  // gives up by itself after 300 s if the test stops early).
+  const std::string release = dir_ + "/../release-lock";
+  ASSERT_EQ(run_shell("sqlite3 " + shell_quote(rec) + " 'BEGIN EXCLUSIVE;' 'SELECT count(*) FROM mission;' " +
+                      shell_quote(".shell for i in $(seq 1 6000); do [ -e " + release + " ] && break; sleep 0.05; done") +
+                      " >/dev/null 2>&1 &").exit_code, 0);
+  const RunResult held = run_shell("for i in $(seq 1 1200); do sqlite3 " + shell_quote(rec) +
+                                   " 'BEGIN IMMEDIATE; ROLLBACK;' 2>&1 | grep -q locked && exit 0; sleep 0.1; done; exit 1");
+  ASSERT_EQ(held.exit_code, 0) << "the sqlite3 client never took the lock";
   const auto before = read_file(rec);
   const auto add = run_bounded(add_to("locked.sqlite"), "cd " + shell_quote(dir_) + " &&");
   EXPECT_TRUE(refused(add, 7, {"locked.sqlite", "locked"}));
   const auto list = run_bounded({"missions", "locked.sqlite"}, "cd " + shell_quote(dir_) + " &&");
   EXPECT_TRUE(refused(list, 3, {"locked.sqlite", "locked"}));
-  run_shell("kill " + locker);
-  ::usleep(200000);
+  write_text(release, "");
+  const RunResult freed = run_shell("for i in $(seq 1 1200); do sqlite3 " + shell_quote(rec) +
+                                    " 'BEGIN IMMEDIATE; ROLLBACK;' >/dev/null 2>&1 && exit 0; sleep 0.1; done; exit 1");
+  ASSERT_EQ(freed.exit_code, 0) << "the lock was not released";
   EXPECT_EQ(before, read_file(rec));
   // After the lock is gone the record takes the mission.
   EXPECT_EQ(run_bounded(add_to(rec)).r.exit_code, 0);
