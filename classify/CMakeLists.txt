@@ -4,6 +4,7 @@ add_library(heatcover_classify STATIC
   Features.cpp
   Standardiser.cpp
   Svm.cpp
+  Calibration.cpp
   ModelFile.cpp
   Labels.cpp
   LandCover.cpp

@@ -71,6 +71,8 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
   add_field("reward", OFTReal);
   add_field("labelled", OFTInteger, OFSTBoolean);
   add_field("valid_fraction", OFTReal);
+  const bool with_confidence = cells.confidence.size() == cells.heat.size();
+  if (with_confidence) add_field("confidence", OFTReal);
 
   const geo::CellGrid& g = cells.grid;
   const bool transaction = ds->StartTransaction() == OGRERR_NONE;
@@ -94,6 +96,10 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
       }
       f->SetField("labelled", cells.labelled.empty() ? 0 : int(cells.labelled[i]));
       f->SetField("valid_fraction", cells.valid_fraction.empty() ? 1.0 : double(cells.valid_fraction[i]));
+      if (with_confidence) {
+        if (cells.confidence[i] >= 0) f->SetField("confidence", double(cells.confidence[i]));
+        else f->SetFieldNull(f->GetFieldIndex("confidence"));
+      }
       const geo::XY tl = g.top_left(r, c);
       const double s = g.cell_size_m;
       OGRLinearRing ring;

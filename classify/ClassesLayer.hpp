@@ -1,7 +1,8 @@
 #pragma once
 // --classes-out: the cell grid with the classification, for QGIS. One polygon per cell
 // with row, col, class, class_index, heat, reward (the paper's r), labelled (the cell was
-// a training label) and valid_fraction. GeoJSON is written in WGS84 (RFC 7946), other
+// a training label), valid_fraction and confidence (calibrated probability of the class;
+// class `unknown` marks cells whose features no label resembles). GeoJSON is written in WGS84 (RFC 7946), other
 // formats (GeoPackage, Shapefile, FlatGeobuf...) keep the grid CRS.
 #include <cstdint>
 #include <string>
@@ -18,6 +19,7 @@ struct CellClasses {
   std::vector<float> heat;            // rows*cols, -1 = no data
   std::vector<uint8_t> labelled;      // rows*cols
   std::vector<float> valid_fraction;  // rows*cols
+  std::vector<float> confidence;      // rows*cols or empty; -1 = no data (field `confidence`)
 };
 
 struct ClassesLayerOptions {

@@ -40,6 +40,8 @@ void validate(const ClassifyOptions& o) {
       fail(ExitCode::Usage, s, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
     if (!o.image.empty())
       fail(ExitCode::Usage, s, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
+    if (!o.probabilities.empty())
+      fail(ExitCode::Usage, s, "", "--probabilities needs a classifier (IMAGE with --labels or --model), not --landcover");
     return;
   }
   if (o.image.empty()) fail(ExitCode::Usage, s, "", "no IMAGE given (or use --landcover LC.tif)");
@@ -51,12 +53,15 @@ void validate(const ClassifyOptions& o) {
   if (!(o.min_valid_fraction > 0 && o.min_valid_fraction <= 1))
     fail(ExitCode::Usage, s, "", "--min-valid must be in (0, 1]");
   if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, s, "", "--folds must be between 2 and 20");
+  if (!(o.unknown_heat >= 0 && o.unknown_heat <= 1)) fail(ExitCode::Usage, s, "", "--unknown-heat must be in [0, 1]");
+  if (!o.probabilities.empty() && o.probabilities == "-")
+    fail(ExitCode::Usage, s, "", "--probabilities needs a file name (not '-')");
 }
 
 // Every output target is checked before the work starts (nothing is written on a refusal).
 std::vector<std::string> output_targets(const ClassifyOptions& o) {
   std::vector<std::string> t = {o.output};
-  for (const std::string* p : {&o.model_out, &o.report, &o.classes_out})
+  for (const std::string* p : {&o.model_out, &o.report, &o.classes_out, &o.probabilities})
     if (!p->empty()) t.push_back(*p);
   int stdout_count = 0;
   for (const auto& x : t) stdout_count += x == "-";
@@ -111,6 +116,37 @@ std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, int row
     ++next;
   }
   return region;
+}
+
+// What the reported folds are made of.
+std::string fold_kind(const ClassifyOptions& o) {
+  if (o.svm.block_cells > 0) return "block";
+  return o.svm.region_folds ? "region" : "cell";
+}
+
+// A model that is not clearly better than chance, or that paints one class everywhere,
+// says so (classify and run print these; the report carries them).
+std::vector<std::string> model_warnings(const ClassifyResult& r, const ClassifyOptions& o) {
+  std::vector<std::string> w;
+  const int k = int(r.model_classes.size());
+  if (r.trained && k >= 2) {
+    const double chance = 1.0 / k;
+    if (r.calibration.balanced_accuracy < 1.5 * chance)
+      w.push_back("the model is not clearly better than chance: balanced " + fold_kind(o) + "-fold accuracy " +
+                  percent(r.calibration.balanced_accuracy) + " with " + std::to_string(k) + " classes (chance " +
+                  percent(chance) + "); label each class in more places, or with classes the image can tell apart");
+  }
+  long long predicted = 0;
+  int top = 0;
+  for (size_t c = 0; c < r.predicted_per_class.size(); ++c) {
+    predicted += r.predicted_per_class[c];
+    if (r.predicted_per_class[c] > r.predicted_per_class[size_t(top)]) top = int(c);
+  }
+  if (predicted >= 20 && k >= 2 && r.predicted_per_class[size_t(top)] >= 0.95 * double(predicted))
+    w.push_back("the model predicts '" + r.model_classes[size_t(top)] + "' for " +
+                percent(double(r.predicted_per_class[size_t(top)]) / double(predicted)) +
+                " of the cells; label the other classes where the image shows them (more or different labels)");
+  return w;
 }
 
 }  // namespace
@@ -242,7 +278,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
                                                std::to_string(o.min_valid_fraction) + ")");
 
     Standardiser standardiser;
-    cv::Ptr<cv::ml::SVM> svm;
+    PairwiseModel pairwise;
+    NoveltyModel novelty;
     std::vector<int> profile_of_label;  // SVM label -> profile index
     std::vector<int> label_of_cell(n, -1);
     if (labels) {
@@ -299,8 +336,11 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       const auto tt = Clock::now();
       const TrainedSvm trained = train_svm(standardiser.apply(x), y, int(profile_of_label.size()), o.svm, &res.cv,
                                            scaled(progress, 0.3, 0.9), blocks.empty() ? nullptr : &blocks);
+      const cv::Mat xs = standardiser.apply(x);
+      pairwise = train_calibrated(xs, y, int(profile_of_label.size()), trained.c, trained.gamma, o.svm.balance_classes,
+                             trained.fold, trained.folds, &res.calibration);
+      novelty = fit_novelty(xs, trained.fold);
       res.seconds_training = seconds_since(tt);
-      svm = trained.svm;
       res.trained = true;
       if (!o.model_out.empty()) {
         model_to_save = std::make_unique<ClassifierModel>();
@@ -314,7 +354,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
         model_to_save->standardiser = standardiser;
         model_to_save->c = trained.c;
         model_to_save->gamma = trained.gamma;
-        model_to_save->svm = svm;
+        model_to_save->pairwise = pairwise;
+        model_to_save->novelty = novelty;
       }
     } else {
       check_compatible(*loaded, cf.layout, o.model_in, o.image, stage);
@@ -323,7 +364,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
              "the model expects " + std::to_string(loaded->standardiser.dims()) + " features, the image gives " +
                  std::to_string(cf.features.cols) + " (different --cnn network?)");
       standardiser = loaded->standardiser;
-      svm = loaded->svm;
+      pairwise = loaded->pairwise;
+      novelty = loaded->novelty;
       res.model_classes = loaded->class_names;
       for (const auto& name : res.model_classes) profile_of_label.push_back(profile->index_of(name));
       res.labelled_per_class.assign(res.model_classes.size(), 0);
@@ -335,46 +377,97 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       if (cf.usable[i]) usable_cells.push_back(int(i));
     cv::Mat xu(int(usable_cells.size()), cf.features.cols, CV_32F);
     for (size_t i = 0; i < usable_cells.size(); ++i) cf.features.row(usable_cells[i]).copyTo(xu.row(int(i)));
-    const std::vector<int> pred = predict_svm(*svm, standardiser.apply(xu));
+    const cv::Mat xus = standardiser.apply(xu);
+    res.probabilities = pairwise.probabilities(xus);
+    res.usable_index = usable_cells;
+    const std::vector<float> distance = novelty.distance(xus);
+    res.novelty_threshold = novelty.threshold;
+    const int n_model = int(res.model_classes.size());
     res.heat.grid = grid;
     res.heat.heat.assign(n, geo::kHeatNoData);
     res.heat.class_index.assign(n, geo::kClassNoData);
     res.heat.class_names = profile->class_names();
+    // Cells flagged unknown get the index after the profile's classes.
+    const int unknown_index = int(res.heat.class_names.size());
+    if (o.flag_unknown) res.heat.class_names.push_back("unknown");
+    res.confidence.assign(n, geo::kHeatNoData);
+    res.novelty.assign(n, geo::kHeatNoData);
     res.cells.labelled.assign(n, 0);
     res.predicted_per_class.assign(res.model_classes.size(), 0);
     for (size_t j = 0; j < usable_cells.size(); ++j) {
       const size_t i = size_t(usable_cells[j]);
-      int label = std::clamp(pred[j], 0, int(res.model_classes.size()) - 1);
+      const float* p = res.probabilities.ptr<float>(int(j));
+      int label = int(std::max_element(p, p + n_model) - p);
       ++res.predicted_per_class[size_t(label)];
+      res.novelty[i] = novelty.threshold > 0 ? float(distance[j] / novelty.threshold) : 0.0f;
       if (label_of_cell[i] >= 0) {
         label = label_of_cell[i];
         res.cells.labelled[i] = 1;
+        const int pi = profile_of_label[size_t(label)];
+        res.heat.class_index[i] = uint8_t(pi);
+        res.heat.heat[i] = float(profile->heat(pi));
+        res.confidence[i] = 1.0f;
+        continue;
+      }
+      res.confidence[i] = p[label];
+      if (o.flag_unknown && double(distance[j]) > novelty.threshold) {
+        res.heat.class_index[i] = uint8_t(unknown_index);
+        res.heat.heat[i] = float(o.unknown_heat);
+        ++res.unknown_cells;
+        const int r = int(i) / grid.cols, c = int(i) % grid.cols;
+        if (res.unknown_cells == 1) {
+          res.unknown_row_min = res.unknown_row_max = r;
+          res.unknown_col_min = res.unknown_col_max = c;
+        }
+        res.unknown_row_min = std::min(res.unknown_row_min, r);
+        res.unknown_row_max = std::max(res.unknown_row_max, r);
+        res.unknown_col_min = std::min(res.unknown_col_min, c);
+        res.unknown_col_max = std::max(res.unknown_col_max, c);
+        continue;
       }
       const int pi = profile_of_label[size_t(label)];
       res.heat.class_index[i] = uint8_t(pi);
-      res.heat.heat[i] = float(profile->heat(pi));
+      if (o.heat_from == ClassifyOptions::HeatFrom::Expected) {
+        double h = 0;
+        for (int k = 0; k < n_model; ++k) h += double(p[k]) * profile->heat(profile_of_label[size_t(k)]);
+        res.heat.heat[i] = float(std::clamp(h, 0.0, 1.0));
+      } else {
+        res.heat.heat[i] = float(profile->heat(pi));
+      }
     }
+    res.heat.confidence = res.confidence;
+    res.heat.novelty = res.novelty;
     res.cells.grid = grid;
     res.cells.class_names = res.heat.class_names;
     res.cells.class_index = res.heat.class_index;
     res.cells.heat = res.heat.heat;
     res.cells.valid_fraction = cf.valid_fraction;
+    res.cells.confidence = res.confidence;
 
     res.summary = std::to_string(res.usable_cells) + " cells, " + std::to_string(res.feature_count) +
                   " features";
     if (res.trained) {
       char cg[96];
       std::snprintf(cg, sizeof cg, "C=%g gamma=%.3g", res.cv.c, res.cv.gamma);
+      char ece[64];
+      std::snprintf(ece, sizeof ece, "calibration error %.3f", res.calibration.mean_bin_gap);
       res.summary += ", " + std::to_string(res.labelled_cells) + " labelled in " +
-                     std::to_string(res.model_classes.size()) + " classes, " + std::to_string(res.cv.folds) +
-                     "-fold CV accuracy " + percent(res.cv.accuracy) + " (balanced " +
-                     percent(res.cv.balanced_accuracy) + "), " +
-                     (res.cv.grouped ? std::string(o.svm.block_cells > 0 ? "block" : "region") + " CV " +
-                                           percent(res.cv.selection_accuracy) + ", "
-                                     : std::string()) + cg;
+                     std::to_string(res.model_classes.size()) + " classes, " + fold_kind(o) +
+                     "-fold accuracy " + percent(res.calibration.accuracy) + " (balanced " +
+                     percent(res.calibration.balanced_accuracy) + ", " + std::to_string(res.calibration.folds) +
+                     " folds), cell CV " + percent(res.cv.accuracy) + " (balanced " +
+                     percent(res.cv.balanced_accuracy) + "), " + ece + ", " + cg;
     } else {
       res.summary += ", model " + o.model_in;
     }
+    if (o.flag_unknown) {
+      res.summary += ", " + std::to_string(res.unknown_cells) + " unknown";
+      if (res.unknown_cells > 0)
+        res.summary += " (rows " + std::to_string(res.unknown_row_min) + "-" + std::to_string(res.unknown_row_max) +
+                       ", cols " + std::to_string(res.unknown_col_min) + "-" + std::to_string(res.unknown_col_max) + ")";
+    }
+    res.warnings = model_warnings(res, o);
+    for (const auto& w : res.warnings) log_warning(stage, w);
   }
   res.seconds_total = seconds_since(t0);
 
@@ -392,6 +485,18 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     co.overwrite = o.overwrite;
     co.stage = stage;
     write_cell_classes_to(res.cells, pending.back()->temp_path(), o.classes_out, co);
+  }
+  if (!o.probabilities.empty()) {
+    pending.push_back(std::make_unique<AtomicOutput>(o.probabilities, o.overwrite, stage));
+    std::vector<std::vector<float>> bands(res.model_classes.size(),
+                                          std::vector<float>(size_t(res.heat.grid.cell_count()), geo::kHeatNoData));
+    for (size_t j = 0; j < res.usable_index.size(); ++j)
+      for (size_t k = 0; k < bands.size(); ++k)
+        bands[k][size_t(res.usable_index[j])] = res.probabilities.at<float>(int(j), int(k));
+    geo::HeatWriteOptions po;
+    po.stage = stage;
+    po.creation_options = o.creation_options;
+    geo::write_band_stack_to(res.heat.grid, bands, res.model_classes, pending.back()->temp_path(), o.probabilities, po);
   }
   if (!o.report.empty()) {
     pending.push_back(std::make_unique<AtomicOutput>(o.report, o.overwrite, stage));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "classify/Calibration.hpp"
 #include "classify/ClassesLayer.hpp"
 #include "classify/Features.hpp"
 #include "classify/Labels.hpp"
@@ -31,6 +32,14 @@ struct ClassifyOptions {
   std::string cnn_model;         // --cnn MODEL.onnx
   int cnn_input_size = 224;      // --cnn-size
 
+  // Heat of a predicted cell: Argmax = the heat of the most probable class, Expected = the
+  // sum over classes of p(class) x heat(class).
+  enum class HeatFrom { Argmax, Expected };
+  HeatFrom heat_from = HeatFrom::Argmax;  // --heat-from argmax|expected
+  double unknown_heat = 0.8;     // --unknown-heat: heat of cells flagged unknown
+  bool flag_unknown = true;      // --no-unknown turns the novelty test off
+  std::string probabilities;     // --probabilities FILE.tif: one band per model class
+
   std::string landcover;         // --landcover LC.tif
   std::string table = "worldcover";  // --table
   LandCoverOptions landcover_options;  // --reduce
@@ -53,6 +62,15 @@ struct ClassifyResult {
   std::vector<int> labelled_per_class;     // per model class
   std::vector<int> predicted_per_class;    // per model class (all usable cells)
   CrossValidation cv;
+  Calibration calibration;              // region-fold scores of the calibrated classifier
+  std::vector<float> confidence;        // rows*cols, probability of the chosen class; -1 no data
+  std::vector<float> novelty;           // rows*cols, k-NN distance / threshold; -1 no data
+  cv::Mat probabilities;                // usable cells x model classes (rows of usable_index)
+  std::vector<int> usable_index;        // cell index of each probabilities row
+  int unknown_cells = 0;
+  int unknown_row_min = -1, unknown_row_max = -1, unknown_col_min = -1, unknown_col_max = -1;
+  double novelty_threshold = 0;
+  std::vector<std::string> warnings;    // model not clearly better than chance, ...
   int usable_cells = 0;
   int labelled_cells = 0;
   int feature_count = 0;

@@ -48,9 +48,21 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     fs << "standardise_mean" << m.standardiser.mean;
     fs << "standardise_std" << m.standardiser.stddev;
     fs << "C" << m.c << "gamma" << m.gamma;
-    fs << "svm" << "{";
-    m.svm->write(fs);
-    fs << "}";
+    fs << "pairs" << int(m.pairwise.pairs.size());
+    for (size_t k = 0; k < m.pairwise.pairs.size(); ++k) {
+      fs << "pair_" + std::to_string(k) << "{";
+      fs << "i" << m.pairwise.pairs[k].i << "j" << m.pairwise.pairs[k].j;
+      fs << "present" << int(m.pairwise.svms[k] != nullptr);
+      fs << "platt_a" << m.pairwise.sigmoids[k].a << "platt_b" << m.pairwise.sigmoids[k].b;
+      if (m.pairwise.svms[k]) {
+        fs << "svm" << "{";
+        m.pairwise.svms[k]->write(fs);
+        fs << "}";
+      }
+      fs << "}";
+    }
+    fs << "novelty_k" << m.novelty.k << "novelty_threshold" << m.novelty.threshold;
+    fs << "novelty_reference" << m.novelty.reference;
     fs.release();
   } catch (const cv::Exception& e) {
     fail(ExitCode::Output, stage, display_path, std::string("cannot write the model: ") + e.what());
@@ -66,6 +78,10 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
     fs["format"] >> tag;
     if (tag != kFormatTag) fail(ExitCode::Data, stage, path, "not a heatcover classifier model");
     fs["version"] >> m.version;
+    if (m.version == 1)
+      fail(ExitCode::Data, stage, path,
+           "model format version 1 (an uncalibrated SVM) is no longer read: this build needs version 2 "
+           "(calibrated probabilities, unknown-terrain test); retrain with --labels ... --save-model");
     if (m.version != kModelFormatVersion)
       fail(ExitCode::Data, stage, path,
            "model format version " + std::to_string(m.version) + " is not supported (this build reads version " +
@@ -99,17 +115,53 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
     fs["standardise_std"] >> m.standardiser.stddev;
     fs["C"] >> m.c;
     fs["gamma"] >> m.gamma;
-    m.svm = cv::ml::SVM::create();
-    m.svm->read(fs["svm"]);
+    int pairs = 0;
+    fs["pairs"] >> pairs;
+    const int classes = int(m.class_names.size());
+    if (pairs != classes * (classes - 1) / 2) fail(ExitCode::Data, stage, path, "damaged model file: pairs");
+    m.pairwise.classes = classes;
+    for (int k = 0; k < pairs; ++k) {
+      const cv::FileNode node = fs["pair_" + std::to_string(k)];
+      if (node.empty()) fail(ExitCode::Data, stage, path, "damaged model file: missing pair_" + std::to_string(k));
+      ClassPair pr;
+      node["i"] >> pr.i;
+      node["j"] >> pr.j;
+      if (pr.i < 0 || pr.j <= pr.i || pr.j >= classes)
+        fail(ExitCode::Data, stage, path, "damaged model file: pair_" + std::to_string(k));
+      PlattSigmoid sg;
+      node["platt_a"] >> sg.a;
+      node["platt_b"] >> sg.b;
+      cv::Ptr<cv::ml::SVM> svm;
+      if (int(node["present"]) != 0) {
+        svm = cv::ml::SVM::create();
+        svm->read(node["svm"]);
+        if (!svm->isTrained()) fail(ExitCode::Data, stage, path, "damaged model file: pair_" + std::to_string(k));
+      }
+      m.pairwise.pairs.push_back(pr);
+      m.pairwise.svms.push_back(svm);
+      m.pairwise.sigmoids.push_back(sg);
+    }
+    fs["novelty_k"] >> m.novelty.k;
+    fs["novelty_threshold"] >> m.novelty.threshold;
+    fs["novelty_reference"] >> m.novelty.reference;
   } catch (const cv::Exception& e) {
     fail(ExitCode::Data, stage, path, std::string("cannot read the model: ") + e.what());
   }
-  if (!m.svm || !m.svm->isTrained() || m.class_names.size() < 2 || m.standardiser.mean.empty() ||
+  int present = 0, var_count = -1;
+  for (const auto& svm : m.pairwise.svms)
+    if (svm) {
+      ++present;
+      if (var_count >= 0 && svm->getVarCount() != var_count) var_count = -2;
+      if (var_count != -2) var_count = svm->getVarCount();
+    }
+  if (present < 1 || m.class_names.size() < 2 || m.standardiser.mean.empty() ||
       m.standardiser.mean.size() != m.standardiser.stddev.size() || m.features.hue_bins < 1 ||
       m.features.orientation_bins < 1 || m.layout.bands < 1)
     fail(ExitCode::Data, stage, path, "incomplete or damaged model file");
-  if (m.svm->getVarCount() != m.standardiser.mean.cols)
-    fail(ExitCode::Data, stage, path, "damaged model file: SVM and standardisation sizes differ");
+  if (var_count != m.standardiser.mean.cols ||
+      (!m.novelty.reference.empty() && (m.novelty.reference.cols != var_count || m.novelty.reference.type() != CV_32F)) ||
+      m.novelty.k < 1 || !(m.novelty.threshold > 0))
+    fail(ExitCode::Data, stage, path, "damaged model file: SVM, novelty and standardisation sizes differ");
   return m;
 }
 

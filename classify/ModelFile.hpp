@@ -8,12 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "classify/Calibration.hpp"
 #include "classify/Features.hpp"
 #include "classify/Standardiser.hpp"
 
 namespace heatcover::classify {
 
-constexpr int kModelFormatVersion = 1;
+// Version 2: calibrated pairwise SVMs (Platt sigmoids, coupled) and the novelty reference
+// replace version 1's single multi-class SVM; version 1 files are refused with a hint.
+constexpr int kModelFormatVersion = 2;
 
 struct ClassifierModel {
   int version = kModelFormatVersion;
@@ -26,7 +29,8 @@ struct ClassifierModel {
   std::vector<std::string> class_names;  // SVM label k -> class name
   Standardiser standardiser;
   double c = 0, gamma = 0;
-  cv::Ptr<cv::ml::SVM> svm;
+  PairwiseModel pairwise;  // one SVM + Platt sigmoid per pair of classes
+  NoveltyModel novelty;    // labelled standardised features and the unknown threshold
 };
 
 // Writes to path (the caller passes AtomicOutput's temporary path; display_path names the

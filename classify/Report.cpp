@@ -14,7 +14,79 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
   // jq reads the members as before.
   root.Add("type", "FeatureCollection");
   root.Add("features", CPLJSONArray());
-  root.Add("report_version", 1);
+  root.Add("report_version", 2);
+  // What matters first: the one-line summary, the warnings, the region-fold scores.
+  root.Add("summary", r.summary);
+  CPLJSONArray warnings;
+  for (const auto& w : r.warnings) warnings.Add(w);
+  root.Add("warnings", warnings);
+  if (r.trained) {
+    const std::string kind = o.svm.block_cells > 0 ? "spatial blocks of cells" : o.svm.region_folds ? "whole labelled regions" : "single cells";
+    CPLJSONObject rf;
+    rf.Add("folds_of", kind);
+    rf.Add("folds", r.calibration.folds);
+    rf.Add("accuracy", r.calibration.accuracy);
+    rf.Add("balanced_accuracy", r.calibration.balanced_accuracy);
+    rf.Add("chance_balanced_accuracy", r.model_classes.empty() ? 0.0 : 1.0 / double(r.model_classes.size()));
+    rf.Add("about", "the calibrated classifier (argmax of the class probabilities) scored on cells whose fold "
+                    "never trained it; with region folds a region is never on both sides of a split");
+    CPLJSONObject confusion;
+    CPLJSONArray names;
+    for (const auto& n : r.model_classes) names.Add(n);
+    confusion.Add("classes", names);
+    confusion.Add("layout", "rows = labelled class, columns = predicted class");
+    CPLJSONArray rows;
+    for (const auto& row : r.calibration.confusion) {
+      CPLJSONArray a;
+      for (int v : row) a.Add(v);
+      rows.Add(a);
+    }
+    confusion.Add("matrix", rows);
+    rf.Add("confusion_matrix", confusion);
+    root.Add("region_folds", rf);
+    CPLJSONObject cal;
+    cal.Add("method", "one-vs-rest RBF SVMs, Platt sigmoids fitted on out-of-fold decision values, normalised; "
+                      "scored by cross-fitting on the folds above");
+    cal.Add("ece", r.calibration.ece);
+    cal.Add("mean_bin_gap", r.calibration.mean_bin_gap);
+    cal.Add("brier", r.calibration.brier);
+    CPLJSONArray bins;
+    for (const auto& b : r.calibration.bins) {
+      CPLJSONObject jb;
+      jb.Add("confidence_from", b.lo);
+      jb.Add("confidence_to", b.hi);
+      jb.Add("cells", b.cells);
+      jb.Add("mean_confidence", b.mean_confidence);
+      jb.Add("accuracy", b.accuracy);
+      bins.Add(jb);
+    }
+    cal.Add("reliability", bins);
+    root.Add("calibration", cal);
+  }
+  if (o.landcover.empty() && o.flag_unknown) {
+    CPLJSONObject u;
+    u.Add("cells", r.unknown_cells);
+    u.Add("heat", o.unknown_heat);
+    u.Add("test", "mean distance to the 5 nearest labelled cells (standardised features) above the 99th percentile "
+                  "of the labelled cells' distance to the labelled cells outside their own fold");
+    u.Add("distance_threshold", r.novelty_threshold);
+    if (r.unknown_cells > 0) {
+      CPLJSONObject box;
+      box.Add("row_min", r.unknown_row_min);
+      box.Add("row_max", r.unknown_row_max);
+      box.Add("col_min", r.unknown_col_min);
+      box.Add("col_max", r.unknown_col_max);
+      const geo::CellGrid& g = r.heat.grid;
+      CPLJSONArray bbox;  // grid CRS: min x, min y, max x, max y
+      bbox.Add(g.origin_x + r.unknown_col_min * g.cell_size_m);
+      bbox.Add(g.origin_y - (r.unknown_row_max + 1) * g.cell_size_m);
+      bbox.Add(g.origin_x + (r.unknown_col_max + 1) * g.cell_size_m);
+      bbox.Add(g.origin_y - r.unknown_row_min * g.cell_size_m);
+      box.Add("bbox_grid_crs", bbox);
+      u.Add("where", box);
+    }
+    root.Add("unknown", u);
+  }
   root.Add("mode", !o.landcover.empty() ? "landcover" : (r.trained ? "train" : "model"));
   root.Add("image", !o.landcover.empty() ? o.landcover : o.image);
   if (!o.labels.empty()) root.Add("labels", o.labels);
@@ -36,9 +108,10 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     c.Add("class", r.model_classes[k]);
     if (k < r.labelled_per_class.size()) c.Add("labelled_cells", r.labelled_per_class[k]);
     if (k < r.predicted_per_class.size()) c.Add("predicted_cells", r.predicted_per_class[k]);
-    if (r.trained && k < r.cv.precision.size()) {
-      c.Add("precision", r.cv.precision[k]);
-      c.Add("recall", r.cv.recall[k]);
+    if (r.trained && k < r.calibration.precision.size()) {
+      // From the region folds (README: cell folds overstate them).
+      c.Add("precision", r.calibration.precision[k]);
+      c.Add("recall", r.calibration.recall[k]);
     }
     classes.Add(c);
   }
@@ -46,6 +119,8 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
 
   if (r.trained) {
     CPLJSONObject cv;
+    cv.Add("about", "the (C, gamma) search with the multi-class SVM; accuracy and confusion_matrix are the "
+                    "stratified cell-wise k-fold of the chosen pair (optimistic: neighbouring cells share features)");
     cv.Add("folds", r.cv.folds);
     cv.Add("fold_block_cells", o.svm.block_cells);
     cv.Add("fold_by_labelled_region", o.svm.region_folds && o.svm.block_cells <= 0);
@@ -83,7 +158,6 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
   t.Add("training_s", r.seconds_training);
   t.Add("total_s", r.seconds_total);
   root.Add("timing", t);
-  root.Add("summary", r.summary);
   return root.Format(CPLJSONObject::PrettyFormat::Pretty) + "\n";
 }
 

@@ -261,6 +261,8 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
   TrainedSvm out;
   out.c = best->c;
   out.gamma = best->gamma;
+  out.fold = fold;
+  out.folds = folds;
   out.svm = fit_svm(samples, labels, n_classes, best->c, best->gamma, o.balance_classes);
   report_progress(progress, 1.0, "trained", "classify");
   return out;

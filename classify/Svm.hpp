@@ -50,6 +50,8 @@ struct CrossValidation {
 struct TrainedSvm {
   cv::Ptr<cv::ml::SVM> svm;
   double c = 0, gamma = 0;
+  std::vector<int> fold;  // the fold of each sample in the (C, gamma) search
+  int folds = 0;
 };
 
 // samples: N x D standardised CV_32F; labels in [0, n_classes). Picks C and gamma by

@@ -129,7 +129,9 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
   if (!drv) fail(ExitCode::Internal, stage, path, "GDAL has no GTiff driver");
   const bool with_classes = !h.class_index.empty();
-  const int bands = with_classes ? 2 : 1;
+  const bool with_confidence = with_classes && h.confidence.size() == h.heat.size();
+  const bool with_novelty = with_confidence && h.novelty.size() == h.heat.size();
+  const int bands = with_novelty ? 4 : with_confidence ? 3 : with_classes ? 2 : 1;
 
   CPLStringList co;
   for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
@@ -172,6 +174,16 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
       b2->SetMetadataItem(("CLASS_" + std::to_string(i)).c_str(), h.class_names[i].c_str());
     b2->SetMetadataItem("CLASS_COUNT", std::to_string(h.class_names.size()).c_str());
   }
+  auto extra_band = [&](int index, const std::vector<float>& v, const char* name) {
+    GDALRasterBand* b = mem->GetRasterBand(index);
+    b->SetNoDataValue(kHeatNoData);
+    b->SetDescription(name);
+    if (b->RasterIO(GF_Write, 0, 0, g.cols, g.rows, const_cast<float*>(v.data()), g.cols, g.rows,
+                    GDT_Float32, 0, 0, nullptr) != CE_None)
+      fail(ExitCode::Output, stage, path, std::string("cannot write ") + name + " band: " + last_gdal_error());
+  };
+  if (with_confidence) extra_band(kConfidenceBand, h.confidence, "confidence");
+  if (with_novelty) extra_band(kNoveltyBand, h.novelty, "novelty");
   if (out.is_stdout()) co.SetNameValue("STREAMABLE_OUTPUT", "YES");
   clear_gdal_error();
   // Category names go to heat.tif.aux.xml (GDAL's PAM side file) for file outputs.
@@ -194,6 +206,43 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
     if (std::rename(temp_aux.c_str(), aux.c_str()) != 0) std::remove(temp_aux.c_str());
   }
   std::remove(temp_aux.c_str());
+}
+
+void write_band_stack_to(const CellGrid& g, const std::vector<std::vector<float>>& bands,
+                         const std::vector<std::string>& names, const std::string& temp_path,
+                         const std::string& path, const HeatWriteOptions& options) {
+  init_gdal();
+  const std::string& stage = options.stage;
+  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
+  GDALDriver* mem_drv = GetGDALDriverManager()->GetDriverByName("MEM");
+  if (!drv || !mem_drv) fail(ExitCode::Internal, stage, path, "GDAL has no GTiff driver");
+  if (bands.empty()) fail(ExitCode::Internal, stage, path, "no bands to write");
+  DatasetPtr mem(mem_drv->Create("", g.cols, g.rows, int(bands.size()), GDT_Float32, nullptr));
+  auto gt = g.geotransform();
+  mem->SetGeoTransform(gt.data());
+  OGRSpatialReference srs;
+  if (srs.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE)
+    fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
+  mem->SetSpatialRef(&srs);
+  for (size_t i = 0; i < bands.size(); ++i) {
+    if (bands[i].size() != size_t(g.rows) * g.cols)
+      fail(ExitCode::Internal, stage, path, "band size does not match the grid");
+    GDALRasterBand* b = mem->GetRasterBand(int(i) + 1);
+    b->SetNoDataValue(kHeatNoData);
+    if (i < names.size()) b->SetDescription(names[i].c_str());
+    if (b->RasterIO(GF_Write, 0, 0, g.cols, g.rows, const_cast<float*>(bands[i].data()), g.cols, g.rows,
+                    GDT_Float32, 0, 0, nullptr) != CE_None)
+      fail(ExitCode::Output, stage, path, "cannot write band " + std::to_string(i + 1) + ": " + last_gdal_error());
+  }
+  CPLStringList co;
+  for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
+  if (!co.FetchNameValue("COMPRESS")) co.SetNameValue("COMPRESS", "DEFLATE");
+  clear_gdal_error();
+  DatasetPtr tif(drv->CreateCopy(temp_path.c_str(), mem.get(), FALSE, co.List(), nullptr, nullptr));
+  const bool ok = tif != nullptr;
+  tif.reset();
+  std::remove((temp_path + ".aux.xml").c_str());
+  if (!ok || !file_ok(temp_path)) fail(ExitCode::Output, stage, path, "cannot write GeoTIFF: " + last_gdal_error());
 }
 
 }  // namespace heatcover::geo

@@ -22,7 +22,16 @@ struct HeatRaster {
   std::vector<float> heat;             // rows*cols, row-major; kHeatNoData where no data
   std::vector<uint8_t> class_index;    // rows*cols or empty; kClassNoData where no data
   std::vector<std::string> class_names;  // index -> name (band 2 category names)
+  // Band 3 `confidence` (optional; written only with band 2): the calibrated probability
+  // of the cell's class in [0, 1] (1 for labelled cells), -1 where no data.
+  std::vector<float> confidence;
+  // Band 4 `novelty` (optional; written only with band 3): the distance of the cell's
+  // features to the nearest labelled cells over the unknown threshold (> 1 = unknown).
+  std::vector<float> novelty;
 };
+
+// Band layout of the heat GeoTIFF (band descriptions as gdalinfo and QGIS show them).
+constexpr int kHeatBand = 1, kClassBand = 2, kConfidenceBand = 3, kNoveltyBand = 4;
 
 struct HeatReadOptions {
   std::string stage = "plan";
@@ -41,5 +50,11 @@ struct HeatWriteOptions {
 // Writes a GeoTIFF atomically ("-" = stdout, as a streamable GeoTIFF).
 void write_heat_raster(const HeatRaster& heat, const std::string& path,
                        const HeatWriteOptions& options);
+
+// Writes Float32 bands on the grid (no-data -1), band i described as names[i]; to
+// temp_path (an AtomicOutput's temporary file), path names the target in errors.
+void write_band_stack_to(const CellGrid& grid, const std::vector<std::vector<float>>& bands,
+                         const std::vector<std::string>& names, const std::string& temp_path,
+                         const std::string& path, const HeatWriteOptions& options);
 
 }  // namespace heatcover::geo

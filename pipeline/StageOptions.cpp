@@ -43,6 +43,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
         ("output,o", po::value(&o.output), "heat raster (GeoTIFF, one pixel per cell; - = stdout, streamable)")
         ("save-model", po::value(&o.model_out), "save the trained model (OpenCV FileStorage: .yml, or .json)")
         ("report", po::value(&o.report), "write REPORT.json: labelled cells per class, cross-validated accuracy, confusion matrix, C, gamma")
+        ("probabilities", po::value(&o.probabilities), "write FILE.tif: one Float32 band per model class, its calibrated probability (band descriptions = class names)")
         ("classes-out", po::value(&o.classes_out), "write the cells with class, heat, reward, labelled (.gpkg, .geojson, ...; -of sets the format)")
         ("cells", po::value(&o.cells), "reuse the cell grid written by heatcover tile (default: tile IMAGE here)")
         ("seed", po::value(&o.svm.seed)->default_value(o.svm.seed), "seed of the fold assignment");
@@ -58,12 +59,15 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
       ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
       ("cv-cells", po::bool_switch(&c.cv_cells), "choose C and gamma with folds of single cells instead of whole labelled regions")
-      ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = single cells)")
+      ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = whole labelled regions, or single cells with --cv-cells)")
       ("no-context", po::bool_switch(&c.no_context), "do not append the neighbour-cell features")
       ("no-window", po::bool_switch(&c.no_window), "do not append the 3 x 3-cell window shape features")
       ("max-pixels-per-cell", po::value(&o.features.max_pixels_per_cell)->default_value(o.features.max_pixels_per_cell),
        "compute features from at most N x N samples per cell (finer imagery is averaged down while reading; 0 = every pixel)")
       ("no-balance", po::bool_switch(&c.no_balance), "do not weight classes by inverse frequency")
+      ("heat-from", po::value(&c.heat_from)->default_value("argmax"), "heat of a predicted cell: argmax (heat of the most probable class) or expected (sum of p(class) x heat(class))")
+      ("unknown-heat", po::value(&o.unknown_heat)->default_value(o.unknown_heat), "heat of cells whose features no label resembles (class 'unknown')")
+      ("no-unknown", po::bool_switch(&c.no_unknown), "do not flag unseen terrain as 'unknown' (every cell gets its most probable class)")
       ("cnn", po::value(&o.cnn_model), "ONNX network whose output is appended to the features (OpenCV DNN)")
       ("cnn-size", po::value(&o.cnn_input_size)->default_value(224), "input side of the --cnn network in pixels")
       ("landcover", po::value(&o.landcover), "heat from a land-cover raster instead of IMAGE (no training)")
@@ -87,6 +91,10 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
     fail(ExitCode::Usage, stage, "", "--max-pixels-per-cell must be from 1 to 128, or 0 for every pixel");
   o.svm.region_folds = !c.cv_cells;
   o.svm.balance_classes = !c.no_balance;
+  o.flag_unknown = !c.no_unknown;
+  if (c.heat_from == "argmax") o.heat_from = classify::ClassifyOptions::HeatFrom::Argmax;
+  else if (c.heat_from == "expected") o.heat_from = classify::ClassifyOptions::HeatFrom::Expected;
+  else fail(ExitCode::Usage, stage, "", "--heat-from '" + c.heat_from + "': expected argmax or expected");
   o.classes_format = common.output_format;
   o.creation_options = common.creation_options;
   o.overwrite = common.overwrite;

@@ -22,6 +22,8 @@ struct ClassifyCli {
   bool no_window = false;
   bool cv_cells = false;
   bool no_balance = false;
+  bool no_unknown = false;
+  std::string heat_from = "argmax";
 };
 
 // Which options a stage declares: a command declares all of them, `run` leaves out the

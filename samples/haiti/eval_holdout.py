@@ -6,7 +6,10 @@
              train on all other groups, score on the held-out one
 
 Cells come from labels_cells.csv (the same cells labels.geojson labels). Prints the
-accuracy and per-class right/scored. Run with Debian's python3 (python3-gdal):
+accuracy and per-class right/scored, as the class band (band 2) of heat.tif gives it (a cell
+flagged `unknown` counts as wrong), then the accuracy of the most probable class (from
+--probabilities) on the cells flagged unknown and on the others: the unknown flag means
+something when the first is lower. Run with Debian's python3 (python3-gdal):
   /usr/bin/python3 samples/haiti/eval_holdout.py build/pipeline/heatcover [region|groups|all] [extra classify args]
 """
 import csv
@@ -61,12 +64,24 @@ def classify(exe, label_groups, tmp, extra):
     out = None
     src = None
     heat = os.path.join(tmp, "heat.tif")
+    probs = os.path.join(tmp, "probabilities.tif")
     subprocess.run([exe, "classify", os.path.join(HERE, "rgbn.tif"), "--labels", out_path, "-o", heat,
-                    "--overwrite", "-q"] + extra, check=True)
+                    "--probabilities", probs, "--overwrite", "-q"] + extra, check=True)
     ds = gdal.Open(heat)  # keep the dataset alive while its band is read
     band = ds.GetRasterBand(2).ReadAsArray()
     ds = None
-    return band
+    # The most probable class per cell, as a class index of the profile.
+    ds = gdal.Open(probs)
+    names = [ds.GetRasterBand(b + 1).GetDescription() for b in range(ds.RasterCount)]
+    stack = [ds.GetRasterBand(b + 1).ReadAsArray() for b in range(ds.RasterCount)]
+    ds = None
+    rows, cols = band.shape
+    argmax = [[-1] * cols for _ in range(rows)]
+    for r in range(rows):
+        for c in range(cols):
+            best = max(range(len(names)), key=lambda b: stack[b][r, c])
+            argmax[r][c] = CLASSES.index(names[best]) if names[best] in CLASSES else -1
+    return band, argmax
 
 
 def assign_fids(groups):
@@ -77,17 +92,33 @@ def assign_fids(groups):
         fid += len(g["rows"])
 
 
-def score(band, groups, tally):
+UNKNOWN = len(CLASSES)  # class band index of `unknown`
+FLAG = {}  # "unknown"/"known" -> [right by the most probable class, cells]
+
+
+def score(result, groups, tally):
+    band, argmax = result
     for g in groups:
         k = CLASSES.index(g["class"])
         for (r, c) in g["cells"]:
             p = int(band[r, c])
-            if p == 255:
+            if p == 255 or p < 0:
                 continue
             t = tally.setdefault(g["class"], [0, 0])
             t[1] += 1
             t[0] += p == k
+            f = FLAG.setdefault("unknown" if p == UNKNOWN else "known", [0, 0])
+            f[1] += 1
+            f[0] += argmax[r][c] == k
     return tally
+
+
+def report_flags():
+    for name in ("known", "unknown"):
+        v = FLAG.get(name, [0, 0])
+        print("  most probable class right on %s cells: %.1f%% (%d/%d)" %
+              (name, 100.0 * v[0] / max(v[1], 1), v[0], v[1]))
+    FLAG.clear()
 
 
 def report(title, tally):
@@ -108,6 +139,7 @@ def main():
         if mode in ("region", "all"):
             band = classify(exe, [g for g in groups if g["split"] == "train"], tmp, extra)
             report("region hold-out (train -> test)", score(band, [g for g in groups if g["split"] == "test"], {}))
+            report_flags()
         if mode in ("groups", "all"):
             tally = {}
             for i, g in enumerate(groups):
@@ -121,6 +153,7 @@ def main():
                 for k, v in t.items():
                     a = tally.setdefault(k, [0, 0]); a[0] += v[0]; a[1] += v[1]
             report("leave-one-group-out", tally)
+            report_flags()
 
 
 if __name__ == "__main__":

@@ -115,7 +115,11 @@ TEST(ClassifyHaiti, HeatRasterIsOnTheImagesCellGrid) {
   EXPECT_DOUBLE_EQ(back.grid.origin_x, info.grid.origin_x);
   EXPECT_DOUBLE_EQ(back.grid.origin_y, info.grid.origin_y);
   EXPECT_DOUBLE_EQ(back.grid.cell_size_m, 40.0);
-  EXPECT_EQ(back.class_names, load_profile("fire").class_names());
+  // The profile's classes, then `unknown` for cells no label resembles.
+  std::vector<std::string> names = load_profile("fire").class_names();
+  names.push_back("unknown");
+  EXPECT_EQ(back.class_names, names);
+  const uint8_t unknown = uint8_t(names.size() - 1);
   ASSERT_EQ(back.heat.size(), r.heat.heat.size());
   int nodata = 0;
   for (size_t i = 0; i < back.heat.size(); ++i) {
@@ -126,8 +130,12 @@ TEST(ClassifyHaiti, HeatRasterIsOnTheImagesCellGrid) {
       EXPECT_EQ(back.class_index[i], geo::kClassNoData);
     } else {
       EXPECT_LE(back.heat[i], 1.0f);
-      // Heat is the profile's value of the class.
-      EXPECT_FLOAT_EQ(back.heat[i], float(load_profile("fire").heat(back.class_index[i])));
+      // Heat is the profile's value of the class (--unknown-heat for unknown cells).
+      EXPECT_FLOAT_EQ(back.heat[i], back.class_index[i] == unknown ? 0.8f
+                                                                   : float(load_profile("fire").heat(back.class_index[i])));
+      // Confidence is a probability, 1 on labelled cells.
+      EXPECT_GT(r.confidence[i], 0.0f);
+      EXPECT_LE(r.confidence[i], 1.0f);
     }
   }
   // 515 x 403 px of 5 m: the last column and row of cells are less than half inside.

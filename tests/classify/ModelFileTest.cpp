@@ -35,8 +35,10 @@ ClassifierModel trained_model(cv::Mat& probe) {
   SvmOptions o;
   o.c_values = {3};
   o.gamma_factors = {1};
-  const TrainedSvm t = train_svm(m.standardiser.apply(x), y, 3, o, nullptr);
-  m.svm = t.svm;
+  const cv::Mat xs = m.standardiser.apply(x);
+  const TrainedSvm t = train_svm(xs, y, 3, o, nullptr);
+  m.pairwise = train_calibrated(xs, y, 3, t.c, t.gamma, true, t.fold, t.folds, nullptr);
+  m.novelty = fit_novelty(xs, t.fold);
   m.c = t.c;
   m.gamma = t.gamma;
   probe = cv::Mat(200, 6, CV_32F);
@@ -72,14 +74,17 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   EXPECT_DOUBLE_EQ(back.c, m.c);
   EXPECT_DOUBLE_EQ(back.gamma, m.gamma);
   EXPECT_EQ(cv::norm(back.standardiser.mean, m.standardiser.mean, cv::NORM_INF), 0.0);
-  const auto a = predict_svm(*m.svm, m.standardiser.apply(probe));
-  const auto b = predict_svm(*back.svm, back.standardiser.apply(probe));
-  EXPECT_EQ(a, b);
-  // The decision values, not only the labels, survive the round trip.
-  cv::Mat da, db;
-  m.svm->predict(m.standardiser.apply(probe), da, cv::ml::StatModel::RAW_OUTPUT);
-  back.svm->predict(back.standardiser.apply(probe), db, cv::ml::StatModel::RAW_OUTPUT);
+  // The decision values, the sigmoids and so the probabilities survive the round trip.
+  const cv::Mat da = m.pairwise.decisions(m.standardiser.apply(probe));
+  const cv::Mat db = back.pairwise.decisions(back.standardiser.apply(probe));
   EXPECT_EQ(cv::norm(da, db, cv::NORM_INF), 0.0);
+  const cv::Mat pa = m.pairwise.probabilities(m.standardiser.apply(probe));
+  const cv::Mat pb = back.pairwise.probabilities(back.standardiser.apply(probe));
+  EXPECT_LT(cv::norm(pa, pb, cv::NORM_INF), 1e-6);
+  // The novelty reference and threshold too.
+  EXPECT_EQ(back.novelty.k, m.novelty.k);
+  EXPECT_NEAR(back.novelty.threshold, m.novelty.threshold, 1e-9 * m.novelty.threshold);
+  EXPECT_EQ(back.novelty.distance(probe), m.novelty.distance(probe));
 }
 
 INSTANTIATE_TEST_SUITE_P(Yaml, ModelFileFormats, ::testing::Values("yml", "json"));
@@ -111,5 +116,8 @@ TEST(ModelFile, WrongFilesAndVersionsAreRefused) {
   std::string what;
   EXPECT_EQ(code_of([&] { load_model(dir + "/future.yml"); }, &what), ExitCode::Data);
   EXPECT_NE(what.find("version 99"), std::string::npos) << what;
+  std::ofstream(dir + "/old.yml") << "%YAML:1.0\n---\nformat: heatcover-classifier\nversion: 1\n";
+  EXPECT_EQ(code_of([&] { load_model(dir + "/old.yml"); }, &what), ExitCode::Data);
+  EXPECT_NE(what.find("retrain"), std::string::npos) << what;
   EXPECT_EQ(code_of([&] { load_model(dir + "/missing.yml"); }), ExitCode::Input);
 }

@@ -103,8 +103,8 @@ std::string write_text(const std::string& path, const std::string& text) {
 TEST(ClassifyCommand, TrainsAndWritesAHeatRasterOnTheCellGrid) {
   const Trained& t = trained();
   ASSERT_EQ(t.code, 0) << t.err;
-  // One summary line on stderr with the CV accuracy, C and gamma.
-  EXPECT_TRUE(std::regex_search(t.err, std::regex("CV accuracy [0-9.]+% .*C=[0-9.e+-]+ gamma=[0-9.e+-]+"))) << t.err;
+  // One summary line on stderr leading with the region-fold accuracy, then the cell CV, C and gamma.
+  EXPECT_TRUE(std::regex_search(t.err, std::regex("region-fold accuracy [0-9.]+% .*cell CV [0-9.]+% .*C=[0-9.e+-]+ gamma=[0-9.e+-]+"))) << t.err;
   const CPLJSONObject info = gdalinfo(t.heat, "-stats");
   EXPECT_EQ(info.GetArray("size")[0].ToInteger(), 65);
   EXPECT_EQ(info.GetArray("size")[1].ToInteger(), 51);
@@ -115,7 +115,13 @@ TEST(ClassifyCommand, TrainsAndWritesAHeatRasterOnTheCellGrid) {
   EXPECT_DOUBLE_EQ(gt[5].ToDouble(), -40.0);
   EXPECT_NE(info.GetObj("coordinateSystem").GetString("wkt").find("UTM zone 18N"), std::string::npos);
   const CPLJSONArray bands = info.GetArray("bands");
-  ASSERT_EQ(bands.Size(), 2);
+  // Band layout: heat, class, confidence, novelty, each named (gdalinfo and QGIS show it).
+  ASSERT_EQ(bands.Size(), 4);
+  EXPECT_EQ(bands[0].GetString("description"), "heat");
+  EXPECT_EQ(bands[2].GetString("description"), "confidence");
+  EXPECT_EQ(bands[3].GetString("description"), "novelty");
+  EXPECT_GT(bands[2].GetDouble("minimum"), 0.0);
+  EXPECT_LE(bands[2].GetDouble("maximum"), 1.0);
   EXPECT_EQ(bands[0].GetString("type"), "Float32");
   EXPECT_DOUBLE_EQ(bands[0].GetDouble("noDataValue"), -1.0);
   EXPECT_GE(bands[0].GetDouble("minimum"), 0.2);
@@ -123,6 +129,7 @@ TEST(ClassifyCommand, TrainsAndWritesAHeatRasterOnTheCellGrid) {
   EXPECT_EQ(bands[1].GetString("description"), "class");
   EXPECT_EQ(bands[1].GetObj("metadata").GetObj("").GetString("CLASS_0"), "building");
   EXPECT_EQ(bands[1].GetObj("metadata").GetObj("").GetString("CLASS_5"), "water");
+  EXPECT_EQ(bands[1].GetObj("metadata").GetObj("").GetString("CLASS_6"), "unknown");
 }
 
 TEST(ClassifyCommand, ReportHoldsCountsAccuracyConfusionAndParameters) {

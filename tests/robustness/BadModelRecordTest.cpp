@@ -36,8 +36,11 @@ class BadModel : public ::testing::Test {
 };
 
 TEST_F(BadModel, OtherVersion) {
-  write_text(dir_ + "/v99.yml", std::regex_replace(model_text_, std::regex("\nversion: 1\n"), "\nversion: 99\n"));
+  write_text(dir_ + "/v99.yml", std::regex_replace(model_text_, std::regex("\nversion: 2\n"), "\nversion: 99\n"));
   EXPECT_TRUE(refuses(sample_image(), "v99.yml", 4, {"v99.yml", "version 99"}));
+  // Version 1 (an uncalibrated SVM, before probabilities): refused with what to do.
+  write_text(dir_ + "/v1.yml", std::regex_replace(model_text_, std::regex("\nversion: 2\n"), "\nversion: 1\n"));
+  EXPECT_TRUE(refuses(sample_image(), "v1.yml", 4, {"v1.yml", "version 1", "retrain"}));
 }
 
 TEST_F(BadModel, OtherBands) {

@@ -1,0 +1,414 @@
+#include "classify/Calibration.hpp"
+
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "classify/Svm.hpp"
+
+namespace heatcover::classify {
+namespace {
+
+cv::Mat rows_of(const cv::Mat& samples, const std::vector<int>& idx) {
+  cv::Mat out(int(idx.size()), samples.cols, CV_32F);
+  for (size_t i = 0; i < idx.size(); ++i) samples.row(idx[i]).copyTo(out.row(int(i)));
+  return out;
+}
+
+std::vector<float> raw_decisions(const cv::ml::SVM& svm, const cv::Mat& samples) {
+  std::vector<float> out(size_t(samples.rows), 0.0f);
+  if (samples.rows == 0) return out;
+  cv::Mat raw;
+  svm.predict(samples, raw, cv::ml::StatModel::RAW_OUTPUT);
+  for (int i = 0; i < samples.rows; ++i) out[size_t(i)] = raw.at<float>(i);
+  return out;
+}
+
+// Binary SVM of class i (1) against class j (0) on the samples of those two classes;
+// null when either is absent.
+cv::Ptr<cv::ml::SVM> fit_pair(const cv::Mat& x, const std::vector<int>& y, const ClassPair& pr, double c,
+                              double gamma, bool balance) {
+  std::vector<int> idx, y01;
+  int pos = 0;
+  for (size_t k = 0; k < y.size(); ++k)
+    if (y[k] == pr.i || y[k] == pr.j) {
+      idx.push_back(int(k));
+      y01.push_back(y[k] == pr.i ? 1 : 0);
+      pos += y[k] == pr.i;
+    }
+  if (pos == 0 || pos == int(idx.size())) return nullptr;
+  return fit_svm(rows_of(x, idx), y01, 2, c, gamma, balance);
+}
+
+}  // namespace
+
+double PlattSigmoid::probability(double f) const {
+  const double z = a * f + b;
+  return z >= 0 ? std::exp(-z) / (1.0 + std::exp(-z)) : 1.0 / (1.0 + std::exp(z));
+}
+
+PlattSigmoid fit_platt(const std::vector<double>& f, const std::vector<uint8_t>& positive) {
+  const size_t n = f.size();
+  double prior1 = 0;
+  for (uint8_t p : positive) prior1 += p != 0;
+  const double prior0 = double(n) - prior1;
+  PlattSigmoid s;
+  s.a = 0;
+  s.b = std::log((prior0 + 1.0) / (prior1 + 1.0));
+  if (n == 0 || prior1 == 0 || prior0 == 0) return s;  // constant: the smoothed prior
+  const double hi = (prior1 + 1.0) / (prior1 + 2.0), lo = 1.0 / (prior0 + 2.0);
+  std::vector<double> t(n);
+  for (size_t i = 0; i < n; ++i) t[i] = positive[i] ? hi : lo;
+  auto objective = [&](double a, double b) {
+    double v = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const double z = f[i] * a + b;
+      v += z >= 0 ? t[i] * z + std::log1p(std::exp(-z)) : (t[i] - 1.0) * z + std::log1p(std::exp(z));
+    }
+    return v;
+  };
+  double fval = objective(s.a, s.b);
+  for (int it = 0; it < 100; ++it) {
+    double h11 = 1e-12, h22 = 1e-12, h21 = 0, g1 = 0, g2 = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const double z = f[i] * s.a + s.b;
+      double p, q;
+      if (z >= 0) {
+        p = std::exp(-z) / (1.0 + std::exp(-z));
+        q = 1.0 / (1.0 + std::exp(-z));
+      } else {
+        p = 1.0 / (1.0 + std::exp(z));
+        q = std::exp(z) / (1.0 + std::exp(z));
+      }
+      const double d2 = p * q;
+      h11 += f[i] * f[i] * d2;
+      h22 += d2;
+      h21 += f[i] * d2;
+      const double d1 = t[i] - p;
+      g1 += f[i] * d1;
+      g2 += d1;
+    }
+    if (std::fabs(g1) < 1e-5 && std::fabs(g2) < 1e-5) break;
+    const double det = h11 * h22 - h21 * h21;
+    const double da = -(h22 * g1 - h21 * g2) / det, db = -(-h21 * g1 + h11 * g2) / det;
+    const double gd = g1 * da + g2 * db;
+    double step = 1;
+    while (step >= 1e-10) {
+      const double na = s.a + step * da, nb = s.b + step * db;
+      const double nf = objective(na, nb);
+      if (nf < fval + 1e-4 * step * gd) {
+        s.a = na;
+        s.b = nb;
+        fval = nf;
+        break;
+      }
+      step /= 2;
+    }
+    if (step < 1e-10) break;
+  }
+  return s;
+}
+
+std::vector<ClassPair> class_pairs(int n) {
+  std::vector<ClassPair> out;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) out.push_back({i, j});
+  return out;
+}
+
+std::vector<double> couple_pairwise(const std::vector<std::vector<double>>& r, const std::vector<uint8_t>& active) {
+  const int k_all = int(r.size());
+  std::vector<int> cls;
+  for (int i = 0; i < k_all; ++i)
+    if (active[size_t(i)]) cls.push_back(i);
+  std::vector<double> out(size_t(k_all), 0.0);
+  const int k = int(cls.size());
+  if (k == 0) return out;
+  if (k == 1) {
+    out[size_t(cls[0])] = 1;
+    return out;
+  }
+  std::vector<std::vector<double>> q(size_t(k), std::vector<double>(size_t(k), 0.0));
+  for (int t = 0; t < k; ++t)
+    for (int j = 0; j < k; ++j) {
+      if (j == t) continue;
+      const double rjt = r[size_t(cls[size_t(j)])][size_t(cls[size_t(t)])];
+      const double rtj = r[size_t(cls[size_t(t)])][size_t(cls[size_t(j)])];
+      q[size_t(t)][size_t(t)] += rjt * rjt;
+      q[size_t(t)][size_t(j)] = -rjt * rtj;
+    }
+  std::vector<double> p(size_t(k), 1.0 / k), qp(size_t(k), 0.0);
+  const double eps = 0.005 / k;
+  for (int it = 0; it < std::max(100, k); ++it) {
+    double pqp = 0;
+    for (int t = 0; t < k; ++t) {
+      qp[size_t(t)] = 0;
+      for (int j = 0; j < k; ++j) qp[size_t(t)] += q[size_t(t)][size_t(j)] * p[size_t(j)];
+      pqp += p[size_t(t)] * qp[size_t(t)];
+    }
+    double max_error = 0;
+    for (int t = 0; t < k; ++t) max_error = std::max(max_error, std::fabs(qp[size_t(t)] - pqp));
+    if (max_error < eps) break;
+    for (int t = 0; t < k; ++t) {
+      if (q[size_t(t)][size_t(t)] <= 0) continue;
+      const double diff = (-qp[size_t(t)] + pqp) / q[size_t(t)][size_t(t)];
+      p[size_t(t)] += diff;
+      pqp = (pqp + diff * (diff * q[size_t(t)][size_t(t)] + 2 * qp[size_t(t)])) / (1 + diff) / (1 + diff);
+      for (int j = 0; j < k; ++j) {
+        qp[size_t(j)] = (qp[size_t(j)] + diff * q[size_t(t)][size_t(j)]) / (1 + diff);
+        p[size_t(j)] /= (1 + diff);
+      }
+    }
+  }
+  double sum = 0;
+  for (double v : p) sum += std::max(0.0, v);
+  for (int t = 0; t < k; ++t) out[size_t(cls[size_t(t)])] = sum > 0 ? std::max(0.0, p[size_t(t)]) / sum : 1.0 / k;
+  return out;
+}
+
+cv::Mat probabilities_from(const cv::Mat& d, const std::vector<ClassPair>& pairs,
+                           const std::vector<PlattSigmoid>& sig, const std::vector<uint8_t>& present,
+                           int n_classes) {
+  cv::Mat p(d.rows, n_classes, CV_32F, cv::Scalar(0));
+  std::vector<uint8_t> active(size_t(n_classes), 0);
+  for (size_t m = 0; m < pairs.size(); ++m)
+    if (present[m]) active[size_t(pairs[m].i)] = active[size_t(pairs[m].j)] = 1;
+  std::vector<std::vector<double>> r(size_t(n_classes), std::vector<double>(size_t(n_classes), 0.5));
+  for (int row = 0; row < d.rows; ++row) {
+    for (size_t m = 0; m < pairs.size(); ++m) {
+      if (!present[m]) continue;
+      const double v = std::clamp(sig[m].probability(d.at<float>(row, int(m))), 1e-7, 1.0 - 1e-7);
+      r[size_t(pairs[m].i)][size_t(pairs[m].j)] = v;
+      r[size_t(pairs[m].j)][size_t(pairs[m].i)] = 1.0 - v;
+    }
+    const std::vector<double> pr = couple_pairwise(r, active);
+    for (int k = 0; k < n_classes; ++k) p.at<float>(row, k) = float(pr[size_t(k)]);
+  }
+  return p;
+}
+
+cv::Mat PairwiseModel::decisions(const cv::Mat& samples) const {
+  cv::Mat d(samples.rows, int(svms.size()), CV_32F, cv::Scalar(0));
+  for (size_t m = 0; m < svms.size(); ++m) {
+    if (!svms[m]) continue;
+    const std::vector<float> v = raw_decisions(*svms[m], samples);
+    for (int i = 0; i < samples.rows; ++i) d.at<float>(i, int(m)) = v[size_t(i)];
+  }
+  return d;
+}
+
+cv::Mat PairwiseModel::probabilities(const cv::Mat& samples) const {
+  std::vector<uint8_t> present(svms.size());
+  for (size_t m = 0; m < svms.size(); ++m) present[m] = svms[m] != nullptr;
+  return probabilities_from(decisions(samples), pairs, sigmoids, present, classes);
+}
+
+PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int n_classes, double c,
+                               double gamma, bool balance, const std::vector<int>& fold, int folds,
+                               Calibration* cal) {
+  const int n = x.rows;
+  PairwiseModel model;
+  model.classes = n_classes;
+  model.pairs = class_pairs(n_classes);
+  const int n_pairs = int(model.pairs.size());
+  model.svms.assign(size_t(n_pairs), nullptr);
+  std::vector<std::vector<int>> test_idx(static_cast<size_t>(folds));
+  for (int i = 0; i < n; ++i) test_idx[size_t(fold[size_t(i)])].push_back(i);
+  std::vector<cv::Mat> train_x(static_cast<size_t>(folds)), test_x(static_cast<size_t>(folds));
+  std::vector<std::vector<int>> train_y(static_cast<size_t>(folds));
+  for (int f = 0; f < folds; ++f) {
+    std::vector<int> tr;
+    for (int i = 0; i < n; ++i)
+      if (fold[size_t(i)] != f) tr.push_back(i);
+    train_x[size_t(f)] = rows_of(x, tr);
+    for (int i : tr) train_y[size_t(f)].push_back(y[size_t(i)]);
+    test_x[size_t(f)] = rows_of(x, test_idx[size_t(f)]);
+  }
+  // Out-of-fold decision values: fold f's cells scored by pair SVMs trained on the other
+  // folds. Jobs: (fold, pair), then one per pair for the final model.
+  cv::Mat oof(n, n_pairs, CV_32F, cv::Scalar(0));
+  std::vector<std::vector<uint8_t>> seen(size_t(folds), std::vector<uint8_t>(size_t(n_pairs), 0));
+  const int jobs = folds * n_pairs + n_pairs;
+  cv::parallel_for_(cv::Range(0, jobs), [&](const cv::Range& range) {
+    for (int job = range.start; job < range.end; ++job) {
+      const int m = job % n_pairs;
+      if (job >= folds * n_pairs) {
+        model.svms[size_t(m)] = fit_pair(x, y, model.pairs[size_t(m)], c, gamma, balance);
+        continue;
+      }
+      const int f = job / n_pairs;
+      if (test_idx[size_t(f)].empty()) continue;
+      auto svm = fit_pair(train_x[size_t(f)], train_y[size_t(f)], model.pairs[size_t(m)], c, gamma, balance);
+      if (!svm) continue;
+      seen[size_t(f)][size_t(m)] = 1;
+      const std::vector<float> v = raw_decisions(*svm, test_x[size_t(f)]);
+      for (size_t i = 0; i < v.size(); ++i) oof.at<float>(test_idx[size_t(f)][i], m) = v[i];
+    }
+  });
+  // A pair whose out-of-fold values lack one of its classes (a class labelled in a single
+  // region, held out in the only fold that has it) gets the sigmoid of the final model's
+  // own decision values on its training cells, flattened (A / 2): in-sample values are
+  // overconfident, and with one region nothing better is known.
+  std::vector<PlattSigmoid> fallback(static_cast<size_t>(n_pairs));
+  for (int m = 0; m < n_pairs; ++m) {
+    if (!model.svms[size_t(m)]) continue;
+    const ClassPair& pr = model.pairs[size_t(m)];
+    std::vector<int> idx;
+    std::vector<uint8_t> pos;
+    for (int i = 0; i < n; ++i)
+      if (y[size_t(i)] == pr.i || y[size_t(i)] == pr.j) {
+        idx.push_back(i);
+        pos.push_back(y[size_t(i)] == pr.i);
+      }
+    const std::vector<float> v = raw_decisions(*model.svms[size_t(m)], rows_of(x, idx));
+    PlattSigmoid sg = fit_platt(std::vector<double>(v.begin(), v.end()), pos);
+    sg.a *= 0.5;
+    fallback[size_t(m)] = sg;
+  }
+  // Sigmoid of pair m from the out-of-fold values of its two classes' cells whose fold
+  // model knew the pair; exclude_fold >= 0 leaves that fold out (cross-fitting).
+  auto fit_pair_sigmoid = [&](int m, int exclude_fold) {
+    std::vector<double> dv;
+    std::vector<uint8_t> pos;
+    const ClassPair& pr = model.pairs[size_t(m)];
+    for (int i = 0; i < n; ++i) {
+      const int f = fold[size_t(i)];
+      if (f == exclude_fold || !seen[size_t(f)][size_t(m)]) continue;
+      if (y[size_t(i)] != pr.i && y[size_t(i)] != pr.j) continue;
+      dv.push_back(oof.at<float>(i, m));
+      pos.push_back(y[size_t(i)] == pr.i);
+    }
+    bool has_pos = false, has_neg = false;
+    for (uint8_t v : pos) (v ? has_pos : has_neg) = true;
+    if (!has_pos || !has_neg) return fallback[size_t(m)];
+    return fit_platt(dv, pos);
+  };
+  model.sigmoids.resize(size_t(n_pairs));
+  for (int m = 0; m < n_pairs; ++m) model.sigmoids[size_t(m)] = fit_pair_sigmoid(m, -1);
+  if (!cal) return model;
+
+  Calibration& out = *cal;
+  out.folds = folds;
+  out.oof_probabilities = cv::Mat(n, n_classes, CV_32F, cv::Scalar(0));
+  for (int f = 0; f < folds; ++f) {
+    if (test_idx[size_t(f)].empty()) continue;
+    std::vector<PlattSigmoid> sig(static_cast<size_t>(n_pairs));
+    for (int m = 0; m < n_pairs; ++m)
+      if (seen[size_t(f)][size_t(m)]) sig[size_t(m)] = fit_pair_sigmoid(m, f);
+    const cv::Mat p = probabilities_from(rows_of(oof, test_idx[size_t(f)]), model.pairs, sig, seen[size_t(f)], n_classes);
+    for (size_t i = 0; i < test_idx[size_t(f)].size(); ++i) p.row(int(i)).copyTo(out.oof_probabilities.row(test_idx[size_t(f)][i]));
+  }
+  out.confusion.assign(size_t(n_classes), std::vector<int>(size_t(n_classes), 0));
+  constexpr int kBins = 10;
+  std::vector<double> conf_sum(kBins, 0), right_sum(kBins, 0);
+  std::vector<int> count(kBins, 0);
+  double brier = 0;
+  for (int i = 0; i < n; ++i) {
+    const float* p = out.oof_probabilities.ptr<float>(i);
+    const int pred = int(std::max_element(p, p + n_classes) - p);
+    const double conf = p[pred];
+    ++out.confusion[size_t(y[size_t(i)])][size_t(pred)];
+    const int b = std::min(kBins - 1, int(conf * kBins));
+    conf_sum[size_t(b)] += conf;
+    right_sum[size_t(b)] += pred == y[size_t(i)];
+    ++count[size_t(b)];
+    for (int k = 0; k < n_classes; ++k) {
+      const double e = p[k] - (k == y[size_t(i)] ? 1.0 : 0.0);
+      brier += e * e;
+    }
+  }
+  out.brier = n ? brier / n : 0;
+  out.ece = 0;
+  out.mean_bin_gap = 0;
+  int non_empty = 0;
+  out.bins.clear();
+  for (int b = 0; b < kBins; ++b) {
+    ReliabilityBin rb;
+    rb.lo = double(b) / kBins;
+    rb.hi = double(b + 1) / kBins;
+    rb.cells = count[size_t(b)];
+    if (rb.cells) {
+      rb.mean_confidence = conf_sum[size_t(b)] / rb.cells;
+      rb.accuracy = right_sum[size_t(b)] / rb.cells;
+      const double gap = std::fabs(rb.accuracy - rb.mean_confidence);
+      out.ece += gap * rb.cells / std::max(1, n);
+      out.mean_bin_gap += gap;
+      ++non_empty;
+    }
+    out.bins.push_back(rb);
+  }
+  if (non_empty) out.mean_bin_gap /= non_empty;
+  long long right = 0;
+  double recall_sum = 0;
+  int classes_present = 0;
+  out.precision.assign(size_t(n_classes), 0);
+  out.recall.assign(size_t(n_classes), 0);
+  for (int k = 0; k < n_classes; ++k) {
+    long long row = 0, colsum = 0;
+    for (int j = 0; j < n_classes; ++j) {
+      row += out.confusion[size_t(k)][size_t(j)];
+      colsum += out.confusion[size_t(j)][size_t(k)];
+    }
+    const int tp = out.confusion[size_t(k)][size_t(k)];
+    right += tp;
+    out.precision[size_t(k)] = colsum ? double(tp) / double(colsum) : 0.0;
+    out.recall[size_t(k)] = row ? double(tp) / double(row) : 0.0;
+    if (row) {
+      recall_sum += out.recall[size_t(k)];
+      ++classes_present;
+    }
+  }
+  out.accuracy = n ? double(right) / n : 0;
+  out.balanced_accuracy = classes_present ? recall_sum / classes_present : 0;
+  return model;
+}
+
+std::vector<float> NoveltyModel::distance(const cv::Mat& samples) const {
+  std::vector<float> out(size_t(samples.rows), 0.0f);
+  if (reference.empty() || samples.rows == 0) return out;
+  const int kk = std::min(k, reference.rows);
+  constexpr int kChunk = 4096;
+  for (int r0 = 0; r0 < samples.rows; r0 += kChunk) {
+    const int r1 = std::min(samples.rows, r0 + kChunk);
+    cv::Mat dist, nidx;
+    cv::batchDistance(samples.rowRange(r0, r1), reference, dist, CV_32F, nidx, cv::NORM_L2, kk);
+    for (int i = 0; i < dist.rows; ++i) {
+      double s = 0;
+      for (int j = 0; j < kk; ++j) s += dist.at<float>(i, j);
+      out[size_t(r0 + i)] = float(s / kk);
+    }
+  }
+  return out;
+}
+
+NoveltyModel fit_novelty(const cv::Mat& x, const std::vector<int>& fold, int k, double quantile) {
+  NoveltyModel m;
+  m.k = k;
+  m.reference = x.clone();
+  int folds = 0;
+  for (int f : fold) folds = std::max(folds, f + 1);
+  std::vector<float> d;
+  for (int f = 0; f < folds; ++f) {
+    std::vector<int> in, out;
+    for (int i = 0; i < x.rows; ++i) (fold[size_t(i)] == f ? in : out).push_back(i);
+    if (in.empty() || out.empty()) continue;
+    NoveltyModel other;
+    other.k = k;
+    other.reference = rows_of(x, out);
+    const std::vector<float> v = other.distance(rows_of(x, in));
+    d.insert(d.end(), v.begin(), v.end());
+  }
+  if (d.empty()) {
+    m.threshold = 1e30;  // no fold structure: nothing is unknown
+    return m;
+  }
+  std::sort(d.begin(), d.end());
+  const size_t at = std::min(d.size() - 1, size_t(std::ceil(quantile * double(d.size()))) - (d.size() > 0 ? 1 : 0));
+  m.threshold = d[at];
+  return m;
+}
+
+}  // namespace heatcover::classify

@@ -1,0 +1,110 @@
+#pragma once
+// Calibrated class probabilities and the novelty ("unknown terrain") test.
+//
+// Probabilities: one RBF SVM per pair of classes (the one-vs-one decomposition that
+// cv::ml::SVM uses inside a multi-class model, trained here pair by pair because OpenCV
+// gives raw decision values for two classes only; the C and gamma chosen by the grid
+// search, class-balanced weights). Each pair's raw decision value is mapped to
+// P(i | i or j) by a Platt sigmoid p = 1 / (1 + exp(A f + B)) (Platt 1999, with the target
+// smoothing and Newton fit of Lin, Lin & Weng 2007), and the pairwise probabilities are
+// coupled into K class probabilities by the second method of Wu, Lin & Weng (2004), as
+// libsvm does. The sigmoids are fitted on out-of-fold decision values over the region
+// folds (whole labelled regions held out), so they learn how sure the SVM should be on
+// terrain it has not seen, not on its own training cells. The class of a cell is the most
+// probable one and its confidence that probability. (One-vs-rest SVMs were tried first:
+// with the small C the region folds choose, they never predicted the classes with one or
+// two labelled regions, grass and road on Haiti.)
+//
+// Calibration is reported on the region folds by cross-fitting: the cells of fold f get
+// sigmoids fitted on the other folds' out-of-fold values, so the reliability table is not
+// scored on the data the sigmoids were fitted to.
+//
+// Novelty: the mean Euclidean distance from a cell's standardised features to its
+// k = 5 nearest labelled cells. The threshold is the 99th percentile of the same distance
+// for the labelled cells measured against the labelled cells outside their own region
+// fold (a held-out region is what unseen terrain looks like). A cell beyond it is
+// `unknown`: no labelled terrain resembles it.
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace heatcover::classify {
+
+struct PlattSigmoid {
+  double a = -1, b = 0;
+  double probability(double decision) const;
+};
+
+// Fits A, B to decision values f and 0/1 targets (Newton with backtracking).
+PlattSigmoid fit_platt(const std::vector<double>& decision, const std::vector<uint8_t>& positive);
+
+struct ClassPair {
+  int i = 0, j = 0;  // the SVM says i (positive) against j
+};
+
+struct PairwiseModel {
+  int classes = 0;
+  std::vector<ClassPair> pairs;            // i < j, for every pair of classes
+  std::vector<cv::Ptr<cv::ml::SVM>> svms;  // one per pair; null = a class of the pair is absent
+  std::vector<PlattSigmoid> sigmoids;      // one per pair
+  // rows x pairs CV_32F raw decision values (0 for absent pairs).
+  cv::Mat decisions(const cv::Mat& samples) const;
+  // rows x classes CV_32F coupled probabilities (sum 1).
+  cv::Mat probabilities(const cv::Mat& samples) const;
+};
+
+// Every pair (i < j) of n classes.
+std::vector<ClassPair> class_pairs(int n_classes);
+
+// Coupled class probabilities from pairwise decision values and sigmoids; pairs with
+// present[m] == 0 are left out, and classes in no present pair get probability 0.
+cv::Mat probabilities_from(const cv::Mat& decisions, const std::vector<ClassPair>& pairs,
+                           const std::vector<PlattSigmoid>& sigmoids, const std::vector<uint8_t>& present,
+                           int n_classes);
+
+// Wu, Lin & Weng (2004) method 2: class probabilities from r[i][j] = P(i | i or j) over the
+// classes with active[i] != 0.
+std::vector<double> couple_pairwise(const std::vector<std::vector<double>>& r, const std::vector<uint8_t>& active);
+
+struct ReliabilityBin {
+  double lo = 0, hi = 0;
+  int cells = 0;
+  double mean_confidence = 0, accuracy = 0;
+};
+
+struct Calibration {
+  int folds = 0;
+  // Region-fold scores of the calibrated classifier (argmax of the probabilities).
+  double accuracy = 0, balanced_accuracy = 0;
+  std::vector<std::vector<int>> confusion;  // [true][predicted]
+  std::vector<double> precision, recall;
+  double ece = 0;           // sum over bins of (cells / N) |accuracy - confidence|
+  double mean_bin_gap = 0;  // mean over non-empty bins of |accuracy - confidence|
+  double brier = 0;         // mean squared error of the probability vector
+  std::vector<ReliabilityBin> bins;
+  // Out-of-fold (cross-fitted) probabilities of each labelled sample, N x K.
+  cv::Mat oof_probabilities;
+};
+
+// Trains the pairwise model on all samples and calibrates it on the folds (fold id per
+// sample, 0..folds-1). Deterministic.
+PairwiseModel train_calibrated(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
+                          double c, double gamma, bool balance, const std::vector<int>& fold,
+                          int folds, Calibration* calibration);
+
+struct NoveltyModel {
+  int k = 5;
+  double threshold = 0;  // distances above it are unknown
+  cv::Mat reference;     // labelled standardised features, N x D CV_32F
+  // Mean distance to the k nearest reference rows, per sample row.
+  std::vector<float> distance(const cv::Mat& samples) const;
+  bool empty() const { return reference.empty(); }
+};
+
+// reference = labelled standardised samples; fold as for the calibration.
+NoveltyModel fit_novelty(const cv::Mat& samples, const std::vector<int>& fold, int k = 5,
+                         double quantile = 0.99);
+
+}  // namespace heatcover::classify
