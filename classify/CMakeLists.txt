@@ -5,6 +5,7 @@ add_library(heatcover_classify STATIC
   Standardiser.cpp
   Svm.cpp
   Calibration.cpp
+  Suggest.cpp
   ModelFile.cpp
   Labels.cpp
   LandCover.cpp

@@ -13,6 +13,7 @@
 #include "classify/ModelFile.hpp"
 #include "classify/Report.hpp"
 #include "classify/Standardiser.hpp"
+#include "classify/Suggest.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -40,6 +41,8 @@ void validate(const ClassifyOptions& o) {
       fail(ExitCode::Usage, s, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
     if (!o.image.empty())
       fail(ExitCode::Usage, s, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
+    if (!o.suggest_out.empty())
+      fail(ExitCode::Usage, s, "", "--suggest needs a classifier (IMAGE with --labels or --model), not --landcover");
     if (!o.probabilities.empty())
       fail(ExitCode::Usage, s, "", "--probabilities needs a classifier (IMAGE with --labels or --model), not --landcover");
     return;
@@ -54,6 +57,12 @@ void validate(const ClassifyOptions& o) {
     fail(ExitCode::Usage, s, "", "--min-valid must be in (0, 1]");
   if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, s, "", "--folds must be between 2 and 20");
   if (!(o.unknown_heat >= 0 && o.unknown_heat <= 1)) fail(ExitCode::Usage, s, "", "--unknown-heat must be in [0, 1]");
+  if (o.suggest < 0 || o.suggest > 100000) fail(ExitCode::Usage, s, "", "--suggest must be from 1 to 100000");
+  if ((o.suggest > 0) != !o.suggest_out.empty())
+    fail(ExitCode::Usage, s, "", "--suggest N and --suggest-out TODO.gpkg go together");
+  if (!o.more_labels.empty() && o.labels.empty()) fail(ExitCode::Usage, s, "", "--labels is empty");
+  if (!o.suggest_out.empty() && o.suggest_out == "-")
+    fail(ExitCode::Usage, s, "", "--suggest-out needs a file name (not '-')");
   if (!o.probabilities.empty() && o.probabilities == "-")
     fail(ExitCode::Usage, s, "", "--probabilities needs a file name (not '-')");
 }
@@ -61,7 +70,7 @@ void validate(const ClassifyOptions& o) {
 // Every output target is checked before the work starts (nothing is written on a refusal).
 std::vector<std::string> output_targets(const ClassifyOptions& o) {
   std::vector<std::string> t = {o.output};
-  for (const std::string* p : {&o.model_out, &o.report, &o.classes_out, &o.probabilities})
+  for (const std::string* p : {&o.model_out, &o.report, &o.classes_out, &o.probabilities, &o.suggest_out})
     if (!p->empty()) t.push_back(*p);
   int stdout_count = 0;
   for (const auto& x : t) stdout_count += x == "-";
@@ -211,6 +220,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
   const std::vector<std::string> targets = output_targets(o);
   for (const auto& t : targets) check_writable_target(t, o.overwrite, stage);
   if (!o.classes_out.empty()) classes_driver_for(o.classes_out, o.classes_format);
+  if (!o.suggest_out.empty()) classes_driver_for(o.suggest_out, "");
 
   ClassifyResult res;
   std::optional<HeatProfile> profile;
@@ -264,6 +274,25 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       LabelOptions lo = o.label_options;
       lo.stage = stage;
       labels = read_labels(o.labels, grid, *profile, lo);
+      // Further label files (e.g. filled --suggest-out layers): a cell two files give
+      // different classes is dropped, as within one file.
+      int conflicts = 0;
+      for (const auto& more : o.more_labels) {
+        const CellLabels extra = read_labels(more, grid, *profile, lo);
+        for (size_t i = 0; i < n; ++i) {
+          const int c = extra.cell_class[i];
+          if (c < 0 || labels->cell_class[i] == c) continue;
+          if (labels->cell_class[i] < 0) {
+            labels->cell_class[i] = c;
+          } else {
+            labels->cell_class[i] = -2;  // conflict
+            ++conflicts;
+          }
+        }
+      }
+      for (int& c : labels->cell_class) c = std::max(c, -1);
+      if (conflicts)
+        log_warning(stage, std::to_string(conflicts) + " cells have different classes in different --labels files and were ignored");
     }
 
     const auto tf = Clock::now();
@@ -437,6 +466,15 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     }
     res.heat.confidence = res.confidence;
     res.heat.novelty = res.novelty;
+    if (o.suggest > 0) {
+      SuggestCandidates sc;
+      sc.usable = cf.usable;
+      sc.labelled = res.cells.labelled;
+      sc.unknown.assign(n, 0);
+      for (size_t i = 0; i < n; ++i) sc.unknown[i] = o.flag_unknown && res.heat.class_index[i] == unknown_index;
+      sc.confidence = res.confidence;
+      res.suggested = suggest_cells(grid, sc, o.suggest);
+    }
     res.cells.grid = grid;
     res.cells.class_names = res.heat.class_names;
     res.cells.class_index = res.heat.class_index;
@@ -485,6 +523,27 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     co.overwrite = o.overwrite;
     co.stage = stage;
     write_cell_classes_to(res.cells, pending.back()->temp_path(), o.classes_out, co);
+  }
+  if (!o.suggest_out.empty()) {
+    pending.push_back(std::make_unique<AtomicOutput>(o.suggest_out, o.overwrite, stage));
+    std::vector<std::string> predicted;
+    std::vector<float> conf;
+    std::vector<uint8_t> unknown;
+    // The guess of each suggested cell: its most probable class.
+    std::vector<int> row_of(size_t(res.heat.grid.cell_count()), -1);
+    for (size_t j = 0; j < res.usable_index.size(); ++j) row_of[size_t(res.usable_index[j])] = int(j);
+    for (int i : res.suggested) {
+      const float* p = res.probabilities.ptr<float>(row_of[size_t(i)]);
+      const int k = int(std::max_element(p, p + res.probabilities.cols) - p);
+      predicted.push_back(res.model_classes[size_t(k)]);
+      conf.push_back(p[k]);
+      unknown.push_back(res.heat.class_names[res.heat.class_index[size_t(i)]] == "unknown");
+    }
+    SuggestLayerOptions so;
+    so.crs_from = o.labels;
+    so.stage = stage;
+    write_suggestions_to(res.heat.grid, res.suggested, predicted, conf, unknown, pending.back()->temp_path(),
+                         o.suggest_out, so);
   }
   if (!o.probabilities.empty()) {
     pending.push_back(std::make_unique<AtomicOutput>(o.probabilities, o.overwrite, stage));

@@ -21,6 +21,7 @@ namespace heatcover::classify {
 struct ClassifyOptions {
   std::string image;             // IMAGE (empty with --landcover)
   std::string labels;            // --labels LABELS (train)
+  std::vector<std::string> more_labels;  // further --labels files, merged (conflicting cells dropped)
   LabelOptions label_options;    // --class-field, --labels-layer
   std::string model_in;          // --model MODEL (predict without labels)
   std::string cells;             // --cells CELLS from `tile`; empty = tile the image
@@ -39,6 +40,8 @@ struct ClassifyOptions {
   double unknown_heat = 0.8;     // --unknown-heat: heat of cells flagged unknown
   bool flag_unknown = true;      // --no-unknown turns the novelty test off
   std::string probabilities;     // --probabilities FILE.tif: one band per model class
+  int suggest = 0;               // --suggest N: cells to label next
+  std::string suggest_out;       // --suggest-out TODO.gpkg (classify/Suggest.hpp)
 
   std::string landcover;         // --landcover LC.tif
   std::string table = "worldcover";  // --table
@@ -68,6 +71,7 @@ struct ClassifyResult {
   cv::Mat probabilities;                // usable cells x model classes (rows of usable_index)
   std::vector<int> usable_index;        // cell index of each probabilities row
   int unknown_cells = 0;
+  std::vector<int> suggested;           // --suggest: cell indices, most needed first
   int unknown_row_min = -1, unknown_row_max = -1, unknown_col_min = -1, unknown_col_max = -1;
   double novelty_threshold = 0;
   std::vector<std::string> warnings;    // model not clearly better than chance, ...

@@ -43,13 +43,15 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
         ("output,o", po::value(&o.output), "heat raster (GeoTIFF, one pixel per cell; - = stdout, streamable)")
         ("save-model", po::value(&o.model_out), "save the trained model (OpenCV FileStorage: .yml, or .json)")
         ("report", po::value(&o.report), "write REPORT.json: labelled cells per class, cross-validated accuracy, confusion matrix, C, gamma")
+        ("suggest", po::value(&o.suggest), "choose N cells to label next (unknown first, then least confident, spread over the scene)")
+        ("suggest-out", po::value(&o.suggest_out), "write the --suggest cells: polygons in the labels' CRS with an empty 'class' to fill, predicted, confidence, unknown")
         ("probabilities", po::value(&o.probabilities), "write FILE.tif: one Float32 band per model class, its calibrated probability (band descriptions = class names)")
         ("classes-out", po::value(&o.classes_out), "write the cells with class, heat, reward, labelled (.gpkg, .geojson, ...; -of sets the format)")
         ("cells", po::value(&o.cells), "reuse the cell grid written by heatcover tile (default: tile IMAGE here)")
         ("seed", po::value(&o.svm.seed)->default_value(o.svm.seed), "seed of the fold assignment");
   }
   desc.add_options()
-      ("labels", po::value(&o.labels), "hand labels: points or polygons in any OGR vector format and CRS")
+      ("labels", po::value(&c.labels)->composing(), "hand labels: points or polygons in any OGR vector format and CRS; repeat to merge several files")
       ("class-field", po::value(&o.label_options.class_field)->default_value("class"), "label field holding the class name")
       ("labels-layer", po::value(&o.label_options.layer), "layer of LABELS to read (default: the first)")
       ("model", po::value(&o.model_in), "classify with a model saved by --save-model (no labels needed)")
@@ -92,6 +94,10 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   o.svm.region_folds = !c.cv_cells;
   o.svm.balance_classes = !c.no_balance;
   o.flag_unknown = !c.no_unknown;
+  if (!c.labels.empty()) {
+    o.labels = c.labels[0];
+    o.more_labels.assign(c.labels.begin() + 1, c.labels.end());
+  }
   if (c.heat_from == "argmax") o.heat_from = classify::ClassifyOptions::HeatFrom::Argmax;
   else if (c.heat_from == "expected") o.heat_from = classify::ClassifyOptions::HeatFrom::Expected;
   else fail(ExitCode::Usage, stage, "", "--heat-from '" + c.heat_from + "': expected argmax or expected");

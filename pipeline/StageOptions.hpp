@@ -24,6 +24,7 @@ struct ClassifyCli {
   bool no_balance = false;
   bool no_unknown = false;
   std::string heat_from = "argmax";
+  std::vector<std::string> labels;  // --labels, repeatable
 };
 
 // Which options a stage declares: a command declares all of them, `run` leaves out the

@@ -1,0 +1,134 @@
+#include "classify/Suggest.hpp"
+
+#include <cpl_string.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "classify/ClassesLayer.hpp"
+#include "core/Error.hpp"
+#include "geo/Gdal.hpp"
+
+namespace heatcover::classify {
+
+std::vector<int> suggest_cells(const geo::CellGrid& grid, const SuggestCandidates& c, int n) {
+  std::vector<int> cand;
+  const int cells = grid.rows * grid.cols;
+  int usable = 0;
+  for (int i = 0; i < cells; ++i) {
+    if (!c.usable[size_t(i)]) continue;
+    ++usable;
+    if (!c.labelled[size_t(i)]) cand.push_back(i);
+  }
+  // Unknown first, then lowest confidence; ties to the lower index.
+  std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) {
+    if (c.unknown[size_t(a)] != c.unknown[size_t(b)]) return c.unknown[size_t(a)] > c.unknown[size_t(b)];
+    return c.confidence[size_t(a)] < c.confidence[size_t(b)];
+  });
+  std::vector<int> chosen;
+  if (n <= 0 || cand.empty()) return chosen;
+  std::vector<uint8_t> taken(size_t(cells), 0);
+  double spacing = 0.5 * std::sqrt(double(usable) / n);
+  while (int(chosen.size()) < n) {
+    const double s2 = spacing * spacing;
+    for (int i : cand) {
+      if (int(chosen.size()) >= n) break;
+      if (taken[size_t(i)]) continue;
+      const int r = i / grid.cols, col = i % grid.cols;
+      bool near = false;
+      for (int j : chosen) {
+        const double dr = r - j / grid.cols, dc = col - j % grid.cols;
+        if (dr * dr + dc * dc < s2) {
+          near = true;
+          break;
+        }
+      }
+      if (near) continue;
+      taken[size_t(i)] = 1;
+      chosen.push_back(i);
+    }
+    if (spacing < 1) break;  // every candidate has been considered at spacing 0 or 1
+    spacing = spacing >= 2 ? spacing / 2 : 0;
+  }
+  return chosen;
+}
+
+void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
+                          const std::vector<std::string>& predicted, const std::vector<float>& confidence,
+                          const std::vector<uint8_t>& unknown, const std::string& temp_path,
+                          const std::string& path, const SuggestLayerOptions& o) {
+  geo::init_gdal();
+  const std::string& stage = o.stage;
+  const std::string driver_name = classes_driver_for(path, o.format);
+  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(driver_name.c_str());
+  if (!driver) fail(ExitCode::Output, stage, path, "GDAL has no " + driver_name + " driver");
+  const bool geojson = driver_name == "GeoJSON";
+  OGRSpatialReference grid_srs;
+  grid_srs.importFromWkt(g.crs_wkt.c_str());
+  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  OGRSpatialReference target = grid_srs;
+  if (geojson) {
+    target = geo::wgs84();
+  } else if (!o.crs_from.empty()) {
+    geo::DatasetPtr labels = geo::open_vector(o.crs_from, stage);
+    if (labels->GetLayerCount() > 0)
+      if (const OGRSpatialReference* s = labels->GetLayer(0)->GetSpatialRef()) target = *s;
+  }
+  target.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  geo::TransformPtr to_layer;
+  if (!target.IsSame(&grid_srs)) to_layer = geo::make_transform(grid_srs, target, stage);
+
+  geo::DatasetPtr ds(driver->Create(temp_path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+  if (!ds) fail(ExitCode::Output, stage, path, "cannot create: " + geo::last_gdal_error());
+  CPLStringList lco;
+  if (geojson) lco.SetNameValue("RFC7946", "YES");
+  OGRLayer* layer = ds->CreateLayer("suggestions", &target, wkbPolygon, lco.List());
+  if (!layer) fail(ExitCode::Output, stage, path, "cannot create the layer: " + geo::last_gdal_error());
+  auto add_field = [&](const char* name, OGRFieldType type, OGRFieldSubType sub = OFSTNone) {
+    OGRFieldDefn f(name, type);
+    f.SetSubType(sub);
+    if (layer->CreateField(&f) != OGRERR_NONE)
+      fail(ExitCode::Output, stage, path, std::string("cannot create field ") + name);
+  };
+  add_field("class", OFTString);
+  add_field("priority", OFTInteger);
+  add_field("predicted", OFTString);
+  add_field("confidence", OFTReal);
+  add_field("unknown", OFTInteger, OFSTBoolean);
+  add_field("row", OFTInteger);
+  add_field("col", OFTInteger);
+  const bool transaction = ds->StartTransaction() == OGRERR_NONE;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const int i = cells[k];
+    const int r = i / g.cols, c = i % g.cols;
+    geo::FeaturePtr f(OGRFeature::CreateFeature(layer->GetLayerDefn()));
+    f->SetFieldNull(f->GetFieldIndex("class"));
+    f->SetField("priority", int(k) + 1);
+    f->SetField("predicted", predicted[k].c_str());
+    f->SetField("confidence", double(confidence[k]));
+    f->SetField("unknown", int(unknown[k]));
+    f->SetField("row", r);
+    f->SetField("col", c);
+    const geo::XY tl = g.top_left(r, c);
+    const double s = g.cell_size_m;
+    OGRLinearRing ring;
+    ring.addPoint(tl.x, tl.y);
+    ring.addPoint(tl.x, tl.y - s);
+    ring.addPoint(tl.x + s, tl.y - s);
+    ring.addPoint(tl.x + s, tl.y);
+    ring.addPoint(tl.x, tl.y);
+    OGRPolygon poly;
+    poly.addRing(&ring);
+    if (to_layer && poly.transform(to_layer.get()) != OGRERR_NONE)
+      fail(ExitCode::Crs, stage, path, "cannot transform the cells to the labels' CRS");
+    f->SetGeometry(&poly);
+    if (layer->CreateFeature(f.get()) != OGRERR_NONE)
+      fail(ExitCode::Output, stage, path, "cannot write a cell: " + geo::last_gdal_error());
+  }
+  if (transaction && ds->CommitTransaction() != OGRERR_NONE)
+    fail(ExitCode::Output, stage, path, "cannot commit: " + geo::last_gdal_error());
+  ds.reset();
+}
+
+}  // namespace heatcover::classify
