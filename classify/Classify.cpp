@@ -133,8 +133,8 @@ std::string fold_kind(const ClassifyOptions& o) {
   return o.svm.region_folds ? "region" : "cell";
 }
 
-// A model that is not clearly better than chance, or that paints one class everywhere,
-// says so (classify and run print these; the report carries them).
+}  // namespace
+
 std::vector<std::string> model_warnings(const ClassifyResult& r, const ClassifyOptions& o) {
   std::vector<std::string> w;
   const int k = int(r.model_classes.size());
@@ -157,8 +157,6 @@ std::vector<std::string> model_warnings(const ClassifyResult& r, const ClassifyO
                 " of the cells; label the other classes where the image shows them (more or different labels)");
   return w;
 }
-
-}  // namespace
 
 CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
                                    const FeatureOptions& fo, double min_valid_fraction,

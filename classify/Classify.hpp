@@ -85,6 +85,10 @@ struct ClassifyResult {
 // Throws heatcover::Error; writes nothing when it throws.
 ClassifyResult run_classify(const ClassifyOptions& options, const ProgressFn& progress = no_progress());
 
+// The warnings of a classification: balanced fold accuracy below 1.5 / classes (not
+// clearly better than chance), or one class predicted for at least 95% of the cells.
+std::vector<std::string> model_warnings(const ClassifyResult& result, const ClassifyOptions& options);
+
 // Features of every cell (the same path for training and prediction): base features
 // (+ deep features) of every cell, then neighbour context. usable/valid_fraction get one
 // entry per cell. Exposed for tests.

@@ -212,8 +212,10 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
 
   const Candidate* best = &cands[0];
   for (const Candidate& c : cands) {
-    const double da = c.score.accuracy - best->score.accuracy;
-    const double db = c.score.balanced - best->score.balanced;
+    const bool balanced_first = o.select_balanced;
+    double da = c.score.accuracy - best->score.accuracy;
+    double db = c.score.balanced - best->score.balanced;
+    if (balanced_first) std::swap(da, db);
     if (da > 1e-12 || (std::fabs(da) <= 1e-12 && (db > 1e-12 || (std::fabs(db) <= 1e-12 && c.c < best->c))))
       best = &c;
   }

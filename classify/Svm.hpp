@@ -27,6 +27,10 @@ struct SvmOptions {
   // of road points); overrides block_cells. The held-out region is never seen, the way a
   // cell nobody labelled is not.
   bool region_folds = true;
+  // The (C, gamma) pair with the best balanced accuracy over the folds wins (ties: better
+  // accuracy, then smaller C). Plain accuracy first lets a small class (roads, ponds) go
+  // unpredicted for a point of accuracy: leave-one-region-out on Haiti 85.9% -> 87.7%.
+  bool select_balanced = true;
   uint64_t seed = 20100112;  // fold assignment; fixed for reproducible reports
 };
 
@@ -55,7 +59,8 @@ struct TrainedSvm {
 };
 
 // samples: N x D standardised CV_32F; labels in [0, n_classes). Picks C and gamma by
-// k-fold CV (highest accuracy, ties to higher balanced accuracy, then smaller C), reports
+// k-fold CV (highest balanced accuracy, ties to higher accuracy, then smaller C; see
+// select_balanced), reports
 // the scores in *cv, then trains the final model on every sample.
 // groups (optional, one id per sample): samples of one group always share a fold
 // (labelled regions or spatial blocks of cells, so neighbouring cells of one labelled

@@ -1,14 +1,14 @@
 # Tests of classify/ (one <Source>Test.cpp per source file).
 heatcover_add_gtest(classify_tests
   SOURCES HeatProfileTest.cpp FeaturesTest.cpp SvmTest.cpp ModelFileTest.cpp LabelsTest.cpp LandCoverTest.cpp
-          CellsInputTest.cpp
+          CellsInputTest.cpp CalibrationTest.cpp
   LIBS heatcover_classify heatcover_testsupport
   LABELS unit)
 
 # classify() on the real Haiti sample: accuracy floors, grid, labels kept, nothing written on error.
 heatcover_add_gtest(classify_integration_tests
-  SOURCES ClassifyTest.cpp
-  LIBS heatcover_classify heatcover_testsupport
+  SOURCES ClassifyTest.cpp SuggestLoopTest.cpp
+  LIBS heatcover_classify heatcover_geotestsupport heatcover_testsupport
   LABELS integration)
 
 # --cnn is tested with a tiny ONNX network built at test time by Debian's python3-onnx.

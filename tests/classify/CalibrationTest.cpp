@@ -1,0 +1,168 @@
+// Platt sigmoids, pairwise coupling, calibrated pairwise SVMs, the novelty test, the
+// choice of cells to label next and the model warnings, on small synthetic data.
+#include "classify/Calibration.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "classify/Classify.hpp"
+#include "classify/Suggest.hpp"
+#include "classify/Svm.hpp"
+
+using namespace heatcover;
+using namespace heatcover::classify;
+
+TEST(Platt, RecoversAKnownSigmoid) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-3, 3), coin(0, 1);
+  PlattSigmoid truth;
+  truth.a = -2.0;
+  truth.b = 0.5;
+  std::vector<double> f;
+  std::vector<uint8_t> y;
+  for (int i = 0; i < 4000; ++i) {
+    f.push_back(u(rng));
+    y.push_back(coin(rng) < truth.probability(f.back()));
+  }
+  const PlattSigmoid fit = fit_platt(f, y);
+  EXPECT_NEAR(fit.a, truth.a, 0.3);
+  EXPECT_NEAR(fit.b, truth.b, 0.3);
+  // One class only: the smoothed prior, whatever the decision value.
+  const PlattSigmoid flat = fit_platt({-1, 0, 1}, {0, 0, 0});
+  EXPECT_DOUBLE_EQ(flat.probability(-5), flat.probability(5));
+  EXPECT_LT(flat.probability(0), 0.3);
+}
+
+TEST(PairwiseCoupling, RecoversConsistentProbabilities) {
+  const std::vector<double> p = {0.6, 0.3, 0.1};
+  std::vector<std::vector<double>> r(3, std::vector<double>(3, 0.5));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (i != j) r[size_t(i)][size_t(j)] = p[size_t(i)] / (p[size_t(i)] + p[size_t(j)]);
+  const std::vector<double> q = couple_pairwise(r, {1, 1, 1});
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(q[size_t(i)], p[size_t(i)], 0.01);
+  // An inactive class gets 0 and the others still sum to 1.
+  const std::vector<double> q2 = couple_pairwise(r, {1, 0, 1});
+  EXPECT_EQ(q2[1], 0.0);
+  EXPECT_NEAR(q2[0] + q2[2], 1.0, 1e-9);
+  EXPECT_NEAR(q2[0], 0.6 / 0.7, 0.01);
+}
+
+namespace {
+// Three overlapping Gaussian classes in 4-D, in 10 groups ("regions") each.
+void blobs(cv::Mat& x, std::vector<int>& y, std::vector<int>& group, int per_class, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  x.create(3 * per_class, 4, CV_32F);
+  y.clear();
+  group.clear();
+  for (int i = 0; i < 3 * per_class; ++i) {
+    const int k = i % 3;
+    for (int d = 0; d < 4; ++d) x.at<float>(i, d) = noise(rng) + (d == k ? 1.5f : 0.0f);
+    y.push_back(k);
+    group.push_back(i / 3 % 10);
+  }
+}
+}  // namespace
+
+TEST(CalibratedSvm, ProbabilitiesSumToOneAndAreCalibratedOnHeldOutFolds) {
+  cv::Mat x;
+  std::vector<int> y, group;
+  blobs(x, y, group, 150, 7);
+  std::vector<int> fold;
+  for (int g : group) fold.push_back(g % 5);
+  Calibration cal;
+  const PairwiseModel m = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &cal);
+  ASSERT_EQ(m.pairs.size(), 3u);
+  const cv::Mat p = m.probabilities(x);
+  for (int i = 0; i < p.rows; ++i) {
+    double sum = 0;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GE(p.at<float>(i, k), 0.0f);
+      sum += p.at<float>(i, k);
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-4);
+  }
+  // Overlapping classes: about 75% right; the probabilities say so (ECE small).
+  EXPECT_GT(cal.accuracy, 0.6);
+  EXPECT_LT(cal.accuracy, 0.95);
+  EXPECT_LT(cal.ece, 0.08);
+  int binned = 0;
+  for (const auto& b : cal.bins) binned += b.cells;
+  EXPECT_EQ(binned, x.rows);
+  // Same input, same output.
+  Calibration again;
+  const PairwiseModel m2 = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &again);
+  EXPECT_EQ(cv::norm(m2.probabilities(x), p, cv::NORM_INF), 0.0);
+  EXPECT_EQ(again.ece, cal.ece);
+}
+
+TEST(Novelty, FarCellsAreBeyondTheThresholdLabelledOnesAreNot) {
+  cv::Mat x;
+  std::vector<int> y, group;
+  blobs(x, y, group, 60, 11);
+  std::vector<int> fold;
+  for (int g : group) fold.push_back(g % 5);
+  const NoveltyModel nm = fit_novelty(x, fold);
+  ASSERT_GT(nm.threshold, 0);
+  cv::Mat far(5, 4, CV_32F, cv::Scalar(12.0f));
+  for (float d : nm.distance(far)) EXPECT_GT(d, nm.threshold);
+  int beyond = 0;
+  for (float d : nm.distance(x)) beyond += d > nm.threshold;
+  EXPECT_EQ(beyond, 0);  // a labelled cell is its own nearest neighbour
+}
+
+TEST(Suggest, UnknownFirstLeastConfidentNextSpreadAndNeverLabelled) {
+  geo::CellGrid g;
+  g.rows = 20;
+  g.cols = 20;
+  g.cell_size_m = 40;
+  SuggestCandidates c;
+  const size_t n = 400;
+  c.usable.assign(n, 1);
+  c.labelled.assign(n, 0);
+  c.unknown.assign(n, 0);
+  c.confidence.assign(n, 0.9f);
+  // A low-confidence patch in one corner; labelled cells with the lowest confidence.
+  for (int r = 0; r < 5; ++r)
+    for (int col = 0; col < 5; ++col) c.confidence[size_t(r * 20 + col)] = 0.3f + 0.01f * float(r + col);
+  c.labelled[0] = 1;
+  c.confidence[0] = 0.0f;
+  c.unknown[size_t(19 * 20 + 19)] = 1;
+  const std::vector<int> s = suggest_cells(g, c, 10);
+  ASSERT_EQ(s.size(), 10u);
+  EXPECT_EQ(s[0], 19 * 20 + 19);  // the unknown cell first
+  for (int i : s) EXPECT_EQ(c.labelled[size_t(i)], 0);
+  // Spread: not ten neighbours of the low-confidence patch.
+  int in_patch = 0;
+  for (int i : s) in_patch += i / 20 < 5 && i % 20 < 5;
+  EXPECT_LE(in_patch, 4);  // at most 4 fit in 5 x 5 cells at the spacing 0.5 sqrt(400 / 10)
+  for (size_t a = 0; a < s.size(); ++a)
+    for (size_t b = a + 1; b < s.size(); ++b) {
+      const int dr = s[a] / 20 - s[b] / 20, dc = s[a] % 20 - s[b] % 20;
+      EXPECT_GE(dr * dr + dc * dc, 9) << s[a] << " " << s[b];
+    }
+  EXPECT_EQ(suggest_cells(g, c, 10), s);  // deterministic
+  // More than the spacing allows: the spacing shrinks until N cells are found.
+  EXPECT_EQ(suggest_cells(g, c, 399).size(), 399u);
+}
+
+TEST(ModelWarnings, NamesChanceLevelAndOneClassEverywhere) {
+  ClassifyOptions o;
+  ClassifyResult r;
+  r.trained = true;
+  r.model_classes = {"building", "tree"};
+  r.calibration.balanced_accuracy = 0.55;  // chance is 0.5; 1.5 x chance = 0.75
+  r.predicted_per_class = {990, 10};
+  const std::vector<std::string> w = model_warnings(r, o);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("not clearly better than chance"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("55.0%"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("'building' for 99.0%"), std::string::npos) << w[1];
+  EXPECT_NE(w[1].find("labels"), std::string::npos) << w[1];
+  r.calibration.balanced_accuracy = 0.9;
+  r.predicted_per_class = {600, 400};
+  EXPECT_TRUE(model_warnings(r, o).empty());
+}
