@@ -31,7 +31,7 @@ CPLJSONObject gdalinfo(const std::string& path, const std::string& extra = "") {
 
 // One trained run shared by several tests (training takes a few seconds).
 struct Trained {
-  std::string dir, heat, report, model, cells, err;
+  std::string dir, heat, report, model, cells, probabilities, todo, err;
   int code = -1;
 };
 const Trained& trained() {
@@ -42,8 +42,11 @@ const Trained& trained() {
     x.report = x.dir + "/report.json";
     x.model = x.dir + "/model.yml";
     x.cells = x.dir + "/cells.geojson";
+    x.probabilities = x.dir + "/probabilities.tif";
+    x.todo = x.dir + "/todo.gpkg";
     const RunResult r = run_heatcover({"classify", kImage, "--labels", kLabels, "-o", x.heat, "--report", x.report,
-                                       "--save-model", x.model, "--classes-out", x.cells});
+                                       "--save-model", x.model, "--classes-out", x.cells, "--probabilities",
+                                       x.probabilities, "--suggest", "30", "--suggest-out", x.todo});
     x.code = r.exit_code;
     x.err = r.err;
     return x;
@@ -307,7 +310,8 @@ TEST(ClassifyCommand, FloodProfileChangesHeatNotClasses) {
   const RunResult r = run_heatcover({"classify", kImage, "--model", t.model, "--profile", "flood", "-o", dir + "/h.tif"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<double> cls = band_values(dir + "/h.tif", 2), heat = band_values(dir + "/h.tif", 1);
-  const std::map<int, double> flood = {{0, 1.0}, {1, 0.8}, {2, 0.7}, {3, 0.5}, {4, 0.4}, {5, 0.3}};
+  // Index 6 is `unknown` (unseen terrain), whose heat is --unknown-heat (0.8 by default).
+  const std::map<int, double> flood = {{0, 1.0}, {1, 0.8}, {2, 0.7}, {3, 0.5}, {4, 0.4}, {5, 0.3}, {6, 0.8}};
   int checked = 0;
   for (size_t i = 0; i < cls.size(); ++i) {
     if (cls[i] < 0) continue;
@@ -357,4 +361,116 @@ TEST(ClassifyCommand, CellsLayerGivesTheSameGrid) {
   EXPECT_EQ(checksums(dir + "/a.tif"), checksums(dir + "/b.tif"));
   const CPLJSONObject info = gdalinfo(dir + "/a.tif");
   EXPECT_DOUBLE_EQ(info.GetArray("geoTransform")[0].ToDouble(), 792988.0);
+}
+
+TEST(ClassifyCommand, ProbabilitiesHaveOneNamedBandPerClassAndSumToOne) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const CPLJSONArray bands = gdalinfo(t.probabilities).GetArray("bands");
+  ASSERT_EQ(bands.Size(), 6);
+  const std::vector<std::string> names = {"building", "road", "bare", "grass", "tree", "water"};
+  for (int b = 0; b < 6; ++b) EXPECT_EQ(bands[b].GetString("description"), names[size_t(b)]);
+  std::vector<std::vector<double>> p;
+  for (int b = 1; b <= 6; ++b) p.push_back(band_values(t.probabilities, b));
+  const std::vector<double> cls = band_values(t.heat, 2), conf = band_values(t.heat, 3), labelled = labelled_flags(t.cells);
+  ASSERT_EQ(p[0].size(), cls.size());
+  ASSERT_EQ(labelled.size(), cls.size());
+  int checked = 0;
+  for (size_t i = 0; i < cls.size(); ++i) {
+    if (cls[i] < 0) continue;
+    double sum = 0, best = -1;
+    int arg = -1;
+    for (int k = 0; k < 6; ++k) {
+      sum += p[size_t(k)][i];
+      if (p[size_t(k)][i] > best) best = p[size_t(k)][i], arg = k;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-4);
+    // Predicted cells: the class band is the most probable class (or unknown), the
+    // confidence band its probability.
+    if (labelled[i] == 0 && cls[i] != 6) {
+      EXPECT_EQ(int(cls[i]), arg);
+      EXPECT_NEAR(conf[i], best, 1e-5);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 2000);
+}
+
+TEST(ClassifyCommand, ReportLeadsWithRegionFoldsAndCarriesCalibrationAndUnknown) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string text = read_file(t.report);
+  // What matters first: summary, warnings and region-fold scores before the cell-wise CV.
+  const size_t summary = text.find("\"summary\""), region = text.find("\"region_folds\""),
+               cell = text.find("\"cross_validation\"");
+  ASSERT_NE(region, std::string::npos);
+  ASSERT_NE(cell, std::string::npos);
+  EXPECT_LT(summary, region);
+  EXPECT_LT(region, cell);
+  CPLJSONDocument doc;
+  ASSERT_TRUE(doc.LoadMemory(text));
+  const CPLJSONObject root = doc.GetRoot();
+  EXPECT_EQ(root.GetArray("warnings").Size(), 0);
+  const double acc = root.GetDouble("region_folds/accuracy");
+  EXPECT_GT(acc, 0.5);
+  EXPECT_LT(acc, root.GetDouble("cross_validation/accuracy"));  // a held-out region is harder
+  const CPLJSONArray bins = root.GetArray("calibration/reliability");
+  ASSERT_EQ(bins.Size(), 10);
+  int cells = 0;
+  for (int b = 0; b < bins.Size(); ++b) cells += bins[b].GetInteger("cells");
+  EXPECT_EQ(cells, root.GetInteger("grid/labelled_cells"));
+  EXPECT_GT(root.GetDouble("calibration/ece"), 0.0);
+  EXPECT_LT(root.GetDouble("calibration/ece"), 0.2);
+  EXPECT_GE(root.GetInteger("unknown/cells"), 0);
+  EXPECT_DOUBLE_EQ(root.GetDouble("unknown/heat"), 0.8);
+  // Per-class precision and recall come from the region folds.
+  const CPLJSONArray classes = root.GetArray("classes");
+  const CPLJSONArray matrix = root.GetArray("region_folds/confusion_matrix/matrix");
+  int row0 = 0;
+  for (int j = 0; j < matrix[0].ToArray().Size(); ++j) row0 += matrix[0].ToArray()[j].ToInteger();
+  EXPECT_NEAR(classes[0].GetDouble("recall"), double(matrix[0].ToArray()[0].ToInteger()) / row0, 1e-9);
+}
+
+TEST(ClassifyCommand, SuggestionsAreSpreadUnlabelledCellsWithAnEmptyClass) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const RunResult r = run_shell("ogrinfo -ro -al -q " + q(t.todo));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  int features = 0, null_class = 0;
+  std::vector<std::pair<int, int>> rc;
+  int row = -1;
+  while (std::getline(in, line)) {
+    features += line.rfind("OGRFeature(", 0) == 0;
+    null_class += line.find("class (String) = (null)") != std::string::npos;
+    if (line.find("  row (Integer) = ") == 0) row = std::stoi(line.substr(18));
+    if (line.find("  col (Integer) = ") == 0) rc.push_back({row, std::stoi(line.substr(18))});
+  }
+  EXPECT_EQ(features, 30);
+  EXPECT_EQ(null_class, 30);
+  ASSERT_EQ(rc.size(), 30u);
+  // Not N neighbours of one patch: no two suggestions share a cell or touch.
+  for (size_t a = 0; a < rc.size(); ++a)
+    for (size_t b = a + 1; b < rc.size(); ++b)
+      EXPECT_GT(std::max(std::abs(rc[a].first - rc[b].first), std::abs(rc[a].second - rc[b].second)), 1);
+  // In the labels' CRS (WGS84 for labels.geojson).
+  const RunResult srs = run_shell("ogrinfo -ro -so -al " + q(t.todo) + " | grep -c 'WGS 84'");
+  EXPECT_EQ(srs.exit_code, 0) << srs.out;
+}
+
+TEST(ClassifyCommand, TrustOptionsAreChecked) {
+  const std::string dir = temp_dir("classify-trust-bad");
+  expect_refused({"classify", kImage, "--labels", kLabels, "-o", dir + "/h.tif", "--heat-from", "mean"}, dir,
+                 "--heat-from", 2);
+  expect_refused({"classify", kImage, "--labels", kLabels, "-o", dir + "/h.tif", "--unknown-heat", "1.5"}, dir,
+                 "--unknown-heat", 2);
+  expect_refused({"classify", kImage, "--labels", kLabels, "-o", dir + "/h.tif", "--suggest", "5"}, dir,
+                 "--suggest-out", 2);
+  expect_refused({"classify", kImage, "--labels", kLabels, "-o", dir + "/h.tif", "--suggest", "5", "--suggest-out",
+                  dir + "/t.txt"}, dir, "t.txt", 2);
+  expect_refused({"classify", "--landcover", kImage, "-o", dir + "/h.tif", "--probabilities", dir + "/p.tif"}, dir,
+                 "--probabilities", 2);
+  expect_refused({"classify", kImage, "--labels", kLabels, "--labels", dir + "/none.gpkg", "-o", dir + "/h.tif"}, dir,
+                 "none.gpkg", 3);
 }
