@@ -69,6 +69,7 @@ def classify(exe, label_groups, tmp, extra):
                     "--probabilities", probs, "--overwrite", "-q"] + extra, check=True)
     ds = gdal.Open(heat)  # keep the dataset alive while its band is read
     band = ds.GetRasterBand(2).ReadAsArray()
+    novelty = ds.GetRasterBand(4).ReadAsArray() if ds.RasterCount >= 4 else None
     ds = None
     # The most probable class per cell, as a class index of the profile.
     ds = gdal.Open(probs)
@@ -81,7 +82,7 @@ def classify(exe, label_groups, tmp, extra):
         for c in range(cols):
             best = max(range(len(names)), key=lambda b: stack[b][r, c])
             argmax[r][c] = CLASSES.index(names[best]) if names[best] in CLASSES else -1
-    return band, argmax
+    return band, argmax, novelty
 
 
 def assign_fids(groups):
@@ -97,7 +98,7 @@ FLAG = {}  # "unknown"/"known" -> [right by the most probable class, cells]
 
 
 def score(result, groups, tally):
-    band, argmax = result
+    band, argmax, novelty = result
     for g in groups:
         k = CLASSES.index(g["class"])
         for (r, c) in g["cells"]:
@@ -110,11 +111,17 @@ def score(result, groups, tally):
             f = FLAG.setdefault("unknown" if p == UNKNOWN else "known", [0, 0])
             f[1] += 1
             f[0] += argmax[r][c] == k
+            if novelty is not None:
+                v = float(novelty[r, c])
+                b = "novelty < 0.5" if v < 0.5 else "novelty 0.5-0.75" if v < 0.75 else "novelty 0.75-1" if v <= 1 else "novelty > 1"
+                f = FLAG.setdefault(b, [0, 0])
+                f[1] += 1
+                f[0] += argmax[r][c] == k
     return tally
 
 
 def report_flags():
-    for name in ("known", "unknown"):
+    for name in ("known", "unknown", "novelty < 0.5", "novelty 0.5-0.75", "novelty 0.75-1", "novelty > 1"):
         v = FLAG.get(name, [0, 0])
         print("  most probable class right on %s cells: %.1f%% (%d/%d)" %
               (name, 100.0 * v[0] / max(v[1], 1), v[0], v[1]))
