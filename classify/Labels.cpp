@@ -28,16 +28,18 @@ std::unique_ptr<OGRPolygon> cell_polygon(const geo::CellGrid& g, int row, int co
 
 // Collects the points and areal parts of any geometry (multi-parts, collections).
 void collect_parts(const OGRGeometry* g, std::vector<const OGRPoint*>& points,
-                   std::vector<const OGRGeometry*>& areas) {
+                   std::vector<const OGRGeometry*>& areas, std::vector<const OGRLineString*>& lines) {
   if (!g || g->IsEmpty()) return;
   const auto type = wkbFlatten(g->getGeometryType());
   if (type == wkbPoint) {
     points.push_back(g->toPoint());
+  } else if (type == wkbLineString) {
+    lines.push_back(g->toLineString());
   } else if (type == wkbPolygon || type == wkbCurvePolygon || type == wkbMultiPolygon ||
              type == wkbMultiSurface) {
     areas.push_back(g);
   } else if (OGR_GT_IsSubClassOf(type, wkbGeometryCollection)) {
-    for (const OGRGeometry* part : *g->toGeometryCollection()) collect_parts(part, points, areas);
+    for (const OGRGeometry* part : *g->toGeometryCollection()) collect_parts(part, points, areas, lines);
   }
 }
 
@@ -138,8 +140,9 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
     }
     std::vector<const OGRPoint*> points;
     std::vector<const OGRGeometry*> areas;
-    collect_parts(g.get(), points, areas);
-    if (points.empty() && areas.empty()) {
+    std::vector<const OGRLineString*> lines;
+    collect_parts(g.get(), points, areas, lines);
+    if (points.empty() && areas.empty() && lines.empty()) {
       ++wrong_type;
       wrong_type_names.insert(OGRGeometryTypeToName(geom->getGeometryType()));
       continue;
@@ -150,6 +153,27 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
         assign((*rc)[0], (*rc)[1], cls);
         touched = true;
       }
+    }
+    // A line (a road drawn as a line, an OSM way) labels every cell it crosses: walked in
+    // steps of 1/8 cell, each cell once per feature.
+    for (const OGRLineString* line : lines) {
+      std::set<size_t> crossed;
+      const double step = grid.cell_size_m / 8.0;
+      for (int k = 0; k + 1 < line->getNumPoints(); ++k) {
+        const double x0 = line->getX(k), y0 = line->getY(k), x1 = line->getX(k + 1), y1 = line->getY(k + 1);
+        const double len = std::hypot(x1 - x0, y1 - y0);
+        const int steps = std::max(1, int(std::ceil(len / step)));
+        if (steps > 10'000'000) continue;  // a segment far longer than any scene
+        for (int t = 0; t <= steps; ++t) {
+          const double u = double(t) / steps;
+          if (auto rc = grid.cell_at(x0 + u * (x1 - x0), y0 + u * (y1 - y0)))
+            crossed.insert(size_t((*rc)[0]) * grid.cols + (*rc)[1]);
+        }
+      }
+      if (line->getNumPoints() == 1)
+        if (auto rc = grid.cell_at(line->getX(0), line->getY(0))) crossed.insert(size_t((*rc)[0]) * grid.cols + (*rc)[1]);
+      for (size_t i : crossed) assign(int(i / grid.cols), int(i % grid.cols), cls);
+      touched = touched || !crossed.empty();
     }
     for (const OGRGeometry* a : areas) {
       OGREnvelope env;
@@ -198,10 +222,10 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   if (wrong_type > 0 && wrong_type == out.features - out.features_without_class)
     fail(ExitCode::Data, stage, path,
          "no point or polygon labels (geometry type " + type_list +
-             "); label cells with points inside them or polygons covering them");
+             "); label cells with points inside them, lines crossing them or polygons covering them");
   if (wrong_type > 0)
     log_warning(stage, path + ": " + std::to_string(wrong_type) + " label features of geometry type " +
-                           type_list + " were ignored (only points and polygons label cells)");
+                           type_list + " were ignored (only points, lines and polygons label cells)");
   if (repaired > 0)
     log_warning(stage, path + ": " + std::to_string(repaired) +
                            " invalid (e.g. self-intersecting) label polygons were repaired with MakeValid");

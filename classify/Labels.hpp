@@ -1,7 +1,8 @@
 #pragma once
 // Hand labels: any OGR vector layer (GeoPackage, GeoJSON, Shapefile, KML...) in any CRS,
-// with points or polygons and a class field. A cell is labelled by a point inside it or
-// by a polygon that covers at least half of it (min_cover). Cells that two labels give
+// with points, lines or polygons and a class field. A cell is labelled by a point inside
+// it, a line that crosses it (roads drawn as lines, OSM ways) or a polygon that covers at
+// least half of it (min_cover). Cells that two labels give
 // different classes are dropped with a warning.
 #include <string>
 #include <vector>

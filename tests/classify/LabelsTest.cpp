@@ -164,3 +164,17 @@ TEST(Labels, AllOutsideTheGridIsAnError) {
     EXPECT_NE(std::string(e.what()).find("no label falls inside"), std::string::npos) << e.what();
   }
 }
+
+TEST(Labels, LinesLabelTheCellsTheyCross) {
+  // A road drawn as a line along row 2 from column 0.5 to 3.5, and a diagonal one; in WGS84.
+  const std::string path = write_labels(test::temp_dir("labels-lines") + "/l.geojson", "GeoJSON", 4326,
+                                        {{"road", CPLSPrintf("LINESTRING (%.3f %.3f, %.3f %.3f)", X(0.5), Y(2.5), X(3.5), Y(2.5))},
+                                         {"water", CPLSPrintf("MULTILINESTRING ((%.3f %.3f, %.3f %.3f))", X(4.5), Y(0.2),
+                                                              X(4.5), Y(0.8))}});
+  const CellLabels l = read_labels(path, utm_grid(), load_profile("fire"), LabelOptions{});
+  const int road = load_profile("fire").index_of("road"), water = load_profile("fire").index_of("water");
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(l.cell_class[size_t(2 * 5 + c)], road) << c;
+  EXPECT_EQ(l.cell_class[size_t(2 * 5 + 4)], -1);
+  EXPECT_EQ(l.cell_class[size_t(0 * 5 + 4)], water);
+  EXPECT_EQ(l.labelled_cells(), 5);
+}

@@ -71,11 +71,12 @@ TEST_F(BadLabels, EmptyLayer) {
   EXPECT_TRUE(refuses("empty.gpkg", 4, {"empty"}));
 }
 
-TEST_F(BadLabels, LinesOnly) {
+TEST_F(BadLabels, LinesOutsideTheImage) {
+  // Lines label the cells they cross (LabelsTest); lines that cross none are refused.
   write_text(at("lines.geojson"),
-             collection({feature("road", "LineString", "[[-72.224,18.5236],[-72.212,18.513]]"),
-                         feature("water", "LineString", "[[-72.215,18.515],[-72.212,18.515]]")}));
-  EXPECT_TRUE(refuses("lines.geojson", 4, {"line", "point or polygon"}));
+             collection({feature("road", "LineString", "[[2.35,48.85],[2.36,48.86]]"),
+                         feature("water", "LineString", "[[2.37,48.85],[2.38,48.85]]")}));
+  EXPECT_TRUE(refuses("lines.geojson", 4, {"lines.geojson", "outside"}));
 }
 
 TEST_F(BadLabels, SelfIntersectingPolygonIsRepaired) {
