@@ -25,11 +25,13 @@ int classify_command(int argc, char** argv) {
                "       heatcover classify [options] --landcover LC.tif [--table TABLE.csv] -o HEAT.tif",
                "Classifies every cell of IMAGE (per-cell colour, texture, NIR-index and neighbour\n"
                "features, RBF SVM with C and gamma chosen by cross-validation on the labelled cells)\n"
-               "and maps each class to a heat by --profile. A cell is labelled by a point inside it\n"
-               "or a polygon covering at least half of it. With --landcover the heat comes from an\n"
-               "existing land-cover raster through a code -> heat table. Writes HEAT.tif: band 1\n"
-               "heat (Float32, no-data -1), band 2 class index (class names as category names and\n"
-               "CLASS_<i> metadata).\n"
+               "and maps each class to a heat by --profile. A cell is labelled by a point inside it,\n"
+               "a line crossing it or a polygon covering at least half of it. With --landcover the\n"
+               "heat comes from an existing land-cover raster through a code -> heat table. Writes\n"
+               "HEAT.tif: band 1 heat (Float32, no-data -1), band 2 class index (class names as\n"
+               "category names and CLASS_<i> metadata; 'unknown' for terrain no label resembles),\n"
+               "band 3 confidence (calibrated probability of the class), band 4 novelty (> 1 =\n"
+               "unknown). The summary leads with the region-fold accuracy.\n"
                "-co options go to the GeoTIFF driver; -of sets the --classes-out format.",
                desc);
     return 0;
