@@ -4,6 +4,8 @@ add_library(heatcover_classify STATIC
   Features.cpp
   Standardiser.cpp
   Svm.cpp
+  Calibration.cpp
+  Suggest.cpp
   ModelFile.cpp
   Labels.cpp
   LandCover.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "classify/Calibration.hpp"
 #include "classify/ClassesLayer.hpp"
 #include "classify/Features.hpp"
 #include "classify/Labels.hpp"
@@ -20,6 +21,7 @@ namespace heatcover::classify {
 struct ClassifyOptions {
   std::string image;             // IMAGE (empty with --landcover)
   std::string labels;            // --labels LABELS (train)
+  std::vector<std::string> more_labels;  // further --labels files, merged (conflicting cells dropped)
   LabelOptions label_options;    // --class-field, --labels-layer
   std::string model_in;          // --model MODEL (predict without labels)
   std::string cells;             // --cells CELLS from `tile`; empty = tile the image
@@ -30,6 +32,16 @@ struct ClassifyOptions {
   SvmOptions svm;
   std::string cnn_model;         // --cnn MODEL.onnx
   int cnn_input_size = 224;      // --cnn-size
+
+  // Heat of a predicted cell: Argmax = the heat of the most probable class, Expected = the
+  // sum over classes of p(class) x heat(class).
+  enum class HeatFrom { Argmax, Expected };
+  HeatFrom heat_from = HeatFrom::Argmax;  // --heat-from argmax|expected
+  double unknown_heat = 0.8;     // --unknown-heat: heat of cells flagged unknown
+  bool flag_unknown = true;      // --no-unknown turns the novelty test off
+  std::string probabilities;     // --probabilities FILE.tif: one band per model class
+  int suggest = 0;               // --suggest N: cells to label next
+  std::string suggest_out;       // --suggest-out TODO.gpkg (classify/Suggest.hpp)
 
   std::string landcover;         // --landcover LC.tif
   std::string table = "worldcover";  // --table
@@ -53,6 +65,16 @@ struct ClassifyResult {
   std::vector<int> labelled_per_class;     // per model class
   std::vector<int> predicted_per_class;    // per model class (all usable cells)
   CrossValidation cv;
+  Calibration calibration;              // region-fold scores of the calibrated classifier
+  std::vector<float> confidence;        // rows*cols, probability of the chosen class; -1 no data
+  std::vector<float> novelty;           // rows*cols, k-NN distance / threshold; -1 no data
+  cv::Mat probabilities;                // usable cells x model classes (rows of usable_index)
+  std::vector<int> usable_index;        // cell index of each probabilities row
+  int unknown_cells = 0;
+  std::vector<int> suggested;           // --suggest: cell indices, most needed first
+  int unknown_row_min = -1, unknown_row_max = -1, unknown_col_min = -1, unknown_col_max = -1;
+  double novelty_threshold = 0;
+  std::vector<std::string> warnings;    // model not clearly better than chance, ...
   int usable_cells = 0;
   int labelled_cells = 0;
   int feature_count = 0;
@@ -62,6 +84,10 @@ struct ClassifyResult {
 
 // Throws heatcover::Error; writes nothing when it throws.
 ClassifyResult run_classify(const ClassifyOptions& options, const ProgressFn& progress = no_progress());
+
+// The warnings of a classification: balanced fold accuracy below 1.5 / classes (not
+// clearly better than chance), or one class predicted for at least 95% of the cells.
+std::vector<std::string> model_warnings(const ClassifyResult& result, const ClassifyOptions& options);
 
 // Features of every cell (the same path for training and prediction): base features
 // (+ deep features) of every cell, then neighbour context. usable/valid_fraction get one

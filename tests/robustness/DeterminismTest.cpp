@@ -15,13 +15,15 @@ namespace {
 TEST(Determinism, ClassifyGivesIdenticalHeatRaster) {
   const HaitiFixture& f = haiti();
   const std::string a = temp_dir("det-a");
-  ASSERT_TRUE(succeeds({"classify", f.image, "--labels", f.labels, "-o", a + "/heat.tif", "--report",
-                        a + "/report.json", "--save-model", a + "/model.yml", "--classes-out", a + "/classes.geojson"}));
+  std::vector<std::string> args = {"classify", f.image, "--labels", f.labels};
+  for (const auto& x : haiti_classify_outputs(a)) args.push_back(x);
+  ASSERT_TRUE(succeeds(args));
   const std::string ha = read_file(a + "/heat.tif"), hb = read_file(f.heat);
   ASSERT_GT(ha.size(), 1000u);
   EXPECT_TRUE(ha == hb) << "heat.tif differs between two identical runs";
   EXPECT_EQ(read_file(a + "/classes.geojson"), read_file(f.classes));
   EXPECT_EQ(read_file(a + "/model.yml"), read_file(f.model));
+  EXPECT_TRUE(read_file(a + "/probabilities.tif") == read_file(f.probabilities));
 }
 
 // A fold seed of the user's (--seed) gives one answer too (fewer labels: cheap to train twice).

@@ -51,9 +51,9 @@ void make(const HaitiFixture& f, const std::string& stamp_path, const std::strin
   const RunResult small = run_shell("ogr2ogr -f GeoJSON -where \"split = 'test'\" " + shell_quote(work + "/small.geojson") +
                                     " " + shell_quote(f.labels));
   if (small.exit_code != 0) die("ogr2ogr: " + small.err);
-  const RunResult r = run_heatcover({"classify", f.image, "--labels", f.labels, "-o", work + "/heat.tif", "--report",
-                                     work + "/report.json", "--save-model", work + "/model.yml", "--classes-out",
-                                     work + "/classes.geojson"});
+  std::vector<std::string> args = {"classify", f.image, "--labels", f.labels};
+  for (const auto& a : haiti_classify_outputs(work)) args.push_back(a);
+  const RunResult r = run_heatcover(args);
   if (r.exit_code != 0) die("classify exit " + std::to_string(r.exit_code) + ": " + r.err);
   std::ofstream(work + "/classify.stderr") << r.err;
   fs::remove(stamp_path);
@@ -63,6 +63,12 @@ void make(const HaitiFixture& f, const std::string& stamp_path, const std::strin
 }
 
 }  // namespace
+
+std::vector<std::string> haiti_classify_outputs(const std::string& dir) {
+  return {"-o", dir + "/heat.tif", "--report", dir + "/report.json", "--save-model", dir + "/model.yml",
+          "--classes-out", dir + "/classes.geojson", "--probabilities", dir + "/probabilities.tif",
+          "--suggest", "30", "--suggest-out", dir + "/todo.gpkg"};
+}
 
 const HaitiFixture& haiti() {
   static const HaitiFixture fixture = [] {
@@ -77,6 +83,8 @@ const HaitiFixture& haiti() {
     f.heat = f.dir + "/heat.tif";
     f.report = f.dir + "/report.json";
     f.classes = f.dir + "/classes.geojson";
+    f.probabilities = f.dir + "/probabilities.tif";
+    f.todo = f.dir + "/todo.gpkg";
     std::error_code ec;
     fs::create_directories(f.dir, ec);
     if (ec) die("cannot create " + f.dir + ": " + ec.message());

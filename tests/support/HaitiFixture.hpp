@@ -11,6 +11,7 @@
 // they are made under a file lock, stamped with the heatcover binary they came from, and
 // made again when the binary changes, so no test reads a model of an older build.
 #include <string>
+#include <vector>
 
 namespace heatcover::test {
 
@@ -20,11 +21,16 @@ struct HaitiFixture {
   std::string small_labels;  // the labels' split=test regions only: trains in a fraction of the time
   std::string launch;        // samples/haiti/launch.geojson
   std::string dir;           // the fixture folder (read-only for tests: copy before changing)
-  // From `classify IMAGE --labels LABELS -o heat.tif --report report.json --save-model
-  // model.yml --classes-out classes.geojson` (defaults otherwise):
-  std::string model, heat, report, classes;
+  // From `classify IMAGE --labels LABELS` + haiti_classify_outputs(dir) (defaults otherwise):
+  std::string model, heat, report, classes, probabilities, todo;
   std::string classify_stderr;  // what that classify printed
 };
+
+// The output options of the fixture's classify run, writing into dir: -o heat.tif --report
+// report.json --save-model model.yml --classes-out classes.geojson --probabilities
+// probabilities.tif --suggest 30 --suggest-out todo.gpkg. A test that compares its own
+// training with the fixture's runs the same options.
+std::vector<std::string> haiti_classify_outputs(const std::string& dir);
 
 // Makes the files if they are missing or stale, then returns their paths; aborts the test
 // program with a message when heatcover fails on the sample.
