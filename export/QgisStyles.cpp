@@ -219,6 +219,20 @@ std::string class_colour_text(size_t index) {
   return rgba(kClasses[index % kClasses.size()]);
 }
 
+std::string class_colour_text(const std::string& name, size_t index) {
+  // The land-cover colours an analyst reads without a legend (water blue, trees dark
+  // green, grass light green, bare ground tan, roads grey, buildings brick); `unknown`
+  // (terrain no label resembles) magenta, so it stands out; other classes by index.
+  static const std::array<std::pair<const char*, Rgb>, 13> kNamed = {{
+      {"building", {178, 34, 34}}, {"road", {128, 128, 128}}, {"bare", {210, 180, 140}}, {"grass", {144, 238, 144}},
+      {"tree", {34, 139, 34}}, {"forest", {34, 139, 34}}, {"water", {30, 144, 255}}, {"crop", {238, 232, 170}},
+      {"cropland", {238, 232, 170}}, {"wetland", {0, 150, 160}}, {"snow", {240, 240, 240}}, {"shrub", {150, 160, 60}},
+      {"unknown", {255, 0, 255}}}};
+  for (const auto& [n, c] : kNamed)
+    if (name == n) return rgba(c);
+  return class_colour_text(index);
+}
+
 std::string heat_band_qml() {
   std::string items;
   for (int k = 0; k < 5; ++k)
@@ -237,7 +251,7 @@ std::string heat_band_qml() {
 std::string class_band_qml(const std::vector<std::string>& class_names) {
   std::string entries;
   for (size_t k = 0; k < class_names.size(); ++k) {
-    const std::string c = class_colour_text(k);
+    const std::string c = class_colour_text(class_names[k], k);
     int r = 0, g = 0, b = 0;
     std::sscanf(c.c_str(), "%d,%d,%d", &r, &g, &b);
     char h[8];
@@ -328,7 +342,7 @@ std::string classes_qml(const std::vector<std::string>& class_names) {
     const std::string id = std::to_string(k);
     cats += "<category render=\"true\" value=\"" + xml(class_names[k]) + "\" symbol=\"" + id + "\" label=\"" +
             xml(class_names[k]) + "\"/>";
-    syms += fill(id, class_colour_text(k), "0,0,0,60", 0.1);
+    syms += fill(id, class_colour_text(class_names[k], k), "0,0,0,60", 0.1);
   }
   const std::string r = "<renderer-v2 type=\"categorizedSymbol\" attr=\"class\" forceraster=\"0\" symbollevels=\"0\" "
                         "enableorderby=\"0\" referencescale=\"-1\"><categories>" + cats + "</categories><symbols>" +

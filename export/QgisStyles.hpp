@@ -38,6 +38,9 @@ std::string no_fly_qml();  // red, hatched
 
 // Quick-look colours of the classes (qualitative, none close to the heat ramp's ends).
 std::string class_colour_text(size_t index);  // "r,g,b,255"
+// By class name for the usual land-cover names (water blue, tree dark green, unknown
+// magenta, ...), else by index.
+std::string class_colour_text(const std::string& name, size_t index);
 
 // Adds the styles to an open GeoPackage (creating `layer_styles` as QGIS does when it is
 // missing). Throws Error(Output) naming `path`.

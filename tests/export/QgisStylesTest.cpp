@@ -129,3 +129,16 @@ TEST(QgisStyles, HeatStylesBesideTheRasterAndNeverOverAnExistingFile) {
 }
 
 }  // namespace
+
+// Usual land-cover names get the colours an analyst expects; other names the palette by
+// index; the class band's palette uses them, unknown terrain included.
+TEST(QgisStyles, ClassColoursFollowTheNames) {
+  using heatcover::out::class_colour_text;
+  EXPECT_EQ(class_colour_text("water", 0), "30,144,255,255");
+  EXPECT_EQ(class_colour_text("tree", 5), "34,139,34,255");
+  EXPECT_EQ(class_colour_text("unknown", 6), "255,0,255,255");
+  EXPECT_EQ(class_colour_text("lava", 3), class_colour_text(3));
+  const std::string qml = heatcover::out::class_band_qml({"building", "water", "unknown"});
+  EXPECT_NE(qml.find("value=\"1\" color=\"#1e90ff\""), std::string::npos) << qml;
+  EXPECT_NE(qml.find("value=\"2\" color=\"#ff00ff\" alpha=\"255\" label=\"unknown\""), std::string::npos) << qml;
+}
