@@ -10,7 +10,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HEATCOVER_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(HEATCOVER_BUILD_BENCH "Build the Google Benchmark targets" OFF)
 option(HEATCOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEATCOVER_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 

@@ -55,7 +55,7 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
   CPLStringList lco;
   for (const auto& kv : o.creation_options) lco.AddString(kv.c_str());
   if (geojson && !lco.FetchNameValue("RFC7946")) lco.SetNameValue("RFC7946", "YES");
-  OGRLayer* layer = ds->CreateLayer("cells", layer_srs, wkbPolygon, lco.List());
+  OGRLayer* layer = ds->CreateLayer(kClassesLayerName, layer_srs, wkbPolygon, lco.List());
   if (!layer) fail(ExitCode::Output, stage, path, "cannot create the layer: " + geo::last_gdal_error());
   auto add_field = [&](const char* name, OGRFieldType type, OGRFieldSubType sub = OFSTNone) {
     OGRFieldDefn f(name, type);

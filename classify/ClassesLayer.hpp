@@ -12,6 +12,9 @@
 
 namespace heatcover::classify {
 
+// The layer name of --classes-out (and run's classes.gpkg); tile's cell grid is `cells`.
+inline constexpr const char* kClassesLayerName = "classes";
+
 struct CellClasses {
   geo::CellGrid grid;
   std::vector<std::string> class_names;

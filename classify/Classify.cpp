@@ -84,9 +84,12 @@ std::vector<std::string> output_targets(const ClassifyOptions& o) {
 geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
   geo::GridOptions g = o.grid;
   g.stage = o.stage;
-  if (o.cells.empty()) return geo::describe_raster(raster, g).grid;
+  // --src-nodata applies to the image (as in `tile`), not to a land-cover raster.
+  geo::PixelReadOptions read;
+  if (raster == o.image) read.src_nodata = o.src_nodata;
+  if (o.cells.empty()) return geo::describe_raster(raster, g, read).grid;
   // The grid CRS heatcover would choose for this raster, for cells stored in WGS84.
-  const geo::RasterInfo info = geo::describe_raster(raster, g);
+  const geo::RasterInfo info = geo::describe_raster(raster, g, read);
   return read_cell_grid(o.cells, info.grid, o.stage);
 }
 
@@ -161,9 +164,11 @@ std::vector<std::string> model_warnings(const ClassifyResult& r, const ClassifyO
 CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
                                    const FeatureOptions& fo, double min_valid_fraction,
                                    const std::string& cnn_model, int cnn_input_size,
-                                   const std::string& stage, const ProgressFn& progress) {
+                                   const std::string& stage, const ProgressFn& progress,
+                                   const std::optional<double>& src_nodata) {
   geo::PixelReadOptions read;
   read.max_pixels_per_cell = fo.max_pixels_per_cell;
+  read.src_nodata = src_nodata;
   geo::CellPixelReader reader(image, grid, stage, read);
   CellFeatures out;
   out.layout.bands = reader.band_count();
@@ -296,7 +301,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     const auto tf = Clock::now();
     const int cnn_size = loaded ? (loaded->cnn_input_size > 0 ? loaded->cnn_input_size : o.cnn_input_size) : o.cnn_input_size;
     CellFeatures cf = compute_cell_features(o.image, grid, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
-                                            scaled(progress, 0.0, labels ? 0.3 : 0.9));
+                                            scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata);
     res.seconds_features = seconds_since(tf);
     res.feature_count = cf.features.cols;
     for (uint8_t u : cf.usable) res.usable_cells += u;

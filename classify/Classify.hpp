@@ -3,6 +3,7 @@
 // or loaded) -> class per cell -> heat by profile; or heat straight from a land-cover
 // raster. Writes the heat GeoTIFF and the optional model, report and classified cells.
 // All outputs are checked before any work and committed together at the end.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct ClassifyOptions {
   std::string model_in;          // --model MODEL (predict without labels)
   std::string cells;             // --cells CELLS from `tile`; empty = tile the image
   geo::GridOptions grid;         // --cell-size, -t_srs (when tiling here)
+  std::optional<double> src_nodata;  // --src-nodata: as `tile` (geo::PixelReadOptions)
   std::string profile = "fire";  // --profile fire|flood|earthquake|FILE.csv
   double min_valid_fraction = 0.5;
   FeatureOptions features;
@@ -102,6 +104,7 @@ struct CellFeatures {
 CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
                                    const FeatureOptions& features, double min_valid_fraction,
                                    const std::string& cnn_model, int cnn_input_size,
-                                   const std::string& stage, const ProgressFn& progress);
+                                   const std::string& stage, const ProgressFn& progress,
+                                   const std::optional<double>& src_nodata = std::nullopt);
 
 }  // namespace heatcover::classify

@@ -49,7 +49,7 @@ void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& st
 // The default styles of the GeoPackages heatcover writes.
 std::vector<LayerStyle> grid_styles(const std::string& layer = "cells");
 std::vector<LayerStyle> classes_styles(const std::vector<std::string>& class_names,
-                                       const std::string& layer = "cells");
+                                       const std::string& layer = "classes");
 // export -o x.gpkg: routes, waypoints, no_fly, cells (those present).
 std::vector<LayerStyle> export_gpkg_styles(const std::vector<int>& uavs, bool with_no_fly, bool with_cells);
 

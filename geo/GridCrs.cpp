@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <mutex>
+#include <set>
 #include <vector>
 
 #include "core/Error.hpp"
+#include "core/Log.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
@@ -25,6 +28,34 @@ std::string format_percent(double fraction) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f%%", fraction * 100);
   return buf;
+}
+
+// -t_srs is obeyed, but a grid CRS whose scale error at the image centre is 1% or more
+// (Web Mercator away from the equator) makes cells that are not cell_size_m ground metres:
+// say so on stderr, once per CRS and stage (the grid is described several times per run).
+void warn_on_scale_error(const OGRSpatialReference& grid_srs, const std::string& target_srs,
+                         double center_lon, double center_lat, const std::string& stage) {
+  OGRSpatialReference srs = grid_srs;
+  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  double error = 0;
+  try {
+    TransformPtr from_ll = make_transform(wgs84(), srs, stage);
+    double x = center_lon, y = center_lat;
+    if (!from_ll->Transform(1, &x, &y)) return;
+    error = scale_error_at(srs, x, y, stage);
+  } catch (const Error&) {
+    return;  // not measurable there: no warning rather than a new refusal
+  }
+  if (!(error >= 0.01)) return;
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!warned.insert(stage + "\n" + target_srs).second) return;
+  }
+  log_warning(stage, "-t_srs " + target_srs + " has a scale error of " + format_percent(error) +
+                         " at the image centre: cells of the grid are not true ground squares of the cell size "
+                         "(Web Mercator away from the equator); leave -t_srs out to grid in the UTM zone");
 }
 
 }  // namespace
@@ -106,6 +137,7 @@ GridCrsChoice choose_grid_crs(const OGRSpatialReference& image_srs, double cx, d
       fail(ExitCode::Crs, stage, path, "-t_srs '" + target_srs + "' is not a projected CRS in metres");
     c.is_image_crs = c.srs.IsSame(&image_srs) != 0;
     c.reason = "-t_srs " + target_srs;
+    warn_on_scale_error(c.srs, target_srs, center_lon, center_lat, stage);
   } else if (c.image_crs_is_metric) {
     c.srs = image_srs;
     c.srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);

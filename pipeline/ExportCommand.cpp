@@ -37,9 +37,11 @@ int export_command(int argc, char** argv) {
   if (args.help) {
     print_help(stage, "ROUTES.geojson -o OUT [options]",
                "Writes routes for QGIS and ground stations. Formats: .kml (Google Earth/QGIS: one Folder per\n"
-               "UAV, styles, ExtendedData), .gpx (one rte per UAV), .plan (QGroundControl, one file per UAV:\n"
-               "OUT-uav<K>.plan), .waypoints (QGC WPL 110 for Mission Planner/ArduPilot, one file per UAV),\n"
-               ".gpkg (routes, waypoints, cells with --heat), .geojson (a copy, filtered by --uav).",
+               "UAV, styles, ExtendedData), .gpx (one rte per UAV), .plan (QGroundControl) and .waypoints\n"
+               "(QGC WPL 110 for Mission Planner/ArduPilot): one file per UAV beside OUT, named after OUT's\n"
+               "stem: -o mission.plan writes mission-uav1.plan, mission-uav2.plan, ... (mission-uav<K>-<site>.plan\n"
+               "when the launch file names the site); with --uav K exactly OUT. .gpkg (routes, waypoints,\n"
+               "cells with --heat), .geojson (a copy, filtered by --uav).",
                desc);
     return 0;
   }

@@ -14,7 +14,7 @@ void style_classify_outputs(const classify::ClassifyOptions& o, const classify::
   out::write_heat_styles(o.output, r.heat.class_names, o.overwrite, o.stage);
   if (!o.classes_out.empty() && o.classes_out != "-" &&
       classify::classes_driver_for(o.classes_out, o.classes_format) == "GPKG")
-    out::add_layer_styles(o.classes_out, out::classes_styles(r.heat.class_names), o.stage);
+    out::add_layer_styles(o.classes_out, out::classes_styles(r.heat.class_names, classify::kClassesLayerName), o.stage);
 }
 
 }  // namespace heatcover::pipeline

@@ -40,7 +40,8 @@ int run_command(int argc, char** argv) {
     print_help("run", "IMAGE (--labels LABELS | --model MODEL | --landcover LC.tif) -o DIR [options]",
                "Tiles IMAGE into cells, classifies them into heat, plans the fleet's routes and exports\n"
                "them, all into DIR: cells.gpkg, classes.gpkg, heat.tif (+ heat.qml QGIS style),\n"
-               "routes.geojson, routes.kml, uav<K>.plan, uav<K>.waypoints, quicklook.png, report.json and\n"
+               "routes.geojson, routes.kml, uav<K>.plan and uav<K>.waypoints (uav<K>-<site>.plan when the\n"
+               "launch file names the site), quicklook.png, report.json and\n"
                "mission.gpkg (each run appends one mission to it; --record FILE appends to another record too).",
                desc);
     return 0;
@@ -62,7 +63,11 @@ int run_command(int argc, char** argv) {
   if (o.export_options.amsl && o.export_options.dem_path.empty())
     fail(ExitCode::Usage, "run", "", "--amsl needs --dem FILE");
   o.overwrite = common.overwrite;
-  o.creation_options = common.creation_options;
+  // Every file of DIR has its fixed format (its name says which): -of would be dropped.
+  if (!common.output_format.empty())
+    fail(ExitCode::Usage, "run", "", "-of '" + common.output_format +
+         "': run writes each output in its own fixed format (see heatcover run --help); "
+         "use the stage commands to write other formats");
 
   const pipeline::RunResult r = pipeline::run_mission(o, make_progress(common));
   const auto& cls = r.classification;

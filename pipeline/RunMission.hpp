@@ -22,7 +22,6 @@ struct RunOptions {
   std::vector<std::string> records;     // extra mission records to append to (--record)
   std::string launch_file;              // recorded as an input when given
   bool overwrite = false;
-  std::vector<std::string> creation_options;
 };
 
 struct RunResult {

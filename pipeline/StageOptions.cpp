@@ -60,6 +60,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("profile", po::value(&o.profile)->default_value("fire"), "class -> heat: fire, flood, earthquake or a class,heat CSV file")
       ("cell-size", po::value(&c.cell_size), "cell side on the ground when tiling here (default 40m)")
       ("t_srs", po::value(&o.grid.target_srs), "grid CRS when tiling here (projected, metres)")
+      ("src-nodata", po::value(&c.src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill), as in tile")
       ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
       ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
       ("cv-cells", po::bool_switch(&c.cv_cells), "choose C and gamma with folds of single cells instead of whole labelled regions")
@@ -84,6 +85,13 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   classify::ClassifyOptions& o = c.options;
   o.grid.cell_size_m = cell_size_option(c.cell_size, stage);
   o.grid.stage = stage;
+  if (!c.src_nodata.empty()) {
+    try {
+      o.src_nodata = parse_number(c.src_nodata, "src-nodata");
+    } catch (const Error& e) {
+      fail(ExitCode::Usage, stage, "", e.message());
+    }
+  }
   if (!c.reduce.empty()) o.landcover_options.reduce = classify::parse_reduce(c.reduce);
   if (vm.count("reduce") && o.landcover.empty())
     fail(ExitCode::Usage, stage, "", "--reduce applies to --landcover only");

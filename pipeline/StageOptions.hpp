@@ -17,6 +17,7 @@ double cell_size_option(const std::string& text, const std::string& stage);
 struct ClassifyCli {
   classify::ClassifyOptions options;
   std::string cell_size = "40m";
+  std::string src_nodata;  // --src-nodata VALUE (as `tile`)
   std::string reduce = "majority";
   bool no_context = false;
   bool no_window = false;

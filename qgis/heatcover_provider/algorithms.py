@@ -290,7 +290,7 @@ class RunAlgorithm(HeatcoverAlgorithm):
         mission = mission_id(os.path.join(out, "mission.gpkg"))
         heat = os.path.join(out, "heat.tif")
         self._load(context, heat, "heat", "OUTPUT")
-        self._load(context, os.path.join(out, "classes.gpkg") + "|layername=cells", "classes", "OUTPUT")
+        self._load(context, os.path.join(out, "classes.gpkg") + "|layername=classes", "classes", "OUTPUT")
         record = os.path.join(out, "mission.gpkg")
         for suffix in ("cells", "routes", "waypoints"):
             self._load(context, "%s|layername=mission_%d_%s" % (record, mission, suffix), suffix, "OUTPUT")

@@ -67,3 +67,10 @@ heatcover_add_gtest(pipeline_fly_tests
   LIBS heatcover_testsupport GDAL::GDAL PROJ::proj
   LABELS cli integration long
   FIXTURES haiti)
+
+# The README, help texts and BENCHMARKS.md agree with the tool (cheap: --model, small inputs).
+heatcover_add_gtest(pipeline_consistency_tests
+  SOURCES ConsistencyTest.cpp
+  LIBS heatcover_export_fixtures GDAL::GDAL
+  LABELS cli
+  FIXTURES haiti)

@@ -90,7 +90,7 @@ std::vector<double> band_values(const std::string& tif, int band) {
 // The labelled flag of every cell of a classes-out layer, row-major.
 std::vector<double> labelled_flags(const std::string& cells) {
   const RunResult r = run_shell("ogr2ogr -f CSV /vsistdout/ " + q(cells) +
-                                " -sql \"SELECT labelled FROM cells ORDER BY row, col\" | tail -n +2");
+                                " -sql \"SELECT labelled FROM classes ORDER BY row, col\" | tail -n +2");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::string text = r.out;  // CSV values come quoted: "0"
   text.erase(std::remove(text.begin(), text.end(), '"'), text.end());
@@ -182,11 +182,11 @@ TEST(ClassifyCommand, ClassesOutHasClassHeatRewardLabelled) {
     EXPECT_NE(o.out.find(f), std::string::npos) << f << "\n" << o.out;
   // Rewards follow the paper: r = 10 for heat 1, 10 h - 2 otherwise.
   const RunResult sql = run_shell("ogrinfo -ro -q " + q(t.cells) +
-                                  " -dialect SQLite -sql \"SELECT COUNT(*) AS bad FROM cells WHERE heat IS NOT NULL AND "
+                                  " -dialect SQLite -sql \"SELECT COUNT(*) AS bad FROM classes WHERE heat IS NOT NULL AND "
                                   "NOT ((heat = 1 AND reward = 10) OR (heat < 1 AND ABS(reward - (10*heat-2)) < 1e-6))\"");
   ASSERT_EQ(sql.exit_code, 0) << sql.err;
   EXPECT_NE(sql.out.find("bad (Integer) = 0"), std::string::npos) << sql.out;
-  const RunResult lab = run_shell("ogrinfo -ro -q " + q(t.cells) + " -sql \"SELECT COUNT(*) AS n FROM cells WHERE labelled = 1\"");
+  const RunResult lab = run_shell("ogrinfo -ro -q " + q(t.cells) + " -sql \"SELECT COUNT(*) AS n FROM classes WHERE labelled = 1\"");
   EXPECT_TRUE(std::regex_search(lab.out, std::regex("n \\(Integer\\) = [45][0-9][0-9]"))) << lab.out;
   const RunResult check = run_shell(q(HEATCOVER_CHECK_OUTPUTS) + " " + q(t.cells) + " " + q(t.heat));
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
@@ -353,7 +353,7 @@ TEST(ClassifyCommand, LandCoverRasterGivesExactHeats) {
   EXPECT_NEAR(heat[1], (10 * 0.4 + 6 * 0.2) / 16, 1e-7);
   EXPECT_NEAR(heat[4], 0.6, 1e-7);
   EXPECT_NEAR(heat[8], 0.2, 1e-7);
-  const RunResult o = run_shell("ogrinfo -ro -q " + q(dir + "/cells.gpkg") + " -sql \"SELECT class FROM cells WHERE row = 0 AND col = 1\"");
+  const RunResult o = run_shell("ogrinfo -ro -q " + q(dir + "/cells.gpkg") + " -sql \"SELECT class FROM classes WHERE row = 0 AND col = 1\"");
   EXPECT_NE(o.out.find("class (String) = tree"), std::string::npos) << o.out;
 }
 

@@ -209,7 +209,7 @@ def gpkg_layers(path):
 
 EXPECTED = {  # layer -> (renderer type, attribute or symbol-layer check)
     ("cells.gpkg", "cells"): ("singleSymbol", "grid"),
-    ("classes.gpkg", "cells"): ("graduatedSymbol", "heat"),
+    ("classes.gpkg", "classes"): ("graduatedSymbol", "heat"),
     ("x.gpkg", "routes"): ("categorizedSymbol", "uav"),
     ("x.gpkg", "waypoints"): ("categorizedSymbol", "kind"),
     ("x.gpkg", "cells"): ("graduatedSymbol", "heat"),

@@ -1,0 +1,312 @@
+// The README, the help texts and the tool agree: each test runs what a newcomer would
+// (a README example, a documented key, a documented file or layer name) and checks the
+// tool does what the text says. On the bundled Haiti sample with its trained model
+// (support/HaitiFixture.hpp) and small synthetic inputs.
+#include <cpl_json.h>
+#include <gdal_priv.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "export/ExportFixtures.hpp"
+#include "export/Palette.hpp"
+#include "support/HaitiFixture.hpp"
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kImage = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
+const std::string kLaunch = std::string(HEATCOVER_SAMPLES) + "/haiti/launch.geojson";
+
+std::string readme() { return test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/README.md"); }
+
+std::string q(const std::string& s) { return test::shell_quote(s); }
+
+// The README line that starts with `prefix` (inside a code block), whitespace-split.
+std::vector<std::string> readme_command(const std::string& prefix) {
+  std::istringstream in(readme());
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(prefix, 0) == 0) {
+      const auto hash = line.find(" #");
+      if (hash != std::string::npos) line.resize(hash);
+      std::istringstream words(line);
+      std::vector<std::string> out;
+      for (std::string w; words >> w;) out.push_back(w);
+      return out;
+    }
+  return {};
+}
+
+CPLJSONObject load_json(const std::string& path) {
+  CPLJSONDocument doc;
+  EXPECT_TRUE(doc.Load(path)) << path;
+  return doc.GetRoot();
+}
+
+// Cells with no data in band 1 of a heat raster.
+int nodata_cells(const std::string& path) {
+  GDALAllRegister();
+  GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
+  if (!ds) return -1;
+  GDALRasterBand* b = ds->GetRasterBand(1);
+  int has = 0;
+  const double nd = b->GetNoDataValue(&has);
+  std::vector<float> v(size_t(ds->GetRasterXSize()) * ds->GetRasterYSize());
+  const CPLErr err = b->RasterIO(GF_Read, 0, 0, ds->GetRasterXSize(), ds->GetRasterYSize(), v.data(),
+                                 ds->GetRasterXSize(), ds->GetRasterYSize(), GDT_Float32, 0, 0);
+  GDALClose(ds);
+  if (err != CE_None || !has) return -1;
+  return int(std::count(v.begin(), v.end(), float(nd)));
+}
+
+// The Haiti sample with its top-left 120 x 120 pixels (600 m, 15 x 15 cells) set to 0 in
+// every band: an untagged black fill like the Manila scene's wedge.
+std::string black_corner_copy(const std::string& dir) {
+  GDALAllRegister();
+  const std::string path = dir + "/black-corner.tif";
+  GDALDataset* src = static_cast<GDALDataset*>(GDALOpen(kImage.c_str(), GA_ReadOnly));
+  EXPECT_NE(src, nullptr);
+  if (!src) return path;
+  GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
+  GDALDataset* dst = gtiff->CreateCopy(path.c_str(), src, FALSE, nullptr, nullptr, nullptr);
+  GDALClose(src);
+  EXPECT_NE(dst, nullptr);
+  if (!dst) return path;
+  std::vector<double> zeros(120 * 120, 0.0);
+  for (int b = 1; b <= dst->GetRasterCount(); ++b) {
+    dst->GetRasterBand(b)->DeleteNoDataValue();
+    EXPECT_EQ(dst->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, 120, 120, zeros.data(), 120, 120, GDT_Float64, 0, 0),
+              CE_None);
+  }
+  GDALClose(dst);
+  return path;
+}
+
+}  // namespace
+
+// 1. The README's plan example: its launch point lies inside the bundled scene.
+TEST(ReadmeAgrees, PlanExampleRunsOnTheSample) {
+  std::vector<std::string> cmd = readme_command("heatcover plan HEAT.tif");
+  ASSERT_GT(cmd.size(), 3u) << "README has no `heatcover plan HEAT.tif` example";
+  const std::string dir = test::temp_dir("readme-plan");
+  std::vector<std::string> args(cmd.begin() + 1, cmd.end());
+  for (auto& a : args) {
+    if (a == "HEAT.tif") a = test::haiti().heat;
+    if (a == "ROUTES.geojson") a = dir + "/routes.geojson";
+  }
+  args.insert(args.end(), {"--iterations", "100", "-q"});  // bounded work; the example's options as written
+  const auto r = test::run_heatcover(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test::file_exists(dir + "/routes.geojson"));
+}
+
+// 2. The render text names the colours of export/Palette.hpp.
+TEST(ReadmeAgrees, HeatColoursAreThePalettes) {
+  const out::Rgb low = out::heat_colour(0), high = out::heat_colour(1);
+  EXPECT_EQ(low.r, 255);  // pale yellow
+  EXPECT_EQ(low.g, 255);
+  EXPECT_EQ(low.b, 204);
+  EXPECT_EQ(high.r, 128);  // dark red
+  EXPECT_EQ(high.g, 0);
+  const std::string text = readme();
+  EXPECT_NE(text.find("pale yellow 0 = nobody"), std::string::npos);
+  EXPECT_NE(text.find("dark red 1 = people in danger"), std::string::npos);
+  EXPECT_EQ(text.find("dark blue 0"), std::string::npos);
+}
+
+// 4. --cv-block: the help's default and its meaning.
+TEST(ReadmeAgrees, CvBlockHelpSaysWhatZeroMeans) {
+  const auto r = test::run_heatcover({"classify", "--help"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto at = r.out.find("--cv-block");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string entry = r.out.substr(at, r.out.find("\n  -", at + 1) - at);
+  EXPECT_NE(entry.find("(=0)"), std::string::npos) << entry;
+  EXPECT_NE(entry.find("0 = whole labelled regions"), std::string::npos) << entry;
+  EXPECT_EQ(entry.find("0 = single cells"), std::string::npos) << entry;
+}
+
+// 5. missions --show: the members the README names.
+TEST(ReadmeAgrees, MissionsShowHasTheDocumentedMembers) {
+  const std::string dir = test::write_sample_inputs(test::temp_dir("readme-missions"), 2);
+  const std::string record = dir + "/mission.gpkg";
+  ASSERT_EQ(test::run_heatcover({"missions", record, "--add", dir + "/routes.geojson", "-q"}).exit_code, 0);
+  const auto r = test::run_heatcover({"missions", record, "--show", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CPLJSONDocument doc;
+  ASSERT_TRUE(doc.LoadMemory(r.out));
+  const CPLJSONObject root = doc.GetRoot();
+  // The mission row's columns at the top level, as the README now says; no `mission` key.
+  EXPECT_EQ(root.GetInteger("id"), 1);
+  EXPECT_FALSE(root.GetString("created_utc").empty());
+  EXPECT_FALSE(root.GetObj("mission").IsValid());
+  EXPECT_EQ(root.GetObj("command_line").GetType(), CPLJSONObject::Type::Array);
+  EXPECT_TRUE(root.GetObj("inputs").IsValid());
+  EXPECT_TRUE(root.GetObj("uavs").IsValid());
+  const std::string text = readme();
+  EXPECT_NE(text.find("the columns of the mission's row of the `mission` table as its\ntop-level members"),
+            std::string::npos);
+}
+
+// 6. export's ground-station file names: what it writes is what its help says.
+TEST(ReadmeAgrees, ExportPlanNamesAreTheHelps) {
+  const std::string dir = test::write_sample_inputs(test::temp_dir("readme-export"), 2);
+  const auto r = test::run_heatcover({"export", dir + "/routes.geojson", "-o", dir + "/out/mission.plan", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::list_dir(dir + "/out"), (std::vector<std::string>{"mission-uav1.plan", "mission-uav2.plan"}));
+  const auto help = test::run_heatcover({"export", "--help"});
+  EXPECT_NE(help.out.find("-o mission.plan writes mission-uav1.plan, mission-uav2.plan"), std::string::npos)
+      << help.out;
+  EXPECT_EQ(help.out.find("OUT-uav<K>"), std::string::npos) << help.out;
+  EXPECT_NE(readme().find("mission-uav1.plan, mission-uav2.plan"), std::string::npos);
+  const auto run_help = test::run_heatcover({"run", "--help"});
+  EXPECT_NE(run_help.out.find("uav<K>-<site>.plan"), std::string::npos) << run_help.out;
+}
+
+// 8. -t_srs with a large scale error (Web Mercator at 18.5 N) is obeyed with a warning.
+TEST(ReadmeAgrees, WebMercatorGridWarnsWithItsScaleError) {
+  const auto r = test::run_heatcover({"info", kImage, "-t_srs", "EPSG:3857"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::regex warning("WARNING: info: .*-t_srs EPSG:3857 has a scale error of ([0-9.]+)% at the image centre");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, warning)) << r.err;
+  EXPECT_NEAR(std::stod(m[1]), 5.45, 0.2);  // 1 / cos(18.51 deg) - 1
+  // The README quotes the same figure.
+  EXPECT_NE(readme().find("-t_srs EPSG:3857 has a scale error of " + std::string(m[1]) + "%"), std::string::npos);
+  // The UTM zone of the sample: no warning.
+  const auto utm = test::run_heatcover({"info", kImage, "-t_srs", "EPSG:32618"});
+  ASSERT_EQ(utm.exit_code, 0) << utm.err;
+  EXPECT_EQ(utm.err.find("scale error"), std::string::npos) << utm.err;
+}
+
+// 7. --src-nodata on classify and run, as on tile: a black corner becomes no-data.
+TEST(SrcNodata, ClassifyAndRunTakeItAsTileDoes) {
+  const std::string dir = test::temp_dir("src-nodata");
+  const std::string image = black_corner_copy(dir);
+  const std::string model = test::haiti().model;
+  auto plain = test::run_heatcover({"classify", image, "--model", model, "-o", dir + "/plain.tif", "-q"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  auto masked = test::run_heatcover(
+      {"classify", image, "--model", model, "--src-nodata", "0", "-o", dir + "/masked.tif", "-q"});
+  ASSERT_EQ(masked.exit_code, 0) << masked.err;
+  const int before = nodata_cells(dir + "/plain.tif"), after = nodata_cells(dir + "/masked.tif");
+  ASSERT_GE(before, 0);
+  // 15 x 15 cells are entirely black (the 16th row and column are partly inside).
+  EXPECT_GE(after - before, 15 * 15) << before << " -> " << after;
+  EXPECT_LE(after - before, 16 * 16) << before << " -> " << after;
+
+  // run: the same heat, and tile's cells.gpkg agrees (valid_fraction 0 in the corner).
+  const std::string out = dir + "/mission";
+  auto run = test::run_heatcover({"run", image, "--model", model, "--src-nodata", "0", "--launch-file", kLaunch,
+                                  "--endurance", "8km", "--iterations", "100", "-q", "-o", out});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nodata_cells(out + "/heat.tif"), after);
+  auto corner = test::run_shell("sqlite3 " + q(out + "/cells.gpkg") +
+                                " \"SELECT COUNT(*) FROM cells WHERE \\\"row\\\" < 15 AND col < 15 AND valid_fraction = 0\"");
+  EXPECT_EQ(corner.exit_code, 0) << corner.err;
+  EXPECT_EQ(corner.out, "225\n") << corner.err;
+
+  // 9. Layer names: cells.gpkg has `cells`, classes.gpkg `classes` (and its QGIS styles).
+  auto cells = test::run_shell("ogrinfo -ro -q " + q(out + "/cells.gpkg"));
+  EXPECT_NE(cells.out.find("1: cells"), std::string::npos) << cells.out;
+  auto classes = test::run_shell("ogrinfo -ro -q " + q(out + "/classes.gpkg"));
+  EXPECT_NE(classes.out.find("1: classes"), std::string::npos) << classes.out;
+  EXPECT_EQ(classes.out.find("cells"), std::string::npos) << classes.out;
+  auto styles = test::run_shell("sqlite3 " + q(out + "/classes.gpkg") +
+                                " \"SELECT DISTINCT f_table_name FROM layer_styles\"");
+  EXPECT_EQ(styles.out, "classes\n") << styles.err;
+
+  // 3. The README's keys of run's report.json (no labels here: plan totals only).
+  const CPLJSONObject report = load_json(out + "/report.json");
+  EXPECT_GT(report.GetDouble("plan/total_reward"), 0);
+  EXPECT_FALSE(report.GetObj("classify").IsValid());
+  EXPECT_NE(readme().find("`jq .plan.total_reward report.json`"), std::string::npos);
+}
+
+// Bad values of the new option: usage errors, nothing written.
+TEST(SrcNodata, BadValueIsAUsageError) {
+  const std::string dir = test::temp_dir("src-nodata-bad");
+  auto c = test::run_heatcover({"classify", kImage, "--model", test::haiti().model, "--src-nodata", "black", "-o",
+                                dir + "/heat.tif"});
+  EXPECT_EQ(c.exit_code, 2) << c.err;
+  EXPECT_EQ(c.err.rfind("ERROR: classify: ", 0), 0u) << c.err;
+  EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+  auto r = test::run_heatcover({"run", kImage, "--model", test::haiti().model, "--src-nodata", "1e999x", "--endurance",
+                                "8km", "-o", dir + "/mission"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("ERROR: run: ", 0), 0u) << r.err;
+  EXPECT_TRUE(test::list_dir(dir).empty());
+}
+
+// 3. run trained on labels: the classify report sits under `classify`, as the README says.
+TEST(ReadmeAgrees, RunReportHoldsTheClassifySummaryWhereTheReadmeSays) {
+  const std::string out = test::temp_dir("run-report") + "/mission";
+  auto r = test::run_heatcover({"run", kImage, "--labels", test::haiti().small_labels, "--launch-file", kLaunch,
+                                "--endurance", "8km", "--iterations", "100", "-q", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CPLJSONObject report = load_json(out + "/report.json");
+  EXPECT_FALSE(report.GetString("classify/summary").empty());
+  EXPECT_GT(report.GetDouble("plan/total_reward"), 0);
+  EXPECT_NE(readme().find("(`jq .classify.summary report.json`)"), std::string::npos);
+}
+
+// 10. run has no -of to honour: refused before any work, nothing written.
+TEST(RunOptions, OutputFormatIsRefused) {
+  const std::string base = test::temp_dir("run-of");
+  auto r = test::run_heatcover({"run", kImage, "--model", test::haiti().model, "--endurance", "8km", "-of", "GTiff",
+                                "-o", base + "/mission"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("ERROR: run: -of 'GTiff'", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(test::list_dir(base).empty());
+}
+
+// 11. Every CMake option of the project is read somewhere (HEATCOVER_BUILD_BENCH was not).
+TEST(BuildOptions, EveryOptionIsUsed) {
+  std::string cmake;
+  for (auto it = fs::recursive_directory_iterator(HEATCOVER_SOURCE_DIR); it != fs::recursive_directory_iterator();
+       ++it) {
+    const fs::path& p = it->path();
+    const std::string name = p.filename().string();
+    if (it->is_directory() && (name == "build" || name == ".git" || name == "data")) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (name == "CMakeLists.txt" || p.extension() == ".cmake") cmake += test::read_file(p.string());
+  }
+  const std::regex option(R"(option\((HEATCOVER_[A-Z_]+))");
+  int options = 0;
+  for (std::sregex_iterator it(cmake.begin(), cmake.end(), option), end; it != end; ++it) {
+    ++options;
+    const std::string name = (*it)[1];
+    size_t uses = 0;
+    for (size_t at = cmake.find(name); at != std::string::npos; at = cmake.find(name, at + 1)) ++uses;
+    EXPECT_GE(uses, 2u) << name << " is declared but never read";
+  }
+  EXPECT_GE(options, 3);
+  EXPECT_EQ(readme().find("HEATCOVER_BUILD_BENCH"), std::string::npos);
+}
+
+// 12. BENCHMARKS.md names the sample's grid rows x cols, as the tool prints it.
+TEST(BenchmarksAgree, HaitiGridIsRowsByCols) {
+  const auto r = test::run_heatcover({"info", kImage});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CPLJSONDocument doc;
+  ASSERT_TRUE(doc.LoadMemory(r.out));
+  const int rows = doc.GetRoot().GetInteger("grid/rows"), cols = doc.GetRoot().GetInteger("grid/cols");
+  ASSERT_NE(rows, cols);
+  const std::string bench = test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/BENCHMARKS.md");
+  const std::string right = std::to_string(rows) + " x " + std::to_string(cols) + " cells";
+  const std::string wrong = std::to_string(cols) + " x " + std::to_string(rows) + " cells";
+  EXPECT_NE(bench.find(right), std::string::npos) << right;
+  EXPECT_EQ(bench.find(wrong), std::string::npos) << wrong;
+}
