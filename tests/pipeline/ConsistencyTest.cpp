@@ -129,7 +129,9 @@ TEST(ReadmeAgrees, CvBlockHelpSaysWhatZeroMeans) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto at = r.out.find("--cv-block");
   ASSERT_NE(at, std::string::npos) << r.out;
-  const std::string entry = r.out.substr(at, r.out.find("\n  -", at + 1) - at);
+  // One entry of the help, its wrapped lines joined.
+  const std::string entry =
+      std::regex_replace(r.out.substr(at, r.out.find("\n  -", at + 1) - at), std::regex("\\s+"), " ");
   EXPECT_NE(entry.find("(=0)"), std::string::npos) << entry;
   EXPECT_NE(entry.find("0 = whole labelled regions"), std::string::npos) << entry;
   EXPECT_EQ(entry.find("0 = single cells"), std::string::npos) << entry;
@@ -160,6 +162,7 @@ TEST(ReadmeAgrees, MissionsShowHasTheDocumentedMembers) {
 // 6. export's ground-station file names: what it writes is what its help says.
 TEST(ReadmeAgrees, ExportPlanNamesAreTheHelps) {
   const std::string dir = test::write_sample_inputs(test::temp_dir("readme-export"), 2);
+  fs::create_directories(dir + "/out");
   const auto r = test::run_heatcover({"export", dir + "/routes.geojson", "-o", dir + "/out/mission.plan", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(test::list_dir(dir + "/out"), (std::vector<std::string>{"mission-uav1.plan", "mission-uav2.plan"}));
@@ -176,10 +179,12 @@ TEST(ReadmeAgrees, ExportPlanNamesAreTheHelps) {
 TEST(ReadmeAgrees, WebMercatorGridWarnsWithItsScaleError) {
   const auto r = test::run_heatcover({"info", kImage, "-t_srs", "EPSG:3857"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::regex warning("WARNING: info: .*-t_srs EPSG:3857 has a scale error of ([0-9.]+)% at the image centre");
+  const std::regex warning("info: warning: -t_srs EPSG:3857 has a scale error of ([0-9.]+)% at the image centre");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.err, m, warning)) << r.err;
-  EXPECT_NEAR(std::stod(m[1]), 5.45, 0.2);  // 1 / cos(18.51 deg) - 1
+  // The larger of the two axes: north-south, 1 / cos(18.51 deg) x a / M(18.51 deg) - 1 on WGS 84
+  // (the east-west error is 5.45%).
+  EXPECT_NEAR(std::stod(m[1]), 6.06, 0.05);
   // The README quotes the same figure.
   EXPECT_NE(readme().find("-t_srs EPSG:3857 has a scale error of " + std::string(m[1]) + "%"), std::string::npos);
   // The UTM zone of the sample: no warning.
