@@ -7,6 +7,7 @@ add_library(heatcover_classify STATIC
   Calibration.cpp
   Suggest.cpp
   ModelFile.cpp
+  ClassMap.cpp
   Labels.cpp
   LandCover.cpp
   CnnFeatures.cpp

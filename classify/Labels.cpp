@@ -5,6 +5,7 @@
 #include <memory>
 #include <set>
 
+#include "classify/ClassMap.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "geo/Gdal.hpp"
@@ -64,11 +65,30 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   if (layer->GetFeatureCount(TRUE) == 0)
     fail(ExitCode::Data, stage, path, std::string("the label layer '") + layer->GetName() + "' is empty (no features)");
   OGRFeatureDefn* defn = layer->GetLayerDefn();
-  int field = defn->GetFieldIndex(o.class_field.c_str());
-  if (field < 0) {
-    std::string names;
-    for (int i = 0; i < defn->GetFieldCount(); ++i)
-      names += (i ? ", " : "") + std::string(defn->GetFieldDefn(i)->GetNameRef());
+  std::string names;
+  for (int i = 0; i < defn->GetFieldCount(); ++i)
+    names += (i ? ", " : "") + std::string(defn->GetFieldDefn(i)->GetNameRef());
+  ClassMap map;
+  std::vector<int> map_field;  // layer field index of each rule's field, -1 = not in the layer
+  if (!o.class_map.empty()) {
+    map = load_class_map(o.class_map, stage);
+    check_class_map(map, profile, stage);
+    bool any = false;
+    std::string wanted;
+    std::set<std::string> listed;
+    for (const ClassMapRule& r : map.rules) {
+      map_field.push_back(defn->GetFieldIndex(r.field.c_str()));
+      any = any || map_field.back() >= 0;
+      if (listed.insert(r.field).second) wanted += (wanted.empty() ? "" : ", ") + r.field;
+    }
+    if (!any)
+      fail(ExitCode::Data, stage, path,
+           "none of the class map's fields (" + wanted + ") is in the layer (fields: " +
+               (names.empty() ? "none" : names) + "); check " + o.class_map);
+  }
+  const std::string class_source = map.empty() ? "'" + o.class_field + "'" : "class map " + o.class_map;
+  int field = map.empty() ? defn->GetFieldIndex(o.class_field.c_str()) : -1;
+  if (map.empty() && field < 0) {
     fail(ExitCode::Data, stage, path,
          "field '" + o.class_field + "' not found (fields: " + (names.empty() ? "none" : names) +
              "); choose one with --class-field");
@@ -107,11 +127,24 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   layer->ResetReading();
   for (geo::FeaturePtr f(layer->GetNextFeature()); f; f.reset(layer->GetNextFeature())) {
     ++out.features;
-    if (!f->IsFieldSetAndNotNull(field) || std::string(f->GetFieldAsString(field)).empty()) {
-      ++out.features_without_class;
-      continue;
+    std::string name;
+    if (!map.empty()) {
+      const ClassMapRule* rule = map.match([&](size_t k) -> const char* {
+        const int idx = map_field[k];
+        return idx >= 0 && f->IsFieldSetAndNotNull(idx) ? f->GetFieldAsString(idx) : nullptr;
+      });
+      if (!rule || rule->cls == "-") {
+        ++out.features_without_class;
+        continue;
+      }
+      name = rule->cls;
+    } else {
+      if (!f->IsFieldSetAndNotNull(field) || std::string(f->GetFieldAsString(field)).empty()) {
+        ++out.features_without_class;
+        continue;
+      }
+      name = f->GetFieldAsString(field);
     }
-    const std::string name = f->GetFieldAsString(field);
     const int cls = profile.index_of(name);
     if (cls < 0) {
       unknown.insert(name);
@@ -238,7 +271,9 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
                            " label features lie outside the image grid and were ignored");
   if (out.features_without_class > 0)
     log_warning(stage, path + ": " + std::to_string(out.features_without_class) +
-                           " label features have an empty '" + o.class_field + "' and were ignored");
+                           (map.empty() ? " label features have an empty '" + o.class_field + "'"
+                                        : " label features match no class of " + class_source) +
+                           " and were ignored");
   if (out.conflicting_cells > 0)
     log_warning(stage, path + ": " + std::to_string(out.conflicting_cells) +
                            " cells have labels of different classes and were ignored");

@@ -3,7 +3,8 @@
 // with points, lines or polygons and a class field. A cell is labelled by a point inside
 // it, a line that crosses it (roads drawn as lines, OSM ways) or a polygon that covers at
 // least half of it (min_cover). Cells that two labels give
-// different classes are dropped with a warning.
+// different classes are dropped with a warning. With a class map (--class-map) the class
+// comes from the map's rules over the layer's attributes instead of one class field.
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ namespace heatcover::classify {
 
 struct LabelOptions {
   std::string class_field = "class";
+  std::string class_map;     // --class-map MAP.csv (classify/ClassMap.hpp); replaces class_field
   std::string layer;         // layer name; empty = the first layer
   double min_cover = 0.5;    // share of a cell a polygon must cover
   std::string stage = "classify";
@@ -31,7 +33,8 @@ struct CellLabels {
 // Reads the labels and assigns them to the cells of grid. Throws Error(Input) when the
 // file cannot be read, Error(Data) when the class field is missing (the message lists the
 // fields), a class is not in the profile (lists the known classes), or no label falls
-// inside the grid; Error(Crs) when the labels cannot be transformed to the grid CRS.
+// inside the grid, the class map is invalid (file and line named) or none of its fields is in
+// the layer; Error(Crs) when the labels cannot be transformed to the grid CRS.
 CellLabels read_labels(const std::string& path, const geo::CellGrid& grid,
                        const HeatProfile& profile, const LabelOptions& options);
 

@@ -204,6 +204,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   if (ec) fail(ExitCode::Output, kStage, existing_record, "cannot copy the mission record: " + ec.message());
   RecordInputs inputs;
   inputs.files = {{"image", o.image},           {"labels", o.classify.labels},
+                  {"class-map", o.classify.label_options.class_map},
                   {"model", o.classify.model_in}, {"landcover", o.classify.landcover},
                   {"no-fly", o.plan.no_fly_path}, {"launch-file", o.launch_file}};
   CPLJSONObject extra, classify_json;

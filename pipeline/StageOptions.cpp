@@ -55,6 +55,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
   desc.add_options()
       ("labels", po::value(&c.labels)->composing(), "hand labels: points or polygons in any OGR vector format and CRS; repeat to merge several files")
       ("class-field", po::value(&o.label_options.class_field)->default_value("class"), "label field holding the class name")
+      ("class-map", po::value(&o.label_options.class_map), "MAP.csv (field,value,class rules, first match wins, * = any value) giving the class from the labels' attributes, e.g. OSM building=* -> building; replaces --class-field")
       ("labels-layer", po::value(&o.label_options.layer), "layer of LABELS to read (default: the first)")
       ("model", po::value(&o.model_in), "classify with a model saved by --save-model (no labels needed)")
       ("profile", po::value(&o.profile)->default_value("fire"), "class -> heat: fire, flood, earthquake or a class,heat CSV file")
@@ -96,6 +97,8 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   o.svm.region_folds = !c.cv_cells;
   o.svm.balance_classes = !c.no_balance;
   o.flag_unknown = !c.no_unknown;
+  if (vm.count("class-map") && vm.count("class-field") && !vm["class-field"].defaulted())
+    fail(ExitCode::Usage, stage, "", "--class-map and --class-field exclude each other (the map names the fields)");
   if (!c.labels.empty()) {
     o.labels = c.labels[0];
     o.more_labels.assign(c.labels.begin() + 1, c.labels.end());

@@ -16,3 +16,4 @@ heatcover_add_fuzzer(fuzz_heat_profile SOURCES FuzzHeatProfile.cpp LIBS heatcove
 heatcover_add_fuzzer(fuzz_routes_geojson SOURCES FuzzRoutesGeoJson.cpp LIBS heatcover_export)
 heatcover_add_fuzzer(fuzz_top_instance SOURCES FuzzTopInstance.cpp LIBS heatcover_plan)
 heatcover_add_fuzzer(fuzz_vehicle_profile SOURCES FuzzVehicleProfile.cpp LIBS heatcover_pipeline)
+heatcover_add_fuzzer(fuzz_class_map SOURCES FuzzClassMap.cpp LIBS heatcover_classify)
