@@ -480,3 +480,59 @@ TEST(ClassifyCommand, TrustOptionsAreChecked) {
   expect_refused({"classify", kImage, "--labels", kLabels, "--labels", dir + "/none.gpkg", "-o", dir + "/h.tif"}, dir,
                  "none.gpkg", 3);
 }
+
+// An OSM-style layer over the Haiti sample: no class field, tags instead (building=yes
+// polygons, highway=residential lines through the road cells, natural/landuse areas, and
+// building=no over the tree areas, which the map ignores). Through --class-map it labels
+// exactly the cells labels.geojson labels, so the heat raster is the fixture's.
+TEST(ClassifyCommand, ClassMapTurnsOsmTagsIntoLabels) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string dir = temp_dir("classify-class-map");
+  const std::string osm = dir + "/osm.geojson";
+  ASSERT_EQ(run_shell("ogr2ogr -dialect SQLite -sql \""
+                      "SELECT CASE WHEN class='building' THEN 'yes' END AS building, "
+                      "CASE WHEN class='road' THEN 'residential' END AS highway, "
+                      "CASE WHEN class='water' THEN 'water' WHEN class='bare' THEN 'sand' END AS 'natural', "
+                      "CASE WHEN class='tree' THEN 'forest' WHEN class='grass' THEN 'farmland' END AS landuse, "
+                      "CASE WHEN class='road' THEN MakeLine(geometry, ShiftCoords(geometry, 0.00001, 0)) "
+                      "ELSE geometry END AS geometry FROM labels "
+                      "UNION ALL SELECT 'no', NULL, NULL, NULL, geometry FROM labels WHERE class='tree'\" " +
+                      q(osm) + " " + q(kLabels)).exit_code, 0);
+  const RunResult info = run_shell("ogrinfo -al -so " + q(osm) + " | grep -E 'Geometry|Feature Count|highway'");
+  EXPECT_NE(info.out.find("highway: String"), std::string::npos) << info.out;
+  EXPECT_EQ(info.out.find("class:"), std::string::npos) << info.out;
+  EXPECT_EQ(run_shell("ogrinfo -al " + q(osm) + " | grep -c LINESTRING").out, "37\n");
+  const std::string map = write_text(dir + "/osm.csv",
+                                     "field,value,class\n"
+                                     "building,no,-\n"
+                                     "building,*,building\n"
+                                     "highway,footway,-\n"
+                                     "highway,*,road\n"
+                                     "natural,water,water\n"
+                                     "natural,sand,bare\n"
+                                     "landuse,forest,tree\n"
+                                     "landuse,farmland,grass\n");
+  const RunResult r = run_heatcover({"classify", kImage, "--labels", osm, "--class-map", map, "-o", dir + "/heat.tif"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("507 labelled in 6 classes"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("match no class of class map"), std::string::npos) << r.err;  // the building=no areas
+  EXPECT_EQ(checksums(dir + "/heat.tif"), checksums(t.heat));
+
+  // Bad maps: one line naming the map and the line, exit 4, nothing written.
+  const std::string out = temp_dir("classify-class-map-out");
+  const std::string bad = write_text(dir + "/bad.csv", "field,value,class\nbuilding,*,building\nnatural,water,lake\n");
+  expect_refused({"classify", kImage, "--labels", osm, "--class-map", bad, "-o", out + "/heat.tif"}, out,
+                 "bad.csv: line 3: unknown class 'lake'");
+  const std::string noheader = write_text(dir + "/noheader.csv", "building,*,building\n");
+  expect_refused({"classify", kImage, "--labels", osm, "--class-map", noheader, "-o", out + "/heat.tif"}, out,
+                 "noheader.csv: line 1: the class map must start with the header 'field,value,class'");
+  const std::string nofield = write_text(dir + "/nofield.csv", "field,value,class\nfclass,*,road\n");
+  expect_refused({"classify", kImage, "--labels", osm, "--class-map", nofield, "-o", out + "/heat.tif"}, out,
+                 "none of the class map's fields (fclass) is in the layer");
+  expect_refused({"classify", kImage, "--labels", osm, "--class-map", dir + "/none.csv", "-o", out + "/heat.tif"},
+                 out, "cannot open the class map", 3);
+  expect_refused({"classify", kImage, "--labels", osm, "--class-map", map, "--class-field", "kind", "-o",
+                  out + "/heat.tif"},
+                 out, "--class-map and --class-field exclude each other", 2);
+}
