@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 
 #include "classify/Labels.hpp"
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/Raster.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -180,4 +183,34 @@ TEST(ClassMap, OsmTagsBecomeLabels) {
     EXPECT_NE(w.find("none of the class map's fields (fclass)"), std::string::npos) << w;
     EXPECT_NE(w.find("building"), std::string::npos) << w;
   }
+}
+
+// The OSM roads and buildings clipped to the Swellendam scene (shared real data, when present):
+// highway=* ways label the cells they cross as road, building=* polygons label building.
+TEST(ClassMap, SwellendamOsmRoadsAndBuildings) {
+  const std::string dir = "/work/shared/data/imagery/swellendam_aerial_qgis";
+  const std::string image = dir + "/3420B_2010_328_RGB_LATLNG.tif";
+  if (!std::ifstream(image)) GTEST_SKIP() << "no " << image;
+  geo::init_gdal();
+  const geo::RasterInfo info = geo::describe_raster(image, geo::GridOptions{});
+  const std::string map = write_file(test::temp_dir("class-map-swellendam") + "/osm.csv", kOsmMap);
+  const HeatProfile fire = load_profile("fire");
+  LabelOptions o;
+  o.class_map = map;
+  const CellLabels roads = read_labels(dir + "/roads_clip_3420B.geojson", info.grid, fire, o);
+  const CellLabels buildings = read_labels(dir + "/buildings_clip_3420B.geojson", info.grid, fire, o);
+  const int road = fire.index_of("road"), building = fire.index_of("building");
+  const auto count = [](const CellLabels& l, int cls) {
+    return std::count(l.cell_class.begin(), l.cell_class.end(), cls);
+  };
+  EXPECT_EQ(roads.features_without_class, 0);  // every way has a highway tag
+  EXPECT_GT(count(roads, road), 200);
+  EXPECT_EQ(count(roads, road), roads.labelled_cells());
+  // Footprints are mostly far smaller than half a 40 m cell (min_cover), so few cells.
+  EXPECT_EQ(buildings.features_without_class, 0);
+  EXPECT_EQ(buildings.features, 20);
+  EXPECT_GE(count(buildings, building), 1);
+  EXPECT_EQ(count(buildings, building), buildings.labelled_cells());
+  std::printf("swellendam: %d road cells, %d building cells of %d\n", roads.labelled_cells(),
+              buildings.labelled_cells(), info.grid.rows * info.grid.cols);
 }
