@@ -185,12 +185,12 @@ TEST(ClassMap, OsmTagsBecomeLabels) {
   }
 }
 
-// The OSM roads and buildings clipped to the Swellendam scene (shared real data, when present):
+// The OSM roads and buildings clipped to the Swellendam scene (copies in tests/data):
 // highway=* ways label the cells they cross as road, building=* polygons label building.
 TEST(ClassMap, SwellendamOsmRoadsAndBuildings) {
-  const std::string dir = "/work/shared/data/imagery/swellendam_aerial_qgis";
+  const std::string dir = std::string(HEATCOVER_TEST_DATA) + "/imagery/swellendam_aerial_qgis";
   const std::string image = dir + "/3420B_2010_328_RGB_LATLNG.tif";
-  if (!std::ifstream(image)) GTEST_SKIP() << "no " << image;
+  ASSERT_TRUE(std::ifstream(image).good()) << "no " << image;
   geo::init_gdal();
   const geo::RasterInfo info = geo::describe_raster(image, geo::GridOptions{});
   const std::string map = write_file(test::temp_dir("class-map-swellendam") + "/osm.csv", kOsmMap);
