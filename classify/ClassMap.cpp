@@ -8,22 +8,12 @@
 #include <utility>
 
 #include "core/Error.hpp"
+#include "core/Text.hpp"
 
 namespace heatcover::classify {
 namespace {
 
-std::string trim(const std::string& s) {
-  size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 // One CSV row: commas separate, double quotes protect commas ("a,b"), "" is a quote.
 // Returns false on an unterminated quote.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/Text.hpp"
 #include "core/Units.hpp"
 
 namespace heatcover::classify {
@@ -54,18 +55,7 @@ const char* const kWorldCoverCsv =
     "95,0.3,mangrove\n"
     "100,0.4,moss\n";
 
-std::string trim(const std::string& s) {
-  size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out;

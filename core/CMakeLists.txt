@@ -3,6 +3,7 @@
 add_library(heatcover_core STATIC
   Error.cpp
   Units.cpp
+  Text.cpp
   Progress.cpp
   AtomicOutput.cpp
   Cancel.cpp

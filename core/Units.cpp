@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "core/Text.hpp"
 
 namespace heatcover {
 namespace {
@@ -20,17 +21,7 @@ struct UnitScale {
   fail(ExitCode::Usage, "options", "", "--" + option + " '" + text + "': " + why);
 }
 
-std::string trim(const std::string& s) {
-  size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // Reads "<number><unit>" pairs ("1h30min" gives two). Each number must be followed
 // by a known unit except when the string is a single bare number.

@@ -11,6 +11,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/Text.hpp"
 #include "export/Dem.hpp"
 #include "export/MissionItems.hpp"
 #include "export/Render.hpp"
@@ -23,10 +24,6 @@ namespace fs = std::filesystem;
 namespace heatcover::out {
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 
 bool single_file(ExportFormat f) { return f != ExportFormat::Plan && f != ExportFormat::Waypoints; }

@@ -6,13 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/Text.hpp"
+
 namespace heatcover::geo {
 namespace {
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool looks_like_nir(GDALRasterBand& b) {
   const std::string d = lower(b.GetDescription() ? b.GetDescription() : "");

@@ -9,17 +9,12 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "core/Text.hpp"
 #include "core/Units.hpp"
 
 namespace heatcover::pipeline {
 namespace {
 
-std::string trim(const std::string& s) {
-  size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
 
 const std::vector<std::string>& keys() {
   static const std::vector<std::string> k = {"name", "cruise_speed_mps", "accel_mps2", "decel_mps2", "climb_mps",
