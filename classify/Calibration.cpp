@@ -12,12 +12,6 @@
 namespace heatcover::classify {
 namespace {
 
-cv::Mat rows_of(const cv::Mat& samples, const std::vector<int>& idx) {
-  cv::Mat out(int(idx.size()), samples.cols, CV_32F);
-  for (size_t i = 0; i < idx.size(); ++i) samples.row(idx[i]).copyTo(out.row(int(i)));
-  return out;
-}
-
 std::vector<float> raw_decisions(const cv::ml::SVM& svm, const cv::Mat& samples) {
   std::vector<float> out(size_t(samples.rows), 0.0f);
   if (samples.rows == 0) return out;
@@ -40,7 +34,7 @@ cv::Ptr<cv::ml::SVM> fit_pair(const cv::Mat& x, const std::vector<int>& y, const
       pos += y[k] == pr.i;
     }
   if (pos == 0 || pos == int(idx.size())) return nullptr;
-  return fit_svm(rows_of(x, idx), y01, 2, c, gamma, balance);
+  return fit_svm(select_rows(x, idx), y01, 2, c, gamma, balance);
 }
 
 }  // namespace
@@ -223,9 +217,9 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     std::vector<int> tr;
     for (int i = 0; i < n; ++i)
       if (fold[size_t(i)] != f) tr.push_back(i);
-    train_x[size_t(f)] = rows_of(x, tr);
+    train_x[size_t(f)] = select_rows(x, tr);
     for (int i : tr) train_y[size_t(f)].push_back(y[size_t(i)]);
-    test_x[size_t(f)] = rows_of(x, test_idx[size_t(f)]);
+    test_x[size_t(f)] = select_rows(x, test_idx[size_t(f)]);
   }
   // Out-of-fold decision values: fold f's cells scored by pair SVMs trained on the other
   // folds. Jobs: (fold, pair), then one per pair for the final model.
@@ -263,7 +257,7 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
         idx.push_back(i);
         pos.push_back(y[size_t(i)] == pr.i);
       }
-    const std::vector<float> v = raw_decisions(*model.svms[size_t(m)], rows_of(x, idx));
+    const std::vector<float> v = raw_decisions(*model.svms[size_t(m)], select_rows(x, idx));
     PlattSigmoid sg = fit_platt(std::vector<double>(v.begin(), v.end()), pos);
     sg.a *= 0.5;
     fallback[size_t(m)] = sg;
@@ -298,7 +292,7 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     std::vector<PlattSigmoid> sig(static_cast<size_t>(n_pairs));
     for (int m = 0; m < n_pairs; ++m)
       if (seen[size_t(f)][size_t(m)]) sig[size_t(m)] = fit_pair_sigmoid(m, f);
-    const cv::Mat p = probabilities_from(rows_of(oof, test_idx[size_t(f)]), model.pairs, sig, seen[size_t(f)], n_classes);
+    const cv::Mat p = probabilities_from(select_rows(oof, test_idx[size_t(f)]), model.pairs, sig, seen[size_t(f)], n_classes);
     for (size_t i = 0; i < test_idx[size_t(f)].size(); ++i) p.row(int(i)).copyTo(out.oof_probabilities.row(test_idx[size_t(f)][i]));
   }
   out.confusion.assign(size_t(n_classes), std::vector<int>(size_t(n_classes), 0));
@@ -397,8 +391,8 @@ NoveltyModel fit_novelty(const cv::Mat& x, const std::vector<int>& fold, int k, 
     if (in.empty() || out.empty()) continue;
     NoveltyModel other;
     other.k = k;
-    other.reference = rows_of(x, out);
-    const std::vector<float> v = other.distance(rows_of(x, in));
+    other.reference = select_rows(x, out);
+    const std::vector<float> v = other.distance(select_rows(x, in));
     d.insert(d.end(), v.begin(), v.end());
   }
   if (d.empty()) {

@@ -4,6 +4,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 #include "plan/HeatGraph.hpp"
 
@@ -100,20 +101,10 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
         if (cells.confidence[i] >= 0) f->SetField("confidence", double(cells.confidence[i]));
         else f->SetFieldNull(f->GetFieldIndex("confidence"));
       }
-      const geo::XY tl = g.top_left(r, c);
-      const double s = g.cell_size_m;
-      OGRLinearRing ring;
-      // Counter-clockwise exterior ring (RFC 7946 right-hand rule).
-      ring.addPoint(tl.x, tl.y);
-      ring.addPoint(tl.x, tl.y - s);
-      ring.addPoint(tl.x + s, tl.y - s);
-      ring.addPoint(tl.x + s, tl.y);
-      ring.addPoint(tl.x, tl.y);
-      OGRPolygon poly;
-      poly.addRing(&ring);
-      if (to_layer && poly.transform(to_layer.get()) != OGRERR_NONE)
+      const std::unique_ptr<OGRPolygon> poly = geo::cell_polygon(g, r, c);
+      if (to_layer && poly->transform(to_layer.get()) != OGRERR_NONE)
         fail(ExitCode::Crs, stage, path, "cannot transform the cells to WGS84");
-      f->SetGeometry(&poly);
+      f->SetGeometry(poly.get());
       if (layer->CreateFeature(f.get()) != OGRERR_NONE)
         fail(ExitCode::Output, stage, path, "cannot write a cell: " + geo::last_gdal_error());
     }

@@ -8,24 +8,11 @@
 #include "classify/ClassMap.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::classify {
 namespace {
-
-std::unique_ptr<OGRPolygon> cell_polygon(const geo::CellGrid& g, int row, int col) {
-  const geo::XY tl = g.top_left(row, col);
-  const double s = g.cell_size_m;
-  OGRLinearRing ring;
-  ring.addPoint(tl.x, tl.y);
-  ring.addPoint(tl.x + s, tl.y);
-  ring.addPoint(tl.x + s, tl.y - s);
-  ring.addPoint(tl.x, tl.y - s);
-  ring.addPoint(tl.x, tl.y);
-  auto poly = std::make_unique<OGRPolygon>();
-  poly->addRing(&ring);
-  return poly;
-}
 
 // Collects the points and areal parts of any geometry (multi-parts, collections).
 void collect_parts(const OGRGeometry* g, std::vector<const OGRPoint*>& points,
@@ -217,7 +204,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
       const int r1 = std::min(grid.rows - 1, int(std::floor((grid.origin_y - env.MinY) / grid.cell_size_m)));
       for (int r = r0; r <= r1; ++r) {
         for (int c = c0; c <= c1; ++c) {
-          auto cell = cell_polygon(grid, r, c);
+          auto cell = geo::cell_polygon(grid, r, c);
           geo::clear_gdal_error();
           std::unique_ptr<OGRGeometry> inter(a->Intersection(cell.get()));
           if (!inter) continue;

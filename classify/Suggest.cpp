@@ -8,6 +8,7 @@
 
 #include "classify/ClassesLayer.hpp"
 #include "core/Error.hpp"
+#include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::classify {
@@ -110,19 +111,10 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
     f->SetField("unknown", int(unknown[k]));
     f->SetField("row", r);
     f->SetField("col", c);
-    const geo::XY tl = g.top_left(r, c);
-    const double s = g.cell_size_m;
-    OGRLinearRing ring;
-    ring.addPoint(tl.x, tl.y);
-    ring.addPoint(tl.x, tl.y - s);
-    ring.addPoint(tl.x + s, tl.y - s);
-    ring.addPoint(tl.x + s, tl.y);
-    ring.addPoint(tl.x, tl.y);
-    OGRPolygon poly;
-    poly.addRing(&ring);
-    if (to_layer && poly.transform(to_layer.get()) != OGRERR_NONE)
+    const std::unique_ptr<OGRPolygon> poly = geo::cell_polygon(g, r, c);
+    if (to_layer && poly->transform(to_layer.get()) != OGRERR_NONE)
       fail(ExitCode::Crs, stage, path, "cannot transform the cells to the labels' CRS");
-    f->SetGeometry(&poly);
+    f->SetGeometry(poly.get());
     if (layer->CreateFeature(f.get()) != OGRERR_NONE)
       fail(ExitCode::Output, stage, path, "cannot write a cell: " + geo::last_gdal_error());
   }

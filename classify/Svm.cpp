@@ -15,12 +15,6 @@
 namespace heatcover::classify {
 namespace {
 
-cv::Mat rows_of(const cv::Mat& samples, const std::vector<int>& idx) {
-  cv::Mat out(int(idx.size()), samples.cols, CV_32F);
-  for (size_t i = 0; i < idx.size(); ++i) samples.row(idx[i]).copyTo(out.row(int(i)));
-  return out;
-}
-
 struct Score {
   std::vector<std::vector<int>> confusion;
   double accuracy = 0, balanced = 0;
@@ -48,6 +42,12 @@ Score score_of(const std::vector<std::vector<int>>& confusion) {
 }
 
 }  // namespace
+
+cv::Mat select_rows(const cv::Mat& samples, const std::vector<int>& idx) {
+  cv::Mat out(int(idx.size()), samples.cols, CV_32F);
+  for (size_t i = 0; i < idx.size(); ++i) samples.row(idx[i]).copyTo(out.row(int(i)));
+  return out;
+}
 
 std::vector<int> stratified_folds(const std::vector<int>& labels, int n_classes, int folds,
                                   uint64_t seed) {
@@ -156,8 +156,8 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
   std::vector<cv::Mat> train_x, test_x;
   std::vector<std::vector<int>> train_y(static_cast<size_t>(folds));
   for (int f = 0; f < folds; ++f) {
-    train_x.push_back(rows_of(samples, train_idx[size_t(f)]));
-    test_x.push_back(rows_of(samples, test_idx[size_t(f)]));
+    train_x.push_back(select_rows(samples, train_idx[size_t(f)]));
+    test_x.push_back(select_rows(samples, test_idx[size_t(f)]));
     for (int i : train_idx[size_t(f)]) train_y[size_t(f)].push_back(labels[size_t(i)]);
   }
 
@@ -229,8 +229,8 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
       for (int i = 0; i < n; ++i) (cell_fold[size_t(i)] == f ? te : tr).push_back(i);
       if (te.empty()) continue;
       for (int i : tr) ytr.push_back(labels[size_t(i)]);
-      auto svm = fit_svm(rows_of(samples, tr), ytr, n_classes, best->c, best->gamma, o.balance_classes);
-      const std::vector<int> pred = predict_svm(*svm, rows_of(samples, te));
+      auto svm = fit_svm(select_rows(samples, tr), ytr, n_classes, best->c, best->gamma, o.balance_classes);
+      const std::vector<int> pred = predict_svm(*svm, select_rows(samples, te));
       for (size_t i = 0; i < pred.size(); ++i)
         ++confusion[size_t(labels[size_t(te[i])])][size_t(std::clamp(pred[i], 0, n_classes - 1))];
     }

@@ -76,6 +76,9 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
 cv::Ptr<cv::ml::SVM> fit_svm(const cv::Mat& samples, const std::vector<int>& labels,
                              int n_classes, double c, double gamma, bool balance);
 
+// The rows idx of samples, in that order (CV_32F).
+cv::Mat select_rows(const cv::Mat& samples, const std::vector<int>& idx);
+
 // Predicted class index per row.
 std::vector<int> predict_svm(const cv::ml::SVM& svm, const cv::Mat& samples);
 

@@ -15,6 +15,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/Text.hpp"
 #include "export/JsonText.hpp"
 #include "export/Sha256.hpp"
 #include "export/Sqlite.hpp"
@@ -26,15 +27,6 @@ namespace heatcover::out {
 namespace {
 
 const char* const kGpkgOnly[] = {"GPKG", nullptr};
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 struct StringList {
   char** list = nullptr;
@@ -347,7 +339,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
 
   Transaction tx(ds.get(), path, stage);
   auto mf = w.feature(lm);
-  mf->SetField("created_utc", (m.created_utc.empty() ? now_utc() : m.created_utc).c_str());
+  mf->SetField("created_utc", (m.created_utc.empty() ? utc_timestamp_now() : m.created_utc).c_str());
   mf->SetField("heatcover_version", (m.heatcover_version.empty() ? HEATCOVER_VERSION : m.heatcover_version).c_str());
   mf->SetField("command_line", json_array_text(m.command_line).c_str());
   mf->SetField("options_json", (m.options_json.empty() ? "{}" : m.options_json).c_str());

@@ -16,6 +16,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/Text.hpp"
 #include "export/Palette.hpp"
 #include "geo/Gdal.hpp"
 
@@ -186,15 +187,6 @@ std::string raster_document(const std::string& renderer) {
           "<rasterresampler maxOversampling=\"2\"/>\n"
           "</pipe>\n<blendMode>0</blendMode>",
       -1);
-}
-
-std::string now_utc_text() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 void write_text_atomically(const std::string& path, const std::string& text, bool overwrite,
@@ -411,7 +403,7 @@ void add_layer_styles(GDALDataset* ds, const std::vector<LayerStyle>& styles, co
     field("ui", OFTString, 30);
     field("update_time", OFTDateTime, 0, OFSTNone, "CURRENT_TIMESTAMP");
   }
-  const std::string now = now_utc_text();
+  const std::string now = utc_timestamp_now();
   for (const auto& s : styles) {
     std::string geom = s.geometry_column;
     if (geom.empty()) {

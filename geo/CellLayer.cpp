@@ -9,6 +9,20 @@
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
+
+std::unique_ptr<OGRPolygon> cell_polygon(const CellGrid& grid, int row, int col) {
+  const XY tl = grid.top_left(row, col);
+  const double s = grid.cell_size_m;
+  OGRLinearRing ring;
+  ring.addPoint(tl.x, tl.y);
+  ring.addPoint(tl.x, tl.y - s);
+  ring.addPoint(tl.x + s, tl.y - s);
+  ring.addPoint(tl.x + s, tl.y);
+  ring.addPoint(tl.x, tl.y);
+  auto poly = std::make_unique<OGRPolygon>();
+  poly->addRing(&ring);
+  return poly;
+}
 namespace {
 
 const std::map<std::string, std::string>& drivers_by_extension() {

@@ -11,7 +11,13 @@
 
 #include "geo/CellGrid.hpp"
 
+class OGRPolygon;
+
 namespace heatcover::geo {
+
+// The square of cell (row, col) in the grid CRS, its exterior ring counter-clockwise
+// (RFC 7946 right-hand rule): top-left, bottom-left, bottom-right, top-right.
+std::unique_ptr<OGRPolygon> cell_polygon(const CellGrid& grid, int row, int col);
 
 struct CellFieldDef {
   enum class Type { Integer, Real, String };
