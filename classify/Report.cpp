@@ -6,6 +6,27 @@
 
 namespace heatcover::classify {
 
+namespace {
+
+// A confusion matrix with its class names and layout.
+CPLJSONObject confusion_json(const std::vector<std::string>& classes, const std::vector<std::vector<int>>& matrix) {
+  CPLJSONObject confusion;
+  CPLJSONArray names;
+  for (const auto& n : classes) names.Add(n);
+  confusion.Add("classes", names);
+  confusion.Add("layout", "rows = labelled class, columns = predicted class");
+  CPLJSONArray rows;
+  for (const auto& row : matrix) {
+    CPLJSONArray a;
+    for (int v : row) a.Add(v);
+    rows.Add(a);
+  }
+  confusion.Add("matrix", rows);
+  return confusion;
+}
+
+}  // namespace
+
 std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const std::string& profile_name) {
   CPLJSONDocument doc;
   CPLJSONObject root = doc.GetRoot();
@@ -30,19 +51,7 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     rf.Add("chance_balanced_accuracy", r.model_classes.empty() ? 0.0 : 1.0 / double(r.model_classes.size()));
     rf.Add("about", "the calibrated classifier (argmax of the class probabilities) scored on cells whose fold "
                     "never trained it; with region folds a region is never on both sides of a split");
-    CPLJSONObject confusion;
-    CPLJSONArray names;
-    for (const auto& n : r.model_classes) names.Add(n);
-    confusion.Add("classes", names);
-    confusion.Add("layout", "rows = labelled class, columns = predicted class");
-    CPLJSONArray rows;
-    for (const auto& row : r.calibration.confusion) {
-      CPLJSONArray a;
-      for (int v : row) a.Add(v);
-      rows.Add(a);
-    }
-    confusion.Add("matrix", rows);
-    rf.Add("confusion_matrix", confusion);
+    rf.Add("confusion_matrix", confusion_json(r.model_classes, r.calibration.confusion));
     root.Add("region_folds", rf);
     CPLJSONObject cal;
     cal.Add("method", "one-vs-rest RBF SVMs, Platt sigmoids fitted on out-of-fold decision values, normalised; "
@@ -138,19 +147,7 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
                                  ? "grid search over C and gamma scored by k-fold over spatial blocks of cells (selection_accuracy); accuracy and the confusion matrix are the stratified cell-wise k-fold of the chosen pair"
                                  : "stratified k-fold over single cells, grid search over C and gamma; the accuracy is that of the chosen pair "
                                    "(optimistic: neighbouring labelled cells share context features; --cv-block 4 gives a spatial estimate)");
-    CPLJSONObject confusion;
-    CPLJSONArray names;
-    for (const auto& n : r.model_classes) names.Add(n);
-    confusion.Add("classes", names);
-    confusion.Add("layout", "rows = labelled class, columns = predicted class");
-    CPLJSONArray rows;
-    for (const auto& row : r.cv.confusion) {
-      CPLJSONArray a;
-      for (int v : row) a.Add(v);
-      rows.Add(a);
-    }
-    confusion.Add("matrix", rows);
-    cv.Add("confusion_matrix", confusion);
+    cv.Add("confusion_matrix", confusion_json(r.model_classes, r.cv.confusion));
     root.Add("cross_validation", cv);
   }
   CPLJSONObject t;
