@@ -54,7 +54,7 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     rf.Add("confusion_matrix", confusion_json(r.model_classes, r.calibration.confusion));
     root.Add("region_folds", rf);
     CPLJSONObject cal;
-    cal.Add("method", "one-vs-rest RBF SVMs, Platt sigmoids fitted on out-of-fold decision values, normalised; "
+    cal.Add("method", "one RBF SVM per pair of classes, Platt sigmoids fitted on out-of-fold decision values, pairwise coupling (Wu, Lin & Weng 2004); "
                       "scored by cross-fitting on the folds above");
     cal.Add("ece", r.calibration.ece);
     cal.Add("mean_bin_gap", r.calibration.mean_bin_gap);
