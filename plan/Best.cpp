@@ -294,7 +294,10 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
       const double r = plan_reward(walk);
       if (r > best_r + 1e-9) best = std::move(walk), best_r = r;
     } catch (const Error& e) {
-      if (e.code() != ExitCode::Interrupted || cancel_requested()) throw;  // Ctrl-C: stop
+      if (e.code() != ExitCode::Interrupted) throw;
+      // Ctrl-C: the optimiser is anytime from here on; keep the richest plan so far (the
+      // search then stops at once and returns it). A walk past its deadline: try the next.
+      if (cancel_requested()) break;
     }
     const double spent = elapsed() - w0;
     if (moves > 0) s_per_move_depth3 = std::max(s_per_move_depth3, spent / moves / std::pow(8.0, w.depth - 3));

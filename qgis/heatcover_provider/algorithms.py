@@ -132,7 +132,8 @@ def add_plan_parameters(alg):
                                                   QgsProcessingParameterNumber.Double, 2.0, minValue=0))
     alg.addParameter(QgsProcessingParameterNumber("SEED", "Seed (random start cells without launch sites)",
                                                   QgsProcessingParameterNumber.Integer, 1))
-    alg.addParameter(QgsProcessingParameterBoolean("RETURN", "Return to launch", False))
+    alg.addParameter(QgsProcessingParameterBoolean("RETURN", "Return to launch (the way back budgeted; "
+                                                   "off: open routes, the paper's model)", True))
     alg.addParameter(QgsProcessingParameterNumber("SPEED_MPS", "Cruise speed (m/s)",
                                                   QgsProcessingParameterNumber.Double, 15.0, minValue=0.1))
     alg.addParameter(QgsProcessingParameterNumber("HOVER_S", "Hover at each covered cell (s)",
@@ -160,8 +161,7 @@ def plan_args(alg, parameters, context):
         args += ["--iterations", str(iterations)]
     else:
         args += ["--time-limit", "%gs" % alg.parameterAsDouble(parameters, "TIME_LIMIT_S", context)]
-    if alg.parameterAsBool(parameters, "RETURN", context):
-        args.append("--return")
+    args.append("--return" if alg.parameterAsBool(parameters, "RETURN", context) else "--no-return")
     return args
 
 

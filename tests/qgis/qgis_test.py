@@ -326,7 +326,6 @@ except Exception as e:  # QgsProcessingException
 # Cancel sends SIGINT. tile stops, removes its partial output and the algorithm fails with
 # "cancelled"; the optimiser (plan --algorithm best) is anytime: it ends its search and writes
 # the best plan so far, which the algorithm returns.
-import threading  # noqa: E402
 
 
 class CancelAtFirstProgress(Feedback):
@@ -345,14 +344,27 @@ try:
 except Exception as e:
     check("cancelled" in str(e), "Cancel is reported (%s)" % str(e).strip()[:100])
 check(not os.path.exists(cancelled_out), "Cancel stops heatcover tile, nothing written")
-fb = Feedback()
+# plan reports 5% when planning starts and then only from inside the search (the share of
+# its time limit), so the first report above 5% is one from the search, on any machine load.
+class CancelInSearch(CancelAtFirstProgress):
+    def __init__(self):
+        super().__init__(7.5)
+        self.notes = []
+
+    def pushInfo(self, info):  # noqa: N802
+        self.notes.append(info)
+
+
+fb = CancelInSearch()
 anytime_out = os.path.join(WORK, "anytime.geojson")
-threading.Timer(1.0, fb.cancel).start()
+t_cancel = time.time()
 processing.run("heatcover:plan", {"HEAT": os.path.join(OUT, "heat.tif"), "UAVS": 6, "ENDURANCE_M": 2000,
                                   "LAUNCH_FILE": os.path.join(HAITI, "launch.geojson"), "ITERATIONS": 0,
                                   "TIME_LIMIT_S": 60, "OUTPUT": anytime_out}, feedback=fb)
-check(os.path.exists(anytime_out) and len(route_lines(anytime_out)[0]) == 6,
-      "Cancel during the optimiser's search returns the best plan so far")
+check(fb.isCanceled() and any("ended the search early" in n for n in fb.notes)
+      and os.path.exists(anytime_out) and len(route_lines(anytime_out)[0]) == 6,
+      "Cancel during the optimiser's search returns the best plan so far (%s)" % fb.notes)
+print("anytime plan cancelled after %.1f s of a 60 s limit" % (time.time() - t_cancel))
 print("Processing: %.1f s" % (time.time() - T0))
 
 messages.clear()
