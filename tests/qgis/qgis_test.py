@@ -409,6 +409,9 @@ if check(os.path.exists(qgz), "mission.qgz written"):
         for k in ("QgsLayoutItemMap", "QgsLayoutItemLegend", "QgsLayoutItemScaleBar", "QgsLayoutItemPicture",
                   "QgsLayoutItemLabel"):
             check(k in kinds, "layout has a %s" % k)
+        texts = [i.text() for i in layout.items() if type(i).__name__ == "QgsLayoutItemLabel"]
+        check(any("held out" in t and "UAV 6:" in t for t in texts),
+              "layout summary gives the region hold-out accuracy and every UAV (%s)" % texts)
         png = os.path.join(WORK, "layout.png")
         from qgis.PyQt.QtCore import QSize
         image = QgsLayoutExporter(layout).renderPageToImage(0, QSize(), 100)
