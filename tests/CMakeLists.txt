@@ -20,7 +20,9 @@ set(HEATCOVER_TEST_TIMEOUT_S 900)
 function(heatcover_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;FIXTURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # Every program links the shared fixtures (support/: runs of the binary, rasters, grids,
+  # the trained Haiti sample).
+  target_link_libraries(${name} PRIVATE ${T_LIBS} heatcover_testsupport GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_options(${name} PRIVATE ${HEATCOVER_WARNINGS})
   target_compile_definitions(${name} PRIVATE
@@ -46,9 +48,11 @@ function(heatcover_add_gtest name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
 
-add_library(heatcover_testsupport STATIC support/TestSupport.cpp support/HaitiFixture.cpp)
+add_library(heatcover_testsupport STATIC support/TestSupport.cpp support/HaitiFixture.cpp support/Rasters.cpp
+  support/SyntheticRaster.cpp support/Grids.cpp)
 target_include_directories(heatcover_testsupport PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(heatcover_testsupport PUBLIC heatcover_core GTest::gtest)
+target_link_libraries(heatcover_testsupport PUBLIC heatcover_geo heatcover_core GDAL::GDAL GTest::gtest)
+target_compile_options(heatcover_testsupport PRIVATE ${HEATCOVER_WARNINGS})
 target_compile_definitions(heatcover_testsupport PRIVATE HEATCOVER_BIN="$<TARGET_FILE:heatcover>"
   HEATCOVER_SAMPLES="${HEATCOVER_SAMPLES}" HEATCOVER_FIXTURE_DIR="${HEATCOVER_FIXTURE_DIR}")
 

@@ -8,7 +8,7 @@ heatcover_add_gtest(classify_tests
 # classify() on the real Haiti sample: accuracy floors, grid, labels kept, nothing written on error.
 heatcover_add_gtest(classify_integration_tests
   SOURCES ClassifyTest.cpp SuggestLoopTest.cpp
-  LIBS heatcover_classify heatcover_geotestsupport heatcover_testsupport
+  LIBS heatcover_classify
   LABELS integration long)
 
 # --cnn is tested with a tiny ONNX network built at test time by Debian's python3-onnx.

@@ -5,6 +5,7 @@
 #include "classify/ClassesLayer.hpp"
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -13,19 +14,7 @@ using namespace heatcover::classify;
 namespace {
 geo::CellGrid utm_grid() {
   geo::init_gdal();
-  OGRSpatialReference s;
-  s.importFromEPSG(32618);
-  char* wkt = nullptr;
-  s.exportToWkt(&wkt);
-  geo::CellGrid g;
-  g.crs_wkt = wkt;
-  CPLFree(wkt);
-  g.origin_x = 792988;
-  g.origin_y = 2050382;
-  g.cell_size_m = 40;
-  g.rows = 7;
-  g.cols = 9;
-  return g;
+  return test::utm_grid(7, 9, 792988, 2050382);
 }
 
 std::string write_cells(const geo::CellGrid& g, const std::string& path) {

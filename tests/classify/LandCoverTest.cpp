@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <gdal_utils.h>
 
 #include "core/Error.hpp"
@@ -125,12 +127,12 @@ TEST(LandCover, RasterInAnotherCrsIsWarpedWithNearestNeighbour) {
   geo::DatasetPtr in(GDALDataset::Open(src.c_str(), GDAL_OF_RASTER));
   CPLStringList args;
   for (const char* a : {"-t_srs", "EPSG:4326", "-r", "near", "-of", "GTiff"}) args.AddString(a);
-  GDALWarpAppOptions* wo = GDALWarpAppOptionsNew(args.List(), nullptr);
+  const std::unique_ptr<GDALWarpAppOptions, decltype(&GDALWarpAppOptionsFree)> wo(
+      GDALWarpAppOptionsNew(args.List(), nullptr), &GDALWarpAppOptionsFree);
   GDALDatasetH h = GDALDataset::ToHandle(in.get());
-  GDALDatasetH out = GDALWarp("/vsimem/warp-4326.tif", nullptr, 1, &h, wo, nullptr);
-  GDALWarpAppOptionsFree(wo);
+  geo::DatasetPtr out(GDALDataset::FromHandle(GDALWarp("/vsimem/warp-4326.tif", nullptr, 1, &h, wo.get(), nullptr)));
   ASSERT_NE(out, nullptr);
-  GDALClose(out);
+  out.reset();  // written
   const auto hr = heat_from_landcover("/vsimem/warp-4326.tif", grid3x3(), load_landcover_table("worldcover"), {});
   EXPECT_FLOAT_EQ(heat(hr, 0, 0), 1.0f);
   EXPECT_FLOAT_EQ(heat(hr, 2, 2), 0.2f);

@@ -8,7 +8,7 @@
 
 #include "classify/Classify.hpp"
 #include "geo/Gdal.hpp"
-#include "geo/SyntheticRaster.hpp"
+#include "support/SyntheticRaster.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;

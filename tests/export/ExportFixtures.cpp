@@ -4,6 +4,7 @@
 
 #include "geo/Gdal.hpp"
 #include "plan/HeatGraph.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 namespace heatcover::test {
@@ -11,18 +12,7 @@ namespace heatcover::test {
 geo::HeatRaster sample_heat(int rows, int cols) {
   geo::init_gdal();
   geo::HeatRaster h;
-  OGRSpatialReference srs;
-  srs.importFromEPSG(32618);
-  char* wkt = nullptr;
-  const char* opts[] = {"FORMAT=WKT2", nullptr};
-  srs.exportToWkt(&wkt, opts);
-  h.grid.crs_wkt = wkt;
-  CPLFree(wkt);
-  h.grid.origin_x = 780000;
-  h.grid.origin_y = 2052000;
-  h.grid.cell_size_m = 40;
-  h.grid.rows = rows;
-  h.grid.cols = cols;
+  h.grid = utm_grid(rows, cols, 780000, 2052000, 40, /*wkt2=*/true);
   const float levels[5] = {0.0f, 0.25f, 0.5f, 0.75f, 1.0f};
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) h.heat.push_back(levels[(r * 3 + c * 7 + r * c) % 5]);

@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -12,18 +13,7 @@ using namespace heatcover::geo;
 namespace {
 CellGrid utm_grid() {
   init_gdal();
-  OGRSpatialReference s;
-  s.importFromEPSG(32618);
-  char* wkt = nullptr;
-  s.exportToWkt(&wkt);
-  CellGrid g;
-  g.crs_wkt = wkt;
-  CPLFree(wkt);
-  g.origin_x = 793000;
-  g.origin_y = 2050000;
-  g.rows = 2;
-  g.cols = 3;
-  return g;
+  return test::utm_grid(2, 3, 793000, 2050000);
 }
 }  // namespace
 

@@ -7,7 +7,7 @@
 #include "geo/Gdal.hpp"
 #include "geo/GridCrs.hpp"
 #include "geo/Raster.hpp"
-#include "geo/SyntheticRaster.hpp"
+#include "support/SyntheticRaster.hpp"
 
 using namespace heatcover;
 using namespace heatcover::geo;

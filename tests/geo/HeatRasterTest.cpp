@@ -6,6 +6,7 @@
 
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -13,19 +14,8 @@ using namespace heatcover::geo;
 
 namespace {
 HeatRaster small_heat() {
-  HeatRaster h;
-  OGRSpatialReference srs;
-  srs.importFromEPSG(32618);
-  char* wkt = nullptr;
-  srs.exportToWkt(&wkt);
-  h.grid.crs_wkt = wkt;
-  CPLFree(wkt);
-  h.grid.origin_x = 780000;
-  h.grid.origin_y = 2050000;
-  h.grid.cell_size_m = 40;
-  h.grid.rows = 3;
-  h.grid.cols = 4;
-  h.heat = {1.0f, 0.8f, 0.6f, 0.4f, 0.2f, kHeatNoData, 0.6f, 0.6f, 1.0f, 1.0f, 0.2f, 0.4f};
+  HeatRaster h = test::heat_on_grid(test::utm_grid(3, 4, 780000, 2050000),
+                                    {1.0f, 0.8f, 0.6f, 0.4f, 0.2f, kHeatNoData, 0.6f, 0.6f, 1.0f, 1.0f, 0.2f, 0.4f});
   h.class_index = {0, 1, 2, 4, 5, kClassNoData, 2, 3, 0, 0, 5, 4};
   h.class_names = {"building", "road", "bare", "grass", "tree", "water"};
   return h;

@@ -11,6 +11,7 @@
 #include "plan/Best.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/RandomMaps.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -19,28 +20,9 @@ using namespace heatcover::geo;
 namespace {
 
 // 40 x 50 cells of 40 m in UTM 18N near Port-au-Prince.
-CellGrid make_grid() {
-  OGRSpatialReference srs;
-  srs.importFromEPSG(32618);
-  char* wkt = nullptr;
-  srs.exportToWkt(&wkt);
-  CellGrid g;
-  g.crs_wkt = wkt;
-  CPLFree(wkt);
-  g.origin_x = 780000;
-  g.origin_y = 2040000;
-  g.cell_size_m = 40;
-  g.rows = 40;
-  g.cols = 50;
-  return g;
-}
+CellGrid make_grid() { return test::utm_grid(40, 50); }
 
-OGRSpatialReference utm() {
-  OGRSpatialReference s;
-  s.importFromEPSG(32618);
-  s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return s;
-}
+OGRSpatialReference utm() { return test::utm18n(); }
 
 // Polygons given in grid (UTM) coordinates, written to a GeoJSON file in WGS84.
 std::string write_no_fly_geojson(const std::string& dir, const std::vector<std::string>& utm_wkt) {

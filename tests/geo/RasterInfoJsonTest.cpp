@@ -3,7 +3,7 @@
 #include <cpl_json.h>
 #include <gtest/gtest.h>
 
-#include "geo/SyntheticRaster.hpp"
+#include "support/SyntheticRaster.hpp"
 
 using namespace heatcover;
 using namespace heatcover::geo;

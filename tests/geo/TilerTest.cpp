@@ -6,7 +6,7 @@
 
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
-#include "geo/SyntheticRaster.hpp"
+#include "support/SyntheticRaster.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;

@@ -15,6 +15,7 @@
 
 #include "export/ExportFixtures.hpp"
 #include "export/Palette.hpp"
+#include "geo/Gdal.hpp"
 #include "support/HaitiFixture.hpp"
 #include "support/TestSupport.hpp"
 
@@ -54,8 +55,8 @@ CPLJSONObject load_json(const std::string& path) {
 
 // Cells with no data in band 1 of a heat raster.
 int nodata_cells(const std::string& path) {
-  GDALAllRegister();
-  GDALDataset* ds = static_cast<GDALDataset*>(GDALOpen(path.c_str(), GA_ReadOnly));
+  geo::init_gdal();
+  geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
   if (!ds) return -1;
   GDALRasterBand* b = ds->GetRasterBand(1);
   int has = 0;
@@ -63,7 +64,6 @@ int nodata_cells(const std::string& path) {
   std::vector<float> v(size_t(ds->GetRasterXSize()) * ds->GetRasterYSize());
   const CPLErr err = b->RasterIO(GF_Read, 0, 0, ds->GetRasterXSize(), ds->GetRasterYSize(), v.data(),
                                  ds->GetRasterXSize(), ds->GetRasterYSize(), GDT_Float32, 0, 0);
-  GDALClose(ds);
   if (err != CE_None || !has) return -1;
   return int(std::count(v.begin(), v.end(), float(nd)));
 }
@@ -71,14 +71,13 @@ int nodata_cells(const std::string& path) {
 // The Haiti sample with its top-left 120 x 120 pixels (600 m, 15 x 15 cells) set to 0 in
 // every band: an untagged black fill like the Manila scene's wedge.
 std::string black_corner_copy(const std::string& dir) {
-  GDALAllRegister();
+  geo::init_gdal();
   const std::string path = dir + "/black-corner.tif";
-  GDALDataset* src = static_cast<GDALDataset*>(GDALOpen(kImage.c_str(), GA_ReadOnly));
+  const geo::DatasetPtr src(GDALDataset::Open(kImage.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
   EXPECT_NE(src, nullptr);
   if (!src) return path;
   GDALDriver* gtiff = GetGDALDriverManager()->GetDriverByName("GTiff");
-  GDALDataset* dst = gtiff->CreateCopy(path.c_str(), src, FALSE, nullptr, nullptr, nullptr);
-  GDALClose(src);
+  const geo::DatasetPtr dst(gtiff->CreateCopy(path.c_str(), src.get(), FALSE, nullptr, nullptr, nullptr));
   EXPECT_NE(dst, nullptr);
   if (!dst) return path;
   std::vector<double> zeros(120 * 120, 0.0);
@@ -87,7 +86,6 @@ std::string black_corner_copy(const std::string& dir) {
     EXPECT_EQ(dst->GetRasterBand(b)->RasterIO(GF_Write, 0, 0, 120, 120, zeros.data(), 120, 120, GDT_Float64, 0, 0),
               CE_None);
   }
-  GDALClose(dst);
   return path;
 }
 

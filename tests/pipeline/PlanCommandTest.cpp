@@ -12,6 +12,7 @@
 #include "geo/HeatRaster.hpp"
 #include "plan/HeatGraph.hpp"
 #include "plan/RandomMaps.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -23,19 +24,7 @@ namespace {
 
 // A 30 x 40 clustered heat raster in UTM 18N near Port-au-Prince, with a no-data corner.
 geo::HeatRaster make_heat() {
-  geo::HeatRaster h;
-  OGRSpatialReference srs;
-  srs.importFromEPSG(32618);
-  char* wkt = nullptr;
-  srs.exportToWkt(&wkt);
-  h.grid.crs_wkt = wkt;
-  CPLFree(wkt);
-  h.grid.origin_x = 780000;
-  h.grid.origin_y = 2040000;
-  h.grid.cell_size_m = 40;
-  h.grid.rows = 30;
-  h.grid.cols = 40;
-  h.heat = plan::random_heat(30, 40, plan::MapKind::Clustered, 5);
+  geo::HeatRaster h = test::heat_on_grid(test::utm_grid(30, 40), plan::random_heat(30, 40, plan::MapKind::Clustered, 5));
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) h.heat[r * 40 + c] = geo::kHeatNoData;
   return h;
@@ -56,9 +45,7 @@ struct Frame {
   geo::TransformPtr to_wgs;
   Frame() {
     geo::init_gdal();
-    OGRSpatialReference utm;
-    utm.importFromEPSG(32618);
-    utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    const OGRSpatialReference utm = test::utm18n();
     to_utm = geo::make_transform(geo::wgs84(), utm, "test");
     to_wgs = geo::make_transform(utm, geo::wgs84(), "test");
   }

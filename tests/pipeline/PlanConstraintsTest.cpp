@@ -11,21 +11,16 @@
 #include "geo/Gdal.hpp"
 #include "geo/HeatRaster.hpp"
 #include "plan/RandomMaps.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
 using heatcover::test::run_heatcover;
 using heatcover::test::run_shell;
 using heatcover::test::shell_quote;
+using heatcover::test::utm18n;
 
 namespace {
-
-OGRSpatialReference utm() {
-  OGRSpatialReference s;
-  s.importFromEPSG(32618);
-  s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return s;
-}
 
 struct Files {
   std::string dir, heat, nofly, sites;
@@ -37,22 +32,11 @@ const Files& files() {
     geo::init_gdal();
     Files x;
     x.dir = test::temp_dir("plan-constraints");
-    geo::HeatRaster h;
-    OGRSpatialReference srs = utm();
-    char* wkt = nullptr;
-    srs.exportToWkt(&wkt);
-    h.grid.crs_wkt = wkt;
-    CPLFree(wkt);
-    h.grid.origin_x = 780000;
-    h.grid.origin_y = 2040000;
-    h.grid.cell_size_m = 40;
-    h.grid.rows = 40;
-    h.grid.cols = 50;
-    h.heat = plan::random_heat(40, 50, plan::MapKind::Clustered, 9);
+    const geo::HeatRaster h = test::heat_on_grid(test::utm_grid(40, 50), plan::random_heat(40, 50, plan::MapKind::Clustered, 9));
     x.heat = x.dir + "/heat.tif";
     geo::write_heat_raster(h, x.heat, {});
     // A wall with a gap and a diagonal strip, written in WGS84.
-    geo::TransformPtr to_wgs = geo::make_transform(utm(), geo::wgs84(), "test");
+    geo::TransformPtr to_wgs = geo::make_transform(utm18n(), geo::wgs84(), "test");
     const char* zones[] = {"POLYGON ((780800 2039950, 780880 2039950, 780880 2038700, 780800 2038700, 780800 2039950))",
                            "POLYGON ((781200 2039600, 781240 2039600, 781800 2038600, 781760 2038600, 781200 2039600))"};
     x.nofly = x.dir + "/nofly.geojson";
@@ -79,7 +63,7 @@ const Files& files() {
     OGRLayer* l = ds->CreateLayer("sites", &merc, wkbPoint, nullptr);
     OGRFieldDefn fd("uavs", OFTInteger);
     l->CreateField(&fd);
-    geo::TransformPtr to_merc = geo::make_transform(utm(), merc, "test");
+    geo::TransformPtr to_merc = geo::make_transform(utm18n(), merc, "test");
     const double pts[2][3] = {{780300, 2039300, 2}, {781500, 2039700, 1}};
     for (const auto& p : pts) {
       double px = p[0], py = p[1];
@@ -97,7 +81,7 @@ const Files& files() {
 
 std::vector<std::unique_ptr<OGRGeometry>> zones_in_utm(const std::string& path) {
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR));
-  geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm(), "test");
+  geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm18n(), "test");
   std::vector<std::unique_ptr<OGRGeometry>> out;
   for (auto& f : *ds->GetLayer(0)) {
     std::unique_ptr<OGRGeometry> g(f->GetGeometryRef()->clone());
@@ -123,7 +107,7 @@ TEST(PlanConstraints, NoFlyReturnTimeBudgetLaunchFile) {
     const auto zones = zones_in_utm(f.nofly);
     geo::DatasetPtr ds(GDALDataset::Open(out.c_str(), GDAL_OF_VECTOR));
     ASSERT_TRUE(ds);
-    geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm(), "test");
+    geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm18n(), "test");
     int lines = 0;
     for (auto& feat : *ds->GetLayer(0)) {
       const OGRGeometry* g = feat->GetGeometryRef();

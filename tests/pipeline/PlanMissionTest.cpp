@@ -8,6 +8,7 @@
 
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
+#include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -15,19 +16,9 @@ using namespace heatcover;
 namespace {
 
 geo::HeatRaster heat_10x12() {
-  geo::HeatRaster h;
-  OGRSpatialReference srs;
-  srs.importFromEPSG(32618);
-  char* wkt = nullptr;
-  srs.exportToWkt(&wkt);
-  h.grid.crs_wkt = wkt;
-  CPLFree(wkt);
-  h.grid.origin_x = 780000;
-  h.grid.origin_y = 2040000;
-  h.grid.cell_size_m = 40;
-  h.grid.rows = 10;
-  h.grid.cols = 12;
-  for (int i = 0; i < 120; ++i) h.heat.push_back(float((i * 7) % 5) / 4.0f);
+  std::vector<float> heat;
+  for (int i = 0; i < 120; ++i) heat.push_back(float((i * 7) % 5) / 4.0f);
+  geo::HeatRaster h = test::heat_on_grid(test::utm_grid(10, 12), heat);
   h.heat[0] = geo::kHeatNoData;
   return h;
 }
@@ -68,9 +59,7 @@ TEST(PlanMission, PlansFromARasterFile) {
   EXPECT_DOUBLE_EQ(m.routes.total_reward, m.metrics.total_reward);
   EXPECT_EQ(m.graph.vertex_count(), 119);
   // Waypoint 0 of UAV 1 is at the centre of cell (5, 5), in WGS84.
-  OGRSpatialReference utm;
-  utm.importFromEPSG(32618);
-  utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  const OGRSpatialReference utm = test::utm18n();
   auto to_utm = geo::make_transform(geo::wgs84(), utm, "test");
   const auto& p0 = m.routes.uavs[0].points[0];
   double x = p0.lon, y = p0.lat;

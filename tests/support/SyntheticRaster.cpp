@@ -1,4 +1,6 @@
-#include "geo/SyntheticRaster.hpp"
+#include "support/SyntheticRaster.hpp"
+
+#include <cpl_string.h>
 
 #include <ogr_spatialref.h>
 
@@ -11,10 +13,9 @@ namespace heatcover::test {
 std::string write_raster(const SyntheticRaster& r) {
   geo::init_gdal();
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
-  char** opts = nullptr;
-  for (const auto& o : r.creation_options) opts = CSLAddString(opts, o.c_str());
-  geo::DatasetPtr ds(drv->Create(r.path.c_str(), r.width, r.height, r.bands, r.type, opts));
-  CSLDestroy(opts);
+  CPLStringList opts;
+  for (const auto& o : r.creation_options) opts.AddString(o.c_str());
+  geo::DatasetPtr ds(drv->Create(r.path.c_str(), r.width, r.height, r.bands, r.type, opts.List()));
   if (!ds) throw std::runtime_error("cannot create " + r.path);
   if (r.set_geotransform) {
     std::array<double, 6> gt = r.gt;
