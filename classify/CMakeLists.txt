@@ -15,6 +15,7 @@ add_library(heatcover_classify STATIC
   CellsInput.cpp
   Report.cpp
   Classify.cpp
+  ShardFeatures.cpp
 )
 target_link_libraries(heatcover_classify PUBLIC heatcover_geo heatcover_plan ${OpenCV_LIBS})
 target_include_directories(heatcover_classify PUBLIC ${CMAKE_SOURCE_DIR})

@@ -12,6 +12,7 @@
 #include "classify/HeatProfile.hpp"
 #include "classify/ModelFile.hpp"
 #include "classify/Report.hpp"
+#include "classify/ShardFeatures.hpp"
 #include "classify/Standardiser.hpp"
 #include "classify/Suggest.hpp"
 #include "core/AtomicOutput.hpp"
@@ -81,16 +82,26 @@ std::vector<std::string> output_targets(const ClassifyOptions& o) {
   return t;
 }
 
-geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
+// The grid (info.grid) and, for a shard, the full grid it is a window of.
+geo::RasterInfo choose_grid_info(const ClassifyOptions& o, const std::string& raster) {
   geo::GridOptions g = o.grid;
   g.stage = o.stage;
   // --src-nodata applies to the image (as in `tile`), not to a land-cover raster.
   geo::PixelReadOptions read;
   if (raster == o.image) read.src_nodata = o.src_nodata;
-  if (o.cells.empty()) return geo::describe_raster(raster, g, read).grid;
+  geo::RasterInfo info = geo::describe_raster(raster, g, read);
+  if (o.cells.empty()) return info;
+  if (g.placement.has_lattice() || g.placement.has_window())
+    fail(ExitCode::Usage, o.stage, o.cells, "--cells brings its own grid: do not combine it with --grid-origin, --grid-crs, --grid-from, --srcwin or --projwin");
   // The grid CRS heatcover would choose for this raster, for cells stored in WGS84.
-  const geo::RasterInfo info = geo::describe_raster(raster, g, read);
-  return read_cell_grid(o.cells, info.grid, o.stage);
+  info.grid = read_cell_grid(o.cells, info.grid, o.stage);
+  info.full_grid = info.grid;
+  info.window = geo::GridWindow{0, 0, info.grid.cols, info.grid.rows};
+  return info;
+}
+
+geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
+  return choose_grid_info(o, raster).grid;
 }
 
 void write_text(const std::string& text, const std::string& path, const std::string& display,
@@ -268,7 +279,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
                "the model predicts class '" + name + "', which the " + profile->name +
                    " profile does not know (known: " + profile->known_classes() + ")");
     }
-    const geo::CellGrid grid = choose_grid(o, o.image);
+    const geo::RasterInfo grid_info = choose_grid_info(o, o.image);
+    const geo::CellGrid& grid = grid_info.grid;
     const size_t n = size_t(grid.rows) * grid.cols;
 
     // Labels first: bad labels fail before the (slower) feature pass.
@@ -300,8 +312,9 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
 
     const auto tf = Clock::now();
     const int cnn_size = loaded ? (loaded->cnn_input_size > 0 ? loaded->cnn_input_size : o.cnn_input_size) : o.cnn_input_size;
-    CellFeatures cf = compute_cell_features(o.image, grid, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
-                                            scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata);
+    // A shard's features are computed with its neighbour cells (classify/ShardFeatures.hpp).
+    CellFeatures cf = compute_window_features(o.image, grid_info, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
+                                              scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata);
     res.seconds_features = seconds_since(tf);
     res.feature_count = cf.features.cols;
     for (uint8_t u : cf.usable) res.usable_cells += u;
@@ -377,7 +390,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       if (!o.model_out.empty()) {
         model_to_save = std::make_unique<ClassifierModel>();
         model_to_save->layout = cf.layout;
-        model_to_save->data_type = geo::describe_raster(o.image, geo::GridOptions{o.grid.cell_size_m, o.grid.target_srs, stage}).data_type;
+        model_to_save->data_type = grid_info.data_type;
         model_to_save->features = fo;
         model_to_save->cnn_dims = cf.cnn_dims;
         model_to_save->cnn_input_size = cf.cnn_dims ? o.cnn_input_size : 0;

@@ -273,6 +273,13 @@ RecordedInput describe_input(const std::string& path, const std::string& role, c
   in.role = role;
   in.path = path;
   if (path == "-") return in;
+  // A file read over the network (/vsicurl/, /vsis3/, an URL) is recorded with the size GDAL
+  // reports and no SHA-256: hashing it would download all of it, which windowed reads avoid.
+  if (geo::is_network_path(path) || path.rfind("/vsi", 0) == 0) {
+    VSIStatBufL st;
+    if (VSIStatL(geo::gdal_path_for(path).c_str(), &st) == 0) in.size_bytes = static_cast<long long>(st.st_size);
+    return in;
+  }
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec) fail(ExitCode::Input, stage, path, "cannot read its size: " + ec.message());

@@ -14,6 +14,8 @@ add_library(heatcover_geo STATIC
   RasterInfoJson.cpp
   StdinRaster.cpp
   MissionVectors.cpp
+  GridPlacement.cpp
+  Overview.cpp
 )
 target_link_libraries(heatcover_geo PUBLIC heatcover_core GDAL::GDAL PROJ::proj)
 target_compile_options(heatcover_geo PRIVATE ${HEATCOVER_WARNINGS})

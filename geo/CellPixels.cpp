@@ -13,6 +13,7 @@
 #include "geo/BandLayout.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/Georef.hpp"
+#include "geo/Overview.hpp"
 #include "geo/PixelSampling.hpp"
 #include "geo/Raster.hpp"
 
@@ -52,6 +53,8 @@ struct CellPixelReader::Impl {
   BandLayout layout;      // of the dataset actually read (the VRT when warped)
   BandRoles roles;        // of the source image
   PixelSampling sampling;
+  OverviewChoice overview;  // the level read (geo/Overview.hpp); every handle opens the same
+  std::vector<std::string> open_options;
   double scale = 1;
   bool mask_per_band = false;  // per-band no-data: a pixel is invalid when every band is no-data
   bool all_valid = false;
@@ -59,7 +62,8 @@ struct CellPixelReader::Impl {
 
   void open_warped(const OGRSpatialReference& grid_srs) {
     const int ppc = sampling.ppc;
-    const double native = std::max(sampling.native_x, sampling.native_y);
+    // Pixels of the level read per cell side.
+    const double native = std::max(sampling.native_x / overview.factor_x, sampling.native_y / overview.factor_y);
     char* wkt = nullptr;
     grid_srs.exportToWkt(&wkt);
     const std::string wkt_s = wkt ? wkt : "";
@@ -78,6 +82,9 @@ struct CellPixelReader::Impl {
     args.add("-r");
     args.add(native > 1.25 * ppc ? "average" : "bilinear");
     if (layout.alpha_band == 0) args.add("-dstalpha");
+    // The level was chosen when the image was opened (geo/Overview.hpp).
+    args.add("-ovr");
+    args.add("NONE");
     args.add("-wo");
     args.add("UNIFIED_SRC_NODATA=YES");
     clear_gdal_error();
@@ -124,6 +131,16 @@ CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, 
   grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   m.sampling = plan_sampling(*m.src, m.georef.srs, grid_srs, grid, stage, path);
   if (options.max_pixels_per_cell > 0) m.sampling.ppc = std::min(m.sampling.ppc, options.max_pixels_per_cell);
+  // Read the coarsest overview that still gives ppc samples per cell side (and only it, so
+  // RasterIO does not pick a coarser one); the grid and ppc stay, the pixels get larger.
+  m.overview = choose_overview(*m.src, m.sampling);
+  m.open_options = overview_open_options(m.overview);
+  if (!m.open_options.empty()) {
+    m.image = open_image(path, stage, options.src_nodata, m.open_options);
+    m.src = m.image.get();
+    m.georef = checked_georef(*m.src, path, stage);
+    m.layout = band_layout(*m.src);
+  }
   m.read = m.src;
   if (!m.sampling.same_crs) m.open_warped(grid_srs);
   const int flags = m.read->GetRasterBand(m.layout.colour_bands[0])->GetMaskFlags();

@@ -66,30 +66,59 @@ void probe_last_block(GDALDataset& ds, const std::string& path, const std::strin
 }
 }  // namespace
 
-DatasetPtr open_raster(const std::string& path, const std::string& stage) {
+bool is_network_path(const std::string& path) {
+  for (const char* prefix : {"http://", "https://", "/vsicurl/", "/vsicurl_streaming/", "/vsis3/", "/vsis3_streaming/",
+                             "/vsigs/", "/vsigs_streaming/", "/vsiaz/", "/vsiaz_streaming/", "/vsiadls/", "/vsioss/",
+                             "/vsioss_streaming/", "/vsiswift/", "/vsiswift_streaming/", "/vsiwebhdfs/", "/vsihdfs/"})
+    if (path.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+std::string gdal_path_for(const std::string& path) {
+  if (path == "-") return "/vsistdin/";
+  if (path.rfind("http://", 0) == 0 || path.rfind("https://", 0) == 0) return "/vsicurl/" + path;
+  return path;
+}
+
+namespace {
+DatasetPtr open_raster_with(const std::string& path, const std::string& stage,
+                            const std::vector<std::string>& open_options) {
   init_gdal();
   namespace fs = std::filesystem;
-  const std::string gdal_path = path == "-" ? std::string("/vsistdin/") : path;
-  if (path != "-" && path.rfind("/vsi", 0) != 0) {
+  const std::string gdal_path = gdal_path_for(path);
+  if (path != "-" && path.rfind("/vsi", 0) != 0 && !is_network_path(path)) {
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(ExitCode::Input, stage, path, "no such file");
     if (fs::is_directory(path, ec)) fail(ExitCode::Input, stage, path, "is a directory, not a raster file");
   }
+  std::vector<const char*> oo;
+  for (const auto& o : open_options) oo.push_back(o.c_str());
+  oo.push_back(nullptr);
   clear_gdal_error();
-  DatasetPtr ds(GDALDataset::Open(gdal_path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+  DatasetPtr ds(GDALDataset::Open(gdal_path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr,
+                                  open_options.empty() ? nullptr : oo.data()));
   if (!ds) {
     const std::string why = last_gdal_error();
     fail(ExitCode::Input, stage, path,
-         "not a raster GDAL can read" + (why.empty() ? std::string() : " (" + why + ")"));
+         (is_network_path(path) ? "cannot open it over the network or it is not a raster GDAL can read"
+                                : "not a raster GDAL can read") +
+             (why.empty() ? std::string() : " (" + why + ")"));
   }
-  probe_last_block(*ds, path, stage);
+  // A remote file is not probed: the last block would cost a request per open, and a read
+  // error names the URL anyway.
+  if (!is_network_path(path)) probe_last_block(*ds, path, stage);
   return ds;
+}
+}  // namespace
+
+DatasetPtr open_raster(const std::string& path, const std::string& stage) {
+  return open_raster_with(path, stage, {});
 }
 
 OpenedImage open_image(const std::string& path, const std::string& stage,
-                       const std::optional<double>& src_nodata) {
+                       const std::optional<double>& src_nodata, const std::vector<std::string>& open_options) {
   OpenedImage out;
-  out.base = open_raster(path, stage);
+  out.base = open_raster_with(path, stage, open_options);
   if (!src_nodata) return out;
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", *src_nodata);
@@ -108,8 +137,8 @@ OpenedImage open_image(const std::string& path, const std::string& stage,
 DatasetPtr open_vector(const std::string& path, const std::string& stage) {
   init_gdal();
   namespace fs = std::filesystem;
-  const std::string gdal_path = path == "-" ? std::string("/vsistdin/") : path;
-  if (path != "-" && path.rfind("/vsi", 0) != 0) {
+  const std::string gdal_path = gdal_path_for(path);
+  if (path != "-" && path.rfind("/vsi", 0) != 0 && !is_network_path(path)) {
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(ExitCode::Input, stage, path, "no such file");
   }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace heatcover::geo {
 
@@ -49,8 +50,15 @@ struct OpenedImage {
   DatasetPtr vrt;  // set when a no-data override applies
   GDALDataset* get() const { return vrt ? vrt.get() : base.get(); }
 };
+// open_options (added, additive): GDAL open options, e.g. OVERVIEW_LEVEL=2 only (geo/Overview.hpp).
 OpenedImage open_image(const std::string& path, const std::string& stage,
-                       const std::optional<double>& src_nodata);
+                       const std::optional<double>& src_nodata,
+                       const std::vector<std::string>& open_options = {});
+// Added: a path GDAL reads over the network (/vsicurl/, /vsis3/, /vsigs/, /vsiaz/, ...,
+// and http:// or https:// URLs, which are read through /vsicurl/).
+bool is_network_path(const std::string& path);
+// The name GDAL opens for path: "/vsistdin/" for "-", "/vsicurl/URL" for an http(s) URL.
+std::string gdal_path_for(const std::string& path);
 // Opens a vector dataset for reading; throws Error(Input) naming path and stage.
 DatasetPtr open_vector(const std::string& path, const std::string& stage);
 

@@ -16,6 +16,34 @@ bool file_ok(const std::string& p) {
   VSIStatBufL st;
   return VSIStatL(p.c_str(), &st) == 0 && st.st_size > 0;
 }
+
+std::vector<std::string> class_names_of(GDALRasterBand* cls) {
+  std::vector<std::string> names;
+  if (char** c = cls->GetCategoryNames())
+    for (int i = 0; c[i]; ++i) names.emplace_back(c[i]);
+  if (names.empty())
+    for (int i = 0; i < 255; ++i) {
+      const char* n = cls->GetMetadataItem(("CLASS_" + std::to_string(i)).c_str());
+      if (!n) break;
+      names.emplace_back(n);
+    }
+  return names;
+}
+
+std::vector<std::string> mosaic_class_names(GDALDataset& ds, const std::string& stage) {
+  GDALDriver* drv = ds.GetDriver();
+  if (!drv || std::string(drv->GetDescription()) != "VRT") return {};
+  char** files = ds.GetFileList();
+  std::string first;
+  if (files && files[0] && files[1]) first = files[1];
+  CSLDestroy(files);
+  if (first.empty()) return {};
+  (void)stage;
+  DatasetPtr src(GDALDataset::Open(first.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
+  if (!src || src->GetRasterCount() < 2) return {};
+  return class_names_of(src->GetRasterBand(2));
+}
+
 }  // namespace
 
 std::optional<std::array<int, 2>> CellGrid::cell_at(double x, double y) const {
@@ -115,6 +143,9 @@ HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& opti
         if (!n) break;
         h.class_names.emplace_back(n);
       }
+    // A mosaic of heat shards (gdalbuildvrt, README "Sharded runs") keeps neither category
+    // names nor band metadata: the names come from its first source, a heat.tif.
+    if (h.class_names.empty()) h.class_names = mosaic_class_names(*ds, stage);
   }
   return h;
 }

@@ -11,6 +11,8 @@
 #include "geo/Gdal.hpp"
 #include "geo/Georef.hpp"
 #include "geo/GridCrs.hpp"
+#include "geo/GridPlacement.hpp"
+#include "geo/Overview.hpp"
 #include "geo/PixelSampling.hpp"
 
 namespace heatcover::geo {
@@ -40,8 +42,19 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& options) 
   return describe_raster(path, options, PixelReadOptions{});
 }
 
-RasterInfo describe_raster(const std::string& path, const GridOptions& options,
+RasterInfo describe_raster(const std::string& path, const GridOptions& grid_options,
                            const PixelReadOptions& read) {
+  // The lattice options decide the grid CRS and the cell size (README "Sharded runs").
+  GridOptions options = grid_options;
+  const GridPlacement& placement = grid_options.placement;
+  std::optional<GridReference> reference;
+  if (!placement.grid_from.empty()) {
+    reference = read_grid_reference(placement.grid_from, options.stage);
+    options.target_srs = reference->crs_wkt;
+    options.cell_size_m = reference->cell_size_m;
+  } else if (!placement.grid_crs.empty()) {
+    options.target_srs = placement.grid_crs;
+  }
   const std::string& stage = options.stage;
   if (!(options.cell_size_m > 0) || !std::isfinite(options.cell_size_m))
     fail(ExitCode::Usage, stage, "", "--cell-size must be a positive length, got " +
@@ -104,35 +117,59 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& options,
   info.grid_crs_id = srs_label(choice.srs);
   info.grid_crs_reason = choice.reason;
 
-  CellGrid& grid = info.grid;
+  CellGrid grid;
   grid.cell_size_m = options.cell_size_m;
   grid.crs_wkt = wkt2(choice.srs);
   const double x0 = gt[0], x1 = gt[0] + gt[1] * info.width;
   const double y1 = gt[3], y0 = gt[3] + gt[5] * info.height;
-  if (choice.is_image_crs) {
-    grid.origin_x = x0;
-    grid.origin_y = y1;
-    grid.cols = cells_covering(x1 - x0, grid.cell_size_m, stage, path);
-    grid.rows = cells_covering(y1 - y0, grid.cell_size_m, stage, path);
-  } else {
+  // The footprint's bounding box in the grid CRS.
+  double bx0 = x0, by0 = y0, bx1 = x1, by1 = y1;
+  if (!choice.is_image_crs) {
     TransformPtr to_grid = make_transform(g.srs, choice.srs, stage);
-    double bx0 = 0, by0 = 0, bx1 = 0, by1 = 0;
     // Footprint edges densified (21 points per edge) so curved edges are inside the bbox.
     if (!to_grid->TransformBounds(x0, y0, x1, y1, &bx0, &by0, &bx1, &by1, 21))
       fail(ExitCode::Crs, stage, path, "cannot transform the image footprint to " + info.grid_crs_id +
                                            (last_gdal_error().empty() ? "" : " (" + last_gdal_error() + ")"));
-    grid.origin_x = bx0;
-    grid.origin_y = by1;
-    grid.cols = cells_covering(bx1 - bx0, grid.cell_size_m, stage, path);
-    grid.rows = cells_covering(by1 - by0, grid.cell_size_m, stage, path);
   }
-  if (grid.cell_count() > 200'000'000LL)
-    fail(ExitCode::Data, stage, path, "cell grid of " + std::to_string(grid.rows) + " x " +
-                                          std::to_string(grid.cols) + " cells is too large; use a larger --cell-size");
+  // The lattice: the image's top-left corner, or a global one (--grid-origin, --grid-crs
+  // alone = 0,0, --grid-from); the grid is then the fewest lattice cells covering the box.
+  double lx = bx0, ly = by1;
+  if (reference) {
+    lx = reference->origin_x;
+    ly = reference->origin_y;
+  } else if (placement.origin) {
+    lx = placement.origin->x;
+    ly = placement.origin->y;
+  } else if (placement.has_lattice()) {
+    lx = ly = 0;
+  }
+  const double s = grid.cell_size_m;
+  auto cells_before = [](double v) {
+    return std::floor(v + 1e-9 * std::max(1.0, std::fabs(v)));
+  };
+  const double col0 = placement.has_lattice() ? cells_before((bx0 - lx) / s) : 0;
+  const double row0 = placement.has_lattice() ? cells_before((ly - by1) / s) : 0;
+  if (std::fabs(col0) > 1e9 || std::fabs(row0) > 1e9)
+    fail(ExitCode::Data, stage, path, "the image is more than 1e9 cells from the grid origin");
+  grid.origin_x = lx + col0 * s;
+  grid.origin_y = ly - row0 * s;
+  grid.cols = cells_covering(bx1 - grid.origin_x, s, stage, path);
+  grid.rows = cells_covering(grid.origin_y - by0, s, stage, path);
+  info.full_grid = grid;
+  info.window = window_of(grid, placement, stage, path);
+  info.grid = sub_grid(grid, info.window);
+  if (info.grid.cell_count() > 200'000'000LL)
+    fail(ExitCode::Data, stage, path, "cell grid of " + std::to_string(info.grid.rows) + " x " +
+                                          std::to_string(info.grid.cols) + " cells is too large; use a larger --cell-size");
 
-  const PixelSampling sampling = plan_sampling(*ds, g.srs, choice.srs, grid, stage, path);
+  PixelSampling sampling = plan_sampling(*ds, g.srs, choice.srs, info.grid, stage, path);
+  if (read.max_pixels_per_cell > 0) sampling.ppc = std::min(sampling.ppc, read.max_pixels_per_cell);
   info.pixels_per_cell = sampling.ppc;
   info.warped = !sampling.same_crs;
+  const OverviewChoice ov = choose_overview(*ds, sampling);
+  info.overview_level = ov.level;
+  info.overview_count = ov.count;
+  info.read_pixel_size = std::fabs(gt[1]) * ov.factor_x;
   return info;
 }
 

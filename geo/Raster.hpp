@@ -13,6 +13,7 @@
 
 #include "core/Progress.hpp"
 #include "geo/CellGrid.hpp"
+#include "geo/GridPlacement.hpp"
 
 namespace heatcover::geo {
 
@@ -20,6 +21,8 @@ struct GridOptions {
   double cell_size_m = 40.0;
   std::string target_srs;  // -t_srs; empty = automatic (image CRS if metric, else UTM zone)
   std::string stage = "tile";
+  // Added (additive): the global lattice and the window of one shard (geo/GridPlacement.hpp).
+  GridPlacement placement;
 };
 
 // Added (additive): how pixels are read (describe_raster and CellPixelReader take the
@@ -62,6 +65,12 @@ struct RasterInfo {
   std::string mask_kind;             // how valid pixels are known (alpha, no-data, none)
   int pixels_per_cell = 0;           // CellPixelReader's ppc for this grid
   bool warped = false;               // true when pixels go through GDAL's warper (CRS differs)
+  // Added for shards and overviews (additive):
+  CellGrid full_grid;                // the whole grid of the image; `grid` is its `window`
+  GridWindow window;                 // of full_grid (all of it without --srcwin/--projwin)
+  int overview_level = -1;           // overview the cell reader reads (-1: full resolution)
+  int overview_count = 0;            // overviews of the image
+  double read_pixel_size = 0;        // pixel size of the level read, in image CRS units
 };
 
 // Opens and validates the image (north-up geotransform, a CRS, non-empty) and decides

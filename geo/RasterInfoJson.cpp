@@ -95,6 +95,25 @@ std::string raster_info_json(const RasterInfo& info) {
   grid.Add("cells", static_cast<GInt64>(info.grid.cell_count()));
   grid.Add("pixels_per_cell", info.pixels_per_cell);
   grid.Add("reprojected", info.warped);
+  // The window of the full grid this run processes (all of it without --srcwin/--projwin).
+  CPLJSONObject full;
+  full.Add("origin_x", info.full_grid.origin_x);
+  full.Add("origin_y", info.full_grid.origin_y);
+  full.Add("rows", info.full_grid.rows);
+  full.Add("cols", info.full_grid.cols);
+  grid.Add("full", full);
+  CPLJSONObject window;
+  window.Add("col_off", info.window.col_off);
+  window.Add("row_off", info.window.row_off);
+  window.Add("cols", info.window.cols);
+  window.Add("rows", info.window.rows);
+  grid.Add("window", window);
+  // The resolution read (geo/Overview.hpp): -1 = full resolution.
+  CPLJSONObject ovr;
+  ovr.Add("level", info.overview_level);
+  ovr.Add("count", info.overview_count);
+  ovr.Add("pixel_size", info.read_pixel_size);
+  grid.Add("overview", ovr);
   root.Add("grid", grid);
   return root.Format(CPLJSONObject::PrettyFormat::Pretty);
 }

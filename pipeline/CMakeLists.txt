@@ -15,6 +15,7 @@ add_library(heatcover_pipeline STATIC
   RunCommand.cpp
   RunMission.cpp
   StageOptions.cpp
+  GridCli.cpp
   MissionRecording.cpp
   MissionsCommand.cpp
   QgisOutputs.cpp

@@ -79,6 +79,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("landcover", po::value(&o.landcover), "heat from a land-cover raster instead of IMAGE (no training)")
       ("table", po::value(&o.table)->default_value("worldcover"), "land-cover code -> heat: worldcover or a code,heat[,name] CSV file")
       ("reduce", po::value(&c.reduce), "land-cover codes in a cell -> heat: majority (default), mean (of heats) or max");
+  add_grid_options(desc, c.grid);
 }
 
 void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
@@ -86,6 +87,7 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   classify::ClassifyOptions& o = c.options;
   o.grid.cell_size_m = cell_size_option(c.cell_size, stage);
   o.grid.stage = stage;
+  finish_grid_options(c.grid, vm, o.grid, stage);
   if (!c.src_nodata.empty()) {
     try {
       o.src_nodata = parse_number(c.src_nodata, "src-nodata");

@@ -6,6 +6,7 @@
 
 #include "classify/Classify.hpp"
 #include "pipeline/Cli.hpp"
+#include "pipeline/GridCli.hpp"
 #include "pipeline/PlanMission.hpp"
 
 namespace heatcover::cli {
@@ -26,6 +27,7 @@ struct ClassifyCli {
   bool no_unknown = false;
   std::string heat_from = "argmax";
   std::vector<std::string> labels;  // --labels, repeatable
+  GridCli grid;                     // --grid-origin, --grid-crs, --grid-from, --srcwin, --projwin
 };
 
 // Which options a stage declares: a command declares all of them, `run` leaves out the

@@ -5,12 +5,14 @@
 #include "geo/Tiler.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
+#include "pipeline/GridCli.hpp"
 #include "pipeline/QgisOutputs.hpp"
 #include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
 int tile_command(int argc, char** argv) {
   CommonOptions common;
+  int max_pixels = 0;
   std::string src_nodata, image, output, cell_size = "40m", t_srs;
   po::options_description desc("Options");
   desc.add_options()
@@ -18,7 +20,11 @@ int tile_command(int argc, char** argv) {
       ("output,o", po::value(&output), "cell grid: .gpkg (grid CRS), .geojson (RFC 7946, WGS84), - = GeoJSON on stdout")
       ("cell-size", po::value(&cell_size), "cell side on the ground (default 40m; units m, km, ft...)")
       ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice")
-      ("src-nodata", po::value(&src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill)");
+      ("src-nodata", po::value(&src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill)")
+      ("max-pixels-per-cell", po::value(&max_pixels)->default_value(0),
+       "read at most N x N samples per cell (finer imagery is averaged down, from an overview when the image has one; 0 = up to 128)");
+  GridCli grid_cli;
+  add_grid_options(desc, grid_cli);
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("image", 1).add("output", 1);
@@ -50,6 +56,10 @@ int tile_command(int argc, char** argv) {
     }
   }
   opt.grid.stage = "tile";
+  finish_grid_options(grid_cli, args.vm, opt.grid, "tile");
+  if (max_pixels < 0 || max_pixels > 128)
+    fail(ExitCode::Usage, "tile", "", "--max-pixels-per-cell must be from 1 to 128, or 0 for the default");
+  opt.read.max_pixels_per_cell = max_pixels;
   const geo::TileResult r = geo::tile_image(opt, make_progress(common));
   pipeline::style_cell_grid(output, r.driver, "tile");
   log_info("tile", std::to_string(r.info.grid.rows) + " x " + std::to_string(r.info.grid.cols) +

@@ -74,3 +74,16 @@ heatcover_add_gtest(pipeline_consistency_tests
   LIBS heatcover_export_fixtures GDAL::GDAL
   LABELS cli
   FIXTURES haiti)
+
+# Cloud-Optimized GeoTIFFs over HTTP (tests/geo/range_server.py on 127.0.0.1) and sharded
+# runs on one grid (samples/shards, GNU parallel, gdalbuildvrt): README "Large imagery".
+heatcover_add_gtest(pipeline_cog_http_tests
+  SOURCES CogHttpTest.cpp
+  LIBS heatcover_testsupport GDAL::GDAL
+  LABELS cli integration
+  FIXTURES haiti)
+heatcover_add_gtest(pipeline_shard_tests
+  SOURCES ShardTest.cpp
+  LIBS heatcover_testsupport GDAL::GDAL
+  LABELS cli integration
+  FIXTURES haiti)

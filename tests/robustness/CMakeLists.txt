@@ -6,7 +6,7 @@ target_compile_options(heatcover_robustness_support PRIVATE ${HEATCOVER_WARNINGS
 target_compile_definitions(heatcover_robustness_support PRIVATE
   HEATCOVER_BIN="$<TARGET_FILE:heatcover>" HEATCOVER_SAMPLES="${HEATCOVER_SAMPLES}")
 
-foreach(t BadRasterTest BadVectorTest BadPlanInputTest BadModelRecordTest)
+foreach(t BadRasterTest BadVectorTest BadPlanInputTest BadModelRecordTest BadShardTest)
   heatcover_add_gtest(robustness_${t} SOURCES ${t}.cpp LIBS heatcover_robustness_support LABELS robustness
     FIXTURES haiti)
 endforeach()

@@ -1,0 +1,42 @@
+#include "classify/ShardFeatures.hpp"
+
+#include "geo/GridPlacement.hpp"
+
+namespace heatcover::classify {
+
+int feature_halo_cells(const FeatureOptions& f) { return (f.context || f.window) ? 1 : 0; }
+
+CellFeatures compute_window_features(const std::string& image, const geo::RasterInfo& info,
+                                     const FeatureOptions& fo, double min_valid_fraction,
+                                     const std::string& cnn_model, int cnn_input_size,
+                                     const std::string& stage, const ProgressFn& progress,
+                                     const std::optional<double>& src_nodata) {
+  const geo::GridWindow& w = info.window;
+  const geo::GridWindow grown = geo::grow_window(info.full_grid, w, feature_halo_cells(fo));
+  const bool same = grown.col_off == w.col_off && grown.row_off == w.row_off && grown.cols == w.cols &&
+                    grown.rows == w.rows;
+  if (same)
+    return compute_cell_features(image, info.grid, fo, min_valid_fraction, cnn_model, cnn_input_size, stage,
+                                 progress, src_nodata);
+  const geo::CellGrid read_grid = geo::sub_grid(info.full_grid, grown);
+  CellFeatures all = compute_cell_features(image, read_grid, fo, min_valid_fraction, cnn_model, cnn_input_size,
+                                           stage, progress, src_nodata);
+  CellFeatures out;
+  out.layout = all.layout;
+  out.cnn_dims = all.cnn_dims;
+  const int n = w.rows * w.cols;
+  out.features.create(n, all.features.cols, CV_32F);
+  out.valid_fraction.assign(size_t(n), 0.0f);
+  out.usable.assign(size_t(n), 0);
+  const int dr = w.row_off - grown.row_off, dc = w.col_off - grown.col_off;
+  for (int r = 0; r < w.rows; ++r)
+    for (int c = 0; c < w.cols; ++c) {
+      const int from = (r + dr) * grown.cols + (c + dc), to = r * w.cols + c;
+      all.features.row(from).copyTo(out.features.row(to));
+      out.valid_fraction[size_t(to)] = all.valid_fraction[size_t(from)];
+      out.usable[size_t(to)] = all.usable[size_t(from)];
+    }
+  return out;
+}
+
+}  // namespace heatcover::classify

@@ -1,0 +1,22 @@
+#pragma once
+// Features of one shard (--srcwin / --projwin) that equal the one-shot run's: the neighbour
+// context and the 3 x 3-cell window features of a cell look at its 8 neighbours, so the
+// shard's features are computed on its window grown by one cell on every side (clipped to
+// the full grid, as the one-shot run sees the grid's edge) and then cut back to the window.
+#include "classify/Classify.hpp"
+#include "geo/Raster.hpp"
+
+namespace heatcover::classify {
+
+// Cells around the window that features need (1 with context or window features, else 0).
+int feature_halo_cells(const FeatureOptions& features);
+
+// The features of info.grid (a window of info.full_grid), computed on the window grown by
+// feature_halo_cells(features) cells; the same arguments as compute_cell_features.
+CellFeatures compute_window_features(const std::string& image, const geo::RasterInfo& info,
+                                     const FeatureOptions& features, double min_valid_fraction,
+                                     const std::string& cnn_model, int cnn_input_size,
+                                     const std::string& stage, const ProgressFn& progress,
+                                     const std::optional<double>& src_nodata);
+
+}  // namespace heatcover::classify
