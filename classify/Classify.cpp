@@ -318,9 +318,14 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     res.seconds_features = seconds_since(tf);
     res.feature_count = cf.features.cols;
     for (uint8_t u : cf.usable) res.usable_cells += u;
-    if (res.usable_cells == 0)
+    // A shard at the edge of the scene may hold no usable cell: with a model it gets an
+    // all-no-data heat raster (its part of the mosaic), not an error.
+    const bool empty_shard = res.usable_cells == 0 && !o.model_in.empty() && grid_info.window.cols > 0 &&
+                             (o.grid.placement.has_window());
+    if (res.usable_cells == 0 && !empty_shard)
       fail(ExitCode::Data, stage, o.image, "no cell has enough valid pixels (valid_fraction >= " +
                                                std::to_string(o.min_valid_fraction) + ")");
+    if (empty_shard) log_warning(stage, o.image + ": no cell of this window has enough valid pixels; its heat is all no-data");
 
     Standardiser standardiser;
     PairwiseModel pairwise;
@@ -422,10 +427,11 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       if (cf.usable[i]) usable_cells.push_back(int(i));
     cv::Mat xu(int(usable_cells.size()), cf.features.cols, CV_32F);
     for (size_t i = 0; i < usable_cells.size(); ++i) cf.features.row(usable_cells[i]).copyTo(xu.row(int(i)));
-    const cv::Mat xus = standardiser.apply(xu);
-    res.probabilities = pairwise.probabilities(xus);
+    const cv::Mat xus = usable_cells.empty() ? xu : standardiser.apply(xu);
+    res.probabilities = usable_cells.empty() ? cv::Mat(0, int(res.model_classes.size()), CV_32F)
+                                             : pairwise.probabilities(xus);
     res.usable_index = usable_cells;
-    const std::vector<float> distance = novelty.distance(xus);
+    const std::vector<float> distance = usable_cells.empty() ? std::vector<float>() : novelty.distance(xus);
     res.novelty_threshold = novelty.threshold;
     const int n_model = int(res.model_classes.size());
     res.heat.grid = grid;

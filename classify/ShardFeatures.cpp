@@ -1,10 +1,18 @@
 #include "classify/ShardFeatures.hpp"
 
+#include <algorithm>
+
 #include "geo/GridPlacement.hpp"
 
 namespace heatcover::classify {
 
-int feature_halo_cells(const FeatureOptions& f) { return (f.context || f.window) ? 1 : 0; }
+int feature_halo_cells(const FeatureOptions& f, int ppc) {
+  if (f.window) {
+    const int len = std::max(3, f.line_length_px | 1);
+    return 1 + (len + std::max(1, ppc) - 1) / std::max(1, ppc);
+  }
+  return f.context ? 1 : 0;
+}
 
 CellFeatures compute_window_features(const std::string& image, const geo::RasterInfo& info,
                                      const FeatureOptions& fo, double min_valid_fraction,
@@ -12,7 +20,9 @@ CellFeatures compute_window_features(const std::string& image, const geo::Raster
                                      const std::string& stage, const ProgressFn& progress,
                                      const std::optional<double>& src_nodata) {
   const geo::GridWindow& w = info.window;
-  const geo::GridWindow grown = geo::grow_window(info.full_grid, w, feature_halo_cells(fo));
+  int ppc = std::max(1, info.pixels_per_cell);
+  if (fo.max_pixels_per_cell > 0) ppc = std::min(ppc, fo.max_pixels_per_cell);
+  const geo::GridWindow grown = geo::grow_window(info.full_grid, w, feature_halo_cells(fo, ppc));
   const bool same = grown.col_off == w.col_off && grown.row_off == w.row_off && grown.cols == w.cols &&
                     grown.rows == w.rows;
   if (same)

@@ -8,11 +8,15 @@
 
 namespace heatcover::classify {
 
-// Cells around the window that features need (1 with context or window features, else 0).
-int feature_halo_cells(const FeatureOptions& features);
+// Cells around the window that features need: the context looks at the 8 neighbours (1
+// cell); the window features at the 3 x 3 cells around a cell, through filters (Sobel,
+// openings by a line of line_length_px pixels) whose response near a strip's end depends on
+// pixels up to line_length_px further, so 1 + ceil(line_length_px / ppc) cells; 0 with
+// neither. ppc: samples per cell side read.
+int feature_halo_cells(const FeatureOptions& features, int ppc);
 
 // The features of info.grid (a window of info.full_grid), computed on the window grown by
-// feature_halo_cells(features) cells; the same arguments as compute_cell_features.
+// feature_halo_cells(features, ppc) cells; the same arguments as compute_cell_features.
 CellFeatures compute_window_features(const std::string& image, const geo::RasterInfo& info,
                                      const FeatureOptions& features, double min_valid_fraction,
                                      const std::string& cnn_model, int cnn_input_size,

@@ -57,7 +57,9 @@ TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
   }
   // A grid without one valid pixel is almost always a wrong no-data value or an empty
   // export; refuse it rather than hand on a grid that classify and plan cannot use.
-  if (result.cells_with_data == 0)
+  // A shard's window (--srcwin, --projwin) at the edge of a scene may hold no data: its
+  // cells are written all the same (valid_fraction 0).
+  if (result.cells_with_data == 0 && !options.grid.placement.has_window())
     fail(ExitCode::Data, stage, options.image,
          "every pixel is no-data or transparent (check the no-data value: gdalinfo -stats)");
   writer.commit();

@@ -7,7 +7,9 @@
 #include <cpl_json.h>
 #include <gdal_priv.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <thread>
 
@@ -87,6 +89,7 @@ TEST_F(CogHttp, InfoReadsTheHeaderOnly) {
   const RunResult r = run_heatcover({"info", url("atlanta.tif")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const long long bytes = bytes_served();
+  std::printf("COG bytes: file %lld, info %lld\n", g_atlanta_bytes, bytes);
   const CPLJSONObject j = json_of(r.out);
   EXPECT_EQ(j.GetInteger("size/width"), 900);
   EXPECT_EQ(j.GetInteger("grid/overview/count"), 3);
@@ -106,6 +109,7 @@ TEST_F(CogHttp, SmallSrcwinTileReadsASmallFraction) {
   const RunResult r = run_heatcover({"tile", url("atlanta.tif"), "--srcwin", "0", "0", "2", "2", "-q", "-o", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const long long bytes = bytes_served();
+  std::printf("COG bytes: file %lld, tile --srcwin 0 0 2 2 %lld\n", g_atlanta_bytes, bytes);
   EXPECT_EQ(feature_count(out), 4);
   // 2 x 2 cells = 160 x 160 of 900 x 900 px (3%), in 2 x 2 tiles of 128 px: at most 15% of the file.
   EXPECT_GT(bytes, 0);
@@ -130,8 +134,11 @@ TEST_F(CogHttp, OverviewLevelRunReadsLessThanFullResolution) {
   const long long ovr_bytes = bytes_served();
   EXPECT_EQ(feature_count(g_dir + "/full.gpkg"), 144);
   EXPECT_EQ(feature_count(g_dir + "/ovr.gpkg"), 144);
-  // The full-resolution run reads (nearly) the whole file; the overview run 1/16 of its pixels.
-  EXPECT_GE(full_bytes * 10, g_atlanta_bytes * 9) << full_bytes;
+  // The full-resolution run reads the full-resolution tiles (not the overviews: at least 70%
+  // of the file); the overview run 1/16 of their pixels.
+  std::printf("COG bytes: file %lld, full-resolution tile %lld, --max-pixels-per-cell 10 tile %lld\n", g_atlanta_bytes,
+              full_bytes, ovr_bytes);
+  EXPECT_GE(full_bytes * 10, g_atlanta_bytes * 7) << full_bytes;
   EXPECT_LE(ovr_bytes * 4, full_bytes) << ovr_bytes << " vs " << full_bytes;
 }
 

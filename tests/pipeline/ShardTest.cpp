@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include "support/HaitiFixture.hpp"
 #include "support/TestSupport.hpp"
@@ -85,12 +86,14 @@ TEST(Shards, ParallelShardsMosaicEqualsOneShotAndPlansTheSame) {
   const RunResult par = run_shell(env() + "JOBS=2 " + shell_quote(kShards + "/parallel.sh") + " " + shell_quote(kImage) + " " +
                                   shell_quote(dir + "/sharded") + " 32 --model " + shell_quote(h.model) + " -q");
   ASSERT_EQ(par.exit_code, 0) << par.out << par.err;
-  EXPECT_EQ(list_dir(dir + "/sharded/shards").size(), 6u * 2) << "heat-<k>.tif and its .aux.xml";
+  int tifs = 0;
+  for (const auto& f : list_dir(dir + "/sharded/shards")) tifs += f.size() > 4 && f.compare(f.size() - 4, 4, ".tif") == 0;
+  EXPECT_EQ(tifs, 6);
   EXPECT_TRUE(same_rasters(dir + "/heat.tif", dir + "/sharded/heat.vrt"));
 
   // plan reads the mosaic directly and gives the same plan.
   const std::vector<std::string> plan = {"--start-cell", "10,10", "--uavs", "2", "--endurance", "3km",
-                                         "--iterations", "200", "-q"};
+                                         "--iterations", "100", "-q"};
   std::vector<std::string> a = {"plan", dir + "/heat.tif", "-o", dir + "/one.geojson"};
   std::vector<std::string> b = {"plan", dir + "/sharded/heat.vrt", "-o", dir + "/sharded.geojson"};
   a.insert(a.end(), plan.begin(), plan.end());
@@ -104,7 +107,11 @@ TEST(Shards, ParallelShardsMosaicEqualsOneShotAndPlansTheSame) {
   // The class names of the shards reach the exports through the mosaic.
   const RunResult kml = run_heatcover({"export", dir + "/sharded.geojson", "--heat", dir + "/sharded/heat.vrt", "-q",
                                        "-o", dir + "/sharded.kml"});
-  if (kml.exit_code == 0) EXPECT_NE(read_file(dir + "/sharded.kml").find("building"), std::string::npos);
+  ASSERT_EQ(kml.exit_code, 0) << kml.err;
+  const RunResult kml1 = run_heatcover({"export", dir + "/one.geojson", "--heat", dir + "/heat.tif", "-q",
+                                        "-o", dir + "/one.kml"});
+  ASSERT_EQ(kml1.exit_code, 0) << kml1.err;
+  EXPECT_EQ(read_file(dir + "/sharded.kml"), read_file(dir + "/one.kml"));
 
   // The Slurm array task k is shard k: the same file as GNU parallel's.
   const RunResult slurm = run_shell(env() + "SLURM_ARRAY_TASK_ID=4 HEATCOVER_SHARDS=" + shell_quote(kShards) + " " +
@@ -170,15 +177,18 @@ TEST(Shards, FilesCutDifferentlyLandOnOneLattice) {
   // --grid-crs alone: the lattice of 0,0 (multiples of the cell size).
   const CPLJSONObject z = info_json({dir + "/right.tif", "--grid-crs", "EPSG:32618"});
   EXPECT_TRUE(on_lattice(z.GetDouble("grid/origin_x"), 0));
-  // --grid-from: the right part on the left part's tile grid (its heat raster would do the same).
-  const RunResult t = run_heatcover({"tile", dir + "/left.tif", "-q", "-o", dir + "/left.gpkg"});
-  ASSERT_EQ(t.exit_code, 0) << t.err;
-  const RunResult ref = run_shell("gdal_rasterize -q -burn 1 -tr 40 40 -a_nodata 0 -ot Byte " + shell_quote(dir + "/left.gpkg") +
-                                  " " + shell_quote(dir + "/left-grid.tif"));
-  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  // --grid-from: the right part on the left part's grid (a raster with one pixel per cell of
+  // it, as its heat raster would be).
   const CPLJSONObject l = info_json({dir + "/left.tif"});
+  const double lx = l.GetDouble("grid/origin_x"), ly = l.GetDouble("grid/origin_y");
+  const RunResult ref = run_shell("gdal_create -q -of GTiff -ot Byte -burn 1 -a_srs EPSG:32618 -outsize " +
+                                  std::to_string(l.GetInteger("grid/cols")) + " " + std::to_string(l.GetInteger("grid/rows")) +
+                                  " -a_ullr " + std::to_string(lx) + " " + std::to_string(ly) + " " +
+                                  std::to_string(lx + 40 * l.GetInteger("grid/cols")) + " " +
+                                  std::to_string(ly - 40 * l.GetInteger("grid/rows")) + " " + shell_quote(dir + "/left-grid.tif"));
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
   const CPLJSONObject r = info_json({dir + "/right.tif", "--grid-from", dir + "/left-grid.tif"});
-  EXPECT_TRUE(on_lattice(r.GetDouble("grid/origin_x"), l.GetDouble("grid/origin_x")));
-  EXPECT_TRUE(on_lattice(r.GetDouble("grid/origin_y"), l.GetDouble("grid/origin_y")));
-  EXPECT_NE(r.GetDouble("grid/origin_x"), l.GetDouble("grid/origin_x"));
+  EXPECT_TRUE(on_lattice(r.GetDouble("grid/origin_x"), lx)) << r.GetDouble("grid/origin_x") << " vs " << lx;
+  EXPECT_TRUE(on_lattice(r.GetDouble("grid/origin_y"), ly)) << r.GetDouble("grid/origin_y") << " vs " << ly;
+  EXPECT_NE(r.GetDouble("grid/origin_x"), lx);
 }

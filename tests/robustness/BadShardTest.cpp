@@ -20,6 +20,8 @@ std::vector<std::string> command_with(const std::string& command, const std::vec
   return a;
 }
 
+}  // namespace
+
 class BadShard : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override { dir_ = temp_dir("bad-shard-" + GetParam()); }
@@ -29,6 +31,8 @@ class BadShard : public ::testing::TestWithParam<std::string> {
   }
   std::string dir_;
 };
+
+namespace {
 
 TEST_P(BadShard, SrcwinOutsideTheGrid) {
   EXPECT_TRUE(refuses({"--srcwin", "100", "0", "5", "5"}, 2, {"--srcwin 100 0 5 5", "outside the grid", "65 columns"}));
@@ -77,7 +81,19 @@ TEST_P(BadShard, GridFromThatIsNotAGrid) {
   EXPECT_TRUE(refuses({"--grid-from", base + "/nocrs.tif"}, 4, {"nocrs.tif", "not a cell grid", "CRS"}));
 }
 
-INSTANTIATE_TEST_SUITE_P(Commands, BadShard, ::testing::Values("info", "tile", "classify", "run"));
+INSTANTIATE_TEST_SUITE_P(Commands, BadShard, ::testing::Values("tile", "classify"));
+
+// info and run parse the same options (pipeline/GridCli.cpp): one case of each kind.
+TEST(BadShardInfoRun, RefusedAsByTile) {
+  for (const std::string command : {"info", "run"}) {
+    const std::string dir = temp_dir("bad-shard-" + command);
+    EXPECT_TRUE(refused_without_trace(dir, command_with(command, {"--srcwin", "100", "0", "5", "5"}), 2,
+                                      {"--srcwin 100 0 5 5", "outside the grid"}));
+    EXPECT_TRUE(refused_without_trace(dir, command_with(command, {"--grid-origin", "0,0"}), 2, {"--grid-crs"}));
+    EXPECT_TRUE(refused_without_trace(dir, command_with(command, {"--projwin", "794000", "2050000", "793000", "2049000"}),
+                                      2, {"less than LRX"}));
+  }
+}
 
 TEST(BadShardClassify, CellsBringTheirOwnGrid) {
   const std::string cells = temp_dir("bad-shard-cells-grid") + "/cells.gpkg";
