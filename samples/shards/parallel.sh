@@ -15,6 +15,11 @@ fi
 image=$1 out=$2 n=$3
 shift 3
 here=$(cd "$(dirname "$0")" && pwd)
+heatcover=${HEATCOVER:-heatcover}
+# shellcheck disable=SC2086
+GRID_SIZE=$("$heatcover" info "$image" ${GRID_OPTIONS:-} |
+  python3 -c 'import json, sys; g = json.load(sys.stdin)["grid"]; print(g["rows"], g["cols"])')
+export GRID_SIZE
 count=$("$here/shard.sh" count "$image" "$out/shards" "$n")
 mkdir -p "$out/shards"
 seq 0 $((count - 1)) |

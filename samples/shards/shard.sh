@@ -9,7 +9,8 @@
 #
 # Grid options shared by every shard (--cell-size, --grid-crs EPSG:N --grid-origin X,Y or
 # --grid-from REF.tif) go in $GRID_OPTIONS, which `heatcover info` and `classify` both get.
-# $HEATCOVER names the binary (default: heatcover on the PATH).
+# $HEATCOVER names the binary (default: heatcover on the PATH). $GRID_SIZE="ROWS COLS" skips
+# the `heatcover info` that finds the grid size.
 set -euo pipefail
 if [ $# -lt 4 ]; then
   echo "usage: shard.sh INDEX|count IMAGE OUTDIR CELLS [classify options]" >&2
@@ -18,9 +19,13 @@ fi
 index=$1 image=$2 out=$3 n=$4
 shift 4
 heatcover=${HEATCOVER:-heatcover}
-# shellcheck disable=SC2086  # GRID_OPTIONS is a list of options
-read -r rows cols < <("$heatcover" info "$image" ${GRID_OPTIONS:-} |
-  python3 -c 'import json, sys; g = json.load(sys.stdin)["grid"]; print(g["rows"], g["cols"])')
+if [ -n "${GRID_SIZE:-}" ]; then
+  read -r rows cols <<<"$GRID_SIZE"  # "ROWS COLS", set by parallel.sh: one info for all shards
+else
+  # shellcheck disable=SC2086  # GRID_OPTIONS is a list of options
+  read -r rows cols < <("$heatcover" info "$image" ${GRID_OPTIONS:-} |
+    python3 -c 'import json, sys; g = json.load(sys.stdin)["grid"]; print(g["rows"], g["cols"])')
+fi
 if [ -z "${cols:-}" ]; then
   echo "ERROR: shard.sh: $image: heatcover info failed" >&2
   exit 3
