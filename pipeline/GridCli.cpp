@@ -39,6 +39,14 @@ double number(const std::string& text, const std::string& option, const std::str
   }
 }
 
+// --srcwin and --projwin take at most four tokens, so that IMAGE may follow them
+// (`info --srcwin 0 0 16 16 scene.tif`), as in gdal_translate.
+class FourTokens : public po::typed_value<std::vector<std::string>> {
+ public:
+  explicit FourTokens(std::vector<std::string>* v) : po::typed_value<std::vector<std::string>>(v) { multitoken(); }
+  unsigned max_tokens() const override { return 4; }
+};
+
 }  // namespace
 
 geo::XY parse_grid_origin(const std::string& text, const std::string& stage) {
@@ -75,8 +83,8 @@ void add_grid_options(po::options_description& desc, GridCli& g) {
       ("grid-origin", po::value(&g.origin), "X,Y: a corner of the global cell lattice in the --grid-crs (shards of different files share the grid)")
       ("grid-crs", po::value(&g.crs), "grid CRS of the global lattice (EPSG:N, projected in metres); alone, the lattice corner is 0,0")
       ("grid-from", po::value(&g.from), "take the grid CRS, cell size and lattice from REF.tif (a heat raster of another shard or run)")
-      ("srcwin", po::value(&g.srcwin)->multitoken(), "XOFF YOFF XSIZE YSIZE: process only these cells of the grid (columns XOFF.., rows YOFF..)")
-      ("projwin", po::value(&g.projwin)->multitoken(), "ULX ULY LRX LRY: process only the cells whose centre is inside this box of the grid CRS");
+      ("srcwin", new FourTokens(&g.srcwin), "XOFF YOFF XSIZE YSIZE: process only these cells of the grid (columns XOFF.., rows YOFF..)")
+      ("projwin", new FourTokens(&g.projwin), "ULX ULY LRX LRY: process only the cells whose centre is inside this box of the grid CRS");
 }
 
 void finish_grid_options(const GridCli& g, const po::variables_map& vm, geo::GridOptions& grid,
