@@ -5,7 +5,7 @@ target_link_libraries(heatcover_geotestsupport PUBLIC heatcover_geo)
 
 heatcover_add_gtest(geo_tests
   SOURCES GridCrsTest.cpp RasterTest.cpp CellPixelsTest.cpp TilerTest.cpp RasterInfoJsonTest.cpp CellLayerTest.cpp
-          HeatRasterTest.cpp
+          HeatRasterTest.cpp GridPlacementTest.cpp
   LIBS heatcover_geo heatcover_geotestsupport heatcover_testsupport
   LABELS unit)
 heatcover_add_gtest(geo_mission_vectors_tests
