@@ -80,10 +80,10 @@ heatcover_add_gtest(pipeline_consistency_tests
 heatcover_add_gtest(pipeline_cog_http_tests
   SOURCES CogHttpTest.cpp
   LIBS heatcover_testsupport GDAL::GDAL
-  LABELS cli integration
+  LABELS cli integration long
   FIXTURES haiti)
 heatcover_add_gtest(pipeline_shard_tests
   SOURCES ShardTest.cpp
   LIBS heatcover_testsupport GDAL::GDAL
-  LABELS cli integration
+  LABELS cli integration long
   FIXTURES haiti)
