@@ -12,6 +12,7 @@
 #include "classify/HeatProfile.hpp"
 #include "classify/ModelFile.hpp"
 #include "classify/Report.hpp"
+#include "classify/ShardFeatures.hpp"
 #include "classify/Standardiser.hpp"
 #include "classify/Suggest.hpp"
 #include "core/AtomicOutput.hpp"
@@ -81,16 +82,26 @@ std::vector<std::string> output_targets(const ClassifyOptions& o) {
   return t;
 }
 
-geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
+// The grid (info.grid) and, for a shard, the full grid it is a window of.
+geo::RasterInfo choose_grid_info(const ClassifyOptions& o, const std::string& raster) {
   geo::GridOptions g = o.grid;
   g.stage = o.stage;
   // --src-nodata applies to the image (as in `tile`), not to a land-cover raster.
   geo::PixelReadOptions read;
   if (raster == o.image) read.src_nodata = o.src_nodata;
-  if (o.cells.empty()) return geo::describe_raster(raster, g, read).grid;
+  geo::RasterInfo info = geo::describe_raster(raster, g, read);
+  if (o.cells.empty()) return info;
+  if (g.placement.has_lattice() || g.placement.has_window())
+    fail(ExitCode::Usage, o.stage, o.cells, "--cells brings its own grid: do not combine it with --grid-origin, --grid-crs, --grid-from, --srcwin or --projwin");
   // The grid CRS heatcover would choose for this raster, for cells stored in WGS84.
-  const geo::RasterInfo info = geo::describe_raster(raster, g, read);
-  return read_cell_grid(o.cells, info.grid, o.stage);
+  info.grid = read_cell_grid(o.cells, info.grid, o.stage);
+  info.full_grid = info.grid;
+  info.window = geo::GridWindow{0, 0, info.grid.cols, info.grid.rows};
+  return info;
+}
+
+geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
+  return choose_grid_info(o, raster).grid;
 }
 
 void write_text(const std::string& text, const std::string& path, const std::string& display,
@@ -268,7 +279,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
                "the model predicts class '" + name + "', which the " + profile->name +
                    " profile does not know (known: " + profile->known_classes() + ")");
     }
-    const geo::CellGrid grid = choose_grid(o, o.image);
+    const geo::RasterInfo grid_info = choose_grid_info(o, o.image);
+    const geo::CellGrid& grid = grid_info.grid;
     const size_t n = size_t(grid.rows) * grid.cols;
 
     // Labels first: bad labels fail before the (slower) feature pass.
@@ -300,14 +312,20 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
 
     const auto tf = Clock::now();
     const int cnn_size = loaded ? (loaded->cnn_input_size > 0 ? loaded->cnn_input_size : o.cnn_input_size) : o.cnn_input_size;
-    CellFeatures cf = compute_cell_features(o.image, grid, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
-                                            scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata);
+    // A shard's features are computed with its neighbour cells (classify/ShardFeatures.hpp).
+    CellFeatures cf = compute_window_features(o.image, grid_info, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
+                                              scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata);
     res.seconds_features = seconds_since(tf);
     res.feature_count = cf.features.cols;
     for (uint8_t u : cf.usable) res.usable_cells += u;
-    if (res.usable_cells == 0)
+    // A shard at the edge of the scene may hold no usable cell: with a model it gets an
+    // all-no-data heat raster (its part of the mosaic), not an error.
+    const bool empty_shard = res.usable_cells == 0 && !o.model_in.empty() && grid_info.window.cols > 0 &&
+                             (o.grid.placement.has_window());
+    if (res.usable_cells == 0 && !empty_shard)
       fail(ExitCode::Data, stage, o.image, "no cell has enough valid pixels (valid_fraction >= " +
                                                std::to_string(o.min_valid_fraction) + ")");
+    if (empty_shard) log_warning(stage, o.image + ": no cell of this window has enough valid pixels; its heat is all no-data");
 
     Standardiser standardiser;
     PairwiseModel pairwise;
@@ -377,7 +395,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       if (!o.model_out.empty()) {
         model_to_save = std::make_unique<ClassifierModel>();
         model_to_save->layout = cf.layout;
-        model_to_save->data_type = geo::describe_raster(o.image, geo::GridOptions{o.grid.cell_size_m, o.grid.target_srs, stage}).data_type;
+        model_to_save->data_type = grid_info.data_type;
         model_to_save->features = fo;
         model_to_save->cnn_dims = cf.cnn_dims;
         model_to_save->cnn_input_size = cf.cnn_dims ? o.cnn_input_size : 0;
@@ -409,10 +427,11 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       if (cf.usable[i]) usable_cells.push_back(int(i));
     cv::Mat xu(int(usable_cells.size()), cf.features.cols, CV_32F);
     for (size_t i = 0; i < usable_cells.size(); ++i) cf.features.row(usable_cells[i]).copyTo(xu.row(int(i)));
-    const cv::Mat xus = standardiser.apply(xu);
-    res.probabilities = pairwise.probabilities(xus);
+    const cv::Mat xus = usable_cells.empty() ? xu : standardiser.apply(xu);
+    res.probabilities = usable_cells.empty() ? cv::Mat(0, int(res.model_classes.size()), CV_32F)
+                                             : pairwise.probabilities(xus);
     res.usable_index = usable_cells;
-    const std::vector<float> distance = novelty.distance(xus);
+    const std::vector<float> distance = usable_cells.empty() ? std::vector<float>() : novelty.distance(xus);
     res.novelty_threshold = novelty.threshold;
     const int n_model = int(res.model_classes.size());
     res.heat.grid = grid;
