@@ -9,7 +9,7 @@
 #include "geo/GridPlacement.hpp"
 #include "geo/Overview.hpp"
 #include "geo/Raster.hpp"
-#include "SyntheticRaster.hpp"
+#include "support/SyntheticRaster.hpp"
 
 using namespace heatcover;
 using namespace heatcover::geo;
