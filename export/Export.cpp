@@ -94,7 +94,7 @@ std::unique_ptr<DemSampler> open_dem(const ExportOptions& options) {
 
 }  // namespace
 
-std::string uav_file_stem(const UavRoute& u) {
+std::string uav_file_stem(const UavRoute& u, int sorties) {
   std::string slug;
   for (unsigned char ch : u.site) {
     if (std::isalnum(ch) && ch < 128)
@@ -104,7 +104,8 @@ std::string uav_file_stem(const UavRoute& u) {
     if (slug.size() >= 40) break;
   }
   while (!slug.empty() && slug.back() == '-') slug.pop_back();
-  return "uav" + std::to_string(u.uav) + (slug.empty() ? "" : "-" + slug);
+  return "uav" + std::to_string(u.uav) + (sorties > 1 ? "-s" + std::to_string(u.sortie) : std::string()) +
+         (slug.empty() ? "" : "-" + slug);
 }
 
 void write_text_file(const std::string& path, const std::string& text, const std::string& stage,
@@ -190,12 +191,13 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
 
   // .plan / .waypoints: one file per UAV.
   std::vector<std::string> targets;
-  if (options.uav != 0) {
+  if (options.uav != 0 && uavs.size() == 1) {
     targets.push_back(target);
   } else {
     if (target == "-" && uavs.size() > 1)
       fail(ExitCode::Usage, options.stage, "-",
-           "one file per UAV cannot go to stdout; give --uav K or an output file name");
+           options.uav != 0 ? "one file per sortie cannot go to stdout; give an output file name"
+                            : "one file per UAV cannot go to stdout; give --uav K or an output file name");
     if (target == "-") {
       targets.push_back(target);
     } else {
@@ -203,7 +205,7 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
       const std::string ext = t.extension().string().empty() ? std::string(".") + export_format_extension(fmt)
                                                              : t.extension().string();
       for (const auto* u : uavs)
-        targets.push_back((t.parent_path() / (t.stem().string() + "-" + uav_file_stem(*u) + ext)).string());
+        targets.push_back((t.parent_path() / (t.stem().string() + "-" + uav_file_stem(*u, routes.sorties) + ext)).string());
     }
   }
   AtomicOutputSet set(targets, options.overwrite, options.stage);
@@ -225,8 +227,8 @@ std::vector<std::string> export_all(const RoutesDocument& routes, const std::str
   const auto dem = open_dem(options);
   const fs::path dir(folder);
   std::vector<std::string> targets{(dir / "routes.kml").string()};
-  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u) + ".plan")).string());
-  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u) + ".waypoints")).string());
+  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u, routes.sorties) + ".plan")).string());
+  for (const auto* u : uavs) targets.push_back((dir / (uav_file_stem(*u, routes.sorties) + ".waypoints")).string());
   const bool quicklook = all.quicklook && !options.heat_path.empty();
   if (quicklook) targets.push_back((dir / "quicklook.png").string());
 

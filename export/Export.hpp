@@ -57,7 +57,9 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
 
 // "uav3", or "uav3-riverbed" when the route has a launch site name: the name as lower-case
 // ASCII letters and digits joined by '-', at most 40 characters (safe on every file system).
-std::string uav_file_stem(const UavRoute& route);
+// With several sorties (sorties > 1) every sortie's file is named uavN-sK (uav2-s1, uav2-s2),
+// the site's slug after it; with one sortie the names stay uavN (uav2, uav2-north).
+std::string uav_file_stem(const UavRoute& route, int sorties = 1);
 
 // What `run` writes into its output folder: routes.kml, uav<K>.plan, uav<K>.waypoints and,
 // when heat_path is set, quicklook.png (rendered from the heat raster and the routes).

@@ -110,6 +110,7 @@ void create_record(const std::string& path, const std::string& stage) {
     OGRLayer* u = make("uav", wkbLineString, "mission routes (one per UAV)");
     w.field(u, "mission", OFTInteger64);
     w.field(u, "uav", OFTInteger);
+    w.field(u, "sortie", OFTInteger);
     for (const char* f : {"launch_lon", "launch_lat", "endurance_m", "endurance_s", "length_m", "duration_s", "reward"})
       w.field(u, f, OFTReal);
     w.field(u, "covered_cells", OFTInteger);
@@ -117,7 +118,7 @@ void create_record(const std::string& path, const std::string& stage) {
 
     OGRLayer* wp = make("waypoint", wkbPoint, "mission waypoints");
     w.field(wp, "mission", OFTInteger64);
-    for (const char* f : {"uav", "seq", "row", "col"}) w.field(wp, f, OFTInteger);
+    for (const char* f : {"uav", "sortie", "seq", "row", "col"}) w.field(wp, f, OFTInteger);
     for (const char* f : {"lon", "lat", "altitude_m"}) w.field(wp, f, OFTReal);
     w.field(wp, "kind", OFTString);
     for (const char* f : {"reward", "cum_length_m", "eta_s"}) w.field(wp, f, OFTReal);
@@ -228,9 +229,9 @@ void add_mission_layers(const RecordWriter& w, GDALDataset* ds, long long id, co
     const char* geometry;
   };
   std::vector<View> views = {
-      {"routes", "uav", "uav, launch_lon, launch_lat, endurance_m, endurance_s, length_m, duration_s, reward, "
+      {"routes", "uav", "uav, sortie, launch_lon, launch_lat, endurance_m, endurance_s, length_m, duration_s, reward, "
                         "covered_cells, algorithm", "LINESTRING"},
-      {"waypoints", "waypoint", "uav, seq, row, col, lon, lat, altitude_m, kind, reward, cum_length_m, eta_s",
+      {"waypoints", "waypoint", "uav, sortie, seq, row, col, lon, lat, altitude_m, kind, reward, cum_length_m, eta_s",
        "POINT"}};
   if (with_cells) views.push_back({"cells", "cell", "row, col, heat, reward, class, covered_by", "POLYGON"});
   for (const auto& v : views) {
@@ -255,7 +256,8 @@ void add_mission_layers(const RecordWriter& w, GDALDataset* ds, long long id, co
                      stage, path);
   }
   std::vector<int> uavs;
-  for (const auto& u : r.uavs) uavs.push_back(u.uav);
+  for (const auto& u : r.uavs)
+    if (std::find(uavs.begin(), uavs.end(), u.uav) == uavs.end()) uavs.push_back(u.uav);
   std::vector<LayerStyle> styles = {
       {"mission_" + m + "_routes", "geom", "heatcover routes", routes_qml(uavs), "heatcover: one colour per UAV", true},
       {"mission_" + m + "_waypoints", "geom", "heatcover waypoints", waypoints_qml(), "heatcover: waypoints by kind",
@@ -338,6 +340,15 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
   const RoutesDocument& r = m.routes;
 
   Transaction tx(ds.get(), path, stage);
+  if (schema_version_of(ds.get()) < 2) {
+    // Schema 1 -> 2: the sortie column, 1 for the missions already recorded.
+    for (OGRLayer* l : {lu, lw}) {
+      OGRFieldDefn defn("sortie", OFTInteger);
+      defn.SetDefault("1");
+      if (l->CreateField(&defn) != OGRERR_NONE) w.fail_output("cannot add the sortie column");
+    }
+    w.sql("UPDATE heatcover_meta SET value = '2' WHERE key = 'schema_version'");
+  }
   auto mf = w.feature(lm);
   mf->SetField("created_utc", (m.created_utc.empty() ? utc_timestamp_now() : m.created_utc).c_str());
   mf->SetField("heatcover_version", (m.heatcover_version.empty() ? HEATCOVER_VERSION : m.heatcover_version).c_str());
@@ -347,7 +358,12 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
   mf->SetField("grid_crs_wkt", m.grid_crs_wkt.c_str());
   mf->SetField("cell_size_m", m.cell_size_m);
   mf->SetField("algorithm", r.algorithm.c_str());
-  mf->SetField("uav_count", static_cast<int>(r.uavs.size()));
+  {
+    std::vector<int> ids;
+    for (const auto& u : r.uavs)
+      if (std::find(ids.begin(), ids.end(), u.uav) == ids.end()) ids.push_back(u.uav);
+    mf->SetField("uav_count", static_cast<int>(ids.size()));
+  }
   mf->SetField("total_reward", r.total_reward);
   mf->SetField("cover_rate", r.cover_rate);
   mf->SetField("total_length_m", r.total_length_m);
@@ -372,6 +388,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     auto f = w.feature(lu);
     f->SetField("mission", id);
     f->SetField("uav", u.uav);
+    f->SetField("sortie", u.sortie);
     std::pair<double, double> launch{0, 0};
     if (k < m.launch_lonlat.size()) launch = m.launch_lonlat[k];
     else if (!u.points.empty()) launch = {u.points.front().lon, u.points.front().lat};
@@ -392,6 +409,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
       auto g = w.feature(lw);
       g->SetField("mission", id);
       g->SetField("uav", u.uav);
+      g->SetField("sortie", u.sortie);
       g->SetField("seq", p.seq);
       g->SetField("row", p.row);
       g->SetField("col", p.col);

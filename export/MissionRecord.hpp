@@ -37,7 +37,9 @@
 
 namespace heatcover::out {
 
-constexpr int kMissionRecordSchemaVersion = 1;
+// 2: a `sortie` column on the uav and waypoint tables (--sorties); a schema 1 record gets it
+// (with 1 in its existing rows) when a mission is appended.
+constexpr int kMissionRecordSchemaVersion = 2;
 
 struct RecordedInput {
   std::string role;         // "image", "labels", "model", "heat", "routes", "landcover", "dem"...

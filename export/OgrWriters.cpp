@@ -139,11 +139,15 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
 
   for (const auto* u : uavs) {
     const std::string k = std::to_string(u->uav);
-    OGRLayer* l = w.layer(uav_name(u->uav), wkbUnknown, {"FOLDER=YES"});
+    // --sorties: a folder per UAV and sortie, nested under the UAV's folder afterwards
+    // (nest_sortie_folders: OGR writes one flat folder per layer).
+    const std::string folder = uav_name(u->uav) + (routes.sorties > 1 ? " sortie " + std::to_string(u->sortie) : "");
+    OGRLayer* l = w.layer(folder, wkbUnknown, {"FOLDER=YES"});
     w.field(l, "name", OFTString);
     w.field(l, "description", OFTString);
     w.field(l, "altitudeMode", OFTString);
     w.field(l, "uav", OFTInteger);
+    if (routes.sorties > 1) w.field(l, "sortie", OFTInteger);
     w.field(l, "algorithm", OFTString);
     w.field(l, "length_m", OFTReal);
     w.field(l, "endurance_m", OFTReal);
@@ -160,7 +164,8 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     w.field(l, "altitude_m", OFTReal);
 
     auto route = w.feature(l);
-    route->SetField("name", (uav_name(u->uav) + " route").c_str());
+    route->SetField("name", (folder + " route").c_str());
+    if (routes.sorties > 1) route->SetField("sortie", u->sortie);
     char desc[256];
     std::snprintf(desc, sizeof desc, "%s: %.0f m, %d cells covered, reward %.1f, %.0f s", u->algorithm.c_str(),
                   u->length_m, u->covered_cells, u->reward, u->duration_s);
@@ -181,7 +186,8 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
 
     for (const auto& p : u->points) {
       auto f = w.feature(l);
-      f->SetField("name", (uav_name(u->uav) + " #" + std::to_string(p.seq) + " " + p.kind).c_str());
+      f->SetField("name", (folder + " #" + std::to_string(p.seq) + " " + p.kind).c_str());
+      if (routes.sorties > 1) f->SetField("sortie", u->sortie);
       f->SetField("altitudeMode", altitude_mode);
       f->SetField("uav", u->uav);
       f->SetField("seq", p.seq);
@@ -305,6 +311,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
 
   OGRLayer* rl = w.layer("routes", wkbLineString);
   w.field(rl, "uav", OFTInteger);
+  w.field(rl, "sortie", OFTInteger);
   w.field(rl, "algorithm", OFTString);
   for (const char* name : {"length_m", "endurance_m", "endurance_s", "reward"}) w.field(rl, name, OFTReal);
   w.field(rl, "covered_cells", OFTInteger);
@@ -312,6 +319,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
   for (const auto* u : uavs) {
     auto f = w.feature(rl);
     f->SetField("uav", u->uav);
+    f->SetField("sortie", u->sortie);
     f->SetField("algorithm", u->algorithm.c_str());
     f->SetField("length_m", u->length_m);
     f->SetField("endurance_m", u->endurance_m);
@@ -326,13 +334,14 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
   }
 
   OGRLayer* pl = w.layer("waypoints", wkbPoint);
-  for (const char* name : {"uav", "seq", "row", "col"}) w.field(pl, name, OFTInteger);
+  for (const char* name : {"uav", "sortie", "seq", "row", "col"}) w.field(pl, name, OFTInteger);
   w.field(pl, "kind", OFTString);
   for (const char* name : {"reward", "cum_length_m", "eta_s", "hold_s", "altitude_m"}) w.field(pl, name, OFTReal);
   for (const auto* u : uavs)
     for (const auto& p : u->points) {
       auto f = w.feature(pl);
       f->SetField("uav", u->uav);
+      f->SetField("sortie", u->sortie);
       f->SetField("seq", p.seq);
       f->SetField("row", p.row);
       f->SetField("col", p.col);

@@ -94,6 +94,16 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
     return cv::Point(origin.x + p.col * s + s / 2, origin.y + p.row * s + s / 2);
   };
   const int line_w = std::clamp(s / 3, 2, 5);
+  // --sorties: sortie k of K in a lighter shade of its UAV's colour (sortie 1 the full
+  // colour, the last one mixed half with white), as the legend says.
+  const int sorties = routes ? std::max(1, routes->sorties) : 1;
+  auto route_colour = [&](const UavRoute& u) {
+    const Rgb c = uav_colour(u.uav);
+    if (sorties <= 1) return bgr(c);
+    const double t = 0.5 * double(u.sortie - 1) / double(sorties - 1);
+    auto mix = [&](int v) { return static_cast<unsigned char>(std::lround(v + t * (255 - v))); };
+    return bgr(Rgb{mix(c.r), mix(c.g), mix(c.b)});
+  };
   if (routes) {
     for (const auto& u : routes->uavs)
       for (const auto& p : u.points)
@@ -108,7 +118,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
       for (const auto& p : u.points) pts.push_back(centre(p));
       cv::polylines(img, pts, false, kBlack, line_w + 4, cv::LINE_AA);
       cv::polylines(img, pts, false, kWhite, line_w + 2, cv::LINE_AA);
-      cv::polylines(img, pts, false, bgr(uav_colour(u.uav)), line_w, cv::LINE_AA);
+      cv::polylines(img, pts, false, route_colour(u), line_w, cv::LINE_AA);
       // Cover waypoints as small white dots (where the UAV hovers); transit points unmarked.
       if (s >= 8)
         for (const auto& p : u.points)
@@ -189,15 +199,16 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   text(img, "no data", {px + 22, py + 2}, 0.45, kBlack);
   py += 30;
   if (routes) {
-    text(img, "Routes (triangle = launch)", {px, py}, 0.55, kBlack, 1);
+    text(img, sorties > 1 ? "Routes (triangle = launch; lighter = later sortie)" : "Routes (triangle = launch)", {px, py},
+         0.55, kBlack, 1);
     py += 22;
     for (const auto& u : routes->uavs) {
       if (py > height - 15) break;
       cv::line(img, {px, py - 5}, {px + 30, py - 5}, kBlack, line_w + 4, cv::LINE_AA);
       cv::line(img, {px, py - 5}, {px + 30, py - 5}, kWhite, line_w + 2, cv::LINE_AA);
-      cv::line(img, {px, py - 5}, {px + 30, py - 5}, bgr(uav_colour(u.uav)), line_w, cv::LINE_AA);
+      cv::line(img, {px, py - 5}, {px + 30, py - 5}, route_colour(u), line_w, cv::LINE_AA);
       text(img,
-           "UAV " + std::to_string(u.uav) + ": " + length_label(std::round(u.length_m)) + ", " +
+           "UAV " + std::to_string(u.uav) + (sorties > 1 ? " sortie " + std::to_string(u.sortie) : std::string()) + ": " + length_label(std::round(u.length_m)) + ", " +
                std::to_string(u.covered_cells) + " cells, R " + fmt("%.0f", u.reward),
            {px + 38, py}, 0.45, kBlack);
       py += 22;

@@ -20,7 +20,8 @@ namespace heatcover::out {
 namespace {
 
 // Format marker so readers can refuse files that are not heatcover routes.
-constexpr int kRoutesVersion = 1;
+// 2: a `sortie` property on every feature (--sorties); version 1 files read as sortie 1.
+constexpr int kRoutesVersion = 2;
 
 void add_field(OGRLayer* layer, const char* name, OGRFieldType type, const std::string& stage,
                const std::string& path) {
@@ -34,7 +35,12 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
   o.Add("type", "FeatureCollection");
   o.Add("heatcover_routes", kRoutesVersion);
   o.Add("algorithm", doc.algorithm);
-  o.Add("uav_count", static_cast<int>(doc.uavs.size()));
+  {
+    std::vector<int> ids;
+    for (const auto& u : doc.uavs)
+      if (std::find(ids.begin(), ids.end(), u.uav) == ids.end()) ids.push_back(u.uav);
+    o.Add("uav_count", static_cast<int>(ids.size()));
+  }
   o.Add("total_reward", doc.total_reward);
   o.Add("cover_rate", doc.cover_rate);
   o.Add("total_length_m", doc.total_length_m);
@@ -45,6 +51,16 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
   o.Add("return_to_launch", doc.return_to_launch);
   if (!doc.vehicle.empty()) o.Add("vehicle", doc.vehicle);
   if (doc.min_separation_m >= 0) o.Add("min_separation_m", doc.min_separation_m);
+  if (doc.sorties > 1) {
+    o.Add("sorties", doc.sorties);
+    o.Add("turnaround_s", doc.turnaround_s);
+    o.Add("day_s", doc.day_s);
+    CPLJSONArray by_sortie, by_time;
+    for (double r : doc.reward_by_sortie) by_sortie.Add(r);
+    for (double r : doc.reward_by_time) by_time.Add(r);
+    o.Add("reward_by_sortie", by_sortie);
+    o.Add("reward_by_time", by_time);
+  }
   CPLJSONArray zones;
   for (const auto& polygon : doc.no_fly) {
     CPLJSONArray rings;
@@ -89,6 +105,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   // One schema for both feature kinds; fields that do not apply stay unset and the
   // driver leaves them out of that feature's properties.
   add_field(layer, "uav", OFTInteger, stage, path);
+  add_field(layer, "sortie", OFTInteger, stage, path);
   add_field(layer, "algorithm", OFTString, stage, path);
   add_field(layer, "length_m", OFTReal, stage, path);
   add_field(layer, "endurance_m", OFTReal, stage, path);
@@ -117,6 +134,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   for (const UavRoute& u : doc.uavs) {
     geo::FeaturePtr line(OGRFeature::CreateFeature(layer->GetLayerDefn()));
     line->SetField("uav", u.uav);
+    line->SetField("sortie", u.sortie);
     line->SetField("algorithm", u.algorithm.c_str());
     line->SetField("length_m", u.length_m);
     line->SetField("endurance_m", u.endurance_m);
@@ -144,6 +162,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     for (const RoutePoint& p : u.points) {
       geo::FeaturePtr f(OGRFeature::CreateFeature(layer->GetLayerDefn()));
       f->SetField("uav", p.uav);
+      f->SetField("sortie", p.sortie);
       f->SetField("seq", p.seq);
       f->SetField("row", p.row);
       f->SetField("col", p.col);
@@ -239,8 +258,8 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
   if (!root.GetObj("heatcover_routes").IsValid())
     rd.bad("not a heatcover routes file (no 'heatcover_routes' member; write it with heatcover plan)");
   const int version = root.GetInteger("heatcover_routes");
-  if (version != kRoutesVersion)
-    rd.bad("routes format version " + std::to_string(version) + " is not supported (expected " +
+  if (version < 1 || version > kRoutesVersion)
+    rd.bad("routes format version " + std::to_string(version) + " is not supported (expected 1 to " +
            std::to_string(kRoutesVersion) + ")");
 
   RoutesDocument doc;
@@ -255,6 +274,18 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
   doc.return_to_launch = root.GetBool("return_to_launch", false);
   doc.vehicle = root.GetString("vehicle", "");
   doc.min_separation_m = rd.number(root, "min_separation_m", "collection", false, -1);
+  doc.turnaround_s = rd.number(root, "turnaround_s", "collection", false, 0);
+  doc.day_s = rd.number(root, "day_s", "collection", false, 0);
+  for (const char* key : {"reward_by_sortie", "reward_by_time"}) {
+    const CPLJSONArray a = root.GetArray(key);
+    if (!a.IsValid()) continue;
+    auto& v = std::string(key) == "reward_by_sortie" ? doc.reward_by_sortie : doc.reward_by_time;
+    for (int i = 0; i < a.Size(); ++i) {
+      const double d = a[i].ToDouble(NAN);
+      if (!std::isfinite(d)) rd.bad(std::string("collection: '") + key + "' holds something that is not a number");
+      v.push_back(d);
+    }
+  }
   const CPLJSONArray zones = root.GetArray("no_fly");
   if (zones.IsValid()) {
     for (int z = 0; z < zones.Size(); ++z) {
@@ -275,9 +306,14 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
 
   const CPLJSONArray features = root.GetArray("features");
   if (!features.IsValid()) rd.bad("no 'features' array");
-  std::map<int, UavRoute> routes;
-  std::map<int, std::vector<RoutePoint>> points;
-  std::map<int, std::vector<std::pair<double, double>>> line_points;
+  // Keyed by (uav, sortie); files before version 2 have no sortie: 1.
+  using Key = std::pair<int, int>;
+  std::map<Key, UavRoute> routes;
+  std::map<Key, std::vector<RoutePoint>> points;
+  std::map<Key, std::vector<std::pair<double, double>>> line_points;
+  auto name = [](const Key& k) {
+    return "uav " + std::to_string(k.first) + (k.second > 1 ? " sortie " + std::to_string(k.second) : std::string());
+  };
   for (int i = 0; i < features.Size(); ++i) {
     const std::string where = "feature " + std::to_string(i);
     const CPLJSONObject f = features[i];
@@ -288,10 +324,17 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
     const std::string gtype = geom.GetString("type");
     const int uav = rd.integer(props, "uav", where);
     if (uav < 1) rd.bad(where + ": 'uav' must be 1 or more");
+    int sortie = 1;
+    if (props.GetObj("sortie").IsValid() && props.GetObj("sortie").GetType() != CPLJSONObject::Type::Null) {
+      sortie = rd.integer(props, "sortie", where);
+      if (sortie < 1) rd.bad(where + ": 'sortie' must be 1 or more");
+    }
+    const Key key{uav, sortie};
     if (gtype == "LineString") {
-      if (routes.count(uav)) rd.bad(where + ": a second route line for uav " + std::to_string(uav));
+      if (routes.count(key)) rd.bad(where + ": a second route line for " + name(key));
       UavRoute u;
       u.uav = uav;
+      u.sortie = sortie;
       u.algorithm = rd.text(props, "algorithm", where, false);
       u.length_m = rd.number(props, "length_m", where);
       u.endurance_m = rd.number(props, "endurance_m", where, false);
@@ -309,11 +352,12 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
       u.duration_s = rd.number(props, "duration_s", where);
       const CPLJSONArray coords = geom.GetArray("coordinates");
       if (!coords.IsValid()) rd.bad(where + ": the route line has no coordinates");
-      for (int k = 0; k < coords.Size(); ++k) line_points[uav].push_back(rd.position(coords[k].ToArray(), where));
-      routes[uav] = u;
+      for (int k = 0; k < coords.Size(); ++k) line_points[key].push_back(rd.position(coords[k].ToArray(), where));
+      routes[key] = u;
     } else if (gtype == "Point") {
       RoutePoint p;
       p.uav = uav;
+      p.sortie = sortie;
       p.seq = rd.integer(props, "seq", where);
       p.row = rd.integer(props, "row", where);
       p.col = rd.integer(props, "col", where);
@@ -326,42 +370,52 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
       const auto ll = rd.position(geom.GetArray("coordinates"), where);
       p.lon = ll.first;
       p.lat = ll.second;
-      points[uav].push_back(p);
+      points[key].push_back(p);
     } else {
       rd.bad(where + ": geometry type '" + gtype + "' (expected LineString or Point)");
     }
   }
   if (routes.empty()) rd.bad("no route (LineString feature) in the file");
-  int expected = 1;
-  for (auto& [uav, route] : routes) {
-    if (uav != expected) rd.bad("uav numbers are not 1.." + std::to_string(routes.size()));
-    ++expected;
-    auto& pts = points[uav];
+  int expected = 1, expected_sortie = 1, uav_count = 0;
+  for (const auto& [key, route] : routes) uav_count = std::max(uav_count, key.first);
+  int max_sortie = 1;
+  for (auto& [key, route] : routes) {
+    const int uav = key.first;
+    if (uav != expected && !(uav == expected + 1 && key.second == 1))
+      rd.bad("uav numbers are not 1.." + std::to_string(uav_count));
+    if (uav != expected) expected = uav, expected_sortie = 1;
+    if (key.second != expected_sortie)
+      rd.bad("uav " + std::to_string(uav) + ": sortie numbers are not 1, 2, ... (sortie " +
+             std::to_string(expected_sortie) + " is missing)");
+    ++expected_sortie;
+    max_sortie = std::max(max_sortie, key.second);
+    auto& pts = points[key];
     std::stable_sort(pts.begin(), pts.end(),
                      [](const RoutePoint& a, const RoutePoint& b) { return a.seq < b.seq; });
     for (size_t k = 0; k < pts.size(); ++k)
       if (pts[k].seq != static_cast<int>(k))
-        rd.bad("uav " + std::to_string(uav) + ": waypoint seq " + std::to_string(k) +
+        rd.bad(name(key) + ": waypoint seq " + std::to_string(k) +
                " is missing or repeated");
-    if (pts.empty()) rd.bad("uav " + std::to_string(uav) + ": no waypoints");
+    if (pts.empty()) rd.bad(name(key) + ": no waypoints");
     // Exports are made from the waypoints; a line edited apart from them (in QGIS, say) would
     // show one route on the map and fly another.
-    const auto& line = line_points[uav];
+    const auto& line = line_points[key];
     const bool single = pts.size() == 1 && line.size() == 2;  // zero-length line at the launch
     if (line.size() != pts.size() && !single)
-      rd.bad("uav " + std::to_string(uav) + ": the route line has " + std::to_string(line.size()) +
+      rd.bad(name(key) + ": the route line has " + std::to_string(line.size()) +
              " positions but there are " + std::to_string(pts.size()) + " waypoints");
     for (size_t k = 0; k < line.size(); ++k) {
       const RoutePoint& w = pts[single ? 0 : k];
       if (std::fabs(line[k].first - w.lon) > 1e-6 || std::fabs(line[k].second - w.lat) > 1e-6)
-        rd.bad("uav " + std::to_string(uav) + ": the route line's position " + std::to_string(k) +
+        rd.bad(name(key) + ": the route line's position " + std::to_string(k) +
                " is not at waypoint " + std::to_string(w.seq));
     }
     route.points = std::move(pts);
     doc.uavs.push_back(std::move(route));
   }
-  for (const auto& [uav, pts] : points)
-    if (!routes.count(uav)) rd.bad("waypoints for uav " + std::to_string(uav) + " without a route line");
+  for (const auto& [key, pts] : points)
+    if (!routes.count(key)) rd.bad("waypoints for " + name(key) + " without a route line");
+  doc.sorties = max_sortie;
   return doc;
 }
 

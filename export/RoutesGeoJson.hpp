@@ -9,6 +9,7 @@ namespace heatcover::out {
 
 struct RoutePoint {
   int uav = 1;          // 1-based
+  int sortie = 1;       // 1-based (--sorties); files without it: 1
   int seq = 0;          // 0-based within the UAV
   int row = 0, col = 0;
   double lon = 0, lat = 0;
@@ -18,8 +19,10 @@ struct RoutePoint {
   double eta_s = 0;
 };
 
+// One route line: one sortie of one UAV (--sorties K gives K lines per UAV).
 struct UavRoute {
   int uav = 1;
+  int sortie = 1;            // 1-based; start_s is this sortie's take-off
   std::string algorithm;
   double length_m = 0;
   double endurance_m = 0;    // length budget (0 when the budget is a duration)
@@ -50,7 +53,16 @@ struct RoutesDocument {
   // Smallest horizontal distance between two UAVs on one altitude layer at one time
   // (plan/Separation.hpp); negative when no two UAVs share a layer while airborne.
   double min_separation_m = -1;
+  // One entry per UAV and sortie, UAV-major (uav 1 sortie 1, uav 1 sortie 2, ..., uav 2 ...).
   std::vector<UavRoute> uavs;
+  // --sorties K (1: the members below are not written) and --turnaround.
+  int sorties = 1;
+  double turnaround_s = 0;
+  // The day from the first take-off to the last landing, R per sortie (index 0 = sortie 1,
+  // the whole fleet's) and R collected (eta_s) by 25, 50, 75 and 100% of the day.
+  double day_s = 0;
+  std::vector<double> reward_by_sortie;
+  std::vector<double> reward_by_time;
   // No-fly zones as WGS84 rings (outer ring first), exported as geofence exclusions.
   std::vector<std::vector<std::vector<std::pair<double, double>>>> no_fly;
 };

@@ -92,7 +92,10 @@ out::MissionRecord make_mission_record(const PlannedMission& m, const PlanOption
   r.grid_crs_wkt = m.heat.grid.crs_wkt;
   r.cell_size_m = m.heat.grid.cell_size_m;
   r.routes = m.routes;
-  if (options.launch_lonlat.size() == m.routes.uavs.size()) {
+  if (options.launch_lonlat.size() == size_t(m.uav_count) && m.routes.sorties > 1) {
+    // One entry per route line (UAV and sortie): the UAV's launch.
+    for (const auto& u : m.routes.uavs) r.launch_lonlat.push_back(options.launch_lonlat[size_t(u.uav - 1)]);
+  } else if (options.launch_lonlat.size() == m.routes.uavs.size()) {
     r.launch_lonlat = options.launch_lonlat;
   } else if (options.launch_lonlat.size() == 1) {
     r.launch_lonlat.assign(m.routes.uavs.size(), options.launch_lonlat.front());

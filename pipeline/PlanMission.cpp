@@ -13,6 +13,7 @@
 #include "geo/Gdal.hpp"
 #include "geo/MissionVectors.hpp"
 #include "plan/RandomMaps.hpp"
+#include "plan/Sorties.hpp"
 
 namespace heatcover::pipeline {
 namespace {
@@ -58,6 +59,10 @@ void validate(const PlanOptions& o) {
   if (!(o.max_range_m >= 0) || !std::isfinite(o.max_range_m)) fail(ExitCode::Usage, st, "", "--max-range must be positive");
   if (const std::string bad = plan::profile_problem(o.vehicle); !bad.empty())
     fail(ExitCode::Usage, st, "", "vehicle profile '" + o.vehicle.name + "': " + bad);
+  if (o.sorties < 1) fail(ExitCode::Usage, st, "", "--sorties must be 1 or more");
+  if (!(o.turnaround_s >= 0) || !std::isfinite(o.turnaround_s)) fail(ExitCode::Usage, st, "", "--turnaround must not be negative");
+  if (o.sorties > 1 && !o.return_to_launch)
+    fail(ExitCode::Usage, st, "", "--sorties " + std::to_string(o.sorties) + " needs every sortie to end at its launch: drop --no-return");
   if (!std::isfinite(o.planner.r_th)) fail(ExitCode::Usage, st, "", "--r-th must be a number");
   if (o.planner.box < 1 || o.planner.box % 2 == 0)
     fail(ExitCode::Usage, st, "", "--box must be an odd number of cells (1, 3, 5, ...)");
@@ -99,6 +104,15 @@ void limit_range(PlannedMission& m, const PlanOptions& o) {
 
 }  // namespace
 
+std::string vehicle_label(const plan::Fleet& fleet, size_t v) {
+  if (v >= fleet.uavs.size()) return where_uav(v);
+  const plan::Uav& u = fleet.uavs[v];
+  const size_t id = u.uav >= 0 ? size_t(u.uav) : v;
+  bool several = false;
+  for (const auto& x : fleet.uavs) several = several || x.sortie > 1;
+  return where_uav(id) + (several ? " sortie " + std::to_string(u.sortie) : std::string());
+}
+
 plan::Separation fleet_separation(const PlannedMission& m) {
   std::vector<plan::FlightTrack> tracks;
   const geo::CellGrid& grid = m.heat.grid;
@@ -107,6 +121,7 @@ plan::Separation fleet_separation(const PlannedMission& m) {
     const out::UavRoute& ur = m.routes.uavs[u];
     plan::FlightTrack t;
     t.altitude_m = uav.budget.altitude_m;
+    t.uav = uav.uav;
     t.start_s = uav.start_s;
     t.end_s = uav.start_s + m.metrics.uavs[u].duration_s;
     for (size_t i = 0; i < m.plan.routes[u].waypoints.size(); ++i) {
@@ -253,13 +268,16 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     }
     doc.no_fly.push_back(std::move(rings));
   }
-  for (size_t u = 0; u < m.plan.routes.size(); ++u) {
-    const plan::Route& r = m.plan.routes[u];
-    const plan::Uav& uav = m.fleet.uavs[u];
+  for (size_t v = 0; v < m.plan.routes.size(); ++v) {
+    const plan::Route& r = m.plan.routes[v];
+    const plan::Uav& uav = m.fleet.uavs[v];
+    // u: the UAV (0-based) this vehicle is a sortie of.
+    const size_t u = uav.uav >= 0 ? size_t(uav.uav) : v;
     out::UavRoute ur;
     ur.uav = int(u) + 1;
+    ur.sortie = uav.sortie;
     ur.algorithm = m.plan.algorithm;
-    ur.length_m = tidy(m.metrics.uavs[u].length_m);
+    ur.length_m = tidy(m.metrics.uavs[v].length_m);
     {
       const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[u];
       const double kept = e.value - budget_after_reserve(e, o.reserve, o.speed_mps, o.stage, where_uav(u)).value;
@@ -272,8 +290,8 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     if (u < o.launch_site_names.size()) ur.site = o.launch_site_names[u];
     ur.layer_m = tidy(uav.layer_m);
     ur.start_s = tidy(uav.start_s);
-    ur.covered_cells = m.metrics.uavs[u].covered_cells;
-    ur.duration_s = tidy(m.metrics.uavs[u].duration_s);
+    ur.covered_cells = m.metrics.uavs[v].covered_cells;
+    ur.duration_s = tidy(m.metrics.uavs[v].duration_s);
     const std::vector<double> eta = plan::waypoint_eta_s(r, uav.budget);
     std::vector<double> xs, ys;
     xs.reserve(r.waypoints.size());
@@ -295,6 +313,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
       if (i > 0) cum += plan::step_length(r.waypoints[i - 1].cell, w.cell);
       out::RoutePoint p;
       p.uav = ur.uav;
+      p.sortie = ur.sortie;
       p.seq = int(i);
       p.row = w.cell.row;
       p.col = w.cell.col;
@@ -316,6 +335,25 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
   }
   doc.total_reward = tidy(total_reward);
   doc.total_length_m = tidy(total_length_m);
+  if (o.sorties > 1) {
+    // R per sortie and over the day (first take-off to last landing), from the etas.
+    doc.sorties = o.sorties;
+    doc.turnaround_s = tidy(o.turnaround_s);
+    doc.reward_by_sortie.assign(size_t(o.sorties), 0.0);
+    double t0 = INFINITY, t1 = 0;
+    std::vector<double> etas, rewards;
+    for (const auto& ur : doc.uavs) {
+      doc.reward_by_sortie[size_t(ur.sortie - 1)] += ur.reward;
+      t0 = std::min(t0, ur.start_s);
+      t1 = std::max(t1, ur.start_s + ur.duration_s);
+      for (const auto& p : ur.points) etas.push_back(p.eta_s), rewards.push_back(p.reward);
+    }
+    for (double& r : doc.reward_by_sortie) r = tidy(r);
+    if (!std::isfinite(t0)) t0 = 0;
+    doc.day_s = tidy(t1 - t0);
+    doc.reward_by_time = plan::reward_by_time(etas, rewards, t0, t1, {0.25, 0.5, 0.75, 1.0});
+    for (double& r : doc.reward_by_time) r = tidy(r);
+  }
   return doc;
 }
 
@@ -345,7 +383,14 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   }
   if (o.max_range_m > 0) limit_range(m, o);
   report_progress(progress, 0.05, "planning", o.stage);
-  m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
+  m.uav_count = int(m.fleet.uavs.size());
+  if (o.sorties > 1) {
+    const plan::Fleet uavs = m.fleet;
+    m.fleet = plan::sortie_fleet(uavs, o.sorties);
+    m.plan = plan::plan_sorties(m.graph, uavs, o.sorties, o.algorithm, o.planner, scaled(progress, 0.05, 0.9));
+  } else {
+    m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
+  }
   // Anytime optimiser: Ctrl-C during the search ends it with the best plan so far, which
   // is then written as usual (a second Ctrl-C aborts the writing cleanly).
   if (o.algorithm == "best" && cancel_requested()) {
@@ -357,6 +402,12 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   if (!problems.empty())
     fail(ExitCode::Internal, o.stage, o.heat_path, o.algorithm + " made an invalid plan: " + problems.front());
   m.metrics = plan::compute_metrics(m.graph, m.fleet, m.plan);
+  if (o.sorties > 1) {
+    // Sortie s takes off when sortie s - 1 has landed, plus the turnaround.
+    std::vector<double> durations;
+    for (const auto& um : m.metrics.uavs) durations.push_back(um.duration_s);
+    plan::schedule_sorties(m.fleet, m.uav_count, durations, o.turnaround_s);
+  }
   m.routes = make_routes_document(m, o);
   m.separation = fleet_separation(m);
   m.routes.min_separation_m = m.separation.shared_layer && std::isfinite(m.separation.min_m) ? tidy(m.separation.min_m)
@@ -364,9 +415,10 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   if (o.min_separation_m > 0 && m.separation.shared_layer && m.separation.min_m < o.min_separation_m) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
-                  "--min-separation %s: uav %d and uav %d are %.1f m apart on one altitude layer at t = %.0f s; "
+                  "--min-separation %s: %s and %s are %.1f m apart on one altitude layer at t = %.0f s; "
                   "give UAVs sharing a launch --altitude-step or --stagger",
-                  format_length(o.min_separation_m).c_str(), m.separation.a + 1, m.separation.b + 1,
+                  format_length(o.min_separation_m).c_str(), vehicle_label(m.fleet, size_t(m.separation.a)).c_str(),
+                  vehicle_label(m.fleet, size_t(m.separation.b)).c_str(),
                   m.separation.min_m, m.separation.time_s);
     fail(ExitCode::Infeasible, o.stage, o.heat_path, buf);
   }

@@ -60,6 +60,10 @@ struct PlanOptions {
   // --no-fly: polygons (any OGR layer, any CRS) rasterised with ALL_TOUCHED onto the grid
   // (geo/MissionVectors.hpp); no waypoint in, and no segment through, a no-fly cell.
   std::string no_fly_path;
+  // --sorties K: every UAV flies K closed routes from its launch (return implied), each
+  // within its endurance, turnaround_s on the ground between them (plan/Sorties.hpp).
+  int sorties = 1;
+  double turnaround_s = 0;
   plan::PlannerOptions planner;
   std::string stage = "plan";
 };
@@ -67,7 +71,10 @@ struct PlanOptions {
 struct PlannedMission {
   geo::HeatRaster heat;
   plan::HeatGraph graph;
+  // One vehicle per UAV and sortie, sortie-major (plan/Sorties.hpp); without --sorties one
+  // per UAV. plan, metrics and routes.uavs are in this order.
   plan::Fleet fleet;
+  int uav_count = 0;
   plan::Plan plan;
   plan::PlanMetrics metrics;
   std::vector<std::string> no_fly_wkt;  // --no-fly polygons in WGS84 (for geofences)
@@ -81,6 +88,9 @@ struct PlannedMission {
 PlannedMission plan_mission(const PlanOptions& options, const ProgressFn& progress);
 // The same with a heat raster already in memory (run).
 PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& options, const ProgressFn& progress);
+
+// "uav 2" or, with several sorties, "uav 2 sortie 3" for vehicle v of the fleet.
+std::string vehicle_label(const plan::Fleet& fleet, size_t v);
 
 // Builds the fleet (start cells, budgets) for a graph on `grid`; exposed for tests.
 plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid,

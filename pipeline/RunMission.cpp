@@ -83,7 +83,7 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
   }
   CPLJSONObject plan;
   plan.Add("algorithm", m.plan.algorithm);
-  plan.Add("uavs", static_cast<int>(m.fleet.uavs.size()));
+  plan.Add("uavs", m.uav_count > 0 ? m.uav_count : static_cast<int>(m.fleet.uavs.size()));
   plan.Add("total_reward", m.routes.total_reward);  // the routes' rounded figures
   plan.Add("cover_rate", m.metrics.cover_rate);
   plan.Add("covered_cells", m.metrics.covered_cells);
@@ -95,7 +95,8 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
   for (size_t u = 0; u < m.metrics.uavs.size(); ++u) {
     const auto& um = m.metrics.uavs[u];
     CPLJSONObject j;
-    j.Add("uav", static_cast<int>(u + 1));
+    j.Add("uav", m.routes.uavs[u].uav);
+    if (m.routes.sorties > 1) j.Add("sortie", m.routes.uavs[u].sortie);
     j.Add("start_row", m.fleet.uavs[u].start.row);
     j.Add("start_col", m.fleet.uavs[u].start.col);
     j.Add("reward", m.routes.uavs[u].reward);
@@ -105,6 +106,16 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
     uavs.Add(j);
   }
   plan.Add("per_uav", uavs);
+  if (m.routes.sorties > 1) {
+    plan.Add("sorties", m.routes.sorties);
+    plan.Add("turnaround_s", m.routes.turnaround_s);
+    plan.Add("day_s", m.routes.day_s);
+    CPLJSONArray by_sortie, by_time;
+    for (double r : m.routes.reward_by_sortie) by_sortie.Add(r);
+    for (double r : m.routes.reward_by_time) by_time.Add(r);
+    plan.Add("reward_by_sortie", by_sortie);
+    plan.Add("reward_by_time", by_time);
+  }
   root.Add("plan", plan);
   CPLJSONArray out;
   for (const auto& f : files) out.Add(f);
@@ -117,8 +128,8 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
 std::vector<std::string> run_output_names(const out::RoutesDocument& routes) {
   std::vector<std::string> names = {"cells.gpkg", "classes.gpkg", "heat.tif", "heat.qml", "heat.class.qml",
                                     "routes.geojson", "routes.kml"};
-  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u) + ".plan");
-  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u) + ".waypoints");
+  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u, routes.sorties) + ".plan");
+  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u, routes.sorties) + ".waypoints");
   names.insert(names.end(), {"quicklook.png", "report.json", kRecordName});
   return names;
 }

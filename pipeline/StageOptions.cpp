@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/Error.hpp"
+#include "core/Log.hpp"
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/VehicleProfileFile.hpp"
@@ -148,6 +149,8 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("min-separation", po::value(&p.min_separation), "refuse (exit 6) a plan where two UAVs on one altitude layer come closer than this at the same time (e.g. 20m)")
       ("camera-hfov", po::value(&p.camera_hfov), "camera horizontal field of view (e.g. 84deg): warns when the footprint at --altitude is smaller than a cell")
       ("camera-vfov", po::value(&p.camera_vfov), "camera vertical field of view (e.g. 62deg)")
+      ("sorties", po::value(&opt.sorties), "sorties per UAV (default 1): each a closed route from the launch within --endurance, planned together (return implied)")
+      ("turnaround", po::value(&p.turnaround), "time on the ground between two sorties of a UAV (battery swap, e.g. 5min; default 0)")
       ("reserve", po::value(&p.reserve), "kept back from every endurance: a share (20%), a length (1km) or a flight time (3min); default 0")
       ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
       ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
@@ -193,6 +196,13 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   if (!p.camera_vfov.empty()) opt.camera_vfov_deg = angle(p.camera_vfov, "camera-vfov");
   if ((opt.camera_hfov_deg > 0) != (opt.camera_vfov_deg > 0))
     fail(ExitCode::Usage, stage, "", "give both --camera-hfov and --camera-vfov");
+  opt.turnaround_s = parse_duration_s(p.turnaround, "turnaround");
+  if (!(opt.turnaround_s >= 0)) fail(ExitCode::Usage, stage, "", "--turnaround must not be negative");
+  if (opt.sorties < 1) fail(ExitCode::Usage, stage, "", "--sorties must be 1 or more");
+  if (opt.sorties > 1 && p.no_return)
+    fail(ExitCode::Usage, stage, "", "--sorties " + std::to_string(opt.sorties) + " needs every sortie to end at its launch: drop --no-return");
+  if (vm.count("turnaround") && opt.sorties == 1 && opt.turnaround_s > 0)
+    log_warning(stage, "--turnaround applies between sorties: it has no effect without --sorties 2 or more");
   if (!p.altitude_step.empty()) opt.altitude_step_m = parse_length_m(p.altitude_step, "altitude-step");
   if (!p.stagger.empty()) opt.stagger_s = parse_duration_s(p.stagger, "stagger");
   if (!p.min_separation.empty()) opt.min_separation_m = parse_length_m(p.min_separation, "min-separation");
@@ -222,7 +232,7 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "%s, %zu UAV%s: R = %.1f (%.1f%% of the bound %.1f), sigma = %.1f%% (%d of %d cells), length = %s",
-                m.plan.algorithm.c_str(), m.fleet.uavs.size(), m.fleet.uavs.size() == 1 ? "" : "s",
+                m.plan.algorithm.c_str(), size_t(m.uav_count), m.uav_count == 1 ? "" : "s",
                 m.metrics.total_reward, 100 * m.metrics.bound_ratio, m.metrics.upper_bound,
                 100 * m.metrics.cover_rate, m.metrics.covered_cells, m.graph.vertex_count(),
                 format_length(m.metrics.total_length_m).c_str());
@@ -240,19 +250,34 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
                        " vehicle model");
     char sep[200];
     if (m.separation.shared_layer && std::isfinite(m.separation.min_m))
-      std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: %.1f m (uav %d and uav %d at t = %.0f s)",
-                    m.separation.min_m, m.separation.a + 1, m.separation.b + 1, m.separation.time_s);
+      std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: %.1f m (%s and %s at t = %.0f s)",
+                    m.separation.min_m, pipeline::vehicle_label(m.fleet, size_t(m.separation.a)).c_str(),
+                    pipeline::vehicle_label(m.fleet, size_t(m.separation.b)).c_str(), m.separation.time_s);
     else if (m.separation.shared_layer)
       std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: more than 10 km");
     else
       std::snprintf(sep, sizeof sep, "minimum separation: no two UAVs on one altitude layer at the same time");
     lines.emplace_back(sep);
   }
+  if (m.routes.sorties > 1) {
+    const auto& r = m.routes;
+    std::string by_sortie, by_time;
+    auto format_number = [](double x, int) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.1f", x);
+      return std::string(b);
+    };
+    for (double x : r.reward_by_sortie) by_sortie += (by_sortie.empty() ? "" : " / ") + format_number(x, 1);
+    for (double x : r.reward_by_time) by_time += (by_time.empty() ? "" : " / ") + format_number(x, 1);
+    lines.emplace_back(std::to_string(r.sorties) + " sorties per UAV, turnaround " + format_duration(r.turnaround_s) +
+                       ": R by sortie " + by_sortie + "; R by 25/50/75/100% of the day (" + format_duration(r.day_s) +
+                       " from the first take-off) " + by_time);
+  }
   for (size_t u = 0; u < m.fleet.uavs.size(); ++u) {
     const auto& um = m.metrics.uavs[u];
     const double farthest = u < m.routes.uavs.size() ? m.routes.uavs[u].farthest_m : 0;
-    std::snprintf(buf, sizeof buf, "uav %zu: start row %d col %d, R = %.1f, %d cells, %s, %s, farthest %s from launch",
-                  u + 1, m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
+    std::snprintf(buf, sizeof buf, "%s: start row %d col %d, R = %.1f, %d cells, %s, %s, farthest %s from launch",
+                  pipeline::vehicle_label(m.fleet, u).c_str(), m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
                   format_length(um.length_m).c_str(), format_duration(um.duration_s).c_str(),
                   format_length(farthest).c_str());
     std::string line = buf;

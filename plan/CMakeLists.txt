@@ -25,6 +25,7 @@ add_library(heatcover_plan STATIC
   Best.cpp
   VehicleModel.cpp
   Separation.cpp
+  Sorties.cpp
 )
 target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

@@ -61,6 +61,11 @@ struct Uav {
   // UAVs that share a launch (--altitude-step, --stagger); budget.altitude_m includes it.
   double layer_m = 0;
   double start_s = 0;
+  // --sorties: the vehicle is sortie `sortie` (1-based) of UAV `uav` (0-based); a fleet
+  // of n UAVs flying K sorties is n x K such vehicles (plan/Sorties.hpp). Without
+  // sorties uav = -1 (the vehicle is its own UAV) and sortie = 1.
+  int uav = -1;
+  int sortie = 1;
 };
 
 struct Fleet {

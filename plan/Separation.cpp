@@ -52,6 +52,8 @@ Separation min_separation(const std::vector<FlightTrack>& tracks, double step_s,
     std::sort(at.begin(), at.end(), [](const At& p, const At& q) { return p.layer != q.layer ? p.layer < q.layer : p.x < q.x; });
     for (size_t p = 0; p < at.size(); ++p)
       for (size_t q = p + 1; q < at.size() && at[q].layer == at[p].layer; ++q) {
+        const int ua = tracks[size_t(at[p].k)].uav, ub = tracks[size_t(at[q].k)].uav;
+        if (ua >= 0 && ua == ub) continue;  // two sorties of one aircraft
         s.shared_layer = true;
         const double window = std::min(s.min_m, cap_m);
         if (at[q].x - at[p].x > window) break;

@@ -18,6 +18,9 @@ struct FlightTrack {
   std::vector<double> x_m, y_m;      // waypoint positions in a metric plane
   std::vector<double> eta_s;         // arrival at each waypoint, mission clock
   std::vector<double> hold_s;        // hover at each waypoint
+  // The aircraft flying it (--sorties: one track per sortie): tracks of one aircraft
+  // (same uav >= 0) are never compared with each other. -1: its own aircraft.
+  int uav = -1;
 };
 
 struct Separation {

@@ -1,0 +1,70 @@
+#pragma once
+// Several sorties per UAV (--sorties K, --turnaround T): each UAV flies K closed routes
+// from its launch cell, each within the UAV's budget, with T on the ground between them
+// (battery swap). The n UAVs x K sorties are planned together as one team orienteering
+// problem with n x K vehicles (each with start = end = the launch cell), the fleet's
+// distinct-cell reward as the objective.
+//
+// Objective (README "Several sorties"): sortie-lexicographic, then total.
+//  1. The fleet's first sorties collect at least the R of the single-sortie plan (the
+//     plan --sorties 1 makes with the same options, computed first).
+//  2. Subject to 1, the total R over all sorties is maximised: the joint n x K problem is
+//     optimised from the naive loop (each later sortie planned alone on the cells the
+//     earlier ones left), so the result is never below the naive loop's total.
+//  3. Reward early: routes are assigned to sortie slots by reward, richest first, among the
+//     UAVs that share a launch cell and a budget (their routes are interchangeable), so a
+//     UAV's earlier sortie carries at least as much as its later ones.
+// With another --algorithm than best the planner runs once on the n x K vehicles (in
+// sortie-major order, so its sequential fleet order plans the first sorties first), then 3.
+//
+// Vehicle order everywhere (plans, metrics, routes): sortie-major, vehicle (s - 1) x n + u
+// is sortie s (1-based) of UAV u (0-based).
+#include <string>
+#include <vector>
+
+#include "plan/Planner.hpp"
+
+namespace heatcover::plan {
+
+// n UAVs -> n x K vehicles, sortie-major, each with return_to_start, uav and sortie set.
+// The take-off times (start_s) of later sorties are set by schedule_sorties.
+Fleet sortie_fleet(const Fleet& uavs, int sorties);
+
+struct SortieStats {
+  double single_reward = 0;  // R of the single-sortie plan (objective 1's floor)
+  double naive_reward = 0;   // R of the naive loop (K single sorties one after another)
+  double joint_reward = 0;   // R of the joint optimisation, before the floor of 1 is enforced
+  bool front_loaded = false; // the joint plan's first sorties fell short of 1 and were replaced
+};
+
+// Plans K sorties for the UAVs of `uavs` (each with return_to_start). Returns n x K routes in
+// the order of sortie_fleet(uavs, sorties). options.time_limit_s (if > 0) covers the whole
+// call: the single-sortie plan gets 40% of it, the later naive sorties 20%, the joint
+// search 30% and the front-loading 10%; options.max_iterations applies to every search.
+Plan plan_sorties(const HeatGraph& g, const Fleet& uavs, int sorties, const std::string& algorithm,
+                  const PlannerOptions& options, const ProgressFn& progress, SortieStats* stats = nullptr);
+
+// The naive loop a user would script: K single-sortie plans one after another, each later
+// one on the graph with the earlier sorties' cells at zero reward. Same vehicle order.
+Plan plan_sorties_naive(const HeatGraph& g, const Fleet& uavs, int sorties, const std::string& algorithm,
+                        const PlannerOptions& options);
+
+// Objective 3 and the waypoint kinds: assigns routes to sortie slots by reward within each
+// group of interchangeable UAVs, then relabels launches (the first vehicle at a launch
+// cell, in vehicle order, gets it) and trims a route that the relabelling put over its
+// budget (one more hover) by its last cover cell.
+void order_sorties(const HeatGraph& g, const Fleet& vehicles, int uav_count, Plan& plan);
+
+// The graph with the given cells' rewards set to 0 (they stay flyable, as transits).
+HeatGraph without_cells(const HeatGraph& g, const std::vector<Cell>& cells);
+
+// Take-off times on the mission clock: sortie 1 keeps its start_s (--stagger), sortie s
+// takes off when sortie s - 1 has landed (its start_s + duration_s) plus turnaround_s.
+void schedule_sorties(Fleet& vehicles, int uav_count, const std::vector<double>& duration_s, double turnaround_s);
+
+// R collected by fractions of the day: R(t) = sum of rewards with eta <= t0 + f x (t1 - t0)
+// for each f in fractions (t0 the first take-off, t1 the last landing).
+std::vector<double> reward_by_time(const std::vector<double>& eta_s, const std::vector<double>& reward,
+                                   double t0, double t1, const std::vector<double>& fractions);
+
+}  // namespace heatcover::plan
