@@ -2,8 +2,10 @@
 // drivers do the XML/SQLite work; we decide the layers, fields and styles.
 #include <cpl_conv.h>
 #include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <ogr_featurestyle.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -13,6 +15,7 @@
 #include "export/Palette.hpp"
 #include "export/QgisStyles.hpp"
 #include "export/Writers.hpp"
+
 #include "geo/Gdal.hpp"
 
 namespace heatcover::out {
@@ -97,6 +100,50 @@ std::unique_ptr<OGRPolygon> polygon_from_ring(const std::array<std::pair<double,
 
 // Heat classes of the cells layer in KML (five bands of the heat scale).
 int heat_band(double heat) { return std::min(4, static_cast<int>(std::floor(heat * 5))); }
+
+// --sorties: OGR writes one flat KML folder per layer ("UAV 2 sortie 1", "UAV 2 sortie 2",
+// ...); this wraps each UAV's sortie folders in a folder named after the UAV. A KMZ (zipped)
+// keeps the flat folders.
+void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
+                         const std::string& path, const std::string& target, const std::string& stage) {
+  // The writers work in /vsimem/ (write_through_vsimem): GDAL's virtual file API.
+  std::string text;
+  {
+    GByte* bytes = nullptr;
+    vsi_l_offset size = 0;
+    if (!VSIIngestFile(nullptr, path.c_str(), &bytes, &size, -1)) return;
+    text.assign(reinterpret_cast<const char*>(bytes), size_t(size));
+    VSIFree(bytes);
+  }
+  if (text.compare(0, 5, "<?xml") != 0) return;
+  std::vector<int> ids;
+  for (const auto* u : uavs)
+    if (std::find(ids.begin(), ids.end(), u->uav) == ids.end()) ids.push_back(u->uav);
+  for (int id : ids) {
+    const std::string name = uav_name(id);
+    std::string slug = name;
+    std::replace(slug.begin(), slug.end(), ' ', '_');
+    int last = 0;
+    for (const auto* u : uavs)
+      if (u->uav == id) last = std::max(last, u->sortie);
+    size_t first_at = std::string::npos, last_at = std::string::npos;
+    for (int s = 1; s <= std::max(last, routes.sorties); ++s) {
+      const size_t at = text.find("<Folder id=\"" + slug + "_sortie_" + std::to_string(s) + "\"");
+      if (at == std::string::npos) continue;
+      if (first_at == std::string::npos || at < first_at) first_at = at;
+      if (last_at == std::string::npos || at > last_at) last_at = at;
+    }
+    if (first_at == std::string::npos) continue;
+    const size_t end = text.find("</Folder>", last_at);
+    if (end == std::string::npos) continue;
+    text.insert(end + 9, "</Folder>");
+    text.insert(first_at, "<Folder id=\"" + slug + "\"><name>" + name + "</name>");
+  }
+  VSILFILE* out = VSIFOpenL(path.c_str(), "wb");
+  const bool ok = out && VSIFWriteL(text.data(), 1, text.size(), out) == text.size();
+  if (out) VSIFCloseL(out);
+  if (!ok) fail(ExitCode::Output, stage, target, "cannot write (disk full or permission denied?)");
+}
 
 }  // namespace
 
@@ -256,6 +303,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     }
   }
   w.close();
+  if (routes.sorties > 1) nest_sortie_folders(routes, uavs, path, target, options.stage);
 }
 
 void write_gpx(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,

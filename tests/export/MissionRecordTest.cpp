@@ -72,7 +72,7 @@ TEST_F(MissionRecordTest, TwoAppendsGiveTwoMissionsReadableBySqlite3) {
   EXPECT_EQ(append_mission(path, second), 2);
 
   EXPECT_EQ(sql(path, "SELECT COUNT(*) FROM mission"), "2");
-  EXPECT_EQ(sql(path, "SELECT value FROM heatcover_meta WHERE key='schema_version'"), "1");
+  EXPECT_EQ(sql(path, "SELECT value FROM heatcover_meta WHERE key='schema_version'"), "2");
   EXPECT_EQ(sql(path, "PRAGMA application_id"), "1196444487");  // 'GPKG'
   EXPECT_EQ(sql(path, "PRAGMA integrity_check"), "ok");
   // The sum of waypoint rewards equals each mission's R.

@@ -74,3 +74,10 @@ heatcover_add_gtest(pipeline_consistency_tests
   LIBS heatcover_export_fixtures GDAL::GDAL
   LABELS cli
   FIXTURES haiti)
+
+# --sorties through the real binary: the synthetic raster and the Haiti sample.
+heatcover_add_gtest(pipeline_sorties_tests
+  SOURCES SortiesTest.cpp
+  LIBS heatcover_export_fixtures GDAL::GDAL
+  LABELS cli
+  FIXTURES haiti)

@@ -34,6 +34,22 @@ TEST_F(BadPlan, EnduranceZeroNegativeMissing) {
   EXPECT_TRUE(refuses({}, 2, {"--endurance"}));
 }
 
+// --sorties / --turnaround: usage errors (exit 2), nothing written, on plan and run.
+TEST_F(BadPlan, SortiesAndTurnaround) {
+  EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "0"}, 2, {"--sorties", "1 or more"}));
+  EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties=-1"}, 2, {"--sorties"}));
+  EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "two"}, 2, {"--sorties"}));
+  EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "3", "--turnaround=-5min"}, 2, {"--turnaround", "negative"}));
+  EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "3", "--turnaround", "5mni"}, 2, {"--turnaround"}));
+  EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "3", "--no-return"}, 2, {"--sorties", "--no-return"}));
+  EXPECT_TRUE(refused_without_trace(dir_, {"run", sample_image(), "--labels", sample_labels(), "-o", "out",
+                                           "--endurance", "2km", "--sorties", "0"},
+                                    2, {"--sorties"}));
+  EXPECT_TRUE(refused_without_trace(dir_, {"run", sample_image(), "--labels", sample_labels(), "-o", "out",
+                                           "--endurance", "2km", "--sorties", "2", "--no-return"},
+                                    2, {"--sorties", "--no-return"}));
+}
+
 TEST_F(BadPlan, UnitTypos) {
   EXPECT_TRUE(refuses({"--endurance", "10kmm"}, 2, {"--endurance", "kmm"}));
   EXPECT_TRUE(refuses({"--endurance", "10 k m"}, 2, {"--endurance"}));
