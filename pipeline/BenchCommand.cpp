@@ -21,6 +21,7 @@ const BenchSub kSubs[] = {
     {"paper", "the paper's Tables I, II and III (planners on the scene and random maps)", bench_paper_command},
     {"top", "Chao team orienteering instances through the best optimiser (score, BKS, gap)", bench_top_command},
     {"best", "the optimiser (--algorithm best) against SVReC on random and clustered maps", bench_best_command},
+    {"sorties", "--sorties K planned together against K single sorties one after another", bench_sorties_command},
     {"speed", "planner speed on large maps (SVReC 100x100 / 6 UAVs, 1000x1000 / 20 UAVs)", bench_speed_command},
 };
 

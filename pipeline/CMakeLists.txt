@@ -23,6 +23,7 @@ add_library(heatcover_pipeline STATIC
   BenchSpeed.cpp
   BenchTop.cpp
   BenchBest.cpp
+  BenchSorties.cpp
 )
 target_link_libraries(heatcover_pipeline PUBLIC
   heatcover_export heatcover_classify heatcover_plan heatcover_geo heatcover_core
