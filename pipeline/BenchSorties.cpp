@@ -68,14 +68,14 @@ double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 struct Row {
   std::string map;
   int n = 0, k = 0;
-  double d_m = 0, bound = 0;
+  double d_m = 0, bound = 0, reach_bound = 0;
   Outcome naive, joint;
 };
 
 void print_header() {
   std::cout << "| map | n | K | d_m | naive R | joint R | naive R1 | joint R1 | naive R@25/50/75% | joint R@25/50/75% | "
-               "bound | joint/bound | naive CPU s | joint CPU s |\n"
-               "|---|---:|---:|---:|---:|---:|---:|---:|---|---|---:|---:|---:|---:|\n";
+               "bound | reach bound | joint/reach bound | naive CPU s | joint CPU s |\n"
+               "|---|---:|---:|---:|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|\n";
 }
 
 void print_row(const Row& r) {
@@ -87,9 +87,10 @@ void print_row(const Row& r) {
     return std::string(b);
   };
   char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %d | %d | %g | %.1f | %.1f | %.1f | %.1f | %s | %s | %.1f | %.3f | %.2f | %.2f |\n",
+  std::snprintf(buf, sizeof buf, "| %s | %d | %d | %.0f | %.1f | %.1f | %.1f | %.1f | %s | %s | %.1f | %.1f | %.3f | %.2f | %.2f |\n",
                 r.map.c_str(), r.n, r.k, r.d_m, r.naive.total, r.joint.total, r.naive.first, r.joint.first,
-                curve(r.naive).c_str(), curve(r.joint).c_str(), r.bound, r.bound > 0 ? r.joint.total / r.bound : 1.0,
+                curve(r.naive).c_str(), curve(r.joint).c_str(), r.bound, r.reach_bound,
+                r.reach_bound > 0 ? r.joint.total / r.reach_bound : 1.0,
                 r.naive.cpu_s, r.joint.cpu_s);
   std::cout << buf << std::flush;
 }
@@ -102,6 +103,7 @@ Row compare(const std::string& name, const plan::HeatGraph& g, const plan::Fleet
   r.k = sorties;
   r.d_m = d_m;
   r.bound = plan::reward_upper_bound(g, plan::sortie_fleet(uavs, sorties));
+  r.reach_bound = plan::closed_route_reward_bound(g, plan::sortie_fleet(uavs, sorties));
   double c0 = cpu_now();
   const plan::Plan naive = plan::plan_sorties_naive(g, uavs, sorties, "best", o);
   r.naive = evaluate(g, uavs, sorties, turnaround_s, naive, cpu_now() - c0);

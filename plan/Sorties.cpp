@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
 #include "plan/Best.hpp"
+#include "plan/Metrics.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -261,6 +264,47 @@ Plan plan_sorties(const HeatGraph& g, const Fleet& uavs, int sorties, const std:
   out.algorithm = "best";
   if (stats) *stats = st;
   return out;
+}
+
+double closed_route_reward_bound(const HeatGraph& g, const Fleet& vehicles) {
+  struct Site {
+    Cell start;
+    double reach = 0;
+    long cells = 0;
+  };
+  std::vector<Site> sites;
+  long all_cells = 0;
+  for (const Uav& u : vehicles.uavs) {
+    const Budget& b = u.budget;
+    double len = b.max_length_cells;
+    if (std::isfinite(b.max_time_s)) len = std::min(len, (b.max_time_s - b.departure_s - b.arrival_s) / b.time_per_cell_s());
+    const long c = std::min(max_cells(b), long(g.vertex_count()));
+    auto it = std::find_if(sites.begin(), sites.end(), [&](const Site& s) { return s.start == u.start; });
+    if (it == sites.end()) sites.push_back({u.start, 0, 0}), it = sites.end() - 1;
+    it->reach = std::max(it->reach, len / 2);
+    it->cells += c;
+    all_cells += c;
+  }
+  auto top = [](std::vector<double> r, long k) {
+    if (k < long(r.size())) {
+      std::nth_element(r.begin(), r.begin() + k, r.end(), std::greater<double>());
+      r.resize(size_t(k));
+    }
+    return std::accumulate(r.begin(), r.end(), 0.0);
+  };
+  std::vector<double> any;
+  std::vector<std::vector<double>> per(sites.size());
+  for (int i = 0; i < g.rows() * g.cols(); ++i) {
+    const Cell c = g.cell(i);
+    if (!g.usable(c) || g.reward(c) <= 0) continue;
+    bool reached = false;
+    for (size_t s = 0; s < sites.size(); ++s)
+      if (step_length(c, sites[s].start) <= sites[s].reach + 1e-9) per[s].push_back(g.reward(c)), reached = true;
+    if (reached) any.push_back(g.reward(c));
+  }
+  double sum = 0;
+  for (size_t s = 0; s < sites.size(); ++s) sum += top(per[s], sites[s].cells);
+  return std::min(sum, top(any, all_cells));
 }
 
 void schedule_sorties(Fleet& vehicles, int n, const std::vector<double>& duration_s, double turnaround_s) {

@@ -62,6 +62,14 @@ HeatGraph without_cells(const HeatGraph& g, const std::vector<Cell>& cells);
 // takes off when sortie s - 1 has landed (its start_s + duration_s) plus turnaround_s.
 void schedule_sorties(Fleet& vehicles, int uav_count, const std::vector<double>& duration_s, double turnaround_s);
 
+// An upper bound of R for vehicles that must return to their launch (tighter than
+// reward_upper_bound when the budget cannot reach the whole map): a closed route of length L
+// stays within L / 2 of its launch, so the vehicles of a launch cell together collect at most
+// the largest (their max_cells summed) rewards within that reach; the bound is the smaller of
+// the sum of these per launch cell and the largest (all max_cells summed) rewards within reach
+// of any launch cell.
+double closed_route_reward_bound(const HeatGraph& g, const Fleet& vehicles);
+
 // R collected by fractions of the day: R(t) = sum of rewards with eta <= t0 + f x (t1 - t0)
 // for each f in fractions (t0 the first take-off, t1 the last landing).
 std::vector<double> reward_by_time(const std::vector<double>& eta_s, const std::vector<double>& reward,

@@ -70,6 +70,9 @@ TEST_P(SortiesPlan, ValidFirstSortiesKeepTheSingleRAndEarlierSortiesAreRicher) {
   EXPECT_TRUE(check_plan(g, vehicles, naive).empty());
   EXPECT_GE(total(p), total(naive) - 1e-9);
   EXPECT_GT(total(p), total(single));
+  // The closed-route bound holds and is at most the plain top-rewards bound.
+  EXPECT_GE(closed_route_reward_bound(g, vehicles), total(p) - 1e-9);
+  EXPECT_LE(closed_route_reward_bound(g, vehicles), reward_upper_bound(g, vehicles) + 1e-9);
   // The two UAVs have distinct launch cells: each UAV's sorties by falling reward, up to the
   // launch cell's reward that sortie 1 collects.
   for (size_t u = 0; u < 2; ++u)
