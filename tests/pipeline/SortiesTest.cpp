@@ -262,4 +262,30 @@ TEST(Sorties, FormatOneRoutesReadAsSortieOne) {
   EXPECT_TRUE(test::file_exists(dir + "/old-uav1.plan"));
 }
 
+// A schema 1 record (before sorties: no sortie column) gets the column, 1 in its rows, when a
+// mission with sorties is appended. The old record is made by removing the column with sqlite3.
+TEST(Sorties, SchemaOneRecordGetsTheSortieColumn) {
+  const auto& h = test::haiti();
+  const std::string dir = test::temp_dir("sorties-record");
+  const std::string db = dir + "/old.gpkg";
+  ASSERT_EQ(run_heatcover({"plan", h.heat, "-o", dir + "/a.geojson", "--endurance", "2km", "--iterations", "10",
+                           "--record", db})
+                .exit_code,
+            0);
+  sql(db, "DROP VIEW mission_1_routes; DROP VIEW mission_1_waypoints; ALTER TABLE uav DROP COLUMN sortie; "
+          "ALTER TABLE waypoint DROP COLUMN sortie; UPDATE heatcover_meta SET value = '1' WHERE key = "
+          "'schema_version'; CREATE VIEW mission_1_routes AS SELECT fid, geom, mission, uav, length_m FROM uav "
+          "WHERE mission = 1; CREATE VIEW mission_1_waypoints AS SELECT fid, geom, mission, uav, seq FROM waypoint "
+          "WHERE mission = 1");
+  ASSERT_EQ(sql(db, "SELECT COUNT(*) FROM pragma_table_info('waypoint') WHERE name = 'sortie'"), "0");
+  const auto r = run_heatcover({"plan", h.heat, "-o", dir + "/b.geojson", "--endurance", "2km", "--iterations", "10",
+                                "--sorties", "2", "--record", db});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(sql(db, "SELECT value FROM heatcover_meta WHERE key = 'schema_version'"), "2");
+  EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM waypoint WHERE mission = 1 AND sortie IS NOT 1"), "0");
+  EXPECT_EQ(sql(db, "SELECT COUNT(DISTINCT sortie) FROM waypoint WHERE mission = 2"), "2");
+  EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM uav WHERE mission = 1 AND sortie = 1"), "1");
+  EXPECT_EQ(sql(db, "PRAGMA integrity_check"), "ok");
+}
+
 }  // namespace
