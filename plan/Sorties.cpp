@@ -119,7 +119,16 @@ Plan naive_after(const HeatGraph& g, const Fleet& base, int sorties, const std::
   std::vector<Cell> done = covered_cells(out);
   for (int s = 2; s <= sorties; ++s) {
     const HeatGraph gs = without_cells(g, done);
-    Plan p = planner->plan(gs, base, options, no_progress());
+    Plan p;
+    try {
+      p = planner->plan(gs, base, options, no_progress());
+    } catch (const Error& e) {
+      // Ctrl-C: the sorties not planned yet stay on the ground (a route that never leaves its
+      // launch); the joint search then stops at once and the best plan so far is kept.
+      if (e.code() != ExitCode::Interrupted || !cancel_requested()) throw;
+      p.routes.clear();
+      for (const auto& u : base.uavs) p.routes.push_back(Route{{Waypoint{u.start, WaypointKind::Transit, 0}}});
+    }
     for (auto& r : p.routes) {
       for (const auto& w : r.waypoints)
         if (w.kind != WaypointKind::Transit && gs.reward(w.cell) != 0) done.push_back(w.cell);
