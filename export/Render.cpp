@@ -104,6 +104,9 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
     auto mix = [&](int v) { return static_cast<unsigned char>(std::lround(v + t * (255 - v))); };
     return bgr(Rgb{mix(c.r), mix(c.g), mix(c.b)});
   };
+  int uav_count = 0;
+  if (routes)
+    for (const auto& u : routes->uavs) uav_count = std::max(uav_count, u.uav);
   if (routes) {
     for (const auto& u : routes->uavs)
       for (const auto& p : u.points)
@@ -167,7 +170,8 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   if (title.empty()) {
     title = "heatcover quick look";
     if (routes)
-      title += ": " + routes->algorithm + ", " + std::to_string(routes->uavs.size()) + " UAVs, R = " +
+      title += ": " + routes->algorithm + ", " + std::to_string(uav_count) + " UAVs" +
+               (sorties > 1 ? " x " + std::to_string(sorties) + " sorties" : std::string()) + ", R = " +
                fmt("%.1f", routes->total_reward) + ", cover rate = " + fmt("%.1f%%", routes->cover_rate * 100);
   }
   text(img, title, {margin, 30}, 0.7, kBlack, 2);
@@ -199,7 +203,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   text(img, "no data", {px + 22, py + 2}, 0.45, kBlack);
   py += 30;
   if (routes) {
-    text(img, sorties > 1 ? "Routes (triangle = launch; lighter = later sortie)" : "Routes (triangle = launch)", {px, py},
+    text(img, sorties > 1 ? "Routes (lighter = later sortie)" : "Routes (triangle = launch)", {px, py},
          0.55, kBlack, 1);
     py += 22;
     for (const auto& u : routes->uavs) {
@@ -208,7 +212,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
       cv::line(img, {px, py - 5}, {px + 30, py - 5}, kWhite, line_w + 2, cv::LINE_AA);
       cv::line(img, {px, py - 5}, {px + 30, py - 5}, route_colour(u), line_w, cv::LINE_AA);
       text(img,
-           "UAV " + std::to_string(u.uav) + (sorties > 1 ? " sortie " + std::to_string(u.sortie) : std::string()) + ": " + length_label(std::round(u.length_m)) + ", " +
+           "UAV " + std::to_string(u.uav) + (sorties > 1 ? " s" + std::to_string(u.sortie) : std::string()) + ": " + length_label(std::round(u.length_m)) + ", " +
                std::to_string(u.covered_cells) + " cells, R " + fmt("%.0f", u.reward),
            {px + 38, py}, 0.45, kBlack);
       py += 22;
