@@ -2,8 +2,10 @@
 // drivers do the XML/SQLite work; we decide the layers, fields and styles.
 #include <cpl_conv.h>
 #include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <ogr_featurestyle.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -13,6 +15,7 @@
 #include "export/Palette.hpp"
 #include "export/QgisStyles.hpp"
 #include "export/Writers.hpp"
+
 #include "geo/Gdal.hpp"
 
 namespace heatcover::out {
@@ -98,6 +101,50 @@ std::unique_ptr<OGRPolygon> polygon_from_ring(const std::array<std::pair<double,
 // Heat classes of the cells layer in KML (five bands of the heat scale).
 int heat_band(double heat) { return std::min(4, static_cast<int>(std::floor(heat * 5))); }
 
+// --sorties: OGR writes one flat KML folder per layer ("UAV 2 sortie 1", "UAV 2 sortie 2",
+// ...); this wraps each UAV's sortie folders in a folder named after the UAV. A KMZ (zipped)
+// keeps the flat folders.
+void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
+                         const std::string& path, const std::string& target, const std::string& stage) {
+  // The writers work in /vsimem/ (write_through_vsimem): GDAL's virtual file API.
+  std::string text;
+  {
+    GByte* bytes = nullptr;
+    vsi_l_offset size = 0;
+    if (!VSIIngestFile(nullptr, path.c_str(), &bytes, &size, -1)) return;
+    text.assign(reinterpret_cast<const char*>(bytes), size_t(size));
+    VSIFree(bytes);
+  }
+  if (text.compare(0, 5, "<?xml") != 0) return;
+  std::vector<int> ids;
+  for (const auto* u : uavs)
+    if (std::find(ids.begin(), ids.end(), u->uav) == ids.end()) ids.push_back(u->uav);
+  for (int id : ids) {
+    const std::string name = uav_name(id);
+    std::string slug = name;
+    std::replace(slug.begin(), slug.end(), ' ', '_');
+    int last = 0;
+    for (const auto* u : uavs)
+      if (u->uav == id) last = std::max(last, u->sortie);
+    size_t first_at = std::string::npos, last_at = std::string::npos;
+    for (int s = 1; s <= std::max(last, routes.sorties); ++s) {
+      const size_t at = text.find("<Folder id=\"" + slug + "_sortie_" + std::to_string(s) + "\"");
+      if (at == std::string::npos) continue;
+      if (first_at == std::string::npos || at < first_at) first_at = at;
+      if (last_at == std::string::npos || at > last_at) last_at = at;
+    }
+    if (first_at == std::string::npos) continue;
+    const size_t end = text.find("</Folder>", last_at);
+    if (end == std::string::npos) continue;
+    text.insert(end + 9, "</Folder>");
+    text.insert(first_at, "<Folder id=\"" + slug + "\"><name>" + name + "</name>");
+  }
+  VSILFILE* out = VSIFOpenL(path.c_str(), "wb");
+  const bool ok = out && VSIFWriteL(text.data(), 1, text.size(), out) == text.size();
+  if (out) VSIFCloseL(out);
+  if (!ok) fail(ExitCode::Output, stage, target, "cannot write (disk full or permission denied?)");
+}
+
 }  // namespace
 
 void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
@@ -139,11 +186,15 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
 
   for (const auto* u : uavs) {
     const std::string k = std::to_string(u->uav);
-    OGRLayer* l = w.layer(uav_name(u->uav), wkbUnknown, {"FOLDER=YES"});
+    // --sorties: a folder per UAV and sortie, nested under the UAV's folder afterwards
+    // (nest_sortie_folders: OGR writes one flat folder per layer).
+    const std::string folder = uav_name(u->uav) + (routes.sorties > 1 ? " sortie " + std::to_string(u->sortie) : "");
+    OGRLayer* l = w.layer(folder, wkbUnknown, {"FOLDER=YES"});
     w.field(l, "name", OFTString);
     w.field(l, "description", OFTString);
     w.field(l, "altitudeMode", OFTString);
     w.field(l, "uav", OFTInteger);
+    if (routes.sorties > 1) w.field(l, "sortie", OFTInteger);
     w.field(l, "algorithm", OFTString);
     w.field(l, "length_m", OFTReal);
     w.field(l, "endurance_m", OFTReal);
@@ -160,7 +211,8 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     w.field(l, "altitude_m", OFTReal);
 
     auto route = w.feature(l);
-    route->SetField("name", (uav_name(u->uav) + " route").c_str());
+    route->SetField("name", (folder + " route").c_str());
+    if (routes.sorties > 1) route->SetField("sortie", u->sortie);
     char desc[256];
     std::snprintf(desc, sizeof desc, "%s: %.0f m, %d cells covered, reward %.1f, %.0f s", u->algorithm.c_str(),
                   u->length_m, u->covered_cells, u->reward, u->duration_s);
@@ -181,7 +233,8 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
 
     for (const auto& p : u->points) {
       auto f = w.feature(l);
-      f->SetField("name", (uav_name(u->uav) + " #" + std::to_string(p.seq) + " " + p.kind).c_str());
+      f->SetField("name", (folder + " #" + std::to_string(p.seq) + " " + p.kind).c_str());
+      if (routes.sorties > 1) f->SetField("sortie", u->sortie);
       f->SetField("altitudeMode", altitude_mode);
       f->SetField("uav", u->uav);
       f->SetField("seq", p.seq);
@@ -250,6 +303,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     }
   }
   w.close();
+  if (routes.sorties > 1) nest_sortie_folders(routes, uavs, path, target, options.stage);
 }
 
 void write_gpx(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
@@ -305,6 +359,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
 
   OGRLayer* rl = w.layer("routes", wkbLineString);
   w.field(rl, "uav", OFTInteger);
+  w.field(rl, "sortie", OFTInteger);
   w.field(rl, "algorithm", OFTString);
   for (const char* name : {"length_m", "endurance_m", "endurance_s", "reward"}) w.field(rl, name, OFTReal);
   w.field(rl, "covered_cells", OFTInteger);
@@ -312,6 +367,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
   for (const auto* u : uavs) {
     auto f = w.feature(rl);
     f->SetField("uav", u->uav);
+    f->SetField("sortie", u->sortie);
     f->SetField("algorithm", u->algorithm.c_str());
     f->SetField("length_m", u->length_m);
     f->SetField("endurance_m", u->endurance_m);
@@ -326,13 +382,14 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
   }
 
   OGRLayer* pl = w.layer("waypoints", wkbPoint);
-  for (const char* name : {"uav", "seq", "row", "col"}) w.field(pl, name, OFTInteger);
+  for (const char* name : {"uav", "sortie", "seq", "row", "col"}) w.field(pl, name, OFTInteger);
   w.field(pl, "kind", OFTString);
   for (const char* name : {"reward", "cum_length_m", "eta_s", "hold_s", "altitude_m"}) w.field(pl, name, OFTReal);
   for (const auto* u : uavs)
     for (const auto& p : u->points) {
       auto f = w.feature(pl);
       f->SetField("uav", u->uav);
+      f->SetField("sortie", u->sortie);
       f->SetField("seq", p.seq);
       f->SetField("row", p.row);
       f->SetField("col", p.col);

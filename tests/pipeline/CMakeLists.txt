@@ -87,3 +87,9 @@ heatcover_add_gtest(pipeline_shard_tests
   LIBS heatcover_testsupport GDAL::GDAL
   LABELS cli integration long
   FIXTURES haiti)
+# --sorties through the real binary: the synthetic raster and the Haiti sample.
+heatcover_add_gtest(pipeline_sorties_tests
+  SOURCES SortiesTest.cpp
+  LIBS heatcover_export_fixtures GDAL::GDAL
+  LABELS cli
+  FIXTURES haiti)
