@@ -99,6 +99,9 @@ void create_record(const std::string& path, const std::string& stage) {
     for (const char* f : {"total_reward", "cover_rate", "total_length_m", "speed_mps", "hover_s", "altitude_m"})
       w.field(m, f, OFTReal);
     w.field(m, "cell_count", OFTInteger);
+    w.field(m, "upper_bound", OFTReal);
+    w.field(m, "resumes_mission", OFTInteger64);
+    w.field(m, "resumes_at_s", OFTReal);
 
     OGRLayer* in = make("input", wkbNone, "mission inputs");
     w.field(in, "mission", OFTInteger64);
@@ -336,6 +339,10 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
   OGRLayer* lw = w.layer("waypoint");
   OGRLayer* lc = w.layer("cell");
   const RoutesDocument& r = m.routes;
+  // Records made before the coverage columns get them (NULL for their missions).
+  for (const auto& [name, type] : {std::pair<const char*, OGRFieldType>{"upper_bound", OFTReal},
+                                   {"resumes_mission", OFTInteger64}, {"resumes_at_s", OFTReal}})
+    if (lm->GetLayerDefn()->GetFieldIndex(name) < 0) w.field(lm, name, type);
 
   Transaction tx(ds.get(), path, stage);
   auto mf = w.feature(lm);
@@ -355,6 +362,11 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
   mf->SetField("hover_s", r.hover_s);
   mf->SetField("altitude_m", r.altitude_m);
   mf->SetField("cell_count", static_cast<int>(m.cells.size()));
+  if (m.upper_bound >= 0) mf->SetField("upper_bound", m.upper_bound);
+  if (m.resumes_mission > 0) {
+    mf->SetField("resumes_mission", static_cast<GIntBig>(m.resumes_mission));
+    mf->SetField("resumes_at_s", m.resumes_at_s >= 0 ? m.resumes_at_s : 0.0);
+  }
   w.add(lm, mf);
   const GIntBig id = mf->GetFID();
 
@@ -424,6 +436,18 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     w.add(lc, f);
   }
   add_mission_layers(w, ds.get(), id, r, !m.cells.empty(), path, stage);
+  // The cells searched over all missions: the first launch/cover waypoint of each cell,
+  // leaving out what a mission planned after the time another mission resumed it from.
+  w.sql(std::string(
+            "CREATE VIEW IF NOT EXISTS coverage AS SELECT row, col, mission, uav, sortie, seq, kind, reward, eta_s, "
+            "created_utc, lon, lat, times_covered FROM (SELECT w.row AS row, w.col AS col, w.mission AS mission, "
+            "w.uav AS uav, ") +
+        (lw->GetLayerDefn()->GetFieldIndex("sortie") >= 0 ? "COALESCE(w.sortie, 1)" : "1") +
+        " AS sortie, w.seq AS seq, w.kind AS kind, w.reward AS reward, w.eta_s AS eta_s, m.created_utc AS created_utc, "
+        "w.lon AS lon, w.lat AS lat, ROW_NUMBER() OVER (PARTITION BY w.row, w.col ORDER BY w.mission, w.eta_s, w.uav) "
+        "AS k, COUNT(*) OVER (PARTITION BY w.row, w.col) AS times_covered FROM waypoint w JOIN mission m ON m.id = "
+        "w.mission WHERE w.kind IN ('launch', 'cover') AND NOT EXISTS (SELECT 1 FROM mission r WHERE "
+        "r.resumes_mission = w.mission AND w.eta_s > r.resumes_at_s)) WHERE k = 1");
   if (!tx.commit()) w.fail_output("cannot commit the mission");
   geo::clear_gdal_error();
   ds.reset();

@@ -63,6 +63,11 @@ struct MissionRecord {
   // Launch point of each UAV (index = position in routes.uavs); empty = waypoint 0.
   std::vector<std::pair<double, double>> launch_lonlat;
   std::vector<CellInfo> cells;     // optional; cells_from_heat() fills it
+  double upper_bound = -1;         // the plan's bound on R (-1 = not known: NULL)
+  // A plan made in flight (plan --resume): the mission it takes over and the time on that
+  // mission's clock; the coverage view ignores that mission's waypoints planned after it.
+  long long resumes_mission = 0;   // 0 = none
+  double resumes_at_s = -1;
 };
 
 struct MissionRecordOptions {
@@ -81,6 +86,47 @@ void check_record_appendable(const std::string& record_path, const std::string& 
 // exists but is not a heatcover mission record (or has a newer schema).
 long long append_mission(const std::string& record_path, const MissionRecord& mission,
                          const MissionRecordOptions& options = {});
+
+// ---- coverage over missions (README "Mission record", the `coverage` view) ----------
+// One row per cell searched: the waypoint that first covered it (by mission, then eta).
+struct CoveredCell {
+  int row = 0, col = 0;
+  long long mission = 0;
+  int uav = 0, sortie = 1, seq = 0;
+  std::string kind;
+  double reward = 0, eta_s = 0, lon = 0, lat = 0;
+  std::string created_utc;
+  int times_covered = 1;  // launch/cover waypoints on this cell (1 when no cell is searched twice)
+};
+std::vector<CoveredCell> read_coverage(const std::string& record_path, const std::string& stage = "missions");
+
+struct MissionProgress {
+  long long mission = 0;      // 0 = all missions
+  long cells = 0;             // cells first searched by it
+  double reward = 0;          // R of those cells
+  double heat_total = -1;     // sum of the positive rewards of its heat map (-1: no cells recorded)
+  double upper_bound = -1;    // the plan's bound (-1: not recorded); overall: the sum
+};
+// Per mission, then the overall row (mission 0).
+std::vector<MissionProgress> record_progress(const std::string& record_path, const std::string& stage = "missions");
+
+// The coverage view as a polygon layer (cell squares in WGS84, a QGIS default style in
+// layer_styles for GeoPackage), written atomically. Format from the extension or `format`.
+void write_coverage_layer(const std::string& record_path, const std::string& output, const std::string& format,
+                          bool overwrite, const std::string& stage = "missions");
+
+// Where each UAV of a mission is at time t_s on its clock (linear between waypoints, held
+// over hovers), with what it has left: one row per UAV airborne at t_s.
+struct UavPositionAt {
+  int uav = 0, sortie = 1;
+  double lon = 0, lat = 0;
+  double flown_m = 0;
+  std::string endurance_left;  // "3214.5m" or "540.0s" (the budget's kind), empty if unknown
+};
+std::vector<UavPositionAt> positions_at(const std::string& record_path, long long mission, double t_s,
+                                        const std::string& stage = "missions");
+// The id of the last mission in the record.
+long long last_mission(const std::string& record_path, const std::string& stage = "missions");
 
 struct MissionSummary {
   long long id = 0;

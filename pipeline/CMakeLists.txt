@@ -17,6 +17,9 @@ add_library(heatcover_pipeline STATIC
   StageOptions.cpp
   MissionRecording.cpp
   MissionsCommand.cpp
+  CoveredCells.cpp
+  ResumePositions.cpp
+  VectorInput.cpp
   QgisOutputs.cpp
   BenchCommand.cpp
   BenchPaper.cpp

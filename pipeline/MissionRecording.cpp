@@ -64,6 +64,13 @@ std::string plan_options_json(const PlanOptions& o, const std::string& extra_mem
   j.Add("order", o.planner.order == plan::FleetOrder::Sequential ? "sequential" : "round-robin");
   j.Add("time_limit_s", o.planner.time_limit_s);
   j.Add("max_iterations", static_cast<GInt64>(o.planner.max_iterations));
+  if (!o.covered_sources.empty()) {
+    CPLJSONArray cov;
+    for (const auto& c : o.covered_sources) cov.Add(c);
+    j.Add("covered", cov);
+    j.Add("footprint_m", o.footprint_m);
+  }
+  if (!o.resume_path.empty()) j.Add("resume", o.resume_path);
   std::string text = j.Format(CPLJSONObject::PrettyFormat::Plain);
   if (!extra_members.empty() && text.size() >= 2) {
     text.pop_back();  // the closing brace
@@ -92,7 +99,18 @@ out::MissionRecord make_mission_record(const PlannedMission& m, const PlanOption
   r.grid_crs_wkt = m.heat.grid.crs_wkt;
   r.cell_size_m = m.heat.grid.cell_size_m;
   r.routes = m.routes;
-  if (options.launch_lonlat.size() == m.routes.uavs.size()) {
+  r.upper_bound = m.metrics.upper_bound;
+  r.resumes_mission = m.resumes_mission;
+  r.resumes_at_s = m.resumes_at_s;
+  if (!m.uav_ids.empty()) {
+    // A resumed plan: the launch of each listed UAV of the full fleet.
+    for (int id : m.uav_ids) {
+      const size_t k = size_t(id - 1);
+      if (options.launch_lonlat.size() == 1) r.launch_lonlat.push_back(options.launch_lonlat.front());
+      else if (k < options.launch_lonlat.size()) r.launch_lonlat.push_back(options.launch_lonlat[k]);
+    }
+    if (r.launch_lonlat.size() != m.routes.uavs.size()) r.launch_lonlat.clear();
+  } else if (options.launch_lonlat.size() == m.routes.uavs.size()) {
     r.launch_lonlat = options.launch_lonlat;
   } else if (options.launch_lonlat.size() == 1) {
     r.launch_lonlat.assign(m.routes.uavs.size(), options.launch_lonlat.front());

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/Units.hpp"
 #include "core/Log.hpp"
 #include "export/JsonText.hpp"
 #include "export/MissionRecord.hpp"
@@ -18,9 +20,9 @@ namespace heatcover::cli {
 int missions_command(int argc, char** argv) {
   const std::string stage = "missions";
   CommonOptions common;
-  std::string file, add, heat;
-  long long show = 0;
-  bool json = false, waypoints = false;
+  std::string file, add, heat, output, positions_at_text;
+  long long show = 0, mission = 0;
+  bool json = false, waypoints = false, coverage = false, progress_table = false;
   po::options_description desc("Options");
   desc.add_options()
       ("record", po::value(&file), "mission record (.sqlite / .gpkg)")
@@ -28,19 +30,91 @@ int missions_command(int argc, char** argv) {
       ("waypoints", po::bool_switch(&waypoints), "with --show: include every waypoint")
       ("json", po::bool_switch(&json), "list as JSON instead of a table")
       ("add", po::value(&add), "append the routes file ROUTES.geojson as a new mission (creates FILE)")
-      ("heat", po::value(&heat), "with --add: the heat raster the routes were planned on (cells, grid CRS)");
+      ("heat", po::value(&heat), "with --add: the heat raster the routes were planned on (cells, grid CRS)")
+      ("coverage", po::bool_switch(&coverage), "write the cells searched over all missions (the coverage view) as polygons to -o FILE (.gpkg with a QGIS style)")
+      ("positions-at", po::value(&positions_at_text), "write where each UAV of --mission (default the last) is at this time of its clock (e.g. 12min) to -o POSITIONS.csv, for plan --resume")
+      ("mission", po::value(&mission), "with --positions-at: the mission (default the last)")
+      ("output,o", po::value(&output), "output file of --coverage or --positions-at");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("record", 1);
   ParsedArgs args = parse(stage, argc, argv, desc, pos, common);
   if (args.help) {
-    print_help(stage, "FILE [--show ID [--waypoints]] [--json] [--add ROUTES.geojson [--heat HEAT.tif]]",
+    print_help(stage, "FILE [--show ID [--waypoints]] [--json] [--add ROUTES.geojson [--heat HEAT.tif]] [--progress] [--coverage -o FILE] [--positions-at T -o FILE]",
                "Lists the missions of a mission record (one line each: id, created UTC, algorithm, UAVs, R,\n"
-               "cover rate, length, inputs), prints one as JSON with --show, or records routes with --add.",
+               "cover rate, length, inputs), prints one as JSON with --show, or records routes with --add.\n"
+               "--progress prints the cells searched and R per mission and overall (against the heat map's\n"
+               "total and the plans' bounds); --coverage -o FILE writes the searched cells as polygons.",
                desc);
     return 0;
   }
   if (file.empty()) fail(ExitCode::Usage, stage, "", "missing the mission record (heatcover missions FILE)");
+  // --progress (a common option: missions has no long work to draw) prints the search's progress.
+  progress_table = common.progress;
+  if (int(coverage) + int(progress_table) + int(!positions_at_text.empty()) + int(!add.empty()) + int(args.vm.count("show") > 0) > 1)
+    fail(ExitCode::Usage, stage, "", "give one of --add, --show, --coverage, --progress, --positions-at");
+  if ((coverage || !positions_at_text.empty()) && output.empty())
+    fail(ExitCode::Usage, stage, "", std::string(coverage ? "--coverage" : "--positions-at") + " needs -o FILE");
+  if (!output.empty() && !coverage && positions_at_text.empty())
+    fail(ExitCode::Usage, stage, "", "-o applies to --coverage and --positions-at");
+  if (coverage) {
+    check_writable_target(output, common.overwrite, stage);
+    out::write_coverage_layer(file, output, common.output_format, common.overwrite, stage);
+    log_info(stage, "wrote the coverage of " + file + " to " + output);
+    return 0;
+  }
+  if (progress_table) {
+    const auto rows = out::record_progress(file, stage);
+    std::printf("%-7s  %7s  %12s  %12s  %7s  %12s  %7s\n", "mission", "cells", "R", "heat_total", "R/heat", "bound",
+                "R/bound");
+    for (const auto& r : rows) {
+      auto num = [](double v) {
+        char b[32];
+        if (v < 0) std::snprintf(b, sizeof b, "%12s", "-");
+        else std::snprintf(b, sizeof b, "%12.3f", v);
+        return std::string(b);
+      };
+      auto pct = [](double a, double b) {
+        char t[32];
+        if (b > 0) std::snprintf(t, sizeof t, "%6.1f%%", 100 * a / b);
+        else std::snprintf(t, sizeof t, "%7s", "-");
+        return std::string(t);
+      };
+      std::printf("%-7s  %7ld  %s  %s  %s  %s  %s\n", r.mission ? std::to_string(r.mission).c_str() : "all", r.cells,
+                  num(r.reward).c_str(), num(r.heat_total).c_str(), pct(r.reward, r.heat_total).c_str(),
+                  num(r.upper_bound).c_str(), pct(r.reward, r.upper_bound).c_str());
+    }
+    return 0;
+  }
+  if (!positions_at_text.empty()) {
+    double t = 0;
+    try {
+      t = parse_duration_s(positions_at_text, "positions-at");
+    } catch (const Error& e) {
+      fail(ExitCode::Usage, stage, "", e.message());
+    }
+    if (!(t >= 0)) fail(ExitCode::Usage, stage, "", "--positions-at must not be negative");
+    check_writable_target(output, common.overwrite, stage);
+    const long long id = mission > 0 ? mission : out::last_mission(file, stage);
+    const auto at = out::positions_at(file, id, t, stage);
+    std::string csv = "uav,lon,lat,endurance_left,sortie,mission,time_s\n";
+    for (const auto& p : at) {
+      char b[256];
+      std::snprintf(b, sizeof b, "%d,%.7f,%.7f,%s,%d,%lld,%.3f\n", p.uav, p.lon, p.lat, p.endurance_left.c_str(), p.sortie,
+                    id, t);
+      csv += b;
+    }
+    AtomicOutput o(output, common.overwrite, stage);
+    {
+      std::FILE* f = std::fopen(o.temp_path().c_str(), "wb");
+      if (!f || std::fwrite(csv.data(), 1, csv.size(), f) != csv.size() || std::fclose(f) != 0)
+        fail(ExitCode::Output, stage, output, "cannot write");
+    }
+    o.commit();
+    log_info(stage, std::to_string(at.size()) + " UAVs of mission " + std::to_string(id) + " in flight at " +
+                        format_duration(t) + " -> " + output);
+    return 0;
+  }
   if (!add.empty()) {
     out::MissionRecord m;
     m.command_line = command_line();

@@ -5,6 +5,7 @@
 #include "export/MissionRecord.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
+#include "pipeline/CoveredCells.hpp"
 #include "pipeline/MissionRecording.hpp"
 #include "pipeline/PlanMission.hpp"
 #include "pipeline/StageOptions.hpp"
@@ -47,7 +48,10 @@ int plan_command(int argc, char** argv) {
     pipeline::RecordInputs inputs;
     inputs.files = {{"heat", opt.heat_path == "-" ? std::string() : opt.heat_path},
                     {"no-fly", opt.no_fly_path},
-                    {"launch-file", p.launch_file}};
+                    {"launch-file", p.launch_file},
+                    {"resume", opt.resume_path}};
+    for (const auto& c : opt.covered_sources)
+      inputs.files.push_back({"covered", pipeline::parse_covered_source(c, "plan").path});
     out::MissionRecordOptions ro;
     ro.stage = "plan";
     const long long id = out::append_mission(

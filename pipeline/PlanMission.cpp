@@ -3,7 +3,9 @@
 #include <ogr_geometry.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
+#include <optional>
 
 #include <cmath>
 
@@ -12,6 +14,8 @@
 #include "core/Log.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/MissionVectors.hpp"
+#include "pipeline/CoveredCells.hpp"
+#include "pipeline/ResumePositions.hpp"
 #include "plan/RandomMaps.hpp"
 
 namespace heatcover::pipeline {
@@ -58,6 +62,8 @@ void validate(const PlanOptions& o) {
   if (!(o.max_range_m >= 0) || !std::isfinite(o.max_range_m)) fail(ExitCode::Usage, st, "", "--max-range must be positive");
   if (const std::string bad = plan::profile_problem(o.vehicle); !bad.empty())
     fail(ExitCode::Usage, st, "", "vehicle profile '" + o.vehicle.name + "': " + bad);
+  if (!(o.footprint_m >= 0) || !std::isfinite(o.footprint_m)) fail(ExitCode::Usage, st, "", "--footprint must be positive");
+  if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, st, "", "--footprint applies to --covered tracks only");
   if (!std::isfinite(o.planner.r_th)) fail(ExitCode::Usage, st, "", "--r-th must be a number");
   if (o.planner.box < 1 || o.planner.box % 2 == 0)
     fail(ExitCode::Usage, st, "", "--box must be an odd number of cells (1, 3, 5, ...)");
@@ -95,6 +101,121 @@ void limit_range(PlannedMission& m, const PlanOptions& o) {
   m.graph.set_blocked(blocked);
   log_info(o.stage, "--max-range " + format_length(o.max_range_m) + ": " + std::to_string(newly) +
                         " cells with heat beyond range are not planned");
+}
+
+// --covered: the cells searched before earn nothing (reward 0, flown over as transits).
+void apply_covered(PlannedMission& m, const PlanOptions& o) {
+  const geo::CellGrid& grid = m.heat.grid;
+  std::vector<uint8_t> mask(size_t(grid.rows) * grid.cols, 0);
+  CoverageReadOptions co;
+  co.footprint_m = o.footprint_m;
+  co.stage = o.stage;
+  for (const auto& src : o.covered_sources) {
+    const CoveredFromSource r = mark_covered(src, grid, co, mask);
+    m.covered_from.push_back({r.source, r.kind, r.cells});
+    if (r.cells == 0)
+      log_warning(o.stage, "--covered " + src + ": no cell of the heat raster (check the source's CRS and extent)");
+  }
+  m.graph.set_precovered(mask);
+  m.precovered_cells = 0;
+  for (int r = 0; r < m.graph.rows(); ++r)
+    for (int c = 0; c < m.graph.cols(); ++c) m.precovered_cells += m.graph.precovered({r, c}) ? 1 : 0;
+}
+
+// The usable cell nearest (by centre distance) to c, or nullopt.
+std::optional<plan::Cell> nearest_usable(const plan::HeatGraph& g, plan::Cell c) {
+  if (g.usable(c)) return c;
+  const int reach = std::max(g.rows(), g.cols());
+  for (int d = 1; d <= reach; ++d) {
+    std::optional<plan::Cell> best;
+    double best_d = 1e300;
+    for (int r = c.row - d; r <= c.row + d; ++r)
+      for (int k = c.col - d; k <= c.col + d; ++k) {
+        if (std::max(std::abs(r - c.row), std::abs(k - c.col)) != d) continue;
+        const plan::Cell x{r, k};
+        if (!g.usable(x)) continue;
+        const double dd = std::hypot(r - c.row, k - c.col);
+        if (dd < best_d) best_d = dd, best = x;
+      }
+    // A cell on ring d is at most d * sqrt(2) away; rings beyond d * sqrt(2) cannot be nearer.
+    if (best) return best;
+  }
+  return std::nullopt;
+}
+
+// --resume: the listed UAVs start where they are with what they have left and return to
+// their launch cell; the others are dropped.
+void apply_resume(PlannedMission& m, const PlanOptions& o) {
+  const std::string& st = o.stage;
+  const std::string& path = o.resume_path;
+  const UavPositions pos = read_positions(path, st);
+  const geo::CellGrid& grid = m.heat.grid;
+  OGRSpatialReference grid_srs;
+  if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE) fail(ExitCode::Crs, st, o.heat_path, "grid CRS is not valid WKT");
+  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), grid_srs, st);
+  std::vector<UavPosition> order = pos.uavs;
+  std::sort(order.begin(), order.end(), [](const UavPosition& a, const UavPosition& b) { return a.uav < b.uav; });
+  plan::Fleet resumed;
+  for (const auto& p : order) {
+    const std::string who = "uav " + std::to_string(p.uav);
+    if (p.uav > int(m.fleet.uavs.size()))
+      fail(ExitCode::Data, st, path,
+           who + " is not in the fleet (" + std::to_string(m.fleet.uavs.size()) + " UAVs: give the first plan's --uavs and launch options)");
+    char ll[96];
+    std::snprintf(ll, sizeof ll, "%.7f,%.7f", p.lon, p.lat);
+    double x = p.lon, y = p.lat;
+    if (!to_grid->Transform(1, &x, &y)) fail(ExitCode::Crs, st, path, who + ": cannot transform " + ll + " to the grid CRS");
+    const auto cell = grid.cell_at(x, y);
+    if (!cell) fail(ExitCode::Infeasible, st, path, who + " at " + ll + " is outside the heat raster");
+    const auto start = nearest_usable(m.graph, {(*cell)[0], (*cell)[1]});
+    if (!start) fail(ExitCode::Infeasible, st, path, who + ": no usable cell to start from");
+    plan::Uav u = m.fleet.uavs[size_t(p.uav - 1)];
+    const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[size_t(p.uav - 1)];
+    heatcover::Budget left = e;
+    if (p.endurance_left) {
+      left = *p.endurance_left;
+      // In the endurance's kind (a length left on a time budget at the cruise speed).
+      if (left.kind != e.kind) {
+        left.value = e.kind == heatcover::Budget::Kind::Length ? left.value * o.speed_mps : left.value / o.speed_mps;
+        left.kind = e.kind;
+      }
+      if (left.value > e.value * (1 + 1e-9))
+        fail(ExitCode::Data, st, path,
+             who + ": endurance_left " +
+                 (left.kind == heatcover::Budget::Kind::Length ? format_length(left.value) : format_duration(left.value)) +
+                 " is more than its endurance " +
+                 (e.kind == heatcover::Budget::Kind::Length ? format_length(e.value) : format_duration(e.value)));
+    }
+    const heatcover::Budget usable = budget_after_reserve(left, o.reserve, o.speed_mps, st, who);
+    u.home = u.start;
+    u.start = *start;
+    u.start_s = 0;
+    u.budget.departure_s = 0;  // already airborne
+    if (left.kind == heatcover::Budget::Kind::Length) {
+      u.budget.max_length_cells = usable.value / (grid.cell_size_m * u.budget.ground_factor);
+      u.budget.max_time_s = std::numeric_limits<double>::infinity();
+    } else {
+      u.budget.max_time_s = usable.value;
+      u.budget.max_length_cells = std::numeric_limits<double>::infinity();
+    }
+    if (u.return_to_start) {
+      const double home = plan::step_length(u.start, *u.home);
+      if (!u.budget.fits(home, m.graph.precovered(u.start) ? 0 : 1))
+        fail(ExitCode::Infeasible, st, path,
+             who + ": what it has left does not bring it back to its launch (" +
+                 format_length(home * grid.cell_size_m * u.budget.ground_factor) + " away); land it or give --no-return");
+    }
+    resumed.uavs.push_back(u);
+    m.uav_ids.push_back(p.uav);
+    m.uav_endurance.push_back(left);
+  }
+  const size_t lost = m.fleet.uavs.size() - resumed.uavs.size();
+  m.fleet = resumed;
+  m.resumes_mission = pos.mission;
+  m.resumes_at_s = pos.time_s;
+  log_info(st, "--resume: " + std::to_string(resumed.uavs.size()) + " UAVs re-planned from their positions, " +
+                   std::to_string(lost) + " dropped");
 }
 
 }  // namespace
@@ -257,11 +378,12 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     const plan::Route& r = m.plan.routes[u];
     const plan::Uav& uav = m.fleet.uavs[u];
     out::UavRoute ur;
-    ur.uav = int(u) + 1;
+    ur.uav = u < m.uav_ids.size() ? m.uav_ids[u] : int(u) + 1;
     ur.algorithm = m.plan.algorithm;
     ur.length_m = tidy(m.metrics.uavs[u].length_m);
     {
-      const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[u];
+      const heatcover::Budget& e = u < m.uav_endurance.size() ? m.uav_endurance[u]
+                                   : o.endurance.size() == 1 ? o.endurance[0] : o.endurance[u];
       const double kept = e.value - budget_after_reserve(e, o.reserve, o.speed_mps, o.stage, where_uav(u)).value;
       const bool length = e.kind == heatcover::Budget::Kind::Length;
       ur.endurance_m = length ? tidy(e.value) : 0;
@@ -269,7 +391,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
       ur.reserve_m = length ? tidy(kept) : 0;
       ur.reserve_s = length ? 0 : tidy(kept);
     }
-    if (u < o.launch_site_names.size()) ur.site = o.launch_site_names[u];
+    if (size_t(ur.uav - 1) < o.launch_site_names.size()) ur.site = o.launch_site_names[size_t(ur.uav - 1)];
     ur.layer_m = tidy(uav.layer_m);
     ur.start_s = tidy(uav.start_s);
     ur.covered_cells = m.metrics.uavs[u].covered_cells;
@@ -286,7 +408,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     if (!xs.empty() && !to_wgs->Transform(int(xs.size()), xs.data(), ys.data()))
       fail(ExitCode::Crs, o.stage, o.heat_path, "cannot transform waypoints to WGS84");
     for (const auto& w : r.waypoints)
-      ur.farthest_m = std::max(ur.farthest_m, std::hypot(w.cell.row - uav.start.row, w.cell.col - uav.start.col) *
+      ur.farthest_m = std::max(ur.farthest_m, std::hypot(w.cell.row - uav.end_cell().row, w.cell.col - uav.end_cell().col) *
                                                    grid.cell_size_m * uav.budget.ground_factor);
     ur.farthest_m = tidy(ur.farthest_m);
     double cum = 0;
@@ -338,12 +460,14 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
       log_info(o.stage, "no-fly: " + std::to_string(zones.polygons) + " polygons, " +
                             std::to_string(zones.blocked_cells) + " cells blocked");
   }
+  if (!o.covered_sources.empty()) apply_covered(m, o);
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
   if (o.camera_hfov_deg > 0) {
     const std::string w = camera_footprint_warning(o.camera_hfov_deg, o.camera_vfov_deg, o.altitude_m, m.heat.grid.cell_size_m);
     if (!w.empty()) log_warning(o.stage, w);
   }
   if (o.max_range_m > 0) limit_range(m, o);
+  if (!o.resume_path.empty()) apply_resume(m, o);
   report_progress(progress, 0.05, "planning", o.stage);
   m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
   // Anytime optimiser: Ctrl-C during the search ends it with the best plan so far, which
@@ -352,6 +476,8 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
     log_warning(o.stage, "interrupted: keeping the best plan found so far");
     reset_cancel();
   }
+  // Cells searched before (--covered) earn nothing, whoever planned the route.
+  if (m.graph.precovered_mask().size()) plan::precovered_as_transit(m.graph, m.plan);
   // The planners go through RouteBuilder; this independent check guards the contract.
   const auto problems = plan::check_plan(m.graph, m.fleet, m.plan);
   if (!problems.empty())

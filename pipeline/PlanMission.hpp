@@ -60,8 +60,22 @@ struct PlanOptions {
   // --no-fly: polygons (any OGR layer, any CRS) rasterised with ALL_TOUCHED onto the grid
   // (geo/MissionVectors.hpp); no waypoint in, and no segment through, a no-fly cell.
   std::string no_fly_path;
+  // --covered SOURCE (repeatable): cells searched before (a mission record, routes, a
+  // flown track; pipeline/CoveredCells.hpp) earn nothing and are flown over as transits.
+  std::vector<std::string> covered_sources;
+  // --footprint: the camera swath's width for flown tracks; 0 = the cell size.
+  double footprint_m = 0;
+  // --resume POSITIONS: the listed UAVs are re-planned from where they are, with what they
+  // have left, back to their launch cell; the others are dropped (pipeline/ResumePositions.hpp).
+  std::string resume_path;
   plan::PlannerOptions planner;
   std::string stage = "plan";
+};
+
+struct CoveredSourceCount {
+  std::string source;  // as given
+  std::string kind;    // record, routes, track
+  long cells = 0;      // cells of the grid it marks (with or without heat)
 };
 
 struct PlannedMission {
@@ -73,6 +87,15 @@ struct PlannedMission {
   std::vector<std::string> no_fly_wkt;  // --no-fly polygons in WGS84 (for geofences)
   out::RoutesDocument routes;
   plan::Separation separation;  // between UAVs on one layer at one time
+  // --covered: per source, and the cells with heat taken as searched before this plan.
+  std::vector<CoveredSourceCount> covered_from;
+  long precovered_cells = 0;
+  // --resume: the 1-based UAV number of each planned route (empty = 1..n), each UAV's
+  // endurance (its endurance_left), and the time of the positions on the first mission's clock (-1 = unknown).
+  std::vector<int> uav_ids;
+  std::vector<heatcover::Budget> uav_endurance;
+  long long resumes_mission = 0;
+  double resumes_at_s = -1;
 };
 
 // Reads options.heat_path and plans. Throws Error: Usage (bad option values), Input/Data/

@@ -152,7 +152,15 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
       ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
       ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
-      ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)");
+      ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)")
+      ("covered", po::value(&opt.covered_sources)->composing(),
+       "cells searched before earn nothing (flown over as transits): a mission record (RECORD.gpkg or RECORD.gpkg:ID,ID), "
+       "routes.geojson, or a flown track (GPX, KML, CSV of lon/lat, any OGR lines); @T after a record or routes keeps the "
+       "waypoints reached by T (routes.geojson@12min); repeatable")
+      ("footprint", po::value(&p.footprint), "with --covered tracks: width of the camera's ground swath centred on the track (default the cell size)")
+      ("resume", po::value(&opt.resume_path),
+       "re-plan in flight: POSITIONS (OGR points or CSV lon,lat with uav, optional endurance_left, sortie); listed UAVs start "
+       "there with what they have left and return to their launch, the others are dropped");
 }
 
 void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage) {
@@ -201,6 +209,10 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
     if (!(opt.max_range_m > 0)) fail(ExitCode::Usage, stage, "", "--max-range must be positive");
   }
   opt.altitude_m = parse_length_m(p.altitude, "altitude");
+  if (!p.footprint.empty()) {
+    opt.footprint_m = parse_length_m(p.footprint, "footprint");
+    if (!(opt.footprint_m > 0)) fail(ExitCode::Usage, stage, "", "--footprint must be positive");
+  }
   if (!p.vehicle.empty()) opt.vehicle = pipeline::read_vehicle_profile(p.vehicle, stage);
   opt.speed_mps = vm.count("speed") ? parse_speed_mps(p.speed, "speed") : opt.vehicle.cruise_speed_mps;
   opt.hover_s = vm.count("hover") ? parse_duration_s(p.hover, "hover") : opt.vehicle.hover_s;
@@ -248,11 +260,16 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
       std::snprintf(sep, sizeof sep, "minimum separation: no two UAVs on one altitude layer at the same time");
     lines.emplace_back(sep);
   }
+  for (const auto& c : m.covered_from)
+    lines.push_back("covered before (" + c.kind + "): " + c.source + ": " + std::to_string(c.cells) + " cells");
+  if (!m.covered_from.empty())
+    lines.push_back("covered before, all sources: " + std::to_string(m.precovered_cells) +
+                    " cells with heat taken as searched (reward 0, flown over as transits)");
   for (size_t u = 0; u < m.fleet.uavs.size(); ++u) {
     const auto& um = m.metrics.uavs[u];
     const double farthest = u < m.routes.uavs.size() ? m.routes.uavs[u].farthest_m : 0;
-    std::snprintf(buf, sizeof buf, "uav %zu: start row %d col %d, R = %.1f, %d cells, %s, %s, farthest %s from launch",
-                  u + 1, m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
+    std::snprintf(buf, sizeof buf, "uav %d: start row %d col %d, R = %.1f, %d cells, %s, %s, farthest %s from launch",
+                  u < m.routes.uavs.size() ? m.routes.uavs[u].uav : int(u) + 1, m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
                   format_length(um.length_m).c_str(), format_duration(um.duration_s).c_str(),
                   format_length(farthest).c_str());
     std::string line = buf;

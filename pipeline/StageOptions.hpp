@@ -48,6 +48,7 @@ struct PlanCli {
   std::string reserve = "0";
   std::string vehicle;  // --vehicle FILE or built-in name
   std::string max_range, camera_hfov, camera_vfov, altitude_step, stagger, min_separation;
+  std::string footprint;  // --footprint (with --covered)
 };
 
 void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scope);

@@ -37,7 +37,7 @@ double plan_reward(const Plan& p) {
 
 bool route_fits(const HeatGraph& g, const Uav& uav, const Route& r) {
   if (r.waypoints.empty()) return false;
-  if (uav.return_to_start && !(r.waypoints.back().cell == uav.start)) return false;
+  if (uav.return_to_start && !(r.waypoints.back().cell == uav.end_cell())) return false;
   for (size_t i = 1; i < r.waypoints.size(); ++i)
     if (!g.usable(r.waypoints[i].cell) || !g.segment_clear(r.waypoints[i - 1].cell, r.waypoints[i].cell))
       return false;
@@ -121,7 +121,7 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
     OrienteeringVehicle v;
     v.start_x = uav.start.col, v.start_y = uav.start.row;
     v.has_end = uav.return_to_start;
-    v.end_x = v.start_x, v.end_y = v.start_y;
+    v.end_x = uav.end_cell().col, v.end_y = uav.end_cell().row;
     v.budget.max_length = uav.budget.max_length_cells;
     v.budget.max_time = uav.budget.max_time_s - uav.budget.departure_s - uav.budget.arrival_s;
     v.budget.time_per_length = uav.budget.time_per_cell_s();
@@ -132,7 +132,7 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
   OrienteeringProblem problem(std::move(nodes), std::move(vehicles));
   for (size_t k = 0; k < fleet.uavs.size(); ++k) {
     cells.push_back(fleet.uavs[k].start);  // start node
-    cells.push_back(fleet.uavs[k].start);  // end node (the launch, or a free end)
+    cells.push_back(fleet.uavs[k].end_cell());  // end node (the launch, or a free end)
   }
   std::shared_ptr<GridDetours> detours;
   if (g.has_blocked()) {
@@ -194,9 +194,9 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
       route.waypoints.push_back({c, WaypointKind::Cover, g.reward(c)});
       covered.cover(c);
     }
-    if (uav.return_to_start && !(route.waypoints.back().cell == uav.start)) {
-      fly_to(uav.start);
-      route.waypoints.push_back({uav.start, WaypointKind::Transit, 0});
+    if (uav.return_to_start && !(route.waypoints.back().cell == uav.end_cell())) {
+      fly_to(uav.end_cell());
+      route.waypoints.push_back({uav.end_cell(), WaypointKind::Transit, 0});
     }
     // Rounding guard: the model and the waypoints sum the same lengths, but in another
     // order; drop the last cover cells if that ever tips a route over its budget.
@@ -216,9 +216,9 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
         fly_to(c);
         route.waypoints.push_back({c, WaypointKind::Cover, g.reward(c)});
       }
-      if (uav.return_to_start && !(route.waypoints.back().cell == uav.start)) {
-        fly_to(uav.start);
-        route.waypoints.push_back({uav.start, WaypointKind::Transit, 0});
+      if (uav.return_to_start && !(route.waypoints.back().cell == uav.end_cell())) {
+        fly_to(uav.end_cell());
+        route.waypoints.push_back({uav.end_cell(), WaypointKind::Transit, 0});
       }
     }
     out.routes.push_back(std::move(route));

@@ -7,6 +7,7 @@
 // asks Budget::fits before a step.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "plan/HeatGraph.hpp"
@@ -57,6 +58,10 @@ struct Uav {
   Budget budget;
   // --return: the route must end at start, and the way back counts against the budget.
   bool return_to_start = false;
+  // Where a returning route ends: the start cell unless set (a UAV re-planned in flight,
+  // --resume, starts where it is and returns to its launch cell).
+  std::optional<Cell> home;
+  Cell end_cell() const { return home ? *home : start; }
   // Altitude layer above the fleet's altitude and take-off time on the mission clock, for
   // UAVs that share a launch (--altitude-step, --stagger); budget.altitude_m includes it.
   double layer_m = 0;

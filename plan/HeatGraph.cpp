@@ -55,6 +55,17 @@ HeatGraph HeatGraph::from_rewards(int rows, int cols, std::vector<double> reward
   return g;
 }
 
+void HeatGraph::set_precovered(const std::vector<uint8_t>& covered) {
+  if (covered.size() != in_graph_.size())
+    fail(ExitCode::Internal, "plan", "", "covered mask size does not match the grid");
+  precovered_.assign(covered.size(), 0);
+  for (size_t i = 0; i < covered.size(); ++i)
+    if (covered[i] && in_graph_[i]) {
+      precovered_[i] = 1;
+      reward_[i] = 0.0;
+    }
+}
+
 void HeatGraph::set_blocked(const std::vector<uint8_t>& blocked) {
   if (blocked.size() != in_graph_.size())
     fail(ExitCode::Internal, "plan", "", "no-fly mask size does not match the grid");

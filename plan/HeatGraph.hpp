@@ -67,6 +67,12 @@ class HeatGraph {
   // ALL_TOUCHED), a clear segment cannot cross the polygon.
   bool segment_clear(Cell a, Cell b) const;
 
+  // Cells searched before this plan (plan --covered): their reward becomes 0 and every
+  // planner treats them as covered (flown over as transits, never covered again).
+  void set_precovered(const std::vector<uint8_t>& covered);
+  bool precovered(Cell c) const { return !precovered_.empty() && inside(c) && precovered_[index(c)] != 0; }
+  const std::vector<uint8_t>& precovered_mask() const { return precovered_; }
+
  private:
   int rows_ = 0;
   int cols_ = 0;
@@ -76,6 +82,7 @@ class HeatGraph {
   std::vector<float> heat_;
   std::vector<uint8_t> in_graph_;
   std::vector<uint8_t> blocked_;
+  std::vector<uint8_t> precovered_;  // empty = none
 };
 
 }  // namespace heatcover::plan

@@ -171,6 +171,7 @@ std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, cons
         bad(u, at + ": segment touches a no-fly cell");
       if (covers(w)) {
         ++covered;
+        if (g.precovered(w.cell)) bad(u, at + ": covers a cell searched before this plan (--covered)");
         if (cover_count[size_t(g.index(w.cell))] > 1) bad(u, at + ": cell covered more than once");
         if (std::fabs(w.reward - g.reward(w.cell)) > 1e-9) bad(u, at + ": reward differs from the graph");
         if (i > 0 && w.kind == WaypointKind::Launch) bad(u, at + ": launch waypoint after the start");
@@ -178,7 +179,8 @@ std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, cons
         if (w.reward != 0) bad(u, at + ": transit with a reward");
         // A detour around no-fly zones turns at cells nobody needs to search; without
         // no-fly cells a transit waypoint is always a cell covered before (RouteBuilder).
-        if (cover_count[size_t(g.index(w.cell))] == 0 && !g.has_blocked())
+        if (cover_count[size_t(g.index(w.cell))] == 0 && !g.has_blocked() && !g.precovered(w.cell) &&
+            w.cell != uav.end_cell())
           bad(u, at + ": transit over a cell nobody covers");
       }
     }
@@ -186,7 +188,7 @@ std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, cons
     if (!uav.budget.fits(len, covered))
       bad(u, "over budget (length " + std::to_string(len) + " cells, " + std::to_string(covered) +
                  " covered cells)");
-    if (uav.return_to_start && r.waypoints.back().cell != uav.start) bad(u, "does not return to its start");
+    if (uav.return_to_start && r.waypoints.back().cell != uav.end_cell()) bad(u, "does not return to its start");
   }
   return problems;
 }

@@ -35,6 +35,18 @@ double route_reward(const Route& r) {
   return s;
 }
 
+int precovered_as_transit(const HeatGraph& g, Plan& plan) {
+  int changed = 0;
+  for (auto& r : plan.routes)
+    for (auto& w : r.waypoints)
+      if (w.kind != WaypointKind::Transit && g.precovered(w.cell)) {
+        w.kind = WaypointKind::Transit;
+        w.reward = 0;
+        ++changed;
+      }
+  return changed;
+}
+
 size_t CoveredSet::count() const {
   return size_t(std::count(covered_.begin(), covered_.end(), uint8_t(1)));
 }
@@ -55,13 +67,13 @@ RouteBuilder::RouteBuilder(const HeatGraph& g, const Uav& uav, CoveredSet& cover
   reward_ = w.reward;
   route_.waypoints.push_back(w);
   if (uav.return_to_start && g.has_blocked()) {
-    home_ = std::make_shared<HomeField>(g, uav.start);
+    home_ = std::make_shared<HomeField>(g, uav.end_cell());
     transit_ = std::make_shared<GridTransit>(g);
   }
 }
 
 double RouteBuilder::way_home(Cell c) const {
-  if (!home_ || g_.segment_clear(c, uav_.start)) return step_length(c, uav_.start);
+  if (!home_ || g_.segment_clear(c, uav_.end_cell())) return step_length(c, uav_.end_cell());
   return home_->distance(c);
 }
 
@@ -88,16 +100,17 @@ void RouteBuilder::move_to(Cell c) {
 }
 
 void RouteBuilder::close_loop() {
-  if (position() == uav_.start) return;
-  if (transit_ && !g_.segment_clear(position(), uav_.start)) {
-    const std::vector<Cell> p = transit_->path(position(), uav_.start);
+  const Cell home = uav_.end_cell();
+  if (position() == home) return;
+  if (transit_ && !g_.segment_clear(position(), home)) {
+    const std::vector<Cell> p = transit_->path(position(), home);
     for (size_t i = 1; i + 1 < p.size(); ++i) {
       length_ += step_length(position(), p[i]);
       route_.waypoints.push_back({p[i], WaypointKind::Transit, 0});
     }
   }
-  length_ += step_length(position(), uav_.start);
-  route_.waypoints.push_back({uav_.start, WaypointKind::Transit, 0});
+  length_ += step_length(position(), home);
+  route_.waypoints.push_back({home, WaypointKind::Transit, 0});
 }
 
 }  // namespace heatcover::plan

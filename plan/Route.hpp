@@ -42,10 +42,19 @@ int route_covered_cells(const Route& r);
 // Sum of waypoint rewards.
 double route_reward(const Route& r);
 
+// Cells searched before this plan (HeatGraph::precovered) earn nothing: their Launch and
+// Cover waypoints become Transit with reward 0 (planners that build routes without
+// RouteBuilder may cover them). Returns the number of waypoints changed.
+int precovered_as_transit(const HeatGraph& g, Plan& plan);
+
 // The shared CLOSE set (paper): cells already covered by any UAV of the fleet.
 class CoveredSet {
  public:
-  explicit CoveredSet(const HeatGraph& g) : cols_(g.cols()), covered_(size_t(g.rows()) * g.cols(), 0) {}
+  // Starts with the cells searched before this plan (HeatGraph::set_precovered).
+  explicit CoveredSet(const HeatGraph& g)
+      : cols_(g.cols()),
+        covered_(g.precovered_mask().empty() ? std::vector<uint8_t>(size_t(g.rows()) * g.cols(), 0)
+                                              : g.precovered_mask()) {}
   bool covered(Cell c) const { return covered_[size_t(c.row) * cols_ + c.col] != 0; }
   void cover(Cell c) { covered_[size_t(c.row) * cols_ + c.col] = 1; }
   size_t count() const;
