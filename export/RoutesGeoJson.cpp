@@ -332,10 +332,10 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
     }
   }
   if (routes.empty()) rd.bad("no route (LineString feature) in the file");
-  int expected = 1;
+  // UAV numbers are 1.. n, or a subset after a re-plan in flight (plan --resume drops lost UAVs
+  // and the others keep their numbers).
   for (auto& [uav, route] : routes) {
-    if (uav != expected) rd.bad("uav numbers are not 1.." + std::to_string(routes.size()));
-    ++expected;
+    if (uav < 1) rd.bad("uav numbers must be 1 or more, found " + std::to_string(uav));
     auto& pts = points[uav];
     std::stable_sort(pts.begin(), pts.end(),
                      [](const RoutePoint& a, const RoutePoint& b) { return a.seq < b.seq; });

@@ -1,6 +1,7 @@
 #include "pipeline/CoveredCells.hpp"
 
 #include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <ogr_geometry.h>
 
 #include <algorithm>
@@ -25,15 +26,22 @@ namespace fs = std::filesystem;
 namespace {
 
 bool file_exists(const std::string& p) {
-  std::error_code ec;
-  return fs::exists(p, ec);
+  VSIStatBufL st;
+  return !p.empty() && VSIStatL(p.c_str(), &st) == 0;
+}
+
+std::string head_of(const std::string& path, size_t n) {
+  VSILFILE* f = VSIFOpenL(path.c_str(), "rb");
+  if (!f) return {};
+  std::string buf(n, '\0');
+  buf.resize(VSIFReadL(buf.data(), 1, n, f));
+  VSIFCloseL(f);
+  return buf;
 }
 
 bool is_sqlite(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  char head[16] = {};
-  f.read(head, 16);
-  return f.gcount() == 16 && std::memcmp(head, "SQLite format 3", 16) == 0;
+  const std::string head = head_of(path, 16);
+  return head.size() == 16 && std::memcmp(head.data(), "SQLite format 3", 16) == 0;
 }
 
 bool is_heatcover_record(const std::string& path, const std::string& stage) {
@@ -47,9 +55,7 @@ bool is_heatcover_record(const std::string& path, const std::string& stage) {
 bool is_routes_geojson(const std::string& path) {
   const std::string ext = lower(fs::path(path).extension().string());
   if (ext != ".geojson" && ext != ".json") return false;
-  std::ifstream f(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  return text.find("\"heatcover_routes\"") != std::string::npos;
+  return head_of(path, size_t(64) << 20).find("\"heatcover_routes\"") != std::string::npos;
 }
 
 OGRSpatialReference grid_srs_of(const geo::CellGrid& grid, const std::string& stage, const std::string& path) {
@@ -322,7 +328,8 @@ CoveredFromSource mark_covered(const std::string& text, const geo::CellGrid& gri
   const CoveredSource s = parse_covered_source(text, stage);
   if (covered.size() != size_t(grid.rows) * grid.cols) covered.assign(size_t(grid.rows) * grid.cols, 0);
   if (!file_exists(s.path)) fail(ExitCode::Input, stage, s.path, "no such file (--covered)");
-  if (fs::is_directory(s.path)) fail(ExitCode::Input, stage, s.path, "is a directory, not a --covered source");
+  std::error_code ec;
+  if (fs::is_directory(s.path, ec)) fail(ExitCode::Input, stage, s.path, "is a directory, not a --covered source");
   CoveredFromSource r;
   r.source = text;
   if (is_heatcover_record(s.path, stage)) {

@@ -74,3 +74,7 @@ heatcover_add_gtest(pipeline_consistency_tests
   LIBS heatcover_export_fixtures GDAL::GDAL
   LABELS cli
   FIXTURES haiti)
+heatcover_add_gtest(pipeline_covered_tests
+  SOURCES CoveredTest.cpp
+  LIBS heatcover_pipeline heatcover_robustness_support heatcover_testsupport
+  LABELS cli)
