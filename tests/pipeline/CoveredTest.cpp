@@ -268,6 +268,27 @@ TEST_F(Cli, ResumeStartsAtThePositionsReturnsHomeAndTakesOverTheLostUav) {
   std::printf("resumed R %.1f, lost UAV's unflown R %.1f, the others' unflown R %.1f\n", doc.total_reward, lost, others);
 }
 
+// On a map the fleet can search whole, the others have the budget: the resumed plan collects
+// what they had left to do and at least 80% of what the lost UAV had left to do.
+TEST_F(Cli, WithBudgetToSpareTheOthersTakeOverTheLostUavsCells) {
+  std::vector<float> h(100);
+  for (int i = 0; i < 100; ++i) h[size_t(i)] = float(0.3 + 0.7 * ((i * 37) % 10) / 9.0);
+  make_heat(dir + "/small.tif", 10, 10, h);
+  const std::string fleet = " --uavs 3 --endurance 3km --start-cell 1,1 --start-cell 8,2 --start-cell 5,8 --iterations 200";
+  ASSERT_EQ(hc("plan small.tif -o m1.geojson --record rec.gpkg" + fleet).exit_code, 0);
+  ASSERT_EQ(hc("missions rec.gpkg --positions-at 60s -o pos.csv").exit_code, 0);
+  ASSERT_EQ(run_shell("cd " + shell_quote(dir) + " && grep -v '^2,' pos.csv > left.csv").exit_code, 0);
+  const RunResult r = hc("plan small.tif -o resumed.geojson --resume left.csv --covered rec.gpkg:1@60s --record rec.gpkg" + fleet);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = out::read_routes_geojson(dir + "/resumed.geojson", "test");
+  const double lost = std::stod(sql("SELECT COALESCE(SUM(reward), 0) FROM waypoint WHERE mission = 1 AND uav = 2 AND eta_s > 60"));
+  const double others = std::stod(sql("SELECT COALESCE(SUM(reward), 0) FROM waypoint WHERE mission = 1 AND uav != 2 AND eta_s > 60"));
+  ASSERT_GT(lost, 0);
+  EXPECT_GE(doc.total_reward - others, 0.8 * lost) << "resumed " << doc.total_reward << ", others' unflown " << others;
+  EXPECT_EQ(sql("SELECT MAX(times_covered) FROM coverage"), "1");
+  std::printf("resumed R %.1f, the others' unflown R %.1f, the lost UAV's unflown R %.1f\n", doc.total_reward, others, lost);
+}
+
 TEST_F(Cli, BadCoveredSourcesAreRefusedWithoutTrace) {
   ASSERT_EQ(hc(std::string("plan heat.tif -o m1.geojson ") + kFleet + " --record rec.gpkg").exit_code, 0);
   // The same area on 50 m cells, and on 40 m cells shifted by half a cell: other grids.
