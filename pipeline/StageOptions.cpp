@@ -229,6 +229,13 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   opt.planner.seed = opt.seed;
 }
 
+namespace {
+// The UAV's number in the routes (a resumed plan keeps the first plan's numbers).
+int uav_number(const pipeline::PlannedMission& m, int index) {
+  return index >= 0 && size_t(index) < m.routes.uavs.size() ? m.routes.uavs[size_t(index)].uav : index + 1;
+}
+}  // namespace
+
 std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
   std::vector<std::string> lines;
   char buf[320];
@@ -253,7 +260,7 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
     char sep[200];
     if (m.separation.shared_layer && std::isfinite(m.separation.min_m))
       std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: %.1f m (uav %d and uav %d at t = %.0f s)",
-                    m.separation.min_m, m.separation.a + 1, m.separation.b + 1, m.separation.time_s);
+                    m.separation.min_m, uav_number(m, m.separation.a), uav_number(m, m.separation.b), m.separation.time_s);
     else if (m.separation.shared_layer)
       std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: more than 10 km");
     else
