@@ -6,6 +6,6 @@ heatcover_add_gtest(plan_opt_tests
 heatcover_add_gtest(plan_tests
   SOURCES GreedyTest.cpp SvrecTest.cpp ZigZagTest.cpp MetricsTest.cpp VertexIndexTest.cpp
           RandomMapsTest.cpp PlannerPropertyTest.cpp PaperBenchTest.cpp BoxSumsTest.cpp
-          VehicleModelTest.cpp SeparationTest.cpp
+          VehicleModelTest.cpp SeparationTest.cpp PrecoveredTest.cpp
   LIBS heatcover_plan heatcover_testsupport
   LABELS unit)
