@@ -339,12 +339,12 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
   OGRLayer* lw = w.layer("waypoint");
   OGRLayer* lc = w.layer("cell");
   const RoutesDocument& r = m.routes;
-  // Records made before the coverage columns get them (NULL for their missions).
+  Transaction tx(ds.get(), path, stage);
+  // Records made before the coverage columns get them (NULL for their missions), in the
+  // same transaction as the mission.
   for (const auto& [name, type] : {std::pair<const char*, OGRFieldType>{"upper_bound", OFTReal},
                                    {"resumes_mission", OFTInteger64}, {"resumes_at_s", OFTReal}})
     if (lm->GetLayerDefn()->GetFieldIndex(name) < 0) w.field(lm, name, type);
-
-  Transaction tx(ds.get(), path, stage);
   auto mf = w.feature(lm);
   mf->SetField("created_utc", (m.created_utc.empty() ? utc_timestamp_now() : m.created_utc).c_str());
   mf->SetField("heatcover_version", (m.heatcover_version.empty() ? HEATCOVER_VERSION : m.heatcover_version).c_str());
