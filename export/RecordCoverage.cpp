@@ -154,7 +154,7 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
     field("mission", OFTInteger64);
     for (const char* n : {"uav", "sortie"}) field(n, OFTInteger);
     field("kind", OFTString);
-    for (const char* n : {"reward", "eta_s"}) field(n, OFTReal);
+    for (const char* n : {"reward", "heat", "eta_s"}) field(n, OFTReal);
     field("created_utc", OFTString);
     field("times_covered", OFTInteger);
     std::map<long long, std::pair<geo::TransformPtr, geo::TransformPtr>> transforms;
@@ -188,6 +188,8 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
       f->SetField("sortie", c.sortie);
       f->SetField("kind", c.kind.c_str());
       f->SetField("reward", c.reward);
+      // The heat the reward came from (r = 10 h - 2, r = 10 for heat 1), for the heat style.
+      f->SetField("heat", c.reward >= 10 - 1e-9 ? 1.0 : std::clamp((c.reward + 2) / 10, 0.0, 1.0));
       f->SetField("eta_s", c.eta_s);
       f->SetField("created_utc", c.created_utc.c_str());
       f->SetField("times_covered", c.times_covered);
@@ -196,8 +198,8 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
         fail(ExitCode::Output, stage, output, "cannot write a cell: " + geo::last_gdal_error());
     }
     if (drv_name == "GPKG")
-      add_layer_styles(ds.get(), {{"coverage", "", "heatcover coverage", cells_heat_qml("reward"),
-                                   "heatcover: searched cells by reward", true}},
+      add_layer_styles(ds.get(), {{"coverage", "", "heatcover coverage", cells_heat_qml("heat"),
+                                   "heatcover: searched cells by heat", true}},
                        stage, output);
     geo::clear_gdal_error();
     ds.reset();

@@ -12,6 +12,7 @@
 #include "core/Log.hpp"
 #include "export/MissionRecord.hpp"
 #include "geo/Tiler.hpp"
+#include "pipeline/CoveredCells.hpp"
 #include "pipeline/MissionRecording.hpp"
 #include "pipeline/QgisOutputs.hpp"
 
@@ -207,7 +208,8 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   inputs.files = {{"image", o.image},           {"labels", o.classify.labels},
                   {"class-map", o.classify.label_options.class_map},
                   {"model", o.classify.model_in}, {"landcover", o.classify.landcover},
-                  {"no-fly", o.plan.no_fly_path}, {"launch-file", o.launch_file}};
+                  {"no-fly", o.plan.no_fly_path}, {"launch-file", o.launch_file}, {"resume", o.plan.resume_path}};
+  for (const auto& src : o.plan.covered_sources) inputs.files.push_back({"covered", parse_covered_source(src, "run").path});
   CPLJSONObject extra, classify_json;
   classify_json.Add("profile", o.classify.profile);
   classify_json.Add("cell_size_m", o.classify.grid.cell_size_m);

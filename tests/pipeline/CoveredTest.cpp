@@ -159,6 +159,46 @@ TEST(CoveredTrack, CsvOfLonLatPointsIsATrack) {
   EXPECT_FALSE(covered[size_t(2) * kCols + 5]);
 }
 
+// KML LineString and a GeoJSON line in UTM (its own CRS): the same rule, reprojected.
+TEST(CoveredTrack, KmlAndProjectedGeoJsonLines) {
+  const std::string dir = temp_dir("covered-kml");
+  Utm utm;
+  // Along the centre line of column 4, rows 2..12 (y from oy - 100 to oy - 500).
+  double x0 = kOx + 180, y0 = kOy - 100, x1 = kOx + 180, y1 = kOy - 500;
+  char geojson[512];
+  std::snprintf(geojson, sizeof geojson,
+                "{\"type\":\"FeatureCollection\",\"crs\":{\"type\":\"name\",\"properties\":{\"name\":\"EPSG:32618\"}},"
+                "\"features\":[{\"type\":\"Feature\",\"properties\":{},\"geometry\":{\"type\":\"LineString\","
+                "\"coordinates\":[[%.3f,%.3f],[%.3f,%.3f]]}}]}",
+                x0, y0, x1, y1);
+  write_text(dir + "/line.geojson", geojson);
+  ASSERT_TRUE(utm.to_wgs->Transform(1, &x0, &y0));
+  ASSERT_TRUE(utm.to_wgs->Transform(1, &x1, &y1));
+  char kml[800];
+  std::snprintf(kml, sizeof kml,
+                "<?xml version=\"1.0\" encoding=\"UTF-8\"?><kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document>"
+                "<Placemark><name>flown</name><LineString><coordinates>%.9f,%.9f,40 %.9f,%.9f,40</coordinates></LineString>"
+                "</Placemark></Document></kml>",
+                x0, y0, x1, y1);
+  write_text(dir + "/track.kml", kml);
+  for (const std::string f : {"track.kml", "line.geojson"}) {
+    std::vector<uint8_t> covered;
+    pipeline::CoverageReadOptions o;
+    o.footprint_m = 30;  // 15 m each side of the centre line: column 4 only
+    const auto r = pipeline::mark_covered(dir + "/" + f, grid(), o, covered);
+    EXPECT_EQ(r.kind, "track") << f;
+    EXPECT_EQ(r.cells, 11) << f;
+    for (int row = 0; row < kRows; ++row)
+      for (int col = 0; col < kCols; ++col) {
+        // The segment runs from y = -100 (row 2, 20 m below its top) to y = -500 (row 12, 20 m
+        // above its bottom): rows 2..12 of column 4; rows 1 and 13 and columns 3 and 5 are 20 m
+        // away, more than 15 m.
+        const bool want = col == 4 && row >= 2 && row <= 12;
+        EXPECT_EQ(covered[size_t(row) * kCols + col] != 0, want) << f << " row " << row << " col " << col;
+      }
+  }
+}
+
 struct Cli : ::testing::Test {
   std::string dir;
   void SetUp() override {
