@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 
 #include "core/Error.hpp"
@@ -145,6 +146,22 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::s
     if (std::find(ids.begin(), ids.end(), want) == ids.end())
       fail(ExitCode::Data, stage, path, "no mission " + std::to_string(want) + " in the record (heatcover missions " + path + " lists them)");
   if (ids.empty()) fail(ExitCode::Data, stage, path, "the record holds no mission");
+  // What a mission planned after the time a later mission resumed it from was not flown
+  // (the coverage view leaves it out the same way).
+  std::map<long long, double> resumed_at;
+  {
+    sqlite3_stmt* raw = nullptr;
+    if (sqlite3_prepare_v2(db.get(), "SELECT resumes_mission, resumes_at_s FROM mission WHERE resumes_mission IS NOT NULL",
+                           -1, &raw, nullptr) == SQLITE_OK) {
+      out::SqliteStatement rs(raw);
+      while (sqlite3_step(rs.get()) == SQLITE_ROW) {
+        const long long m = sqlite3_column_int64(rs.get(), 0);
+        const double at = sqlite3_column_double(rs.get(), 1);
+        auto it = resumed_at.find(m);
+        if (it == resumed_at.end() || at < it->second) resumed_at[m] = at;
+      }
+    }
+  }
   std::vector<PlannedCell> cells;
   auto st = out::prepare(db.get(),
                          "SELECT mission, row, col, lon, lat, eta_s FROM waypoint WHERE kind IN ('launch', 'cover') "
@@ -153,7 +170,9 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::s
   while (sqlite3_step(st.get()) == SQLITE_ROW) {
     const long long m = sqlite3_column_int64(st.get(), 0);
     if (std::find(ids.begin(), ids.end(), m) == ids.end()) continue;
-    if (sqlite3_column_double(st.get(), 5) > s.until_s + 1e-9) continue;
+    const double eta = sqlite3_column_double(st.get(), 5);
+    if (eta > s.until_s + 1e-9) continue;
+    if (const auto r = resumed_at.find(m); r != resumed_at.end() && eta > r->second) continue;
     cells.push_back({m, sqlite3_column_int(st.get(), 1), sqlite3_column_int(st.get(), 2),
                      sqlite3_column_double(st.get(), 3), sqlite3_column_double(st.get(), 4)});
   }

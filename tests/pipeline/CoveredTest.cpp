@@ -306,6 +306,12 @@ TEST_F(Cli, ResumeStartsAtThePositionsReturnsHomeAndTakesOverTheLostUav) {
   ASSERT_GT(lost, 0);
   EXPECT_GE(doc.total_reward, 0.8 * lost) << "lost " << lost << ", others' unflown " << others;
   std::printf("resumed R %.1f, lost UAV's unflown R %.1f, the others' unflown R %.1f\n", doc.total_reward, lost, others);
+  // The whole record as a source: exactly the cells of its coverage view (mission 1's
+  // waypoints after 4 min, never flown, are not taken as searched).
+  const RunResult p3 = hc(std::string("plan heat.tif -o m3.geojson ") + kFleet + " --covered rec.gpkg");
+  ASSERT_EQ(p3.exit_code, 0) << p3.err;
+  EXPECT_NE(p3.err.find("covered before (record): rec.gpkg: " + sql("SELECT COUNT(*) FROM coverage") + " cells"), std::string::npos)
+      << p3.err;
 }
 
 // On a map the fleet can search whole, the others have the budget: the resumed plan collects
