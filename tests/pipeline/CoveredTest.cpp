@@ -368,6 +368,16 @@ TEST_F(Cli, BadCoveredSourcesAreRefusedWithoutTrace) {
                                     2, {"covered", "soon"}));
 }
 
+TEST_F(Cli, BadMissionsRequestsAreRefusedWithoutTrace) {
+  ASSERT_EQ(hc(std::string("plan heat.tif -o m1.geojson ") + kFleet + " --record rec.gpkg").exit_code, 0);
+  EXPECT_TRUE(refused_without_trace(dir, {"missions", "rec.gpkg", "--coverage"}, 2, {"--coverage", "-o"}));
+  EXPECT_TRUE(refused_without_trace(dir, {"missions", "rec.gpkg", "--positions-at", "soon", "-o", "p.csv"}, 2, {"positions-at"}));
+  EXPECT_TRUE(refused_without_trace(dir, {"missions", "rec.gpkg", "--positions-at", "1min", "--mission", "5", "-o", "p.csv"}, 4,
+                                    {"rec.gpkg", "no mission 5"}));
+  EXPECT_TRUE(refused_without_trace(dir, {"missions", "rec.gpkg", "--coverage", "-o", "m1.geojson"}, 7, {"m1.geojson"}));
+  EXPECT_TRUE(refused_without_trace(dir, {"missions", "heat.tif", "--progress"}, 4, {"heat.tif"}));
+}
+
 TEST_F(Cli, BadPositionsAreRefusedWithoutTrace) {
   const std::vector<std::string> base = {"plan", "heat.tif", "-o", "x.geojson", "--uavs", "3", "--endurance", "2km",
                                          "--start-cell", "5,5", "--start-cell", "20,8", "--start-cell", "12,24",
