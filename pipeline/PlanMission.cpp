@@ -126,9 +126,11 @@ void apply_covered(PlannedMission& m, const PlanOptions& o) {
 std::optional<plan::Cell> nearest_usable(const plan::HeatGraph& g, plan::Cell c) {
   if (g.usable(c)) return c;
   const int reach = std::max(g.rows(), g.cols());
-  for (int d = 1; d <= reach; ++d) {
-    std::optional<plan::Cell> best;
-    double best_d = 1e300;
+  std::optional<plan::Cell> best;
+  double best_d = 1e300;
+  // Ring d holds the cells at Chebyshev distance d (Euclidean >= d): once d passes the best
+  // distance found, no farther ring can hold a nearer cell.
+  for (int d = 1; d <= reach && d <= best_d; ++d)
     for (int r = c.row - d; r <= c.row + d; ++r)
       for (int k = c.col - d; k <= c.col + d; ++k) {
         if (std::max(std::abs(r - c.row), std::abs(k - c.col)) != d) continue;
@@ -137,10 +139,7 @@ std::optional<plan::Cell> nearest_usable(const plan::HeatGraph& g, plan::Cell c)
         const double dd = std::hypot(r - c.row, k - c.col);
         if (dd < best_d) best_d = dd, best = x;
       }
-    // A cell on ring d is at most d * sqrt(2) away; rings beyond d * sqrt(2) cannot be nearer.
-    if (best) return best;
-  }
-  return std::nullopt;
+  return best;
 }
 
 // --resume: the listed UAVs start where they are with what they have left and return to

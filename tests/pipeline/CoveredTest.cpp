@@ -378,6 +378,27 @@ TEST_F(Cli, BadMissionsRequestsAreRefusedWithoutTrace) {
   EXPECT_TRUE(refused_without_trace(dir, {"missions", "heat.tif", "--progress"}, 4, {"heat.tif"}));
 }
 
+TEST_F(Cli, APositionOnANoDataCellStartsAtTheNearestCellWithData) {
+  std::vector<float> h = varied_heat();
+  h[size_t(10) * kCols + 10] = -1;  // no data
+  make_heat(dir + "/hole.tif", kRows, kCols, h);
+  Utm utm;
+  double x = kOx + 10.5 * kCell, y = kOy - 10.5 * kCell;
+  ASSERT_TRUE(utm.to_wgs->Transform(1, &x, &y));
+  char line[128];
+  std::snprintf(line, sizeof line, "uav,lon,lat,endurance_left\n1,%.9f,%.9f,1km\n", x, y);
+  write_text(dir + "/p.csv", line);
+  const RunResult r = hc("plan hole.tif -o r.geojson --endurance 2km --start-cell 2,2 --iterations 50 --resume p.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = out::read_routes_geojson(dir + "/r.geojson", "test");
+  ASSERT_EQ(doc.uavs.size(), 1u);
+  const auto& first = doc.uavs[0].points.front();
+  EXPECT_EQ(std::abs(first.row - 10) + std::abs(first.col - 10), 1) << first.row << "," << first.col;
+  EXPECT_EQ(doc.uavs[0].points.back().row, 2);
+  EXPECT_EQ(doc.uavs[0].points.back().col, 2);
+  EXPECT_LE(doc.uavs[0].length_m, 1000 + 1e-6);
+}
+
 TEST_F(Cli, BadPositionsAreRefusedWithoutTrace) {
   const std::vector<std::string> base = {"plan", "heat.tif", "-o", "x.geojson", "--uavs", "3", "--endurance", "2km",
                                          "--start-cell", "5,5", "--start-cell", "20,8", "--start-cell", "12,24",
