@@ -376,14 +376,14 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
     }
   }
   if (routes.empty()) rd.bad("no route (LineString feature) in the file");
-  int expected = 1, expected_sortie = 1, uav_count = 0;
-  for (const auto& [key, route] : routes) uav_count = std::max(uav_count, key.first);
+  // UAV numbers are 1..n, or a subset after a re-plan in flight (plan --resume drops lost UAVs
+  // and the others keep their numbers); each UAV's sorties are 1, 2, ...
+  int expected_sortie = 1, previous_uav = 0;
   int max_sortie = 1;
   for (auto& [key, route] : routes) {
     const int uav = key.first;
-    if (uav != expected && !(uav == expected + 1 && key.second == 1))
-      rd.bad("uav numbers are not 1.." + std::to_string(uav_count));
-    if (uav != expected) expected = uav, expected_sortie = 1;
+    if (uav < 1) rd.bad("uav numbers must be 1 or more, found " + std::to_string(uav));
+    if (uav != previous_uav) previous_uav = uav, expected_sortie = 1;
     if (key.second != expected_sortie)
       rd.bad("uav " + std::to_string(uav) + ": sortie numbers are not 1, 2, ... (sortie " +
              std::to_string(expected_sortie) + " is missing)");

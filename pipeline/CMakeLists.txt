@@ -18,6 +18,9 @@ add_library(heatcover_pipeline STATIC
   GridCli.cpp
   MissionRecording.cpp
   MissionsCommand.cpp
+  CoveredCells.cpp
+  ResumePositions.cpp
+  VectorInput.cpp
   QgisOutputs.cpp
   BenchCommand.cpp
   BenchPaper.cpp

@@ -157,7 +157,15 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
       ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
       ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
-      ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)");
+      ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)")
+      ("covered", po::value(&opt.covered_sources)->composing(),
+       "cells searched before earn nothing (flown over as transits): a mission record (RECORD.gpkg or RECORD.gpkg:ID,ID), "
+       "routes.geojson, or a flown track (GPX, KML, CSV of lon/lat, any OGR lines); @T after a record or routes keeps the "
+       "waypoints reached by T (routes.geojson@12min); repeatable")
+      ("footprint", po::value(&p.footprint), "with --covered tracks: width of the camera's ground swath centred on the track (default the cell size)")
+      ("resume", po::value(&opt.resume_path),
+       "re-plan in flight: POSITIONS (OGR points or CSV lon,lat with uav, optional endurance_left, sortie); listed UAVs start "
+       "there with what they have left and return to their launch, the others are dropped");
 }
 
 void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage) {
@@ -213,6 +221,10 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
     if (!(opt.max_range_m > 0)) fail(ExitCode::Usage, stage, "", "--max-range must be positive");
   }
   opt.altitude_m = parse_length_m(p.altitude, "altitude");
+  if (!p.footprint.empty()) {
+    opt.footprint_m = parse_length_m(p.footprint, "footprint");
+    if (!(opt.footprint_m > 0)) fail(ExitCode::Usage, stage, "", "--footprint must be positive");
+  }
   if (!p.vehicle.empty()) opt.vehicle = pipeline::read_vehicle_profile(p.vehicle, stage);
   opt.speed_mps = vm.count("speed") ? parse_speed_mps(p.speed, "speed") : opt.vehicle.cruise_speed_mps;
   opt.hover_s = vm.count("hover") ? parse_duration_s(p.hover, "hover") : opt.vehicle.hover_s;
@@ -253,8 +265,8 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
     char sep[200];
     if (m.separation.shared_layer && std::isfinite(m.separation.min_m))
       std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: %.1f m (%s and %s at t = %.0f s)",
-                    m.separation.min_m, pipeline::vehicle_label(m.fleet, size_t(m.separation.a)).c_str(),
-                    pipeline::vehicle_label(m.fleet, size_t(m.separation.b)).c_str(), m.separation.time_s);
+                    m.separation.min_m, pipeline::vehicle_label(m, size_t(m.separation.a)).c_str(),
+                    pipeline::vehicle_label(m, size_t(m.separation.b)).c_str(), m.separation.time_s);
     else if (m.separation.shared_layer)
       std::snprintf(sep, sizeof sep, "minimum separation on one altitude layer: more than 10 km");
     else
@@ -275,11 +287,16 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
                        ": R by sortie " + by_sortie + "; R by 25/50/75/100% of the day (" + format_duration(r.day_s) +
                        " from the first take-off) " + by_time);
   }
+  for (const auto& c : m.covered_from)
+    lines.push_back("covered before (" + c.kind + "): " + c.source + ": " + std::to_string(c.cells) + " cells");
+  if (!m.covered_from.empty())
+    lines.push_back("covered before, all sources: " + std::to_string(m.precovered_cells) +
+                    " cells with heat taken as searched (reward 0, flown over as transits)");
   for (size_t u = 0; u < m.fleet.uavs.size(); ++u) {
     const auto& um = m.metrics.uavs[u];
     const double farthest = u < m.routes.uavs.size() ? m.routes.uavs[u].farthest_m : 0;
     std::snprintf(buf, sizeof buf, "%s: start row %d col %d, R = %.1f, %d cells, %s, %s, farthest %s from launch",
-                  pipeline::vehicle_label(m.fleet, u).c_str(), m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
+                  pipeline::vehicle_label(m, u).c_str(), m.fleet.uavs[u].start.row, m.fleet.uavs[u].start.col, um.reward, um.covered_cells,
                   format_length(um.length_m).c_str(), format_duration(um.duration_s).c_str(),
                   format_length(farthest).c_str());
     std::string line = buf;

@@ -18,3 +18,5 @@ heatcover_add_fuzzer(fuzz_top_instance SOURCES FuzzTopInstance.cpp LIBS heatcove
 heatcover_add_fuzzer(fuzz_vehicle_profile SOURCES FuzzVehicleProfile.cpp LIBS heatcover_pipeline)
 heatcover_add_fuzzer(fuzz_class_map SOURCES FuzzClassMap.cpp LIBS heatcover_classify)
 heatcover_add_fuzzer(fuzz_grid_options SOURCES FuzzGridOptions.cpp LIBS heatcover_pipeline)
+heatcover_add_fuzzer(fuzz_covered_track SOURCES FuzzCoveredTrack.cpp LIBS heatcover_pipeline)
+heatcover_add_fuzzer(fuzz_resume_positions SOURCES FuzzResumePositions.cpp LIBS heatcover_pipeline)
