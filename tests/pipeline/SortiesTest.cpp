@@ -263,7 +263,8 @@ TEST(Sorties, FormatOneRoutesReadAsSortieOne) {
 }
 
 // A schema 1 record (before sorties: no sortie column) gets the column, 1 in its rows, when a
-// mission with sorties is appended. The old record is made by removing the column with sqlite3.
+// mission with sorties is appended. The old record is made by removing the column (and the
+// coverage view, which came with the same release) with sqlite3.
 TEST(Sorties, SchemaOneRecordGetsTheSortieColumn) {
   const auto& h = test::haiti();
   const std::string dir = test::temp_dir("sorties-record");
@@ -272,7 +273,7 @@ TEST(Sorties, SchemaOneRecordGetsTheSortieColumn) {
                            "--record", db})
                 .exit_code,
             0);
-  sql(db, "DROP VIEW mission_1_routes; DROP VIEW mission_1_waypoints; ALTER TABLE uav DROP COLUMN sortie; "
+  sql(db, "DROP VIEW coverage; DROP VIEW mission_1_routes; DROP VIEW mission_1_waypoints; ALTER TABLE uav DROP COLUMN sortie; "
           "ALTER TABLE waypoint DROP COLUMN sortie; UPDATE heatcover_meta SET value = '1' WHERE key = "
           "'schema_version'; CREATE VIEW mission_1_routes AS SELECT fid, geom, mission, uav, length_m FROM uav "
           "WHERE mission = 1; CREATE VIEW mission_1_waypoints AS SELECT fid, geom, mission, uav, seq FROM waypoint "
@@ -285,6 +286,7 @@ TEST(Sorties, SchemaOneRecordGetsTheSortieColumn) {
   EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM waypoint WHERE mission = 1 AND sortie IS NOT 1"), "0");
   EXPECT_EQ(sql(db, "SELECT COUNT(DISTINCT sortie) FROM waypoint WHERE mission = 2"), "2");
   EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM uav WHERE mission = 1 AND sortie = 1"), "1");
+  EXPECT_EQ(sql(db, "SELECT COUNT(DISTINCT sortie) FROM coverage WHERE mission = 2"), "2");
   EXPECT_EQ(sql(db, "PRAGMA integrity_check"), "ok");
 }
 
