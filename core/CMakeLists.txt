@@ -8,6 +8,7 @@ add_library(heatcover_core STATIC
   AtomicOutput.cpp
   Cancel.cpp
   Log.cpp
+  Threads.cpp
 )
 target_include_directories(heatcover_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(heatcover_core PRIVATE ${HEATCOVER_WARNINGS})

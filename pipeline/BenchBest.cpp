@@ -10,6 +10,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
 #include "core/Units.hpp"
 #include "pipeline/BenchCommands.hpp"
 #include "pipeline/Cli.hpp"
@@ -26,6 +27,8 @@ int bench_best_command(int argc, char** argv) {
   uint64_t seed = 1;
   bool ret = false;
   long iterations = -1;
+  std::string threads;
+  long exchange_every = 0;
   po::options_description desc("Options");
   desc.add_options()
       ("trials", po::value(&trials)->default_value(3), "maps per row (new map and start cells each)")
@@ -35,12 +38,14 @@ int bench_best_command(int argc, char** argv) {
       ("time-limit", po::value(&time_limit), "optimiser time per plan (default 2s)")
       ("iterations", po::value(&iterations), "optimiser iterations per plan instead (reproducible)")
       ("seed", po::value(&seed)->default_value(1), "base seed of maps and start cells")
+      ("threads", po::value(&threads), "optimiser threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS)")
+      ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)")
       ("return", po::bool_switch(&ret), "every UAV returns to its start (both planners)");
   add_common_options(desc, common);
   po::positional_options_description pos;
   ParsedArgs args = parse("bench best", argc, argv, desc, pos, common);
   if (args.help) {
-    print_help("bench best", "[--trials N] [--sizes 50,100,300] [--time-limit T] [--return]",
+    print_help("bench best", "[--trials N] [--sizes 50,100,300] [--time-limit T] [--threads N] [--return]",
                "Compares --algorithm best with SVReC on random and clustered maps with the paper's budgets.", desc);
     return 0;
   }
@@ -82,6 +87,9 @@ int bench_best_command(int argc, char** argv) {
     o.max_iterations = iterations;
     if (!args.vm.count("time-limit")) o.time_limit_s = 0;
   }
+  o.threads = parse_threads(threads);
+  if (exchange_every < 0) fail(ExitCode::Usage, "bench", "", "--exchange-every must not be negative");
+  o.exchange_every = exchange_every;
   // The paper's budgets (Tables I and II): 50 x 50 and 100 x 100 as published; larger
   // maps use the 100 x 100 budgets.
   auto budgets = [](int size, int n) -> std::vector<double> {
@@ -147,9 +155,14 @@ int bench_best_command(int argc, char** argv) {
           all_min = std::min(all_min, ratio_min);
           ++rows;
         }
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "\nAll %d rows: total R best / SVReC = %.3f, smallest per-map ratio %.3f\n", rows,
-                all_best / std::max(1.0, all_sv), all_min);
+  char buf[300];
+  std::snprintf(buf, sizeof buf,
+                "\nAll %d rows: total R best / SVReC = %.3f, smallest per-map ratio %.3f; mean best R per map %.1f "
+                "(%d thread%s, %s)\n",
+                rows, all_best / std::max(1.0, all_sv), all_min, all_best / std::max(1, rows * trials), o.threads,
+                o.threads == 1 ? "" : "s",
+                o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + " iterations per thread").c_str()
+                                      : (std::to_string(o.time_limit_s) + " s per plan").c_str());
   std::cout << buf;
   return 0;
 }

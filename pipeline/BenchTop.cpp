@@ -15,6 +15,7 @@
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "core/Threads.hpp"
 #include "core/Units.hpp"
 #include "pipeline/BenchCommands.hpp"
 #include "pipeline/Cli.hpp"
@@ -73,6 +74,8 @@ int bench_top_command(int argc, char** argv) {
   std::string bks_path, json_path, time_limit = "2s";
   long iterations = -1;
   uint64_t seed = 1;
+  std::string threads;
+  long exchange_every = 0;
   po::options_description desc("Options");
   desc.add_options()
       ("input", po::value(&inputs)->composing(), "Chao TOP instance files or folders of them (p*.txt)")
@@ -80,13 +83,15 @@ int bench_top_command(int argc, char** argv) {
       ("time-limit", po::value(&time_limit), "time per instance (default 2s)")
       ("iterations", po::value(&iterations), "iterations per instance instead of a time limit (reproducible)")
       ("seed", po::value(&seed)->default_value(1), "seed of the search")
+      ("threads", po::value(&threads), "search threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS); --iterations is per thread")
+      ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)")
       ("json", po::value(&json_path), "write every instance's routes (point indices) and scores to this JSON file");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("input", -1);
   ParsedArgs args = parse("bench top", argc, argv, desc, pos, common);
   if (args.help) {
-    print_help("bench top", "FILE|DIR... [--bks FILE] [--time-limit T] [--json OUT]",
+    print_help("bench top", "FILE|DIR... [--bks FILE] [--time-limit T] [--threads N] [--json OUT]",
                "Solves Chao team orienteering instances with the optimiser behind --algorithm best and "
                "prints score, best-known score and gap per instance and per set (markdown).",
                desc);
@@ -103,6 +108,9 @@ int bench_top_command(int argc, char** argv) {
   }
   if (o.time_limit_s <= 0 && o.max_iterations < 0) fail(ExitCode::Usage, "bench", "", "--time-limit must be positive");
   o.keep_going = [](double) { return !cancel_requested(); };
+  o.threads = parse_threads(threads);
+  if (exchange_every < 0) fail(ExitCode::Usage, "bench", "", "--exchange-every must not be negative");
+  o.exchange_every = exchange_every;
 
   const std::vector<std::string> files = instance_files(inputs);
   std::map<std::string, double> bks;
@@ -183,6 +191,7 @@ int bench_top_command(int argc, char** argv) {
     root.Add("time_limit_s", o.time_limit_s);
     root.Add("max_iterations", static_cast<GInt64>(o.max_iterations));
     root.Add("seed", static_cast<GInt64>(seed));
+    root.Add("threads", o.threads);
     CPLJSONArray list;
     for (const auto& r : rows) {
       CPLJSONObject x;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/VehicleProfileFile.hpp"
@@ -151,6 +152,7 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("reserve", po::value(&p.reserve), "kept back from every endurance: a share (20%), a length (1km) or a flight time (3min); default 0")
       ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
       ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
+      ("threads", po::value(&p.threads), "optimiser threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS); --iterations runs repeat for a given N")
       ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
       ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)");
 }
@@ -215,6 +217,9 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   // --iterations alone: a fixed amount of work, the same plan on every machine.
   if (vm.count("iterations") && !vm.count("time-limit")) opt.planner.time_limit_s = 0;
   opt.planner.seed = opt.seed;
+  // Whichever option group declared --threads (run shares it with other stages).
+  const std::string* threads = vm.count("threads") ? boost::any_cast<std::string>(&vm["threads"].value()) : nullptr;
+  opt.planner.threads = parse_threads(threads ? *threads : p.threads);
 }
 
 std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {

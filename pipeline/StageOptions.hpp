@@ -47,6 +47,7 @@ struct PlanCli {
   bool with_return = false, no_return = false;
   std::string reserve = "0";
   std::string vehicle;  // --vehicle FILE or built-in name
+  std::string threads;  // --threads N or ALL_CPUS (empty: GDAL_NUM_THREADS, else ALL_CPUS)
   std::string max_range, camera_hfov, camera_vfov, altitude_step, stagger, min_separation;
 };
 

@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
@@ -20,11 +23,16 @@ namespace {
 // plan::step_length exactly.
 class GridDetours : public DetourOracle {
  public:
-  GridDetours(const HeatGraph& g, std::vector<Cell> cells) : transit_(g), cells_(std::move(cells)) {}
+  GridDetours(const HeatGraph& g, std::vector<Cell> cells) : g_(g), transit_(g), cells_(std::move(cells)) {}
   double length(int a, int b) const override { return transit_.length(cells_[a], cells_[b]); }
+  // The transit cache is not thread-safe: each search thread gets its own.
+  std::shared_ptr<const DetourOracle> for_another_thread() const override {
+    return std::make_shared<GridDetours>(g_, cells_);
+  }
   const GridTransit& transit() const { return transit_; }
 
  private:
+  const HeatGraph& g_;
   GridTransit transit_;
   std::vector<Cell> cells_;
 };
@@ -163,6 +171,8 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
   if (o.time_limit_s > 0)
     o.time_limit_s = std::max(0.01, o.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   o.max_iterations = options.max_iterations;
+  o.threads = options.threads;
+  o.exchange_every = options.exchange_every;
   o.keep_going = [&](double fraction) {
     if (cancel_requested()) return false;
     return !progress || progress(fraction, "optimising");
@@ -270,37 +280,70 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
   // level) would overrun the share is skipped, and one that overruns anyway is abandoned.
   double moves = 0;
   for (const auto& r : best.routes) moves += double(r.waypoints.size());
-  double s_per_move_depth3 = 0;  // measured cost, normalised to depth 3
-  size_t tried = 0;
+  std::vector<WalkSetting> walks;
   for (const WalkSetting& w : kWalks) {
     if (w.round_robin && fleet.uavs.size() < 2) continue;  // the same walk as sequential
-    if (!timed && tried >= kUntimedWalks) break;
-    ++tried;
-    if (timed) {
-      const double scale = std::pow(8.0, w.depth - 3);
-      const double predicted = s_per_move_depth3 > 0 ? s_per_move_depth3 * scale * moves : 0;
-      if (elapsed() + predicted > share_s) continue;
+    if (!timed && walks.size() >= kUntimedWalks) break;
+    walks.push_back(w);
+  }
+  // With options.threads > 1 the walks run in parallel, taken in the list's order; the
+  // richest plan wins, ties to the earlier walk (as one after another), so without a time
+  // limit the starting plan is the same for every thread count.
+  std::mutex mutex;
+  size_t next = 0;
+  bool stop = false;
+  double s_per_move_depth3 = 0;  // measured cost, normalised to depth 3
+  std::vector<std::optional<Plan>> plans(walks.size());
+  std::exception_ptr error;
+  auto work = [&] {
+    for (;;) {
+      size_t i = 0;
+      double predicted = 0;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (stop || next >= walks.size()) return;
+        i = next++;
+        predicted = s_per_move_depth3 > 0 ? s_per_move_depth3 * std::pow(8.0, walks[i].depth - 3) * moves : 0;
+      }
+      const WalkSetting& w = walks[i];
+      if (timed && elapsed() + predicted > share_s) continue;
+      LookaheadOptions lo;
+      lo.depth = w.depth;
+      lo.rate = w.rate;
+      if (timed) lo.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share_s));
+      const double w0 = elapsed();
+      const ProgressFn deadline = [&](double, const std::string&) { return !timed || elapsed() <= share_s; };
+      try {
+        PlannerOptions wo = options;
+        if (w.round_robin) wo.order = FleetOrder::RoundRobin;
+        plans[i] = Lookahead(lo).plan(graph, fleet, wo, deadline);
+      } catch (const Error& e) {
+        // Ctrl-C: the optimiser is anytime from here on; keep the richest plan so far (the
+        // search then stops at once and returns it). A walk past its deadline: try the next.
+        std::lock_guard<std::mutex> lock(mutex);
+        if (e.code() != ExitCode::Interrupted) error = std::current_exception(), stop = true;
+        if (cancel_requested()) stop = true;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        error = std::current_exception(), stop = true;
+      }
+      const double spent = elapsed() - w0;
+      std::lock_guard<std::mutex> lock(mutex);
+      if (moves > 0) s_per_move_depth3 = std::max(s_per_move_depth3, spent / moves / std::pow(8.0, w.depth - 3));
     }
-    LookaheadOptions lo;
-    lo.depth = w.depth;
-    lo.rate = w.rate;
-    if (timed) lo.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share_s));
-    const double w0 = elapsed();
-    const ProgressFn deadline = [&](double, const std::string&) { return !timed || elapsed() <= share_s; };
-    try {
-      PlannerOptions wo = options;
-      if (w.round_robin) wo.order = FleetOrder::RoundRobin;
-      Plan walk = Lookahead(lo).plan(graph, fleet, wo, deadline);
-      const double r = plan_reward(walk);
-      if (r > best_r + 1e-9) best = std::move(walk), best_r = r;
-    } catch (const Error& e) {
-      if (e.code() != ExitCode::Interrupted) throw;
-      // Ctrl-C: the optimiser is anytime from here on; keep the richest plan so far (the
-      // search then stops at once and returns it). A walk past its deadline: try the next.
-      if (cancel_requested()) break;
-    }
-    const double spent = elapsed() - w0;
-    if (moves > 0) s_per_move_depth3 = std::max(s_per_move_depth3, spent / moves / std::pow(8.0, w.depth - 3));
+  };
+  const int threads = std::max(1, std::min(options.threads, int(walks.size())));
+  {
+    std::vector<std::thread> pool;
+    for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+  for (auto& walk : plans) {
+    if (!walk) continue;
+    const double r = plan_reward(*walk);
+    if (r > best_r + 1e-9) best = std::move(*walk), best_r = r;
   }
   return best;
 }

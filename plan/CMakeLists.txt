@@ -20,11 +20,12 @@ add_library(heatcover_plan STATIC
   orienteering/LocalSearch.cpp
   orienteering/Destroy.cpp
   orienteering/Driver.cpp
+  orienteering/Parallel.cpp
   Top.cpp
   Transit.cpp
   Best.cpp
   VehicleModel.cpp
   Separation.cpp
 )
-target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen)
+target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen Threads::Threads)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

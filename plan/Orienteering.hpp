@@ -47,6 +47,9 @@ class DetourOracle {
  public:
   virtual ~DetourOracle() = default;
   virtual double length(int a, int b) const = 0;
+  // A new oracle over the same nodes for another thread (its own cache), or nullptr when
+  // this one may be shared between threads as it is.
+  virtual std::shared_ptr<const DetourOracle> for_another_thread() const { return nullptr; }
 };
 
 class OrienteeringProblem {
@@ -82,6 +85,7 @@ class OrienteeringProblem {
   void build_matrix();
   // Obstacles: distances become detours where the straight line is not clear.
   void set_detour_oracle(std::shared_ptr<const DetourOracle> oracle) { oracle_ = std::move(oracle); }
+  const std::shared_ptr<const DetourOracle>& detour_oracle() const { return oracle_; }
   // Candidate lists: for each located node, up to k nearest located nodes (customers and
   // depots) within max_radius; k >= node_count() gives complete lists.
   void build_neighbours(int k, double max_radius = std::numeric_limits<double>::infinity());
@@ -132,18 +136,34 @@ struct OrienteeringOptions {
   // Called about every 50 ms with the fraction of the time/iteration budget used; returns
   // false to stop (the best solution so far is returned).
   std::function<bool(double)> keep_going;
+  // Independent searches in parallel (plan/orienteering/Parallel.cpp): worker k seeded
+  // seed + k, max_iterations per worker; every exchange_every iterations (a barrier) each
+  // worker k > 0 whose best is worse than the best of all continues from that one (ties to
+  // the lowest worker); worker 0 is the one-thread search and never takes another's plan,
+  // so for a fixed --iterations, threads > 1 never return less than threads = 1, and a
+  // fixed (seed, iterations, threads) gives the same solution on every run. keep_going is
+  // called from worker 0 only.
+  int threads = 1;
+  long exchange_every = 0;  // 0: the default (SearchParams::exchange_every)
+  // Internal (set by the parallel driver on each worker): called at the top of
+  // iterations exchange_every, 2 x exchange_every, ... with the worker's best solution
+  // and its length; returns true after replacing both with the solution to continue from.
+  std::function<bool(long iteration, OrienteeringSolution& best, double& best_length)> exchange;
 };
 
 struct OrienteeringStats {
   long iterations = 0;
   double seconds = 0;
   double initial_score = 0;
+  int threads = 1;       // workers that ran (iterations: their sum)
+  long adoptions = 0;    // times a worker continued from another's best
 };
 
 // Iterated local search with destroy/repair perturbations and simulated-annealing
 // acceptance (plan/orienteering/: one file per phase, Driver.cpp the loop): starts from
 // `initial` (may be empty routes; must be feasible), returns the best feasible solution
-// found, never worse than `initial`. Deterministic for a given seed and iteration count.
+// found, never worse than `initial`. Deterministic for a given seed and iteration count
+// (and thread count: options.threads > 1 runs the parallel search).
 OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                         const OrienteeringOptions& options,
                                         OrienteeringStats* stats = nullptr);

@@ -26,6 +26,7 @@
 
 #include "core/Cancel.hpp"
 #include "plan/orienteering/Acceptance.hpp"
+#include "plan/orienteering/Parallel.hpp"
 #include "plan/orienteering/Search.hpp"
 
 namespace heatcover::plan {
@@ -69,6 +70,7 @@ class StopRule {
 OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                         const OrienteeringOptions& options, OrienteeringStats* stats) {
   using orienteering::Search;
+  if (options.threads > 1 && !options.exchange) return orienteering::solve_parallel(p, initial, options, stats);
   const orienteering::SearchParams params;
   long it = 0, since_best = 0;
   StopRule rule(options, params, it);
@@ -119,6 +121,21 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
     if (!timed && options.max_iterations < 0) break;
     double frac = 0;
     if (rule.due(&frac)) break;
+    // Parallel search (Parallel.cpp): at fixed iteration counts, maybe continue from the
+    // best solution of all workers.
+    if (options.exchange && options.exchange_every > 0 && it > 0 && it % options.exchange_every == 0) {
+      OrienteeringSolution b;
+      for (const auto& r : best.seq) b.routes.emplace_back(r.begin() + 1, r.end() - 1);
+      b.score = best.score;
+      double bl = best_len;
+      if (options.exchange(it, b, bl)) {
+        s.load(b);
+        best = cur = s.snapshot();
+        best_len = cur_len = s.total_length();
+        cur_score = best.score;
+        since_best = 0;
+      }
+    }
     const int visited = s.visited_count();
     if (visited == 0 && it > 0) {
       // Nothing fits at all; keep trying insertions only.

@@ -38,8 +38,10 @@ Search::Search(const OrienteeringProblem& p, uint64_t seed) : p_(p), rng_{seed} 
 }
 
 void Search::load(const OrienteeringSolution& s) {
+  // Unindex every route first: a customer may move from a later route to an earlier one.
+  for (int k = 0; k < p_.vehicle_count(); ++k)
+    for (size_t i = 1; i + 1 < seq_[k].size(); ++i) route_of_[seq_[k][i]] = -1, pos_of_[seq_[k][i]] = -1;
   for (int k = 0; k < p_.vehicle_count(); ++k) {
-    for (size_t i = 1; i + 1 < seq_[k].size(); ++i) route_of_[seq_[k][i]] = -1;
     seq_[k] = {p_.start_node(k)};
     if (k < int(s.routes.size())) seq_[k].insert(seq_[k].end(), s.routes[k].begin(), s.routes[k].end());
     seq_[k].push_back(p_.end_node(k));

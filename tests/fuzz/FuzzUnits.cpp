@@ -1,11 +1,12 @@
 // libFuzzer target: the quantity and coordinate parsers (core/Units.hpp) must either
-// return a finite value or throw heatcover::Error — never crash, hang or return NaN.
+// return a finite value or throw heatcover::Error (parse_threads: a count >= 1) — never crash, hang or return NaN.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
 #include "core/Units.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -24,6 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     auto rc = heatcover::parse_rowcol(s);
     if (rc.first < 0 || rc.second < 0) std::abort();
+  } catch (const heatcover::Error&) {}
+  try {
+    if (!s.empty() && heatcover::parse_threads(s) < 1) std::abort();
   } catch (const heatcover::Error&) {}
   return 0;
 }

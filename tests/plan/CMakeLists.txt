@@ -1,6 +1,7 @@
 # Tests of plan/ (one <Source>Test.cpp per source file).
 heatcover_add_gtest(plan_opt_tests
   SOURCES OrienteeringTest.cpp OrienteeringMovesTest.cpp TopTest.cpp TransitTest.cpp BestTest.cpp LookaheadTest.cpp
+          ParallelSearchTest.cpp
   LIBS heatcover_plan heatcover_testsupport
   LABELS unit)
 heatcover_add_gtest(plan_tests

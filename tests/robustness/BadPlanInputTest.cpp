@@ -55,6 +55,13 @@ TEST_F(BadPlan, UavCountZeroNegativeHuge) {
   EXPECT_TRUE(refuses({"--endurance", "5km", "--uavs", "three"}, 2, {"--uavs"}));
 }
 
+TEST_F(BadPlan, ThreadsZeroNegativeNotANumber) {
+  EXPECT_TRUE(refuses({"--endurance", "5km", "--threads", "0"}, 2, {"--threads", "'0'"}));
+  EXPECT_TRUE(refuses({"--endurance", "5km", "--threads=-2"}, 2, {"--threads"}));
+  EXPECT_TRUE(refuses({"--endurance", "5km", "--threads", "abc"}, 2, {"--threads", "abc"}));
+  EXPECT_TRUE(refuses({"--endurance", "5km", "--threads", "2.5"}, 2, {"--threads"}));
+}
+
 TEST_F(BadPlan, MoreUavsThanCells) {
   make_good_heat(dir_ + "/small.tif", 3, 3);
   EXPECT_TRUE(refuses({"--endurance", "5km", "--uavs", "10"}, 6, {"small.tif", "10 UAVs", "9 cells"}, "small.tif"));

@@ -1,0 +1,180 @@
+// Parallel driver of the orienteering search: `threads` independent runs of the one-thread
+// loop (Driver.cpp), worker k seeded seed + k, that meet at fixed iteration counts.
+//
+// Exchange: every exchange_every iterations each worker still running stops at a barrier
+// with its best solution. When the last one arrives (a worker whose search has ended
+// counts with its final solution), the best of all (higher score, then shorter length;
+// ties to the lowest worker index) is copied into the inbox of every worker k > 0 whose
+// own best is worse; those continue from it (as their best and current solution), the
+// others go on with their own state. Worker 0 never takes another's solution: it is the
+// one-thread search, step for step, so with a fixed iteration count more threads never
+// give a worse result, and the other workers spend their time around the best plan found
+// so far. The meeting points depend on iteration counts only, so for a fixed seed,
+// iteration count and thread count the result is the same on every run; with a time
+// limit it depends on the machine's speed, as with one thread.
+//
+// Threads: every worker has its own Search; the problem is shared read-only, except a
+// detour oracle with a cache (grids with no-fly cells), which each worker gets anew
+// (DetourOracle::for_another_thread). Only worker 0 calls keep_going (the progress
+// callback); when it says stop, the other workers stop too. Ctrl-C reaches every worker
+// through the global cancel flag, the time limit through each worker's own clock.
+#include "plan/orienteering/Parallel.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "plan/orienteering/Acceptance.hpp"
+
+namespace heatcover::plan::orienteering {
+namespace {
+
+struct Slot {
+  OrienteeringSolution best;
+  double length = kInf;
+  bool valid = false;
+};
+
+// The meeting point of the workers (a barrier whose last arrival does the exchange).
+class Exchange {
+ public:
+  explicit Exchange(int workers) : slots_(workers), inbox_(workers), active_(workers) {}
+
+  // Worker k at an exchange point: true when it is to continue from the solution now in
+  // best / length.
+  bool meet(int k, OrienteeringSolution& best, double& length) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    slots_[k] = {best, length, true};
+    inbox_[k].reset();
+    const uint64_t generation = generation_;
+    if (++arrived_ == active_) {
+      release();
+    } else {
+      cv_.wait(lock, [&] { return generation_ != generation; });
+    }
+    if (!inbox_[k]) return false;
+    best = std::move(inbox_[k]->best);
+    length = inbox_[k]->length;
+    inbox_[k].reset();
+    ++adoptions_;
+    return true;
+  }
+
+  // Worker k has ended with its final solution: later exchanges still see it.
+  void leave(int k, const OrienteeringSolution& final_best, double length) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    slots_[k] = {final_best, length, true};
+    --active_;
+    if (active_ > 0 && arrived_ == active_) release();
+  }
+
+  long adoptions() const { return adoptions_; }
+
+ private:
+  // Called with the lock held by the last worker to arrive.
+  void release() {
+    int g = -1;
+    for (int k = 0; k < int(slots_.size()); ++k)
+      if (slots_[k].valid && (g < 0 || better(slots_[k].best.score, slots_[k].length, slots_[g].best.score, slots_[g].length)))
+        g = k;
+    if (g >= 0)
+      for (int k = 1; k < int(slots_.size()); ++k)
+        if (k != g && better(slots_[g].best.score, slots_[g].length, slots_[k].best.score, slots_[k].length))
+          inbox_[k] = slots_[g];
+    arrived_ = 0;
+    ++generation_;
+    cv_.notify_all();
+  }
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<Slot> slots_;
+  std::vector<std::optional<Slot>> inbox_;
+  int active_ = 0;
+  int arrived_ = 0;
+  uint64_t generation_ = 0;
+  long adoptions_ = 0;
+};
+
+double total_length(const OrienteeringProblem& p, const OrienteeringSolution& s) {
+  double l = 0;
+  for (int k = 0; k < int(s.routes.size()); ++k) l += orienteering_route_length(p, k, s.routes[k]);
+  return l;
+}
+
+}  // namespace
+
+OrienteeringSolution solve_parallel(const OrienteeringProblem& p, const OrienteeringSolution& initial,
+                                    const OrienteeringOptions& options, OrienteeringStats* stats) {
+  const int n = std::max(1, options.threads);
+  const SearchParams params;
+  const long every = options.exchange_every > 0 ? options.exchange_every : params.exchange_every;
+  Exchange exchange(n);
+  std::atomic<bool> stop_all{false};
+
+  // Per-worker problems only where the shared one is not thread-safe (a caching oracle).
+  std::vector<std::optional<OrienteeringProblem>> own(n);
+  for (int k = 1; k < n; ++k)
+    if (p.detour_oracle())
+      if (auto fresh = p.detour_oracle()->for_another_thread()) {
+        own[k].emplace(p);
+        own[k]->set_detour_oracle(std::move(fresh));
+      }
+
+  std::vector<OrienteeringSolution> results(n);
+  std::vector<OrienteeringStats> wstats(n);
+  std::vector<std::exception_ptr> errors(n);
+  auto work = [&](int k) {
+    const OrienteeringProblem& pk = own[k] ? *own[k] : p;
+    OrienteeringOptions o = options;
+    o.threads = 1;
+    o.seed = options.seed + uint64_t(k);
+    o.exchange_every = every;
+    if (k == 0) {
+      o.keep_going = [&](double frac) {
+        if (stop_all.load()) return false;
+        if (options.keep_going && !options.keep_going(frac)) {
+          stop_all.store(true);
+          return false;
+        }
+        return true;
+      };
+    } else {
+      o.keep_going = [&](double) { return !stop_all.load(); };
+    }
+    o.exchange = [&, k](long, OrienteeringSolution& best, double& length) { return exchange.meet(k, best, length); };
+    try {
+      results[k] = solve_orienteering(pk, initial, o, &wstats[k]);
+    } catch (...) {
+      errors[k] = std::current_exception();
+      stop_all.store(true);
+      results[k] = OrienteeringSolution{};
+    }
+    exchange.leave(k, results[k], errors[k] ? kInf : total_length(p, results[k]));
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < n; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+
+  int g = 0;
+  std::vector<double> lengths(n);
+  for (int k = 0; k < n; ++k) lengths[k] = total_length(p, results[k]);
+  for (int k = 1; k < n; ++k)
+    if (better(results[k].score, lengths[k], results[g].score, lengths[g])) g = k;
+  if (stats) {
+    *stats = wstats[0];
+    stats->iterations = 0;
+    for (const auto& w : wstats) stats->iterations += w.iterations, stats->seconds = std::max(stats->seconds, w.seconds);
+    stats->threads = n;
+    stats->adoptions = exchange.adoptions();
+  }
+  return results[g];
+}
+
+}  // namespace heatcover::plan::orienteering

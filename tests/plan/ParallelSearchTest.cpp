@@ -1,0 +1,255 @@
+// The parallel search (`--threads`, plan/orienteering/Parallel.cpp) and its starting walks:
+// reproducible for a thread count and an iteration count, valid plans, never worse than
+// one thread at the same iteration budget per thread (worker 0 is the one-thread search),
+// and every worker stops on Ctrl-C or when the caller says stop. Plus p5.3.e, the small
+// Chao instance whose listed best-known score needs truncated distances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/Cancel.hpp"
+#include "core/Error.hpp"
+#include "core/Threads.hpp"
+#include "plan/Best.hpp"
+#include "plan/Metrics.hpp"
+#include "plan/RandomMaps.hpp"
+#include "plan/Top.hpp"
+
+using namespace heatcover;
+using namespace heatcover::plan;
+
+namespace {
+
+const std::string kData = std::string(HEATCOVER_TEST_DATA) + "/top/";
+
+PlannerOptions opts(long iterations, int threads, uint64_t seed = 1) {
+  PlannerOptions o;
+  o.max_iterations = iterations;
+  o.time_limit_s = 0;
+  o.seed = seed;
+  o.threads = threads;
+  return o;
+}
+
+double reward(const Plan& p) {
+  double r = 0;
+  for (const auto& route : p.routes) r += route_reward(route);
+  return r;
+}
+
+void expect_same(const Plan& a, const Plan& b) {
+  ASSERT_EQ(a.routes.size(), b.routes.size());
+  for (size_t k = 0; k < a.routes.size(); ++k) {
+    ASSERT_EQ(a.routes[k].waypoints.size(), b.routes[k].waypoints.size()) << "uav " << k;
+    for (size_t i = 0; i < a.routes[k].waypoints.size(); ++i)
+      EXPECT_EQ(a.routes[k].waypoints[i].cell, b.routes[k].waypoints[i].cell) << "uav " << k << " waypoint " << i;
+  }
+}
+
+Fleet fleet_on(const HeatGraph& g, int n, double length_cells, uint64_t seed, bool ret = false) {
+  Fleet f;
+  for (const auto& s : random_start_cells(g, n, seed)) {
+    Uav u;
+    u.start = s;
+    u.budget.max_length_cells = length_cells;
+    u.return_to_start = ret;
+    f.uavs.push_back(u);
+  }
+  return f;
+}
+
+// No-fly rectangles (never on the starts): the search then uses the caching detour oracle.
+HeatGraph with_no_fly(const HeatGraph& g, const Fleet& f) {
+  std::vector<uint8_t> b(size_t(g.rows()) * g.cols(), 0);
+  for (int r = 8; r < 14; ++r)
+    for (int c = 5; c < 30; ++c) b[size_t(r) * g.cols() + c] = 1;
+  for (int r = 20; r < 32; ++r)
+    for (int c = 18; c < 22; ++c) b[size_t(r) * g.cols() + c] = 1;
+  for (const auto& u : f.uavs) b[size_t(g.index(u.start))] = 0;
+  HeatGraph out = g;
+  out.set_blocked(b);
+  return out;
+}
+
+}  // namespace
+
+TEST(ParallelSearch, TwoThreadsRepeatForAnIterationCount) {
+  const HeatGraph g = random_heat_graph(40, 40, MapKind::Clustered, 5);
+  const Fleet f = fleet_on(g, 3, 80, 6);
+  BestPlanner planner;
+  const Plan a = planner.plan(g, f, opts(300, 2, 9), no_progress());
+  const Plan b = planner.plan(g, f, opts(300, 2, 9), no_progress());
+  expect_same(a, b);
+  EXPECT_TRUE(check_plan(g, f, a).empty());
+}
+
+TEST(ParallelSearch, OneThreadIsTheOneThreadSearch) {
+  // threads = 1 is the library default and the search as it was: no worker, no exchange.
+  const HeatGraph g = random_heat_graph(40, 40, MapKind::Independent, 3);
+  const Fleet f = fleet_on(g, 2, 70, 4);
+  PlannerOptions plain;
+  plain.max_iterations = 200;
+  plain.time_limit_s = 0;
+  plain.seed = 2;
+  EXPECT_EQ(plain.threads, 1);
+  BestPlanner planner;
+  BestStats s1;
+  const Plan a = plan_best(g, f, plain, no_progress(), best_starting_plan(g, f, plain), &s1);
+  const Plan b = planner.plan(g, f, opts(200, 1, 2), no_progress());
+  expect_same(a, b);
+  EXPECT_EQ(s1.iterations, 200);
+}
+
+TEST(ParallelSearch, TwoThreadsNeverWorseAtTheSameIterationsPerThread) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const HeatGraph g = random_heat_graph(40, 40, seed == 2 ? MapKind::Independent : MapKind::Clustered, seed);
+    const Fleet f = fleet_on(g, seed == 3 ? 1 : 3, seed == 3 ? 150 : 60, seed + 10, seed == 1);
+    BestPlanner planner;
+    const Plan one = planner.plan(g, f, opts(400, 1, seed), no_progress());
+    const Plan two = planner.plan(g, f, opts(400, 2, seed), no_progress());
+    EXPECT_TRUE(check_plan(g, f, two).empty()) << "seed " << seed;
+    EXPECT_GE(reward(two), reward(one) - 1e-9) << "seed " << seed;
+  }
+}
+
+TEST(ParallelSearch, NoFlyZonesGiveEachWorkerItsOwnDetours) {
+  const HeatGraph base = random_heat_graph(40, 40, MapKind::Clustered, 8);
+  const Fleet f = fleet_on(base, 3, 70, 12, true);
+  const HeatGraph g = with_no_fly(base, f);
+  BestPlanner planner;
+  const Plan a = planner.plan(g, f, opts(200, 3, 4), no_progress());
+  const Plan b = planner.plan(g, f, opts(200, 3, 4), no_progress());
+  expect_same(a, b);
+  for (const auto& problem : check_plan(g, f, a)) ADD_FAILURE() << problem;
+  const Plan one = planner.plan(g, f, opts(200, 1, 4), no_progress());
+  EXPECT_GE(reward(a), reward(one) - 1e-9);
+}
+
+// Only the caller's "stop" or Ctrl-C can end these searches (10^12 iterations per
+// worker): a worker that missed it would hang the test until its kill timeout.
+TEST(ParallelSearch, CallerStopEndsEveryWorker) {
+  const HeatGraph g = random_heat_graph(60, 60, MapKind::Independent, 2);
+  const Fleet f = fleet_on(g, 2, 200, 3);
+  int calls = 0;
+  const ProgressFn stop = [&](double, const std::string&) { return ++calls < 3; };
+  BestStats st;
+  const Plan p = plan_best(g, f, opts(1000000000000L, 2), stop, std::nullopt, &st);
+  EXPECT_LT(st.iterations, 2000000000000L);
+  EXPECT_TRUE(check_plan(g, f, p).empty());
+  EXPECT_GT(reward(p), 0);
+}
+
+TEST(ParallelSearch, CancelEndsEveryWorker) {
+  const HeatGraph g = random_heat_graph(80, 80, MapKind::Clustered, 9);
+  const Fleet f = fleet_on(g, 4, 150, 4);
+  const PlannerOptions o = opts(1000000000000L, 2);
+  const Plan start = best_starting_plan(g, f, o);
+  // Ctrl-C arrives during the search (at worker 0's first progress report).
+  const ProgressFn ctrl_c = [](double, const std::string&) {
+    request_cancel();
+    return true;
+  };
+  const Plan p = plan_best(g, f, o, ctrl_c, start);
+  const bool cancelled = cancel_requested();
+  reset_cancel();
+  EXPECT_TRUE(cancelled);
+  EXPECT_TRUE(check_plan(g, f, p).empty());
+  EXPECT_GE(reward(p), reward(start) - 1e-9);
+}
+
+TEST(ParallelSearch, TopTwoThreadsRepeatAndNeverWorse) {
+  const TopInstance inst = read_top_instance(kData + "p5.3.k.txt");
+  OrienteeringOptions o;
+  o.time_limit_s = 0;
+  o.max_iterations = 600;
+  o.seed = 3;
+  const TopResult one = solve_top(inst, o);
+  o.threads = 2;
+  const TopResult a = solve_top(inst, o);
+  const TopResult b = solve_top(inst, o);
+  EXPECT_EQ(a.routes, b.routes);
+  EXPECT_GE(a.score, one.score);
+  EXPECT_EQ(a.stats.threads, 2);
+  EXPECT_EQ(a.stats.iterations, 1200);
+  for (size_t k = 0; k < a.routes.size(); ++k) EXPECT_LE(top_route_length(inst, a.routes[k]), inst.tmax + 1e-9);
+}
+
+// p5.3.e: 12 of its 64 points are reachable at all; the literature's 110 needs distances
+// truncated to one decimal. The exact optimum with Euclidean lengths, by enumeration of
+// every route (subset DP) and every split over the 3 vehicles, is 95: the search finds it
+// with a fixed iteration count, one thread or two.
+TEST(ParallelSearch, P53eReachesItsEuclideanOptimum) {
+  const TopInstance inst = read_top_instance(kData + "p5.3.e.txt");
+  const auto& pts = inst.points;
+  auto d = [&](int a, int b) { return std::hypot(pts[a].x - pts[b].x, pts[a].y - pts[b].y); };
+  const int end = int(pts.size()) - 1;
+  std::vector<int> reach;
+  for (int i = 1; i < end; ++i)
+    if (d(0, i) + d(i, end) <= inst.tmax + 1e-9) reach.push_back(i);
+  ASSERT_EQ(reach.size(), 12u);
+  const int n = int(reach.size());
+  const size_t full = (size_t(1) << n);
+  std::vector<double> path(full * n, 1e300);  // shortest start -> mask ending at j
+  for (int j = 0; j < n; ++j) path[(size_t(1) << j) * n + j] = d(0, reach[j]);
+  for (size_t m = 1; m < full; ++m)
+    for (int j = 0; j < n; ++j) {
+      const double v = path[m * n + j];
+      if (v > inst.tmax) continue;
+      for (int k = 0; k < n; ++k)
+        if (!(m >> k & 1)) {
+          double& w = path[(m | (size_t(1) << k)) * n + k];
+          w = std::min(w, v + d(reach[j], reach[k]));
+        }
+    }
+  std::vector<double> score(full, 0);
+  std::vector<uint8_t> fits(full, 0);
+  fits[0] = 1;
+  for (size_t m = 1; m < full; ++m) {
+    double best = 1e300;
+    for (int j = 0; j < n; ++j)
+      if (m >> j & 1) score[m] += pts[reach[j]].score, best = std::min(best, path[m * n + j] + d(reach[j], end));
+    fits[m] = best <= inst.tmax + 1e-9;
+  }
+  std::vector<double> f(full, 0);  // best with the vehicles so far, within mask
+  for (int v = 0; v < inst.vehicles; ++v) {
+    std::vector<double> nf(full, 0);
+    for (size_t m = 0; m < full; ++m)
+      for (size_t s = m;; s = (s - 1) & m) {
+        if (fits[s]) nf[m] = std::max(nf[m], score[s] + f[m ^ s]);
+        if (s == 0) break;
+      }
+    f = nf;
+  }
+  const double optimum = f[full - 1];
+  EXPECT_DOUBLE_EQ(optimum, 95);
+  OrienteeringOptions o;
+  o.time_limit_s = 0;
+  o.max_iterations = 2000;
+  EXPECT_DOUBLE_EQ(solve_top(inst, o).score, optimum);
+  o.threads = 2;
+  EXPECT_DOUBLE_EQ(solve_top(inst, o).score, optimum);
+}
+
+TEST(ParallelSearch, ThreadCounts) {
+  EXPECT_EQ(parse_threads("1"), 1);
+  EXPECT_EQ(parse_threads("16"), 16);
+  EXPECT_GE(parse_threads("ALL_CPUS"), 1);
+  EXPECT_GE(parse_threads("all_cpus"), 1);
+  for (const char* bad : {"0", "-1", "abc", "2x", " 2", "1.5", "9999999"}) {
+    try {
+      parse_threads(bad);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::Usage) << bad;
+      EXPECT_NE(e.message().find("--threads"), std::string::npos);
+    }
+  }
+  ::setenv("GDAL_NUM_THREADS", "3", 1);
+  EXPECT_EQ(parse_threads(""), 3);
+  EXPECT_EQ(parse_threads("2"), 2);  // the option wins over the environment
+  ::setenv("GDAL_NUM_THREADS", "ALL_CPUS", 1);
+  EXPECT_GE(parse_threads(""), 1);
+  ::unsetenv("GDAL_NUM_THREADS");
+  EXPECT_GE(parse_threads(""), 1);
+}
