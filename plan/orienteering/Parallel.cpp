@@ -1,17 +1,23 @@
 // Parallel driver of the orienteering search: `threads` independent runs of the one-thread
 // loop (Driver.cpp), worker k seeded seed + k, that meet at fixed iteration counts.
 //
-// Exchange: every exchange_every iterations each worker still running stops at a barrier
-// with its best solution. When the last one arrives (a worker whose search has ended
-// counts with its final solution), the best of all (higher score, then shorter length;
-// ties to the lowest worker index) is copied into the inbox of every worker k > 0 whose
-// own best is worse; those continue from it (as their best and current solution), the
-// others go on with their own state. Worker 0 never takes another's solution: it is the
-// one-thread search, step for step, so with a fixed iteration count more threads never
-// give a worse result, and the other workers spend their time around the best plan found
-// so far. The meeting points depend on iteration counts only, so for a fixed seed,
-// iteration count and thread count the result is the same on every run; with a time
-// limit it depends on the machine's speed, as with one thread.
+// Exchange without a time limit (reproducible runs): every exchange_every iterations each
+// worker still running stops at a barrier with its best solution. When the last one
+// arrives (a worker whose search has ended counts with its final solution), the best of
+// all (higher score, then shorter length; ties to the lowest worker index) is copied into
+// the inbox of every worker k > 0 whose own best is worse; those continue from it (as
+// their best and current solution), the others go on with their own state. Worker 0 never
+// takes another's solution: it is the one-thread search, step for step, so with a fixed
+// iteration count more threads never give a worse result, and the other workers spend
+// their time around the best plan found so far. The meeting points depend on iteration
+// counts only, so for a fixed seed, iteration count and thread count the result is the
+// same on every run.
+//
+// With a time limit the result depends on the machine's speed anyway, and a barrier would
+// make every worker wait for the slowest (on a loaded machine, for one descheduled
+// thread): every exchange_every iterations a worker posts its best to a shared slot if it
+// beats the best posted so far, or continues from the posted one if that beats its own
+// (every worker, worker 0 included), without waiting.
 //
 // Threads: every worker has its own Search; the problem is shared read-only, except a
 // detour oracle with a cache (grids with no-fly cells), which each worker gets anew
@@ -38,15 +44,30 @@ struct Slot {
   bool valid = false;
 };
 
-// The meeting point of the workers (a barrier whose last arrival does the exchange).
+// The meeting point of the workers. Synchronous (no time limit: reproducible runs): a
+// barrier whose last arrival does the exchange. Asynchronous (a time limit: the result
+// depends on the clock anyway): a worker never waits; it posts its best if it beats the
+// best posted so far, or takes that one if it beats its own.
 class Exchange {
  public:
-  explicit Exchange(int workers) : slots_(workers), inbox_(workers), active_(workers) {}
+  Exchange(int workers, bool synchronous)
+      : synchronous_(synchronous), slots_(workers), inbox_(workers), active_(workers) {}
 
   // Worker k at an exchange point: true when it is to continue from the solution now in
   // best / length.
   bool meet(int k, OrienteeringSolution& best, double& length) {
     std::unique_lock<std::mutex> lock(mutex_);
+    if (!synchronous_) {
+      if (!global_.valid || better(best.score, length, global_.best.score, global_.length)) {
+        global_ = {best, length, true};
+        return false;
+      }
+      if (!better(global_.best.score, global_.length, best.score, length)) return false;
+      best = global_.best;
+      length = global_.length;
+      ++adoptions_;
+      return true;
+    }
     slots_[k] = {best, length, true};
     inbox_[k].reset();
     const uint64_t generation = generation_;
@@ -68,7 +89,7 @@ class Exchange {
     std::unique_lock<std::mutex> lock(mutex_);
     slots_[k] = {final_best, length, true};
     --active_;
-    if (active_ > 0 && arrived_ == active_) release();
+    if (synchronous_ && active_ > 0 && arrived_ == active_) release();
   }
 
   long adoptions() const { return adoptions_; }
@@ -89,10 +110,12 @@ class Exchange {
     cv_.notify_all();
   }
 
+  const bool synchronous_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<Slot> slots_;
   std::vector<std::optional<Slot>> inbox_;
+  Slot global_;  // asynchronous mode: the best posted so far
   int active_ = 0;
   int arrived_ = 0;
   uint64_t generation_ = 0;
@@ -112,7 +135,8 @@ OrienteeringSolution solve_parallel(const OrienteeringProblem& p, const Orientee
   const int n = std::max(1, options.threads);
   const SearchParams params;
   const long every = options.exchange_every > 0 ? options.exchange_every : params.exchange_every;
-  Exchange exchange(n);
+  // Reproducible runs (no time limit) meet at a barrier; timed runs never wait.
+  Exchange exchange(n, !(options.time_limit_s > 0));
   std::atomic<bool> stop_all{false};
 
   // Per-worker problems only where the shared one is not thread-safe (a caching oracle).
