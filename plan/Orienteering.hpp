@@ -137,12 +137,13 @@ struct OrienteeringOptions {
   // false to stop (the best solution so far is returned).
   std::function<bool(double)> keep_going;
   // Independent searches in parallel (plan/orienteering/Parallel.cpp): worker k seeded
-  // seed + k, max_iterations per worker; every exchange_every iterations (a barrier) each
-  // worker k > 0 whose best is worse than the best of all continues from that one (ties to
-  // the lowest worker); worker 0 is the one-thread search and never takes another's plan,
-  // so for a fixed --iterations, threads > 1 never return less than threads = 1, and a
-  // fixed (seed, iterations, threads) gives the same solution on every run. keep_going is
-  // called from worker 0 only.
+  // seed + k, max_iterations per worker. Without a time limit, every exchange_every
+  // iterations (a barrier) each worker k > 0 whose best is worse than the best of all
+  // continues from that one (ties to the lowest worker); worker 0 is the one-thread search
+  // and never takes another's plan, so for a fixed --iterations, threads > 1 never return
+  // less than threads = 1, and a fixed (seed, iterations, threads) gives the same solution
+  // on every run. With a time limit the exchange never waits (post or take the best).
+  // keep_going is called from worker 0 only.
   int threads = 1;
   long exchange_every = 0;  // 0: the default (SearchParams::exchange_every)
   // Internal (set by the parallel driver on each worker): called at the top of
