@@ -11,9 +11,11 @@ namespace heatcover {
 
 int parse_threads(const std::string& text) {
   std::string t = text;
+  bool from_env = false;
   if (t.empty()) {
     const char* env = std::getenv("GDAL_NUM_THREADS");
-    t = env && *env ? env : "ALL_CPUS";
+    from_env = env && *env;
+    t = from_env ? env : "ALL_CPUS";
   }
   std::string upper = t;
   for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
@@ -23,7 +25,8 @@ int parse_threads(const std::string& text) {
   const int n = digits ? std::atoi(t.c_str()) : 0;
   if (n < 1)
     fail(ExitCode::Usage, "options", "",
-         "--threads '" + t + "': expected a whole number >= 1 or ALL_CPUS (also read from GDAL_NUM_THREADS)");
+         (from_env ? "GDAL_NUM_THREADS '" + t + "' (the default of --threads)" : "--threads '" + t + "'") +
+             ": expected a whole number >= 1 or ALL_CPUS");
   return n;
 }
 

@@ -71,6 +71,11 @@ TEST(BenchTop, BadInputs) {
 
   auto usage = run_heatcover({"bench", "top"});
   EXPECT_EQ(usage.exit_code, 2) << usage.err;
+  for (const char* threads : {"0", "abc", "-3"}) {
+    auto t = run_heatcover({"bench", "top", kTop + "p2.2.j.txt", "--iterations", "10", "--threads", threads});
+    EXPECT_EQ(t.exit_code, 2) << t.err;
+    EXPECT_NE(t.err.find("--threads"), std::string::npos) << t.err;
+  }
 
   // An existing --json target is not replaced without --overwrite.
   { std::ofstream f(json); f << "keep"; }

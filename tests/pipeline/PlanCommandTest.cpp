@@ -224,6 +224,26 @@ TEST(PlanCommand, PipesGiveTheSameRoutesAsFiles) {
   EXPECT_EQ(test::read_file(again), test::read_file(file_out));
 }
 
+TEST(PlanCommand, ThreadsRepeatForAnIterationCount) {
+  const std::string dir = test::temp_dir("plan-threads");
+  auto plan = [&](const std::string& name, std::vector<std::string> extra, const std::string& env = "") {
+    std::string cmd = env + " " + shell_quote(HEATCOVER_BIN) + " plan " + shell_quote(heat_file()) + " -o " +
+                      shell_quote(dir + "/" + name) + " --uavs 2 --endurance 2km --iterations 100 -q";
+    for (const auto& e : extra) cmd += " " + e;
+    const auto r = run_shell(cmd);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return test::read_file(dir + "/" + name);
+  };
+  // Two threads: the same bytes twice; one thread by option or by GDAL_NUM_THREADS alike.
+  EXPECT_EQ(plan("a.geojson", {"--threads", "2"}), plan("b.geojson", {"--threads", "2"}));
+  EXPECT_EQ(plan("c.geojson", {"--threads", "1"}), plan("d.geojson", {}, "GDAL_NUM_THREADS=1"));
+  const auto bad = run_shell("GDAL_NUM_THREADS=zero " + shell_quote(HEATCOVER_BIN) + " plan " + shell_quote(heat_file()) +
+                             " -o " + shell_quote(dir + "/e.geojson") + " --endurance 2km --iterations 10");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("GDAL_NUM_THREADS"), std::string::npos) << bad.err;
+  EXPECT_FALSE(test::file_exists(dir + "/e.geojson"));
+}
+
 TEST(PlanCommand, BadInputsFailCleanly) {
   const std::string dir = test::temp_dir("plan-bad");
   const std::string out = dir + "/routes.geojson";

@@ -140,6 +140,18 @@ TEST(ParallelSearch, CallerStopEndsEveryWorker) {
   EXPECT_GT(reward(p), 0);
 }
 
+// A time limit and no iteration cap: every worker ends on its own clock (or the test's
+// kill timeout reports a hang); how close to the limit is a benchmark, not a test.
+TEST(ParallelSearch, TimeLimitEndsEveryWorker) {
+  const HeatGraph g = random_heat_graph(60, 60, MapKind::Clustered, 4);
+  const Fleet f = fleet_on(g, 3, 120, 5);
+  PlannerOptions o = opts(-1, 2);
+  o.time_limit_s = 0.3;
+  const Plan p = BestPlanner().plan(g, f, o, no_progress());
+  EXPECT_TRUE(check_plan(g, f, p).empty());
+  EXPECT_GT(reward(p), 0);
+}
+
 TEST(ParallelSearch, CancelEndsEveryWorker) {
   const HeatGraph g = random_heat_graph(80, 80, MapKind::Clustered, 9);
   const Fleet f = fleet_on(g, 4, 150, 4);
