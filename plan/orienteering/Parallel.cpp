@@ -177,7 +177,7 @@ OrienteeringSolution solve_parallel(const OrienteeringProblem& p, const Orientee
       stop_all.store(true);
       results[k] = OrienteeringSolution{};
     }
-    exchange.leave(k, results[k], errors[k] ? kInf : total_length(p, results[k]));
+    exchange.leave(k, results[k], errors[k] ? kInf : total_length(pk, results[k]));
   };
   std::vector<std::thread> pool;
   for (int k = 1; k < n; ++k) pool.emplace_back(work, k);
