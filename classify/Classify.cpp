@@ -7,6 +7,8 @@
 #include <memory>
 #include <optional>
 
+#include <opencv2/core/utility.hpp>
+
 #include "classify/CellsInput.hpp"
 #include "classify/CnnFeatures.hpp"
 #include "classify/HeatProfile.hpp"
@@ -17,10 +19,28 @@
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "core/RowPool.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::classify {
 namespace {
+
+// Sets OpenCV's thread count for the scope: 1 = sequential, 0 = leave it as it is.
+class OpenCvThreads {
+ public:
+  explicit OpenCvThreads(int threads) : saved_(cv::getNumThreads()), set_(threads > 0) {
+    if (set_) cv::setNumThreads(threads == 1 ? 0 : threads);
+  }
+  ~OpenCvThreads() {
+    if (set_) cv::setNumThreads(saved_);
+  }
+  OpenCvThreads(const OpenCvThreads&) = delete;
+  OpenCvThreads& operator=(const OpenCvThreads&) = delete;
+
+ private:
+  int saved_;
+  bool set_;
+};
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -165,48 +185,91 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
                                    const FeatureOptions& fo, double min_valid_fraction,
                                    const std::string& cnn_model, int cnn_input_size,
                                    const std::string& stage, const ProgressFn& progress,
-                                   const std::optional<double>& src_nodata) {
+                                   const std::optional<double>& src_nodata, int threads) {
   geo::PixelReadOptions read;
   read.max_pixels_per_cell = fo.max_pixels_per_cell;
   read.src_nodata = src_nodata;
-  geo::CellPixelReader reader(image, grid, stage, read);
+  auto first_reader = std::make_shared<geo::CellPixelReader>(image, grid, stage, read);
   CellFeatures out;
-  out.layout.bands = reader.band_count();
-  out.layout.roles = reader.roles();
-  out.layout.scale = reader.scale();
-  std::unique_ptr<CnnFeatures> cnn;
-  if (!cnn_model.empty()) cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
+  out.layout.bands = first_reader->band_count();
+  out.layout.roles = first_reader->roles();
+  out.layout.scale = first_reader->scale();
+  std::unique_ptr<CnnFeatures> first_cnn;
+  if (!cnn_model.empty()) first_cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
   const int n = grid.rows * grid.cols;
   const int base_dims = base_feature_count(out.layout, fo);
-  cv::Mat base, window;
+  const int window_dims = fo.window ? window_feature_count(out.layout) : 0;
+  // Every row of cells writes its own rows of these (pre-sized, so the result does not
+  // depend on which thread computed which row); the deep features' width is known only
+  // after the network ran once, so they are kept per row and joined at the end.
+  cv::Mat base(n, base_dims, CV_32F), window;
+  if (fo.window) window.create(n, window_dims, CV_32F);
+  std::vector<cv::Mat> deep_rows(first_cnn ? size_t(grid.rows) : 0);
   out.valid_fraction.assign(size_t(n), 0.0f);
-  std::vector<float> vf;
-  // Window features need the rows above and below: keep three rows of pixels.
-  std::optional<geo::CellRowPixels> prev, cur, next;
-  if (grid.rows > 0) next = reader.read_row(0);
-  for (int r = 0; r < grid.rows; ++r) {
-    report_progress(progress, double(r) / grid.rows, "features", stage);
-    prev = std::move(cur);
-    cur = std::move(next);
-    next.reset();
-    if (r + 1 < grid.rows) next = reader.read_row(r + 1);
-    const geo::CellRowPixels& px = *cur;
-    cv::Mat f = row_features(px, out.layout, fo, &vf);
-    if (cnn) {
-      cv::Mat deep = cnn->features(row_cell_images(px, out.layout));
-      cv::hconcat(f, deep, f);
-    }
-    if (base.empty()) base.create(n, f.cols, CV_32F);
-    f.copyTo(base.rowRange(r * grid.cols, (r + 1) * grid.cols));
-    if (fo.window) {
-      const cv::Mat wf = window_features(prev ? &*prev : nullptr, px, next ? &*next : nullptr, out.layout, fo);
-      if (window.empty()) window.create(n, wf.cols, CV_32F);
-      wf.copyTo(window.rowRange(r * grid.cols, (r + 1) * grid.cols));
-    }
-    std::copy(vf.begin(), vf.end(), out.valid_fraction.begin() + size_t(r) * grid.cols);
+  threads = std::max(1, std::min(threads, grid.rows));
+  log_debug(stage, std::to_string(threads) + (threads == 1 ? " thread" : " threads") + " for the cell features");
+
+  // Rows of cells go to the workers in contiguous ranges (RowPool Ranges): the window
+  // features need the rows above and below, which a worker keeps from one row to the next.
+  struct Worker {
+    std::shared_ptr<geo::CellPixelReader> reader;
+    std::unique_ptr<CnnFeatures> cnn;
+    std::optional<geo::CellRowPixels> prev, cur, next;
+    int last = -2;
+    std::vector<float> vf;
+  };
+  RowPoolOptions pool;
+  pool.threads = threads;
+  pool.order = RowPoolOptions::Order::Ranges;
+  run_rows<char>(
+      grid.rows, pool,
+      [&](int w) -> std::function<char(int)> {
+        auto worker = std::make_shared<Worker>();
+        if (w == 0) {
+          worker->reader = first_reader;
+          worker->cnn = std::move(first_cnn);
+        } else {
+          worker->reader = std::make_shared<geo::CellPixelReader>(image, grid, stage, read);
+          if (!cnn_model.empty()) worker->cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
+        }
+        return [worker, &grid, &out, &fo, &base, &window, &deep_rows, base_dims, window_dims, &stage, &image](int r) -> char {
+          Worker& k = *worker;
+          if (r == k.last + 1 && k.next) {
+            k.prev = std::move(k.cur);
+            k.cur = std::move(k.next);
+          } else {
+            k.prev.reset();
+            if (fo.window && r > 0) k.prev = k.reader->read_row(r - 1);
+            k.cur = k.reader->read_row(r);
+          }
+          k.next.reset();
+          if (r + 1 < grid.rows && fo.window) k.next = k.reader->read_row(r + 1);
+          k.last = r;
+          const geo::CellRowPixels& px = *k.cur;
+          const cv::Mat f = row_features(px, out.layout, fo, &k.vf);
+          if (f.cols != base_dims)
+            fail(ExitCode::Internal, stage, image, "unexpected number of cell features");
+          f.copyTo(base.rowRange(r * grid.cols, (r + 1) * grid.cols));
+          if (k.cnn) deep_rows[size_t(r)] = k.cnn->features(row_cell_images(px, out.layout));
+          if (fo.window) {
+            const cv::Mat wf = window_features(k.prev ? &*k.prev : nullptr, px, k.next ? &*k.next : nullptr, out.layout, fo);
+            if (wf.cols != window_dims)
+              fail(ExitCode::Internal, stage, image, "unexpected number of window features");
+            wf.copyTo(window.rowRange(r * grid.cols, (r + 1) * grid.cols));
+          }
+          std::copy(k.vf.begin(), k.vf.end(), out.valid_fraction.begin() + size_t(r) * grid.cols);
+          return 0;
+        };
+      },
+      [](int, char&) {},
+      [&](int rows_done) { report_progress(progress, double(rows_done) / grid.rows, "features", stage); });
+  if (!deep_rows.empty()) {
+    out.cnn_dims = deep_rows[0].cols;
+    cv::Mat deep;
+    cv::vconcat(deep_rows, deep);
+    deep_rows.clear();
+    cv::hconcat(base, deep, base);
   }
-  out.cnn_dims = cnn ? cnn->dims() : 0;
-  if (base.empty()) base.create(0, base_dims, CV_32F);
   out.usable.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) out.usable[size_t(i)] = out.valid_fraction[size_t(i)] >= min_valid_fraction - 1e-6;
   out.features = fo.context ? add_context(base, grid.rows, grid.cols, out.usable) : base;
@@ -220,6 +283,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
   const std::string& stage = o.stage;
   geo::init_gdal();
   validate(o);
+  // OpenCV's own threads (SVM training and prediction) follow --threads too.
+  const OpenCvThreads opencv_threads(o.threads);
   const std::vector<std::string> targets = output_targets(o);
   for (const auto& t : targets) check_writable_target(t, o.overwrite, stage);
   if (!o.classes_out.empty()) classes_driver_for(o.classes_out, o.classes_format);
@@ -301,7 +366,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     const auto tf = Clock::now();
     const int cnn_size = loaded ? (loaded->cnn_input_size > 0 ? loaded->cnn_input_size : o.cnn_input_size) : o.cnn_input_size;
     CellFeatures cf = compute_cell_features(o.image, grid, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
-                                            scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata);
+                                            scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata, o.threads);
     res.seconds_features = seconds_since(tf);
     res.feature_count = cf.features.cols;
     for (uint8_t u : cf.usable) res.usable_cells += u;
@@ -409,10 +474,24 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       if (cf.usable[i]) usable_cells.push_back(int(i));
     cv::Mat xu(int(usable_cells.size()), cf.features.cols, CV_32F);
     for (size_t i = 0; i < usable_cells.size(); ++i) cf.features.row(usable_cells[i]).copyTo(xu.row(int(i)));
-    const cv::Mat xus = standardiser.apply(xu);
-    res.probabilities = pairwise.probabilities(xus);
+    const auto tp = Clock::now();
+    // Standardised features, probabilities and novelty distances row by row, in blocks
+    // of rows on OpenCV's threads (each row's values do not depend on the blocks).
+    const int n_usable = int(usable_cells.size());
+    res.probabilities = cv::Mat(n_usable, pairwise.classes, CV_32F, cv::Scalar(0));
+    std::vector<float> distance(size_t(n_usable), 0.0f);
+    constexpr int kPredictBlock = 2048;
+    cv::parallel_for_(cv::Range(0, (n_usable + kPredictBlock - 1) / kPredictBlock), [&](const cv::Range& blocks) {
+      for (int b = blocks.start; b < blocks.end; ++b) {
+        const int r0 = b * kPredictBlock, r1 = std::min(n_usable, r0 + kPredictBlock);
+        const cv::Mat xs = standardiser.apply(xu.rowRange(r0, r1));
+        pairwise.probabilities(xs).copyTo(res.probabilities.rowRange(r0, r1));
+        const std::vector<float> d = novelty.distance(xs);
+        std::copy(d.begin(), d.end(), distance.begin() + r0);
+      }
+    });
     res.usable_index = usable_cells;
-    const std::vector<float> distance = novelty.distance(xus);
+    const double seconds_prediction = seconds_since(tp);
     res.novelty_threshold = novelty.threshold;
     const int n_model = int(res.model_classes.size());
     res.heat.grid = grid;
@@ -507,6 +586,10 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
         res.summary += " (rows " + std::to_string(res.unknown_row_min) + "-" + std::to_string(res.unknown_row_max) +
                        ", cols " + std::to_string(res.unknown_col_min) + "-" + std::to_string(res.unknown_col_max) + ")";
     }
+    char phases[200];
+    std::snprintf(phases, sizeof phases, "phases: features %.2f s, training %.2f s, prediction %.2f s",
+                  res.seconds_features, res.seconds_training, seconds_prediction);
+    log_debug(stage, phases);
     res.warnings = model_warnings(res, o);
     for (const auto& w : res.warnings) log_warning(stage, w);
   }

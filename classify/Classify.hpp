@@ -57,6 +57,10 @@ struct ClassifyOptions {
   std::vector<std::string> creation_options;  // -co for the GeoTIFF
   bool overwrite = false;
   std::string stage = "classify";
+  // --threads: feature rows read and computed in parallel (one GDAL dataset handle per
+  // thread), OpenCV's training and prediction on as many threads (1: all on one thread);
+  // outputs do not depend on it. 0 (the library default): one reader, OpenCV's own default.
+  int threads = 0;
 };
 
 struct ClassifyResult {
@@ -93,7 +97,8 @@ std::vector<std::string> model_warnings(const ClassifyResult& result, const Clas
 
 // Features of every cell (the same path for training and prediction): base features
 // (+ deep features) of every cell, then neighbour context. usable/valid_fraction get one
-// entry per cell. Exposed for tests.
+// entry per cell. threads: rows of cells on that many workers, each with its own reader
+// (and network); the features do not depend on it. Exposed for tests.
 struct CellFeatures {
   cv::Mat features;                  // rows*cols x D, CV_32F
   std::vector<float> valid_fraction;
@@ -105,6 +110,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
                                    const FeatureOptions& features, double min_valid_fraction,
                                    const std::string& cnn_model, int cnn_input_size,
                                    const std::string& stage, const ProgressFn& progress,
-                                   const std::optional<double>& src_nodata = std::nullopt);
+                                   const std::optional<double>& src_nodata = std::nullopt,
+                                   int threads = 1);
 
 }  // namespace heatcover::classify

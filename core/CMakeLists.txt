@@ -8,7 +8,9 @@ add_library(heatcover_core STATIC
   AtomicOutput.cpp
   Cancel.cpp
   Log.cpp
+  Threads.cpp
 )
 target_include_directories(heatcover_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(heatcover_core PRIVATE ${HEATCOVER_WARNINGS})
 target_compile_definitions(heatcover_core PUBLIC HEATCOVER_VERSION="${PROJECT_VERSION}")
+target_link_libraries(heatcover_core PUBLIC Threads::Threads)

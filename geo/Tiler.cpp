@@ -1,7 +1,14 @@
 #include "geo/Tiler.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "core/RowPool.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/CellStats.hpp"
 #include "geo/StdinRaster.hpp"
@@ -34,27 +41,62 @@ TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
   CellLayerWriter writer(lo, grid, fields);
   result.driver = writer.driver();
 
+  // Rows of cells are read and reduced on `threads` workers, each with its own reader
+  // (its own GDAL dataset handle), and written here in row order: the output does not
+  // depend on the thread count. Worker 0 uses the reader opened above.
+  const int threads = std::max(1, std::min(options.threads, grid.rows));
+  log_debug(stage, std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
+  using RowStats = std::vector<CellStats>;
+  RowPoolOptions pool;
+  pool.threads = threads;
+  pool.order = RowPoolOptions::Order::Chunks;
+  pool.chunk_rows = 2;
   std::vector<CellValue> values(fields.size());
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  Clock::duration writing{};  // on this thread: the serial part when threads > 1
   report_progress(progress, 0.0, "tiling", stage);
-  for (int row = 0; row < grid.rows; ++row) {
-    const CellRowPixels px = reader.read_row(row);
-    for (int col = 0; col < grid.cols; ++col) {
-      const CellStats s = cell_stats(px, col);
-      values[0] = s.valid_fraction;
-      for (int b = 0; b < bands; ++b) {
-        if (s.valid_count > 0) {
-          values[1 + 2 * b] = s.mean[b];
-          values[2 + 2 * b] = s.stddev[b];
-        } else {
-          values[1 + 2 * b] = std::monostate{};
-          values[2 + 2 * b] = std::monostate{};
+  run_rows<RowStats>(
+      grid.rows, pool,
+      [&](int worker) -> std::function<RowStats(int)> {
+        std::shared_ptr<CellPixelReader> own;
+        CellPixelReader* r = &reader;
+        if (worker > 0) {
+          own = std::make_shared<CellPixelReader>(input.path(), grid, stage, options.read);
+          r = own.get();
         }
-      }
-      writer.write_cell(row, col, values);
-      if (s.valid_count > 0) ++result.cells_with_data;
-    }
-    report_progress(progress, 0.98 * (row + 1) / grid.rows, "tiling", stage);
-  }
+        return [r, own, &grid](int row) {
+          const CellRowPixels px = r->read_row(row);
+          RowStats stats(size_t(grid.cols));
+          for (int col = 0; col < grid.cols; ++col) stats[size_t(col)] = cell_stats(px, col);
+          return stats;
+        };
+      },
+      [&](int row, RowStats& stats) {
+        const auto tw = Clock::now();
+        for (int col = 0; col < grid.cols; ++col) {
+          const CellStats& s = stats[size_t(col)];
+          values[0] = s.valid_fraction;
+          for (int b = 0; b < bands; ++b) {
+            if (s.valid_count > 0) {
+              values[1 + 2 * b] = s.mean[b];
+              values[2 + 2 * b] = s.stddev[b];
+            } else {
+              values[1 + 2 * b] = std::monostate{};
+              values[2 + 2 * b] = std::monostate{};
+            }
+          }
+          writer.write_cell(row, col, values);
+          if (s.valid_count > 0) ++result.cells_with_data;
+        }
+        writing += Clock::now() - tw;
+      },
+      [&](int rows_done) { report_progress(progress, 0.98 * rows_done / grid.rows, "tiling", stage); });
+  char timing[160];
+  std::snprintf(timing, sizeof timing, "%d rows of cells read and reduced in %.2f s; %.2f s of it writing cells on the main thread",
+                grid.rows, std::chrono::duration<double>(Clock::now() - t0).count(),
+                std::chrono::duration<double>(writing).count());
+  log_debug(stage, timing);
   // A grid without one valid pixel is almost always a wrong no-data value or an empty
   // export; refuse it rather than hand on a grid that classify and plan cannot use.
   if (result.cells_with_data == 0)

@@ -1,6 +1,6 @@
 #pragma once
 // `heatcover tile` as a library call: describe the image, read it one row of cells at a
-// time, and write the cell grid with valid_fraction and per-band mean/std per cell.
+// time (on --threads workers), and write the cell grid with valid_fraction and per-band mean/std per cell.
 #include <string>
 #include <vector>
 
@@ -17,6 +17,9 @@ struct TileOptions {
   bool overwrite = false;
   GridOptions grid;                           // cell size, -t_srs, stage name
   PixelReadOptions read;                      // --src-nodata
+  // --threads: rows of cells read and reduced in parallel, one GDAL dataset handle per
+  // thread (core/Threads.hpp parse_threads); the output is the same for any value.
+  int threads = 1;
 };
 
 struct TileResult {

@@ -11,6 +11,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "core/Threads.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::cli {
@@ -88,6 +89,7 @@ void add_common_options(po::options_description& desc, CommonOptions& c) {
   desc.add_options()
       ("help,h", "show this help")
       ("quiet,q", po::bool_switch(&c.quiet), "no progress or log messages on stderr")
+      ("verbose,v", po::bool_switch(&c.verbose), "more log messages on stderr (e.g. the number of threads used)")
       ("progress", po::bool_switch(&c.progress), "draw progress on stderr even when it is not a terminal")
       ("overwrite", po::bool_switch(&c.overwrite), "replace existing output files")
       ("of", po::value(&c.output_format), "output format (GDAL/OGR driver short name, or an extension)")
@@ -122,7 +124,8 @@ ParsedArgs parse(const std::string& command, int argc, char** argv, po::options_
   }
   if (out.help) return out;
   common.quiet = out.vm.count("quiet") && out.vm["quiet"].as<bool>();
-  set_log_level(common.quiet ? LogLevel::Quiet : LogLevel::Info);
+  common.verbose = out.vm.count("verbose") && out.vm["verbose"].as<bool>();
+  set_log_level(common.quiet ? LogLevel::Quiet : common.verbose ? LogLevel::Debug : LogLevel::Info);
   geo::init_gdal();
   for (const auto& kv : common.config) {
     const auto eq = kv.find('=');
@@ -130,6 +133,8 @@ ParsedArgs parse(const std::string& command, int argc, char** argv, po::options_
       fail(ExitCode::Usage, command, "", "--config expects KEY=VALUE or KEY VALUE, got '" + kv + "'");
     CPLSetConfigOption(kv.substr(0, eq).c_str(), kv.substr(eq + 1).c_str());
   }
+  // The default of --threads follows GDAL_NUM_THREADS (--config or environment).
+  set_gdal_num_threads(CPLGetConfigOption("GDAL_NUM_THREADS", ""));
   out.common = common;
   return out;
 }

@@ -16,6 +16,7 @@ namespace po = boost::program_options;
 
 struct CommonOptions {
   bool quiet = false;
+  bool verbose = false;                      // -v: debug lines on stderr (threads used, ...)
   bool progress = false;
   bool overwrite = false;
   std::string output_format;                 // -of

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/Error.hpp"
+#include "core/Threads.hpp"
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/VehicleProfileFile.hpp"
@@ -35,6 +36,17 @@ double cell_size_option(const std::string& text, const std::string& stage) {
   if (m > kMaxCellSizeM)
     fail(ExitCode::Usage, stage, "", "--cell-size '" + text + "' is more than 10 km; cells are search cells (default 40m)");
   return m;
+}
+
+void add_threads_option(po::options_description& desc, std::string& threads) {
+  desc.add_options()
+      ("threads", po::value(&threads), "threads reading and classifying rows of cells: N or ALL_CPUS (default: GDAL_NUM_THREADS if set, else ALL_CPUS; 1 = one thread); the outputs are the same for any N");
+}
+
+int threads_option(const po::variables_map& vm, const std::string& threads, const std::string& stage) {
+  if (vm.count("threads") && threads.empty())
+    fail(ExitCode::Usage, stage, "", "--threads '': expected a number of threads or ALL_CPUS");
+  return parse_threads(threads, stage);
 }
 
 void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope) {
@@ -79,6 +91,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("landcover", po::value(&o.landcover), "heat from a land-cover raster instead of IMAGE (no training)")
       ("table", po::value(&o.table)->default_value("worldcover"), "land-cover code -> heat: worldcover or a code,heat[,name] CSV file")
       ("reduce", po::value(&c.reduce), "land-cover codes in a cell -> heat: majority (default), mean (of heats) or max");
+  add_threads_option(desc, c.threads);
 }
 
 void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
@@ -86,6 +99,7 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   classify::ClassifyOptions& o = c.options;
   o.grid.cell_size_m = cell_size_option(c.cell_size, stage);
   o.grid.stage = stage;
+  o.threads = threads_option(vm, c.threads, stage);
   if (!c.src_nodata.empty()) {
     try {
       o.src_nodata = parse_number(c.src_nodata, "src-nodata");

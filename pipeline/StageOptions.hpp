@@ -26,7 +26,13 @@ struct ClassifyCli {
   bool no_unknown = false;
   std::string heat_from = "argmax";
   std::vector<std::string> labels;  // --labels, repeatable
+  std::string threads;              // --threads N | ALL_CPUS (empty: GDAL_NUM_THREADS, else ALL_CPUS)
 };
+
+// --threads (tile, classify, run): declared into desc, bound to `threads`; threads_option
+// gives the number (core/Threads.hpp parse_threads; an empty --threads '' is refused).
+void add_threads_option(po::options_description& desc, std::string& threads);
+int threads_option(const po::variables_map& vm, const std::string& threads, const std::string& stage);
 
 // Which options a stage declares: a command declares all of them, `run` leaves out the
 // per-stage inputs and outputs (it names those files itself) and shared ones (--seed).

@@ -11,7 +11,7 @@
 namespace heatcover::cli {
 int tile_command(int argc, char** argv) {
   CommonOptions common;
-  std::string src_nodata, image, output, cell_size = "40m", t_srs;
+  std::string src_nodata, image, output, cell_size = "40m", t_srs, threads;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)")
@@ -19,6 +19,7 @@ int tile_command(int argc, char** argv) {
       ("cell-size", po::value(&cell_size), "cell side on the ground (default 40m; units m, km, ft...)")
       ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice")
       ("src-nodata", po::value(&src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill)");
+  add_threads_option(desc, threads);
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("image", 1).add("output", 1);
@@ -42,6 +43,7 @@ int tile_command(int argc, char** argv) {
   opt.overwrite = common.overwrite;
   opt.grid.cell_size_m = cell_size_option(cell_size, "tile");
   opt.grid.target_srs = t_srs;
+  opt.threads = threads_option(args.vm, threads, "tile");
   if (!src_nodata.empty()) {
     try {
       opt.read.src_nodata = parse_number(src_nodata, "src-nodata");

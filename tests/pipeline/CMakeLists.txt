@@ -74,3 +74,10 @@ heatcover_add_gtest(pipeline_consistency_tests
   LIBS heatcover_export_fixtures GDAL::GDAL
   LABELS cli
   FIXTURES haiti)
+
+# --threads: byte-identical outputs for 1, 2, 3 threads; GDAL_NUM_THREADS; Ctrl-C with workers.
+heatcover_add_gtest(threads_tests
+  SOURCES ThreadsTest.cpp
+  LIBS heatcover_classify heatcover_geotestsupport heatcover_robustness_support
+  LABELS cli
+  FIXTURES haiti)
