@@ -76,3 +76,20 @@ TEST(CnnFeatures, ClassifyWithCnnTrainsSavesAndReloads) {
   const ClassifyResult back = run_classify(p);
   EXPECT_EQ(back.feature_count, r.feature_count);
 }
+
+TEST(CnnFeatures, DeepFeaturesAreIdenticalForAnyThreadCount) {
+  // Each worker runs its own copy of the network on its rows of cells.
+  const std::string image = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
+  heatcover::geo::GridOptions g;
+  g.stage = "classify";
+  const heatcover::geo::CellGrid grid = heatcover::geo::describe_raster(image, g).grid;
+  const FeatureOptions fo;
+  const CellFeatures one =
+      compute_cell_features(image, grid, fo, 0.5, tiny_onnx(), 32, "classify", no_progress(), std::nullopt, 1);
+  const CellFeatures three =
+      compute_cell_features(image, grid, fo, 0.5, tiny_onnx(), 32, "classify", no_progress(), std::nullopt, 3);
+  EXPECT_EQ(one.cnn_dims, 8);
+  EXPECT_EQ(three.cnn_dims, 8);
+  ASSERT_EQ(one.features.size(), three.features.size());
+  EXPECT_EQ(cv::norm(one.features, three.features, cv::NORM_INF), 0.0);
+}
