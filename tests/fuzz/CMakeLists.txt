@@ -17,3 +17,4 @@ heatcover_add_fuzzer(fuzz_routes_geojson SOURCES FuzzRoutesGeoJson.cpp LIBS heat
 heatcover_add_fuzzer(fuzz_top_instance SOURCES FuzzTopInstance.cpp LIBS heatcover_plan)
 heatcover_add_fuzzer(fuzz_vehicle_profile SOURCES FuzzVehicleProfile.cpp LIBS heatcover_pipeline)
 heatcover_add_fuzzer(fuzz_class_map SOURCES FuzzClassMap.cpp LIBS heatcover_classify)
+heatcover_add_fuzzer(fuzz_threads SOURCES FuzzThreads.cpp LIBS heatcover_core)
