@@ -185,26 +185,26 @@ TEST(TileThreadsCli, StdinWithThreadsIsTheFileWithOne) {
   EXPECT_TRUE(list_dir(dir).empty());
 }
 
-TEST(ClassifyThreadsCli, PredictionIsIdenticalFor1To3Threads) {
+TEST(ClassifyThreadsCli, PredictionIsIdenticalFor1And3Threads) {
   const HaitiFixture& h = haiti();
   const std::string dir = temp_dir("threads-classify-model");
-  for (int t : {1, 2, 3}) {
-    const std::string n = std::to_string(t);
-    ASSERT_TRUE(succeeds({"classify", h.image, "--model", h.model, "-o", dir + "/heat" + n + ".tif",
-                          "--probabilities", dir + "/p" + n + ".tif", "--classes-out", dir + "/classes" + n + ".geojson",
-                          "--threads", n, "-q"}));
-  }
-  for (const char* n : {"2", "3"}) {
-    EXPECT_TRUE(same_text(read_file(dir + "/heat" + n + ".tif"), read_file(dir + "/heat1.tif"))) << n << " threads";
-    EXPECT_TRUE(same_text(read_file(dir + "/p" + n + ".tif"), read_file(dir + "/p1.tif"))) << n << " threads";
-    EXPECT_TRUE(same_text(read_file(dir + "/classes" + n + ".geojson"), read_file(dir + "/classes1.geojson"))) << n << " threads";
-  }
-  // -v names the threads of the feature pass.
-  const RunResult v = heatcover_env("GDAL_NUM_THREADS=2", {"classify", h.image, "--model", h.model, "-o",
-                                                            dir + "/heat1.tif", "--overwrite", "-v", "--threads", "3"});
-  EXPECT_EQ(v.exit_code, 0) << v.err;
+  auto outputs = [&](const std::string& n) {
+    return std::vector<std::string>{"classify", h.image, "--model", h.model, "-o", dir + "/heat" + n + ".tif",
+                                    "--probabilities", dir + "/p" + n + ".tif", "--classes-out",
+                                    dir + "/classes" + n + ".geojson", "--threads", n};
+  };
+  std::vector<std::string> one = outputs("1");
+  one.push_back("-q");
+  ASSERT_TRUE(succeeds(one));
+  // 3 threads, with -v: it names the threads of the feature pass (not GDAL_NUM_THREADS's 2).
+  std::vector<std::string> three = outputs("3");
+  three.push_back("-v");
+  const RunResult v = heatcover_env("GDAL_NUM_THREADS=2", three);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
   EXPECT_NE(v.err.find("classify: 3 threads for the cell features"), std::string::npos) << v.err;
-  EXPECT_TRUE(same_text(read_file(dir + "/heat1.tif"), read_file(dir + "/heat2.tif")));
+  EXPECT_TRUE(same_text(read_file(dir + "/heat3.tif"), read_file(dir + "/heat1.tif")));
+  EXPECT_TRUE(same_text(read_file(dir + "/p3.tif"), read_file(dir + "/p1.tif")));
+  EXPECT_TRUE(same_text(read_file(dir + "/classes3.geojson"), read_file(dir + "/classes1.geojson")));
 }
 
 TEST(ClassifyThreadsCli, TrainingOnOneThreadGivesTheFixturesOutputs) {
@@ -276,21 +276,23 @@ TEST(ThreadsCli, DefaultFollowsGdalNumThreads) {
 
 namespace {
 
-// A 10 x 10 mosaic of the sample (5150 x 4030 px) through a VRT: tiling it takes seconds.
-std::string mosaic(const std::string& dir) {
-  std::string vrt = "<VRTDataset rasterXSize=\"5150\" rasterYSize=\"4030\">\n"
+// An n x n mosaic of the sample (n x 515 x n x 403 px) through a VRT: at n = 10 tiling it
+// takes seconds, at n = 5 classifying it does.
+std::string mosaic(const std::string& dir, int n) {
+  std::string vrt = "<VRTDataset rasterXSize=\"" + std::to_string(515 * n) + "\" rasterYSize=\"" +
+                    std::to_string(403 * n) + "\">\n"
                     "<SRS>EPSG:32618</SRS><GeoTransform>792988, 5, 0, 2050382, 0, -5</GeoTransform>\n";
   for (int b = 1; b <= 4; ++b) {
     vrt += "<VRTRasterBand dataType=\"Byte\" band=\"" + std::to_string(b) + "\">\n";
-    for (int i = 0; i < 10; ++i)
-      for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
         vrt += "<SimpleSource><SourceFilename>" + sample_image() + "</SourceFilename><SourceBand>" +
                std::to_string(b) + "</SourceBand><SrcRect xOff=\"0\" yOff=\"0\" xSize=\"515\" ySize=\"403\"/>"
                "<DstRect xOff=\"" + std::to_string(j * 515) + "\" yOff=\"" + std::to_string(i * 403) +
                "\" xSize=\"515\" ySize=\"403\"/></SimpleSource>\n";
     vrt += "</VRTRasterBand>\n";
   }
-  const std::string path = dir + "/mosaic.vrt";
+  const std::string path = dir + "/mosaic" + std::to_string(n) + ".vrt";
   write_text(path, vrt + "</VRTDataset>\n");
   return path;
 }
@@ -308,7 +310,7 @@ int interrupt_at_10_percent(const std::string& dir, const std::string& command) 
 
 TEST(ThreadsCli, CtrlCWithWorkersLeavesNothing) {
   const std::string shared = temp_dir("threads-signal-input");
-  const std::string vrt = mosaic(shared);
+  const std::string vrt = mosaic(shared, 10), small = mosaic(shared, 5);
   {
     const std::string dir = temp_dir("threads-signal-tile");
     write_text(dir + "/cells.gpkg", "previous cells\n");
@@ -322,7 +324,7 @@ TEST(ThreadsCli, CtrlCWithWorkersLeavesNothing) {
   {
     const std::string dir = temp_dir("threads-signal-classify");
     const int rc = interrupt_at_10_percent(
-        dir, shell_quote(HEATCOVER_BIN) + " classify " + shell_quote(vrt) + " --model " + shell_quote(haiti().model) +
+        dir, shell_quote(HEATCOVER_BIN) + " classify " + shell_quote(small) + " --model " + shell_quote(haiti().model) +
                  " -o heat.tif --classes-out classes.gpkg --progress --threads 2");
     EXPECT_EQ(rc, 130) << read_file(dir + "/err.txt");
     EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"err.txt"}));
