@@ -162,6 +162,8 @@ void run_rows(int rows, const RowPoolOptions& options,
       return error || (!ready.empty() && ready.begin()->first == consumed) || finished_workers == threads;
     });
     if (error) break;
+    // One row at a time, ticking after each: while the workers outpace the consumer the
+    // next row is always ready, and progress (and Ctrl-C) must still be seen per row.
     while (!ready.empty() && ready.begin()->first == consumed) {
       auto node = ready.extract(ready.begin());
       lock.unlock();
@@ -169,6 +171,11 @@ void run_rows(int rows, const RowPoolOptions& options,
       lock.lock();
       ++consumed;
       worker_cv.notify_all();
+      const int d = done;
+      lock.unlock();
+      tick(d);
+      reported = d;
+      lock.lock();
     }
     const int d = done;
     const bool all_done = consumed == rows;

@@ -265,3 +265,31 @@ TEST(RowPool, CancelStopsTheWorkersAndTheTickReportsIt) {
     reset_cancel();
   }
 }
+
+TEST(RowPool, ASlowConsumerStillTicksAfterEveryRowAndSeesCancel) {
+  // Workers faster than the consumer: the next row is always ready, yet progress (and so
+  // Ctrl-C) must be seen after every consumed row, not only at the end.
+  reset_cancel();
+  RowPoolOptions o;
+  o.threads = 3;
+  o.chunk_rows = 2;
+  int consumed = 0, ticks = 0;
+  try {
+    run_rows<int>(
+        400, o, [&](int) -> std::function<int(int)> { return [](int r) { return r; }; },
+        [&](int, int&) {
+          std::this_thread::sleep_for(std::chrono::microseconds(300));
+          if (++consumed == 20) request_cancel();
+        },
+        [&](int) {
+          ++ticks;
+          if (cancel_requested()) fail(ExitCode::Interrupted, "tile", "", "interrupted");
+        });
+    FAIL() << "not interrupted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Interrupted);
+  }
+  reset_cancel();
+  EXPECT_EQ(consumed, 20);
+  EXPECT_GE(ticks, 20);
+}
