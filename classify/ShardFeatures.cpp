@@ -18,7 +18,7 @@ CellFeatures compute_window_features(const std::string& image, const geo::Raster
                                      const FeatureOptions& fo, double min_valid_fraction,
                                      const std::string& cnn_model, int cnn_input_size,
                                      const std::string& stage, const ProgressFn& progress,
-                                     const std::optional<double>& src_nodata) {
+                                     const std::optional<double>& src_nodata, int threads) {
   const geo::GridWindow& w = info.window;
   int ppc = std::max(1, info.pixels_per_cell);
   if (fo.max_pixels_per_cell > 0) ppc = std::min(ppc, fo.max_pixels_per_cell);
@@ -27,10 +27,10 @@ CellFeatures compute_window_features(const std::string& image, const geo::Raster
                     grown.rows == w.rows;
   if (same)
     return compute_cell_features(image, info.grid, fo, min_valid_fraction, cnn_model, cnn_input_size, stage,
-                                 progress, src_nodata);
+                                 progress, src_nodata, threads);
   const geo::CellGrid read_grid = geo::sub_grid(info.full_grid, grown);
   CellFeatures all = compute_cell_features(image, read_grid, fo, min_valid_fraction, cnn_model, cnn_input_size,
-                                           stage, progress, src_nodata);
+                                           stage, progress, src_nodata, threads);
   CellFeatures out;
   out.layout = all.layout;
   out.cnn_dims = all.cnn_dims;

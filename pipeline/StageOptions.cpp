@@ -39,6 +39,17 @@ double cell_size_option(const std::string& text, const std::string& stage) {
   return m;
 }
 
+void add_threads_option(po::options_description& desc, std::string& threads) {
+  desc.add_options()
+      ("threads", po::value(&threads), "threads reading and classifying rows of cells (in run also the optimiser's): N or ALL_CPUS (default: GDAL_NUM_THREADS if set, else ALL_CPUS; 1 = one thread); the outputs are the same for any N (plans: for a given N with --iterations)");
+}
+
+int threads_option(const po::variables_map& vm, const std::string& threads, const std::string& stage) {
+  if (vm.count("threads") && threads.empty())
+    fail(ExitCode::Usage, stage, "", "--threads '': expected a number of threads or ALL_CPUS");
+  return parse_threads(threads, stage);
+}
+
 void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope) {
   classify::ClassifyOptions& o = c.options;
   if (scope == StageScope::Command) {
@@ -82,6 +93,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("table", po::value(&o.table)->default_value("worldcover"), "land-cover code -> heat: worldcover or a code,heat[,name] CSV file")
       ("reduce", po::value(&c.reduce), "land-cover codes in a cell -> heat: majority (default), mean (of heats) or max");
   add_grid_options(desc, c.grid);
+  add_threads_option(desc, c.threads);
 }
 
 void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
@@ -90,6 +102,7 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   o.grid.cell_size_m = cell_size_option(c.cell_size, stage);
   o.grid.stage = stage;
   finish_grid_options(c.grid, vm, o.grid, stage);
+  o.threads = threads_option(vm, c.threads, stage);
   if (!c.src_nodata.empty()) {
     try {
       o.src_nodata = parse_number(c.src_nodata, "src-nodata");
@@ -157,7 +170,6 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("reserve", po::value(&p.reserve), "kept back from every endurance: a share (20%), a length (1km) or a flight time (3min); default 0")
       ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
       ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
-      ("threads", po::value(&p.threads), "optimiser threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS); --iterations runs repeat for a given N")
       ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
       ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)")
       ("covered", po::value(&opt.covered_sources)->composing(),
@@ -168,6 +180,10 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("resume", po::value(&opt.resume_path),
        "re-plan in flight: POSITIONS (OGR points or CSV lon,lat with uav, optional endurance_left, sortie); listed UAVs start "
        "there with what they have left and return to their launch, the others are dropped");
+  // run declares --threads once, with classify's options, for every stage.
+  if (scope == StageScope::Command)
+    desc.add_options()("threads", po::value(&p.threads),
+                       "optimiser threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS); --iterations runs repeat for a given N");
 }
 
 void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage) {
@@ -243,7 +259,8 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   opt.planner.seed = opt.seed;
   // Whichever option group declared --threads (run shares it with other stages).
   const std::string* threads = vm.count("threads") ? boost::any_cast<std::string>(&vm["threads"].value()) : nullptr;
-  opt.planner.threads = parse_threads(threads ? *threads : p.threads);
+  if (threads && threads->empty()) fail(ExitCode::Usage, stage, "", "--threads '': expected a number of threads or ALL_CPUS");
+  opt.planner.threads = parse_threads(threads ? *threads : p.threads, stage);
 }
 
 std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {

@@ -13,7 +13,7 @@ namespace heatcover::cli {
 int tile_command(int argc, char** argv) {
   CommonOptions common;
   int max_pixels = 0;
-  std::string src_nodata, image, output, cell_size = "40m", t_srs;
+  std::string src_nodata, image, output, cell_size = "40m", t_srs, threads;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)")
@@ -25,6 +25,7 @@ int tile_command(int argc, char** argv) {
        "read at most N x N samples per cell (finer imagery is averaged down, from an overview when the image has one; 0 = up to 128)");
   GridCli grid_cli;
   add_grid_options(desc, grid_cli);
+  add_threads_option(desc, threads);
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("image", 1).add("output", 1);
@@ -48,6 +49,7 @@ int tile_command(int argc, char** argv) {
   opt.overwrite = common.overwrite;
   opt.grid.cell_size_m = cell_size_option(cell_size, "tile");
   opt.grid.target_srs = t_srs;
+  opt.threads = threads_option(args.vm, threads, "tile");
   if (!src_nodata.empty()) {
     try {
       opt.read.src_nodata = parse_number(src_nodata, "src-nodata");

@@ -20,3 +20,4 @@ heatcover_add_fuzzer(fuzz_class_map SOURCES FuzzClassMap.cpp LIBS heatcover_clas
 heatcover_add_fuzzer(fuzz_grid_options SOURCES FuzzGridOptions.cpp LIBS heatcover_pipeline)
 heatcover_add_fuzzer(fuzz_covered_track SOURCES FuzzCoveredTrack.cpp LIBS heatcover_pipeline)
 heatcover_add_fuzzer(fuzz_resume_positions SOURCES FuzzResumePositions.cpp LIBS heatcover_pipeline)
+heatcover_add_fuzzer(fuzz_threads SOURCES FuzzThreads.cpp LIBS heatcover_core)

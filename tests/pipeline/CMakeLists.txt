@@ -97,3 +97,9 @@ heatcover_add_gtest(pipeline_covered_tests
   SOURCES CoveredTest.cpp
   LIBS heatcover_pipeline heatcover_robustness_support heatcover_testsupport
   LABELS cli)
+# --threads: byte-identical outputs for 1, 2, 3 threads; GDAL_NUM_THREADS; Ctrl-C with workers.
+heatcover_add_gtest(threads_tests
+  SOURCES ThreadsTest.cpp
+  LIBS heatcover_classify heatcover_geotestsupport heatcover_robustness_support
+  LABELS cli
+  FIXTURES haiti)
