@@ -100,6 +100,6 @@ heatcover_add_gtest(pipeline_covered_tests
 # --threads: byte-identical outputs for 1, 2, 3 threads; GDAL_NUM_THREADS; Ctrl-C with workers.
 heatcover_add_gtest(threads_tests
   SOURCES ThreadsTest.cpp
-  LIBS heatcover_classify heatcover_geotestsupport heatcover_robustness_support
+  LIBS heatcover_classify heatcover_robustness_support
   LABELS cli
   FIXTURES haiti)

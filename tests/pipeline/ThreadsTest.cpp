@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "classify/Classify.hpp"
-#include "geo/SyntheticRaster.hpp"
+#include "support/SyntheticRaster.hpp"
 #include "geo/Tiler.hpp"
 #include "robustness/RobustnessSupport.hpp"
 #include "support/HaitiFixture.hpp"
