@@ -42,6 +42,10 @@ TEST_F(BadPlan, SortiesAndTurnaround) {
   EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "3", "--turnaround=-5min"}, 2, {"--turnaround", "negative"}));
   EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "3", "--turnaround", "5mni"}, 2, {"--turnaround"}));
   EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "3", "--no-return"}, 2, {"--sorties", "--no-return"}));
+  // --resume re-plans the sortie in flight; later sorties are planned with --covered.
+  write_text(dir_ + "/positions.csv", "uav,lon,lat\n1,-72.33,18.54\n");
+  EXPECT_TRUE(refuses({"--endurance", "2km", "--sorties", "2", "--resume", dir_ + "/positions.csv"}, 2,
+                      {"--resume", "--covered", "--sorties"}));
   EXPECT_TRUE(refused_without_trace(dir_, {"run", sample_image(), "--labels", sample_labels(), "-o", "out",
                                            "--endurance", "2km", "--sorties", "0"},
                                     2, {"--sorties"}));
