@@ -13,6 +13,13 @@
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
+
+OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& stage, const std::string& path) {
+  OGRSpatialReference s;
+  if (s.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE) fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
+  s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  return s;
+}
 namespace {
 
 const geod_geodesic& wgs84_geodesic() {

@@ -7,6 +7,7 @@
 
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/GridCrs.hpp"
 
 namespace heatcover::geo {
 namespace {
@@ -39,10 +40,7 @@ void collect_polygons(const OGRGeometry* g, std::vector<GeometryPtr>& out) {
 NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage) {
   init_gdal();
   DatasetPtr ds = open_vector(path, stage);
-  OGRSpatialReference grid_srs;
-  if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
-  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  const OGRSpatialReference grid_srs = geo::grid_srs(grid, stage, path);
   NoFlyZones z;
   std::vector<GeometryPtr> in_grid;
   for (OGRLayer* layer : ds->GetLayers()) {

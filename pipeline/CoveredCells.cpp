@@ -20,6 +20,7 @@
 #include "export/Sqlite.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/GridCrs.hpp"
 #include "pipeline/VectorInput.hpp"
 
 namespace heatcover::pipeline {
@@ -59,13 +60,6 @@ bool is_routes_geojson(const std::string& path) {
   return head_of(path, size_t(64) << 20).find("\"heatcover_routes\"") != std::string::npos;
 }
 
-OGRSpatialReference grid_srs_of(const geo::CellGrid& grid, const std::string& stage, const std::string& path) {
-  OGRSpatialReference s;
-  if (s.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE) fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
-  s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return s;
-}
-
 std::string fmt_cell_size(double m) {
   char b[64];
   std::snprintf(b, sizeof b, "%g m", m);
@@ -84,7 +78,7 @@ struct PlannedCell {
 void check_same_grid(const std::vector<PlannedCell>& cells, const geo::CellGrid& grid, const std::string& what,
                      const std::string& stage, const std::string& path) {
   if (cells.empty()) return;
-  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), grid_srs_of(grid, stage, path), stage);
+  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, stage, path), stage);
   for (const auto& c : cells) {
     double x = c.lon, y = c.lat;
     const bool ok = to_grid->Transform(1, &x, &y);
@@ -119,7 +113,7 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::s
   std::vector<long long> ids;
   {
     auto st = out::prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission ORDER BY id", stage, path);
-    OGRSpatialReference mine = grid_srs_of(grid, stage, path);
+    OGRSpatialReference mine = geo::grid_srs(grid, stage, path);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       const long long id = sqlite3_column_int64(st.get(), 0);
       if (!s.mission_ids.empty() && std::find(s.mission_ids.begin(), s.mission_ids.end(), id) == s.mission_ids.end())
@@ -216,7 +210,7 @@ void collect(const OGRGeometry* g, std::vector<std::unique_ptr<OGRLineString>>& 
 long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footprint_m, const std::string& stage,
                 std::vector<uint8_t>& covered) {
   geo::DatasetPtr ds = open_vector_input(s.path, stage);
-  OGRSpatialReference grid_srs = grid_srs_of(grid, stage, s.path);
+  OGRSpatialReference grid_srs = geo::grid_srs(grid, stage, s.path);
   std::vector<std::unique_ptr<OGRLineString>> lines;
   // GPX files carry each track twice (tracks and track_points): points count only in
   // layers of points, joined in file order, and only when no layer has lines.

@@ -86,11 +86,7 @@ heatcover::Budget budget_after_reserve(const heatcover::Budget& e, const Reserve
 }
 
 double ground_length_factor(const geo::CellGrid& grid, const std::string& stage, const std::string& path) {
-  OGRSpatialReference srs;
-  if (srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
-  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  geo::TransformPtr to_wgs = geo::make_transform(srs, geo::wgs84(), stage);
+  geo::TransformPtr to_wgs = geo::make_transform(geo::grid_srs(grid, stage, path), geo::wgs84(), stage);
   const double c = grid.cell_size_m;
   const double w = grid.cols * c, h = grid.rows * c;
   const double dirs[4][2] = {{1, 0}, {0, 1}, {M_SQRT1_2, M_SQRT1_2}, {M_SQRT1_2, -M_SQRT1_2}};

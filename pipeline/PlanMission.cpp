@@ -13,6 +13,7 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/GridCrs.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/CoveredCells.hpp"
 #include "pipeline/ResumePositions.hpp"
@@ -156,10 +157,7 @@ void apply_resume(PlannedMission& m, const PlanOptions& o) {
   const std::string& path = o.resume_path;
   const UavPositions pos = read_positions(path, st);
   const geo::CellGrid& grid = m.heat.grid;
-  OGRSpatialReference grid_srs;
-  if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE) fail(ExitCode::Crs, st, o.heat_path, "grid CRS is not valid WKT");
-  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), grid_srs, st);
+  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, st, o.heat_path), st);
   std::vector<UavPosition> order = pos.uavs;
   std::sort(order.begin(), order.end(), [](const UavPosition& a, const UavPosition& b) { return a.uav < b.uav; });
   plan::Fleet resumed;
@@ -275,11 +273,7 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
          std::to_string(o.uavs) + " UAVs but only " + std::to_string(usable_cells) +
              " cells with heat to fly over; use at most " + std::to_string(usable_cells) + " UAVs");
   if (!o.launch_lonlat.empty()) {
-    OGRSpatialReference grid_srs;
-    if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-      fail(ExitCode::Crs, st, o.heat_path, "grid CRS is not valid WKT");
-    grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), grid_srs, st);
+    geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, st, o.heat_path), st);
     for (const auto& [lon, lat] : o.launch_lonlat) {
       double x = lon, y = lat;
       char buf[96];
@@ -360,10 +354,7 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
 
 out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOptions& o) {
   const geo::CellGrid& grid = m.heat.grid;
-  OGRSpatialReference grid_srs;
-  if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, o.stage, o.heat_path, "grid CRS is not valid WKT");
-  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  const OGRSpatialReference grid_srs = geo::grid_srs(grid, o.stage, o.heat_path);
   geo::TransformPtr to_wgs = geo::make_transform(grid_srs, geo::wgs84(), o.stage);
 
   out::RoutesDocument doc;
