@@ -72,3 +72,20 @@ add_subdirectory(export)
 add_subdirectory(pipeline)
 add_subdirectory(robustness)
 add_subdirectory(qgis)
+
+# The README's shell examples, run as written on the bundled sample in one scratch folder
+# (tests/tools/doc_examples.py: ```sh blocks in order; `<!-- example: ... -->` comments
+# above a block say what is skipped and why, or name an input no earlier block writes).
+add_test(NAME DocExamples.Readme
+  COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_examples.py
+          --doc ${CMAKE_SOURCE_DIR}/README.md --heatcover $<TARGET_FILE:heatcover>
+          --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/readme-examples)
+set_tests_properties(DocExamples.Readme PROPERTIES LABELS "cli;long" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S} COST 1000
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# ... and the runner itself runs, skips and reports a failing example as such.
+add_test(NAME DocExamples.FailingExampleFails
+  COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_examples.py
+          --doc ${CMAKE_CURRENT_SOURCE_DIR}/tools/data/failing-example.md --heatcover $<TARGET_FILE:heatcover>
+          --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/failing-example)
+set_tests_properties(DocExamples.FailingExampleFails PROPERTIES LABELS "cli" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "failing-example.md: 2 blocks run, 1 skipped, 1 failed")
