@@ -93,13 +93,13 @@ std::string black_corner_copy(const std::string& dir) {
 
 // 1. The README's plan example: its launch point lies inside the bundled scene.
 TEST(ReadmeAgrees, PlanExampleRunsOnTheSample) {
-  std::vector<std::string> cmd = readme_command("heatcover plan HEAT.tif");
-  ASSERT_GT(cmd.size(), 3u) << "README has no `heatcover plan HEAT.tif` example";
+  std::vector<std::string> cmd = readme_command("heatcover plan heat.tif -o routes.geojson --uavs");
+  ASSERT_GT(cmd.size(), 3u) << "README has no `heatcover plan heat.tif -o routes.geojson --uavs` example";
   const std::string dir = test::temp_dir("readme-plan");
   std::vector<std::string> args(cmd.begin() + 1, cmd.end());
   for (auto& a : args) {
-    if (a == "HEAT.tif") a = test::haiti().heat;
-    if (a == "ROUTES.geojson") a = dir + "/routes.geojson";
+    if (a == "heat.tif") a = test::haiti().heat;
+    if (a == "routes.geojson") a = dir + "/routes.geojson";
   }
   args.insert(args.end(), {"--iterations", "100", "-q"});  // bounded work; the example's options as written
   const auto r = test::run_heatcover(args);
