@@ -56,6 +56,15 @@ target_compile_options(heatcover_testsupport PRIVATE ${HEATCOVER_WARNINGS})
 target_compile_definitions(heatcover_testsupport PRIVATE HEATCOVER_BIN="$<TARGET_FILE:heatcover>"
   HEATCOVER_SAMPLES="${HEATCOVER_SAMPLES}" HEATCOVER_FIXTURE_DIR="${HEATCOVER_FIXTURE_DIR}")
 
+# Routes, heat rasters and ground-station samples for the tests of export/ and of the
+# commands that export (support/Exports.hpp); links export/, so apart from heatcover_testsupport.
+add_library(heatcover_export_fixtures STATIC support/Exports.cpp)
+target_include_directories(heatcover_export_fixtures PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heatcover_export_fixtures PUBLIC heatcover_export heatcover_testsupport)
+target_compile_options(heatcover_export_fixtures PRIVATE ${HEATCOVER_WARNINGS})
+target_compile_definitions(heatcover_export_fixtures PRIVATE
+  HEATCOVER_TEST_DATA="${HEATCOVER_TEST_DATA}" HEATCOVER_CHECK_OUTPUTS="${HEATCOVER_CHECK_OUTPUTS}")
+
 # The CTest fixture `haiti`: trains the sample once before the tests that need it.
 add_executable(heatcover_make_fixtures support/MakeFixtures.cpp)
 target_link_libraries(heatcover_make_fixtures PRIVATE heatcover_testsupport)

@@ -4,12 +4,6 @@ heatcover_add_gtest(export_routes_tests
   LIBS heatcover_export heatcover_testsupport
   LABELS unit)
 
-add_library(heatcover_export_fixtures STATIC ExportFixtures.cpp)
-target_include_directories(heatcover_export_fixtures PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(heatcover_export_fixtures PUBLIC heatcover_export heatcover_testsupport)
-target_compile_definitions(heatcover_export_fixtures PRIVATE
-  HEATCOVER_TEST_DATA="${HEATCOVER_TEST_DATA}" HEATCOVER_CHECK_OUTPUTS="${HEATCOVER_CHECK_OUTPUTS}")
-
 heatcover_add_gtest(export_ground_station_tests
   SOURCES GroundStationTest.cpp
   LIBS heatcover_export_fixtures

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "core/Error.hpp"
 #include "export/Export.hpp"
 #include "geo/Gdal.hpp"

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "core/Error.hpp"
 #include "export/MissionRecord.hpp"
 #include "export/Sha256.hpp"

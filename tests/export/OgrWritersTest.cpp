@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <map>
 
-#include "ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "core/Error.hpp"
 #include "export/Export.hpp"
 #include "geo/Gdal.hpp"

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "core/Error.hpp"
 #include "export/Export.hpp"
 #include "export/Palette.hpp"

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "core/Error.hpp"
 #include "export/Palette.hpp"
 

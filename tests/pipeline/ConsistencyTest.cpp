@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "export/ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "export/Palette.hpp"
 #include "geo/Gdal.hpp"
 #include "support/HaitiFixture.hpp"

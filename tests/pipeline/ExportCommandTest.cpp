@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "export/ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "export/RoutesGeoJson.hpp"
 #include "geo/Gdal.hpp"
 #include "support/TestSupport.hpp"

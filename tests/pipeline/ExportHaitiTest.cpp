@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "export/ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "export/RoutesGeoJson.hpp"
 #include "support/HaitiFixture.hpp"
 #include "support/TestSupport.hpp"

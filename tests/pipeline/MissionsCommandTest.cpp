@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "export/ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "export/Sha256.hpp"
 #include "support/TestSupport.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "export/ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "export/Palette.hpp"
 #include "support/TestSupport.hpp"
 

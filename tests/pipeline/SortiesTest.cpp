@@ -12,7 +12,7 @@
 #include <map>
 #include <set>
 
-#include "export/ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "export/RoutesGeoJson.hpp"
 #include "geo/Gdal.hpp"
 #include "support/HaitiFixture.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Synthetic inputs for the export tests: a heat raster on a UTM grid near Port-au-Prince
+// Synthetic inputs for the tests of export/ and of the commands that export: a heat raster on a UTM grid near Port-au-Prince
 // and routes over it whose waypoints are the exact cell centres (as plan writes them).
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "ExportFixtures.hpp"
+#include "support/Exports.hpp"
 
 #include <cmath>
 
