@@ -19,6 +19,7 @@
 #include "pipeline/BenchCommands.hpp"
 #include "pipeline/Cli.hpp"
 #include "plan/PaperBench.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::cli {
 namespace {
@@ -44,11 +45,8 @@ std::string pretty_algorithm(const std::string& a) {
   const std::string suffix = "+return";
   if (a.size() > suffix.size() && a.compare(a.size() - suffix.size(), suffix.size(), suffix) == 0)
     return pretty_algorithm(a.substr(0, a.size() - suffix.size())) + " (return)";
-  if (a == "zigzag") return "Zig-Zag";
-  if (a == "greedy") return "Na-Greedy";
-  if (a == "heuristic-greedy") return "Heu-Greedy";
-  if (a == "svrec") return "SVReC";
-  return a;
+  const plan::PlannerEntry* e = plan::find_planner(a);
+  return e && !e->paper_name.empty() ? e->paper_name : a;
 }
 
 // Cells of one table: settings with n UAVs whose map is the scene or a random map of `kind`.
@@ -314,7 +312,7 @@ int bench_paper_command(int argc, char** argv) {
       ("trials", po::value(&o.trials)->default_value(20), "trials per column (new random map and start cells each)")
       ("seed", po::value(&o.seed)->default_value(1), "base seed of maps and start cells")
       ("scene", po::value(&scene), "heat raster whose centre 19 x 20 cells replace the stand-in scene")
-      ("algorithm", po::value(&algorithms)->composing(), "planner to include (repeatable; default: the paper's four)")
+      ("algorithm", po::value(&algorithms)->composing(), ("planner to include (repeatable): " + plan::planner_list() + "; default the paper's: " + plan::paper_planner_list()).c_str())
       ("r-th", po::value(&o.planner.r_th)->default_value(o.planner.r_th), "SVReC r_th")
       ("box", po::value(&o.planner.box)->default_value(o.planner.box), "SVReC VwRR box")
       ("order", po::value(&order), "fleet order: sequential (default) or round-robin")

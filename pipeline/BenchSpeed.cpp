@@ -8,6 +8,7 @@
 #include "pipeline/Cli.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/PaperBench.hpp"
+#include "plan/PlannerRegistry.hpp"
 #include "plan/RandomMaps.hpp"
 
 namespace heatcover::cli {
@@ -19,7 +20,7 @@ int bench_speed_command(int argc, char** argv) {
   po::options_description desc("Options");
   desc.add_options()
       ("reps", po::value(&reps)->default_value(20), "repetitions of the 100 x 100 case")
-      ("algorithm", po::value(&algorithms)->composing(), "planner (repeatable; default: the paper's four)");
+      ("algorithm", po::value(&algorithms)->composing(), ("planner (repeatable): " + plan::planner_list() + "; default the paper's: " + plan::paper_planner_list()).c_str());
   add_common_options(desc, common);
   po::positional_options_description pos;
   ParsedArgs args = parse("bench speed", argc, argv, desc, pos, common);
@@ -30,7 +31,7 @@ int bench_speed_command(int argc, char** argv) {
     return 0;
   }
   if (reps < 1) fail(ExitCode::Usage, "bench", "", "--reps must be at least 1");
-  if (algorithms.empty()) algorithms = {"zigzag", "greedy", "heuristic-greedy", "svrec"};
+  if (algorithms.empty()) algorithms = plan::paper_planner_names();
   using Clock = std::chrono::steady_clock;
   std::cout << "| algorithm | map | UAVs x d_m | plans | median ms | max ms | mean R |\n|---|---|---|---:|---:|---:|---:|\n";
   struct Case {

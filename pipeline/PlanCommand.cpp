@@ -9,6 +9,7 @@
 #include "pipeline/MissionRecording.hpp"
 #include "pipeline/PlanMission.hpp"
 #include "pipeline/StageOptions.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::cli {
 
@@ -25,7 +26,9 @@ int plan_command(int argc, char** argv) {
   ParsedArgs args = parse("plan", argc, argv, desc, pos, common);
   if (args.help) {
     print_help("plan", "HEAT.tif -o ROUTES.geojson [options]",
-               "Plans UAV routes over a heat raster (MAEl-CPP) and writes them as GeoJSON (RFC 7946, WGS84).",
+               "Plans UAV routes over a heat raster (MAEl-CPP) and writes them as GeoJSON (RFC 7946, WGS84).\n\n"
+               "Algorithms (--algorithm; anytime: --time-limit or --iterations, Ctrl-C keeps the best plan so far):\n" +
+                   plan::planners_help(),
                desc);
     return 0;
   }

@@ -17,6 +17,7 @@
 #include "geo/MissionVectors.hpp"
 #include "pipeline/CoveredCells.hpp"
 #include "pipeline/ResumePositions.hpp"
+#include "plan/PlannerRegistry.hpp"
 #include "plan/RandomMaps.hpp"
 #include "plan/Sorties.hpp"
 
@@ -476,7 +477,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
 
 PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const ProgressFn& progress) {
   validate(o);
-  std::unique_ptr<plan::Planner> planner = plan::make_planner(o.algorithm);
+  const plan::PlannerEntry& planner = plan::planner_entry(o.algorithm, o.stage);
   PlannedMission m;
   m.heat = std::move(heat);
   m.graph = plan::HeatGraph(m.heat.grid.rows, m.heat.grid.cols, m.heat.heat);
@@ -508,11 +509,11 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
     m.fleet = plan::sortie_fleet(uavs, o.sorties);
     m.plan = plan::plan_sorties(m.graph, uavs, o.sorties, o.algorithm, o.planner, scaled(progress, 0.05, 0.9));
   } else {
-    m.plan = planner->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
+    m.plan = planner.make()->plan(m.graph, m.fleet, o.planner, scaled(progress, 0.05, 0.9));
   }
-  // Anytime optimiser: Ctrl-C during the search ends it with the best plan so far, which
+  // Anytime planners: Ctrl-C during the search ends it with the best plan so far, which
   // is then written as usual (a second Ctrl-C aborts the writing cleanly).
-  if (o.algorithm == "best" && cancel_requested()) {
+  if (planner.has(plan::PlannerCapability::Anytime) && cancel_requested()) {
     log_warning(o.stage, "interrupted: keeping the best plan found so far");
     reset_cancel();
   }

@@ -10,6 +10,7 @@
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/VehicleProfileFile.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::cli {
 namespace {
@@ -145,7 +146,7 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
   desc.add_options()
       ("uavs", po::value(&opt.uavs), "number of UAVs (default: 1, or the count of repeated --launch/--start-cell/--endurance)")
       ("endurance", po::value(&p.endurance)->composing(), "per-UAV budget: a length (10.8km) or a flight time (25min); once for all, or once per UAV")
-      ("algorithm", po::value(&opt.algorithm)->default_value("best"), "best (the optimiser, default), zigzag, greedy, heuristic-greedy or svrec")
+      ("algorithm", po::value(&opt.algorithm)->default_value(opt.algorithm), ("planner: " + plan::planner_list() + " (plan --help describes each)").c_str())
       ("launch", po::value(&p.launch)->composing(), "launch point lon,lat (WGS84); once for all, or once per UAV")
       ("launch-file", po::value(&p.launch_file), "launch sites: points in any OGR format and CRS, optional integer field 'uavs'")
       ("start-cell", po::value(&p.start_cell)->composing(), "start cell row,col; once for all, or once per UAV")

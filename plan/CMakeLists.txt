@@ -3,7 +3,8 @@
 add_library(heatcover_plan STATIC
   HeatGraph.cpp
   Route.cpp
-  Planner.cpp
+  PlannerRegistry.cpp
+  Planners.cpp
   StepPlanner.cpp
   ZigZag.cpp
   Greedy.cpp

@@ -16,6 +16,7 @@
 #include "core/Progress.hpp"
 #include "plan/HeatGraph.hpp"
 #include "plan/Planner.hpp"
+#include "plan/PlannerRegistry.hpp"
 #include "plan/RandomMaps.hpp"
 
 namespace heatcover::plan {
@@ -51,7 +52,7 @@ struct PaperCell {
 struct PaperBenchOptions {
   int trials = 20;
   uint64_t seed = 1;
-  std::vector<std::string> algorithms = {"zigzag", "greedy", "heuristic-greedy", "svrec"};
+  std::vector<std::string> algorithms = paper_planner_names();  // the paper's four (plan/Planners.cpp)
   PlannerOptions planner;
   HeatGraph scene;  // empty (0 x 0): scene_standin()
   double speed_mps = 15, hover_s = 2, cell_size_m = 40;

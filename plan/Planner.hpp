@@ -43,7 +43,8 @@ class Planner {
                     const ProgressFn& progress) const = 0;
 };
 
-// "zigzag", "greedy", "heuristic-greedy", "svrec", "best". Throws Error(Usage) if unknown.
+// The registered planners (plan/PlannerRegistry.hpp; the first is the default). Throws
+// Error(Usage) "unknown algorithm ... (known: ...)" if name is not registered.
 std::unique_ptr<Planner> make_planner(const std::string& name);
 std::vector<std::string> planner_names();
 

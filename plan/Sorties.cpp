@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 #include "plan/Best.hpp"
 #include "plan/Metrics.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -215,17 +216,27 @@ Plan plan_sorties_naive(const HeatGraph& g, const Fleet& uavs, int sorties, cons
 Plan plan_sorties(const HeatGraph& g, const Fleet& uavs, int sorties, const std::string& algorithm,
                   const PlannerOptions& options, const ProgressFn& progress, SortieStats* stats) {
   if (sorties < 1) fail(ExitCode::Usage, "plan", "", "--sorties must be 1 or more");
+  const PlannerEntry& planner = planner_entry(algorithm);
+  if (planner.sorties) return planner.sorties(g, uavs, sorties, options, progress, stats);
+  // A planner without its own sortie search: once on the n x K vehicles, then objective 3.
+  const Fleet vehicles = sortie_fleet(uavs, sorties);
+  const size_t n = uavs.uavs.size();
+  SortieStats st;
+  Plan p = planner.make()->plan(g, vehicles, options, progress);
+  order_sorties(g, vehicles, int(n), p);
+  st.joint_reward = plan_reward(p);
+  if (stats) *stats = st;
+  return p;
+}
+
+Plan plan_sorties_best(const HeatGraph& g, const Fleet& uavs, int sorties, const PlannerOptions& options,
+                       const ProgressFn& progress, SortieStats* stats) {
+  if (sorties < 1) fail(ExitCode::Usage, "plan", "", "--sorties must be 1 or more");
+  const std::string algorithm = "best";
   const Fleet base = with_return(uavs);
   const Fleet vehicles = sortie_fleet(uavs, sorties);
   const size_t n = uavs.uavs.size();
   SortieStats st;
-  if (algorithm != "best") {
-    Plan p = make_planner(algorithm)->plan(g, vehicles, options, progress);
-    order_sorties(g, vehicles, int(n), p);
-    st.joint_reward = plan_reward(p);
-    if (stats) *stats = st;
-    return p;
-  }
   // 1. The single-sortie plan: the floor for the first sorties.
   const Plan single = BestPlanner().plan(g, base, share(options, 0.4), scaled(progress, 0, 0.4));
   st.single_reward = plan_reward(single);

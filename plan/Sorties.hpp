@@ -14,7 +14,8 @@
 //  3. Reward early: routes are assigned to sortie slots by reward, richest first, among the
 //     UAVs that share a launch cell and a budget (their routes are interchangeable), so a
 //     UAV's earlier sortie carries at least as much as its later ones.
-// With another --algorithm than best the planner runs once on the n x K vehicles (in
+// That search is the optimiser's (plan_sorties_best, registered as best's sortie search in
+// plan/Planners.cpp). A planner registered without one runs once on the n x K vehicles (in
 // sortie-major order, so its sequential fleet order plans the first sorties first), then 3.
 //
 // Vehicle order everywhere (plans, metrics, routes): sortie-major, vehicle (s - 1) x n + u
@@ -43,6 +44,11 @@ struct SortieStats {
 // search 30% and the front-loading 10%; options.max_iterations applies to every search.
 Plan plan_sorties(const HeatGraph& g, const Fleet& uavs, int sorties, const std::string& algorithm,
                   const PlannerOptions& options, const ProgressFn& progress, SortieStats* stats = nullptr);
+
+// The optimiser's search over K sorties (objectives 1-3 above); plan_sorties() calls it
+// for `best` through the planner registry.
+Plan plan_sorties_best(const HeatGraph& g, const Fleet& uavs, int sorties, const PlannerOptions& options,
+                       const ProgressFn& progress, SortieStats* stats = nullptr);
 
 // The naive loop a user would script: K single-sortie plans one after another, each later
 // one on the graph with the earlier sorties' cells at zero reward. Same vehicle order.

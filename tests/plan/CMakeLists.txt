@@ -10,3 +10,7 @@ heatcover_add_gtest(plan_tests
           VehicleModelTest.cpp SeparationTest.cpp SortiesTest.cpp PrecoveredTest.cpp
   LIBS heatcover_plan heatcover_testsupport
   LABELS unit)
+heatcover_add_gtest(plan_registry_tests
+  SOURCES PlannerRegistryTest.cpp ToyPlanner.cpp
+  LIBS heatcover_plan heatcover_testsupport
+  LABELS unit)
