@@ -1,8 +1,8 @@
 #pragma once
-// `heatcover export`: routes.geojson -> KML, GPX, QGroundControl .plan, QGC WPL 110
-// .waypoints, GeoPackage, or a filtered GeoJSON copy. One library function per use:
-// export_routes() writes one target (one file per UAV for .plan/.waypoints), export_all()
-// writes the set `run` puts in its output folder.
+// `heatcover export`: routes.geojson -> the registered formats (export/FormatRegistry.hpp:
+// KML, GPX, QGroundControl .plan, QGC WPL 110 .waypoints, GeoPackage, a filtered GeoJSON
+// copy). One library function per use: export_routes() writes one target (one file per UAV
+// for per-UAV formats), export_all() writes a set of formats into one folder (`run`'s).
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,7 +11,7 @@
 
 namespace heatcover::out {
 
-enum class ExportFormat { Kml, Gpx, Plan, Waypoints, Gpkg, GeoJson };
+struct ExportFormat;  // export/FormatRegistry.hpp
 enum class Firmware { ArduPilot, Px4 };
 // How a ground-station mission ends after its last waypoint (--end). Rtl flies home in a
 // straight line, so it is only allowed when the routes budgeted that way back.
@@ -19,17 +19,17 @@ enum class MissionEnd { Land, Loiter, Rtl };
 // "land", "loiter", "rtl" -> MissionEnd; throws Error(Usage) otherwise.
 MissionEnd mission_end_from_name(const std::string& name, const std::string& stage = "export");
 
-// "kml", "LIBKML", "gpx", "plan", "qgc", "waypoints", "wpl", "gpkg", "geojson"... -> format.
-// Throws Error(Usage) naming the text when it is none of them.
-ExportFormat export_format_from_name(const std::string& name, const std::string& stage = "export");
-// From the target's extension; throws Error(Usage) when the extension is unknown.
-ExportFormat export_format_from_path(const std::string& path, const std::string& stage = "export");
-const char* export_format_extension(ExportFormat format);
+// A registered format's name, alias or extension ("kml", "LIBKML", "qgc", "wpl", "json"...)
+// -> its entry. Throws Error(Usage) naming the text and listing the formats otherwise.
+const ExportFormat& export_format_from_name(const std::string& name, const std::string& stage = "export");
+// From the target's extension (matched like a name); throws Error(Usage) when it has none
+// or an unknown one.
+const ExportFormat& export_format_from_path(const std::string& path, const std::string& stage = "export");
 
 struct ExportOptions {
   std::string stage = "export";
   bool overwrite = false;
-  std::optional<ExportFormat> format;      // -of; otherwise from the target's extension
+  std::string format;                      // -of: a format name or alias; "": from the target's extension
   int uav = 0;                             // --uav K (1-based); 0 = every UAV
   // Flight parameters; unset = the value stored in the routes file.
   std::optional<double> altitude_m;        // above the launch point (or above terrain with amsl)
@@ -48,9 +48,9 @@ struct ExportOptions {
   std::vector<std::string> creation_options;  // -co, passed to the OGR driver (kml, gpx, gpkg)
 };
 
-// Writes one export target ("-" = stdout for single-file formats). For .plan and
-// .waypoints without --uav, one file per UAV: <stem>-uav<K>.<ext> beside target; with
-// --uav K exactly target. All files appear together or none (AtomicOutputSet).
+// Writes one export target ("-" = stdout for single-file formats). For per-UAV formats
+// (.plan, .waypoints) without --uav, one file per UAV: <stem>-uav<K>.<ext> beside target;
+// with --uav K exactly target. All files appear together or none (AtomicOutputSet).
 // Returns the paths written.
 std::vector<std::string> export_routes(const RoutesDocument& routes, const std::string& target,
                                        const ExportOptions& options);
@@ -61,13 +61,28 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
 // the site's slug after it; with one sortie the names stay uavN (uav2, uav2-north).
 std::string uav_file_stem(const UavRoute& route, int sorties = 1);
 
-// What `run` writes into its output folder: routes.kml, uav<K>.plan, uav<K>.waypoints and,
-// when heat_path is set, quicklook.png (rendered from the heat raster and the routes).
+// One format of export_all(): single-file formats write `name`; per-UAV formats write
+// <uav_file_stem>.<extension> per UAV (name unused).
+struct ExportAllFile {
+  std::string format;  // a registered format's name
+  std::string name;
+};
+
+// A set of formats into one folder, all files together or none. By default what `run`
+// writes (pipeline/RunOutputs.cpp passes its own table): routes.kml, uav<K>.plan,
+// uav<K>.waypoints and, when heat_path is set, quicklook.png (rendered from the heat
+// raster and the routes).
 struct ExportAllOptions {
   ExportOptions export_options;   // format and uav are ignored
+  std::vector<ExportAllFile> files = {{"kml", "routes.kml"}, {"plan", ""}, {"waypoints", ""}};
   bool quicklook = true;          // needs export_options.heat_path
+  std::string quicklook_name = "quicklook.png";
 };
 std::vector<std::string> export_all(const RoutesDocument& routes, const std::string& folder,
                                     const ExportAllOptions& options);
+// The file names (no folder) export_all() writes for these routes, in its order.
+std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllOptions& options);
+// The file names of one ExportAllFile for these routes (one per UAV for per-UAV formats).
+std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllFile& file);
 
 }  // namespace heatcover::out

@@ -5,6 +5,7 @@
 #include "core/Log.hpp"
 #include "core/Units.hpp"
 #include "export/Export.hpp"
+#include "export/FormatRegistry.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 
@@ -16,6 +17,7 @@ int export_command(int argc, char** argv) {
   std::string input, output, altitude, speed, hover, end, firmware = "ardupilot";
   out::ExportOptions o;
   o.stage = stage;
+  bool list_formats = false;
   po::options_description desc("Options");
   desc.add_options()
       ("routes", po::value(&input), "routes file written by plan (- = stdin)")
@@ -29,20 +31,24 @@ int export_command(int argc, char** argv) {
       ("hover", po::value(&hover), "hold time on launch and cover waypoints, e.g. 2s (default: the routes file's)")
       ("end", po::value(&end), "after the last waypoint of .plan/.waypoints: rtl (default when the return was budgeted), land (default for open routes) or loiter; rtl is refused for open routes")
       ("camera", po::bool_switch(&o.camera_trigger), ".plan/.waypoints: take one image (MAV_CMD_IMAGE_START_CAPTURE) at the launch and every covered cell")
-      ("heat", po::value(&o.heat_path), "heat raster: adds the cells layer (.gpkg: all cells; .kml: covered cells)");
+      ("heat", po::value(&o.heat_path), "heat raster: adds the cells layer (.gpkg: all cells; .kml: covered cells)")
+      ("formats", po::bool_switch(&list_formats), "list the formats (name, extensions, files, what, -of aliases) on stdout and exit");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("routes", 1);
   ParsedArgs args = parse(stage, argc, argv, desc, pos, common);
   if (args.help) {
     print_help(stage, "ROUTES.geojson -o OUT [options]",
-               "Writes routes for QGIS and ground stations. Formats: .kml (Google Earth/QGIS: one Folder per\n"
-               "UAV, styles, ExtendedData), .gpx (one rte per UAV), .plan (QGroundControl) and .waypoints\n"
-               "(QGC WPL 110 for Mission Planner/ArduPilot): one file per UAV beside OUT, named after OUT's\n"
-               "stem: -o mission.plan writes mission-uav1.plan, mission-uav2.plan, ... (mission-uav<K>-<site>.plan\n"
-               "when the launch file names the site); with --uav K exactly OUT. .gpkg (routes, waypoints,\n"
-               "cells with --heat), .geojson (a copy, filtered by --uav).",
+               "Writes routes for QGIS and ground stations, in the format of OUT's extension or -of NAME:\n" +
+                   out::export_formats_help() +
+                   "Per-UAV formats write one file per UAV beside OUT, named after OUT's stem:\n"
+                   "-o mission.plan writes mission-uav1.plan, mission-uav2.plan, ... (mission-uav<K>-<site>.plan\n"
+                   "when the launch file names the site); with --uav K exactly OUT.",
                desc);
+    return 0;
+  }
+  if (list_formats) {
+    std::cout << out::export_formats_help();
     return 0;
   }
   if (input.empty()) fail(ExitCode::Usage, stage, "", "missing the routes file (heatcover export ROUTES.geojson -o OUT)");
@@ -55,7 +61,7 @@ int export_command(int argc, char** argv) {
   if (firmware == "ardupilot" || firmware == "apm") o.firmware = out::Firmware::ArduPilot;
   else if (firmware == "px4") o.firmware = out::Firmware::Px4;
   else fail(ExitCode::Usage, stage, "", "--firmware must be ardupilot or px4, got '" + firmware + "'");
-  if (!common.output_format.empty()) o.format = out::export_format_from_name(common.output_format, stage);
+  if (!common.output_format.empty()) o.format = out::export_format_from_name(common.output_format, stage).name;
   o.overwrite = common.overwrite;
   o.creation_options = common.creation_options;
 

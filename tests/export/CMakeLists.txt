@@ -33,3 +33,8 @@ heatcover_add_gtest(export_qgis_styles_tests
   SOURCES QgisStylesTest.cpp
   LIBS heatcover_export_fixtures
   LABELS unit)
+
+heatcover_add_gtest(export_format_registry_tests
+  SOURCES FormatRegistryTest.cpp ToyFormat.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)

@@ -10,6 +10,7 @@
 #include "support/Exports.hpp"
 #include "core/Error.hpp"
 #include "export/Export.hpp"
+#include "export/FormatRegistry.hpp"
 #include "geo/Gdal.hpp"
 #include "support/TestSupport.hpp"
 
@@ -202,13 +203,13 @@ TEST_F(OgrWritersTest, SingleWaypointUav) {
 
 TEST_F(OgrWritersTest, StdoutAndFormatOption) {
   ExportOptions o;
-  o.format = ExportFormat::Kml;
+  o.format = "kml";
   const std::string path = dir + "/noext";
   export_routes(routes, path, o);
   EXPECT_NE(test::read_file(path).find("<kml"), std::string::npos);
   EXPECT_THROW(export_format_from_path(dir + "/x.shp"), Error);
   EXPECT_THROW(export_format_from_name("shapefile"), Error);
-  EXPECT_EQ(export_format_from_path("A/B.WAYPOINTS"), ExportFormat::Waypoints);
+  EXPECT_EQ(export_format_from_path("A/B.WAYPOINTS").name, "waypoints");
 }
 
 TEST_F(OgrWritersTest, ExportAllWritesTheRunFolderSet) {
