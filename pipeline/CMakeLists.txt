@@ -14,6 +14,7 @@ add_library(heatcover_pipeline STATIC
   RenderCommand.cpp
   RunCommand.cpp
   RunMission.cpp
+  RunOutputs.cpp
   StageOptions.cpp
   GridCli.cpp
   MissionRecording.cpp

@@ -6,6 +6,7 @@
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 #include "pipeline/RunMission.hpp"
+#include "pipeline/RunOutputs.hpp"
 #include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
@@ -39,10 +40,10 @@ int run_command(int argc, char** argv) {
   if (args.help) {
     print_help("run", "IMAGE (--labels LABELS | --model MODEL | --landcover LC.tif) -o DIR [options]",
                "Tiles IMAGE into cells, classifies them into heat, plans the fleet's routes and exports\n"
-               "them, all into DIR: cells.gpkg, classes.gpkg, heat.tif (+ heat.qml QGIS style),\n"
-               "routes.geojson, routes.kml, uav<K>.plan and uav<K>.waypoints (uav<K>-<site>.plan when the\n"
-               "launch file names the site), quicklook.png, report.json and\n"
-               "mission.gpkg (each run appends one mission to it; --record FILE appends to another record too).",
+               "them, all into DIR:\n" +
+                   pipeline::run_outputs_help() +
+                   "uav<K>-<site>.plan when the launch file names the site, uav<K>-s<S>.plan with --sorties;\n"
+                   "--record FILE appends the mission to another record too.",
                desc);
     return 0;
   }
@@ -81,7 +82,8 @@ int run_command(int argc, char** argv) {
                std::to_string(cls.predicted_per_class[k]);
   if (!classes.empty()) log_info("run", "classes: " + classes);
   for (const auto& line : plan_summary_lines(r.mission)) log_info("run", line);
-  log_info("run", "mission " + std::to_string(r.mission_id) + " recorded; outputs in " + o.output_dir);
+  log_info("run", "mission " + std::to_string(r.mission_id) + " recorded; outputs in " + o.output_dir + ": " +
+                      r.files_summary);
   return 0;
 }
 

@@ -15,6 +15,7 @@
 #include "pipeline/CoveredCells.hpp"
 #include "pipeline/MissionRecording.hpp"
 #include "pipeline/QgisOutputs.hpp"
+#include "pipeline/RunOutputs.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,7 +25,7 @@ namespace {
 const char* kStage = "run";
 // The run folder's own record: a GeoPackage, so named .gpkg (GDAL warns about a GeoPackage
 // application_id in a file with another extension every time QGIS opens it).
-const char* kRecordName = "mission.gpkg";
+const std::string& kRecordName = run_file::record;
 // The name earlier versions gave it: a folder holding only that record still continues it
 // (copied into mission.gpkg; the old file is left as it was).
 const char* kLegacyRecordName = "mission.sqlite";
@@ -126,15 +127,6 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
 
 }  // namespace
 
-std::vector<std::string> run_output_names(const out::RoutesDocument& routes) {
-  std::vector<std::string> names = {"cells.gpkg", "classes.gpkg", "heat.tif", "heat.qml", "heat.class.qml",
-                                    "routes.geojson", "routes.kml"};
-  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u, routes.sorties) + ".plan");
-  for (const auto& u : routes.uavs) names.push_back(out::uav_file_stem(u, routes.sorties) + ".waypoints");
-  names.insert(names.end(), {"quicklook.png", "report.json", kRecordName});
-  return names;
-}
-
 RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   if (o.output_dir.empty()) fail(ExitCode::Usage, kStage, "", "no output folder given (-o DIR)");
   if (o.image.empty() && o.classify.landcover.empty())
@@ -164,7 +156,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   if (have_image) {
     geo::TileOptions t;
     t.image = o.image;
-    t.output = work.file("cells.gpkg");
+    t.output = work.file(run_file::cells);
     t.grid = o.classify.grid;
     t.grid.stage = "tile";
     t.read.src_nodata = o.classify.src_nodata;
@@ -178,8 +170,8 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   // does, so run and the shell pipe classify -> plan -> export give the same heat).
   classify::ClassifyOptions c = o.classify;
   c.image = o.image;
-  c.output = work.file("heat.tif");
-  c.classes_out = work.file("classes.gpkg");
+  c.output = work.file(run_file::heat);
+  c.classes_out = work.file(run_file::classes);
   c.classes_format.clear();
   const std::string classify_report = work.file("classify-report.json");
   c.report = (c.labels.empty() ? std::string() : classify_report);
@@ -191,27 +183,29 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
 
   // 3. plan on the heat raster just written.
   PlanOptions p = o.plan;
-  p.heat_path = work.file("heat.tif");
+  p.heat_path = work.file(run_file::heat);
   p.stage = "plan";
   result.mission = plan_mission(p, scaled(progress, 0.5, 0.85));
   out::RoutesWriteOptions wo;
   wo.stage = "plan";
-  write_routes_geojson(result.mission.routes, work.file("routes.geojson"), wo);
+  write_routes_geojson(result.mission.routes, work.file(run_file::routes), wo);
   // Export what the file says (coordinates rounded as written), so every format matches
   // routes.geojson exactly, as it does when the stages are chained through files or pipes.
-  result.mission.routes = out::read_routes_geojson(work.file("routes.geojson"), "export");
+  result.mission.routes = out::read_routes_geojson(work.file(run_file::routes), "export");
 
   // 4. export for QGIS and the ground stations, and the quick look.
-  out::ExportAllOptions ea;
-  ea.export_options = o.export_options;
+  out::ExportAllOptions ea = run_export_all_options(o.export_options);
   ea.export_options.stage = "export";
-  ea.export_options.heat_path = work.file("heat.tif");
+  ea.export_options.heat_path = work.file(run_file::heat);
   ea.export_options.overwrite = false;
   out::export_all(result.mission.routes, work.path().string(), ea);
   report_progress(progress, 0.92, "exported", kStage);
 
   // 5. the mission record: DIR/mission.gpkg keeps the missions of earlier runs.
-  const std::vector<std::string> names = run_output_names(result.mission.routes);
+  RunFacts facts;
+  facts.image = have_image;
+  facts.class_names = !result.classification.heat.class_names.empty();
+  const std::vector<std::string> names = run_output_names(result.mission.routes, facts);
   const std::string existing_record = earlier_record(dir).string();
   ec.clear();
   if (!existing_record.empty()) fs::copy_file(existing_record, work.file(kRecordName), ec);
@@ -237,8 +231,11 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   ro.stage = "record";
   result.mission_id = out::append_mission(work.file(kRecordName), record, ro);
 
-  write_text(work.file("report.json"), run_report(classify_report, result.mission, names));
+  write_text(work.file(run_file::report), run_report(classify_report, result.mission, names));
   fs::remove(classify_report, ec);
+  // Every output of the table, before anything moves: a stage that skipped one is a bug.
+  require_run_outputs(work.path().string(), dir.string(), names);
+  result.files_summary = run_outputs_summary(result.mission.routes, facts);
 
   // 6. move everything into DIR (each rename is atomic), then the extra records.
   report_progress(progress, 0.97, "moving into place", kStage);
@@ -246,12 +243,11 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   if (!fs::is_directory(dir, ec)) fail(ExitCode::Output, kStage, o.output_dir, "cannot create the folder");
   for (const auto& name : names) {
     const fs::path from = work.path() / name;
-    if (!fs::exists(from, ec)) continue;
     fs::rename(from, dir / name, ec);
     if (ec) fail(ExitCode::Output, kStage, (dir / name).string(), "cannot move into place: " + ec.message());
     result.files.push_back((dir / name).string());
     // heat.tif's class names travel in its side file.
-    if (name == "heat.tif" && fs::exists(from.string() + ".aux.xml", ec))
+    if (name == run_file::heat && fs::exists(from.string() + ".aux.xml", ec))
       fs::rename(from.string() + ".aux.xml", (dir / name).string() + ".aux.xml", ec);
   }
   for (const auto& r : o.records) {

@@ -28,11 +28,9 @@ struct RunResult {
   classify::ClassifyResult classification;
   PlannedMission mission;
   long long mission_id = 0;             // id in DIR/mission.gpkg
-  std::vector<std::string> files;       // what is in DIR now
+  std::vector<std::string> files;       // what is in DIR now (pipeline/RunOutputs.hpp)
+  std::string files_summary;            // the same, in short (run_outputs_summary)
 };
-
-// The files run writes into DIR (names only), in a fixed order.
-std::vector<std::string> run_output_names(const out::RoutesDocument& routes);
 
 RunResult run_mission(const RunOptions& options, const ProgressFn& progress);
 

@@ -4,6 +4,11 @@ heatcover_add_gtest(pipeline_cli_tests
   LIBS heatcover_pipeline heatcover_testsupport
   LABELS unit cli)
 
+heatcover_add_gtest(pipeline_registry_tests
+  SOURCES RegistryTest.cpp
+  LIBS heatcover_pipeline heatcover_export_fixtures
+  LABELS unit cli)
+
 heatcover_add_gtest(pipeline_plan_tests
   SOURCES PlanCommandTest.cpp
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport

@@ -1,0 +1,172 @@
+// The registries seen from outside: run's outputs table (pipeline/RunOutputs.hpp) is
+// consistent with the export formats, and every list a user reads (plan --help, bench
+// helps, export --help and --formats, run --help, the README, the QGIS plugin's choices)
+// names exactly what is registered.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <set>
+
+#include "core/Error.hpp"
+#include "support/Exports.hpp"
+#include "export/FormatRegistry.hpp"
+#include "pipeline/RunOutputs.hpp"
+#include "plan/PlannerRegistry.hpp"
+#include "support/TestSupport.hpp"
+
+using namespace heatcover;
+using namespace heatcover::pipeline;
+
+namespace {
+
+std::string readme() { return test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/README.md"); }
+
+// The README from the heading `title` to the next heading of the same or a higher level.
+std::string readme_section(const std::string& title) {
+  const std::string text = readme();
+  const size_t start = text.find("\n" + title + "\n");
+  if (start == std::string::npos) return "";
+  const size_t level = title.find(' ');
+  const std::string next = "\n" + title.substr(0, level) + " ";
+  size_t end = text.find(next, start + title.size() + 1);
+  return text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+std::string readme_line(const std::string& prefix) {
+  const std::string text = readme();
+  const size_t at = text.find(prefix);
+  if (at == std::string::npos) return "";
+  return text.substr(at, text.find('\n', at) - at);
+}
+
+// Runs of white space as one space.
+std::string collapsed(const std::string& text) {
+  return std::regex_replace(text, std::regex(R"(\s+)"), " ");
+}
+
+}  // namespace
+
+TEST(RunOutputs, TheTableIsConsistentWithTheExportFormats) {
+  std::set<std::string> names;
+  for (const auto& o : run_outputs()) {
+    EXPECT_TRUE(names.insert(o.name).second) << o.name;
+    EXPECT_FALSE(o.summary.empty()) << o.name;
+    EXPECT_FALSE(o.writer.empty()) << o.name;
+    if (o.export_format.empty()) continue;
+    const out::ExportFormat* f = out::find_export_format(o.export_format);
+    ASSERT_NE(f, nullptr) << o.name << ": " << o.export_format;
+    EXPECT_EQ(o.writer, "export") << o.name;
+    // The shown name has the format's extension (uav<K>.plan, routes.kml).
+    EXPECT_EQ(o.name.substr(o.name.size() - f->extension().size() - 1), "." + f->extension()) << o.name;
+  }
+  // run asks export_all() for exactly the table's export files.
+  const auto ea = run_export_all_options(out::ExportOptions{});
+  std::vector<std::string> formats;
+  for (const auto& f : ea.files) formats.push_back(f.format);
+  EXPECT_EQ(formats, (std::vector<std::string>{"kml", "plan", "waypoints"}));
+  EXPECT_EQ(ea.quicklook_name, run_file::quicklook);
+}
+
+TEST(RunOutputs, NamesExpandPerUavAndDropWhatTheRunDoesNotWrite) {
+  const out::RoutesDocument routes = test::sample_routes(test::sample_heat(), 2);
+  const std::vector<std::string> all = run_output_names(routes, {});
+  EXPECT_EQ(all, (std::vector<std::string>{"cells.gpkg", "classes.gpkg", "heat.tif", "heat.qml", "heat.class.qml",
+                                           "routes.geojson", "routes.kml", "uav1.plan", "uav2.plan", "uav1.waypoints",
+                                           "uav2.waypoints", "quicklook.png", "report.json", "mission.gpkg"}));
+  RunFacts landcover_only;
+  landcover_only.image = false;
+  landcover_only.class_names = false;
+  const auto fewer = run_output_names(routes, landcover_only);
+  EXPECT_EQ(std::count(fewer.begin(), fewer.end(), "cells.gpkg"), 0);
+  EXPECT_EQ(std::count(fewer.begin(), fewer.end(), "heat.class.qml"), 0);
+  EXPECT_EQ(fewer.size(), all.size() - 2);
+  const std::string summary = run_outputs_summary(routes, {});
+  EXPECT_NE(summary.find("2 x uav<K>.plan"), std::string::npos) << summary;
+  EXPECT_EQ(summary.rfind("cells.gpkg, classes.gpkg", 0), 0u) << summary;
+}
+
+TEST(RunOutputs, AMissingOutputIsAnInternalErrorNamingTheFile) {
+  const std::string work = test::temp_dir("run-outputs-work");
+  const std::vector<std::string> names = {"a.txt", "b.txt"};
+  std::ofstream(work + "/a.txt") << "a";
+  try {
+    require_run_outputs(work, "/out/dir", names);
+    FAIL() << "b.txt is missing";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Internal);
+    EXPECT_EQ(int(e.code()), 1);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/out/dir/b.txt"), std::string::npos) << what;
+    EXPECT_NE(what.find("expected output was not written"), std::string::npos) << what;
+  }
+  std::ofstream(work + "/b.txt") << "b";
+  EXPECT_NO_THROW(require_run_outputs(work, "/out/dir", names));
+}
+
+TEST(RunOutputs, RunHelpAndTheReadmeListEveryOutput) {
+  const auto help = test::run_heatcover({"run", "--help"});
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  const std::string section = readme_section("### heatcover run");
+  ASSERT_FALSE(section.empty());
+  for (const auto& o : run_outputs()) {
+    EXPECT_NE(help.out.find("  " + o.name + " "), std::string::npos) << o.name << "\n" << help.out;
+    EXPECT_NE(section.find("`" + o.name + "`"), std::string::npos) << o.name << " is not in the README's run table";
+  }
+  EXPECT_NE(help.out.find(run_outputs_help()), std::string::npos);
+}
+
+TEST(PlannerRegistryCli, PlanHelpBenchHelpsErrorsAndReadmeNameEveryPlanner) {
+  const auto plan = test::run_heatcover({"plan", "--help"});
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_NE(plan.out.find(plan::planners_help()), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("lookahead"), std::string::npos);
+  // The --algorithm option's own line (boost wraps it: compared with the spaces collapsed).
+  EXPECT_NE(collapsed(plan.out).find("planner: " + plan::planner_list() + " "), std::string::npos) << plan.out;
+  for (const char* bench : {"paper", "speed"}) {
+    const auto b = test::run_heatcover({"bench", bench, "--help"});
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    EXPECT_NE(b.out.find(plan::paper_planner_list()), std::string::npos) << bench << "\n" << b.out;
+  }
+  const auto bad = test::run_heatcover({"bench", "paper", "--algorithm", "astar"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("unknown algorithm 'astar' (known: " + plan::planner_list() + ")"), std::string::npos)
+      << bad.err;
+  // The README's option row and its descriptions.
+  const std::string row = readme_line("| `--algorithm A` |");
+  const std::string text = readme();
+  for (const auto& e : plan::planner_registry()) {
+    EXPECT_NE(row.find("`" + e.name + "`"), std::string::npos) << e.name << ": " << row;
+    EXPECT_TRUE(text.find("- **" + e.name + "**") != std::string::npos ||
+                text.find("(`--algorithm " + e.name + "`") != std::string::npos)
+        << e.name << " is not described in the README";
+  }
+}
+
+TEST(PlannerRegistryCli, TheQgisPluginOffersExactlyTheRegisteredPlanners) {
+  const std::string py = test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/qgis/heatcover_provider/algorithms.py");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(py, m, std::regex(R"(ALGORITHMS_ENUM = \[([^\]]*)\])")));
+  std::vector<std::string> names;
+  const std::string list = m[1];
+  const std::regex quoted(R"re("([^"]+)")re");
+  for (std::sregex_iterator it(list.begin(), list.end(), quoted), end; it != end; ++it)
+    names.push_back((*it)[1]);
+  EXPECT_EQ(names, plan::planner_names());
+}
+
+TEST(FormatRegistryCli, ExportFormatsHelpAndReadmeNameEveryFormat) {
+  const auto formats = test::run_heatcover({"export", "--formats"});
+  ASSERT_EQ(formats.exit_code, 0) << formats.err;
+  EXPECT_EQ(formats.out, out::export_formats_help());
+  const auto help = test::run_heatcover({"export", "--help"});
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_NE(help.out.find(out::export_formats_help()), std::string::npos) << help.out;
+  const std::string row = readme_line("The format comes from the extension of `-o` or from `-of`");
+  for (const auto& f : out::export_formats())
+    EXPECT_NE(row.find("`" + f.name + "`"), std::string::npos) << f.name << ": " << row;
+  const auto bad = test::run_heatcover({"export", "routes.geojson", "-o", "x.kml", "-of", "shapefile"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("(formats: " + out::export_format_list() + ")"), std::string::npos) << bad.err;
+}
