@@ -77,39 +77,48 @@ std::string file_extension(const std::string& path) {
   return ext;
 }
 
-void check_writable_target(const std::string& target, bool overwrite, const std::string& stage) {
+void check_writable_target(const std::string& target, bool overwrite) {
   if (target == "-") return;
-  if (target.empty()) fail(ExitCode::Usage, stage, "", "no output given (-o)");
+  if (target.empty()) fail(ExitCode::Usage, "", "no output given (-o)");
   std::error_code ec;
   const fs::path t(target);
   if (fs::is_directory(t, ec))
-    fail(ExitCode::Output, stage, target, "is a directory, expected a file name");
+    fail(ExitCode::Output, target, "is a directory, expected a file name");
   // The rename of an atomic write would replace a device node or a pipe (-o /dev/stdout,
   // /dev/null) by a plain file, for every user of the system when run as root.
   if (fs::exists(t, ec) && !fs::is_regular_file(t, ec))
-    fail(ExitCode::Output, stage, target,
+    fail(ExitCode::Output, target,
          "is not a regular file (a device, pipe or socket); write to a file, or use -o - for stdout");
   if (fs::exists(t, ec) && !overwrite)
-    fail(ExitCode::Output, stage, target, "already exists (use --overwrite to replace it)");
+    fail(ExitCode::Output, target, "already exists (use --overwrite to replace it)");
   const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec))
-    fail(ExitCode::Output, stage, target, "folder '" + dir.string() + "' does not exist");
+    fail(ExitCode::Output, target, "folder '" + dir.string() + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
-    fail(ExitCode::Output, stage, target, "folder '" + dir.string() + "' is not writable");
+    fail(ExitCode::Output, target, "folder '" + dir.string() + "' is not writable");
 }
 
-AtomicOutput::AtomicOutput(std::string target, bool overwrite, std::string stage)
-    : target_(std::move(target)), stage_(std::move(stage)) {
-  check_writable_target(target_, overwrite, stage_);
-  temp_ = is_stdout() ? stdout_temp_name(stage_) : temp_name_for(target_);
+AtomicOutput::AtomicOutput(std::string target, bool overwrite) : target_(std::move(target)) {
+  check_writable_target(target_, overwrite);
+  temp_ = is_stdout() ? stdout_temp_name(current_stage()) : temp_name_for(target_);
   remove_quietly(temp_);
   register_temp(temp_);
 }
 
+void check_writable_target(const std::string& target, bool overwrite, const std::string& stage) {
+  const ScopedStage scope(stage);
+  check_writable_target(target, overwrite);
+}
+AtomicOutput::AtomicOutput(std::string target, bool overwrite, const std::string& stage)
+    : AtomicOutput((ScopedStage(stage), std::move(target)), overwrite) {}
+AtomicOutputSet::AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite,
+                                 const std::string& stage)
+    : AtomicOutputSet((ScopedStage(stage), targets), overwrite) {}
+
 AtomicOutput::AtomicOutput(AtomicOutput&& o) noexcept
     : target_(std::move(o.target_)),
       temp_(std::move(o.temp_)),
-      stage_(std::move(o.stage_)),
+      opened_in_(std::move(o.opened_in_)),
       committed_(o.committed_) {
   o.committed_ = true;  // the moved-from object owns nothing
   o.temp_.clear();
@@ -124,11 +133,12 @@ AtomicOutput::~AtomicOutput() {
 
 void AtomicOutput::commit() {
   if (committed_) return;
+  const AdoptedStages stages(opened_in_);
   // Ctrl-C during writing: the user asked to stop, so the previous file stays in place.
-  if (cancel_requested()) fail(ExitCode::Interrupted, stage_, target_, "interrupted");
+  if (cancel_requested()) fail(ExitCode::Interrupted, target_, "interrupted");
   std::error_code ec;
   if (!fs::exists(temp_, ec))
-    fail(ExitCode::Internal, stage_, target_, "nothing was written to the temporary file");
+    fail(ExitCode::Internal, target_, "nothing was written to the temporary file");
   if (is_stdout()) {
     std::ifstream in(temp_, std::ios::binary);
     std::cout.flush();
@@ -136,25 +146,24 @@ void AtomicOutput::commit() {
     std::cout.flush();
     in.close();
     remove_quietly(temp_);
-    if (!std::cout) fail(ExitCode::Output, stage_, "-", "cannot write to stdout");
+    if (!std::cout) fail(ExitCode::Output, "-", "cannot write to stdout");
   } else {
     if (std::rename(temp_.c_str(), target_.c_str()) != 0) {
       const std::string why = std::strerror(errno);
       remove_quietly(temp_);
       unregister_temp(temp_);
       committed_ = true;
-      fail(ExitCode::Output, stage_, target_, "cannot move the finished file into place: " + why);
+      fail(ExitCode::Output, target_, "cannot move the finished file into place: " + why);
     }
   }
   unregister_temp(temp_);
   committed_ = true;
 }
 
-AtomicOutputSet::AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite,
-                                 const std::string& stage) {
-  for (const auto& t : targets) check_writable_target(t, overwrite, stage);
+AtomicOutputSet::AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite) {
+  for (const auto& t : targets) check_writable_target(t, overwrite);
   outputs_.reserve(targets.size());
-  for (const auto& t : targets) outputs_.emplace_back(t, overwrite, stage);
+  for (const auto& t : targets) outputs_.emplace_back(t, overwrite);
 }
 
 void AtomicOutputSet::commit() {

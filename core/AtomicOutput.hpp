@@ -3,7 +3,7 @@
 // only when complete, so a failure, Ctrl-C or a kill never leaves a half-written file
 // and never damages the file the user already had.
 //
-//   AtomicOutput out(path, overwrite, "tile");   // refuses an existing target without overwrite
+//   AtomicOutput out(path, overwrite);           // refuses an existing target without overwrite
 //   write_everything_to(out.temp_path());
 //   out.commit();                                  // rename (or stream to stdout for "-")
 //
@@ -11,13 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "core/ErrorContext.hpp"
+
 namespace heatcover {
 
 class AtomicOutput {
  public:
   // target "-" means stdout: the content goes to a temporary file in $TMPDIR and is
   // copied to stdout by commit().
-  AtomicOutput(std::string target, bool overwrite, std::string stage);
+  AtomicOutput(std::string target, bool overwrite);
+  AtomicOutput(std::string target, bool overwrite, const std::string& stage);
   ~AtomicOutput();
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
@@ -32,7 +35,7 @@ class AtomicOutput {
  private:
   std::string target_;
   std::string temp_;
-  std::string stage_;
+  StageSnapshot opened_in_;  // the stages open where it was made: commit()'s errors name them
   bool committed_ = false;
 };
 
@@ -40,6 +43,7 @@ class AtomicOutput {
 // Every target is checked before anything is written.
 class AtomicOutputSet {
  public:
+  AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite);
   AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite, const std::string& stage);
   AtomicOutput& operator[](size_t i) { return outputs_[i]; }
   size_t size() const { return outputs_.size(); }
@@ -51,6 +55,7 @@ class AtomicOutputSet {
 
 // Throws Error(Output) when target exists and overwrite is false, or when its folder
 // does not exist. "-" always passes.
+void check_writable_target(const std::string& target, bool overwrite);
 void check_writable_target(const std::string& target, bool overwrite, const std::string& stage);
 
 // Removes every temporary file still registered (used by the last-chance signal path).

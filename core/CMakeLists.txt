@@ -2,6 +2,7 @@
 # Depends on nothing but the standard library.
 add_library(heatcover_core STATIC
   Error.cpp
+  ErrorContext.cpp
   Units.cpp
   Text.cpp
   Progress.cpp

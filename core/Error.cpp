@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/ErrorContext.hpp"
+
 namespace heatcover {
 namespace {
 // Length of the valid UTF-8 sequence at s[i], 0 when it is not one.
@@ -57,6 +59,10 @@ Error::Error(ExitCode code, std::string stage, std::string path, std::string mes
       stage_(std::move(stage)),
       path_(std::move(path)),
       message_(one_line(message, 400)) {}
+
+void fail(ExitCode code, const std::string& path, const std::string& message) {
+  throw Error(code, current_stage(), path, message);
+}
 
 void fail(ExitCode code, const std::string& stage, const std::string& path,
           const std::string& message) {

@@ -36,7 +36,10 @@ class Error : public std::runtime_error {
   std::string message_;
 };
 
-// Shorthands so call sites read like the message they produce.
+// Shorthand so call sites read like the message they produce: the stage is the innermost
+// one open on this thread (core/ErrorContext.hpp), "heatcover" when none is.
+[[noreturn]] void fail(ExitCode code, const std::string& path, const std::string& message);
+// With an explicit stage, for a message that belongs to another stage than the open one.
 [[noreturn]] void fail(ExitCode code, const std::string& stage, const std::string& path,
                        const std::string& message);
 

@@ -3,11 +3,14 @@
 #include <cstdio>
 #include <mutex>
 
+#include "core/ErrorContext.hpp"
+
 namespace heatcover {
 namespace {
 LogLevel g_level = LogLevel::Info;
 std::mutex g_mutex;
-void emit(const std::string& stage, const char* prefix, const std::string& message) {
+void emit(const char* prefix, const std::string& message) {
+  const std::string stage = current_stage();
   std::lock_guard<std::mutex> lock(g_mutex);
   std::fprintf(stderr, "%s: %s%s\n", stage.c_str(), prefix, message.c_str());
 }
@@ -16,14 +19,27 @@ void emit(const std::string& stage, const char* prefix, const std::string& messa
 void set_log_level(LogLevel level) { g_level = level; }
 LogLevel log_level() { return g_level; }
 
+void log_info(const std::string& message) {
+  if (g_level >= LogLevel::Info) emit("", message);
+}
+void log_debug(const std::string& message) {
+  if (g_level >= LogLevel::Debug) emit("", message);
+}
+void log_warning(const std::string& message) {
+  if (g_level >= LogLevel::Info) emit("warning: ", message);
+}
+
 void log_info(const std::string& stage, const std::string& message) {
-  if (g_level >= LogLevel::Info) emit(stage, "", message);
+  const ScopedStage scope(stage);
+  log_info(message);
 }
 void log_debug(const std::string& stage, const std::string& message) {
-  if (g_level >= LogLevel::Debug) emit(stage, "", message);
+  const ScopedStage scope(stage);
+  log_debug(message);
 }
 void log_warning(const std::string& stage, const std::string& message) {
-  if (g_level >= LogLevel::Info) emit(stage, "warning: ", message);
+  const ScopedStage scope(stage);
+  log_warning(message);
 }
 
 }  // namespace heatcover

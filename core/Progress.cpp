@@ -4,6 +4,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover {
 
@@ -18,11 +19,16 @@ ProgressFn scaled(const ProgressFn& parent, double from, double to) {
   };
 }
 
+void report_progress(const ProgressFn& fn, double fraction, const std::string& message) {
+  if (cancel_requested()) fail(ExitCode::Interrupted, "", "interrupted");
+  if (fn && !fn(std::clamp(fraction, 0.0, 1.0), message))
+    fail(ExitCode::Interrupted, "", "interrupted");
+}
+
 void report_progress(const ProgressFn& fn, double fraction, const std::string& message,
                      const std::string& stage) {
-  if (cancel_requested()) fail(ExitCode::Interrupted, stage, "", "interrupted");
-  if (fn && !fn(std::clamp(fraction, 0.0, 1.0), message))
-    fail(ExitCode::Interrupted, stage, "", "interrupted");
+  const ScopedStage scope(stage);
+  report_progress(fn, fraction, message);
 }
 
 }  // namespace heatcover

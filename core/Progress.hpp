@@ -15,8 +15,9 @@ ProgressFn no_progress();
 // Maps [0,1] of a sub-task onto [from,to] of the parent.
 ProgressFn scaled(const ProgressFn& parent, double from, double to);
 
-// Calls fn (if any) and throws Error(Interrupted, stage) when it returns false or
+// Calls fn (if any) and throws Error(Interrupted) when it returns false or
 // when SIGINT/SIGTERM has been received.
+void report_progress(const ProgressFn& fn, double fraction, const std::string& message);
 void report_progress(const ProgressFn& fn, double fraction, const std::string& message,
                      const std::string& stage);
 

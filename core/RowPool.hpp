@@ -30,6 +30,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover {
 
@@ -153,7 +154,8 @@ void run_rows(int rows, const RowPoolOptions& options,
     }
   } joiner{pool, mutex, stop, worker_cv};
   pool.reserve(size_t(threads));
-  for (int w = 0; w < threads; ++w) pool.emplace_back(worker_main, w);
+  // Workers name the caller's stage in their errors and log lines.
+  for (int w = 0; w < threads; ++w) pool.emplace_back(carry_stages(worker_main), w);
 
   int reported = -1;
   for (;;) {
@@ -201,7 +203,7 @@ void run_rows(int rows, const RowPoolOptions& options,
   // Workers stopped before every row was done: only Ctrl-C does that; tick reports it.
   if (consumed < rows) {
     tick(done);
-    fail(ExitCode::Interrupted, "", "", "interrupted");
+    fail(ExitCode::Interrupted, "", "interrupted");
   }
 }
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover {
 namespace {
@@ -41,7 +42,7 @@ void set_gdal_num_threads(const std::string& value) {
   g_gdal_num_threads = value;
 }
 
-int parse_threads(const std::string& text, const std::string& stage) {
+int parse_threads(const std::string& text) {
   std::string value = text;
   std::string what = "--threads";
   if (value.empty()) {
@@ -61,9 +62,14 @@ int parse_threads(const std::string& text, const std::string& stage) {
   for (char c : value) digits = digits && std::isdigit(static_cast<unsigned char>(c));
   const long n = digits ? std::strtol(value.c_str(), nullptr, 10) : 0;
   if (n < 1 || n > kMaxThreads)
-    fail(ExitCode::Usage, stage, "", what + " '" + value + "': expected a number of threads from 1 to " +
-                                         std::to_string(kMaxThreads) + " or ALL_CPUS");
+    fail(ExitCode::Usage, "", what + " '" + value + "': expected a number of threads from 1 to " +
+                                  std::to_string(kMaxThreads) + " or ALL_CPUS");
   return int(n);
+}
+
+int parse_threads(const std::string& text, const std::string& stage) {
+  const ScopedStage scope(stage);
+  return parse_threads(text);
 }
 
 }  // namespace heatcover

@@ -12,8 +12,9 @@ int available_cpus();
 // "ALL_CPUS" (any case) -> available_cpus(); a positive integer -> itself (at most 1024);
 // "" -> the GDAL_NUM_THREADS configuration value (see set_gdal_num_threads) or
 // environment variable when set, else ALL_CPUS. Anything else (0, -3, abc, 2x) throws
-// Error(Usage, stage) naming --threads (or GDAL_NUM_THREADS when the value came from it).
-int parse_threads(const std::string& text, const std::string& stage = "");
+// Error(Usage) naming --threads (or GDAL_NUM_THREADS when the value came from it).
+int parse_threads(const std::string& text);
+int parse_threads(const std::string& text, const std::string& stage);
 
 // The value of GDAL's GDAL_NUM_THREADS configuration option when it was set through
 // --config (the command line sets it here; core does not depend on GDAL). Empty = unset.

@@ -8,6 +8,7 @@
 #include "core/AtomicOutput.hpp"
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   for (const auto& c : cli::commands()) {
     if (cmd != c.name) continue;
     try {
+      const ScopedStage stage(c.name);  // what the command's errors and log lines are named by
       return c.run(argc - 1, argv + 1);
     } catch (const Error& e) {
       remove_pending_temporaries();

@@ -11,6 +11,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "plan/Lookahead.hpp"
 #include "plan/Orienteering.hpp"
 #include "plan/Svrec.hpp"
@@ -335,7 +336,7 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
   const int threads = std::max(1, std::min(options.threads, int(walks.size())));
   {
     std::vector<std::thread> pool;
-    for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+    for (int k = 1; k < threads; ++k) pool.emplace_back(carry_stages(work));
     work();
     for (auto& t : pool) t.join();
   }

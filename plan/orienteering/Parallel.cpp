@@ -33,6 +33,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/ErrorContext.hpp"
 #include "plan/orienteering/Acceptance.hpp"
 
 namespace heatcover::plan::orienteering {
@@ -180,7 +181,7 @@ OrienteeringSolution solve_parallel(const OrienteeringProblem& p, const Orientee
     exchange.leave(k, results[k], errors[k] ? kInf : total_length(pk, results[k]));
   };
   std::vector<std::thread> pool;
-  for (int k = 1; k < n; ++k) pool.emplace_back(work, k);
+  for (int k = 1; k < n; ++k) pool.emplace_back(carry_stages(work), k);
   work(0);
   for (auto& t : pool) t.join();
   for (const auto& e : errors)
