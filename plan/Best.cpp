@@ -92,10 +92,11 @@ std::vector<uint8_t> nearest_cells(const HeatGraph& g, const Fleet& fleet, const
 
 Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& options,
                const ProgressFn& progress, const std::optional<Plan>& start, BestStats* stats) {
+  const ScopedStage stage("plan");
   const auto t0 = std::chrono::steady_clock::now();
-  if (fleet.uavs.empty()) fail(ExitCode::Infeasible, "plan", "", "the fleet has no UAV");
+  if (fleet.uavs.empty()) fail(ExitCode::Infeasible, "", "the fleet has no UAV");
   for (const auto& uav : fleet.uavs)
-    if (!g.usable(uav.start)) fail(ExitCode::Infeasible, "plan", "", "a launch cell is outside the graph or in a no-fly zone");
+    if (!g.usable(uav.start)) fail(ExitCode::Infeasible, "", "a launch cell is outside the graph or in a no-fly zone");
 
   // Launch cells: the first UAV at a cell covers it (RouteBuilder semantics).
   std::vector<uint8_t> is_launch(size_t(g.rows()) * g.cols(), 0);
@@ -268,6 +269,7 @@ constexpr double kStartShare = 0.3;
 }  // namespace
 
 Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options) {
+  const ScopedStage stage("plan");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -351,6 +353,7 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
 
 Plan BestPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options,
                        const ProgressFn& progress) const {
+  const ScopedStage stage("plan");
   // The time limit covers the starting plan too.
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<Plan> start = best_starting_plan(graph, fleet, options);

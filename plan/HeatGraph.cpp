@@ -26,7 +26,7 @@ double step_length(Cell a, Cell b) {
 HeatGraph::HeatGraph(int rows, int cols, const std::vector<float>& heat)
     : rows_(rows), cols_(cols) {
   if (rows <= 0 || cols <= 0 || heat.size() != size_t(rows) * size_t(cols))
-    fail(ExitCode::Internal, "plan", "", "heat grid size does not match rows x cols");
+    fail(ExitCode::Internal, "", "heat grid size does not match rows x cols");
   heat_ = heat;
   reward_.assign(heat.size(), 0.0);
   in_graph_.assign(heat.size(), 0);
@@ -44,7 +44,7 @@ HeatGraph::HeatGraph(int rows, int cols, const std::vector<float>& heat)
 HeatGraph HeatGraph::from_rewards(int rows, int cols, std::vector<double> reward,
                                   std::vector<uint8_t> in_graph) {
   if (rows <= 0 || cols <= 0 || reward.size() != size_t(rows) * size_t(cols))
-    fail(ExitCode::Internal, "plan", "", "reward grid size does not match rows x cols");
+    fail(ExitCode::Internal, "", "reward grid size does not match rows x cols");
   HeatGraph g;
   g.rows_ = rows;
   g.cols_ = cols;
@@ -57,7 +57,7 @@ HeatGraph HeatGraph::from_rewards(int rows, int cols, std::vector<double> reward
 
 void HeatGraph::set_precovered(const std::vector<uint8_t>& covered) {
   if (covered.size() != in_graph_.size())
-    fail(ExitCode::Internal, "plan", "", "covered mask size does not match the grid");
+    fail(ExitCode::Internal, "", "covered mask size does not match the grid");
   precovered_.assign(covered.size(), 0);
   for (size_t i = 0; i < covered.size(); ++i)
     if (covered[i] && in_graph_[i]) {
@@ -68,7 +68,7 @@ void HeatGraph::set_precovered(const std::vector<uint8_t>& covered) {
 
 void HeatGraph::set_blocked(const std::vector<uint8_t>& blocked) {
   if (blocked.size() != in_graph_.size())
-    fail(ExitCode::Internal, "plan", "", "no-fly mask size does not match the grid");
+    fail(ExitCode::Internal, "", "no-fly mask size does not match the grid");
   blocked_ = blocked;
   blocked_count_ = int(std::count_if(blocked_.begin(), blocked_.end(), [](uint8_t b) { return b; }));
 }

@@ -11,7 +11,7 @@ namespace heatcover::plan {
 OrienteeringProblem::OrienteeringProblem(std::vector<Node> customers,
                                          std::vector<OrienteeringVehicle> vehicles)
     : customers_(int(customers.size())), nodes_(std::move(customers)), vehicles_(std::move(vehicles)) {
-  if (vehicles_.empty()) fail(ExitCode::Internal, "plan", "", "orienteering problem without vehicles");
+  if (vehicles_.empty()) fail(ExitCode::Internal, "", "orienteering problem without vehicles");
   free_end_.assign(nodes_.size(), 0);
   for (const auto& v : vehicles_) {
     nodes_.push_back({v.start_x, v.start_y, 0});

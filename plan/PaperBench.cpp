@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/ErrorContext.hpp"
 #include "plan/Metrics.hpp"
 
 namespace heatcover::plan {
@@ -92,6 +93,7 @@ std::vector<PaperSetting> paper_settings() {
 HeatGraph scene_standin() { return random_heat_graph(19, 20, MapKind::Clustered, 2022); }
 
 PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& progress) {
+  const ScopedStage stage("bench");
   const auto t0 = Clock::now();
   const std::vector<PaperSetting> settings = paper_settings();
   std::vector<std::unique_ptr<Planner>> planners;
@@ -131,7 +133,7 @@ PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& p
             if (!std::isnan(reach[k])) x.reach[k].push_back(reach[k]);
         }
       }
-      report_progress(progress, ++done / total, "bench paper", "bench");
+      report_progress(progress, ++done / total, "bench paper");
     }
   }
   PaperBenchResult r;
@@ -154,6 +156,7 @@ PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& p
 }
 
 std::vector<SweepPoint> run_parameter_sweep(const PaperBenchOptions& o, const ProgressFn& progress) {
+  const ScopedStage stage("bench");
   std::vector<SweepPoint> points;
   for (FleetOrder order : {FleetOrder::RoundRobin, FleetOrder::Sequential}) {
     for (const auto& a : o.algorithms) {
@@ -188,7 +191,7 @@ std::vector<SweepPoint> run_parameter_sweep(const PaperBenchOptions& o, const Pr
     p.mean_bound_ratio = ratio / std::max(1, nr);
     p.mean_reward_n1 = r1 / std::max(1, n1);
     p.mean_reward_n6 = r6 / std::max(1, n6);
-    report_progress(progress, ++done / double(points.size()), "bench sweep", "bench");
+    report_progress(progress, ++done / double(points.size()), "bench sweep");
   }
   return points;
 }

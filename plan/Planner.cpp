@@ -1,6 +1,7 @@
 #include "plan/Planner.hpp"
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "plan/Best.hpp"
 #include "plan/HeuristicGreedy.hpp"
 #include "plan/Lookahead.hpp"
@@ -16,6 +17,7 @@ std::vector<std::string> planner_names() {
 }
 
 std::unique_ptr<Planner> make_planner(const std::string& name) {
+  const ScopedStage stage("plan");
   if (name == "best") return std::make_unique<BestPlanner>();
   if (name == "zigzag") return std::make_unique<ZigZag>();
   if (name == "greedy") return std::make_unique<NaiveGreedy>();
@@ -24,7 +26,7 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
   if (name == "lookahead") return std::make_unique<Lookahead>();
   std::string known;
   for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
-  fail(ExitCode::Usage, "plan", "", "unknown algorithm '" + name + "' (known: " + known + ")");
+  fail(ExitCode::Usage, "", "unknown algorithm '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace heatcover::plan

@@ -54,7 +54,7 @@ size_t CoveredSet::count() const {
 RouteBuilder::RouteBuilder(const HeatGraph& g, const Uav& uav, CoveredSet& covered)
     : g_(g), uav_(uav), covered_(covered) {
   if (!g.inside(uav.start) || !g.in_graph(uav.start))
-    fail(ExitCode::Infeasible, "plan", "", "start cell is outside the graph");
+    fail(ExitCode::Infeasible, "", "start cell is outside the graph");
   Waypoint w{uav.start, WaypointKind::Launch, 0};
   if (covered_.covered(uav.start)) {
     // Another UAV already launched here: this one gains nothing at its start.

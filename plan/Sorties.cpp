@@ -8,6 +8,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "plan/Best.hpp"
 #include "plan/Metrics.hpp"
 
@@ -204,6 +205,7 @@ void order_sorties(const HeatGraph& g, const Fleet& vehicles, int n, Plan& plan)
 
 Plan plan_sorties_naive(const HeatGraph& g, const Fleet& uavs, int sorties, const std::string& algorithm,
                         const PlannerOptions& options) {
+  const ScopedStage stage("plan");
   const Fleet base = with_return(uavs);
   Plan first = make_planner(algorithm)->plan(g, base, options, no_progress());
   Plan out = naive_after(g, base, sorties, algorithm, options, std::move(first));
@@ -214,7 +216,8 @@ Plan plan_sorties_naive(const HeatGraph& g, const Fleet& uavs, int sorties, cons
 
 Plan plan_sorties(const HeatGraph& g, const Fleet& uavs, int sorties, const std::string& algorithm,
                   const PlannerOptions& options, const ProgressFn& progress, SortieStats* stats) {
-  if (sorties < 1) fail(ExitCode::Usage, "plan", "", "--sorties must be 1 or more");
+  const ScopedStage stage("plan");
+  if (sorties < 1) fail(ExitCode::Usage, "", "--sorties must be 1 or more");
   const Fleet base = with_return(uavs);
   const Fleet vehicles = sortie_fleet(uavs, sorties);
   const size_t n = uavs.uavs.size();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -26,12 +27,13 @@ double used_fraction(const std::vector<RouteBuilder>& b, const Fleet& fleet) {
 
 Plan StepPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options,
                        const ProgressFn& progress) const {
+  const ScopedStage stage("plan");
   Plan out;
   out.algorithm = name();
   if (fleet.uavs.empty()) return out;
   for (const Uav& u : fleet.uavs)
     if (!std::isfinite(u.budget.max_length_cells) && !std::isfinite(u.budget.max_time_s))
-      fail(ExitCode::Usage, "plan", "", "a UAV has neither a length nor a time budget");
+      fail(ExitCode::Usage, "", "a UAV has neither a length nor a time budget");
   CoveredSet covered(graph);
   std::vector<RouteBuilder> builders;
   builders.reserve(fleet.uavs.size());
@@ -52,12 +54,12 @@ Plan StepPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const Planner
       return;
     }
     if (!builders[u].can_move_to(*c))
-      fail(ExitCode::Internal, "plan", "", name() + ": a step does not fit the budget");
+      fail(ExitCode::Internal, "", name() + ": a step does not fit the budget");
     const bool fresh = !covered.covered(*c);
     builders[u].move_to(*c);
     policy->on_move(u, *c, fresh);
     if ((++total_moves & 1023) == 0)
-      report_progress(progress, used_fraction(builders, fleet), name(), "plan");
+      report_progress(progress, used_fraction(builders, fleet), name());
   };
   if (options.order == FleetOrder::RoundRobin) {
     int live = n;
@@ -77,7 +79,7 @@ Plan StepPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const Planner
     if (fleet.uavs[u].return_to_start) builders[u].close_loop();
     out.routes.push_back(builders[u].take());
   }
-  report_progress(progress, 1.0, name(), "plan");
+  report_progress(progress, 1.0, name());
   return out;
 }
 

@@ -109,7 +109,7 @@ std::unique_ptr<StepPolicy> Svrec::make_policy(const HeatGraph& graph, const Fle
                                                const PlannerOptions& options,
                                                const CoveredSet& covered) const {
   if (options.box < 1 || options.box % 2 == 0)
-    fail(ExitCode::Usage, "plan", "", "--box must be an odd number of cells (1, 3, 5, ...)");
+    fail(ExitCode::Usage, "", "--box must be an odd number of cells (1, 3, 5, ...)");
   return std::make_unique<SvrecPolicy>(graph, fleet, options, covered);
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -18,8 +19,9 @@ std::string base_name(const std::string& path) {
 }  // namespace
 
 TopInstance read_top_instance(const std::string& path) {
+  const ScopedStage stage("bench");
   std::ifstream in(path);
-  if (!in) fail(ExitCode::Input, "bench", path, "cannot open TOP instance");
+  if (!in) fail(ExitCode::Input, path, "cannot open TOP instance");
   TopInstance inst;
   inst.name = base_name(path);
   int n = -1;
@@ -33,7 +35,7 @@ TopInstance read_top_instance(const std::string& path) {
     std::string first;
     if (!(ls >> first)) continue;
     auto bad = [&](const std::string& what) {
-      fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": " + what);
+      fail(ExitCode::Data, path, "line " + std::to_string(lineno) + ": " + what);
     };
     if (first == "n") {
       // Limits: the solver keeps a dense distance matrix of points + 2 x vehicles.
@@ -55,16 +57,17 @@ TopInstance read_top_instance(const std::string& path) {
       inst.points.push_back(p);
     }
   }
-  if (n < 0 || !have_m || !have_t) fail(ExitCode::Data, "bench", path, "missing n, m or tmax header");
+  if (n < 0 || !have_m || !have_t) fail(ExitCode::Data, path, "missing n, m or tmax header");
   if (int(inst.points.size()) != n)
-    fail(ExitCode::Data, "bench", path,
+    fail(ExitCode::Data, path,
          "header says n " + std::to_string(n) + " but " + std::to_string(inst.points.size()) + " points follow");
   return inst;
 }
 
 std::map<std::string, double> read_top_bks(const std::string& path) {
+  const ScopedStage stage("bench");
   std::ifstream in(path);
-  if (!in) fail(ExitCode::Input, "bench", path, "cannot open best-known scores");
+  if (!in) fail(ExitCode::Input, path, "cannot open best-known scores");
   std::map<std::string, double> bks;
   std::string line;
   int col = -1;
@@ -80,7 +83,7 @@ std::map<std::string, double> read_top_bks(const std::string& path) {
       std::string f;
       for (int i = 0; std::getline(hs, f, ','); ++i)
         if (f == "bks_score") col = i;
-      if (col < 0) fail(ExitCode::Data, "bench", path, "CSV has no bks_score column");
+      if (col < 0) fail(ExitCode::Data, path, "CSV has no bks_score column");
       continue;
     }
     std::string name;
@@ -90,20 +93,20 @@ std::map<std::string, double> read_top_bks(const std::string& path) {
       std::string f;
       std::vector<std::string> fields;
       while (std::getline(ls, f, ',')) fields.push_back(f);
-      if (int(fields.size()) <= col) fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": too few fields");
+      if (int(fields.size()) <= col) fail(ExitCode::Data, path, "line " + std::to_string(lineno) + ": too few fields");
       name = fields[0];
       try {
         score = std::stod(fields[col]);
       } catch (...) {
-        fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": bad bks_score");
+        fail(ExitCode::Data, path, "line " + std::to_string(lineno) + ": bad bks_score");
       }
     } else {
       std::istringstream ls(line);
-      if (!(ls >> name >> score)) fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": expected 'name score'");
+      if (!(ls >> name >> score)) fail(ExitCode::Data, path, "line " + std::to_string(lineno) + ": expected 'name score'");
     }
     const std::string key = base_name(name);
-    if (key.empty()) fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": empty instance name");
-    if (!std::isfinite(score)) fail(ExitCode::Data, "bench", path, "line " + std::to_string(lineno) + ": score is not a finite number");
+    if (key.empty()) fail(ExitCode::Data, path, "line " + std::to_string(lineno) + ": empty instance name");
+    if (!std::isfinite(score)) fail(ExitCode::Data, path, "line " + std::to_string(lineno) + ": score is not a finite number");
     bks[key] = score;
   }
   return bks;
