@@ -12,7 +12,6 @@ namespace heatcover::classify {
 
 // Throws Error(Input) when unreadable, Error(Data) when the layer has no row/col fields
 // or its cells are not a regular square grid.
-geo::CellGrid read_cell_grid(const std::string& path, const geo::CellGrid& image_grid,
-                             const std::string& stage = "classify");
+geo::CellGrid read_cell_grid(const std::string& path, const geo::CellGrid& image_grid);
 
 }  // namespace heatcover::classify

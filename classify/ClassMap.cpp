@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 
 namespace heatcover::classify {
@@ -60,7 +61,8 @@ const char* kFormat = "expected 'field,value,class' (e.g. 'highway,*,road')";
 
 std::string class_map_key(const std::string& value) { return lower(trim(value)); }
 
-ClassMap parse_class_map_csv(const std::string& text, const std::string& path, const std::string& stage) {
+ClassMap parse_class_map_csv(const std::string& text, const std::string& path) {
+  const DefaultStage stage("classify");
   ClassMap map;
   map.path = path;
   std::istringstream in(text);
@@ -70,7 +72,7 @@ ClassMap parse_class_map_csv(const std::string& text, const std::string& path, c
   std::set<std::pair<std::string, std::string>> seen;
   std::vector<std::string> cells;
   auto bad = [&](const std::string& what) {
-    fail(ExitCode::Data, stage, path, "line " + std::to_string(number) + ": " + what);
+    fail(ExitCode::Data, path, "line " + std::to_string(number) + ": " + what);
   };
   while (std::getline(in, raw)) {
     ++number;
@@ -102,25 +104,27 @@ ClassMap parse_class_map_csv(const std::string& text, const std::string& path, c
           "' repeats an earlier one (the first matching row wins, so it would never apply)");
     map.rules.push_back(std::move(r));
   }
-  if (!header) fail(ExitCode::Data, stage, path, "empty class map (expected the header 'field,value,class' and rules)");
-  if (map.rules.empty()) fail(ExitCode::Data, stage, path, "the class map has no rules (only the header)");
+  if (!header) fail(ExitCode::Data, path, "empty class map (expected the header 'field,value,class' and rules)");
+  if (map.rules.empty()) fail(ExitCode::Data, path, "the class map has no rules (only the header)");
   return map;
 }
 
-ClassMap load_class_map(const std::string& path, const std::string& stage) {
+ClassMap load_class_map(const std::string& path) {
+  const DefaultStage stage("classify");
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(ExitCode::Input, stage, path, "cannot open the class map");
+  if (!in) fail(ExitCode::Input, path, "cannot open the class map");
   std::ostringstream s;
   s << in.rdbuf();
   if (s.str().find('\0') != std::string::npos)
-    fail(ExitCode::Data, stage, path, "is a binary file, not a class map (CSV field,value,class)");
-  return parse_class_map_csv(s.str(), path, stage);
+    fail(ExitCode::Data, path, "is a binary file, not a class map (CSV field,value,class)");
+  return parse_class_map_csv(s.str(), path);
 }
 
-void check_class_map(const ClassMap& map, const HeatProfile& profile, const std::string& stage) {
+void check_class_map(const ClassMap& map, const HeatProfile& profile) {
+  const DefaultStage stage("classify");
   for (const ClassMapRule& r : map.rules)
     if (r.cls != "-" && profile.index_of(r.cls) < 0)
-      fail(ExitCode::Data, stage, map.path,
+      fail(ExitCode::Data, map.path,
            "line " + std::to_string(r.line) + ": unknown class '" + shown(r.cls) + "' (the " + profile.name +
                " profile knows: " + profile.known_classes() + "; - ignores the features)");
 }

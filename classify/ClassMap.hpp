@@ -39,12 +39,11 @@ struct ClassMap {
 // Parses the map text. Throws Error(Data) "line N: ..." naming `path` for a missing header,
 // a row that is not three values, an empty field/value/class, or a rule that repeats an
 // earlier (field, value) pair (it could never match). Classes are checked by check_class_map.
-ClassMap parse_class_map_csv(const std::string& text, const std::string& path,
-                             const std::string& stage = "classify");
+ClassMap parse_class_map_csv(const std::string& text, const std::string& path);
 // Reads and parses MAP.csv (Error(Input) when unreadable, Error(Data) when binary or bad).
-ClassMap load_class_map(const std::string& path, const std::string& stage = "classify");
+ClassMap load_class_map(const std::string& path);
 // Throws Error(Data) naming the map file and line when a rule's class is not in the profile.
-void check_class_map(const ClassMap& map, const HeatProfile& profile, const std::string& stage = "classify");
+void check_class_map(const ClassMap& map, const HeatProfile& profile);
 
 // Lower-cases and trims a source value as the rules store them.
 std::string class_map_key(const std::string& value);

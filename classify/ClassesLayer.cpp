@@ -4,6 +4,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 #include "plan/HeatGraph.hpp"
@@ -11,10 +12,11 @@
 namespace heatcover::classify {
 
 std::string classes_driver_for(const std::string& path, const std::string& format) {
+  const ScopedStage stage("classify");
   if (!format.empty()) {
     geo::init_gdal();
     if (!GetGDALDriverManager()->GetDriverByName(format.c_str()))
-      fail(ExitCode::Usage, "classify", path, "unknown vector format '" + format + "'");
+      fail(ExitCode::Usage, path, "unknown vector format '" + format + "'");
     return format;
   }
   if (path == "-") return "GeoJSON";
@@ -24,45 +26,46 @@ std::string classes_driver_for(const std::string& path, const std::string& forma
   if (ext == "shp") return "ESRI Shapefile";
   if (ext == "fgb") return "FlatGeobuf";
   if (ext == "sqlite") return "SQLite";
-  fail(ExitCode::Usage, "classify", path,
+  fail(ExitCode::Usage, path,
        "cannot tell the vector format from the extension (use .gpkg, .geojson, .shp, .fgb)");
 }
 
 void write_cell_classes(const CellClasses& cells, const std::string& path, const ClassesLayerOptions& o) {
-  AtomicOutput out(path, o.overwrite, o.stage);
+  const DefaultStage stage("classify");
+  AtomicOutput out(path, o.overwrite);
   write_cell_classes_to(cells, out.temp_path(), path, o);
   out.commit();
 }
 
 void write_cell_classes_to(const CellClasses& cells, const std::string& temp_path,
                            const std::string& path, const ClassesLayerOptions& o) {
+  const DefaultStage stage("classify");
   geo::init_gdal();
-  const std::string& stage = o.stage;
   const std::string driver_name = classes_driver_for(path, o.format);
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(driver_name.c_str());
-  if (!driver) fail(ExitCode::Output, stage, path, "GDAL has no " + driver_name + " driver");
+  if (!driver) fail(ExitCode::Output, path, "GDAL has no " + driver_name + " driver");
   const bool geojson = driver_name == "GeoJSON";
 
   geo::DatasetPtr ds(driver->Create(temp_path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-  if (!ds) fail(ExitCode::Output, stage, path, "cannot create: " + geo::last_gdal_error());
+  if (!ds) fail(ExitCode::Output, path, "cannot create: " + geo::last_gdal_error());
   OGRSpatialReference grid_srs;
   grid_srs.importFromWkt(cells.grid.crs_wkt.c_str());
   grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   OGRSpatialReference wgs = geo::wgs84();
   OGRSpatialReference* layer_srs = geojson ? &wgs : &grid_srs;
   geo::TransformPtr to_layer;
-  if (geojson) to_layer = geo::make_transform(grid_srs, wgs, stage);
+  if (geojson) to_layer = geo::make_transform(grid_srs, wgs, current_stage());
 
   CPLStringList lco;
   for (const auto& kv : o.creation_options) lco.AddString(kv.c_str());
   if (geojson && !lco.FetchNameValue("RFC7946")) lco.SetNameValue("RFC7946", "YES");
   OGRLayer* layer = ds->CreateLayer(kClassesLayerName, layer_srs, wkbPolygon, lco.List());
-  if (!layer) fail(ExitCode::Output, stage, path, "cannot create the layer: " + geo::last_gdal_error());
+  if (!layer) fail(ExitCode::Output, path, "cannot create the layer: " + geo::last_gdal_error());
   auto add_field = [&](const char* name, OGRFieldType type, OGRFieldSubType sub = OFSTNone) {
     OGRFieldDefn f(name, type);
     f.SetSubType(sub);
     if (layer->CreateField(&f) != OGRERR_NONE)
-      fail(ExitCode::Output, stage, path, std::string("cannot create field ") + name);
+      fail(ExitCode::Output, path, std::string("cannot create field ") + name);
   };
   add_field("row", OFTInteger);
   add_field("col", OFTInteger);
@@ -103,14 +106,14 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
       }
       const std::unique_ptr<OGRPolygon> poly = geo::cell_polygon(g, r, c);
       if (to_layer && poly->transform(to_layer.get()) != OGRERR_NONE)
-        fail(ExitCode::Crs, stage, path, "cannot transform the cells to WGS84");
+        fail(ExitCode::Crs, path, "cannot transform the cells to WGS84");
       f->SetGeometry(poly.get());
       if (layer->CreateFeature(f.get()) != OGRERR_NONE)
-        fail(ExitCode::Output, stage, path, "cannot write a cell: " + geo::last_gdal_error());
+        fail(ExitCode::Output, path, "cannot write a cell: " + geo::last_gdal_error());
     }
   }
   if (transaction && ds->CommitTransaction() != OGRERR_NONE)
-    fail(ExitCode::Output, stage, path, "cannot commit: " + geo::last_gdal_error());
+    fail(ExitCode::Output, path, "cannot commit: " + geo::last_gdal_error());
   ds.reset();
 }
 

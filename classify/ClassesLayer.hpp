@@ -29,7 +29,6 @@ struct ClassesLayerOptions {
   std::string format;  // OGR driver name; empty = from the extension (.gpkg, .geojson, .shp, .fgb)
   bool overwrite = false;
   std::vector<std::string> creation_options;
-  std::string stage = "classify";
 };
 
 // The OGR driver for a path ("-" = GeoJSON on stdout). Throws Error(Usage).

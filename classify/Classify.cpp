@@ -19,6 +19,7 @@
 #include "classify/Suggest.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
 #include "core/RowPool.hpp"
 #include "geo/Gdal.hpp"
@@ -55,37 +56,36 @@ std::string percent(double v) {
 }
 
 void validate(const ClassifyOptions& o) {
-  const std::string& s = o.stage;
-  if (o.output.empty()) fail(ExitCode::Usage, s, "", "an output heat raster is required (-o HEAT.tif)");
+  if (o.output.empty()) fail(ExitCode::Usage, "", "an output heat raster is required (-o HEAT.tif)");
   if (!o.landcover.empty()) {
     if (!o.labels.empty() || !o.model_in.empty() || !o.cnn_model.empty() || !o.model_out.empty())
-      fail(ExitCode::Usage, s, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
+      fail(ExitCode::Usage, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
     if (!o.image.empty())
-      fail(ExitCode::Usage, s, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
+      fail(ExitCode::Usage, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
     if (!o.suggest_out.empty())
-      fail(ExitCode::Usage, s, "", "--suggest needs a classifier (IMAGE with --labels or --model), not --landcover");
+      fail(ExitCode::Usage, "", "--suggest needs a classifier (IMAGE with --labels or --model), not --landcover");
     if (!o.probabilities.empty())
-      fail(ExitCode::Usage, s, "", "--probabilities needs a classifier (IMAGE with --labels or --model), not --landcover");
+      fail(ExitCode::Usage, "", "--probabilities needs a classifier (IMAGE with --labels or --model), not --landcover");
     return;
   }
-  if (o.image.empty()) fail(ExitCode::Usage, s, "", "no IMAGE given (or use --landcover LC.tif)");
+  if (o.image.empty()) fail(ExitCode::Usage, "", "no IMAGE given (or use --landcover LC.tif)");
   if (o.labels.empty() == o.model_in.empty())
-    fail(ExitCode::Usage, s, "", o.labels.empty() ? "give --labels LABELS to train, or --model MODEL to reuse a trained model"
+    fail(ExitCode::Usage, "", o.labels.empty() ? "give --labels LABELS to train, or --model MODEL to reuse a trained model"
                                                   : "give --labels or --model, not both");
   if (!o.model_in.empty() && !o.model_out.empty())
-    fail(ExitCode::Usage, s, "", "--save-model needs --labels (the loaded model is already saved)");
+    fail(ExitCode::Usage, "", "--save-model needs --labels (the loaded model is already saved)");
   if (!(o.min_valid_fraction > 0 && o.min_valid_fraction <= 1))
-    fail(ExitCode::Usage, s, "", "--min-valid must be in (0, 1]");
-  if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, s, "", "--folds must be between 2 and 20");
-  if (!(o.unknown_heat >= 0 && o.unknown_heat <= 1)) fail(ExitCode::Usage, s, "", "--unknown-heat must be in [0, 1]");
-  if (o.suggest < 0 || o.suggest > 100000) fail(ExitCode::Usage, s, "", "--suggest must be from 1 to 100000");
+    fail(ExitCode::Usage, "", "--min-valid must be in (0, 1]");
+  if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, "", "--folds must be between 2 and 20");
+  if (!(o.unknown_heat >= 0 && o.unknown_heat <= 1)) fail(ExitCode::Usage, "", "--unknown-heat must be in [0, 1]");
+  if (o.suggest < 0 || o.suggest > 100000) fail(ExitCode::Usage, "", "--suggest must be from 1 to 100000");
   if ((o.suggest > 0) != !o.suggest_out.empty())
-    fail(ExitCode::Usage, s, "", "--suggest N and --suggest-out TODO.gpkg go together");
-  if (!o.more_labels.empty() && o.labels.empty()) fail(ExitCode::Usage, s, "", "--labels is empty");
+    fail(ExitCode::Usage, "", "--suggest N and --suggest-out TODO.gpkg go together");
+  if (!o.more_labels.empty() && o.labels.empty()) fail(ExitCode::Usage, "", "--labels is empty");
   if (!o.suggest_out.empty() && o.suggest_out == "-")
-    fail(ExitCode::Usage, s, "", "--suggest-out needs a file name (not '-')");
+    fail(ExitCode::Usage, "", "--suggest-out needs a file name (not '-')");
   if (!o.probabilities.empty() && o.probabilities == "-")
-    fail(ExitCode::Usage, s, "", "--probabilities needs a file name (not '-')");
+    fail(ExitCode::Usage, "", "--probabilities needs a file name (not '-')");
 }
 
 // Every output target is checked before the work starts (nothing is written on a refusal).
@@ -95,26 +95,26 @@ std::vector<std::string> output_targets(const ClassifyOptions& o) {
     if (!p->empty()) t.push_back(*p);
   int stdout_count = 0;
   for (const auto& x : t) stdout_count += x == "-";
-  if (stdout_count > 1) fail(ExitCode::Usage, o.stage, "", "only one output can go to stdout ('-')");
+  if (stdout_count > 1) fail(ExitCode::Usage, "", "only one output can go to stdout ('-')");
   for (size_t i = 0; i < t.size(); ++i)
     for (size_t j = i + 1; j < t.size(); ++j)
-      if (t[i] == t[j] && t[i] != "-") fail(ExitCode::Usage, o.stage, t[i], "used for two outputs");
+      if (t[i] == t[j] && t[i] != "-") fail(ExitCode::Usage, t[i], "used for two outputs");
   return t;
 }
 
 // The grid (info.grid) and, for a shard, the full grid it is a window of.
 geo::RasterInfo choose_grid_info(const ClassifyOptions& o, const std::string& raster) {
   geo::GridOptions g = o.grid;
-  g.stage = o.stage;
+  g.stage = current_stage();
   // --src-nodata applies to the image (as in `tile`), not to a land-cover raster.
   geo::PixelReadOptions read;
   if (raster == o.image) read.src_nodata = o.src_nodata;
   geo::RasterInfo info = geo::describe_raster(raster, g, read);
   if (o.cells.empty()) return info;
   if (g.placement.has_lattice() || g.placement.has_window())
-    fail(ExitCode::Usage, o.stage, o.cells, "--cells brings its own grid: do not combine it with --grid-origin, --grid-crs, --grid-from, --srcwin or --projwin");
+    fail(ExitCode::Usage, o.cells, "--cells brings its own grid: do not combine it with --grid-origin, --grid-crs, --grid-from, --srcwin or --projwin");
   // The grid CRS heatcover would choose for this raster, for cells stored in WGS84.
-  info.grid = read_cell_grid(o.cells, info.grid, o.stage);
+  info.grid = read_cell_grid(o.cells, info.grid);
   info.full_grid = info.grid;
   info.window = geo::GridWindow{0, 0, info.grid.cols, info.grid.rows};
   return info;
@@ -124,12 +124,11 @@ geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
   return choose_grid_info(o, raster).grid;
 }
 
-void write_text(const std::string& text, const std::string& path, const std::string& display,
-                const std::string& stage) {
+void write_text(const std::string& text, const std::string& path, const std::string& display) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
-  if (!out) fail(ExitCode::Output, stage, display, "cannot write");
+  if (!out) fail(ExitCode::Output, display, "cannot write");
 }
 
 // Connected regions (8-neighbours) of labelled cells of one class: one hand-drawn polygon
@@ -195,18 +194,19 @@ std::vector<std::string> model_warnings(const ClassifyResult& r, const ClassifyO
 CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
                                    const FeatureOptions& fo, double min_valid_fraction,
                                    const std::string& cnn_model, int cnn_input_size,
-                                   const std::string& stage, const ProgressFn& progress,
+                                   const ProgressFn& progress,
                                    const std::optional<double>& src_nodata, int threads) {
+  const DefaultStage stage("classify");
   geo::PixelReadOptions read;
   read.max_pixels_per_cell = fo.max_pixels_per_cell;
   read.src_nodata = src_nodata;
-  auto first_reader = std::make_shared<geo::CellPixelReader>(image, grid, stage, read);
+  auto first_reader = std::make_shared<geo::CellPixelReader>(image, grid, current_stage(), read);
   CellFeatures out;
   out.layout.bands = first_reader->band_count();
   out.layout.roles = first_reader->roles();
   out.layout.scale = first_reader->scale();
   std::unique_ptr<CnnFeatures> first_cnn;
-  if (!cnn_model.empty()) first_cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
+  if (!cnn_model.empty()) first_cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size});
   const int n = grid.rows * grid.cols;
   const int base_dims = base_feature_count(out.layout, fo);
   const int window_dims = fo.window ? window_feature_count(out.layout) : 0;
@@ -218,7 +218,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   std::vector<cv::Mat> deep_rows(first_cnn ? size_t(grid.rows) : 0);
   out.valid_fraction.assign(size_t(n), 0.0f);
   threads = std::max(1, std::min(threads, grid.rows));
-  log_debug(stage, std::to_string(threads) + (threads == 1 ? " thread" : " threads") + " for the cell features");
+  log_debug(std::to_string(threads) + (threads == 1 ? " thread" : " threads") + " for the cell features");
 
   // Rows of cells go to the workers in contiguous ranges (RowPool Ranges): the window
   // features need the rows above and below, which a worker keeps from one row to the next.
@@ -240,10 +240,10 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
           worker->reader = first_reader;
           worker->cnn = std::move(first_cnn);
         } else {
-          worker->reader = std::make_shared<geo::CellPixelReader>(image, grid, stage, read);
-          if (!cnn_model.empty()) worker->cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size, stage});
+          worker->reader = std::make_shared<geo::CellPixelReader>(image, grid, current_stage(), read);
+          if (!cnn_model.empty()) worker->cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size});
         }
-        return [worker, &grid, &out, &fo, &base, &window, &deep_rows, base_dims, window_dims, &stage, &image](int r) -> char {
+        return [worker, &grid, &out, &fo, &base, &window, &deep_rows, base_dims, window_dims, &image](int r) -> char {
           Worker& k = *worker;
           if (r == k.last + 1 && k.next) {
             k.prev = std::move(k.cur);
@@ -259,13 +259,13 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
           const geo::CellRowPixels& px = *k.cur;
           const cv::Mat f = row_features(px, out.layout, fo, &k.vf);
           if (f.cols != base_dims)
-            fail(ExitCode::Internal, stage, image, "unexpected number of cell features");
+            fail(ExitCode::Internal, image, "unexpected number of cell features");
           f.copyTo(base.rowRange(r * grid.cols, (r + 1) * grid.cols));
           if (k.cnn) deep_rows[size_t(r)] = k.cnn->features(row_cell_images(px, out.layout));
           if (fo.window) {
             const cv::Mat wf = window_features(k.prev ? &*k.prev : nullptr, px, k.next ? &*k.next : nullptr, out.layout, fo);
             if (wf.cols != window_dims)
-              fail(ExitCode::Internal, stage, image, "unexpected number of window features");
+              fail(ExitCode::Internal, image, "unexpected number of window features");
             wf.copyTo(window.rowRange(r * grid.cols, (r + 1) * grid.cols));
           }
           std::copy(k.vf.begin(), k.vf.end(), out.valid_fraction.begin() + size_t(r) * grid.cols);
@@ -273,7 +273,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
         };
       },
       [](int, char&) {},
-      [&](int rows_done) { report_progress(progress, double(rows_done) / grid.rows, "features", stage); });
+      [&](int rows_done) { report_progress(progress, double(rows_done) / grid.rows, "features"); });
   if (!deep_rows.empty()) {
     out.cnn_dims = deep_rows[0].cols;
     cv::Mat deep;
@@ -285,19 +285,19 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   for (int i = 0; i < n; ++i) out.usable[size_t(i)] = out.valid_fraction[size_t(i)] >= min_valid_fraction - 1e-6;
   out.features = fo.context ? add_context(base, grid.rows, grid.cols, out.usable) : base;
   if (fo.window && !window.empty()) cv::hconcat(out.features, window, out.features);
-  report_progress(progress, 1.0, "features", stage);
+  report_progress(progress, 1.0, "features");
   return out;
 }
 
 ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress) {
+  const ScopedStage stage("classify");
   const auto t0 = Clock::now();
-  const std::string& stage = o.stage;
   geo::init_gdal();
   validate(o);
   // OpenCV's own threads (SVM training and prediction) follow --threads too.
   const OpenCvThreads opencv_threads(o.threads);
   const std::vector<std::string> targets = output_targets(o);
-  for (const auto& t : targets) check_writable_target(t, o.overwrite, stage);
+  for (const auto& t : targets) check_writable_target(t, o.overwrite);
   if (!o.classes_out.empty()) classes_driver_for(o.classes_out, o.classes_format);
   if (!o.suggest_out.empty()) classes_driver_for(o.suggest_out, "");
 
@@ -307,10 +307,9 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
   std::unique_ptr<ClassifierModel> model_to_save;
 
   if (!o.landcover.empty()) {
-    const LandCoverTable table = load_landcover_table(o.table, stage);
+    const LandCoverTable table = load_landcover_table(o.table);
     const geo::CellGrid grid = choose_grid(o, o.landcover);
     LandCoverOptions lo = o.landcover_options;
-    lo.stage = stage;
     lo.min_valid_fraction = o.min_valid_fraction;
     res.heat = heat_from_landcover(o.landcover, grid, table, lo, scaled(progress, 0.0, 0.9));
     res.cells.grid = grid;
@@ -328,19 +327,19 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
                   " cells from land cover " + o.landcover + " (table " + table.name + ", " +
                   reduce_name(lo.reduce) + ")";
   } else {
-    profile = load_profile(o.profile, stage);
+    profile = load_profile(o.profile);
     std::optional<ClassifierModel> loaded;
     FeatureOptions fo = o.features;
     if (!o.model_in.empty()) {
-      loaded = load_model(o.model_in, stage);
+      loaded = load_model(o.model_in);
       fo = loaded->features;
       if (loaded->cnn_dims > 0 && o.cnn_model.empty())
-        fail(ExitCode::Usage, stage, o.model_in, "the model uses deep features: give the same --cnn MODEL.onnx");
+        fail(ExitCode::Usage, o.model_in, "the model uses deep features: give the same --cnn MODEL.onnx");
       if (loaded->cnn_dims == 0 && !o.cnn_model.empty())
-        fail(ExitCode::Usage, stage, o.model_in, "the model was trained without --cnn; drop --cnn");
+        fail(ExitCode::Usage, o.model_in, "the model was trained without --cnn; drop --cnn");
       for (const auto& name : loaded->class_names)
         if (profile->index_of(name) < 0)
-          fail(ExitCode::Data, stage, o.model_in,
+          fail(ExitCode::Data, o.model_in,
                "the model predicts class '" + name + "', which the " + profile->name +
                    " profile does not know (known: " + profile->known_classes() + ")");
     }
@@ -352,7 +351,6 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     std::optional<CellLabels> labels;
     if (!o.labels.empty()) {
       LabelOptions lo = o.label_options;
-      lo.stage = stage;
       labels = read_labels(o.labels, grid, *profile, lo);
       // Further label files (e.g. filled --suggest-out layers): a cell two files give
       // different classes is dropped, as within one file.
@@ -372,13 +370,13 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       }
       for (int& c : labels->cell_class) c = std::max(c, -1);
       if (conflicts)
-        log_warning(stage, std::to_string(conflicts) + " cells have different classes in different --labels files and were ignored");
+        log_warning(std::to_string(conflicts) + " cells have different classes in different --labels files and were ignored");
     }
 
     const auto tf = Clock::now();
     const int cnn_size = loaded ? (loaded->cnn_input_size > 0 ? loaded->cnn_input_size : o.cnn_input_size) : o.cnn_input_size;
     // A shard's features are computed with its neighbour cells (classify/ShardFeatures.hpp).
-    CellFeatures cf = compute_window_features(o.image, grid_info, fo, o.min_valid_fraction, o.cnn_model, cnn_size, stage,
+    CellFeatures cf = compute_window_features(o.image, grid_info, fo, o.min_valid_fraction, o.cnn_model, cnn_size,
                                               scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata, o.threads);
     res.seconds_features = seconds_since(tf);
     res.feature_count = cf.features.cols;
@@ -388,9 +386,9 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     const bool empty_shard = res.usable_cells == 0 && !o.model_in.empty() && grid_info.window.cols > 0 &&
                              (o.grid.placement.has_window());
     if (res.usable_cells == 0 && !empty_shard)
-      fail(ExitCode::Data, stage, o.image, "no cell has enough valid pixels (valid_fraction >= " +
+      fail(ExitCode::Data, o.image, "no cell has enough valid pixels (valid_fraction >= " +
                                                std::to_string(o.min_valid_fraction) + ")");
-    if (empty_shard) log_warning(stage, o.image + ": no cell of this window has enough valid pixels; its heat is all no-data");
+    if (empty_shard) log_warning(o.image + ": no cell of this window has enough valid pixels; its heat is all no-data");
 
     Standardiser standardiser;
     PairwiseModel pairwise;
@@ -410,7 +408,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
         ++per_profile[size_t(labels->cell_class[i])];
       }
       if (dropped)
-        log_warning(stage, o.labels + ": " + std::to_string(dropped) +
+        log_warning(o.labels + ": " + std::to_string(dropped) +
                                " labelled cells have too few valid pixels and were ignored");
       std::vector<int> label_of_profile(profile->entries.size(), -1);
       for (size_t k = 0; k < per_profile.size(); ++k)
@@ -422,7 +420,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
         }
       if (profile_of_label.size() < 2) {
         std::string present = res.model_classes.empty() ? "none" : res.model_classes[0];
-        fail(ExitCode::Data, stage, o.labels,
+        fail(ExitCode::Data, o.labels,
              "labels cover fewer than 2 classes (" + present + ") inside the image; a classifier needs at least 2");
       }
       std::vector<int> train_cells, y;
@@ -473,9 +471,9 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
         model_to_save->novelty = novelty;
       }
     } else {
-      check_compatible(*loaded, cf.layout, o.model_in, o.image, stage);
+      check_compatible(*loaded, cf.layout, o.model_in, o.image);
       if (loaded->standardiser.dims() != cf.features.cols)
-        fail(ExitCode::Data, stage, o.model_in,
+        fail(ExitCode::Data, o.model_in,
              "the model expects " + std::to_string(loaded->standardiser.dims()) + " features, the image gives " +
                  std::to_string(cf.features.cols) + " (different --cnn network?)");
       standardiser = loaded->standardiser;
@@ -607,9 +605,9 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     char phases[200];
     std::snprintf(phases, sizeof phases, "phases: features %.2f s, training %.2f s, prediction %.2f s",
                   res.seconds_features, res.seconds_training, seconds_prediction);
-    log_debug(stage, phases);
+    log_debug(phases);
     res.warnings = model_warnings(res, o);
-    for (const auto& w : res.warnings) log_warning(stage, w);
+    for (const auto& w : res.warnings) log_warning(w);
   }
   res.seconds_total = seconds_since(t0);
 
@@ -617,19 +615,18 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
   // committed) next, then the others are renamed into place.
   std::vector<std::unique_ptr<AtomicOutput>> pending;
   if (model_to_save) {
-    pending.push_back(std::make_unique<AtomicOutput>(o.model_out, o.overwrite, stage));
-    save_model(*model_to_save, pending.back()->temp_path(), o.model_out, stage);
+    pending.push_back(std::make_unique<AtomicOutput>(o.model_out, o.overwrite));
+    save_model(*model_to_save, pending.back()->temp_path(), o.model_out);
   }
   if (!o.classes_out.empty()) {
-    pending.push_back(std::make_unique<AtomicOutput>(o.classes_out, o.overwrite, stage));
+    pending.push_back(std::make_unique<AtomicOutput>(o.classes_out, o.overwrite));
     ClassesLayerOptions co;
     co.format = o.classes_format;
     co.overwrite = o.overwrite;
-    co.stage = stage;
     write_cell_classes_to(res.cells, pending.back()->temp_path(), o.classes_out, co);
   }
   if (!o.suggest_out.empty()) {
-    pending.push_back(std::make_unique<AtomicOutput>(o.suggest_out, o.overwrite, stage));
+    pending.push_back(std::make_unique<AtomicOutput>(o.suggest_out, o.overwrite));
     std::vector<std::string> predicted;
     std::vector<float> conf;
     std::vector<uint8_t> unknown;
@@ -645,33 +642,32 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     }
     SuggestLayerOptions so;
     so.crs_from = o.labels;
-    so.stage = stage;
     write_suggestions_to(res.heat.grid, res.suggested, predicted, conf, unknown, pending.back()->temp_path(),
                          o.suggest_out, so);
   }
   if (!o.probabilities.empty()) {
-    pending.push_back(std::make_unique<AtomicOutput>(o.probabilities, o.overwrite, stage));
+    pending.push_back(std::make_unique<AtomicOutput>(o.probabilities, o.overwrite));
     std::vector<std::vector<float>> bands(res.model_classes.size(),
                                           std::vector<float>(size_t(res.heat.grid.cell_count()), geo::kHeatNoData));
     for (size_t j = 0; j < res.usable_index.size(); ++j)
       for (size_t k = 0; k < bands.size(); ++k)
         bands[k][size_t(res.usable_index[j])] = res.probabilities.at<float>(int(j), int(k));
     geo::HeatWriteOptions po;
-    po.stage = stage;
+    po.stage = current_stage();
     po.creation_options = o.creation_options;
     geo::write_band_stack_to(res.heat.grid, bands, res.model_classes, pending.back()->temp_path(), o.probabilities, po);
   }
   if (!o.report.empty()) {
-    pending.push_back(std::make_unique<AtomicOutput>(o.report, o.overwrite, stage));
-    write_text(report_json(res, o, profile ? profile->name : o.table), pending.back()->temp_path(), o.report, stage);
+    pending.push_back(std::make_unique<AtomicOutput>(o.report, o.overwrite));
+    write_text(report_json(res, o, profile ? profile->name : o.table), pending.back()->temp_path(), o.report);
   }
   geo::HeatWriteOptions wo;
-  wo.stage = stage;
+  wo.stage = current_stage();
   wo.overwrite = o.overwrite;
   wo.creation_options = o.creation_options;
   geo::write_heat_raster(res.heat, o.output, wo);
   for (auto& p : pending) p->commit();
-  report_progress(progress, 1.0, "done", stage);
+  report_progress(progress, 1.0, "done");
   return res;
 }
 

@@ -56,7 +56,6 @@ struct ClassifyOptions {
   std::string classes_format;    // -of for --classes-out
   std::vector<std::string> creation_options;  // -co for the GeoTIFF
   bool overwrite = false;
-  std::string stage = "classify";
   // --threads: feature rows read and computed in parallel (one GDAL dataset handle per
   // thread), OpenCV's training and prediction on as many threads (1: all on one thread);
   // outputs do not depend on it. 0 (the library default): one reader, OpenCV's own default.
@@ -109,7 +108,7 @@ struct CellFeatures {
 CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid& grid,
                                    const FeatureOptions& features, double min_valid_fraction,
                                    const std::string& cnn_model, int cnn_input_size,
-                                   const std::string& stage, const ProgressFn& progress,
+                                   const ProgressFn& progress,
                                    const std::optional<double>& src_nodata = std::nullopt,
                                    int threads = 1);
 

@@ -3,19 +3,21 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::classify {
 
 CnnFeatures::CnnFeatures(const CnnOptions& options) : options_(options) {
+  const DefaultStage stage("classify");
   if (options_.input_size < 8 || options_.input_size > 1024)
-    fail(ExitCode::Usage, options_.stage, "", "--cnn-size must be between 8 and 1024 pixels");
+    fail(ExitCode::Usage, "", "--cnn-size must be between 8 and 1024 pixels");
   try {
     net_ = cv::dnn::readNetFromONNX(options_.model_path);
   } catch (const cv::Exception& e) {
-    fail(ExitCode::Input, options_.stage, options_.model_path,
+    fail(ExitCode::Input, options_.model_path,
          std::string("cannot load the ONNX network: ") + e.err);
   }
-  if (net_.empty()) fail(ExitCode::Input, options_.stage, options_.model_path, "cannot load the ONNX network");
+  if (net_.empty()) fail(ExitCode::Input, options_.model_path, "cannot load the ONNX network");
   net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
   net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
 }
@@ -34,7 +36,7 @@ cv::Mat CnnFeatures::features(const std::vector<cv::Mat>& rgb_images) {
     net_.setInput(blob);
     out = net_.forward();
   } catch (const cv::Exception& e) {
-    fail(ExitCode::Data, options_.stage, options_.model_path,
+    fail(ExitCode::Data, options_.model_path,
          "the network failed on " + std::to_string(s) + " x " + std::to_string(s) +
              " inputs (set --cnn-size to its input size): " + e.err);
   }
@@ -43,7 +45,7 @@ cv::Mat CnnFeatures::features(const std::vector<cv::Mat>& rgb_images) {
   if (flat.type() != CV_32F) flat.convertTo(flat, CV_32F);
   if (dims_ == 0) dims_ = flat.cols;
   if (flat.cols != dims_)
-    fail(ExitCode::Data, options_.stage, options_.model_path, "the network's output size changed between batches");
+    fail(ExitCode::Data, options_.model_path, "the network's output size changed between batches");
   return flat.clone();
 }
 

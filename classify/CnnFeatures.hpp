@@ -12,7 +12,6 @@ namespace heatcover::classify {
 struct CnnOptions {
   std::string model_path;   // .onnx
   int input_size = 224;     // the network's square input side in pixels
-  std::string stage = "classify";
 };
 
 class CnnFeatures {

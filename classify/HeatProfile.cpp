@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "core/Units.hpp"
 
@@ -92,29 +93,29 @@ std::vector<std::pair<int, std::vector<std::string>>> csv_rows(const std::string
   return rows;
 }
 
-double parse_heat(const std::string& text, const std::string& stage, const std::string& path,
+double parse_heat(const std::string& text, const std::string& path,
                   int line) {
   double h = 0;
   try {
     h = parse_number(text, "heat");
   } catch (const Error&) {
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "line " + std::to_string(line) + ": heat '" + text + "' is not a number");
   }
   if (h < 0 || h > 1)
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "line " + std::to_string(line) + ": heat " + text + " is outside [0, 1]");
   return h;
 }
 
-std::string read_text_file(const std::string& path, const std::string& stage) {
+std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(ExitCode::Input, stage, path, "cannot open the table file");
+  if (!in) fail(ExitCode::Input, path, "cannot open the table file");
   std::ostringstream s;
   s << in.rdbuf();
   // A NUL byte never occurs in a CSV table: say "binary" instead of quoting garbage.
   if (s.str().find('\0') != std::string::npos)
-    fail(ExitCode::Data, stage, path, "is a binary file, not a CSV table (class,heat or code,heat[,name])");
+    fail(ExitCode::Data, path, "is a binary file, not a CSV table (class,heat or code,heat[,name])");
   return s.str();
 }
 
@@ -157,8 +158,8 @@ std::string builtin_table_csv(const std::string& name) {
   return "";
 }
 
-HeatProfile parse_profile_csv(const std::string& text, const std::string& name,
-                              const std::string& stage) {
+HeatProfile parse_profile_csv(const std::string& text, const std::string& name) {
+  const DefaultStage stage("classify");
   HeatProfile p;
   p.name = name;
   bool first = true;
@@ -169,27 +170,28 @@ HeatProfile parse_profile_csv(const std::string& text, const std::string& name,
     }
     first = false;
     if (cells.size() != 2 || cells[0].empty())
-      fail(ExitCode::Data, stage, name,
+      fail(ExitCode::Data, name,
            "line " + std::to_string(line) + ": expected 'class,heat'");
-    ProfileEntry e{lower(cells[0]), parse_heat(cells[1], stage, name, line)};
+    ProfileEntry e{lower(cells[0]), parse_heat(cells[1], name, line)};
     if (p.index_of(e.name) >= 0)
-      fail(ExitCode::Data, stage, name,
+      fail(ExitCode::Data, name,
            "line " + std::to_string(line) + ": class '" + e.name + "' appears twice");
     p.entries.push_back(e);
   }
-  if (p.entries.empty()) fail(ExitCode::Data, stage, name, "the heat profile has no classes");
+  if (p.entries.empty()) fail(ExitCode::Data, name, "the heat profile has no classes");
   if (p.entries.size() > 254)
-    fail(ExitCode::Data, stage, name, "more than 254 classes (the class band holds 0..254)");
+    fail(ExitCode::Data, name, "more than 254 classes (the class band holds 0..254)");
   return p;
 }
 
-HeatProfile load_profile(const std::string& spec, const std::string& stage) {
+HeatProfile load_profile(const std::string& spec) {
+  const DefaultStage stage("classify");
   const std::string builtin = builtin_profile_csv(spec);
-  if (!builtin.empty()) return parse_profile_csv(builtin, spec, stage);
+  if (!builtin.empty()) return parse_profile_csv(builtin, spec);
   if (!looks_like_file(spec))
-    fail(ExitCode::Usage, stage, "",
+    fail(ExitCode::Usage, "",
          "--profile '" + spec + "' is neither a built-in profile (fire, flood, earthquake) nor a .csv file");
-  return parse_profile_csv(read_text_file(spec, stage), spec, stage);
+  return parse_profile_csv(read_text_file(spec), spec);
 }
 
 int LandCoverTable::index_of(int code) const {
@@ -204,8 +206,8 @@ std::string LandCoverTable::known_codes() const {
   return out;
 }
 
-LandCoverTable parse_landcover_csv(const std::string& text, const std::string& name,
-                                   const std::string& stage) {
+LandCoverTable parse_landcover_csv(const std::string& text, const std::string& name) {
+  const DefaultStage stage("classify");
   LandCoverTable t;
   t.name = name;
   bool first = true;
@@ -216,35 +218,36 @@ LandCoverTable parse_landcover_csv(const std::string& text, const std::string& n
     }
     first = false;
     if (cells.size() < 2 || cells.size() > 3)
-      fail(ExitCode::Data, stage, name, "line " + std::to_string(line) + ": expected 'code,heat[,name]'");
+      fail(ExitCode::Data, name, "line " + std::to_string(line) + ": expected 'code,heat[,name]'");
     LandCoverClass c;
     try {
       size_t used = 0;
       c.code = std::stoi(cells[0], &used);
       if (used != cells[0].size()) throw std::invalid_argument("junk");
     } catch (const std::exception&) {
-      fail(ExitCode::Data, stage, name,
+      fail(ExitCode::Data, name,
            "line " + std::to_string(line) + ": code '" + cells[0] + "' is not an integer");
     }
-    c.heat = parse_heat(cells[1], stage, name, line);
+    c.heat = parse_heat(cells[1], name, line);
     c.name = cells.size() == 3 && !cells[2].empty() ? cells[2] : "code_" + std::to_string(c.code);
     if (t.index_of(c.code) >= 0)
-      fail(ExitCode::Data, stage, name,
+      fail(ExitCode::Data, name,
            "line " + std::to_string(line) + ": code " + cells[0] + " appears twice");
     t.classes.push_back(c);
   }
-  if (t.classes.empty()) fail(ExitCode::Data, stage, name, "the land-cover table has no rows");
+  if (t.classes.empty()) fail(ExitCode::Data, name, "the land-cover table has no rows");
   if (t.classes.size() > 254)
-    fail(ExitCode::Data, stage, name, "more than 254 classes (the class band holds 0..254)");
+    fail(ExitCode::Data, name, "more than 254 classes (the class band holds 0..254)");
   return t;
 }
 
-LandCoverTable load_landcover_table(const std::string& spec, const std::string& stage) {
+LandCoverTable load_landcover_table(const std::string& spec) {
+  const DefaultStage stage("classify");
   const std::string builtin = builtin_table_csv(spec);
-  if (!builtin.empty()) return parse_landcover_csv(builtin, spec, stage);
+  if (!builtin.empty()) return parse_landcover_csv(builtin, spec);
   if (!looks_like_file(spec))
-    fail(ExitCode::Usage, stage, "", "--table '" + spec + "' is neither 'worldcover' nor a .csv file");
-  return parse_landcover_csv(read_text_file(spec, stage), spec, stage);
+    fail(ExitCode::Usage, "", "--table '" + spec + "' is neither 'worldcover' nor a .csv file");
+  return parse_landcover_csv(read_text_file(spec), spec);
 }
 
 }  // namespace heatcover::classify

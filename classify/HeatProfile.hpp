@@ -33,10 +33,9 @@ std::string builtin_profile_csv(const std::string& name);
 
 // "fire" | "flood" | "earthquake" | FILE.csv. Throws Error(Input) when the file cannot be
 // read, Error(Data) on a bad row, a heat outside [0, 1], a duplicate class or an empty table.
-HeatProfile load_profile(const std::string& spec, const std::string& stage = "classify");
+HeatProfile load_profile(const std::string& spec);
 // Parses "class,heat" rows (a header row "class,heat" is optional; '#' starts a comment).
-HeatProfile parse_profile_csv(const std::string& text, const std::string& name,
-                              const std::string& stage = "classify");
+HeatProfile parse_profile_csv(const std::string& text, const std::string& name);
 
 struct LandCoverClass {
   int code = 0;
@@ -52,9 +51,8 @@ struct LandCoverTable {
 };
 
 // "worldcover" (ESA WorldCover 10 m codes) or FILE.csv with "code,heat[,name]" rows.
-LandCoverTable load_landcover_table(const std::string& spec, const std::string& stage = "classify");
-LandCoverTable parse_landcover_csv(const std::string& text, const std::string& name,
-                                   const std::string& stage = "classify");
+LandCoverTable load_landcover_table(const std::string& spec);
+LandCoverTable parse_landcover_csv(const std::string& text, const std::string& name);
 std::string builtin_table_csv(const std::string& name);
 
 }  // namespace heatcover::classify

@@ -7,6 +7,7 @@
 
 #include "classify/ClassMap.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
@@ -39,18 +40,18 @@ int CellLabels::labelled_cells() const {
 
 CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const HeatProfile& profile,
                        const LabelOptions& o) {
-  const std::string& stage = o.stage;
-  geo::DatasetPtr ds = geo::open_vector(path, stage);
+  const DefaultStage stage("classify");
+  geo::DatasetPtr ds = geo::open_vector(path, current_stage());
   OGRLayer* layer = nullptr;
   if (!o.layer.empty()) {
     layer = ds->GetLayerByName(o.layer.c_str());
-    if (!layer) fail(ExitCode::Data, stage, path, "no layer named '" + o.layer + "'");
+    if (!layer) fail(ExitCode::Data, path, "no layer named '" + o.layer + "'");
   } else {
-    if (ds->GetLayerCount() < 1) fail(ExitCode::Data, stage, path, "no vector layer");
+    if (ds->GetLayerCount() < 1) fail(ExitCode::Data, path, "no vector layer");
     layer = ds->GetLayer(0);
   }
   if (layer->GetFeatureCount(TRUE) == 0)
-    fail(ExitCode::Data, stage, path, std::string("the label layer '") + layer->GetName() + "' is empty (no features)");
+    fail(ExitCode::Data, path, std::string("the label layer '") + layer->GetName() + "' is empty (no features)");
   OGRFeatureDefn* defn = layer->GetLayerDefn();
   std::string names;
   for (int i = 0; i < defn->GetFieldCount(); ++i)
@@ -58,8 +59,8 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   ClassMap map;
   std::vector<int> map_field;  // layer field index of each rule's field, -1 = not in the layer
   if (!o.class_map.empty()) {
-    map = load_class_map(o.class_map, stage);
-    check_class_map(map, profile, stage);
+    map = load_class_map(o.class_map);
+    check_class_map(map, profile);
     bool any = false;
     std::string wanted;
     std::set<std::string> listed;
@@ -69,29 +70,29 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
       if (listed.insert(r.field).second) wanted += (wanted.empty() ? "" : ", ") + r.field;
     }
     if (!any)
-      fail(ExitCode::Data, stage, path,
+      fail(ExitCode::Data, path,
            "none of the class map's fields (" + wanted + ") is in the layer (fields: " +
                (names.empty() ? "none" : names) + "); check " + o.class_map);
   }
   const std::string class_source = map.empty() ? "'" + o.class_field + "'" : "class map " + o.class_map;
   int field = map.empty() ? defn->GetFieldIndex(o.class_field.c_str()) : -1;
   if (map.empty() && field < 0) {
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "field '" + o.class_field + "' not found (fields: " + (names.empty() ? "none" : names) +
              "); choose one with --class-field");
   }
 
   OGRSpatialReference grid_srs;
   if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, "", "the grid CRS is not valid WKT");
+    fail(ExitCode::Crs, "", "the grid CRS is not valid WKT");
   grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   geo::TransformPtr transform;
   if (const OGRSpatialReference* layer_srs = layer->GetSpatialRef()) {
     OGRSpatialReference src(*layer_srs);
     src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    if (!src.IsSame(&grid_srs)) transform = geo::make_transform(src, grid_srs, stage);
+    if (!src.IsSame(&grid_srs)) transform = geo::make_transform(src, grid_srs, current_stage());
   } else {
-    log_warning(stage, path + ": labels have no CRS; assuming the grid CRS");
+    log_warning(path + ": labels have no CRS; assuming the grid CRS");
   }
 
   CellLabels out;
@@ -144,7 +145,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
     }
     std::unique_ptr<OGRGeometry> g(geom->clone());
     if (transform && g->transform(transform.get()) != OGRERR_NONE)
-      fail(ExitCode::Crs, stage, path,
+      fail(ExitCode::Crs, path,
            "cannot transform feature " + std::to_string(f->GetFID()) + " to the grid CRS");
     if (OGR_GT_IsCurve(g->getGeometryType()) || OGR_GT_IsSurface(g->getGeometryType()) ||
         g->hasCurveGeometry()) {
@@ -227,7 +228,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   if (!unknown.empty()) {
     std::string list;
     for (const auto& u : unknown) list += (list.empty() ? "'" : ", '") + u + "'";
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "unknown class " + list + " (field '" + o.class_field + "'; the " + profile.name +
              " profile knows: " + profile.known_classes() + "; use --profile FILE.csv for other classes)");
   }
@@ -236,33 +237,33 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
       out.cell_class[i] = -1;
       ++out.conflicting_cells;
     }
-  if (out.features == 0) fail(ExitCode::Data, stage, path, "the label layer has no features");
+  if (out.features == 0) fail(ExitCode::Data, path, "the label layer has no features");
   std::string type_list;
   for (const auto& t : wrong_type_names) type_list += (type_list.empty() ? "" : ", ") + t;
   if (wrong_type > 0 && wrong_type == out.features - out.features_without_class)
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "no point or polygon labels (geometry type " + type_list +
              "); label cells with points inside them, lines crossing them or polygons covering them");
   if (wrong_type > 0)
-    log_warning(stage, path + ": " + std::to_string(wrong_type) + " label features of geometry type " +
+    log_warning(path + ": " + std::to_string(wrong_type) + " label features of geometry type " +
                            type_list + " were ignored (only points, lines and polygons label cells)");
   if (repaired > 0)
-    log_warning(stage, path + ": " + std::to_string(repaired) +
+    log_warning(path + ": " + std::to_string(repaired) +
                            " invalid (e.g. self-intersecting) label polygons were repaired with MakeValid");
   if (out.features_outside == out.features - out.features_without_class - wrong_type && out.features_outside > 0)
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "no label falls inside the image grid (" + std::to_string(out.features_outside) +
              " features, all outside; check the labels' CRS)");
   if (out.features_outside > 0)
-    log_warning(stage, path + ": " + std::to_string(out.features_outside) +
+    log_warning(path + ": " + std::to_string(out.features_outside) +
                            " label features lie outside the image grid and were ignored");
   if (out.features_without_class > 0)
-    log_warning(stage, path + ": " + std::to_string(out.features_without_class) +
+    log_warning(path + ": " + std::to_string(out.features_without_class) +
                            (map.empty() ? " label features have an empty '" + o.class_field + "'"
                                         : " label features match no class of " + class_source) +
                            " and were ignored");
   if (out.conflicting_cells > 0)
-    log_warning(stage, path + ": " + std::to_string(out.conflicting_cells) +
+    log_warning(path + ": " + std::to_string(out.conflicting_cells) +
                            " cells have labels of different classes and were ignored");
   return out;
 }

@@ -18,7 +18,6 @@ struct LabelOptions {
   std::string class_map;     // --class-map MAP.csv (classify/ClassMap.hpp); replaces class_field
   std::string layer;         // layer name; empty = the first layer
   double min_cover = 0.5;    // share of a cell a polygon must cover
-  std::string stage = "classify";
 };
 
 struct CellLabels {

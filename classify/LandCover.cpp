@@ -10,6 +10,7 @@
 #include <set>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::classify {
@@ -24,17 +25,16 @@ struct WarpOptionsDeleter {
 // Full precision, so the warp's bounds are the grid's bounds exactly.
 std::string exact(double v) { return CPLSPrintf("%.17g", v); }
 
-int choose_samples_per_cell(GDALDataset* src, const geo::CellGrid& grid, const std::string& stage,
-                            const std::string& path) {
+int choose_samples_per_cell(GDALDataset* src, const geo::CellGrid& grid, const std::string& path) {
   // The land-cover pixel size in grid units, from GDAL's suggestion for the warp.
   void* tr = GDALCreateGenImgProjTransformer2(GDALDataset::ToHandle(src), nullptr,
                                               CPLStringList().AddNameValue("DST_SRS", grid.crs_wkt.c_str()).List());
-  if (!tr) fail(ExitCode::Crs, stage, path, "cannot transform the land-cover raster to the grid CRS: " + geo::last_gdal_error());
+  if (!tr) fail(ExitCode::Crs, path, "cannot transform the land-cover raster to the grid CRS: " + geo::last_gdal_error());
   double gt[6];
   int px = 0, ln = 0;
   const CPLErr err = GDALSuggestedWarpOutput(GDALDataset::ToHandle(src), GDALGenImgProjTransform, tr, gt, &px, &ln);
   GDALDestroyGenImgProjTransformer(tr);
-  if (err != CE_None) fail(ExitCode::Crs, stage, path, "cannot warp the land-cover raster: " + geo::last_gdal_error());
+  if (err != CE_None) fail(ExitCode::Crs, path, "cannot warp the land-cover raster: " + geo::last_gdal_error());
   const double pixel = std::fabs(gt[1]);
   if (!(pixel > 0)) return 4;
   return std::clamp(int(std::ceil(grid.cell_size_m / pixel - 1e-6)), 1, 16);
@@ -43,10 +43,11 @@ int choose_samples_per_cell(GDALDataset* src, const geo::CellGrid& grid, const s
 }  // namespace
 
 Reduce parse_reduce(const std::string& text) {
+  const ScopedStage stage("classify");
   if (text == "majority") return Reduce::Majority;
   if (text == "mean") return Reduce::Mean;
   if (text == "max") return Reduce::Max;
-  fail(ExitCode::Usage, "classify", "", "--reduce must be majority, mean or max, not '" + text + "'");
+  fail(ExitCode::Usage, "", "--reduce must be majority, mean or max, not '" + text + "'");
 }
 
 const char* reduce_name(Reduce r) {
@@ -61,18 +62,18 @@ const char* reduce_name(Reduce r) {
 geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid& grid,
                                     const LandCoverTable& table, const LandCoverOptions& o,
                                     const ProgressFn& progress) {
-  const std::string& stage = o.stage;
-  geo::DatasetPtr src = geo::open_raster(path, stage);
-  if (src->GetRasterCount() < 1) fail(ExitCode::Data, stage, path, "the land-cover raster has no band");
+  const DefaultStage stage("classify");
+  geo::DatasetPtr src = geo::open_raster(path, current_stage());
+  if (src->GetRasterCount() < 1) fail(ExitCode::Data, path, "the land-cover raster has no band");
   double sgt[6];
   if (src->GetGeoTransform(sgt) != CE_None || !src->GetSpatialRef())
-    fail(ExitCode::Data, stage, path, "the land-cover raster has no georeferencing");
+    fail(ExitCode::Data, path, "the land-cover raster has no georeferencing");
   const GDALDataType type = src->GetRasterBand(1)->GetRasterDataType();
   if (GDALDataTypeIsFloating(type) || GDALDataTypeIsComplex(type))
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          std::string("land-cover codes must be integers, band 1 is ") + GDALGetDataTypeName(type));
 
-  const int k = o.samples_per_cell > 0 ? o.samples_per_cell : choose_samples_per_cell(src.get(), grid, stage, path);
+  const int k = o.samples_per_cell > 0 ? o.samples_per_cell : choose_samples_per_cell(src.get(), grid, path);
   const int width = grid.cols * k, height = grid.rows * k;
   const double x1 = grid.origin_x + grid.cols * grid.cell_size_m;
   const double y0 = grid.origin_y - grid.rows * grid.cell_size_m;
@@ -85,7 +86,7 @@ geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid
         std::to_string(height)})
     args.AddString(a.c_str());
   std::unique_ptr<GDALWarpAppOptions, WarpOptionsDeleter> wo(GDALWarpAppOptionsNew(args.List(), nullptr));
-  if (!wo) fail(ExitCode::Internal, stage, path, "bad warp options: " + geo::last_gdal_error());
+  if (!wo) fail(ExitCode::Internal, path, "bad warp options: " + geo::last_gdal_error());
   // Only band 1 holds the codes: a multi-band raster is cut to band 1 first (a VRT).
   geo::DatasetPtr band1;
   if (src->GetRasterCount() > 1) {
@@ -94,14 +95,14 @@ geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid
     GDALTranslateOptions* to = GDALTranslateOptionsNew(targs.List(), nullptr);
     band1.reset(GDALDataset::FromHandle(GDALTranslate("", GDALDataset::ToHandle(src.get()), to, nullptr)));
     GDALTranslateOptionsFree(to);
-    if (!band1) fail(ExitCode::Input, stage, path, "cannot read band 1: " + geo::last_gdal_error());
+    if (!band1) fail(ExitCode::Input, path, "cannot read band 1: " + geo::last_gdal_error());
   }
   GDALDatasetH in[] = {GDALDataset::ToHandle(band1 ? band1.get() : src.get())};
   geo::clear_gdal_error();
   int usage_error = 0;
   geo::DatasetPtr warped(GDALDataset::FromHandle(GDALWarp("", nullptr, 1, in, wo.get(), &usage_error)));
   if (!warped)
-    fail(ExitCode::Crs, stage, path, "cannot warp the land-cover raster onto the cell grid: " + geo::last_gdal_error());
+    fail(ExitCode::Crs, path, "cannot warp the land-cover raster onto the cell grid: " + geo::last_gdal_error());
 
   geo::HeatRaster h;
   h.grid = grid;
@@ -115,10 +116,10 @@ geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid
   std::map<int, long long> unknown;
   std::vector<int> count(table.classes.size());
   for (int r = 0; r < grid.rows; ++r) {
-    report_progress(progress, double(r) / grid.rows, "land cover", stage);
+    report_progress(progress, double(r) / grid.rows, "land cover");
     geo::clear_gdal_error();
     if (band->RasterIO(GF_Read, 0, r * k, width, k, buf.data(), width, k, GDT_Int32, 0, 0, nullptr) != CE_None)
-      fail(ExitCode::Input, stage, path, "cannot read the land-cover raster: " + geo::last_gdal_error());
+      fail(ExitCode::Input, path, "cannot read the land-cover raster: " + geo::last_gdal_error());
     for (int c = 0; c < grid.cols; ++c) {
       std::fill(count.begin(), count.end(), 0);
       int valid = 0;
@@ -176,11 +177,11 @@ geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid
       }
       list += (list.empty() ? "" : ", ") + std::to_string(code) + " (" + std::to_string(pixels) + " samples)";
     }
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "land-cover codes not in the table " + table.name + ": " + list + "; known codes: " + table.known_codes() +
              " (declare no-data on the raster, or add the codes to a --table FILE.csv)");
   }
-  report_progress(progress, 1.0, "land cover", stage);
+  report_progress(progress, 1.0, "land cover");
   return h;
 }
 

@@ -20,7 +20,6 @@ struct LandCoverOptions {
   Reduce reduce = Reduce::Majority;
   double min_valid_fraction = 0.5;  // cells with fewer valid samples get no-data
   int samples_per_cell = 0;         // k; 0 = from the land-cover pixel size (1..16)
-  std::string stage = "classify";
 };
 
 // Heat raster on grid from the land-cover raster at path. Throws Error(Input) when it

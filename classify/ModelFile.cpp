@@ -4,6 +4,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::classify {
 namespace {
@@ -20,13 +21,13 @@ std::string describe_layout(const BandLayout& l) {
   return out;
 }
 
-void save_model(const ClassifierModel& m, const std::string& path, const std::string& display_path,
-                const std::string& stage) {
+void save_model(const ClassifierModel& m, const std::string& path, const std::string& display_path) {
+  const DefaultStage stage("classify");
   const bool json = file_extension(display_path) == "json";
   try {
     cv::FileStorage fs(path, cv::FileStorage::WRITE |
                                  (json ? cv::FileStorage::FORMAT_JSON : cv::FileStorage::FORMAT_YAML));
-    if (!fs.isOpened()) fail(ExitCode::Output, stage, display_path, "cannot create the model file");
+    if (!fs.isOpened()) fail(ExitCode::Output, display_path, "cannot create the model file");
     fs << "format" << kFormatTag;
     fs << "version" << kModelFormatVersion;
     fs << "bands" << m.layout.bands;
@@ -65,25 +66,26 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     fs << "novelty_reference" << m.novelty.reference;
     fs.release();
   } catch (const cv::Exception& e) {
-    fail(ExitCode::Output, stage, display_path, std::string("cannot write the model: ") + e.what());
+    fail(ExitCode::Output, display_path, std::string("cannot write the model: ") + e.what());
   }
 }
 
-ClassifierModel load_model(const std::string& path, const std::string& stage) {
+ClassifierModel load_model(const std::string& path) {
+  const DefaultStage stage("classify");
   ClassifierModel m;
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) fail(ExitCode::Input, stage, path, "cannot open the model file");
+    if (!fs.isOpened()) fail(ExitCode::Input, path, "cannot open the model file");
     std::string tag;
     fs["format"] >> tag;
-    if (tag != kFormatTag) fail(ExitCode::Data, stage, path, "not a heatcover classifier model");
+    if (tag != kFormatTag) fail(ExitCode::Data, path, "not a heatcover classifier model");
     fs["version"] >> m.version;
     if (m.version == 1)
-      fail(ExitCode::Data, stage, path,
+      fail(ExitCode::Data, path,
            "model format version 1 (an uncalibrated SVM) is no longer read: this build needs version 2 "
            "(calibrated probabilities, unknown-terrain test); retrain with --labels ... --save-model");
     if (m.version != kModelFormatVersion)
-      fail(ExitCode::Data, stage, path,
+      fail(ExitCode::Data, path,
            "model format version " + std::to_string(m.version) + " is not supported (this build reads version " +
                std::to_string(kModelFormatVersion) + "); retrain with --save-model");
     fs["bands"] >> m.layout.bands;
@@ -118,16 +120,16 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
     int pairs = 0;
     fs["pairs"] >> pairs;
     const int classes = int(m.class_names.size());
-    if (pairs != classes * (classes - 1) / 2) fail(ExitCode::Data, stage, path, "damaged model file: pairs");
+    if (pairs != classes * (classes - 1) / 2) fail(ExitCode::Data, path, "damaged model file: pairs");
     m.pairwise.classes = classes;
     for (int k = 0; k < pairs; ++k) {
       const cv::FileNode node = fs["pair_" + std::to_string(k)];
-      if (node.empty()) fail(ExitCode::Data, stage, path, "damaged model file: missing pair_" + std::to_string(k));
+      if (node.empty()) fail(ExitCode::Data, path, "damaged model file: missing pair_" + std::to_string(k));
       ClassPair pr;
       node["i"] >> pr.i;
       node["j"] >> pr.j;
       if (pr.i < 0 || pr.j <= pr.i || pr.j >= classes)
-        fail(ExitCode::Data, stage, path, "damaged model file: pair_" + std::to_string(k));
+        fail(ExitCode::Data, path, "damaged model file: pair_" + std::to_string(k));
       PlattSigmoid sg;
       node["platt_a"] >> sg.a;
       node["platt_b"] >> sg.b;
@@ -135,7 +137,7 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
       if (int(node["present"]) != 0) {
         svm = cv::ml::SVM::create();
         svm->read(node["svm"]);
-        if (!svm->isTrained()) fail(ExitCode::Data, stage, path, "damaged model file: pair_" + std::to_string(k));
+        if (!svm->isTrained()) fail(ExitCode::Data, path, "damaged model file: pair_" + std::to_string(k));
       }
       m.pairwise.pairs.push_back(pr);
       m.pairwise.svms.push_back(svm);
@@ -145,7 +147,7 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
     fs["novelty_threshold"] >> m.novelty.threshold;
     fs["novelty_reference"] >> m.novelty.reference;
   } catch (const cv::Exception& e) {
-    fail(ExitCode::Data, stage, path, std::string("cannot read the model: ") + e.what());
+    fail(ExitCode::Data, path, std::string("cannot read the model: ") + e.what());
   }
   int present = 0, var_count = -1;
   for (const auto& svm : m.pairwise.svms)
@@ -157,20 +159,21 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
   if (present < 1 || m.class_names.size() < 2 || m.standardiser.mean.empty() ||
       m.standardiser.mean.size() != m.standardiser.stddev.size() || m.features.hue_bins < 1 ||
       m.features.orientation_bins < 1 || m.layout.bands < 1)
-    fail(ExitCode::Data, stage, path, "incomplete or damaged model file");
+    fail(ExitCode::Data, path, "incomplete or damaged model file");
   if (var_count != m.standardiser.mean.cols ||
       (!m.novelty.reference.empty() && (m.novelty.reference.cols != var_count || m.novelty.reference.type() != CV_32F)) ||
       m.novelty.k < 1 || !(m.novelty.threshold > 0))
-    fail(ExitCode::Data, stage, path, "damaged model file: SVM, novelty and standardisation sizes differ");
+    fail(ExitCode::Data, path, "damaged model file: SVM, novelty and standardisation sizes differ");
   return m;
 }
 
 void check_compatible(const ClassifierModel& m, const BandLayout& image, const std::string& model_path,
-                      const std::string& image_path, const std::string& stage) {
+                      const std::string& image_path) {
+  const DefaultStage stage("classify");
   const bool same = m.layout.bands == image.bands && m.layout.has_nir() == image.has_nir() &&
                     m.layout.has_colour() == image.has_colour();
   if (!same)
-    fail(ExitCode::Data, stage, image_path,
+    fail(ExitCode::Data, image_path,
          "has " + describe_layout(image) + " but the model " + model_path + " was trained on " +
              describe_layout(m.layout) + "; train a model for this image (--labels)");
 }

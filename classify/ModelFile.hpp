@@ -36,15 +36,14 @@ struct ClassifierModel {
 // Writes to path (the caller passes AtomicOutput's temporary path; display_path names the
 // target in errors). Throws Error(Output).
 void save_model(const ClassifierModel& model, const std::string& path,
-                const std::string& display_path, const std::string& stage = "classify");
+                const std::string& display_path);
 // Throws Error(Input) when unreadable, Error(Data) when not a heatcover model or of an
 // unsupported version.
-ClassifierModel load_model(const std::string& path, const std::string& stage = "classify");
+ClassifierModel load_model(const std::string& path);
 
 // Throws Error(Data) naming both files when the image's bands do not match the model's.
 void check_compatible(const ClassifierModel& model, const BandLayout& image,
-                      const std::string& model_path, const std::string& image_path,
-                      const std::string& stage = "classify");
+                      const std::string& model_path, const std::string& image_path);
 
 // "4 bands (R,G,B,NIR)" for messages.
 std::string describe_layout(const BandLayout& layout);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "geo/GridPlacement.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::classify {
 
@@ -17,8 +18,9 @@ int feature_halo_cells(const FeatureOptions& f, int ppc) {
 CellFeatures compute_window_features(const std::string& image, const geo::RasterInfo& info,
                                      const FeatureOptions& fo, double min_valid_fraction,
                                      const std::string& cnn_model, int cnn_input_size,
-                                     const std::string& stage, const ProgressFn& progress,
+                                     const ProgressFn& progress,
                                      const std::optional<double>& src_nodata, int threads) {
+  const DefaultStage stage("classify");
   const geo::GridWindow& w = info.window;
   int ppc = std::max(1, info.pixels_per_cell);
   if (fo.max_pixels_per_cell > 0) ppc = std::min(ppc, fo.max_pixels_per_cell);
@@ -26,11 +28,11 @@ CellFeatures compute_window_features(const std::string& image, const geo::Raster
   const bool same = grown.col_off == w.col_off && grown.row_off == w.row_off && grown.cols == w.cols &&
                     grown.rows == w.rows;
   if (same)
-    return compute_cell_features(image, info.grid, fo, min_valid_fraction, cnn_model, cnn_input_size, stage,
+    return compute_cell_features(image, info.grid, fo, min_valid_fraction, cnn_model, cnn_input_size,
                                  progress, src_nodata, threads);
   const geo::CellGrid read_grid = geo::sub_grid(info.full_grid, grown);
   CellFeatures all = compute_cell_features(image, read_grid, fo, min_valid_fraction, cnn_model, cnn_input_size,
-                                           stage, progress, src_nodata, threads);
+                                           progress, src_nodata, threads);
   CellFeatures out;
   out.layout = all.layout;
   out.cnn_dims = all.cnn_dims;

@@ -20,7 +20,7 @@ int feature_halo_cells(const FeatureOptions& features, int ppc);
 CellFeatures compute_window_features(const std::string& image, const geo::RasterInfo& info,
                                      const FeatureOptions& features, double min_valid_fraction,
                                      const std::string& cnn_model, int cnn_input_size,
-                                     const std::string& stage, const ProgressFn& progress,
+                                     const ProgressFn& progress,
                                      const std::optional<double>& src_nodata, int threads = 1);
 
 }  // namespace heatcover::classify

@@ -8,6 +8,7 @@
 
 #include "classify/ClassesLayer.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 
@@ -59,11 +60,11 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
                           const std::vector<std::string>& predicted, const std::vector<float>& confidence,
                           const std::vector<uint8_t>& unknown, const std::string& temp_path,
                           const std::string& path, const SuggestLayerOptions& o) {
+  const DefaultStage stage("classify");
   geo::init_gdal();
-  const std::string& stage = o.stage;
   const std::string driver_name = classes_driver_for(path, o.format);
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(driver_name.c_str());
-  if (!driver) fail(ExitCode::Output, stage, path, "GDAL has no " + driver_name + " driver");
+  if (!driver) fail(ExitCode::Output, path, "GDAL has no " + driver_name + " driver");
   const bool geojson = driver_name == "GeoJSON";
   OGRSpatialReference grid_srs;
   grid_srs.importFromWkt(g.crs_wkt.c_str());
@@ -72,25 +73,25 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   if (geojson) {
     target = geo::wgs84();
   } else if (!o.crs_from.empty()) {
-    geo::DatasetPtr labels = geo::open_vector(o.crs_from, stage);
+    geo::DatasetPtr labels = geo::open_vector(o.crs_from, current_stage());
     if (labels->GetLayerCount() > 0)
       if (const OGRSpatialReference* s = labels->GetLayer(0)->GetSpatialRef()) target = *s;
   }
   target.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   geo::TransformPtr to_layer;
-  if (!target.IsSame(&grid_srs)) to_layer = geo::make_transform(grid_srs, target, stage);
+  if (!target.IsSame(&grid_srs)) to_layer = geo::make_transform(grid_srs, target, current_stage());
 
   geo::DatasetPtr ds(driver->Create(temp_path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-  if (!ds) fail(ExitCode::Output, stage, path, "cannot create: " + geo::last_gdal_error());
+  if (!ds) fail(ExitCode::Output, path, "cannot create: " + geo::last_gdal_error());
   CPLStringList lco;
   if (geojson) lco.SetNameValue("RFC7946", "YES");
   OGRLayer* layer = ds->CreateLayer("suggestions", &target, wkbPolygon, lco.List());
-  if (!layer) fail(ExitCode::Output, stage, path, "cannot create the layer: " + geo::last_gdal_error());
+  if (!layer) fail(ExitCode::Output, path, "cannot create the layer: " + geo::last_gdal_error());
   auto add_field = [&](const char* name, OGRFieldType type, OGRFieldSubType sub = OFSTNone) {
     OGRFieldDefn f(name, type);
     f.SetSubType(sub);
     if (layer->CreateField(&f) != OGRERR_NONE)
-      fail(ExitCode::Output, stage, path, std::string("cannot create field ") + name);
+      fail(ExitCode::Output, path, std::string("cannot create field ") + name);
   };
   add_field("class", OFTString);
   add_field("priority", OFTInteger);
@@ -113,13 +114,13 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
     f->SetField("col", c);
     const std::unique_ptr<OGRPolygon> poly = geo::cell_polygon(g, r, c);
     if (to_layer && poly->transform(to_layer.get()) != OGRERR_NONE)
-      fail(ExitCode::Crs, stage, path, "cannot transform the cells to the labels' CRS");
+      fail(ExitCode::Crs, path, "cannot transform the cells to the labels' CRS");
     f->SetGeometry(poly.get());
     if (layer->CreateFeature(f.get()) != OGRERR_NONE)
-      fail(ExitCode::Output, stage, path, "cannot write a cell: " + geo::last_gdal_error());
+      fail(ExitCode::Output, path, "cannot write a cell: " + geo::last_gdal_error());
   }
   if (transaction && ds->CommitTransaction() != OGRERR_NONE)
-    fail(ExitCode::Output, stage, path, "cannot commit: " + geo::last_gdal_error());
+    fail(ExitCode::Output, path, "cannot commit: " + geo::last_gdal_error());
   ds.reset();
 }
 

@@ -32,7 +32,6 @@ std::vector<int> suggest_cells(const geo::CellGrid& grid, const SuggestCandidate
 struct SuggestLayerOptions {
   std::string format;          // OGR driver; empty = from the extension
   std::string crs_from;        // a vector file whose layer CRS the polygons take (the labels)
-  std::string stage = "classify";
 };
 
 // Writes the suggested cells to temp_path (an AtomicOutput's temporary file); path decides

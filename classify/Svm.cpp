@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::classify {
 namespace {
@@ -135,6 +136,7 @@ std::vector<int> predict_svm(const cv::ml::SVM& svm, const cv::Mat& samples) {
 TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
                      const SvmOptions& o, CrossValidation* cv, const ProgressFn& progress,
                      const std::vector<int>* groups) {
+  const DefaultStage stage("classify");
   const int n = samples.rows;
   const int dims = samples.cols;
   std::vector<int> count(size_t(n_classes), 0);
@@ -168,7 +170,7 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
   std::vector<Candidate> cands;
   for (double c : o.c_values)
     for (double g : o.gamma_factors) cands.push_back({c, g / dims, {}});
-  if (cands.empty()) fail(ExitCode::Usage, "classify", "", "no C / gamma candidates to try");
+  if (cands.empty()) fail(ExitCode::Usage, "", "no C / gamma candidates to try");
 
   std::atomic<int> done{0};
   std::mutex progress_mutex;
@@ -201,14 +203,14 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
       const int d = ++done;
       std::lock_guard<std::mutex> lock(progress_mutex);
       try {
-        report_progress(progress, 0.95 * d / double(cands.size()), "cross-validation", "classify");
+        report_progress(progress, 0.95 * d / double(cands.size()), "cross-validation");
       } catch (const Error&) {
         cancelled = true;
       }
     }
   });
-  if (!failure.empty()) fail(ExitCode::Internal, "classify", "", "SVM training failed: " + failure);
-  if (cancelled) fail(ExitCode::Interrupted, "classify", "", "interrupted");
+  if (!failure.empty()) fail(ExitCode::Internal, "", "SVM training failed: " + failure);
+  if (cancelled) fail(ExitCode::Interrupted, "", "interrupted");
 
   const Candidate* best = &cands[0];
   for (const Candidate& c : cands) {
@@ -266,7 +268,7 @@ TrainedSvm train_svm(const cv::Mat& samples, const std::vector<int>& labels, int
   out.fold = fold;
   out.folds = folds;
   out.svm = fit_svm(samples, labels, n_classes, best->c, best->gamma, o.balance_classes);
-  report_progress(progress, 1.0, "trained", "classify");
+  report_progress(progress, 1.0, "trained");
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "pipeline/QgisOutputs.hpp"
 
 #include "classify/ClassesLayer.hpp"
+#include "core/ErrorContext.hpp"
 #include "export/QgisStyles.hpp"
 
 namespace heatcover::pipeline {
@@ -11,10 +12,11 @@ void style_cell_grid(const std::string& path, const std::string& driver, const s
 }
 
 void style_classify_outputs(const classify::ClassifyOptions& o, const classify::ClassifyResult& r) {
-  out::write_heat_styles(o.output, r.heat.class_names, o.overwrite, o.stage);
+  const ScopedStage stage("classify");
+  out::write_heat_styles(o.output, r.heat.class_names, o.overwrite, current_stage());
   if (!o.classes_out.empty() && o.classes_out != "-" &&
       classify::classes_driver_for(o.classes_out, o.classes_format) == "GPKG")
-    out::add_layer_styles(o.classes_out, out::classes_styles(r.heat.class_names, classify::kClassesLayerName), o.stage);
+    out::add_layer_styles(o.classes_out, out::classes_styles(r.heat.class_names, classify::kClassesLayerName), current_stage());
 }
 
 }  // namespace heatcover::pipeline

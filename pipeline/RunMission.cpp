@@ -184,7 +184,6 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   const std::string classify_report = work.file("classify-report.json");
   c.report = (c.labels.empty() ? std::string() : classify_report);
   c.overwrite = false;
-  c.stage = "classify";
   result.classification = classify::run_classify(c, scaled(progress, 0.15, 0.5));
   style_classify_outputs(c, result.classification);
   log_info("classify", result.classification.summary);

@@ -28,7 +28,7 @@ const std::string& tiny_onnx() {
 }  // namespace
 
 TEST(CnnFeatures, TinyNetworkGivesOneRowPerCell) {
-  CnnFeatures cnn(CnnOptions{tiny_onnx(), 32, "classify"});
+  CnnFeatures cnn(CnnOptions{tiny_onnx(), 32});
   std::vector<cv::Mat> imgs = {cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30)),
                                cv::Mat(8, 8, CV_8UC3, cv::Scalar(200, 180, 20)),
                                cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30))};
@@ -42,7 +42,7 @@ TEST(CnnFeatures, TinyNetworkGivesOneRowPerCell) {
 
 TEST(CnnFeatures, MissingNetworkIsAnInputError) {
   try {
-    CnnFeatures cnn(CnnOptions{"/no/such/net.onnx", 32, "classify"});
+    CnnFeatures cnn(CnnOptions{"/no/such/net.onnx", 32});
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Input);
@@ -85,9 +85,9 @@ TEST(CnnFeatures, DeepFeaturesAreIdenticalForAnyThreadCount) {
   const heatcover::geo::CellGrid grid = heatcover::geo::describe_raster(image, g).grid;
   const FeatureOptions fo;
   const CellFeatures one =
-      compute_cell_features(image, grid, fo, 0.5, tiny_onnx(), 32, "classify", no_progress(), std::nullopt, 1);
+      compute_cell_features(image, grid, fo, 0.5, tiny_onnx(), 32, no_progress(), std::nullopt, 1);
   const CellFeatures three =
-      compute_cell_features(image, grid, fo, 0.5, tiny_onnx(), 32, "classify", no_progress(), std::nullopt, 3);
+      compute_cell_features(image, grid, fo, 0.5, tiny_onnx(), 32, no_progress(), std::nullopt, 3);
   EXPECT_EQ(one.cnn_dims, 8);
   EXPECT_EQ(three.cnn_dims, 8);
   ASSERT_EQ(one.features.size(), three.features.size());

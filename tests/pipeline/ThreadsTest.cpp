@@ -125,12 +125,12 @@ TEST(ClassifyThreads, CellFeaturesAreIdenticalForAnyThreadCount) {
   g.stage = "classify";
   const geo::CellGrid grid = geo::describe_raster(image, g).grid;
   classify::FeatureOptions fo;
-  const auto one = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, "classify", no_progress(),
+  const auto one = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, no_progress(),
                                                    std::nullopt, 1);
   ASSERT_EQ(one.features.rows, grid.rows * grid.cols);
   ASSERT_TRUE(one.features.isContinuous());
   for (int t : {2, 3, 7}) {
-    const auto many = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, "classify", no_progress(),
+    const auto many = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, no_progress(),
                                                       std::nullopt, t);
     ASSERT_EQ(many.features.size(), one.features.size());
     ASSERT_TRUE(many.features.isContinuous());
@@ -141,8 +141,8 @@ TEST(ClassifyThreads, CellFeaturesAreIdenticalForAnyThreadCount) {
   }
   // Without window features (no rows above and below kept) too.
   fo.window = false;
-  const auto a = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, "classify", no_progress(), std::nullopt, 1);
-  const auto b = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, "classify", no_progress(), std::nullopt, 3);
+  const auto a = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, no_progress(), std::nullopt, 1);
+  const auto b = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, no_progress(), std::nullopt, 3);
   ASSERT_EQ(a.features.size(), b.features.size());
   EXPECT_EQ(cv::norm(a.features, b.features, cv::NORM_INF), 0.0);
 }
