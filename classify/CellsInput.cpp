@@ -20,7 +20,7 @@ double median(std::vector<double> v) {
 geo::CellGrid read_cell_grid(const std::string& path, const geo::CellGrid& image_grid) {
   const DefaultStage stage("classify");
   const std::string& fallback_crs_wkt = image_grid.crs_wkt;
-  geo::DatasetPtr ds = geo::open_vector(path, current_stage());
+  geo::DatasetPtr ds = geo::open_vector(path);
   if (ds->GetLayerCount() < 1) fail(ExitCode::Data, path, "no layer in the cell grid file");
   OGRLayer* layer = ds->GetLayer(0);
   const int row_field = layer->GetLayerDefn()->GetFieldIndex("row");
@@ -41,7 +41,7 @@ geo::CellGrid read_cell_grid(const std::string& path, const geo::CellGrid& image
   if (!projected) {
     OGRSpatialReference src = layer_srs ? *layer_srs : geo::wgs84();
     src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    to_grid = geo::make_transform(src, grid_srs, current_stage());
+    to_grid = geo::make_transform(src, grid_srs);
   }
 
   std::vector<double> sizes, ox, oy;

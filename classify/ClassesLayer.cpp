@@ -54,7 +54,7 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
   OGRSpatialReference wgs = geo::wgs84();
   OGRSpatialReference* layer_srs = geojson ? &wgs : &grid_srs;
   geo::TransformPtr to_layer;
-  if (geojson) to_layer = geo::make_transform(grid_srs, wgs, current_stage());
+  if (geojson) to_layer = geo::make_transform(grid_srs, wgs);
 
   CPLStringList lco;
   for (const auto& kv : o.creation_options) lco.AddString(kv.c_str());

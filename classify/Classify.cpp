@@ -105,7 +105,6 @@ std::vector<std::string> output_targets(const ClassifyOptions& o) {
 // The grid (info.grid) and, for a shard, the full grid it is a window of.
 geo::RasterInfo choose_grid_info(const ClassifyOptions& o, const std::string& raster) {
   geo::GridOptions g = o.grid;
-  g.stage = current_stage();
   // --src-nodata applies to the image (as in `tile`), not to a land-cover raster.
   geo::PixelReadOptions read;
   if (raster == o.image) read.src_nodata = o.src_nodata;
@@ -200,7 +199,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   geo::PixelReadOptions read;
   read.max_pixels_per_cell = fo.max_pixels_per_cell;
   read.src_nodata = src_nodata;
-  auto first_reader = std::make_shared<geo::CellPixelReader>(image, grid, current_stage(), read);
+  auto first_reader = std::make_shared<geo::CellPixelReader>(image, grid, read);
   CellFeatures out;
   out.layout.bands = first_reader->band_count();
   out.layout.roles = first_reader->roles();
@@ -240,7 +239,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
           worker->reader = first_reader;
           worker->cnn = std::move(first_cnn);
         } else {
-          worker->reader = std::make_shared<geo::CellPixelReader>(image, grid, current_stage(), read);
+          worker->reader = std::make_shared<geo::CellPixelReader>(image, grid, read);
           if (!cnn_model.empty()) worker->cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size});
         }
         return [worker, &grid, &out, &fo, &base, &window, &deep_rows, base_dims, window_dims, &image](int r) -> char {
@@ -653,7 +652,6 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       for (size_t k = 0; k < bands.size(); ++k)
         bands[k][size_t(res.usable_index[j])] = res.probabilities.at<float>(int(j), int(k));
     geo::HeatWriteOptions po;
-    po.stage = current_stage();
     po.creation_options = o.creation_options;
     geo::write_band_stack_to(res.heat.grid, bands, res.model_classes, pending.back()->temp_path(), o.probabilities, po);
   }
@@ -662,7 +660,6 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     write_text(report_json(res, o, profile ? profile->name : o.table), pending.back()->temp_path(), o.report);
   }
   geo::HeatWriteOptions wo;
-  wo.stage = current_stage();
   wo.overwrite = o.overwrite;
   wo.creation_options = o.creation_options;
   geo::write_heat_raster(res.heat, o.output, wo);

@@ -41,7 +41,7 @@ int CellLabels::labelled_cells() const {
 CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const HeatProfile& profile,
                        const LabelOptions& o) {
   const DefaultStage stage("classify");
-  geo::DatasetPtr ds = geo::open_vector(path, current_stage());
+  geo::DatasetPtr ds = geo::open_vector(path);
   OGRLayer* layer = nullptr;
   if (!o.layer.empty()) {
     layer = ds->GetLayerByName(o.layer.c_str());
@@ -90,7 +90,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   if (const OGRSpatialReference* layer_srs = layer->GetSpatialRef()) {
     OGRSpatialReference src(*layer_srs);
     src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    if (!src.IsSame(&grid_srs)) transform = geo::make_transform(src, grid_srs, current_stage());
+    if (!src.IsSame(&grid_srs)) transform = geo::make_transform(src, grid_srs);
   } else {
     log_warning(path + ": labels have no CRS; assuming the grid CRS");
   }

@@ -63,7 +63,7 @@ geo::HeatRaster heat_from_landcover(const std::string& path, const geo::CellGrid
                                     const LandCoverTable& table, const LandCoverOptions& o,
                                     const ProgressFn& progress) {
   const DefaultStage stage("classify");
-  geo::DatasetPtr src = geo::open_raster(path, current_stage());
+  geo::DatasetPtr src = geo::open_raster(path);
   if (src->GetRasterCount() < 1) fail(ExitCode::Data, path, "the land-cover raster has no band");
   double sgt[6];
   if (src->GetGeoTransform(sgt) != CE_None || !src->GetSpatialRef())

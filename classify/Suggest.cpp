@@ -73,13 +73,13 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   if (geojson) {
     target = geo::wgs84();
   } else if (!o.crs_from.empty()) {
-    geo::DatasetPtr labels = geo::open_vector(o.crs_from, current_stage());
+    geo::DatasetPtr labels = geo::open_vector(o.crs_from);
     if (labels->GetLayerCount() > 0)
       if (const OGRSpatialReference* s = labels->GetLayer(0)->GetSpatialRef()) target = *s;
   }
   target.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   geo::TransformPtr to_layer;
-  if (!target.IsSame(&grid_srs)) to_layer = geo::make_transform(grid_srs, target, current_stage());
+  if (!target.IsSame(&grid_srs)) to_layer = geo::make_transform(grid_srs, target);
 
   geo::DatasetPtr ds(driver->Create(temp_path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!ds) fail(ExitCode::Output, path, "cannot create: " + geo::last_gdal_error());

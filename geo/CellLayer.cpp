@@ -6,6 +6,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
@@ -40,8 +41,8 @@ bool driver_is_wgs84_only(const std::string& d) {
 
 }  // namespace
 
-std::string cell_layer_driver(const std::string& path, const std::string& format,
-                              const std::string& stage) {
+std::string cell_layer_driver(const std::string& path, const std::string& format) {
+  const DefaultStage stage("tile");
   init_gdal();
   std::string name;
   if (!format.empty()) {
@@ -53,16 +54,16 @@ std::string cell_layer_driver(const std::string& path, const std::string& format
     const std::string ext = file_extension(path);
     auto it = drivers_by_extension().find(ext);
     if (it == drivers_by_extension().end())
-      fail(ExitCode::Usage, stage, path,
+      fail(ExitCode::Usage, path,
            "cannot tell the output format from the extension '" + ext +
                "' (use .gpkg or .geojson, or -of DRIVER)");
     name = it->second;
   }
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(name.c_str());
   if (!drv || !drv->GetMetadataItem(GDAL_DCAP_VECTOR) || !drv->GetMetadataItem(GDAL_DCAP_CREATE))
-    fail(ExitCode::Usage, stage, path, "'" + name + "' is not a vector format GDAL can write");
+    fail(ExitCode::Usage, path, "'" + name + "' is not a vector format GDAL can write");
   if (path == "-" && name != "GeoJSON" && name != "GeoJSONSeq")
-    fail(ExitCode::Usage, stage, path, "only GeoJSON can be written to stdout, not " + name);
+    fail(ExitCode::Usage, path, "only GeoJSON can be written to stdout, not " + name);
   return name;
 }
 
@@ -84,28 +85,28 @@ struct CellLayerWriter::Impl {
 
   Impl(const CellLayerOptions& o, const CellGrid& g, std::vector<CellFieldDef> e, std::string drv)
       : options(o), grid(g), extra(std::move(e)), driver(std::move(drv)),
-        out(o.path, o.overwrite, o.stage) {}
+        out(o.path, o.overwrite) {}
 };
 
 CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid& grid,
                                  std::vector<CellFieldDef> extra_fields) {
+  const DefaultStage stage("tile");
   init_gdal();
-  const std::string& stage = options.stage;
-  const std::string drv_name = cell_layer_driver(options.path, options.format, stage);
+  const std::string drv_name = cell_layer_driver(options.path, options.format);
   impl_ = std::make_unique<Impl>(options, grid, std::move(extra_fields), drv_name);
   Impl& m = *impl_;
   m.wgs84_out = driver_is_wgs84_only(drv_name);
   if (grid.crs_wkt.empty() || m.grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, options.path, "the cell grid has no usable CRS");
+    fail(ExitCode::Crs, options.path, "the cell grid has no usable CRS");
   m.grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   m.ll = wgs84();
-  m.to_ll = make_transform(m.grid_srs, m.ll, stage);
+  m.to_ll = make_transform(m.grid_srs, m.ll);
 
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(drv_name.c_str());
   clear_gdal_error();
   m.ds.reset(drv->Create(m.out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!m.ds)
-    fail(ExitCode::Output, stage, options.path, "cannot create the output (" + last_gdal_error() + ")");
+    fail(ExitCode::Output, options.path, "cannot create the output (" + last_gdal_error() + ")");
   CPLStringList lco;
   if (drv_name == "GeoJSON") {
     lco.SetNameValue("RFC7946", "YES");
@@ -115,7 +116,7 @@ CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid
   for (const auto& kv : options.creation_options) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
-      fail(ExitCode::Usage, stage, options.path, "-co expects NAME=VALUE, got '" + kv + "'");
+      fail(ExitCode::Usage, options.path, "-co expects NAME=VALUE, got '" + kv + "'");
     lco.SetNameValue(kv.substr(0, eq).c_str(), kv.substr(eq + 1).c_str());
   }
   // GDAL builds a GeoPackage's R-tree when the file is closed, also when it is about to be
@@ -129,11 +130,11 @@ CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid
   clear_gdal_error();
   m.layer = m.ds->CreateLayer(options.layer_name.c_str(), layer_srs, wkbPolygon, lco.List());
   if (!m.layer)
-    fail(ExitCode::Output, stage, options.path, "cannot create the layer (" + last_gdal_error() + ")");
+    fail(ExitCode::Output, options.path, "cannot create the layer (" + last_gdal_error() + ")");
   auto add_field = [&](const std::string& name, OGRFieldType t) {
     OGRFieldDefn f(name.c_str(), t);
     if (m.layer->CreateField(&f) != OGRERR_NONE)
-      fail(ExitCode::Output, stage, options.path, "cannot create field '" + name + "' (" + last_gdal_error() + ")");
+      fail(ExitCode::Output, options.path, "cannot create field '" + name + "' (" + last_gdal_error() + ")");
   };
   add_field("row", OFTInteger);
   add_field("col", OFTInteger);
@@ -160,9 +161,10 @@ bool CellLayerWriter::is_wgs84() const { return impl_->wgs84_out; }
 long long CellLayerWriter::cells_written() const { return impl_->written; }
 
 void CellLayerWriter::write_cell(int row, int col, const std::vector<CellValue>& extra) {
+  const DefaultStage stage("tile");
   Impl& m = *impl_;
   if (extra.size() != m.extra.size())
-    fail(ExitCode::Internal, m.options.stage, m.options.path, "wrong number of cell fields");
+    fail(ExitCode::Internal, m.options.path, "wrong number of cell fields");
   const double s = m.grid.cell_size_m;
   const XY tl = m.grid.top_left(row, col);
   const XY c = m.grid.center(row, col);
@@ -175,7 +177,7 @@ void CellLayerWriter::write_cell(int row, int col, const std::vector<CellValue>&
   std::copy(ys, ys + 6, ly);
   int ok[6] = {0, 0, 0, 0, 0, 0};
   if (!m.to_ll->Transform(6, lx, ly, nullptr, ok) || !(ok[0] && ok[1] && ok[2] && ok[3] && ok[4] && ok[5]))
-    fail(ExitCode::Crs, m.options.stage, m.options.path,
+    fail(ExitCode::Crs, m.options.path,
          "cannot transform cell " + std::to_string(row) + "," + std::to_string(col) + " to WGS84");
   FeaturePtr f(OGRFeature::CreateFeature(m.layer->GetLayerDefn()));
   f->SetField(0, row);
@@ -204,7 +206,7 @@ void CellLayerWriter::write_cell(int row, int col, const std::vector<CellValue>&
   poly.addRing(&ring);
   f->SetGeometry(&poly);
   if (m.layer->CreateFeature(f.get()) != OGRERR_NONE)
-    fail(ExitCode::Output, m.options.stage, m.options.path, "cannot write a cell (" + last_gdal_error() + ")");
+    fail(ExitCode::Output, m.options.path, "cannot write a cell (" + last_gdal_error() + ")");
   ++m.written;
   // Keep transactions bounded so the GeoPackage journal stays small.
   if (m.in_transaction && m.written % 100000 == 0) {
@@ -214,9 +216,10 @@ void CellLayerWriter::write_cell(int row, int col, const std::vector<CellValue>&
 }
 
 void CellLayerWriter::commit() {
+  const DefaultStage stage("tile");
   Impl& m = *impl_;
   if (m.in_transaction && m.ds->CommitTransaction() != OGRERR_NONE)
-    fail(ExitCode::Output, m.options.stage, m.options.path, "cannot commit the cells (" + last_gdal_error() + ")");
+    fail(ExitCode::Output, m.options.path, "cannot commit the cells (" + last_gdal_error() + ")");
   m.in_transaction = false;
   if (m.index_on_commit) {
     clear_gdal_error();
@@ -224,13 +227,13 @@ void CellLayerWriter::commit() {
                             m.layer->GetGeometryColumn() + "')";
     m.ds->ReleaseResultSet(m.ds->ExecuteSQL(sql.c_str(), nullptr, nullptr));
     if (!last_gdal_error().empty())
-      fail(ExitCode::Output, m.options.stage, m.options.path, "cannot index the cells (" + last_gdal_error() + ")");
+      fail(ExitCode::Output, m.options.path, "cannot index the cells (" + last_gdal_error() + ")");
   }
   clear_gdal_error();
   GDALDataset* raw = m.ds.release();
   GDALClose(GDALDataset::ToHandle(raw));
   if (!last_gdal_error().empty())
-    fail(ExitCode::Output, m.options.stage, m.options.path, "cannot finish the output (" + last_gdal_error() + ")");
+    fail(ExitCode::Output, m.options.path, "cannot finish the output (" + last_gdal_error() + ")");
   m.out.commit();
 }
 

@@ -34,12 +34,10 @@ struct CellLayerOptions {
   std::vector<std::string> creation_options;   // -co NAME=VALUE: layer creation options
   std::string layer_name = "cells";
   bool overwrite = false;
-  std::string stage = "tile";
 };
 
 // The OGR driver for a path/format pair ("GPKG", "GeoJSON", ...); throws Error(Usage).
-std::string cell_layer_driver(const std::string& path, const std::string& format,
-                              const std::string& stage);
+std::string cell_layer_driver(const std::string& path, const std::string& format);
 
 class CellLayerWriter {
  public:

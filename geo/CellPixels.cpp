@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/BandLayout.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/Georef.hpp"
@@ -43,7 +44,7 @@ struct GdalStringList {
 }  // namespace
 
 struct CellPixelReader::Impl {
-  std::string path, stage;
+  std::string path;
   CellGrid grid;
   OpenedImage image;      // the image (and its --src-nodata VRT)
   GDALDataset* src = nullptr;
@@ -89,56 +90,56 @@ struct CellPixelReader::Impl {
     args.add("UNIFIED_SRC_NODATA=YES");
     clear_gdal_error();
     GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(args.list, nullptr);
-    if (!opts) fail(ExitCode::Internal, stage, path, "bad warp options (" + last_gdal_error() + ")");
+    if (!opts) fail(ExitCode::Internal, path, "bad warp options (" + last_gdal_error() + ")");
     GDALDatasetH in[1] = {GDALDataset::ToHandle(src)};
     int usage_error = 0;
     GDALDatasetH out = GDALWarp("", nullptr, 1, in, opts, &usage_error);
     GDALWarpAppOptionsFree(opts);
     if (!out)
-      fail(ExitCode::Crs, stage, path, "cannot reproject the image onto the cell grid (" + last_gdal_error() + ")");
+      fail(ExitCode::Crs, path, "cannot reproject the image onto the cell grid (" + last_gdal_error() + ")");
     warped.reset(GDALDataset::FromHandle(out));
     read = warped.get();
     layout = band_layout(*read);
     if (layout.alpha_band == 0)
-      fail(ExitCode::Internal, stage, path, "warped image has no alpha band");
+      fail(ExitCode::Internal, path, "warped image has no alpha band");
   }
 };
 
-CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage)
-    : CellPixelReader(path, grid, stage, PixelReadOptions{}) {}
+CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid)
+    : CellPixelReader(path, grid, PixelReadOptions{}) {}
 
-CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage,
+CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid,
                                  const PixelReadOptions& options)
     : impl_(std::make_unique<Impl>()) {
+  const DefaultStage stage("tile");
   init_gdal();
   bound_block_cache();
   Impl& m = *impl_;
   m.path = path;
-  m.stage = stage;
   m.grid = grid;
   if (grid.rows <= 0 || grid.cols <= 0 || !(grid.cell_size_m > 0))
-    fail(ExitCode::Internal, stage, path, "empty cell grid");
-  m.image = open_image(path, stage, options.src_nodata);
+    fail(ExitCode::Internal, path, "empty cell grid");
+  m.image = open_image(path, options.src_nodata);
   m.src = m.image.get();
-  m.georef = checked_georef(*m.src, path, stage);
+  m.georef = checked_georef(*m.src, path);
   m.layout = band_layout(*m.src);
   m.roles = m.layout.roles;
   m.roles.alpha = -1;  // indices are into colour bands; alpha is consumed as validity
   m.scale = value_scale(*m.src, m.layout);
   OGRSpatialReference grid_srs;
   if (grid.crs_wkt.empty() || grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, path, "the cell grid has no usable CRS");
+    fail(ExitCode::Crs, path, "the cell grid has no usable CRS");
   grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  m.sampling = plan_sampling(*m.src, m.georef.srs, grid_srs, grid, stage, path);
+  m.sampling = plan_sampling(*m.src, m.georef.srs, grid_srs, grid, path);
   if (options.max_pixels_per_cell > 0) m.sampling.ppc = std::min(m.sampling.ppc, options.max_pixels_per_cell);
   // Read the coarsest overview that still gives ppc samples per cell side (and only it, so
   // RasterIO does not pick a coarser one); the grid and ppc stay, the pixels get larger.
   m.overview = choose_overview(*m.src, m.sampling);
   m.open_options = overview_open_options(m.overview);
   if (!m.open_options.empty()) {
-    m.image = open_image(path, stage, options.src_nodata, m.open_options);
+    m.image = open_image(path, options.src_nodata, m.open_options);
     m.src = m.image.get();
-    m.georef = checked_georef(*m.src, path, stage);
+    m.georef = checked_georef(*m.src, path);
     m.layout = band_layout(*m.src);
   }
   m.read = m.src;
@@ -156,9 +157,10 @@ BandRoles CellPixelReader::roles() const { return impl_->roles; }
 double CellPixelReader::scale() const { return impl_->scale; }
 
 CellRowPixels CellPixelReader::read_row(int row) {
+  const DefaultStage stage("tile");
   Impl& m = *impl_;
   if (row < 0 || row >= m.grid.rows)
-    fail(ExitCode::Internal, m.stage, m.path, "cell row " + std::to_string(row) + " outside the grid");
+    fail(ExitCode::Internal, m.path, "cell row " + std::to_string(row) + " outside the grid");
   CellRowPixels out;
   out.row = row;
   out.cols = m.grid.cols;
@@ -220,14 +222,14 @@ CellRowPixels CellPixelReader::read_row(int row) {
   clear_gdal_error();
   if (m.read->RasterIO(GF_Read, x_off, y_off, x_size, y_size, first, nbx, nby, GDT_Float32,
                        static_cast<int>(bands.size()), bands.data(), px, line, band_space, &extra) != CE_None)
-    fail(ExitCode::Input, m.stage, m.path, "cannot read pixels (" + last_gdal_error() + ")");
+    fail(ExitCode::Input, m.path, "cannot read pixels (" + last_gdal_error() + ")");
 
   // Validity.
   uint8_t* vfirst = out.valid.data() + static_cast<size_t>(by_lo) * buf_w + bx_lo;
   auto read_mask = [&](GDALRasterBand* mask, uint8_t* dst) {
     if (mask->RasterIO(GF_Read, x_off, y_off, x_size, y_size, dst, nbx, nby, GDT_Byte, 1,
                        static_cast<GSpacing>(buf_w), &extra) != CE_None)
-      fail(ExitCode::Input, m.stage, m.path, "cannot read the validity mask (" + last_gdal_error() + ")");
+      fail(ExitCode::Input, m.path, "cannot read the validity mask (" + last_gdal_error() + ")");
   };
   if (m.warped) {
     read_mask(m.read->GetRasterBand(m.layout.alpha_band), vfirst);

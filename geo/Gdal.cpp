@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::geo {
 namespace {
@@ -47,7 +48,7 @@ namespace {
 // are read, possibly after outputs were started. Reading the last block of band 1 at open
 // time reports it at once, for every command. Skipped for stdin (not seekable) and for
 // drivers whose blocks are huge (decoding them would cost as much as the whole image).
-void probe_last_block(GDALDataset& ds, const std::string& path, const std::string& stage) {
+void probe_last_block(GDALDataset& ds, const std::string& path) {
   if (path == "-" || ds.GetRasterCount() < 1 || ds.GetRasterXSize() < 1 || ds.GetRasterYSize() < 1) return;
   GDALRasterBand* band = ds.GetRasterBand(1);
   int bx = 0, by = 0;
@@ -60,7 +61,7 @@ void probe_last_block(GDALDataset& ds, const std::string& path, const std::strin
   clear_gdal_error();
   if (band->ReadBlock(nbx - 1, nby - 1, buf.data()) != CE_None) {
     const std::string why = last_gdal_error();
-    fail(ExitCode::Input, stage, path,
+    fail(ExitCode::Input, path,
          "cannot read its pixels (truncated or damaged file?)" + (why.empty() ? std::string() : ": " + why));
   }
 }
@@ -81,15 +82,14 @@ std::string gdal_path_for(const std::string& path) {
 }
 
 namespace {
-DatasetPtr open_raster_with(const std::string& path, const std::string& stage,
-                            const std::vector<std::string>& open_options) {
+DatasetPtr open_raster_with(const std::string& path, const std::vector<std::string>& open_options) {
   init_gdal();
   namespace fs = std::filesystem;
   const std::string gdal_path = gdal_path_for(path);
   if (path != "-" && path.rfind("/vsi", 0) != 0 && !is_network_path(path)) {
     std::error_code ec;
-    if (!fs::exists(path, ec)) fail(ExitCode::Input, stage, path, "no such file");
-    if (fs::is_directory(path, ec)) fail(ExitCode::Input, stage, path, "is a directory, not a raster file");
+    if (!fs::exists(path, ec)) fail(ExitCode::Input, path, "no such file");
+    if (fs::is_directory(path, ec)) fail(ExitCode::Input, path, "is a directory, not a raster file");
   }
   std::vector<const char*> oo;
   for (const auto& o : open_options) oo.push_back(o.c_str());
@@ -99,26 +99,26 @@ DatasetPtr open_raster_with(const std::string& path, const std::string& stage,
                                   open_options.empty() ? nullptr : oo.data()));
   if (!ds) {
     const std::string why = last_gdal_error();
-    fail(ExitCode::Input, stage, path,
+    fail(ExitCode::Input, path,
          (is_network_path(path) ? "cannot open it over the network or it is not a raster GDAL can read"
                                 : "not a raster GDAL can read") +
              (why.empty() ? std::string() : " (" + why + ")"));
   }
   // A remote file is not probed: the last block would cost a request per open, and a read
   // error names the URL anyway.
-  if (!is_network_path(path)) probe_last_block(*ds, path, stage);
+  if (!is_network_path(path)) probe_last_block(*ds, path);
   return ds;
 }
 }  // namespace
 
-DatasetPtr open_raster(const std::string& path, const std::string& stage) {
-  return open_raster_with(path, stage, {});
+DatasetPtr open_raster(const std::string& path) {
+  return open_raster_with(path, {});
 }
 
-OpenedImage open_image(const std::string& path, const std::string& stage,
-                       const std::optional<double>& src_nodata, const std::vector<std::string>& open_options) {
+OpenedImage open_image(const std::string& path, const std::optional<double>& src_nodata,
+                       const std::vector<std::string>& open_options) {
   OpenedImage out;
-  out.base = open_raster_with(path, stage, open_options);
+  out.base = open_raster_with(path, open_options);
   if (!src_nodata) return out;
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", *src_nodata);
@@ -129,24 +129,24 @@ OpenedImage open_image(const std::string& path, const std::string& stage,
   GDALDatasetH vrt = GDALTranslate("", GDALDataset::ToHandle(out.base.get()), opts, &usage_error);
   GDALTranslateOptionsFree(opts);
   if (!vrt)
-    fail(ExitCode::Data, stage, path, std::string("cannot apply --src-nodata ") + buf + " (" + last_gdal_error() + ")");
+    fail(ExitCode::Data, path, std::string("cannot apply --src-nodata ") + buf + " (" + last_gdal_error() + ")");
   out.vrt.reset(GDALDataset::FromHandle(vrt));
   return out;
 }
 
-DatasetPtr open_vector(const std::string& path, const std::string& stage) {
+DatasetPtr open_vector(const std::string& path) {
   init_gdal();
   namespace fs = std::filesystem;
   const std::string gdal_path = gdal_path_for(path);
   if (path != "-" && path.rfind("/vsi", 0) != 0 && !is_network_path(path)) {
     std::error_code ec;
-    if (!fs::exists(path, ec)) fail(ExitCode::Input, stage, path, "no such file");
+    if (!fs::exists(path, ec)) fail(ExitCode::Input, path, "no such file");
   }
   clear_gdal_error();
   DatasetPtr ds(GDALDataset::Open(gdal_path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
   if (!ds) {
     const std::string why = last_gdal_error();
-    fail(ExitCode::Input, stage, path,
+    fail(ExitCode::Input, path,
          "not a vector file GDAL can read" + (why.empty() ? std::string() : " (" + why + ")"));
   }
   return ds;
@@ -159,26 +159,43 @@ OGRSpatialReference wgs84() {
   return s;
 }
 
-OGRSpatialReference srs_from_user(const std::string& text, const std::string& stage) {
+OGRSpatialReference srs_from_user(const std::string& text) {
   init_gdal();
   OGRSpatialReference s;
   clear_gdal_error();
   if (s.SetFromUserInput(text.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, "", "cannot understand the CRS '" + text + "'");
+    fail(ExitCode::Crs, "", "cannot understand the CRS '" + text + "'");
   s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   return s;
 }
 
-TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
-                            const std::string& stage) {
+TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to) {
   clear_gdal_error();
   TransformPtr t(OGRCreateCoordinateTransformation(&from, &to));
   if (!t) {
     const std::string why = last_gdal_error();
-    fail(ExitCode::Crs, stage, "", "no coordinate transformation between the CRSs" +
+    fail(ExitCode::Crs, "", "no coordinate transformation between the CRSs" +
                                        (why.empty() ? std::string() : " (" + why + ")"));
   }
   return t;
+}
+
+DatasetPtr open_raster(const std::string& path, const std::string& stage) {
+  const ScopedStage scope(stage);
+  return open_raster(path);
+}
+DatasetPtr open_vector(const std::string& path, const std::string& stage) {
+  const ScopedStage scope(stage);
+  return open_vector(path);
+}
+OGRSpatialReference srs_from_user(const std::string& text, const std::string& stage) {
+  const ScopedStage scope(stage);
+  return srs_from_user(text);
+}
+TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
+                            const std::string& stage) {
+  const ScopedStage scope(stage);
+  return make_transform(from, to);
 }
 
 }  // namespace heatcover::geo

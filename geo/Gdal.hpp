@@ -40,9 +40,10 @@ void init_gdal();
 std::string last_gdal_error();
 void clear_gdal_error();
 
-// Opens a raster for reading; throws Error(Input/Data) naming path and stage.
+// Opens a raster for reading; throws Error(Input/Data) naming path (and the stage open on
+// this thread, core/ErrorContext.hpp, as every error here).
 // "-" reads from stdin (/vsistdin/).
-DatasetPtr open_raster(const std::string& path, const std::string& stage);
+DatasetPtr open_raster(const std::string& path);
 // Added (additive): opens an image like open_raster; when src_nodata is set, returns a
 // VRT over it that declares that no-data value on every band (base keeps the image open).
 struct OpenedImage {
@@ -51,22 +52,27 @@ struct OpenedImage {
   GDALDataset* get() const { return vrt ? vrt.get() : base.get(); }
 };
 // open_options (added, additive): GDAL open options, e.g. OVERVIEW_LEVEL=2 only (geo/Overview.hpp).
-OpenedImage open_image(const std::string& path, const std::string& stage,
-                       const std::optional<double>& src_nodata,
+OpenedImage open_image(const std::string& path, const std::optional<double>& src_nodata,
                        const std::vector<std::string>& open_options = {});
 // Added: a path GDAL reads over the network (/vsicurl/, /vsis3/, /vsigs/, /vsiaz/, ...,
 // and http:// or https:// URLs, which are read through /vsicurl/).
 bool is_network_path(const std::string& path);
 // The name GDAL opens for path: "/vsistdin/" for "-", "/vsicurl/URL" for an http(s) URL.
 std::string gdal_path_for(const std::string& path);
-// Opens a vector dataset for reading; throws Error(Input) naming path and stage.
-DatasetPtr open_vector(const std::string& path, const std::string& stage);
+// Opens a vector dataset for reading; throws Error(Input) naming path.
+DatasetPtr open_vector(const std::string& path);
 
 // WGS84 with lon/lat axis order (OAMS_TRADITIONAL_GIS_ORDER).
 OGRSpatialReference wgs84();
 // An SRS from WKT/EPSG/PROJ text with traditional axis order; throws Error(Crs).
+OGRSpatialReference srs_from_user(const std::string& text);
+// Transformation; throws Error(Crs).
+TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to);
+
+// The same under an explicit stage, for the callers that still pass one (export, pipeline).
+DatasetPtr open_raster(const std::string& path, const std::string& stage);
+DatasetPtr open_vector(const std::string& path, const std::string& stage);
 OGRSpatialReference srs_from_user(const std::string& text, const std::string& stage);
-// Transformation; throws Error(Crs) naming the stage.
 TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
                             const std::string& stage);
 

@@ -15,8 +15,8 @@ struct Georef {
   OGRSpatialReference srs;  // traditional GIS axis order
 };
 
-// Throws Error(Data) naming path and stage when the raster is empty, has no geotransform,
+// Throws Error(Data) naming path when the raster is empty, has no geotransform,
 // a rotated or south-up one, or no CRS.
-Georef checked_georef(GDALDataset& ds, const std::string& path, const std::string& stage);
+Georef checked_georef(GDALDataset& ds, const std::string& path);
 
 }  // namespace heatcover::geo

@@ -9,14 +9,15 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
 
-OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& stage, const std::string& path) {
+OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& path) {
   OGRSpatialReference s;
-  if (s.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE) fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
+  if (s.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE) fail(ExitCode::Crs, path, "grid CRS is not valid WKT");
   s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   return s;
 }
@@ -41,15 +42,15 @@ std::string format_percent(double fraction) {
 // (Web Mercator away from the equator) makes cells that are not cell_size_m ground metres:
 // say so on stderr, once per CRS and stage (the grid is described several times per run).
 void warn_on_scale_error(const OGRSpatialReference& grid_srs, const std::string& target_srs,
-                         double center_lon, double center_lat, const std::string& stage) {
+                         double center_lon, double center_lat) {
   OGRSpatialReference srs = grid_srs;
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   double error = 0;
   try {
-    TransformPtr from_ll = make_transform(wgs84(), srs, stage);
+    TransformPtr from_ll = make_transform(wgs84(), srs);
     double x = center_lon, y = center_lat;
     if (!from_ll->Transform(1, &x, &y)) return;
-    error = scale_error_at(srs, x, y, stage);
+    error = scale_error_at(srs, x, y);
   } catch (const Error&) {
     return;  // not measurable there: no warning rather than a new refusal
   }
@@ -58,9 +59,9 @@ void warn_on_scale_error(const OGRSpatialReference& grid_srs, const std::string&
   static std::set<std::string> warned;
   {
     std::lock_guard<std::mutex> lock(mutex);
-    if (!warned.insert(stage + "\n" + target_srs).second) return;
+    if (!warned.insert(current_stage() + "\n" + target_srs).second) return;
   }
-  log_warning(stage, "-t_srs " + target_srs + " has a scale error of " + format_percent(error) +
+  log_warning("-t_srs " + target_srs + " has a scale error of " + format_percent(error) +
                          " at the image centre: cells of the grid are not true ground squares of the cell size "
                          "(Web Mercator away from the equator); leave -t_srs out to grid in the UTM zone");
 }
@@ -87,19 +88,19 @@ bool is_projected_in_metres(const OGRSpatialReference& srs) {
   return std::fabs(srs.GetLinearUnits() - 1.0) < 1e-9;
 }
 
-double scale_error_at(const OGRSpatialReference& srs, double x, double y, const std::string& stage) {
+double scale_error_at(const OGRSpatialReference& srs, double x, double y) {
   const OGRSpatialReference ll = wgs84();
-  TransformPtr to_ll = make_transform(srs, ll, stage);
+  TransformPtr to_ll = make_transform(srs, ll);
   const double half = 500.0;
   double xs[4] = {x - half, x + half, x, x};
   double ys[4] = {y, y, y - half, y + half};
   int ok[4] = {0, 0, 0, 0};
   if (!to_ll->Transform(4, xs, ys, nullptr, ok) || !ok[0] || !ok[1] || !ok[2] || !ok[3])
-    fail(ExitCode::Crs, stage, "", "cannot transform the image centre to WGS84 to measure the scale error");
+    fail(ExitCode::Crs, "", "cannot transform the image centre to WGS84 to measure the scale error");
   const double dx = geodesic_distance_m(xs[0], ys[0], xs[1], ys[1]);
   const double dy = geodesic_distance_m(xs[2], ys[2], xs[3], ys[3]);
   if (!(dx > 0) || !(dy > 0))
-    fail(ExitCode::Crs, stage, "", "degenerate scale at the image centre");
+    fail(ExitCode::Crs, "", "degenerate scale at the image centre");
   return std::max(std::fabs(2 * half / dx - 1), std::fabs(2 * half / dy - 1));
 }
 
@@ -130,21 +131,21 @@ std::string srs_label(const OGRSpatialReference& srs) {
 
 GridCrsChoice choose_grid_crs(const OGRSpatialReference& image_srs, double cx, double cy,
                               double center_lon, double center_lat, const std::string& target_srs,
-                              const std::string& stage, const std::string& path) {
+                              const std::string& path) {
   GridCrsChoice c;
   c.image_crs_is_metric = false;
   if (is_projected_in_metres(image_srs)) {
-    c.image_scale_error = scale_error_at(image_srs, cx, cy, stage);
+    c.image_scale_error = scale_error_at(image_srs, cx, cy);
     c.image_crs_is_metric = c.image_scale_error < 0.01;
   }
   const std::string image_label = srs_label(image_srs);
   if (!target_srs.empty()) {
-    c.srs = srs_from_user(target_srs, stage);
+    c.srs = srs_from_user(target_srs);
     if (!is_projected_in_metres(c.srs))
-      fail(ExitCode::Crs, stage, path, "-t_srs '" + target_srs + "' is not a projected CRS in metres");
+      fail(ExitCode::Crs, path, "-t_srs '" + target_srs + "' is not a projected CRS in metres");
     c.is_image_crs = c.srs.IsSame(&image_srs) != 0;
     c.reason = "-t_srs " + target_srs;
-    warn_on_scale_error(c.srs, target_srs, center_lon, center_lat, stage);
+    warn_on_scale_error(c.srs, target_srs, center_lon, center_lat);
   } else if (c.image_crs_is_metric) {
     c.srs = image_srs;
     c.srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
@@ -153,7 +154,7 @@ GridCrsChoice choose_grid_crs(const OGRSpatialReference& image_srs, double cx, d
                format_percent(c.image_scale_error) + " (< 1%) at the image centre";
   } else {
     if (!(std::fabs(center_lat) <= 84.0))
-      fail(ExitCode::Crs, stage, path,
+      fail(ExitCode::Crs, path,
            "image centre latitude outside [-84, 84]: no UTM zone there; give a polar grid CRS with -t_srs");
     c.srs = utm_zone_for(center_lon, center_lat);
     c.is_image_crs = c.srs.IsSame(&image_srs) != 0;
@@ -169,6 +170,11 @@ GridCrsChoice choose_grid_crs(const OGRSpatialReference& image_srs, double cx, d
   const char* name = c.srs.GetName();
   c.name = name ? name : srs_label(c.srs);
   return c;
+}
+
+OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& stage, const std::string& path) {
+  const ScopedStage scope(stage);
+  return grid_srs(grid, path);
 }
 
 }  // namespace heatcover::geo

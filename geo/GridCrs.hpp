@@ -10,13 +10,15 @@
 
 namespace heatcover::geo {
 
-// The CRS of a cell grid (its WKT), GIS axis order (x = easting); Error(Crs, stage, path)
+// The CRS of a cell grid (its WKT), GIS axis order (x = easting); Error(Crs, path)
 // "grid CRS is not valid WKT" when it does not parse.
+OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& path);
+// The same under an explicit stage (export, pipeline).
 OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& stage, const std::string& path);
 
 // |map metres / ground metres - 1| at (x, y) of srs (a projected CRS in metres), measured
 // along both axes over a 1 km baseline centred on the point; the larger of the two.
-double scale_error_at(const OGRSpatialReference& srs, double x, double y, const std::string& stage);
+double scale_error_at(const OGRSpatialReference& srs, double x, double y);
 
 // True when srs is projected with metre units (any scale error).
 bool is_projected_in_metres(const OGRSpatialReference& srs);
@@ -44,7 +46,7 @@ struct GridCrsChoice {
 // the UTM zone of the centre. (cx, cy) is the image centre in the image CRS.
 GridCrsChoice choose_grid_crs(const OGRSpatialReference& image_srs, double cx, double cy,
                               double center_lon, double center_lat, const std::string& target_srs,
-                              const std::string& stage, const std::string& path);
+                              const std::string& path);
 
 // "EPSG:32618" style identifier when the SRS has an authority code, else its name.
 std::string srs_label(const OGRSpatialReference& srs);

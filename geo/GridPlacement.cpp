@@ -9,10 +9,10 @@
 
 namespace heatcover::geo {
 
-GridReference read_grid_reference(const std::string& path, const std::string& stage) {
-  DatasetPtr ds = open_raster(path, stage);
+GridReference read_grid_reference(const std::string& path) {
+  DatasetPtr ds = open_raster(path);
   auto not_grid = [&](const std::string& why) {
-    fail(ExitCode::Data, stage, path, "--grid-from: not a cell grid: " + why);
+    fail(ExitCode::Data, path, "--grid-from: not a cell grid: " + why);
   };
   double gt[6];
   if (ds->GetGeoTransform(gt) != CE_None) not_grid("no geotransform");
@@ -54,8 +54,7 @@ std::string rows_cols(const CellGrid& g) {
 
 }  // namespace
 
-GridWindow window_of(const CellGrid& full, const GridPlacement& p, const std::string& stage,
-                     const std::string& path) {
+GridWindow window_of(const CellGrid& full, const GridPlacement& p, const std::string& path) {
   GridWindow w{0, 0, full.cols, full.rows};
   if (!p.has_window()) return w;
   long long c0 = 0, r0 = 0, c1 = 0, r1 = 0;  // half-open cell ranges in the full grid
@@ -63,7 +62,7 @@ GridWindow window_of(const CellGrid& full, const GridPlacement& p, const std::st
   if (p.srcwin) {
     const auto& s = *p.srcwin;
     if (s[2] <= 0 || s[3] <= 0)
-      fail(ExitCode::Usage, stage, "", "--srcwin XOFF YOFF XSIZE YSIZE: the sizes must be positive, got " +
+      fail(ExitCode::Usage, "", "--srcwin XOFF YOFF XSIZE YSIZE: the sizes must be positive, got " +
                                            std::to_string(s[2]) + " x " + std::to_string(s[3]));
     c0 = s[0];
     r0 = s[1];
@@ -73,8 +72,8 @@ GridWindow window_of(const CellGrid& full, const GridPlacement& p, const std::st
            std::to_string(s[3]);
   } else {
     const auto& q = *p.projwin;
-    if (!(q[0] < q[2])) fail(ExitCode::Usage, stage, "", "--projwin ULX ULY LRX LRY: ULX must be less than LRX");
-    if (!(q[1] > q[3])) fail(ExitCode::Usage, stage, "", "--projwin ULX ULY LRX LRY: ULY must be greater than LRY");
+    if (!(q[0] < q[2])) fail(ExitCode::Usage, "", "--projwin ULX ULY LRX LRY: ULX must be less than LRX");
+    if (!(q[1] > q[3])) fail(ExitCode::Usage, "", "--projwin ULX ULY LRX LRY: ULY must be greater than LRY");
     const double s = full.cell_size_m;
     c0 = first_centre_at_or_after((q[0] - full.origin_x) / s);
     c1 = first_centre_at_or_after((q[2] - full.origin_x) / s);
@@ -84,12 +83,12 @@ GridWindow window_of(const CellGrid& full, const GridPlacement& p, const std::st
     std::snprintf(buf, sizeof buf, "--projwin %.10g %.10g %.10g %.10g", q[0], q[1], q[2], q[3]);
     what = buf;
     if (c1 <= c0 || r1 <= r0)
-      fail(ExitCode::Usage, stage, path, what + " contains no cell centre (cells are " + std::to_string(s) + " m)");
+      fail(ExitCode::Usage, path, what + " contains no cell centre (cells are " + std::to_string(s) + " m)");
   }
   // Clipped to the full grid.
   const long long cc0 = std::max(0LL, c0), rr0 = std::max(0LL, r0);
   const long long cc1 = std::min<long long>(full.cols, c1), rr1 = std::min<long long>(full.rows, r1);
-  if (cc1 <= cc0 || rr1 <= rr0) fail(ExitCode::Usage, stage, path, what + " is outside the grid (" + rows_cols(full) + ")");
+  if (cc1 <= cc0 || rr1 <= rr0) fail(ExitCode::Usage, path, what + " is outside the grid (" + rows_cols(full) + ")");
   w.col_off = int(cc0);
   w.row_off = int(rr0);
   w.cols = int(cc1 - cc0);

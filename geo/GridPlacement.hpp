@@ -41,7 +41,7 @@ struct GridReference {
   double origin_x = 0, origin_y = 0;
   double cell_size_m = 0;
 };
-GridReference read_grid_reference(const std::string& path, const std::string& stage);
+GridReference read_grid_reference(const std::string& path);
 
 // A window of the full grid, in its cells.
 struct GridWindow {
@@ -51,8 +51,7 @@ struct GridWindow {
 
 // The window of placement on full (whole grid when no window is given). Throws
 // Error(Usage) for a window that selects no cell of the grid.
-GridWindow window_of(const CellGrid& full, const GridPlacement& placement, const std::string& stage,
-                     const std::string& path);
+GridWindow window_of(const CellGrid& full, const GridPlacement& placement, const std::string& path);
 
 // Window w of full: the same lattice, origin moved by whole cells.
 CellGrid sub_grid(const CellGrid& full, const GridWindow& w);

@@ -8,6 +8,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
@@ -30,7 +31,7 @@ std::vector<std::string> class_names_of(GDALRasterBand* cls) {
   return names;
 }
 
-std::vector<std::string> mosaic_class_names(GDALDataset& ds, const std::string& stage) {
+std::vector<std::string> mosaic_class_names(GDALDataset& ds) {
   GDALDriver* drv = ds.GetDriver();
   if (!drv || std::string(drv->GetDescription()) != "VRT") return {};
   char** files = ds.GetFileList();
@@ -38,7 +39,6 @@ std::vector<std::string> mosaic_class_names(GDALDataset& ds, const std::string& 
   if (files && files[0] && files[1]) first = files[1];
   CSLDestroy(files);
   if (first.empty()) return {};
-  (void)stage;
   DatasetPtr src(GDALDataset::Open(first.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
   if (!src || src->GetRasterCount() < 2) return {};
   return class_names_of(src->GetRasterBand(2));
@@ -54,32 +54,32 @@ std::optional<std::array<int, 2>> CellGrid::cell_at(double x, double y) const {
 }
 
 HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& options) {
-  const std::string& stage = options.stage;
-  DatasetPtr ds = open_raster(path, stage);
+  const ScopedStage stage(options.stage);
+  DatasetPtr ds = open_raster(path);
   const int cols = ds->GetRasterXSize(), rows = ds->GetRasterYSize();
   if (rows <= 0 || cols <= 0 || ds->GetRasterCount() < 1)
-    fail(ExitCode::Data, stage, path, "empty heat raster");
+    fail(ExitCode::Data, path, "empty heat raster");
   if (static_cast<long long>(rows) * cols > 100'000'000LL)
-    fail(ExitCode::Data, stage, path, "heat raster too large (" + std::to_string(cols) + " x " +
+    fail(ExitCode::Data, path, "heat raster too large (" + std::to_string(cols) + " x " +
                                           std::to_string(rows) + " cells; limit 1e8)");
   double gt[6];
   if (ds->GetGeoTransform(gt) != CE_None)
-    fail(ExitCode::Data, stage, path, "no georeferencing (geotransform)");
+    fail(ExitCode::Data, path, "no georeferencing (geotransform)");
   if (gt[2] != 0 || gt[4] != 0)
-    fail(ExitCode::Data, stage, path, "rotated geotransform; warp it north-up first (gdalwarp)");
-  if (gt[5] >= 0) fail(ExitCode::Data, stage, path, "south-up geotransform; warp it north-up first");
+    fail(ExitCode::Data, path, "rotated geotransform; warp it north-up first (gdalwarp)");
+  if (gt[5] >= 0) fail(ExitCode::Data, path, "south-up geotransform; warp it north-up first");
   if (std::fabs(gt[1] + gt[5]) > 1e-6 * std::fabs(gt[1]))
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "pixels are not square (" + std::to_string(gt[1]) + " x " + std::to_string(-gt[5]) +
              "); one pixel must be one square cell");
   const OGRSpatialReference* srs = ds->GetSpatialRef();
-  if (!srs || srs->IsEmpty()) fail(ExitCode::Crs, stage, path, "no CRS");
+  if (!srs || srs->IsEmpty()) fail(ExitCode::Crs, path, "no CRS");
   if (!srs->IsProjected())
-    fail(ExitCode::Crs, stage, path,
+    fail(ExitCode::Crs, path,
          "CRS is not projected; heat rasters must be on a metric cell grid (use heatcover classify, "
          "or gdalwarp -t_srs to a UTM zone)");
   if (std::fabs(srs->GetLinearUnits() - 1.0) > 1e-9)
-    fail(ExitCode::Crs, stage, path, "CRS units are not metres");
+    fail(ExitCode::Crs, path, "CRS units are not metres");
 
   HeatRaster h;
   char* wkt = nullptr;
@@ -98,7 +98,7 @@ HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& opti
   clear_gdal_error();
   if (band->RasterIO(GF_Read, 0, 0, cols, rows, h.heat.data(), cols, rows, GDT_Float32, 0, 0,
                      nullptr) != CE_None)
-    fail(ExitCode::Input, stage, path, "cannot read band 1: " + last_gdal_error());
+    fail(ExitCode::Input, path, "cannot read band 1: " + last_gdal_error());
   int has_nodata = 0;
   const double nodata = band->GetNoDataValue(&has_nodata);
   long long valid = 0;
@@ -108,13 +108,13 @@ HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& opti
       continue;
     }
     if (std::isnan(v))
-      fail(ExitCode::Data, stage, path, "heat contains NaN without a NaN no-data value");
+      fail(ExitCode::Data, path, "heat contains NaN without a NaN no-data value");
     if (v < 0.0f || v > 1.0f)
-      fail(ExitCode::Data, stage, path,
+      fail(ExitCode::Data, path,
            "heat value " + std::to_string(v) + " outside [0, 1] (no-data must be declared)");
     ++valid;
   }
-  if (valid == 0) fail(ExitCode::Data, stage, path, "every cell is no-data");
+  if (valid == 0) fail(ExitCode::Data, path, "every cell is no-data");
 
   if (ds->GetRasterCount() >= 2) {
     GDALRasterBand* cls = ds->GetRasterBand(2);
@@ -123,7 +123,7 @@ HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& opti
     std::vector<float> values(size_t(rows) * cols, -1.0f);
     if (cls->RasterIO(GF_Read, 0, 0, cols, rows, values.data(), cols, rows, GDT_Float32, 0, 0,
                       nullptr) != CE_None)
-      fail(ExitCode::Input, stage, path, "cannot read band 2: " + last_gdal_error());
+      fail(ExitCode::Input, path, "cannot read band 2: " + last_gdal_error());
     int cls_has_nodata = 0;
     const double cls_nodata = cls->GetNoDataValue(&cls_has_nodata);
     h.class_index.assign(values.size(), kClassNoData);
@@ -145,20 +145,20 @@ HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& opti
       }
     // A mosaic of heat shards (gdalbuildvrt, README "Sharded runs") keeps neither category
     // names nor band metadata: the names come from its first source, a heat.tif.
-    if (h.class_names.empty()) h.class_names = mosaic_class_names(*ds, stage);
+    if (h.class_names.empty()) h.class_names = mosaic_class_names(*ds);
   }
   return h;
 }
 
 void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatWriteOptions& options) {
+  const DefaultStage stage("classify");
   init_gdal();
-  const std::string& stage = options.stage;
   const CellGrid& g = h.grid;
   if (h.heat.size() != size_t(g.rows) * g.cols)
-    fail(ExitCode::Internal, stage, path, "heat size does not match the grid");
-  AtomicOutput out(path, options.overwrite, stage);
+    fail(ExitCode::Internal, path, "heat size does not match the grid");
+  AtomicOutput out(path, options.overwrite);
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
-  if (!drv) fail(ExitCode::Internal, stage, path, "GDAL has no GTiff driver");
+  if (!drv) fail(ExitCode::Internal, path, "GDAL has no GTiff driver");
   const bool with_classes = !h.class_index.empty();
   const bool with_confidence = with_classes && h.confidence.size() == h.heat.size();
   const bool with_novelty = with_confidence && h.novelty.size() == h.heat.size();
@@ -177,14 +177,14 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
   mem->SetGeoTransform(gt.data());
   OGRSpatialReference srs;
   if (srs.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
+    fail(ExitCode::Crs, path, "grid CRS is not valid WKT");
   mem->SetSpatialRef(&srs);
   GDALRasterBand* b1 = mem->GetRasterBand(1);
   b1->SetNoDataValue(kHeatNoData);
   b1->SetDescription("heat");
   if (b1->RasterIO(GF_Write, 0, 0, g.cols, g.rows, const_cast<float*>(h.heat.data()), g.cols,
                    g.rows, GDT_Float32, 0, 0, nullptr) != CE_None)
-    fail(ExitCode::Output, stage, path, "cannot write heat band: " + last_gdal_error());
+    fail(ExitCode::Output, path, "cannot write heat band: " + last_gdal_error());
   if (with_classes) {
     GDALRasterBand* b2 = mem->GetRasterBand(2);
     // One no-data value per GeoTIFF: cells without a class are -1 in band 2 too.
@@ -195,7 +195,7 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
       cls[i] = h.class_index[i] == kClassNoData ? kHeatNoData : float(h.class_index[i]);
     if (b2->RasterIO(GF_Write, 0, 0, g.cols, g.rows, cls.data(), g.cols, g.rows, GDT_Float32, 0,
                      0, nullptr) != CE_None)
-      fail(ExitCode::Output, stage, path, "cannot write class band: " + last_gdal_error());
+      fail(ExitCode::Output, path, "cannot write class band: " + last_gdal_error());
     CPLStringList names;
     for (const auto& n : h.class_names) names.AddString(n.c_str());
     b2->SetCategoryNames(names.List());
@@ -211,7 +211,7 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
     b->SetDescription(name);
     if (b->RasterIO(GF_Write, 0, 0, g.cols, g.rows, const_cast<float*>(v.data()), g.cols, g.rows,
                     GDT_Float32, 0, 0, nullptr) != CE_None)
-      fail(ExitCode::Output, stage, path, std::string("cannot write ") + name + " band: " + last_gdal_error());
+      fail(ExitCode::Output, path, std::string("cannot write ") + name + " band: " + last_gdal_error());
   };
   if (with_confidence) extra_band(kConfidenceBand, h.confidence, "confidence");
   if (with_novelty) extra_band(kNoveltyBand, h.novelty, "novelty");
@@ -229,7 +229,7 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
   const std::string temp_aux = out.temp_path() + ".aux.xml";
   if (!file_ok(out.temp_path())) {
     std::remove(temp_aux.c_str());
-    fail(ExitCode::Output, stage, path, "cannot write GeoTIFF: " + last_gdal_error());
+    fail(ExitCode::Output, path, "cannot write GeoTIFF: " + last_gdal_error());
   }
   out.commit();
   if (side_file) {
@@ -242,28 +242,28 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
 void write_band_stack_to(const CellGrid& g, const std::vector<std::vector<float>>& bands,
                          const std::vector<std::string>& names, const std::string& temp_path,
                          const std::string& path, const HeatWriteOptions& options) {
+  const DefaultStage stage("classify");
   init_gdal();
-  const std::string& stage = options.stage;
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GTiff");
   GDALDriver* mem_drv = GetGDALDriverManager()->GetDriverByName("MEM");
-  if (!drv || !mem_drv) fail(ExitCode::Internal, stage, path, "GDAL has no GTiff driver");
-  if (bands.empty()) fail(ExitCode::Internal, stage, path, "no bands to write");
+  if (!drv || !mem_drv) fail(ExitCode::Internal, path, "GDAL has no GTiff driver");
+  if (bands.empty()) fail(ExitCode::Internal, path, "no bands to write");
   DatasetPtr mem(mem_drv->Create("", g.cols, g.rows, int(bands.size()), GDT_Float32, nullptr));
   auto gt = g.geotransform();
   mem->SetGeoTransform(gt.data());
   OGRSpatialReference srs;
   if (srs.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, stage, path, "grid CRS is not valid WKT");
+    fail(ExitCode::Crs, path, "grid CRS is not valid WKT");
   mem->SetSpatialRef(&srs);
   for (size_t i = 0; i < bands.size(); ++i) {
     if (bands[i].size() != size_t(g.rows) * g.cols)
-      fail(ExitCode::Internal, stage, path, "band size does not match the grid");
+      fail(ExitCode::Internal, path, "band size does not match the grid");
     GDALRasterBand* b = mem->GetRasterBand(int(i) + 1);
     b->SetNoDataValue(kHeatNoData);
     if (i < names.size()) b->SetDescription(names[i].c_str());
     if (b->RasterIO(GF_Write, 0, 0, g.cols, g.rows, const_cast<float*>(bands[i].data()), g.cols, g.rows,
                     GDT_Float32, 0, 0, nullptr) != CE_None)
-      fail(ExitCode::Output, stage, path, "cannot write band " + std::to_string(i + 1) + ": " + last_gdal_error());
+      fail(ExitCode::Output, path, "cannot write band " + std::to_string(i + 1) + ": " + last_gdal_error());
   }
   CPLStringList co;
   for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
@@ -273,7 +273,7 @@ void write_band_stack_to(const CellGrid& g, const std::vector<std::vector<float>
   const bool ok = tif != nullptr;
   tif.reset();
   std::remove((temp_path + ".aux.xml").c_str());
-  if (!ok || !file_ok(temp_path)) fail(ExitCode::Output, stage, path, "cannot write GeoTIFF: " + last_gdal_error());
+  if (!ok || !file_ok(temp_path)) fail(ExitCode::Output, path, "cannot write GeoTIFF: " + last_gdal_error());
 }
 
 }  // namespace heatcover::geo

@@ -34,7 +34,7 @@ struct HeatRaster {
 constexpr int kHeatBand = 1, kClassBand = 2, kConfidenceBand = 3, kNoveltyBand = 4;
 
 struct HeatReadOptions {
-  std::string stage = "plan";
+  std::string stage = "plan";  // the stage its errors name (export and pipeline set it)
 };
 
 // Reads a heat raster ("-" = stdin). Validates: north-up square pixels in a projected
@@ -42,7 +42,6 @@ struct HeatReadOptions {
 HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& options = {});
 
 struct HeatWriteOptions {
-  std::string stage = "classify";
   bool overwrite = false;
   std::vector<std::string> creation_options;  // -co NAME=VALUE, passed to GTiff
 };

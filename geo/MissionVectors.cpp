@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/GridCrs.hpp"
 
@@ -37,16 +38,16 @@ void collect_polygons(const OGRGeometry* g, std::vector<GeometryPtr>& out) {
 
 }  // namespace
 
-NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage) {
+NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid) {
   init_gdal();
-  DatasetPtr ds = open_vector(path, stage);
-  const OGRSpatialReference grid_srs = geo::grid_srs(grid, stage, path);
+  DatasetPtr ds = open_vector(path);
+  const OGRSpatialReference grid_srs = geo::grid_srs(grid, path);
   NoFlyZones z;
   std::vector<GeometryPtr> in_grid;
   for (OGRLayer* layer : ds->GetLayers()) {
     const OGRSpatialReference srs = layer_srs(layer);
-    TransformPtr to_grid = make_transform(srs, grid_srs, stage);
-    TransformPtr to_wgs = make_transform(srs, wgs84(), stage);
+    TransformPtr to_grid = make_transform(srs, grid_srs);
+    TransformPtr to_wgs = make_transform(srs, wgs84());
     layer->ResetReading();
     for (auto& feature : *layer) {
       std::vector<GeometryPtr> polys;
@@ -54,7 +55,7 @@ NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std:
       for (auto& p : polys) {
         GeometryPtr wgs(p->clone());
         if (wgs->transform(to_wgs.get()) != OGRERR_NONE || p->transform(to_grid.get()) != OGRERR_NONE)
-          fail(ExitCode::Crs, stage, path, "cannot transform a no-fly polygon to the grid CRS");
+          fail(ExitCode::Crs, path, "cannot transform a no-fly polygon to the grid CRS");
         char* wkt = nullptr;
         wgs->exportToWkt(&wkt);
         z.wgs84_wkt.emplace_back(wkt ? wkt : "");
@@ -63,14 +64,14 @@ NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std:
       }
     }
   }
-  if (in_grid.empty()) fail(ExitCode::Data, stage, path, "no polygon found (no-fly zones must be polygons)");
+  if (in_grid.empty()) fail(ExitCode::Data, path, "no polygon found (no-fly zones must be polygons)");
   z.polygons = int(in_grid.size());
 
   // Burn onto an in-memory copy of the cell grid.
   GDALDriver* mem = GetGDALDriverManager()->GetDriverByName("MEM");
-  if (!mem) fail(ExitCode::Internal, stage, path, "GDAL MEM driver not available");
+  if (!mem) fail(ExitCode::Internal, path, "GDAL MEM driver not available");
   DatasetPtr raster(mem->Create("", grid.cols, grid.rows, 1, GDT_Byte, nullptr));
-  if (!raster) fail(ExitCode::Internal, stage, path, "cannot create the no-fly mask: " + last_gdal_error());
+  if (!raster) fail(ExitCode::Internal, path, "cannot create the no-fly mask: " + last_gdal_error());
   auto gt = grid.geotransform();
   raster->SetGeoTransform(gt.data());
   raster->SetProjection(grid.crs_wkt.c_str());
@@ -82,21 +83,21 @@ NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std:
   const CPLErr err = GDALRasterizeGeometries(GDALDataset::ToHandle(raster.get()), 1, &band, int(handles.size()),
                                              handles.data(), nullptr, nullptr, burn.data(), opts, nullptr, nullptr);
   CSLDestroy(opts);
-  if (err != CE_None) fail(ExitCode::Data, stage, path, "cannot rasterise the no-fly zones: " + last_gdal_error());
+  if (err != CE_None) fail(ExitCode::Data, path, "cannot rasterise the no-fly zones: " + last_gdal_error());
   z.blocked.assign(size_t(grid.rows) * grid.cols, 0);
   if (raster->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, grid.cols, grid.rows, z.blocked.data(), grid.cols,
                                          grid.rows, GDT_Byte, 0, 0, nullptr) != CE_None)
-    fail(ExitCode::Internal, stage, path, "cannot read the no-fly mask: " + last_gdal_error());
+    fail(ExitCode::Internal, path, "cannot read the no-fly mask: " + last_gdal_error());
   for (uint8_t b : z.blocked) z.blocked_cells += b != 0;
   return z;
 }
 
-std::vector<LaunchSite> read_launch_file(const std::string& path, const std::string& stage) {
+std::vector<LaunchSite> read_launch_file(const std::string& path) {
   init_gdal();
-  DatasetPtr ds = open_vector(path, stage);
-  if (ds->GetLayerCount() < 1) fail(ExitCode::Data, stage, path, "no layer");
+  DatasetPtr ds = open_vector(path);
+  if (ds->GetLayerCount() < 1) fail(ExitCode::Data, path, "no layer");
   OGRLayer* layer = ds->GetLayer(0);
-  TransformPtr to_wgs = make_transform(layer_srs(layer), wgs84(), stage);
+  TransformPtr to_wgs = make_transform(layer_srs(layer), wgs84());
   const int uavs_field = layer->GetLayerDefn()->GetFieldIndex("uavs");
   const int name_field = layer->GetLayerDefn()->GetFieldIndex("name");
   std::vector<LaunchSite> sites;
@@ -106,11 +107,11 @@ std::vector<LaunchSite> read_launch_file(const std::string& path, const std::str
     const OGRGeometry* g = feature->GetGeometryRef();
     if (!g) continue;
     if (wkbFlatten(g->getGeometryType()) != wkbPoint)
-      fail(ExitCode::Data, stage, path,
+      fail(ExitCode::Data, path,
            "feature " + std::to_string(feature->GetFID()) + " is a " + g->getGeometryName() + ", launch sites must be points");
     const OGRPoint* p = g->toPoint();
     double x = p->getX(), y = p->getY();
-    if (!to_wgs->Transform(1, &x, &y)) fail(ExitCode::Crs, stage, path, "cannot transform a launch point to WGS84");
+    if (!to_wgs->Transform(1, &x, &y)) fail(ExitCode::Crs, path, "cannot transform a launch point to WGS84");
     LaunchSite s{x, y, 1, {}};
     if (name_field >= 0 && feature->IsFieldSetAndNotNull(name_field)) s.name = feature->GetFieldAsString(name_field);
     if (uavs_field >= 0 && feature->IsFieldSetAndNotNull(uavs_field)) {
@@ -121,18 +122,18 @@ std::vector<LaunchSite> read_launch_file(const std::string& path, const std::str
       errno = 0;
       const long n = std::strtol(text.c_str(), &end, 10);
       if (text.empty() || *end != '\0' || errno == ERANGE || n < 1 || n > kMaxUavs)
-        fail(ExitCode::Data, stage, path,
+        fail(ExitCode::Data, path,
              "feature " + std::to_string(feature->GetFID()) + ": field 'uavs' is '" + text +
                  "', expected a whole number from 1 to " + std::to_string(kMaxUavs));
       s.uavs = int(n);
     }
     total_uavs += s.uavs;
     if (total_uavs > kMaxUavs)
-      fail(ExitCode::Data, stage, path,
+      fail(ExitCode::Data, path,
            "the launch sites' 'uavs' add up to more than " + std::to_string(kMaxUavs) + " UAVs");
     sites.push_back(s);
   }
-  if (sites.empty()) fail(ExitCode::Data, stage, path, "no launch point found");
+  if (sites.empty()) fail(ExitCode::Data, path, "no launch point found");
   return sites;
 }
 
@@ -141,6 +142,15 @@ std::vector<std::pair<double, double>> launch_points_per_uav(const std::vector<L
   for (const auto& s : sites)
     for (int i = 0; i < s.uavs; ++i) out.push_back({s.lon, s.lat});
   return out;
+}
+
+NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage) {
+  const ScopedStage scope(stage);
+  return read_no_fly(path, grid);
+}
+std::vector<LaunchSite> read_launch_file(const std::string& path, const std::string& stage) {
+  const ScopedStage scope(stage);
+  return read_launch_file(path);
 }
 
 }  // namespace heatcover::geo

@@ -28,7 +28,7 @@ struct NoFlyZones {
 // Throws Error: Input (cannot open), Data (no polygon in the file, a feature without
 // geometry is skipped), Crs (no transformation to the grid CRS). A layer without a CRS
 // is taken as WGS84 (GeoJSON's rule).
-NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage);
+NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid);
 
 // The largest fleet heatcover plans for (`--uavs` and a launch file's `uavs` sum alike).
 constexpr int kMaxUavs = 10000;
@@ -41,6 +41,10 @@ struct LaunchSite {
 
 // Throws Error: Input, Data (no point, non-point geometry, `uavs` not a whole number from 1
 // to kMaxUavs, or the sites' total above kMaxUavs), Crs.
+std::vector<LaunchSite> read_launch_file(const std::string& path);
+
+// The same under an explicit stage (pipeline).
+NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage);
 std::vector<LaunchSite> read_launch_file(const std::string& path, const std::string& stage);
 
 // One lon/lat per UAV: each site repeated `uavs` times, in file order.

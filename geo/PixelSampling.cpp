@@ -12,7 +12,7 @@ namespace heatcover::geo {
 
 PixelSampling plan_sampling(GDALDataset& ds, const OGRSpatialReference& image_srs,
                             const OGRSpatialReference& grid_srs, const CellGrid& grid,
-                            const std::string& stage, const std::string& path) {
+                            const std::string& path) {
   PixelSampling s;
   s.same_crs = image_srs.IsSame(&grid_srs) != 0;
   double gt[6];
@@ -31,7 +31,7 @@ PixelSampling plan_sampling(GDALDataset& ds, const OGRSpatialReference& image_sr
     void* tr = GDALCreateGenImgProjTransformer2(GDALDataset::ToHandle(&ds), nullptr,
                                                 const_cast<char**>(opts));
     if (!tr)
-      fail(ExitCode::Crs, stage, path, "cannot build the transformation to the grid CRS (" +
+      fail(ExitCode::Crs, path, "cannot build the transformation to the grid CRS (" +
                                            last_gdal_error() + ")");
     double out_gt[6];
     int px = 0, ln = 0;
@@ -39,7 +39,7 @@ PixelSampling plan_sampling(GDALDataset& ds, const OGRSpatialReference& image_sr
                                                tr, out_gt, &px, &ln);
     GDALDestroyGenImgProjTransformer(tr);
     if (err != CE_None || !(out_gt[1] > 0))
-      fail(ExitCode::Crs, stage, path, "cannot reproject the image footprint to the grid CRS (" +
+      fail(ExitCode::Crs, path, "cannot reproject the image footprint to the grid CRS (" +
                                            last_gdal_error() + ")");
     s.native_x = s.native_y = grid.cell_size_m / out_gt[1];
   }

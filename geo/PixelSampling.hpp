@@ -24,6 +24,6 @@ struct PixelSampling {
 // image's native resolution in the grid CRS when the CRSs differ.
 PixelSampling plan_sampling(GDALDataset& ds, const OGRSpatialReference& image_srs,
                             const OGRSpatialReference& grid_srs, const CellGrid& grid,
-                            const std::string& stage, const std::string& path);
+                            const std::string& path);
 
 }  // namespace heatcover::geo

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/BandLayout.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/Georef.hpp"
@@ -19,10 +20,10 @@ namespace heatcover::geo {
 namespace {
 
 // ceil() that does not add a cell for a floating-point hair (2560 / 40 = 64, not 65).
-int cells_covering(double length, double cell, const std::string& stage, const std::string& path) {
+int cells_covering(double length, double cell, const std::string& path) {
   const double n = length / cell;
   const double c = std::ceil(n - 1e-9 * std::max(1.0, n));
-  if (!(c >= 1) || c > 1e7) fail(ExitCode::Data, stage, path, "cell grid would have " +
+  if (!(c >= 1) || c > 1e7) fail(ExitCode::Data, path, "cell grid would have " +
                                                                   std::to_string(c) + " cells on a side");
   return static_cast<int>(c);
 }
@@ -44,24 +45,24 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& options) 
 
 RasterInfo describe_raster(const std::string& path, const GridOptions& grid_options,
                            const PixelReadOptions& read) {
+  const DefaultStage stage("tile");
   // The lattice options decide the grid CRS and the cell size (README "Sharded runs").
   GridOptions options = grid_options;
   const GridPlacement& placement = grid_options.placement;
   std::optional<GridReference> reference;
   if (!placement.grid_from.empty()) {
-    reference = read_grid_reference(placement.grid_from, options.stage);
+    reference = read_grid_reference(placement.grid_from);
     options.target_srs = reference->crs_wkt;
     options.cell_size_m = reference->cell_size_m;
   } else if (!placement.grid_crs.empty()) {
     options.target_srs = placement.grid_crs;
   }
-  const std::string& stage = options.stage;
   if (!(options.cell_size_m > 0) || !std::isfinite(options.cell_size_m))
-    fail(ExitCode::Usage, stage, "", "--cell-size must be a positive length, got " +
+    fail(ExitCode::Usage, "", "--cell-size must be a positive length, got " +
                                          std::to_string(options.cell_size_m));
-  const OpenedImage image = open_image(path, stage, read.src_nodata);
+  const OpenedImage image = open_image(path, read.src_nodata);
   GDALDataset* ds = image.get();
-  const Georef g = checked_georef(*ds, path, stage);
+  const Georef g = checked_georef(*ds, path);
   RasterInfo info;
   info.path = path;
   info.width = ds->GetRasterXSize();
@@ -88,12 +89,12 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& grid_opti
   const double cx = gt[0] + gt[1] * info.width / 2.0;
   const double cy = gt[3] + gt[5] * info.height / 2.0;
   const OGRSpatialReference ll = wgs84();
-  TransformPtr to_ll = make_transform(g.srs, ll, stage);
+  TransformPtr to_ll = make_transform(g.srs, ll);
   double xs[5] = {cx, cx - gt[1] / 2, cx + gt[1] / 2, cx, cx};
   double ys[5] = {cy, cy, cy, cy - gt[5] / 2, cy + gt[5] / 2};
   int ok[5] = {0, 0, 0, 0, 0};
   if (!to_ll->Transform(5, xs, ys, nullptr, ok) || !(ok[0] && ok[1] && ok[2] && ok[3] && ok[4]))
-    fail(ExitCode::Crs, stage, path, "cannot transform the image centre to WGS84");
+    fail(ExitCode::Crs, path, "cannot transform the image centre to WGS84");
   info.center_lon = xs[0];
   info.center_lat = ys[0];
   info.pixel_size_x_m = geodesic_distance_m(xs[1], ys[1], xs[2], ys[2]);
@@ -105,12 +106,12 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& grid_opti
     char buf[160];
     std::snprintf(buf, sizeof buf, "--cell-size %g m is smaller than half the ground pixel (%.3g m); use cells of at least one pixel",
                   options.cell_size_m, pixel_m);
-    fail(ExitCode::Usage, stage, path, buf);
+    fail(ExitCode::Usage, path, buf);
   }
 
   // Grid CRS and extent.
   const GridCrsChoice choice =
-      choose_grid_crs(g.srs, cx, cy, info.center_lon, info.center_lat, options.target_srs, stage, path);
+      choose_grid_crs(g.srs, cx, cy, info.center_lon, info.center_lat, options.target_srs, path);
   info.crs_is_metric = choice.image_crs_is_metric;
   info.scale_error = choice.image_scale_error;
   info.grid_crs_name = choice.name;
@@ -125,10 +126,10 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& grid_opti
   // The footprint's bounding box in the grid CRS.
   double bx0 = x0, by0 = y0, bx1 = x1, by1 = y1;
   if (!choice.is_image_crs) {
-    TransformPtr to_grid = make_transform(g.srs, choice.srs, stage);
+    TransformPtr to_grid = make_transform(g.srs, choice.srs);
     // Footprint edges densified (21 points per edge) so curved edges are inside the bbox.
     if (!to_grid->TransformBounds(x0, y0, x1, y1, &bx0, &by0, &bx1, &by1, 21))
-      fail(ExitCode::Crs, stage, path, "cannot transform the image footprint to " + info.grid_crs_id +
+      fail(ExitCode::Crs, path, "cannot transform the image footprint to " + info.grid_crs_id +
                                            (last_gdal_error().empty() ? "" : " (" + last_gdal_error() + ")"));
   }
   // The lattice: the image's top-left corner, or a global one (--grid-origin, --grid-crs
@@ -150,19 +151,19 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& grid_opti
   const double col0 = placement.has_lattice() ? cells_before((bx0 - lx) / s) : 0;
   const double row0 = placement.has_lattice() ? cells_before((ly - by1) / s) : 0;
   if (std::fabs(col0) > 1e9 || std::fabs(row0) > 1e9)
-    fail(ExitCode::Data, stage, path, "the image is more than 1e9 cells from the grid origin");
+    fail(ExitCode::Data, path, "the image is more than 1e9 cells from the grid origin");
   grid.origin_x = lx + col0 * s;
   grid.origin_y = ly - row0 * s;
-  grid.cols = cells_covering(bx1 - grid.origin_x, s, stage, path);
-  grid.rows = cells_covering(grid.origin_y - by0, s, stage, path);
+  grid.cols = cells_covering(bx1 - grid.origin_x, s, path);
+  grid.rows = cells_covering(grid.origin_y - by0, s, path);
   info.full_grid = grid;
-  info.window = window_of(grid, placement, stage, path);
+  info.window = window_of(grid, placement, path);
   info.grid = sub_grid(grid, info.window);
   if (info.grid.cell_count() > 200'000'000LL)
-    fail(ExitCode::Data, stage, path, "cell grid of " + std::to_string(info.grid.rows) + " x " +
+    fail(ExitCode::Data, path, "cell grid of " + std::to_string(info.grid.rows) + " x " +
                                           std::to_string(info.grid.cols) + " cells is too large; use a larger --cell-size");
 
-  PixelSampling sampling = plan_sampling(*ds, g.srs, choice.srs, info.grid, stage, path);
+  PixelSampling sampling = plan_sampling(*ds, g.srs, choice.srs, info.grid, path);
   if (read.max_pixels_per_cell > 0) sampling.ppc = std::min(sampling.ppc, read.max_pixels_per_cell);
   info.pixels_per_cell = sampling.ppc;
   info.warped = !sampling.same_crs;

@@ -20,7 +20,6 @@ namespace heatcover::geo {
 struct GridOptions {
   double cell_size_m = 40.0;
   std::string target_srs;  // -t_srs; empty = automatic (image CRS if metric, else UTM zone)
-  std::string stage = "tile";
   // Added (additive): the global lattice and the window of one shard (geo/GridPlacement.hpp).
   GridPlacement placement;
 };
@@ -99,9 +98,8 @@ struct CellRowPixels {
 
 class CellPixelReader {
  public:
-  CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage);
-  CellPixelReader(const std::string& path, const CellGrid& grid, const std::string& stage,
-                  const PixelReadOptions& options);
+  CellPixelReader(const std::string& path, const CellGrid& grid);
+  CellPixelReader(const std::string& path, const CellGrid& grid, const PixelReadOptions& options);
   ~CellPixelReader();
   CellPixelReader(const CellPixelReader&) = delete;
   CellPixelReader& operator=(const CellPixelReader&) = delete;

@@ -7,15 +7,19 @@
 #include <filesystem>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::geo {
 
-StdinRaster::StdinRaster(const std::string& path, const std::string& stage) : path_(path) {
+StdinRaster::StdinRaster(const std::string& path, const std::string& stage)
+    : StdinRaster((ScopedStage(stage), path)) {}
+
+StdinRaster::StdinRaster(const std::string& path) : path_(path) {
   if (path != "-") return;
   const char* tmp = std::getenv("TMPDIR");
   std::string tmpl = (std::filesystem::path(tmp && *tmp ? tmp : "/tmp") / "heatcover-stdin-XXXXXX").string();
   const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) fail(ExitCode::Output, stage, "-", "cannot create a temporary file for stdin");
+  if (fd < 0) fail(ExitCode::Output, "-", "cannot create a temporary file for stdin");
   path_ = tmpl;
   owned_ = true;
   char buf[1 << 16];
@@ -23,12 +27,12 @@ StdinRaster::StdinRaster(const std::string& path, const std::string& stage) : pa
   while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0) {
     if (::write(fd, buf, n) != static_cast<ssize_t>(n)) {
       ::close(fd);
-      fail(ExitCode::Output, stage, "-", "cannot spool stdin to " + path_);
+      fail(ExitCode::Output, "-", "cannot spool stdin to " + path_);
     }
     total += n;
   }
   ::close(fd);
-  if (total == 0) fail(ExitCode::Input, stage, "-", "stdin is empty");
+  if (total == 0) fail(ExitCode::Input, "-", "stdin is empty");
 }
 
 StdinRaster::~StdinRaster() {

@@ -9,7 +9,8 @@ namespace heatcover::geo {
 class StdinRaster {
  public:
   // path "-" spools stdin; any other path is used as is.
-  StdinRaster(const std::string& path, const std::string& stage);
+  explicit StdinRaster(const std::string& path);
+  StdinRaster(const std::string& path, const std::string& stage);  // under an explicit stage
   ~StdinRaster();
   StdinRaster(const StdinRaster&) = delete;
   StdinRaster& operator=(const StdinRaster&) = delete;

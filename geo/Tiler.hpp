@@ -15,7 +15,7 @@ struct TileOptions {
   std::string format;                         // -of (empty: from the extension)
   std::vector<std::string> creation_options;  // -co, layer creation options
   bool overwrite = false;
-  GridOptions grid;                           // cell size, -t_srs, stage name
+  GridOptions grid;                           // cell size, -t_srs, placement
   PixelReadOptions read;                      // --src-nodata
   // --threads: rows of cells read and reduced in parallel, one GDAL dataset handle per
   // thread (core/Threads.hpp parse_threads); the output is the same for any value.

@@ -50,7 +50,6 @@ int info_command(int argc, char** argv) {
       fail(ExitCode::Usage, "info", "", e.message());
     }
   }
-  grid.stage = "info";
   finish_grid_options(grid_cli, args.vm, grid, "info");
   if (max_pixels < 0 || max_pixels > 128)
     fail(ExitCode::Usage, "info", "", "--max-pixels-per-cell must be from 1 to 128, or 0 for the default");

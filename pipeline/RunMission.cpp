@@ -166,7 +166,6 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
     t.image = o.image;
     t.output = work.file("cells.gpkg");
     t.grid = o.classify.grid;
-    t.grid.stage = "tile";
     t.read.src_nodata = o.classify.src_nodata;
     t.threads = o.classify.threads;
     const geo::TileResult tiled = geo::tile_image(t, scaled(progress, 0.0, 0.15));

@@ -100,7 +100,6 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
                              const std::string& stage) {
   classify::ClassifyOptions& o = c.options;
   o.grid.cell_size_m = cell_size_option(c.cell_size, stage);
-  o.grid.stage = stage;
   finish_grid_options(c.grid, vm, o.grid, stage);
   o.threads = threads_option(vm, c.threads, stage);
   if (!c.src_nodata.empty()) {

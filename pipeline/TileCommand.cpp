@@ -57,7 +57,6 @@ int tile_command(int argc, char** argv) {
       fail(ExitCode::Usage, "tile", "", e.message());
     }
   }
-  opt.grid.stage = "tile";
   finish_grid_options(grid_cli, args.vm, opt.grid, "tile");
   if (max_pixels < 0 || max_pixels > 128)
     fail(ExitCode::Usage, "tile", "", "--max-pixels-per-cell must be from 1 to 128, or 0 for the default");

@@ -81,7 +81,6 @@ TEST(CnnFeatures, DeepFeaturesAreIdenticalForAnyThreadCount) {
   // Each worker runs its own copy of the network on its rows of cells.
   const std::string image = std::string(HEATCOVER_SAMPLES) + "/haiti/rgbn.tif";
   heatcover::geo::GridOptions g;
-  g.stage = "classify";
   const heatcover::geo::CellGrid grid = heatcover::geo::describe_raster(image, g).grid;
   const FeatureOptions fo;
   const CellFeatures one =

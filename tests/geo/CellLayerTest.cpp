@@ -22,7 +22,6 @@ TEST(CellLayer, ExtraFieldsOfEveryTypeAndNulls) {
   CellLayerOptions o;
   o.path = dir + "/classes.gpkg";
   o.layer_name = "classes";
-  o.stage = "classify";
   CellLayerWriter w(o, utm_grid(),
                     {{"class", CellFieldDef::Type::String},
                      {"class_index", CellFieldDef::Type::Integer},
@@ -32,7 +31,7 @@ TEST(CellLayer, ExtraFieldsOfEveryTypeAndNulls) {
   w.write_cell(1, 2, {std::monostate{}, std::monostate{}, std::monostate{}});
   w.commit();
   EXPECT_EQ(w.cells_written(), 2);
-  DatasetPtr ds = open_vector(o.path, "test");
+  DatasetPtr ds = open_vector(o.path);
   OGRLayer* layer = ds->GetLayerByName("classes");
   ASSERT_NE(layer, nullptr);
   FeaturePtr a(layer->GetNextFeature()), b(layer->GetNextFeature());
@@ -49,14 +48,14 @@ TEST(CellLayer, ExtraFieldsOfEveryTypeAndNulls) {
 }
 
 TEST(CellLayer, DriverFromExtensionOrFormat) {
-  EXPECT_EQ(cell_layer_driver("a.gpkg", "", "t"), "GPKG");
-  EXPECT_EQ(cell_layer_driver("a.GeoJSON", "", "t"), "GeoJSON");
-  EXPECT_EQ(cell_layer_driver("-", "", "t"), "GeoJSON");
-  EXPECT_EQ(cell_layer_driver("a.dat", "fgb", "t"), "FlatGeobuf");
-  EXPECT_EQ(cell_layer_driver("a.dat", "GPKG", "t"), "GPKG");
-  EXPECT_THROW(cell_layer_driver("a.dat", "", "t"), Error);
-  EXPECT_THROW(cell_layer_driver("a.dat", "GTiff", "t"), Error);  // raster only
-  EXPECT_THROW(cell_layer_driver("-", "GPKG", "t"), Error);
+  EXPECT_EQ(cell_layer_driver("a.gpkg", ""), "GPKG");
+  EXPECT_EQ(cell_layer_driver("a.GeoJSON", ""), "GeoJSON");
+  EXPECT_EQ(cell_layer_driver("-", ""), "GeoJSON");
+  EXPECT_EQ(cell_layer_driver("a.dat", "fgb"), "FlatGeobuf");
+  EXPECT_EQ(cell_layer_driver("a.dat", "GPKG"), "GPKG");
+  EXPECT_THROW(cell_layer_driver("a.dat", ""), Error);
+  EXPECT_THROW(cell_layer_driver("a.dat", "GTiff"), Error);  // raster only
+  EXPECT_THROW(cell_layer_driver("-", "GPKG"), Error);
 }
 
 TEST(CellLayer, UncommittedWriterLeavesNothing) {

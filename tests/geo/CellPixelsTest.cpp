@@ -32,7 +32,7 @@ TEST(CellPixels, ExactWindowsCarryThePixels) {
   r.value = [](int b, int x, int y) { return b == 0 ? x : y; };
   const std::string p = write_raster(r);
   const RasterInfo info = describe_raster(p, {});
-  CellPixelReader reader(p, info.grid, "test");
+  CellPixelReader reader(p, info.grid);
   ASSERT_EQ(reader.pixels_per_cell(), 10);
   ASSERT_EQ(reader.band_count(), 2);
   EXPECT_DOUBLE_EQ(reader.scale(), 1.0 / 255);
@@ -59,7 +59,7 @@ TEST(CellPixels, EdgeCellsHaveTheirValidFraction) {
   const RasterInfo info = describe_raster(p, {});
   ASSERT_EQ(info.grid.cols, 11);
   ASSERT_EQ(info.grid.rows, 6);
-  CellPixelReader reader(p, info.grid, "test");
+  CellPixelReader reader(p, info.grid);
   const CellRowPixels top = reader.read_row(0);
   EXPECT_DOUBLE_EQ(cell_stats(top, 0).valid_fraction, 1.0);
   EXPECT_DOUBLE_EQ(cell_stats(top, 10).valid_fraction, 0.5);   // 20 of 40 m
@@ -76,7 +76,7 @@ TEST(CellPixels, ResamplesWhenPixelSizeDoesNotDivideCellSize) {
   const RasterInfo info = describe_raster(p, {});
   ASSERT_EQ(info.grid.cols, 8);  // 300 / 40 = 7.5
   ASSERT_EQ(info.grid.rows, 3);
-  CellPixelReader reader(p, info.grid, "test");
+  CellPixelReader reader(p, info.grid);
   EXPECT_EQ(reader.pixels_per_cell(), 13);
   const CellRowPixels px = reader.read_row(0);
   // Cell 2 covers x in [80, 120) m = pixels [26.67, 40): mean of the ramp about 33.
@@ -96,7 +96,7 @@ TEST(CellPixels, NoDataMakesPixelsInvalid) {
   r.value = [](int b, int x, int) { return x < 20 ? 0.0 : (b == 1 ? 0.0 : 50.0); };
   const std::string p = write_raster(r);
   const RasterInfo info = describe_raster(p, {});
-  CellPixelReader reader(p, info.grid, "test");
+  CellPixelReader reader(p, info.grid);
   const CellRowPixels px = reader.read_row(0);
   EXPECT_DOUBLE_EQ(cell_stats(px, 0).valid_fraction, 0.5);
   EXPECT_DOUBLE_EQ(cell_stats(px, 0).mean[0], 50.0);
@@ -110,7 +110,7 @@ TEST(CellPixels, AlphaMakesPixelsInvalidAndIsNotAColourBand) {
   r.value = [](int b, int, int y) { return b == 3 ? (y < 10 ? 0 : 255) : 7; };
   const std::string p = write_raster(r);
   const RasterInfo info = describe_raster(p, {});
-  CellPixelReader reader(p, info.grid, "test");
+  CellPixelReader reader(p, info.grid);
   EXPECT_EQ(reader.band_count(), 3);
   EXPECT_EQ(reader.roles().red, 0);
   EXPECT_EQ(reader.roles().alpha, -1);
@@ -127,7 +127,7 @@ TEST(CellPixels, ScaleOfSixteenBitAndFloat) {
   r.value = [](int, int x, int) { return x * 100.0; };  // max 3900
   std::string p = write_raster(r);
   {
-    CellPixelReader reader(p, describe_raster(p, {}).grid, "test");
+    CellPixelReader reader(p, describe_raster(p, {}).grid);
     EXPECT_NEAR(reader.scale(), 1.0 / 3900, 1e-12);
     EXPECT_EQ(reader.read_row(0).value(0, 0, 0, 39), 3900.0f);
   }
@@ -135,7 +135,7 @@ TEST(CellPixels, ScaleOfSixteenBitAndFloat) {
   r.type = GDT_Float32;
   r.value = [](int, int x, int) { return x / 100.0; };
   p = write_raster(r);
-  CellPixelReader reader(p, describe_raster(p, {}).grid, "test");
+  CellPixelReader reader(p, describe_raster(p, {}).grid);
   EXPECT_DOUBLE_EQ(reader.scale(), 1.0);
 }
 
@@ -151,7 +151,7 @@ TEST(CellPixels, WarpedDegreesCoverTheFootprint) {
   const std::string p = write_raster(r);
   const RasterInfo info = describe_raster(p, {});
   ASSERT_TRUE(info.warped);
-  CellPixelReader reader(p, info.grid, "test");
+  CellPixelReader reader(p, info.grid);
   double covered_m2 = 0;
   int full_cells = 0;
   for (int row = 0; row < info.grid.rows; ++row) {
@@ -176,7 +176,7 @@ TEST(CellPixels, WarpedDegreesCoverTheFootprint) {
 
 TEST(CellPixels, RowOutsideGridIsAnError) {
   const std::string p = write_raster(utm("outside", 40, 40, 1.0));
-  CellPixelReader reader(p, describe_raster(p, {}).grid, "test");
+  CellPixelReader reader(p, describe_raster(p, {}).grid);
   EXPECT_THROW(reader.read_row(1), Error);
   EXPECT_THROW(reader.read_row(-1), Error);
 }
@@ -190,7 +190,7 @@ TEST(CellPixels, SrcNodataOverrideMarksUntaggedFill) {
   const RasterInfo plain = describe_raster(p, {});
   EXPECT_FALSE(plain.has_nodata);
   {
-    CellPixelReader reader(p, plain.grid, "test");
+    CellPixelReader reader(p, plain.grid);
     EXPECT_DOUBLE_EQ(cell_stats(reader.read_row(0), 0).valid_fraction, 1.0);
   }
   PixelReadOptions read;
@@ -198,7 +198,7 @@ TEST(CellPixels, SrcNodataOverrideMarksUntaggedFill) {
   const RasterInfo info = describe_raster(p, {}, read);
   EXPECT_TRUE(info.has_nodata);
   EXPECT_NE(info.mask_kind.find("no-data value 0"), std::string::npos);
-  CellPixelReader reader(p, info.grid, "test", read);
+  CellPixelReader reader(p, info.grid, read);
   const CellRowPixels px = reader.read_row(0);
   EXPECT_DOUBLE_EQ(cell_stats(px, 0).valid_fraction, 0.5);
   EXPECT_DOUBLE_EQ(cell_stats(px, 0).mean[1], 80.0);
@@ -213,11 +213,11 @@ TEST(CellPixels, MaxPixelsPerCellAveragesFinePixels) {
   const std::string p = write_raster(r);
   const RasterInfo info = describe_raster(p, {});
   ASSERT_EQ(info.grid.cols, 2);
-  CellPixelReader full(p, info.grid, "test");
+  CellPixelReader full(p, info.grid);
   EXPECT_EQ(full.pixels_per_cell(), 80);
   PixelReadOptions capped;
   capped.max_pixels_per_cell = 20;
-  CellPixelReader reader(p, info.grid, "test", capped);
+  CellPixelReader reader(p, info.grid, capped);
   ASSERT_EQ(reader.pixels_per_cell(), 20);
   const CellRowPixels px = reader.read_row(0);
   ASSERT_EQ(px.ppc, 20);

@@ -45,23 +45,23 @@ TEST(GridCrs, WorldMercatorScaleErrorIsSecantOfLatitude) {
   const double e2 = 0.00669437999014;
   for (double lat : {0.0, 14.6, 45.0, 60.0}) {
     OGRSpatialReference ll = wgs84();
-    TransformPtr t = make_transform(ll, merc, "test");
+    TransformPtr t = make_transform(ll, merc);
     double x = 121.0, y = lat;
     ASSERT_TRUE(t->Transform(1, &x, &y));
     const double phi = lat * kPi / 180;
     const double k = std::sqrt(1 - e2 * std::sin(phi) * std::sin(phi)) / std::cos(phi);
-    EXPECT_NEAR(scale_error_at(merc, x, y, "test"), k - 1, 1e-4) << lat;
+    EXPECT_NEAR(scale_error_at(merc, x, y), k - 1, 1e-4) << lat;
   }
 }
 
 TEST(GridCrs, UtmCentralMeridianScaleErrorIsK0) {
   // UTM zone 33N, on the central meridian (x = 500000): map/ground = 0.9996.
-  EXPECT_NEAR(scale_error_at(epsg(32633), 500000, 5000000, "test"), 0.0004, 2e-5);
+  EXPECT_NEAR(scale_error_at(epsg(32633), 500000, 5000000), 0.0004, 2e-5);
 }
 
 TEST(GridCrs, RuleKeepsMetricImageCrs) {
   const OGRSpatialReference utm = epsg(32618);
-  GridCrsChoice c = choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "", "test", "a.tif");
+  GridCrsChoice c = choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "", "a.tif");
   EXPECT_TRUE(c.is_image_crs);
   EXPECT_TRUE(c.image_crs_is_metric);
   EXPECT_EQ(srs_label(c.srs), "EPSG:32618");
@@ -70,7 +70,7 @@ TEST(GridCrs, RuleKeepsMetricImageCrs) {
 
 TEST(GridCrs, RuleDegreesGoToUtm) {
   const OGRSpatialReference ll = epsg(4326);
-  GridCrsChoice c = choose_grid_crs(ll, 20.5, -34.0, 20.5, -34.0, "", "test", "a.tif");
+  GridCrsChoice c = choose_grid_crs(ll, 20.5, -34.0, 20.5, -34.0, "", "a.tif");
   EXPECT_FALSE(c.is_image_crs);
   EXPECT_FALSE(c.image_crs_is_metric);
   EXPECT_EQ(srs_label(c.srs), "EPSG:32734");
@@ -80,10 +80,10 @@ TEST(GridCrs, RuleDegreesGoToUtm) {
 TEST(GridCrs, RuleWorldMercatorFarFromEquatorGoesToUtm) {
   const OGRSpatialReference merc = epsg(3395);
   OGRSpatialReference ll = wgs84();
-  TransformPtr t = make_transform(ll, merc, "test");
+  TransformPtr t = make_transform(ll, merc);
   double x = 120.98, y = 14.6;
   ASSERT_TRUE(t->Transform(1, &x, &y));
-  GridCrsChoice c = choose_grid_crs(merc, x, y, 120.98, 14.6, "", "test", "a.tif");
+  GridCrsChoice c = choose_grid_crs(merc, x, y, 120.98, 14.6, "", "a.tif");
   EXPECT_FALSE(c.image_crs_is_metric);
   EXPECT_GT(c.image_scale_error, 0.03);
   EXPECT_EQ(srs_label(c.srs), "EPSG:32651");
@@ -92,30 +92,30 @@ TEST(GridCrs, RuleWorldMercatorFarFromEquatorGoesToUtm) {
 
 TEST(GridCrs, RuleWorldMercatorAtEquatorIsMetric) {
   const OGRSpatialReference merc = epsg(3395);
-  GridCrsChoice c = choose_grid_crs(merc, 1000, 20000, 0.01, 0.2, "", "test", "a.tif");
+  GridCrsChoice c = choose_grid_crs(merc, 1000, 20000, 0.01, 0.2, "", "a.tif");
   EXPECT_TRUE(c.image_crs_is_metric);
   EXPECT_TRUE(c.is_image_crs);
 }
 
 TEST(GridCrs, TargetSrsOverridesAndMustBeMetric) {
   const OGRSpatialReference utm = epsg(32618);
-  GridCrsChoice c = choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "EPSG:32619", "test", "a.tif");
+  GridCrsChoice c = choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "EPSG:32619", "a.tif");
   EXPECT_EQ(srs_label(c.srs), "EPSG:32619");
   EXPECT_FALSE(c.is_image_crs);
   try {
-    choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "EPSG:4326", "test", "a.tif");
+    choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "EPSG:4326", "a.tif");
     FAIL() << "degrees accepted as grid CRS";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Crs);
     EXPECT_NE(std::string(e.what()).find("not a projected CRS in metres"), std::string::npos);
   }
-  EXPECT_THROW(choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "EPSG:nonsense", "test", "a.tif"), Error);
+  EXPECT_THROW(choose_grid_crs(utm, 793000, 2050000, -72.2, 18.5, "EPSG:nonsense", "a.tif"), Error);
 }
 
 TEST(GridCrs, PolarImagesNeedTargetSrs) {
   const OGRSpatialReference ll = epsg(4326);
-  EXPECT_THROW(choose_grid_crs(ll, 10, 86, 10, 86, "", "test", "a.tif"), Error);
+  EXPECT_THROW(choose_grid_crs(ll, 10, 86, 10, 86, "", "a.tif"), Error);
   // A polar stereographic grid given with -t_srs is accepted.
-  GridCrsChoice c = choose_grid_crs(ll, 10, 86, 10, 86, "EPSG:3413", "test", "a.tif");
+  GridCrsChoice c = choose_grid_crs(ll, 10, 86, 10, 86, "EPSG:3413", "a.tif");
   EXPECT_EQ(srs_label(c.srs), "EPSG:3413");
 }

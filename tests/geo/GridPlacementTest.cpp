@@ -29,7 +29,7 @@ CellGrid grid_10x8() {
 TEST(GridPlacement, SrcwinIsClippedToTheGrid) {
   GridPlacement p;
   p.srcwin = std::array<long long, 4>{8, 6, 5, 5};
-  const GridWindow w = window_of(grid_10x8(), p, "tile", "x.tif");
+  const GridWindow w = window_of(grid_10x8(), p, "x.tif");
   EXPECT_EQ(w.col_off, 8);
   EXPECT_EQ(w.row_off, 6);
   EXPECT_EQ(w.cols, 2);
@@ -38,7 +38,7 @@ TEST(GridPlacement, SrcwinIsClippedToTheGrid) {
   EXPECT_DOUBLE_EQ(s.origin_x, 1000 + 8 * 40);
   EXPECT_DOUBLE_EQ(s.origin_y, 5000 - 6 * 40);
   p.srcwin = std::array<long long, 4>{10, 0, 5, 5};
-  EXPECT_THROW(window_of(grid_10x8(), p, "tile", "x.tif"), Error);
+  EXPECT_THROW(window_of(grid_10x8(), p, "x.tif"), Error);
 }
 
 TEST(GridPlacement, AdjacentProjwinsShareNoCell) {
@@ -48,7 +48,7 @@ TEST(GridPlacement, AdjacentProjwinsShareNoCell) {
     GridPlacement a, b;
     a.projwin = std::array<double, 4>{1000, 5000, seam, 4680};
     b.projwin = std::array<double, 4>{seam, 5000, 1400, 4680};
-    const GridWindow wa = window_of(grid_10x8(), a, "tile", ""), wb = window_of(grid_10x8(), b, "tile", "");
+    const GridWindow wa = window_of(grid_10x8(), a, ""), wb = window_of(grid_10x8(), b, "");
     EXPECT_EQ(wa.col_off + wa.cols, wb.col_off) << seam;
     EXPECT_EQ(wa.col_off, 0);
     EXPECT_EQ(wb.col_off + wb.cols, 10);
@@ -56,7 +56,7 @@ TEST(GridPlacement, AdjacentProjwinsShareNoCell) {
   }
   GridPlacement bad;
   bad.projwin = std::array<double, 4>{1200, 5000, 1100, 4680};
-  EXPECT_THROW(window_of(grid_10x8(), bad, "tile", ""), Error);
+  EXPECT_THROW(window_of(grid_10x8(), bad, ""), Error);
 }
 
 TEST(GridPlacement, HaloIsClippedToTheFullGrid) {

@@ -27,7 +27,7 @@ OGRSpatialReference utm() { return test::utm18n(); }
 // Polygons given in grid (UTM) coordinates, written to a GeoJSON file in WGS84.
 std::string write_no_fly_geojson(const std::string& dir, const std::vector<std::string>& utm_wkt) {
   init_gdal();
-  TransformPtr t = make_transform(utm(), wgs84(), "test");
+  TransformPtr t = make_transform(utm(), wgs84());
   const std::string path = dir + "/nofly.geojson";
   std::ofstream f(path);
   f << "{\"type\":\"FeatureCollection\",\"features\":[";
@@ -51,7 +51,7 @@ std::vector<std::unique_ptr<OGRGeometry>> polygons_in_grid(const std::string& pa
   OGRLayer* l = ds->GetLayer(0);
   OGRSpatialReference src = *l->GetSpatialRef();
   src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  TransformPtr t = make_transform(src, utm(), "test");
+  TransformPtr t = make_transform(src, utm());
   for (auto& f : *l) {
     std::unique_ptr<OGRGeometry> g(f->GetGeometryRef()->clone());
     g->transform(t.get());
@@ -84,7 +84,7 @@ TEST(MissionVectors, NoFlyMaskIsExactlyTheTouchedCells) {
   const CellGrid grid = make_grid();
   const std::string dir = test::temp_dir("nofly_mask");
   const std::string path = write_no_fly_geojson(dir, kZones);
-  const NoFlyZones z = read_no_fly(path, grid, "plan");
+  const NoFlyZones z = read_no_fly(path, grid);
   EXPECT_EQ(z.polygons, 2);
   ASSERT_EQ(z.blocked.size(), size_t(grid.rows) * grid.cols);
   EXPECT_GT(z.blocked_cells, 20);
@@ -119,7 +119,7 @@ TEST(MissionVectors, PlansAvoidTheZonesGeometrically) {
   const CellGrid grid = make_grid();
   const std::string dir = test::temp_dir("nofly_plan");
   const std::string path = write_no_fly_geojson(dir, kZones);
-  const NoFlyZones z = read_no_fly(path, grid, "plan");
+  const NoFlyZones z = read_no_fly(path, grid);
   const auto polys = polygons_in_grid(path);
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     plan::HeatGraph g = plan::random_heat_graph(grid.rows, grid.cols, plan::MapKind::Clustered, seed);
@@ -173,7 +173,7 @@ TEST(MissionVectors, LaunchSitesInAnyCrsWithUavCounts) {
     OGRFieldDefn fd("uavs", OFTInteger);
     l->CreateField(&fd);
     // lon -72.3, lat 18.5 and lon -72.25, lat 18.45 in Web Mercator.
-    TransformPtr t = make_transform(wgs84(), [&] { merc.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER); return merc; }(), "test");
+    TransformPtr t = make_transform(wgs84(), [&] { merc.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER); return merc; }());
     const double pts[2][2] = {{-72.3, 18.5}, {-72.25, 18.45}};
     for (int i = 0; i < 2; ++i) {
       double x = pts[i][0], y = pts[i][1];
@@ -185,7 +185,7 @@ TEST(MissionVectors, LaunchSitesInAnyCrsWithUavCounts) {
       ASSERT_EQ(l->CreateFeature(f.get()), OGRERR_NONE);
     }
   }
-  const auto sites = read_launch_file(path, "plan");
+  const auto sites = read_launch_file(path);
   ASSERT_EQ(sites.size(), 2u);
   EXPECT_NEAR(sites[0].lon, -72.3, 1e-9);
   EXPECT_NEAR(sites[0].lat, 18.5, 1e-9);
@@ -204,14 +204,14 @@ TEST(MissionVectors, BadFilesAreDataErrors) {
     f << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"uavs":0},"geometry":{"type":"Point","coordinates":[-72.3,18.5]}}]})";
   }
   try {
-    read_no_fly(dir + "/points.geojson", grid, "plan");
+    read_no_fly(dir + "/points.geojson", grid);
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Data);
     EXPECT_NE(std::string(e.what()).find("no polygon"), std::string::npos) << e.what();
   }
   try {
-    read_launch_file(dir + "/points.geojson", "plan");
+    read_launch_file(dir + "/points.geojson");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Data);
@@ -226,7 +226,7 @@ TEST(MissionVectors, BadFilesAreDataErrors) {
         << R"(},"geometry":{"type":"Point","coordinates":[-72.3,18.5]}}]})";
     }
     try {
-      read_launch_file(dir + "/counts.geojson", "plan");
+      read_launch_file(dir + "/counts.geojson");
       ADD_FAILURE() << "accepted uavs " << uavs;
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ExitCode::Data);
@@ -235,7 +235,7 @@ TEST(MissionVectors, BadFilesAreDataErrors) {
     }
   }
   try {
-    read_launch_file(dir + "/missing.gpkg", "plan");
+    read_launch_file(dir + "/missing.gpkg");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Input);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
 #include "support/SyntheticRaster.hpp"
 
@@ -106,7 +107,7 @@ TEST(Raster, DegreesGoToUtmWithFootprintBbox) {
   OGRSpatialReference ll = wgs84(), zone;
   zone.importFromEPSG(32734);
   zone.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  TransformPtr t = make_transform(ll, zone, "test");
+  TransformPtr t = make_transform(ll, zone);
   double xs[4] = {20.5, 20.505, 20.5, 20.505}, ys[4] = {-34.0, -34.0, -34.01, -34.01};
   ASSERT_TRUE(t->Transform(4, xs, ys));
   const double minx = std::min({xs[0], xs[1], xs[2], xs[3]}), maxx = std::max({xs[0], xs[1], xs[2], xs[3]});
@@ -225,4 +226,21 @@ TEST(Raster, BandRolesFromTagsAndCounts) {
   EXPECT_EQ(info.roles.red, -1);
   EXPECT_TRUE(info.has_nodata);
   EXPECT_NE(info.mask_kind.find("no-data"), std::string::npos);
+}
+
+// describe_raster names "tile" for a caller that opened no stage (its default), and the
+// caller's stage otherwise (info, classify describe rasters too).
+TEST(Raster, ErrorsNameTileUnlessTheCallerOpenedAStage) {
+  const std::string missing = "/vsimem/raster_test_no_such.tif";
+  auto stage_of = [&] {
+    try {
+      describe_raster(missing, GridOptions{});
+    } catch (const Error& e) {
+      return e.stage();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(stage_of(), "tile");
+  const ScopedStage scope("info");
+  EXPECT_EQ(stage_of(), "info");
 }

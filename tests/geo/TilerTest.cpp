@@ -38,7 +38,7 @@ TEST(Tiler, GeoPackageInGridCrs) {
   EXPECT_EQ(r.cells_with_data, 66);
   EXPECT_EQ(r.driver, "GPKG");
 
-  DatasetPtr ds = open_vector(o.output, "test");
+  DatasetPtr ds = open_vector(o.output);
   OGRLayer* layer = ds->GetLayer(0);
   ASSERT_NE(layer, nullptr);
   EXPECT_EQ(layer->GetFeatureCount(), 66);
@@ -77,14 +77,14 @@ TEST(Tiler, GeoJsonIsWgs84AndLonLatMatchTheCentre) {
   tile_image(o);
   const std::string text = test::read_file(o.output);
   EXPECT_EQ(text.find("\"crs\""), std::string::npos);
-  DatasetPtr ds = open_vector(o.output, "test");
+  DatasetPtr ds = open_vector(o.output);
   OGRLayer* layer = ds->GetLayer(0);
   EXPECT_EQ(layer->GetFeatureCount(), 66);
   OGRSpatialReference utm;
   utm.importFromEPSG(32633);
   utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   OGRSpatialReference ll = wgs84();
-  TransformPtr t = make_transform(utm, ll, "test");
+  TransformPtr t = make_transform(utm, ll);
   for (auto& f : *layer) {
     double x = f->GetFieldAsDouble("center_x"), y = f->GetFieldAsDouble("center_y");
     ASSERT_TRUE(t->Transform(1, &x, &y));

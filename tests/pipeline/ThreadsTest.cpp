@@ -122,7 +122,6 @@ TEST(TileThreads, WarpedReadsAreIdenticalForAnyThreadCount) {
 TEST(ClassifyThreads, CellFeaturesAreIdenticalForAnyThreadCount) {
   const std::string image = sample_image();
   geo::GridOptions g;
-  g.stage = "classify";
   const geo::CellGrid grid = geo::describe_raster(image, g).grid;
   classify::FeatureOptions fo;
   const auto one = classify::compute_cell_features(image, grid, fo, 0.5, "", 224, no_progress(),
