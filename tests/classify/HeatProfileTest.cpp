@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -109,4 +111,22 @@ TEST(LandCoverTable, CsvWithoutNames) {
   EXPECT_EQ(t.classes[1].name, "code_2");
   EXPECT_EQ(code_of([] { parse_landcover_csv("x,0.5\n", "t.csv"); }), ExitCode::Data);
   EXPECT_EQ(code_of([] { parse_landcover_csv("1,0.5\n1,0.6\n", "t.csv"); }), ExitCode::Data);
+}
+
+// A library caller that opened no stage gets "classify"; a caller's own stage wins.
+TEST(HeatProfile, ErrorsNameClassifyUnlessTheCallerOpenedAStage) {
+  auto what_of = [](const std::function<void()>& f) -> std::string {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string message = "--profile 'volcano' is neither a built-in profile";
+  const std::string plain = what_of([] { load_profile("volcano"); });
+  EXPECT_EQ(plain.rfind("classify: " + message, 0), 0u) << plain;
+  const ScopedStage scope("render");
+  const std::string under = what_of([] { load_profile("volcano"); });
+  EXPECT_EQ(under.rfind("render: " + message, 0), 0u) << under;
 }

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <set>
 #include <tuple>
 
+#include "core/ErrorContext.hpp"
 #include "plan/Metrics.hpp"
 #include "PlanTestSupport.hpp"
 #include "plan/RandomMaps.hpp"
@@ -125,6 +127,22 @@ TEST(PlannerRegistry, KnowsThePaperPlannersAndRefusesOthers) {
   } catch (const heatcover::Error& e) {
     EXPECT_EQ(e.code(), heatcover::ExitCode::Usage);
     EXPECT_NE(std::string(e.what()).find("svrec"), std::string::npos);
+  }
+}
+
+// The planners' errors belong to "plan" whatever stage the caller opened (run, bench).
+TEST(PlannerRegistry, ErrorsNameThePlanStageUnderAnyCaller) {
+  for (const char* caller : {"", "run", "bench"}) {
+    std::unique_ptr<heatcover::ScopedStage> scope;
+    if (*caller) scope = std::make_unique<heatcover::ScopedStage>(caller);
+    try {
+      make_planner("astar");
+      ADD_FAILURE() << "accepted astar";
+    } catch (const heatcover::Error& e) {
+      EXPECT_EQ(e.stage(), "plan") << caller;
+      EXPECT_EQ(std::string(e.what()).rfind("plan: unknown algorithm 'astar'", 0), 0u) << e.what();
+    }
+    EXPECT_EQ(heatcover::current_stage(), *caller ? std::string(caller) : std::string("heatcover"));
   }
 }
 
