@@ -158,7 +158,6 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
     t.image = o.image;
     t.output = work.file(run_file::cells);
     t.grid = o.classify.grid;
-    t.grid.stage = "tile";
     t.read.src_nodata = o.classify.src_nodata;
     t.threads = o.classify.threads;
     const geo::TileResult tiled = geo::tile_image(t, scaled(progress, 0.0, 0.15));
@@ -176,7 +175,6 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   const std::string classify_report = work.file("classify-report.json");
   c.report = (c.labels.empty() ? std::string() : classify_report);
   c.overwrite = false;
-  c.stage = "classify";
   result.classification = classify::run_classify(c, scaled(progress, 0.15, 0.5));
   style_classify_outputs(c, result.classification);
   log_info("classify", result.classification.summary);

@@ -11,6 +11,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "plan/Lookahead.hpp"
 #include "plan/Orienteering.hpp"
 #include "plan/Svrec.hpp"
@@ -91,10 +92,11 @@ std::vector<uint8_t> nearest_cells(const HeatGraph& g, const Fleet& fleet, const
 
 Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& options,
                const ProgressFn& progress, const std::optional<Plan>& start, BestStats* stats) {
+  const ScopedStage stage("plan");
   const auto t0 = std::chrono::steady_clock::now();
-  if (fleet.uavs.empty()) fail(ExitCode::Infeasible, "plan", "", "the fleet has no UAV");
+  if (fleet.uavs.empty()) fail(ExitCode::Infeasible, "", "the fleet has no UAV");
   for (const auto& uav : fleet.uavs)
-    if (!g.usable(uav.start)) fail(ExitCode::Infeasible, "plan", "", "a launch cell is outside the graph or in a no-fly zone");
+    if (!g.usable(uav.start)) fail(ExitCode::Infeasible, "", "a launch cell is outside the graph or in a no-fly zone");
 
   // Launch cells: the first UAV at a cell covers it (RouteBuilder semantics).
   std::vector<uint8_t> is_launch(size_t(g.rows()) * g.cols(), 0);
@@ -267,6 +269,7 @@ constexpr double kStartShare = 0.3;
 }  // namespace
 
 Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options) {
+  const ScopedStage stage("plan");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -335,7 +338,7 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
   const int threads = std::max(1, std::min(options.threads, int(walks.size())));
   {
     std::vector<std::thread> pool;
-    for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+    for (int k = 1; k < threads; ++k) pool.emplace_back(carry_stages(work));
     work();
     for (auto& t : pool) t.join();
   }
@@ -350,6 +353,7 @@ Plan best_starting_plan(const HeatGraph& graph, const Fleet& fleet, const Planne
 
 Plan BestPlanner::plan(const HeatGraph& graph, const Fleet& fleet, const PlannerOptions& options,
                        const ProgressFn& progress) const {
+  const ScopedStage stage("plan");
   // The time limit covers the starting plan too.
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<Plan> start = best_starting_plan(graph, fleet, options);
