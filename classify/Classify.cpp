@@ -54,40 +54,6 @@ std::string percent(double v) {
   return buf;
 }
 
-void validate(const ClassifyOptions& o) {
-  const std::string& s = o.stage;
-  if (o.output.empty()) fail(ExitCode::Usage, s, "", "an output heat raster is required (-o HEAT.tif)");
-  if (!o.landcover.empty()) {
-    if (!o.labels.empty() || !o.model_in.empty() || !o.cnn_model.empty() || !o.model_out.empty())
-      fail(ExitCode::Usage, s, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
-    if (!o.image.empty())
-      fail(ExitCode::Usage, s, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
-    if (!o.suggest_out.empty())
-      fail(ExitCode::Usage, s, "", "--suggest needs a classifier (IMAGE with --labels or --model), not --landcover");
-    if (!o.probabilities.empty())
-      fail(ExitCode::Usage, s, "", "--probabilities needs a classifier (IMAGE with --labels or --model), not --landcover");
-    return;
-  }
-  if (o.image.empty()) fail(ExitCode::Usage, s, "", "no IMAGE given (or use --landcover LC.tif)");
-  if (o.labels.empty() == o.model_in.empty())
-    fail(ExitCode::Usage, s, "", o.labels.empty() ? "give --labels LABELS to train, or --model MODEL to reuse a trained model"
-                                                  : "give --labels or --model, not both");
-  if (!o.model_in.empty() && !o.model_out.empty())
-    fail(ExitCode::Usage, s, "", "--save-model needs --labels (the loaded model is already saved)");
-  if (!(o.min_valid_fraction > 0 && o.min_valid_fraction <= 1))
-    fail(ExitCode::Usage, s, "", "--min-valid must be in (0, 1]");
-  if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, s, "", "--folds must be between 2 and 20");
-  if (!(o.unknown_heat >= 0 && o.unknown_heat <= 1)) fail(ExitCode::Usage, s, "", "--unknown-heat must be in [0, 1]");
-  if (o.suggest < 0 || o.suggest > 100000) fail(ExitCode::Usage, s, "", "--suggest must be from 1 to 100000");
-  if ((o.suggest > 0) != !o.suggest_out.empty())
-    fail(ExitCode::Usage, s, "", "--suggest N and --suggest-out TODO.gpkg go together");
-  if (!o.more_labels.empty() && o.labels.empty()) fail(ExitCode::Usage, s, "", "--labels is empty");
-  if (!o.suggest_out.empty() && o.suggest_out == "-")
-    fail(ExitCode::Usage, s, "", "--suggest-out needs a file name (not '-')");
-  if (!o.probabilities.empty() && o.probabilities == "-")
-    fail(ExitCode::Usage, s, "", "--probabilities needs a file name (not '-')");
-}
-
 // Every output target is checked before the work starts (nothing is written on a refusal).
 std::vector<std::string> output_targets(const ClassifyOptions& o) {
   std::vector<std::string> t = {o.output};
@@ -287,6 +253,53 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   if (fo.window && !window.empty()) cv::hconcat(out.features, window, out.features);
   report_progress(progress, 1.0, "features", stage);
   return out;
+}
+
+void validate(const ClassifyOptions& o) {
+  const std::string& s = o.stage;
+  if (o.output.empty()) fail(ExitCode::Usage, s, "", "an output heat raster is required (-o HEAT.tif)");
+  geo::GridOptions grid = o.grid;
+  grid.stage = s;
+  geo::validate(grid);
+  if (o.src_nodata && !std::isfinite(*o.src_nodata)) fail(ExitCode::Usage, s, "", "--src-nodata must be a finite number");
+  if (o.features.max_pixels_per_cell < 0 || o.features.max_pixels_per_cell > 128)
+    fail(ExitCode::Usage, s, "", "--max-pixels-per-cell must be from 1 to 128, or 0 for every pixel");
+  if (!o.label_options.class_map.empty() && o.label_options.class_field != LabelOptions{}.class_field)
+    fail(ExitCode::Usage, s, "", "--class-map and --class-field exclude each other (the map names the fields)");
+  if (o.landcover.empty() && o.landcover_options.reduce != LandCoverOptions{}.reduce)
+    fail(ExitCode::Usage, s, "", "--reduce applies to --landcover only");
+  if (o.landcover.empty() && o.table != ClassifyOptions{}.table)
+    fail(ExitCode::Usage, s, "", "--table applies to --landcover only (use --profile for labels)");
+  if (o.threads < 0) fail(ExitCode::Usage, s, "", "--threads must be 1 or more");
+  if (!o.landcover.empty()) {
+    if (!o.labels.empty() || !o.model_in.empty() || !o.cnn_model.empty() || !o.model_out.empty())
+      fail(ExitCode::Usage, s, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
+    if (!o.image.empty())
+      fail(ExitCode::Usage, s, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
+    if (!o.suggest_out.empty())
+      fail(ExitCode::Usage, s, "", "--suggest needs a classifier (IMAGE with --labels or --model), not --landcover");
+    if (!o.probabilities.empty())
+      fail(ExitCode::Usage, s, "", "--probabilities needs a classifier (IMAGE with --labels or --model), not --landcover");
+    return;
+  }
+  if (o.image.empty()) fail(ExitCode::Usage, s, "", "no IMAGE given (or use --landcover LC.tif)");
+  if (o.labels.empty() == o.model_in.empty())
+    fail(ExitCode::Usage, s, "", o.labels.empty() ? "give --labels LABELS to train, or --model MODEL to reuse a trained model"
+                                                  : "give --labels or --model, not both");
+  if (!o.model_in.empty() && !o.model_out.empty())
+    fail(ExitCode::Usage, s, "", "--save-model needs --labels (the loaded model is already saved)");
+  if (!(o.min_valid_fraction > 0 && o.min_valid_fraction <= 1))
+    fail(ExitCode::Usage, s, "", "--min-valid must be in (0, 1]");
+  if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, s, "", "--folds must be between 2 and 20");
+  if (!(o.unknown_heat >= 0 && o.unknown_heat <= 1)) fail(ExitCode::Usage, s, "", "--unknown-heat must be in [0, 1]");
+  if (o.suggest < 0 || o.suggest > 100000) fail(ExitCode::Usage, s, "", "--suggest must be from 1 to 100000");
+  if ((o.suggest > 0) != !o.suggest_out.empty())
+    fail(ExitCode::Usage, s, "", "--suggest N and --suggest-out TODO.gpkg go together");
+  if (!o.more_labels.empty() && o.labels.empty()) fail(ExitCode::Usage, s, "", "--labels is empty");
+  if (!o.suggest_out.empty() && o.suggest_out == "-")
+    fail(ExitCode::Usage, s, "", "--suggest-out needs a file name (not '-')");
+  if (!o.probabilities.empty() && o.probabilities == "-")
+    fail(ExitCode::Usage, s, "", "--probabilities needs a file name (not '-')");
 }
 
 ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress) {

@@ -88,6 +88,10 @@ struct ClassifyResult {
   std::string summary;                  // the one-line summary for stderr
 };
 
+// The checks of the option values and their combinations (ranges, what excludes or needs
+// what), one line each, Error(Usage) naming options.stage. run_classify calls it first.
+void validate(const ClassifyOptions& options);
+
 // Throws heatcover::Error; writes nothing when it throws.
 ClassifyResult run_classify(const ClassifyOptions& options, const ProgressFn& progress = no_progress());
 

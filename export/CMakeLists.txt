@@ -6,6 +6,7 @@ pkg_check_modules(JSONC REQUIRED IMPORTED_TARGET json-c)
 add_library(heatcover_export STATIC
   RoutesGeoJson.cpp
   Export.cpp
+  ExportOptionsCheck.cpp
   MissionItems.cpp
   Dem.cpp
   QgcPlan.cpp

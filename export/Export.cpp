@@ -163,16 +163,11 @@ const char* export_format_extension(ExportFormat f) {
 
 std::vector<std::string> export_routes(const RoutesDocument& routes, const std::string& target,
                                        const ExportOptions& options) {
+  validate(options);
   geo::init_gdal();
   const ExportFormat fmt = options.format ? *options.format : export_format_from_path(target, options.stage);
   if (routes.uavs.empty()) fail(ExitCode::Data, options.stage, "", "the routes hold no UAV");
   const auto uavs = selected_uavs(routes, options);
-  if (options.altitude_m && !(*options.altitude_m > 0))
-    fail(ExitCode::Usage, options.stage, "", "--altitude must be positive");
-  if (options.speed_mps && !(*options.speed_mps > 0))
-    fail(ExitCode::Usage, options.stage, "", "--speed must be positive");
-  if (options.hover_s && !(*options.hover_s >= 0))
-    fail(ExitCode::Usage, options.stage, "", "--hover must not be negative");
   const auto dem = open_dem(options);
 
   if (fmt == ExportFormat::GeoJson) {
@@ -222,6 +217,7 @@ std::vector<std::string> export_all(const RoutesDocument& routes, const std::str
   ExportOptions options = all.export_options;
   options.uav = 0;
   options.format.reset();
+  validate(options);
   if (routes.uavs.empty()) fail(ExitCode::Data, options.stage, "", "the routes hold no UAV");
   const auto uavs = selected_uavs(routes, options);
   const auto dem = open_dem(options);

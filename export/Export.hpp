@@ -19,6 +19,9 @@ enum class MissionEnd { Land, Loiter, Rtl };
 // "land", "loiter", "rtl" -> MissionEnd; throws Error(Usage) otherwise.
 MissionEnd mission_end_from_name(const std::string& name, const std::string& stage = "export");
 
+// "ardupilot" (or "apm"), "px4" -> Firmware; throws Error(Usage) otherwise.
+Firmware firmware_from_name(const std::string& name, const std::string& stage = "export");
+
 // "kml", "LIBKML", "gpx", "plan", "qgc", "waypoints", "wpl", "gpkg", "geojson"... -> format.
 // Throws Error(Usage) naming the text when it is none of them.
 ExportFormat export_format_from_name(const std::string& name, const std::string& stage = "export");
@@ -47,6 +50,11 @@ struct ExportOptions {
   std::string heat_path;                   // heat raster: adds the cells layer (gpkg, kml)
   std::vector<std::string> creation_options;  // -co, passed to the OGR driver (kml, gpx, gpkg)
 };
+
+// The checks of the option values (export/ExportOptionsCheck.cpp), one line each,
+// Error(Usage) naming options.stage: --uav >= 1 (0 = every UAV), --altitude and --speed
+// positive, --hover not negative, --amsl needs --dem. export_routes and export_all call it.
+void validate(const ExportOptions& options);
 
 // Writes one export target ("-" = stdout for single-file formats). For .plan and
 // .waypoints without --uav, one file per UAV: <stem>-uav<K>.<ext> beside target; with

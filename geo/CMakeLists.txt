@@ -7,6 +7,7 @@ add_library(heatcover_geo STATIC
   GridCrs.cpp
   PixelSampling.cpp
   Raster.cpp
+  RasterOptions.cpp
   CellPixels.cpp
   CellStats.cpp
   CellLayer.cpp

@@ -44,6 +44,8 @@ RasterInfo describe_raster(const std::string& path, const GridOptions& options) 
 
 RasterInfo describe_raster(const std::string& path, const GridOptions& grid_options,
                            const PixelReadOptions& read) {
+  validate(grid_options);
+  validate(read, grid_options.stage);
   // The lattice options decide the grid CRS and the cell size (README "Sharded runs").
   GridOptions options = grid_options;
   const GridPlacement& placement = grid_options.placement;

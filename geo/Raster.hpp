@@ -73,6 +73,13 @@ struct RasterInfo {
   double read_pixel_size = 0;        // pixel size of the level read, in image CRS units
 };
 
+// The range checks of the grid and read options (geo/RasterOptions.cpp), one line each,
+// Error(Usage) naming `stage`: --cell-size positive and at most 10 km (kMaxCellSizeM),
+// --max-pixels-per-cell from 0 to 128. describe_raster calls both.
+constexpr double kMaxCellSizeM = 10000;
+void validate(const GridOptions& options);  // errors carry options.stage
+void validate(const PixelReadOptions& options, const std::string& stage);
+
 // Opens and validates the image (north-up geotransform, a CRS, non-empty) and decides
 // the cell grid. Throws Error(Input/Data/Crs) naming the file.
 RasterInfo describe_raster(const std::string& path, const GridOptions& options);

@@ -15,7 +15,13 @@
 
 namespace heatcover::geo {
 
+void validate(const TileOptions& options) {
+  validate(options.grid);
+  validate(options.read, options.grid.stage);
+}
+
 TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
+  validate(options);
   const std::string& stage = options.grid.stage;
   TileResult result;
   // The output target is checked before any pixel is read (CellLayerWriter refuses an

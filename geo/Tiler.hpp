@@ -29,6 +29,10 @@ struct TileResult {
   std::string driver;             // OGR driver used
 };
 
+// The range checks of the options (cell size, samples per cell), Error(Usage) naming
+// options.grid.stage; tile_image calls it before anything is opened.
+void validate(const TileOptions& options);
+
 // Throws Error (input, data, crs, output, interrupted) naming the stage and file.
 TileResult tile_image(const TileOptions& options, const ProgressFn& progress = no_progress());
 

@@ -17,6 +17,7 @@
 #include "geo/MissionVectors.hpp"
 #include "pipeline/CoveredCells.hpp"
 #include "pipeline/ResumePositions.hpp"
+#include "plan/PlannerOptionsCheck.hpp"
 #include "plan/RandomMaps.hpp"
 #include "plan/Sorties.hpp"
 
@@ -28,54 +29,6 @@ namespace {
 double tidy(double x) { return std::round(x * 1000.0) / 1000.0; }
 
 std::string where_uav(size_t i) { return "uav " + std::to_string(i + 1); }
-
-void validate(const PlanOptions& o) {
-  const std::string& st = o.stage;
-  if (o.uavs < 1 || o.uavs > geo::kMaxUavs)
-    fail(ExitCode::Usage, st, "", "--uavs must be between 1 and " + std::to_string(geo::kMaxUavs));
-  if (o.endurance.empty()) fail(ExitCode::Usage, st, "", "--endurance is required (a length like 10.8km or a time like 25min)");
-  if (o.endurance.size() != 1 && int(o.endurance.size()) != o.uavs)
-    fail(ExitCode::Usage, st, "", "--endurance given " + std::to_string(o.endurance.size()) +
-                                      " times for " + std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
-  for (const auto& b : o.endurance)
-    if (!(b.value > 0)) fail(ExitCode::Usage, st, "", "--endurance must be positive");
-  for (size_t i = 0; i < o.endurance.size(); ++i)
-    budget_after_reserve(o.endurance[i], o.reserve, o.speed_mps > 0 ? o.speed_mps : 1, st,
-                         o.endurance.size() == 1 ? std::string("every UAV") : where_uav(i));
-  if (!o.launch_lonlat.empty() && !o.start_cells.empty())
-    fail(ExitCode::Usage, st, "", "give --launch or --start-cell, not both");
-  const size_t nl = o.launch_lonlat.size(), ns = o.start_cells.size();
-  if (nl > 1 && int(nl) != o.uavs)
-    fail(ExitCode::Usage, st, "", "--launch given " + std::to_string(nl) + " times for " +
-                                      std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
-  if (ns > 1 && int(ns) != o.uavs)
-    fail(ExitCode::Usage, st, "", "--start-cell given " + std::to_string(ns) + " times for " +
-                                      std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
-  if (!(o.speed_mps > 0)) fail(ExitCode::Usage, st, "", "--speed must be positive");
-  if (!(o.hover_s >= 0)) fail(ExitCode::Usage, st, "", "--hover must not be negative");
-  if (!(o.altitude_m > 0)) fail(ExitCode::Usage, st, "", "--altitude must be positive");
-  if ((o.camera_hfov_deg > 0) != (o.camera_vfov_deg > 0))
-    fail(ExitCode::Usage, st, "", "give both --camera-hfov and --camera-vfov");
-  for (double fov : {o.camera_hfov_deg, o.camera_vfov_deg})
-    if (!(fov >= 0 && fov < 180)) fail(ExitCode::Usage, st, "", "a camera field of view must be between 0 and 180 degrees");
-  if (!(o.altitude_step_m >= 0) || !std::isfinite(o.altitude_step_m)) fail(ExitCode::Usage, st, "", "--altitude-step must not be negative");
-  if (!(o.stagger_s >= 0) || !std::isfinite(o.stagger_s)) fail(ExitCode::Usage, st, "", "--stagger must not be negative");
-  if (!(o.min_separation_m >= 0) || !std::isfinite(o.min_separation_m)) fail(ExitCode::Usage, st, "", "--min-separation must not be negative");
-  if (!(o.max_range_m >= 0) || !std::isfinite(o.max_range_m)) fail(ExitCode::Usage, st, "", "--max-range must be positive");
-  if (const std::string bad = plan::profile_problem(o.vehicle); !bad.empty())
-    fail(ExitCode::Usage, st, "", "vehicle profile '" + o.vehicle.name + "': " + bad);
-  if (o.sorties < 1) fail(ExitCode::Usage, st, "", "--sorties must be 1 or more");
-  if (!(o.turnaround_s >= 0) || !std::isfinite(o.turnaround_s)) fail(ExitCode::Usage, st, "", "--turnaround must not be negative");
-  if (o.sorties > 1 && !o.return_to_launch)
-    fail(ExitCode::Usage, st, "", "--sorties " + std::to_string(o.sorties) + " needs every sortie to end at its launch: drop --no-return");
-  if (!(o.footprint_m >= 0) || !std::isfinite(o.footprint_m)) fail(ExitCode::Usage, st, "", "--footprint must be positive");
-  if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, st, "", "--footprint applies to --covered tracks only");
-  if (o.sorties > 1 && !o.resume_path.empty())
-    fail(ExitCode::Usage, st, "", "--resume re-plans the sortie in flight; plan the later sorties with --covered and --sorties");
-  if (!std::isfinite(o.planner.r_th)) fail(ExitCode::Usage, st, "", "--r-th must be a number");
-  if (o.planner.box < 1 || o.planner.box % 2 == 0)
-    fail(ExitCode::Usage, st, "", "--box must be an odd number of cells (1, 3, 5, ...)");
-}
 
 // --max-range: blocks the cells farther than the range from any UAV's launch cell.
 void limit_range(PlannedMission& m, const PlanOptions& o) {
@@ -472,6 +425,54 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     for (double& r : doc.reward_by_time) r = tidy(r);
   }
   return doc;
+}
+
+void validate(const PlanOptions& o) {
+  const std::string& st = o.stage;
+  if (o.uavs < 1 || o.uavs > geo::kMaxUavs)
+    fail(ExitCode::Usage, st, "", "--uavs must be between 1 and " + std::to_string(geo::kMaxUavs));
+  if (o.endurance.empty()) fail(ExitCode::Usage, st, "", "--endurance is required (a length like 10.8km or a time like 25min)");
+  if (o.endurance.size() != 1 && int(o.endurance.size()) != o.uavs)
+    fail(ExitCode::Usage, st, "", "--endurance given " + std::to_string(o.endurance.size()) +
+                                      " times for " + std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
+  for (const auto& b : o.endurance)
+    if (!(b.value > 0)) fail(ExitCode::Usage, st, "", "--endurance must be positive");
+  for (size_t i = 0; i < o.endurance.size(); ++i)
+    budget_after_reserve(o.endurance[i], o.reserve, o.speed_mps > 0 ? o.speed_mps : 1, st,
+                         o.endurance.size() == 1 ? std::string("every UAV") : where_uav(i));
+  if (!o.launch_lonlat.empty() && !o.start_cells.empty())
+    fail(ExitCode::Usage, st, "", "give --launch or --start-cell, not both");
+  const size_t nl = o.launch_lonlat.size(), ns = o.start_cells.size();
+  if (nl > 1 && int(nl) != o.uavs)
+    fail(ExitCode::Usage, st, "", "--launch given " + std::to_string(nl) + " times for " +
+                                      std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
+  if (ns > 1 && int(ns) != o.uavs)
+    fail(ExitCode::Usage, st, "", "--start-cell given " + std::to_string(ns) + " times for " +
+                                      std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
+  if (!(o.speed_mps > 0)) fail(ExitCode::Usage, st, "", "--speed must be positive");
+  if (!(o.hover_s >= 0)) fail(ExitCode::Usage, st, "", "--hover must not be negative");
+  if (!(o.altitude_m > 0)) fail(ExitCode::Usage, st, "", "--altitude must be positive");
+  if ((o.camera_hfov_deg > 0) != (o.camera_vfov_deg > 0))
+    fail(ExitCode::Usage, st, "", "give both --camera-hfov and --camera-vfov");
+  if (!(o.camera_hfov_deg >= 0 && o.camera_hfov_deg < 180))
+    fail(ExitCode::Usage, st, "", "--camera-hfov must be between 0 and 180 degrees");
+  if (!(o.camera_vfov_deg >= 0 && o.camera_vfov_deg < 180))
+    fail(ExitCode::Usage, st, "", "--camera-vfov must be between 0 and 180 degrees");
+  if (!(o.altitude_step_m >= 0) || !std::isfinite(o.altitude_step_m)) fail(ExitCode::Usage, st, "", "--altitude-step must not be negative");
+  if (!(o.stagger_s >= 0) || !std::isfinite(o.stagger_s)) fail(ExitCode::Usage, st, "", "--stagger must not be negative");
+  if (!(o.min_separation_m >= 0) || !std::isfinite(o.min_separation_m)) fail(ExitCode::Usage, st, "", "--min-separation must not be negative");
+  if (!(o.max_range_m >= 0) || !std::isfinite(o.max_range_m)) fail(ExitCode::Usage, st, "", "--max-range must be positive");
+  if (const std::string bad = plan::profile_problem(o.vehicle); !bad.empty())
+    fail(ExitCode::Usage, st, "", "vehicle profile '" + o.vehicle.name + "': " + bad);
+  if (o.sorties < 1) fail(ExitCode::Usage, st, "", "--sorties must be 1 or more");
+  if (!(o.turnaround_s >= 0) || !std::isfinite(o.turnaround_s)) fail(ExitCode::Usage, st, "", "--turnaround must not be negative");
+  if (o.sorties > 1 && !o.return_to_launch)
+    fail(ExitCode::Usage, st, "", "--sorties " + std::to_string(o.sorties) + " needs every sortie to end at its launch: drop --no-return");
+  if (!(o.footprint_m >= 0) || !std::isfinite(o.footprint_m)) fail(ExitCode::Usage, st, "", "--footprint must be positive");
+  if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, st, "", "--footprint applies to --covered tracks only");
+  if (o.sorties > 1 && !o.resume_path.empty())
+    fail(ExitCode::Usage, st, "", "--resume re-plans the sortie in flight; plan the later sorties with --covered and --sorties");
+  plan::validate(o.planner, o.algorithm, st);
 }
 
 PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const ProgressFn& progress) {

@@ -105,6 +105,11 @@ struct PlannedMission {
   double resumes_at_s = -1;
 };
 
+// The checks of the option values and their combinations (fleet size, budgets, launches,
+// ranges, sorties, the planner's limits), one line each, Error(Usage) naming options.stage.
+// plan_mission calls it first.
+void validate(const PlanOptions& options);
+
 // Reads options.heat_path and plans. Throws Error: Usage (bad option values), Input/Data/
 // Crs (the raster), Infeasible (launch outside the grid or on no-data, endurance too short
 // for one step).

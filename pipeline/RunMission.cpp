@@ -135,10 +135,34 @@ std::vector<std::string> run_output_names(const out::RoutesDocument& routes) {
   return names;
 }
 
-RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
+void validate(const RunOptions& o) {
   if (o.output_dir.empty()) fail(ExitCode::Usage, kStage, "", "no output folder given (-o DIR)");
   if (o.image.empty() && o.classify.landcover.empty())
     fail(ExitCode::Usage, kStage, "", "no image given (heatcover run IMAGE --labels LABELS -o DIR)");
+  // The stages' own checks, as the stages will see their options (run names their files).
+  classify::ClassifyOptions c = o.classify;
+  c.image = o.image;
+  c.output = "heat.tif";
+  c.classes_format.clear();
+  c.stage = kStage;
+  classify::validate(c);
+  PlanOptions p = o.plan;
+  p.stage = kStage;
+  validate(p);
+  out::ExportOptions e = o.export_options;
+  e.stage = kStage;
+  e.uav = 0;
+  out::validate(e);
+  geo::PixelReadOptions cells_read;
+  cells_read.max_pixels_per_cell = o.cells_max_pixels_per_cell;
+  geo::validate(cells_read, kStage);
+  // An unbudgeted return home.
+  if (o.export_options.end == out::MissionEnd::Rtl && !o.plan.return_to_launch)
+    fail(ExitCode::Usage, kStage, "", "--end rtl with --no-return: the way home would not be budgeted; use --end land or --end loiter");
+}
+
+RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
+  validate(o);
   const fs::path dir(o.output_dir);
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
@@ -168,6 +192,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
     t.grid = o.classify.grid;
     t.grid.stage = "tile";
     t.read.src_nodata = o.classify.src_nodata;
+    t.read.max_pixels_per_cell = o.cells_max_pixels_per_cell;
     t.threads = o.classify.threads;
     const geo::TileResult tiled = geo::tile_image(t, scaled(progress, 0.0, 0.15));
     style_cell_grid(t.output, tiled.driver, "tile");

@@ -21,6 +21,9 @@ struct RunOptions {
   out::ExportOptions export_options;    // firmware, DEM
   std::vector<std::string> records;     // extra mission records to append to (--record)
   std::string launch_file;              // recorded as an input when given
+  // Samples per cell side of cells.gpkg's statistics (tile's --max-pixels-per-cell;
+  // 0 = tile's default). run's --max-pixels-per-cell, when given, sets it and classify's.
+  int cells_max_pixels_per_cell = 0;
   bool overwrite = false;
 };
 
@@ -33,6 +36,12 @@ struct RunResult {
 
 // The files run writes into DIR (names only), in a fixed order.
 std::vector<std::string> run_output_names(const out::RoutesDocument& routes);
+
+// Every check that can be made before any work, one line each, Error(Usage) naming "run":
+// -o DIR and IMAGE (or a land-cover raster) given, the classify, plan and export options
+// (classify::validate, pipeline::validate, out::validate), --end rtl only with the return
+// budgeted. run_mission calls it first.
+void validate(const RunOptions& options);
 
 RunResult run_mission(const RunOptions& options, const ProgressFn& progress);
 

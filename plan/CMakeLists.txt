@@ -4,6 +4,7 @@ add_library(heatcover_plan STATIC
   HeatGraph.cpp
   Route.cpp
   Planner.cpp
+  PlannerOptionsCheck.cpp
   StepPlanner.cpp
   ZigZag.cpp
   Greedy.cpp

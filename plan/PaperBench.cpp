@@ -4,7 +4,9 @@
 #include <cmath>
 #include <map>
 
+#include "core/Error.hpp"
 #include "plan/Metrics.hpp"
+#include "plan/PlannerOptionsCheck.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -91,7 +93,17 @@ std::vector<PaperSetting> paper_settings() {
 
 HeatGraph scene_standin() { return random_heat_graph(19, 20, MapKind::Clustered, 2022); }
 
+void validate(const PaperBenchOptions& o, const std::string& stage) {
+  if (o.trials < 1 || o.trials > 100000) fail(ExitCode::Usage, stage, "", "--trials must be between 1 and 100000");
+  for (const auto& a : o.algorithms) {
+    make_planner(a);  // unknown names fail before any work
+    validate(o.planner, a, stage);
+  }
+  validate(o.planner, stage);
+}
+
 PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& progress) {
+  validate(o);
   const auto t0 = Clock::now();
   const std::vector<PaperSetting> settings = paper_settings();
   std::vector<std::unique_ptr<Planner>> planners;

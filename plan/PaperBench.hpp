@@ -71,6 +71,10 @@ struct PaperBenchResult {
   double seconds = 0;
 };
 
+// --trials from 1 to 100000, known algorithms, the planner's limits (plan::validate of
+// PlannerOptions): one line each, Error(Usage) naming `stage`. run_paper_bench calls it.
+void validate(const PaperBenchOptions& options, const std::string& stage = "bench");
+
 PaperBenchResult run_paper_bench(const PaperBenchOptions& options, const ProgressFn& progress);
 
 // The default scene: the clustered generator, 19 x 20, seed 2022 (see README).

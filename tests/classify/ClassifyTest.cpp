@@ -166,3 +166,52 @@ TEST(ClassifyHaiti, NothingIsWrittenWhenLabelsAreBad) {
   EXPECT_THROW(run_classify(o), Error);
   EXPECT_TRUE(test::list_dir(dir).empty());
 }
+
+// The range and combination checks are the library's (classify::validate): run_classify
+// refuses what `classify` refuses, with the same line, before reading anything.
+TEST(ClassifyValidate, RefusesWhatTheCommandLineRefuses) {
+  auto refused = [](const ClassifyOptions& o) {
+    try {
+      validate(o);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "accepted";
+    return std::string();
+  };
+  ClassifyOptions base;
+  base.image = "/nonexistent/scene.tif";
+  base.model_in = "/nonexistent/model.yml";
+  base.output = "/nonexistent/heat.tif";
+  EXPECT_NO_THROW(validate(base));
+  ClassifyOptions o = base;
+  o.features.max_pixels_per_cell = 129;
+  EXPECT_EQ(refused(o), "classify: --max-pixels-per-cell must be from 1 to 128, or 0 for every pixel");
+  o = base;
+  o.grid.cell_size_m = 20000;
+  EXPECT_NE(refused(o).find("classify: --cell-size 20.00 km is more than 10 km"), std::string::npos);
+  o = base;
+  o.table = "codes.csv";
+  EXPECT_EQ(refused(o), "classify: --table applies to --landcover only (use --profile for labels)");
+  o = base;
+  o.landcover_options.reduce = Reduce::Max;
+  EXPECT_EQ(refused(o), "classify: --reduce applies to --landcover only");
+  o = base;
+  o.model_in.clear();
+  o.labels = "labels.geojson";
+  o.label_options.class_map = "map.csv";
+  o.label_options.class_field = "kind";
+  EXPECT_EQ(refused(o), "classify: --class-map and --class-field exclude each other (the map names the fields)");
+  o = base;
+  o.unknown_heat = 2;
+  EXPECT_EQ(refused(o), "classify: --unknown-heat must be in [0, 1]");
+  o.stage = "run";
+  EXPECT_EQ(refused(o), "run: --unknown-heat must be in [0, 1]");
+  try {
+    run_classify(o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
+  }
+}

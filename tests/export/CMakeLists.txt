@@ -10,6 +10,11 @@ target_link_libraries(heatcover_export_fixtures PUBLIC heatcover_export heatcove
 target_compile_definitions(heatcover_export_fixtures PRIVATE
   HEATCOVER_TEST_DATA="${HEATCOVER_TEST_DATA}" HEATCOVER_CHECK_OUTPUTS="${HEATCOVER_CHECK_OUTPUTS}")
 
+heatcover_add_gtest(export_options_check_tests
+  SOURCES ExportOptionsCheckTest.cpp
+  LIBS heatcover_export heatcover_testsupport
+  LABELS unit)
+
 heatcover_add_gtest(export_ground_station_tests
   SOURCES GroundStationTest.cpp
   LIBS heatcover_export_fixtures

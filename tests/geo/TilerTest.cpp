@@ -151,3 +151,43 @@ TEST(Tiler, CancelledByProgressLeavesNoFile) {
   }
   EXPECT_TRUE(test::list_dir(dir).empty());
 }
+
+namespace {
+// A library call refused with a usage error naming the stage, on one line.
+template <class F>
+std::string usage_error(F&& call) {
+  try {
+    call();
+  } catch (const heatcover::Error& e) {
+    EXPECT_EQ(e.code(), heatcover::ExitCode::Usage) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+}  // namespace
+
+// The range checks are the library's: a caller of tile_image gets the command line's errors.
+TEST(TilerValidate, RangesOfTheGridAndReadOptions) {
+  using namespace heatcover;
+  geo::TileOptions o;
+  o.image = "/nonexistent.tif";
+  o.output = "/nonexistent/cells.gpkg";
+  o.grid.stage = "tile";
+  EXPECT_NO_THROW(geo::validate(o));
+  o.grid.cell_size_m = 0;
+  EXPECT_NE(usage_error([&] { geo::validate(o); }).find("tile: --cell-size must be positive"), std::string::npos);
+  o.grid.cell_size_m = 40000;  // 40km for 40m
+  EXPECT_NE(usage_error([&] { geo::validate(o); }).find("is more than 10 km"), std::string::npos);
+  o.grid.cell_size_m = 10000;
+  EXPECT_NO_THROW(geo::validate(o));
+  o.read.max_pixels_per_cell = 129;
+  EXPECT_NE(usage_error([&] { geo::validate(o); }).find("--max-pixels-per-cell must be from 1 to 128"), std::string::npos);
+  o.read.max_pixels_per_cell = -1;
+  EXPECT_NE(usage_error([&] { geo::validate(o); }).find("--max-pixels-per-cell"), std::string::npos);
+  // tile_image checks before it opens anything: the usage error, not the missing image.
+  EXPECT_NE(usage_error([&] { geo::tile_image(o); }).find("--max-pixels-per-cell"), std::string::npos);
+  o.read.max_pixels_per_cell = 128;
+  EXPECT_NO_THROW(geo::validate(o));
+}

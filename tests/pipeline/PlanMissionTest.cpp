@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
@@ -105,4 +106,50 @@ TEST(PlanMission, FleetErrorsAreInfeasibleOrUsage) {
   o.start_cells.clear();  // random start cells from the seed, always usable
   o.seed = 99;
   EXPECT_EQ(code(o), ExitCode::Ok);
+}
+
+namespace {
+// The one-line usage error of a library call ("" and a failure when it is accepted).
+template <class F>
+std::string usage_error(F&& call) {
+  try {
+    call();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+}  // namespace
+
+// The range checks are the library's: what `plan` refuses, pipeline::validate refuses too,
+// with the same message, before any file is read.
+TEST(PlanMissionValidate, RefusesWhatTheCommandLineRefuses) {
+  EXPECT_NO_THROW(pipeline::validate(options()));
+  const std::vector<std::pair<std::function<void(pipeline::PlanOptions&)>, std::string>> cases = {
+      {[](pipeline::PlanOptions& o) { o.planner.time_limit_s = -1; }, "plan: --time-limit must not be negative"},
+      {[](pipeline::PlanOptions& o) { o.planner.max_iterations = -5; }, "--iterations must not be negative"},
+      {[](pipeline::PlanOptions& o) { o.planner.box = 4; }, "--box must be an odd number"},
+      {[](pipeline::PlanOptions& o) { o.planner.threads = 0; }, "--threads must be 1 or more"},
+      {[](pipeline::PlanOptions& o) { o.camera_hfov_deg = 200; o.camera_vfov_deg = 60; }, "--camera-hfov must be between 0 and 180 degrees"},
+      {[](pipeline::PlanOptions& o) { o.camera_hfov_deg = 80; }, "give both --camera-hfov and --camera-vfov"},
+      {[](pipeline::PlanOptions& o) { o.sorties = 0; }, "--sorties must be 1 or more"},
+      {[](pipeline::PlanOptions& o) { o.sorties = 2; o.return_to_launch = false; }, "drop --no-return"},
+      {[](pipeline::PlanOptions& o) { o.turnaround_s = -60; }, "--turnaround must not be negative"},
+      {[](pipeline::PlanOptions& o) { o.max_range_m = -1; }, "--max-range must be positive"},
+      {[](pipeline::PlanOptions& o) { o.altitude_m = 0; }, "--altitude must be positive"},
+      {[](pipeline::PlanOptions& o) { o.speed_mps = 0; }, "--speed must be positive"},
+      {[](pipeline::PlanOptions& o) { o.uavs = 0; }, "--uavs must be between 1 and"},
+  };
+  for (const auto& [change, message] : cases) {
+    pipeline::PlanOptions o = options();
+    change(o);
+    const std::string what = usage_error([&] { pipeline::validate(o); });
+    EXPECT_NE(what.find(message), std::string::npos) << what;
+    // plan_mission refuses before it reads the (missing) raster.
+    o.heat_path = "/nonexistent/heat.tif";
+    EXPECT_EQ(usage_error([&] { pipeline::plan_mission(o, no_progress()); }), what);
+  }
 }

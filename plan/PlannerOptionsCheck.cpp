@@ -1,0 +1,26 @@
+#include "plan/PlannerOptionsCheck.hpp"
+
+#include <cmath>
+
+#include "core/Error.hpp"
+
+namespace heatcover::plan {
+
+void validate(const PlannerOptions& o, const std::string& stage) {
+  if (!std::isfinite(o.r_th)) fail(ExitCode::Usage, stage, "", "--r-th must be a number");
+  if (o.box < 1 || o.box % 2 == 0)
+    fail(ExitCode::Usage, stage, "", "--box must be an odd number of cells (1, 3, 5, ...)");
+  if (!(o.time_limit_s >= 0) || !std::isfinite(o.time_limit_s))
+    fail(ExitCode::Usage, stage, "", "--time-limit must not be negative");
+  if (o.max_iterations < -1) fail(ExitCode::Usage, stage, "", "--iterations must not be negative");
+  if (o.threads < 1) fail(ExitCode::Usage, stage, "", "--threads must be 1 or more");
+  if (o.exchange_every < 0) fail(ExitCode::Usage, stage, "", "--exchange-every must not be negative");
+}
+
+void validate(const PlannerOptions& o, const std::string& algorithm, const std::string& stage) {
+  validate(o, stage);
+  if (algorithm == "best" && o.time_limit_s == 0 && o.max_iterations < 0)
+    fail(ExitCode::Usage, stage, "", "--time-limit 0 without --iterations never ends the optimiser's search: give a positive time limit or --iterations N");
+}
+
+}  // namespace heatcover::plan

@@ -1,0 +1,18 @@
+#pragma once
+// The range checks of plan::PlannerOptions (plan/Planner.hpp), shared by plan, run and the
+// benchmarks: one line each, Error(Usage) naming `stage`.
+#include <string>
+
+#include "plan/Planner.hpp"
+
+namespace heatcover::plan {
+
+// --r-th a number, --box odd and >= 1, --time-limit >= 0, --iterations >= 0 (-1 = until
+// the time limit), --threads >= 1, --exchange-every >= 0.
+void validate(const PlannerOptions& options, const std::string& stage);
+
+// The same, and the search of an anytime planner (best) must end: a positive time limit or
+// an iteration count (--time-limit 0 without --iterations would search until Ctrl-C).
+void validate(const PlannerOptions& options, const std::string& algorithm, const std::string& stage);
+
+}  // namespace heatcover::plan

@@ -1,0 +1,70 @@
+// out::validate and out::firmware_from_name (export/ExportOptionsCheck.cpp): the export
+// options' checks as library calls, with the command line's messages.
+#include <gtest/gtest.h>
+
+#include "core/Error.hpp"
+#include "export/Export.hpp"
+
+using namespace heatcover;
+
+namespace {
+std::string usage_error(const out::ExportOptions& o) {
+  try {
+    out::validate(o);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+}  // namespace
+
+TEST(ExportOptionsCheck, RangesAndTheDem) {
+  out::ExportOptions o;
+  EXPECT_NO_THROW(out::validate(o));
+  o.uav = -1;
+  EXPECT_NE(usage_error(o).find("export: --uav must be 1 or more"), std::string::npos);
+  o = {};
+  o.altitude_m = 0;
+  EXPECT_NE(usage_error(o).find("--altitude must be positive"), std::string::npos);
+  o = {};
+  o.speed_mps = -3;
+  EXPECT_NE(usage_error(o).find("--speed must be positive"), std::string::npos);
+  o = {};
+  o.hover_s = -1;
+  EXPECT_NE(usage_error(o).find("--hover must not be negative"), std::string::npos);
+  o = {};
+  o.amsl = true;
+  o.stage = "run";
+  EXPECT_NE(usage_error(o).find("run: --amsl needs --dem FILE"), std::string::npos);
+  o.dem_path = "dem.tif";
+  EXPECT_NO_THROW(out::validate(o));
+}
+
+// The routes are never read when an option is out of range.
+TEST(ExportOptionsCheck, ExportRoutesChecksFirst) {
+  out::RoutesDocument empty;  // no UAV: a data error, were the options accepted
+  out::ExportOptions o;
+  o.speed_mps = 0;
+  try {
+    out::export_routes(empty, "/nonexistent/out.kml", o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
+  }
+}
+
+TEST(ExportOptionsCheck, FirmwareNames) {
+  EXPECT_EQ(out::firmware_from_name("ardupilot"), out::Firmware::ArduPilot);
+  EXPECT_EQ(out::firmware_from_name("apm"), out::Firmware::ArduPilot);
+  EXPECT_EQ(out::firmware_from_name("PX4"), out::Firmware::Px4);
+  try {
+    out::firmware_from_name("betaflight", "run");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage);
+    EXPECT_STREQ(e.what(), "run: --firmware must be ardupilot or px4, got 'betaflight'");
+  }
+}
