@@ -14,8 +14,10 @@
 #include "core/Units.hpp"
 #include "pipeline/BenchCommands.hpp"
 #include "pipeline/Cli.hpp"
+#include "pipeline/StageOptions.hpp"
 #include "plan/Best.hpp"
 #include "plan/Metrics.hpp"
+#include "plan/PlannerOptionsCheck.hpp"
 #include "plan/RandomMaps.hpp"
 
 namespace heatcover::cli {
@@ -30,17 +32,17 @@ int bench_best_command(int argc, char** argv) {
   std::string threads;
   long exchange_every = 0;
   po::options_description desc("Options");
+  add_trials_option(desc, trials, "maps per row (new map and start cells each)");
+  add_map_options(desc, sizes_text, kinds_text, "map sides, comma-separated",
+                  "map kinds: random, clustered, continuous (uniform heat)");
   desc.add_options()
-      ("trials", po::value(&trials)->default_value(3), "maps per row (new map and start cells each)")
-      ("sizes", po::value(&sizes_text)->default_value(sizes_text), "map sides, comma-separated")
-      ("kinds", po::value(&kinds_text)->default_value(kinds_text), "map kinds: random, clustered, continuous (uniform heat)")
-      ("fleets", po::value(&fleets_text)->default_value(fleets_text), "fleet sizes: 1, 6 (the paper's)")
-      ("time-limit", po::value(&time_limit), "optimiser time per plan (default 2s)")
-      ("iterations", po::value(&iterations), "optimiser iterations per plan instead (reproducible)")
-      ("seed", po::value(&seed)->default_value(1), "base seed of maps and start cells")
-      ("threads", po::value(&threads), "optimiser threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS)")
-      ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)")
-      ("return", po::bool_switch(&ret), "every UAV returns to its start (both planners)");
+      ("fleets", po::value(&fleets_text)->default_value(fleets_text), "fleet sizes: 1, 6 (the paper's)");
+  add_time_limit_option(desc, time_limit, "optimiser time per plan (default 2s)");
+  add_iterations_option(desc, iterations, "optimiser iterations per plan instead (reproducible)");
+  add_seed_option(desc, seed, "base seed of maps and start cells");
+  add_threads_option(desc, threads);
+  add_exchange_every_option(desc, exchange_every);
+  add_return_option(desc, ret, "every UAV returns to its start (both planners)");
   add_common_options(desc, common);
   po::positional_options_description pos;
   ParsedArgs args = parse("bench best", argc, argv, desc, pos, common);
@@ -82,14 +84,10 @@ int bench_best_command(int argc, char** argv) {
     }
   }
   plan::PlannerOptions o;
-  o.time_limit_s = parse_duration_s(time_limit, "time-limit");
-  if (args.vm.count("iterations")) {
-    o.max_iterations = iterations;
-    if (!args.vm.count("time-limit")) o.time_limit_s = 0;
-  }
-  o.threads = parse_threads(threads);
-  if (exchange_every < 0) fail(ExitCode::Usage, "bench", "", "--exchange-every must not be negative");
+  finish_search_options(o, args.vm, time_limit, iterations, "bench");
+  o.threads = threads_option(args.vm, threads, "bench");
   o.exchange_every = exchange_every;
+  plan::validate(o, "best", "bench");  // bench best runs the optimiser
   // The paper's budgets (Tables I and II): 50 x 50 and 100 x 100 as published; larger
   // maps use the 100 x 100 budgets.
   auto budgets = [](int size, int n) -> std::vector<double> {

@@ -18,6 +18,7 @@
 #include "geo/HeatRaster.hpp"
 #include "pipeline/BenchCommands.hpp"
 #include "pipeline/Cli.hpp"
+#include "pipeline/StageOptions.hpp"
 #include "plan/PaperBench.hpp"
 
 namespace heatcover::cli {
@@ -310,16 +311,17 @@ int bench_paper_command(int argc, char** argv) {
   bool sweep = false;
   po::options_description desc("Options");
   desc.add_options()
-      ("output,o", po::value(&out_dir), "folder for paper.csv and paper.json (created if missing)")
-      ("trials", po::value(&o.trials)->default_value(20), "trials per column (new random map and start cells each)")
-      ("seed", po::value(&o.seed)->default_value(1), "base seed of maps and start cells")
-      ("scene", po::value(&scene), "heat raster whose centre 19 x 20 cells replace the stand-in scene")
-      ("algorithm", po::value(&algorithms)->composing(), "planner to include (repeatable; default: the paper's four)")
-      ("r-th", po::value(&o.planner.r_th)->default_value(o.planner.r_th), "SVReC r_th")
-      ("box", po::value(&o.planner.box)->default_value(o.planner.box), "SVReC VwRR box")
-      ("order", po::value(&order), "fleet order: sequential (default) or round-robin")
-      ("return", po::bool_switch(&o.return_variants), "also every algorithm with each UAV returning to its start")
-      ("time-limit", po::value(&time_limit), "time per plan of anytime planners such as best (default 2s)")
+      ("output,o", po::value(&out_dir), "folder for paper.csv and paper.json (created if missing)");
+  add_trials_option(desc, o.trials, "trials per column (new random map and start cells each)");
+  add_seed_option(desc, o.seed, "base seed of maps and start cells");
+  desc.add_options()
+      ("scene", po::value(&scene), "heat raster whose centre 19 x 20 cells replace the stand-in scene");
+  add_algorithm_option(desc, po::value(&algorithms)->composing(), "planner to include (repeatable; default: the paper's four)");
+  add_svrec_options(desc, o.planner);
+  add_order_option(desc, order);
+  add_return_option(desc, o.return_variants, "also every algorithm with each UAV returning to its start");
+  add_time_limit_option(desc, time_limit, "time per plan of anytime planners such as best (default 2s)");
+  desc.add_options()
       ("sweep", po::bool_switch(&sweep), "also run the r_th / box / order study behind the defaults");
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -329,15 +331,10 @@ int bench_paper_command(int argc, char** argv) {
                "Reproduces the paper's Tables I, II and III (markdown on stdout).", desc);
     return 0;
   }
-  if (o.trials < 1 || o.trials > 100000) fail(ExitCode::Usage, "bench", "", "--trials must be between 1 and 100000");
-  if (order == "round-robin")
-    o.planner.order = plan::FleetOrder::RoundRobin;
-  else if (order != "sequential")
-    fail(ExitCode::Usage, "bench", "", "--order '" + order + "': expected round-robin or sequential");
+  o.planner.order = order_option(order, "bench");
   if (!algorithms.empty()) o.algorithms = algorithms;
-  o.planner.time_limit_s = parse_duration_s(time_limit, "time-limit");
-  if (o.planner.time_limit_s <= 0) fail(ExitCode::Usage, "bench", "", "--time-limit must be positive");
-  for (const auto& a : o.algorithms) plan::make_planner(a);  // unknown names fail before any work
+  finish_search_options(o.planner, args.vm, time_limit, -1, "bench");
+  plan::validate(o, "bench");  // before the scene is read
   if (!scene.empty()) o.scene = scene_from_raster(scene);
   std::vector<std::string> targets;
   if (!out_dir.empty()) {

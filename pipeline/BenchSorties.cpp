@@ -22,6 +22,7 @@
 #include "pipeline/PlanMission.hpp"
 #include "pipeline/StageOptions.hpp"
 #include "plan/Metrics.hpp"
+#include "plan/PlannerOptionsCheck.hpp"
 #include "plan/RandomMaps.hpp"
 #include "plan/Sorties.hpp"
 
@@ -124,10 +125,10 @@ int bench_sorties_command(int argc, char** argv) {
   int fleet = 6;
   po::options_description desc("Options");
   add_plan_options(desc, p, StageScope::Command);
+  add_trials_option(desc, trials, "random maps per row (a new map and start cells each)");
+  add_map_options(desc, sizes_text, kinds_text, "random map sides, comma-separated (none: \"\")",
+                  "random map kinds: random, clustered");
   desc.add_options()
-      ("trials", po::value(&trials)->default_value(trials), "random maps per row (a new map and start cells each)")
-      ("sizes", po::value(&sizes_text)->default_value(sizes_text), "random map sides, comma-separated (none: \"\")")
-      ("kinds", po::value(&kinds_text)->default_value(kinds_text), "random map kinds: random, clustered")
       ("fleet", po::value(&fleet)->default_value(fleet), "UAVs on the random maps")
       ("d-m", po::value(&d_m)->default_value(d_m), "length budget per UAV and sortie on the random maps (cells)");
   add_common_options(desc, common);
@@ -145,9 +146,15 @@ int bench_sorties_command(int argc, char** argv) {
   if (trials < 1) fail(ExitCode::Usage, "bench", "", "--trials must be at least 1");
   if (fleet < 1) fail(ExitCode::Usage, "bench", "", "--fleet must be at least 1");
   if (!(d_m >= 2)) fail(ExitCode::Usage, "bench", "", "--d-m must be at least 2 cells");
-  print_header();
   if (!opt.heat_path.empty() && opt.endurance.empty())
     fail(ExitCode::Usage, "bench", opt.heat_path, "--endurance is required with a heat raster");
+  // plan's checks of the plan options (the random maps take their budget from --d-m).
+  opt.stage = "bench";
+  if (!opt.heat_path.empty()) pipeline::validate(opt);
+  else plan::validate(opt.planner, opt.algorithm, "bench");
+  if (!(opt.turnaround_s >= 0) || !std::isfinite(opt.turnaround_s))
+    fail(ExitCode::Usage, "bench", "", "--turnaround must not be negative");
+  print_header();
   if (!opt.heat_path.empty()) {
     // The scene: the raster and the fleet exactly as plan makes them (no-fly zones and
     // --max-range are not applied here).

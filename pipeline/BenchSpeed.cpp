@@ -6,6 +6,7 @@
 #include "core/Error.hpp"
 #include "pipeline/BenchCommands.hpp"
 #include "pipeline/Cli.hpp"
+#include "pipeline/StageOptions.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/PaperBench.hpp"
 #include "plan/RandomMaps.hpp"
@@ -18,8 +19,8 @@ int bench_speed_command(int argc, char** argv) {
   std::vector<std::string> algorithms;
   po::options_description desc("Options");
   desc.add_options()
-      ("reps", po::value(&reps)->default_value(20), "repetitions of the 100 x 100 case")
-      ("algorithm", po::value(&algorithms)->composing(), "planner (repeatable; default: the paper's four)");
+      ("reps", po::value(&reps)->default_value(20), "repetitions of the 100 x 100 case");
+  add_algorithm_option(desc, po::value(&algorithms)->composing(), "planner (repeatable; default: the paper's four)");
   add_common_options(desc, common);
   po::positional_options_description pos;
   ParsedArgs args = parse("bench speed", argc, argv, desc, pos, common);

@@ -19,6 +19,8 @@
 #include "core/Units.hpp"
 #include "pipeline/BenchCommands.hpp"
 #include "pipeline/Cli.hpp"
+#include "pipeline/StageOptions.hpp"
+#include "plan/PlannerOptionsCheck.hpp"
 #include "plan/Top.hpp"
 
 namespace heatcover::cli {
@@ -80,12 +82,12 @@ int bench_top_command(int argc, char** argv) {
   desc.add_options()
       ("input", po::value(&inputs)->composing(), "Chao TOP instance files or folders of them (p*.txt)")
       ("bks", po::value(&bks_path), "best-known scores: chaoResults.txt (name score) or chao_top_bks.csv")
-      ("time-limit", po::value(&time_limit), "time per instance (default 2s)")
-      ("iterations", po::value(&iterations), "iterations per instance instead of a time limit (reproducible)")
-      ("seed", po::value(&seed)->default_value(1), "seed of the search")
-      ("threads", po::value(&threads), "search threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS); --iterations is per thread")
-      ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)")
       ("json", po::value(&json_path), "write every instance's routes (point indices) and scores to this JSON file");
+  add_time_limit_option(desc, time_limit, "time per instance (default 2s)");
+  add_iterations_option(desc, iterations, "iterations per instance (per thread) instead of a time limit (reproducible)");
+  add_seed_option(desc, seed, "seed of the search");
+  add_threads_option(desc, threads);
+  add_exchange_every_option(desc, exchange_every);
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("input", -1);
@@ -98,19 +100,19 @@ int bench_top_command(int argc, char** argv) {
     return 0;
   }
   if (inputs.empty()) fail(ExitCode::Usage, "bench", "", "no instance given (heatcover bench top FILE|DIR...)");
+  // plan's rules for the search options (the optimiser behind --algorithm best).
+  plan::PlannerOptions search;
+  finish_search_options(search, args.vm, time_limit, iterations, "bench");
+  search.threads = threads_option(args.vm, threads, "bench");
+  search.exchange_every = exchange_every;
+  plan::validate(search, "best", "bench");
   plan::OrienteeringOptions o;
   o.seed = seed;
-  o.time_limit_s = parse_duration_s(time_limit, "time-limit");
-  if (args.vm.count("iterations")) {
-    if (iterations < 0) fail(ExitCode::Usage, "bench", "", "--iterations must be >= 0");
-    o.max_iterations = iterations;
-    if (!args.vm.count("time-limit")) o.time_limit_s = 0;
-  }
-  if (o.time_limit_s <= 0 && o.max_iterations < 0) fail(ExitCode::Usage, "bench", "", "--time-limit must be positive");
+  o.time_limit_s = search.time_limit_s;
+  o.max_iterations = search.max_iterations;
   o.keep_going = [](double) { return !cancel_requested(); };
-  o.threads = parse_threads(threads);
-  if (exchange_every < 0) fail(ExitCode::Usage, "bench", "", "--exchange-every must not be negative");
-  o.exchange_every = exchange_every;
+  o.threads = search.threads;
+  o.exchange_every = search.exchange_every;
 
   const std::vector<std::string> files = instance_files(inputs);
   std::map<std::string, double> bks;

@@ -15,6 +15,8 @@ add_library(heatcover_pipeline STATIC
   RunCommand.cpp
   RunMission.cpp
   StageOptions.cpp
+  TileStageOptions.cpp
+  ExportStageOptions.cpp
   GridCli.cpp
   MissionRecording.cpp
   MissionsCommand.cpp

@@ -38,6 +38,7 @@ int classify_command(int argc, char** argv) {
     return 0;
   }
   finish_classify_options(c, args.vm, common, "classify");
+  classify::validate(o);  // the library's range checks (run_classify makes them too)
   const classify::ClassifyResult r = classify::run_classify(o, make_progress(common));
   pipeline::style_classify_outputs(o, r);
   log_info("classify", r.summary + " -> " + (o.output == "-" ? std::string("stdout") : o.output));

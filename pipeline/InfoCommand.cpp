@@ -8,24 +8,19 @@
 #include "geo/StdinRaster.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
-#include "pipeline/GridCli.hpp"
 #include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
 int info_command(int argc, char** argv) {
   CommonOptions common;
-  int max_pixels = 0;
-  std::string src_nodata, image, cell_size = "40m", t_srs;
+  TileCli t;
+  std::string image;
   po::options_description desc("Options");
   desc.add_options()
-      ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)")
-      ("cell-size", po::value(&cell_size), "cell side on the ground (default 40m; units m, km, ft...)")
-      ("t_srs", po::value(&t_srs), "grid CRS (projected, metres) instead of the automatic choice")
-      ("src-nodata", po::value(&src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill)")
-      ("max-pixels-per-cell", po::value(&max_pixels)->default_value(0),
-       "read at most N x N samples per cell (finer imagery is averaged down, from an overview when the image has one; 0 = up to 128)");
-  GridCli grid_cli;
-  add_grid_options(desc, grid_cli);
+      ("image", po::value(&image), "input raster (GeoTIFF or anything GDAL reads; - = stdin)");
+  TileScope scope;
+  scope.threads = false;  // info reads no pixels
+  add_tile_options(desc, t, scope);
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("image", 1);
@@ -41,20 +36,9 @@ int info_command(int argc, char** argv) {
   if (image.empty()) fail(ExitCode::Usage, "info", "", "missing IMAGE (see heatcover info --help)");
   geo::GridOptions grid;
   geo::PixelReadOptions read;
-  grid.cell_size_m = cell_size_option(cell_size, "info");
-  grid.target_srs = t_srs;
-  if (!src_nodata.empty()) {
-    try {
-      read.src_nodata = parse_number(src_nodata, "src-nodata");
-    } catch (const Error& e) {
-      fail(ExitCode::Usage, "info", "", e.message());
-    }
-  }
-  grid.stage = "info";
-  finish_grid_options(grid_cli, args.vm, grid, "info");
-  if (max_pixels < 0 || max_pixels > 128)
-    fail(ExitCode::Usage, "info", "", "--max-pixels-per-cell must be from 1 to 128, or 0 for the default");
-  read.max_pixels_per_cell = max_pixels;
+  finish_tile_options(t, args.vm, grid, read, nullptr, "info");
+  geo::validate(grid);  // the library's range checks (describe_raster makes them too)
+  geo::validate(read, "info");
   const geo::StdinRaster input(image, "info");
   geo::RasterInfo info = geo::describe_raster(input.path(), grid, read);
   info.path = image;

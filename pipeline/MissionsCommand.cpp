@@ -1,10 +1,12 @@
-// heatcover missions FILE [--show ID]: lists or prints missions of a mission record; with
+// heatcover missions RECORD [--show ID]: lists or prints missions of a mission record; with
 // --add ROUTES.geojson records routes planned earlier. A thin command over
 // out::list_missions(), out::mission_json() and out::append_mission().
 #include <cpl_json.h>
 
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
@@ -24,23 +26,42 @@ int missions_command(int argc, char** argv) {
   long long show = 0, mission = 0;
   bool json = false, waypoints = false, coverage = false, progress_table = false;
   po::options_description desc("Options");
+  // RECORD is positional: --record means "append to this record" (plan, run), not "read".
+  po::options_description hidden;
+  hidden.add_options()("mission-record", po::value(&file), "mission record (.sqlite / .gpkg)");
   desc.add_options()
-      ("record", po::value(&file), "mission record (.sqlite / .gpkg)")
       ("show", po::value(&show), "print mission ID as JSON (mission, inputs with SHA-256, UAVs)")
       ("waypoints", po::bool_switch(&waypoints), "with --show: include every waypoint")
       ("json", po::bool_switch(&json), "list as JSON instead of a table")
-      ("add", po::value(&add), "append the routes file ROUTES.geojson as a new mission (creates FILE)")
+      ("add", po::value(&add), "append the routes file ROUTES.geojson as a new mission (creates RECORD)")
       ("heat", po::value(&heat), "with --add: the heat raster the routes were planned on (cells, grid CRS)")
       ("coverage", po::bool_switch(&coverage), "write the cells searched over all missions (the coverage view) as polygons to -o FILE (.gpkg with a QGIS style)")
       ("positions-at", po::value(&positions_at_text), "write where each UAV of --mission (default the last) is at this time of its clock (e.g. 12min) to -o POSITIONS.csv, for plan --resume")
       ("mission", po::value(&mission), "with --positions-at: the mission (default the last)")
       ("output,o", po::value(&output), "output file of --coverage or --positions-at");
   add_common_options(desc, common);
+  po::options_description all;
+  all.add(desc).add(hidden);
   po::positional_options_description pos;
-  pos.add("record", 1);
-  ParsedArgs args = parse(stage, argc, argv, desc, pos, common);
+  pos.add("mission-record", 1);
+  // The old spelling `missions --record FILE` (read FILE) still parses, with a warning:
+  // everywhere else --record FILE appends a mission to FILE.
+  std::vector<std::string> arg_text(argv, argv + argc);
+  bool deprecated_record = false;
+  for (auto& a : arg_text) {
+    if (a == "--record" || a.rfind("--record=", 0) == 0) {
+      a.replace(0, 8, "--mission-record");
+      deprecated_record = true;
+    }
+  }
+  std::vector<char*> arg_ptrs;
+  for (auto& a : arg_text) arg_ptrs.push_back(a.data());
+  ParsedArgs args = parse(stage, argc, arg_ptrs.data(), all, pos, common);
+  if (deprecated_record && !args.help)
+    log_warning(stage, "--record FILE is deprecated here: give the record positionally (heatcover missions FILE); "
+                       "--record means \"append the mission to FILE\" in plan and run");
   if (args.help) {
-    print_help(stage, "FILE [--show ID [--waypoints]] [--json] [--add ROUTES.geojson [--heat HEAT.tif]] [--progress] [--coverage -o FILE] [--positions-at T -o FILE]",
+    print_help(stage, "RECORD [--show ID [--waypoints]] [--json] [--add ROUTES.geojson [--heat HEAT.tif]] [--progress] [--coverage -o FILE] [--positions-at T -o FILE]",
                "Lists the missions of a mission record (one line each: id, created UTC, algorithm, UAVs, R,\n"
                "cover rate, length, inputs), prints one as JSON with --show, or records routes with --add.\n"
                "--progress prints the cells searched and R per mission and overall (against the heat map's\n"
@@ -48,7 +69,7 @@ int missions_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  if (file.empty()) fail(ExitCode::Usage, stage, "", "missing the mission record (heatcover missions FILE)");
+  if (file.empty()) fail(ExitCode::Usage, stage, "", "missing the mission record (heatcover missions RECORD)");
   // --progress (a common option: missions has no long work to draw) prints the search's progress.
   progress_table = common.progress;
   if (int(coverage) + int(progress_table) + int(!positions_at_text.empty()) + int(!add.empty()) + int(args.vm.count("show") > 0) > 1)

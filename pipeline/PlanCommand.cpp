@@ -33,6 +33,7 @@ int plan_command(int argc, char** argv) {
   if (opt.heat_path.empty()) fail(ExitCode::Usage, "plan", "", "no heat raster given (heatcover plan HEAT.tif -o ROUTES.geojson)");
   if (output.empty()) fail(ExitCode::Usage, "plan", "", "no output given (-o ROUTES.geojson, or -o - for stdout)");
   finish_plan_options(p, args.vm, "plan");
+  pipeline::validate(opt);  // the library's range checks, before any file is touched
 
   // Refuse an existing output before any work is done.
   check_writable_target(output, common.overwrite, "plan");

@@ -14,23 +14,22 @@ int run_command(int argc, char** argv) {
   CommonOptions common;
   ClassifyCli c;
   PlanCli p;
+  ExportCli e;
   pipeline::RunOptions o;
-  std::string firmware = "ardupilot", end;
   po::options_description desc("Options");
   desc.add_options()
       ("image", po::value(&o.image), "input raster (GeoTIFF or anything GDAL reads)")
       ("output,o", po::value(&o.output_dir), "output folder (created; its files are replaced only with --overwrite)");
-  po::options_description classify_desc("Classify");
+  // Every option of every stage run runs, by stage; the per-stage inputs and outputs are
+  // the files of DIR (tile's -o, classify's -o and --report, plan's HEAT and -o, export's
+  // ROUTES, -o and --heat), export's --uav does not apply (DIR holds every UAV) and
+  // --altitude, --speed, --hover are plan's (export writes what the routes say).
+  po::options_description classify_desc("Tile and classify");
   add_classify_options(classify_desc, c, StageScope::Run);
   po::options_description plan_desc("Plan");
   add_plan_options(plan_desc, p, StageScope::Run);
   po::options_description export_desc("Export");
-  export_desc.add_options()
-      ("firmware", po::value(&firmware), "autopilot of the .plan files: ardupilot (default) or px4")
-      ("amsl", po::bool_switch(&o.export_options.amsl), "terrain-following absolute altitudes: DEM elevation + --altitude (needs --dem)")
-      ("dem", po::value(&o.export_options.dem_path), "ground elevation raster (any GDAL raster, metres)")
-      ("camera", po::bool_switch(&o.export_options.camera_trigger), "take one image (MAV_CMD_IMAGE_START_CAPTURE) at the launch and every covered cell")
-      ("end", po::value(&end), "after the last waypoint: rtl (default with the return), land (default with --no-return) or loiter");
+  add_export_options(export_desc, e, StageScope::Run);
   desc.add(classify_desc).add(plan_desc).add(export_desc);
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -46,28 +45,25 @@ int run_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  finish_classify_options(c, args.vm, common, "run");
-  finish_plan_options(p, args.vm, "run");
-  o.classify = c.options;
-  o.plan = p.options;
-  o.launch_file = p.launch_file;
-  if (!p.record.empty()) o.records.push_back(p.record);
-  if (firmware == "px4")
-    o.export_options.firmware = out::Firmware::Px4;
-  else if (firmware != "ardupilot")
-    fail(ExitCode::Usage, "run", "", "--firmware '" + firmware + "': expected ardupilot or px4");
-  if (!end.empty()) o.export_options.end = out::mission_end_from_name(end, "run");
-  // Refused before any work: an unbudgeted return home.
-  if (o.export_options.end == out::MissionEnd::Rtl && !o.plan.return_to_launch)
-    fail(ExitCode::Usage, "run", "", "--end rtl with --no-return: the way home would not be budgeted; use --end land or --end loiter");
-  if (o.export_options.amsl && o.export_options.dem_path.empty())
-    fail(ExitCode::Usage, "run", "", "--amsl needs --dem FILE");
-  o.overwrite = common.overwrite;
   // Every file of DIR has its fixed format (its name says which): -of would be dropped.
   if (!common.output_format.empty())
     fail(ExitCode::Usage, "run", "", "-of '" + common.output_format +
          "': run writes each output in its own fixed format (see heatcover run --help); "
          "use the stage commands to write other formats");
+  finish_classify_options(c, args.vm, common, "run");
+  finish_plan_options(p, args.vm, "run");
+  finish_export_options(e, args.vm, common, "run");
+  o.classify = c.options;
+  o.plan = p.options;
+  o.export_options = e.options;
+  o.export_options.creation_options.clear();  // -co is heat.tif's, as in classify
+  o.launch_file = p.launch_file;
+  if (!p.record.empty()) o.records.push_back(p.record);
+  // --max-pixels-per-cell given to run: cells.gpkg's statistics read as many samples.
+  if (args.vm.count("max-pixels-per-cell") && !args.vm["max-pixels-per-cell"].defaulted())
+    o.cells_max_pixels_per_cell = c.options.features.max_pixels_per_cell;
+  o.overwrite = common.overwrite;
+  pipeline::validate(o);
 
   const pipeline::RunResult r = pipeline::run_mission(o, make_progress(common));
   const auto& cls = r.classification;

@@ -12,42 +12,71 @@
 #include "pipeline/VehicleProfileFile.hpp"
 
 namespace heatcover::cli {
-namespace {
 
-plan::FleetOrder parse_order(const std::string& s, const std::string& stage) {
+plan::FleetOrder order_option(const std::string& s, const std::string& stage) {
   if (s == "round-robin") return plan::FleetOrder::RoundRobin;
   if (s == "sequential") return plan::FleetOrder::Sequential;
   fail(ExitCode::Usage, stage, "", "--order '" + s + "': expected round-robin or sequential");
 }
 
-}  // namespace
+void add_seed_option(po::options_description& desc, uint64_t& seed, const char* help) {
+  desc.add_options()("seed", po::value(&seed)->default_value(seed), help);
+}
 
-constexpr double kMaxCellSizeM = 10000;
+void add_order_option(po::options_description& desc, std::string& order) {
+  desc.add_options()("order", po::value(&order), "fleet order: sequential (default: each UAV in turn plans its whole route) or round-robin (one step each in turn)");
+}
 
-double cell_size_option(const std::string& text, const std::string& stage) {
-  double m = 0;
+void add_time_limit_option(po::options_description& desc, std::string& time_limit, const char* help) {
+  desc.add_options()("time-limit", po::value(&time_limit), help);
+}
+
+void add_iterations_option(po::options_description& desc, long& iterations, const char* help) {
+  desc.add_options()("iterations", po::value(&iterations), help);
+}
+
+void add_exchange_every_option(po::options_description& desc, long& exchange_every) {
+  desc.add_options()("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)");
+}
+
+void add_svrec_options(po::options_description& desc, plan::PlannerOptions& planner) {
+  desc.add_options()
+      ("r-th", po::value(&planner.r_th)->default_value(planner.r_th), "SVReC skip threshold r_th")
+      ("box", po::value(&planner.box)->default_value(planner.box), "SVReC VwRR box side in cells (odd)");
+}
+
+void finish_search_options(plan::PlannerOptions& planner, const po::variables_map& vm, const std::string& time_limit,
+                           long iterations, const std::string& stage) {
   try {
-    m = parse_length_m(text, "cell-size");
+    planner.time_limit_s = parse_duration_s(time_limit, "time-limit");
   } catch (const Error& e) {
     fail(ExitCode::Usage, stage, "", e.message());
   }
-  if (!(m > 0)) fail(ExitCode::Usage, stage, "", "--cell-size must be positive, got '" + text + "'");
-  // A search cell is what one UAV pass sees; beyond 10 km it is a unit typo (10km for 10m),
-  // and the cell corners leave the grid CRS's area of use.
-  if (m > kMaxCellSizeM)
-    fail(ExitCode::Usage, stage, "", "--cell-size '" + text + "' is more than 10 km; cells are search cells (default 40m)");
-  return m;
+  if (vm.count("iterations")) {
+    // Any negative count is refused by plan::validate, as written.
+    planner.max_iterations = iterations < 0 ? -2 : iterations;
+    // --iterations alone: a fixed amount of work, the same plan on every machine.
+    if (!vm.count("time-limit")) planner.time_limit_s = 0;
+  }
 }
 
-void add_threads_option(po::options_description& desc, std::string& threads) {
+void add_algorithm_option(po::options_description& desc, po::value_semantic* value, const char* help) {
+  desc.add_options()("algorithm", value, help);
+}
+
+void add_return_option(po::options_description& desc, bool& value, const char* help) {
+  desc.add_options()("return", po::bool_switch(&value), help);
+}
+
+void add_trials_option(po::options_description& desc, int& trials, const char* help) {
+  desc.add_options()("trials", po::value(&trials)->default_value(trials), help);
+}
+
+void add_map_options(po::options_description& desc, std::string& sizes, std::string& kinds, const char* sizes_help,
+                     const char* kinds_help) {
   desc.add_options()
-      ("threads", po::value(&threads), "threads reading and classifying rows of cells (in run also the optimiser's): N or ALL_CPUS (default: GDAL_NUM_THREADS if set, else ALL_CPUS; 1 = one thread); the outputs are the same for any N (plans: for a given N with --iterations)");
-}
-
-int threads_option(const po::variables_map& vm, const std::string& threads, const std::string& stage) {
-  if (vm.count("threads") && threads.empty())
-    fail(ExitCode::Usage, stage, "", "--threads '': expected a number of threads or ALL_CPUS");
-  return parse_threads(threads, stage);
+      ("sizes", po::value(&sizes)->default_value(sizes), sizes_help)
+      ("kinds", po::value(&kinds)->default_value(kinds), kinds_help);
 }
 
 void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope) {
@@ -62,8 +91,9 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
         ("suggest-out", po::value(&o.suggest_out), "write the --suggest cells: polygons in the labels' CRS with an empty 'class' to fill, predicted, confidence, unknown")
         ("probabilities", po::value(&o.probabilities), "write FILE.tif: one Float32 band per model class, its calibrated probability (band descriptions = class names)")
         ("classes-out", po::value(&o.classes_out), "write the cells with class, heat, reward, labelled (.gpkg, .geojson, ...; -of sets the format)")
-        ("cells", po::value(&o.cells), "reuse the cell grid written by heatcover tile (default: tile IMAGE here)")
-        ("seed", po::value(&o.svm.seed)->default_value(o.svm.seed), "seed of the fold assignment");
+        ("cells", po::value(&o.cells), "reuse the cell grid written by heatcover tile (default: tile IMAGE here)");
+    // run's --seed is plan's (the start cells and the optimiser); the folds keep their default.
+    add_seed_option(desc, o.svm.seed, "seed of the fold assignment");
   }
   desc.add_options()
       ("labels", po::value(&c.labels)->composing(), "hand labels: points or polygons in any OGR vector format and CRS; repeat to merge several files")
@@ -72,17 +102,14 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("labels-layer", po::value(&o.label_options.layer), "layer of LABELS to read (default: the first)")
       ("model", po::value(&o.model_in), "classify with a model saved by --save-model (no labels needed)")
       ("profile", po::value(&o.profile)->default_value("fire"), "class -> heat: fire, flood, earthquake or a class,heat CSV file")
-      ("cell-size", po::value(&c.cell_size), "cell side on the ground when tiling here (default 40m)")
-      ("t_srs", po::value(&o.grid.target_srs), "grid CRS when tiling here (projected, metres)")
-      ("src-nodata", po::value(&c.src_nodata), "no-data value of the image's bands (overrides its own; for untagged black or white fill), as in tile")
       ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
       ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
       ("cv-cells", po::bool_switch(&c.cv_cells), "choose C and gamma with folds of single cells instead of whole labelled regions")
       ("cv-block", po::value(&o.svm.block_cells)->default_value(o.svm.block_cells), "cross-validation folds made of blocks of N x N cells (0 = whole labelled regions, or single cells with --cv-cells)")
       ("no-context", po::bool_switch(&c.no_context), "do not append the neighbour-cell features")
-      ("no-window", po::bool_switch(&c.no_window), "do not append the 3 x 3-cell window shape features")
-      ("max-pixels-per-cell", po::value(&o.features.max_pixels_per_cell)->default_value(o.features.max_pixels_per_cell),
-       "compute features from at most N x N samples per cell (finer imagery is averaged down while reading; 0 = every pixel)")
+      ("no-window", po::bool_switch(&c.no_window), "do not append the 3 x 3-cell window shape features");
+  add_max_pixels_option(desc, o.features.max_pixels_per_cell, PixelsFor::Features);
+  desc.add_options()
       ("no-balance", po::bool_switch(&c.no_balance), "do not weight classes by inverse frequency")
       ("heat-from", po::value(&c.heat_from)->default_value("argmax"), "heat of a predicted cell: argmax (heat of the most probable class) or expected (sum of p(class) x heat(class))")
       ("unknown-heat", po::value(&o.unknown_heat)->default_value(o.unknown_heat), "heat of cells whose features no label resembles (class 'unknown')")
@@ -92,38 +119,24 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("landcover", po::value(&o.landcover), "heat from a land-cover raster instead of IMAGE (no training)")
       ("table", po::value(&o.table)->default_value("worldcover"), "land-cover code -> heat: worldcover or a code,heat[,name] CSV file")
       ("reduce", po::value(&c.reduce), "land-cover codes in a cell -> heat: majority (default), mean (of heats) or max");
-  add_grid_options(desc, c.grid);
-  add_threads_option(desc, c.threads);
+  // The grid IMAGE is tiled on (classify tiles it here unless --cells is given).
+  TileScope tile;
+  tile.max_pixels = false;
+  add_tile_options(desc, c.tile, tile);
 }
 
 void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
                              const std::string& stage) {
   classify::ClassifyOptions& o = c.options;
-  o.grid.cell_size_m = cell_size_option(c.cell_size, stage);
-  o.grid.stage = stage;
-  finish_grid_options(c.grid, vm, o.grid, stage);
-  o.threads = threads_option(vm, c.threads, stage);
-  if (!c.src_nodata.empty()) {
-    try {
-      o.src_nodata = parse_number(c.src_nodata, "src-nodata");
-    } catch (const Error& e) {
-      fail(ExitCode::Usage, stage, "", e.message());
-    }
-  }
+  geo::PixelReadOptions read;
+  finish_tile_options(c.tile, vm, o.grid, read, &o.threads, stage);
+  o.src_nodata = read.src_nodata;
   if (!c.reduce.empty()) o.landcover_options.reduce = classify::parse_reduce(c.reduce);
-  if (vm.count("reduce") && o.landcover.empty())
-    fail(ExitCode::Usage, stage, "", "--reduce applies to --landcover only");
-  if (vm.count("table") && !vm["table"].defaulted() && o.landcover.empty())
-    fail(ExitCode::Usage, stage, "", "--table applies to --landcover only (use --profile for labels)");
   o.features.context = !c.no_context;
   o.features.window = !c.no_window;
-  if (o.features.max_pixels_per_cell < 0 || o.features.max_pixels_per_cell > 128)
-    fail(ExitCode::Usage, stage, "", "--max-pixels-per-cell must be from 1 to 128, or 0 for every pixel");
   o.svm.region_folds = !c.cv_cells;
   o.svm.balance_classes = !c.no_balance;
   o.flag_unknown = !c.no_unknown;
-  if (vm.count("class-map") && vm.count("class-field") && !vm["class-field"].defaulted())
-    fail(ExitCode::Usage, stage, "", "--class-map and --class-field exclude each other (the map names the fields)");
   if (!c.labels.empty()) {
     o.labels = c.labels[0];
     o.more_labels.assign(c.labels.begin() + 1, c.labels.end());
@@ -145,19 +158,19 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
   desc.add_options()
       ("uavs", po::value(&opt.uavs), "number of UAVs (default: 1, or the count of repeated --launch/--start-cell/--endurance)")
       ("endurance", po::value(&p.endurance)->composing(), "per-UAV budget: a length (10.8km) or a flight time (25min); once for all, or once per UAV")
-      ("algorithm", po::value(&opt.algorithm)->default_value("best"), "best (the optimiser, default), zigzag, greedy, heuristic-greedy or svrec")
       ("launch", po::value(&p.launch)->composing(), "launch point lon,lat (WGS84); once for all, or once per UAV")
       ("launch-file", po::value(&p.launch_file), "launch sites: points in any OGR format and CRS, optional integer field 'uavs'")
-      ("start-cell", po::value(&p.start_cell)->composing(), "start cell row,col; once for all, or once per UAV")
-      ("seed", po::value(&opt.seed)->default_value(1), "seed for random start cells and the optimiser")
-      ("altitude", po::value(&p.altitude), "flight altitude above launch (default 40m)")
-      ("speed", po::value(&p.speed), "cruise speed (default: the vehicle profile's, 15m/s)")
-      ("hover", po::value(&p.hover), "hover time over each covered cell (default: the vehicle profile's, 2s)")
-      ("vehicle", po::value(&p.vehicle), "flight-time model: a vehicle profile FILE (INI or JSON), quadcopter (default) or paper (length / speed + hover)")
-      ("r-th", po::value(&opt.planner.r_th)->default_value(opt.planner.r_th), "SVReC skip threshold r_th")
-      ("box", po::value(&opt.planner.box)->default_value(opt.planner.box), "SVReC VwRR box side in cells (odd)")
-      ("order", po::value(&p.order), "fleet order: sequential (default: each UAV in turn plans its whole route) or round-robin (one step each in turn)")
-      ("return", po::bool_switch(&p.with_return), "every UAV returns to its launch cell, the way back counted (the default)")
+      ("start-cell", po::value(&p.start_cell)->composing(), "start cell row,col; once for all, or once per UAV");
+  add_algorithm_option(desc, po::value(&opt.algorithm)->default_value("best"),
+                       "best (the optimiser, default), zigzag, greedy, heuristic-greedy or svrec");
+  add_seed_option(desc, opt.seed, "seed for random start cells and the optimiser");
+  add_flight_options(desc, p.flight, FlightFor::Plan);
+  desc.add_options()
+      ("vehicle", po::value(&p.vehicle), "flight-time model: a vehicle profile FILE (INI or JSON), quadcopter (default) or paper (length / speed + hover)");
+  add_svrec_options(desc, opt.planner);
+  add_order_option(desc, p.order);
+  add_return_option(desc, p.with_return, "every UAV returns to its launch cell, the way back counted (the default)");
+  desc.add_options()
       ("no-return", po::bool_switch(&p.no_return), "open routes (the paper's): the way home is not budgeted; ground-station files then end with --end land or loiter")
       ("max-range", po::value(&p.max_range), "radio range / line of sight: no waypoint farther than this from its UAV's launch (e.g. 1.5km)")
       ("altitude-step", po::value(&p.altitude_step), "UAVs sharing a launch fly on layers: the k-th (from 0) at --altitude + k x this (e.g. 5m)")
@@ -167,9 +180,10 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("camera-vfov", po::value(&p.camera_vfov), "camera vertical field of view (e.g. 62deg)")
       ("sorties", po::value(&opt.sorties), "sorties per UAV (default 1): each a closed route from the launch within --endurance, planned together (return implied)")
       ("turnaround", po::value(&p.turnaround), "time on the ground between two sorties of a UAV (battery swap, e.g. 5min; default 0)")
-      ("reserve", po::value(&p.reserve), "kept back from every endurance: a share (20%), a length (1km) or a flight time (3min); default 0")
-      ("time-limit", po::value(&p.time_limit), "time limit for anytime optimisers (default 2s)")
-      ("iterations", po::value(&opt.planner.max_iterations), "optimiser iterations (reproducible runs; default: until --time-limit)")
+      ("reserve", po::value(&p.reserve), "kept back from every endurance: a share (20%), a length (1km) or a flight time (3min); default 0");
+  add_time_limit_option(desc, p.time_limit, "time limit for anytime optimisers (default 2s)");
+  add_iterations_option(desc, p.iterations, "optimiser iterations (reproducible runs; default: until --time-limit)");
+  desc.add_options()
       ("no-fly", po::value(&opt.no_fly_path), "no-fly zones: polygons in any OGR format and CRS (no waypoint or segment inside)")
       ("record", po::value(&p.record), "append the mission to this SQLite mission record (created if absent)")
       ("covered", po::value(&opt.covered_sources)->composing(),
@@ -180,10 +194,8 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("resume", po::value(&opt.resume_path),
        "re-plan in flight: POSITIONS (OGR points or CSV lon,lat with uav, optional endurance_left, sortie); listed UAVs start "
        "there with what they have left and return to their launch, the others are dropped");
-  // run declares --threads once, with classify's options, for every stage.
-  if (scope == StageScope::Command)
-    desc.add_options()("threads", po::value(&p.threads),
-                       "optimiser threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS); --iterations runs repeat for a given N");
+  // run declares --threads once, with the tile options, for every stage.
+  if (scope == StageScope::Command) add_threads_option(desc, p.threads);
 }
 
 void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage) {
@@ -217,18 +229,12 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
     } catch (const Error&) {
       fail(ExitCode::Usage, stage, "", std::string("--") + option + " '" + text + "': expected degrees, like 84deg");
     }
-    if (!(v > 0 && v < 180)) fail(ExitCode::Usage, stage, "", std::string("--") + option + " must be between 0 and 180 degrees");
-    return v;
+    // 0 is the library's "not given": a zero angle is out of range too.
+    return v > 0 ? v : 180.0;
   };
   if (!p.camera_hfov.empty()) opt.camera_hfov_deg = angle(p.camera_hfov, "camera-hfov");
   if (!p.camera_vfov.empty()) opt.camera_vfov_deg = angle(p.camera_vfov, "camera-vfov");
-  if ((opt.camera_hfov_deg > 0) != (opt.camera_vfov_deg > 0))
-    fail(ExitCode::Usage, stage, "", "give both --camera-hfov and --camera-vfov");
   opt.turnaround_s = parse_duration_s(p.turnaround, "turnaround");
-  if (!(opt.turnaround_s >= 0)) fail(ExitCode::Usage, stage, "", "--turnaround must not be negative");
-  if (opt.sorties < 1) fail(ExitCode::Usage, stage, "", "--sorties must be 1 or more");
-  if (opt.sorties > 1 && p.no_return)
-    fail(ExitCode::Usage, stage, "", "--sorties " + std::to_string(opt.sorties) + " needs every sortie to end at its launch: drop --no-return");
   if (vm.count("turnaround") && opt.sorties == 1 && opt.turnaround_s > 0)
     log_warning(stage, "--turnaround applies between sorties: it has no effect without --sorties 2 or more");
   if (!p.altitude_step.empty()) opt.altitude_step_m = parse_length_m(p.altitude_step, "altitude-step");
@@ -236,26 +242,23 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   if (!p.min_separation.empty()) opt.min_separation_m = parse_length_m(p.min_separation, "min-separation");
   if (!p.max_range.empty()) {
     opt.max_range_m = parse_length_m(p.max_range, "max-range");
-    if (!(opt.max_range_m > 0)) fail(ExitCode::Usage, stage, "", "--max-range must be positive");
+    // 0 is the library's "no limit": a zero range is refused as written.
+    if (!(opt.max_range_m > 0)) opt.max_range_m = -1;
   }
-  opt.altitude_m = parse_length_m(p.altitude, "altitude");
+  opt.altitude_m = parse_length_m(p.flight.altitude.empty() ? "40m" : p.flight.altitude, "altitude");
   if (!p.footprint.empty()) {
     opt.footprint_m = parse_length_m(p.footprint, "footprint");
-    if (!(opt.footprint_m > 0)) fail(ExitCode::Usage, stage, "", "--footprint must be positive");
+    // 0 is the library's "the cell size": a zero footprint is refused as written.
+    if (!(opt.footprint_m > 0)) opt.footprint_m = -1;
   }
   if (!p.vehicle.empty()) opt.vehicle = pipeline::read_vehicle_profile(p.vehicle, stage);
-  opt.speed_mps = vm.count("speed") ? parse_speed_mps(p.speed, "speed") : opt.vehicle.cruise_speed_mps;
-  opt.hover_s = vm.count("hover") ? parse_duration_s(p.hover, "hover") : opt.vehicle.hover_s;
+  opt.speed_mps = !p.flight.speed.empty() ? parse_speed_mps(p.flight.speed, "speed") : opt.vehicle.cruise_speed_mps;
+  opt.hover_s = !p.flight.hover.empty() ? parse_duration_s(p.flight.hover, "hover") : opt.vehicle.hover_s;
   // The profile's turn speed cannot exceed the cruise speed set here.
   opt.vehicle.cruise_speed_mps = opt.speed_mps;
   opt.vehicle.hover_s = opt.hover_s;
-  opt.planner.order = parse_order(p.order, stage);
-  opt.planner.time_limit_s = parse_duration_s(p.time_limit, "time-limit");
-  if (!(opt.planner.time_limit_s >= 0)) fail(ExitCode::Usage, stage, "", "--time-limit must not be negative");
-  if (vm.count("iterations") && opt.planner.max_iterations < 0)
-    fail(ExitCode::Usage, stage, "", "--iterations must not be negative");
-  // --iterations alone: a fixed amount of work, the same plan on every machine.
-  if (vm.count("iterations") && !vm.count("time-limit")) opt.planner.time_limit_s = 0;
+  opt.planner.order = order_option(p.order, stage);
+  finish_search_options(opt.planner, vm, p.time_limit, p.iterations, stage);
   opt.planner.seed = opt.seed;
   // Whichever option group declared --threads (run shares it with other stages).
   const std::string* threads = vm.count("threads") ? boost::any_cast<std::string>(&vm["threads"].value()) : nullptr;

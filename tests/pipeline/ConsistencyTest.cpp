@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -273,6 +274,20 @@ TEST(RunOptions, OutputFormatIsRefused) {
   EXPECT_TRUE(test::list_dir(base).empty());
 }
 
+// 10b. run's -co reaches the GeoTIFF driver of heat.tif, as classify's does (never dropped;
+// the default is DEFLATE).
+TEST(RunOptions, CreationOptionsReachTheHeatRaster) {
+  const std::string out = test::temp_dir("run-co") + "/mission";
+  auto r = test::run_heatcover({"run", kImage, "--model", test::haiti().model, "--endurance", "8km", "--iterations",
+                                "50", "-co", "COMPRESS=LZW", "-q", "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto info = test::run_shell("gdalinfo -json " + q(out + "/heat.tif"));
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  CPLJSONDocument doc;
+  ASSERT_TRUE(doc.LoadMemory(info.out));
+  EXPECT_EQ(doc.GetRoot().GetString("metadata/IMAGE_STRUCTURE/COMPRESSION"), "LZW") << info.out;
+}
+
 // 11. Every CMake option of the project is read somewhere (HEATCOVER_BUILD_BENCH was not).
 TEST(BuildOptions, EveryOptionIsUsed) {
   std::string cmake;
@@ -312,4 +327,102 @@ TEST(BenchmarksAgree, HaitiGridIsRowsByCols) {
   const std::string wrong = std::to_string(cols) + " x " + std::to_string(rows) + " cells";
   EXPECT_NE(bench.find(right), std::string::npos) << right;
   EXPECT_EQ(bench.find(wrong), std::string::npos) << wrong;
+}
+
+namespace {
+// The long option names of a --help table (the option column of each entry).
+std::vector<std::string> help_options(const std::string& help) {
+  std::vector<std::string> names;
+  const std::regex entry(R"(^  (?:-[A-Za-z] \[ )?--([A-Za-z0-9_-]+))");
+  std::istringstream in(help);
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, entry)) names.push_back(m[1]);
+  }
+  return names;
+}
+}  // namespace
+
+// 13. run takes the union of its stages' options: every option of tile, classify, plan and
+// export is in run --help, except the per-stage inputs and outputs run names itself (DIR's
+// files) and export's --uav (DIR holds every UAV); those are refused as unknown options.
+TEST(RunOptions, HelpListsEveryOptionOfEveryStage) {
+  const auto run = test::run_heatcover({"run", "--help"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::vector<std::string> in_run = help_options(run.out);
+  ASSERT_GT(in_run.size(), 60u) << run.out;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> stages = {
+      {"tile", {"image", "output"}},
+      {"classify",
+       {"image", "output", "save-model", "report", "suggest", "suggest-out", "probabilities", "classes-out", "cells"}},
+      {"plan", {"input", "output"}},
+      {"export", {"routes", "output", "uav", "heat"}},
+  };
+  for (const auto& [stage, excluded] : stages) {
+    const auto help = test::run_heatcover({stage, "--help"});
+    ASSERT_EQ(help.exit_code, 0) << help.err;
+    const auto names = help_options(help.out);
+    ASSERT_GT(names.size(), 5u) << help.out;
+    for (const auto& name : names) {
+      if (std::find(excluded.begin(), excluded.end(), name) != excluded.end()) continue;
+      EXPECT_NE(std::find(in_run.begin(), in_run.end(), name), in_run.end())
+          << stage << " --" << name << " is not in run --help";
+    }
+    // The excluded ones are refused by run (exit 2), not silently dropped.
+    for (const auto& name : excluded) {
+      if (name == "image" || name == "output") continue;  // run's own IMAGE and -o DIR
+      EXPECT_EQ(std::find(in_run.begin(), in_run.end(), name), in_run.end()) << name;
+      const auto r = test::run_heatcover({"run", kImage, "--" + name, "x", "-o", "/nonexistent/dir"});
+      EXPECT_EQ(r.exit_code, 2) << name << ": " << r.err;
+      EXPECT_NE(r.err.find("--" + name), std::string::npos) << r.err;
+    }
+  }
+}
+
+// 14. Every option name shared by commands is declared once (pipeline/StageOptions.hpp):
+// the option declarations of pipeline/*.cpp name each option once, but for each command's
+// own input and output files and bench top's --json FILE (missions --json is a switch).
+TEST(OptionDeclarations, EverySharedOptionIsDeclaredOnce) {
+  const std::regex declaration(R"re(\("([a-z][a-z0-9_-]*)(?:,[a-z])?",\s*(?:po::|new |value,))re");
+  std::map<std::string, int> count;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(std::string(HEATCOVER_SOURCE_DIR) + "/pipeline")) {
+    if (e.path().extension() != ".cpp") continue;
+    ++files;
+    const std::string text = test::read_file(e.path().string());
+    for (std::sregex_iterator it(text.begin(), text.end(), declaration), end; it != end; ++it) ++count[(*it)[1]];
+  }
+  ASSERT_GT(files, 20);
+  const std::vector<std::string> own = {"image", "output", "input", "routes", "heat", "json"};
+  EXPECT_GT(count["firmware"], 0);
+  for (const auto& [name, n] : count) {
+    if (std::find(own.begin(), own.end(), name) != own.end()) continue;
+    EXPECT_EQ(n, 1) << "--" << name << " is declared " << n << " times in pipeline/";
+  }
+}
+
+// 15. One meaning per name: --record appends (plan, run); missions takes RECORD positionally.
+TEST(OptionDeclarations, RecordAlwaysMeansAppend) {
+  const auto missions = test::run_heatcover({"missions", "--help"});
+  ASSERT_EQ(missions.exit_code, 0);
+  const auto names = help_options(missions.out);
+  EXPECT_EQ(std::find(names.begin(), names.end(), "record"), names.end()) << missions.out;
+  EXPECT_EQ(missions.out.rfind("Usage: heatcover missions RECORD", 0), 0u) << missions.out;
+  for (const char* command : {"plan", "run"}) {
+    const auto help = test::run_heatcover({command, "--help"});
+    const auto at = help.out.find("--record");
+    ASSERT_NE(at, std::string::npos) << command;
+    EXPECT_NE(help.out.find("append", at), std::string::npos) << command;
+  }
+}
+
+// 16. The README's command table: one row per command, its input written positionally.
+TEST(ReadmeAgrees, CommandTableNamesEveryCommand) {
+  const std::string text = readme();
+  const auto table = text.find("| command | input (positional) | output | option groups |");
+  ASSERT_NE(table, std::string::npos);
+  const std::string rows = text.substr(table, text.find("\n\n", table) - table);
+  for (const char* c : {"info", "tile", "classify", "plan", "export", "render", "run", "missions", "bench"})
+    EXPECT_NE(rows.find(std::string("| `") + c + "` |"), std::string::npos) << c;
+  EXPECT_EQ(text.find("missions --record"), std::string::npos);
 }

@@ -81,3 +81,20 @@ TEST_F(MissionsCommandTest, BadInputs) {
 }
 
 }  // namespace
+
+// RECORD is positional; the old `missions --record FILE` still reads FILE, with a warning
+// (everywhere else --record FILE appends a mission to FILE).
+TEST_F(MissionsCommandTest, RecordOptionIsADeprecatedSpellingOfTheRecord) {
+  ASSERT_EQ(run_heatcover({"missions", record, "--add", dir + "/routes.geojson", "-q"}).exit_code, 0);
+  const auto positional = run_heatcover({"missions", record, "--json"});
+  ASSERT_EQ(positional.exit_code, 0) << positional.err;
+  EXPECT_EQ(positional.err.find("deprecated"), std::string::npos) << positional.err;
+  const auto old = run_heatcover({"missions", "--record", record, "--json"});
+  ASSERT_EQ(old.exit_code, 0) << old.err;
+  EXPECT_EQ(old.out, positional.out);
+  EXPECT_NE(old.err.find("missions: warning: --record FILE is deprecated here"), std::string::npos) << old.err;
+  const auto quiet = run_heatcover({"missions", "--record=" + record, "--json", "-q"});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.out, positional.out);
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+}
