@@ -7,6 +7,8 @@ add_library(heatcover_export STATIC
   RoutesGeoJson.cpp
   Export.cpp
   ExportOptionsCheck.cpp
+  FormatRegistry.cpp
+  Formats.cpp
   MissionItems.cpp
   Dem.cpp
   QgcPlan.cpp

@@ -20,6 +20,7 @@
 #include "pipeline/Cli.hpp"
 #include "pipeline/StageOptions.hpp"
 #include "plan/PaperBench.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::cli {
 namespace {
@@ -45,11 +46,8 @@ std::string pretty_algorithm(const std::string& a) {
   const std::string suffix = "+return";
   if (a.size() > suffix.size() && a.compare(a.size() - suffix.size(), suffix.size(), suffix) == 0)
     return pretty_algorithm(a.substr(0, a.size() - suffix.size())) + " (return)";
-  if (a == "zigzag") return "Zig-Zag";
-  if (a == "greedy") return "Na-Greedy";
-  if (a == "heuristic-greedy") return "Heu-Greedy";
-  if (a == "svrec") return "SVReC";
-  return a;
+  const plan::PlannerEntry* e = plan::find_planner(a);
+  return e && !e->paper_name.empty() ? e->paper_name : a;
 }
 
 // Cells of one table: settings with n UAVs whose map is the scene or a random map of `kind`.
@@ -316,7 +314,7 @@ int bench_paper_command(int argc, char** argv) {
   add_seed_option(desc, o.seed, "base seed of maps and start cells");
   desc.add_options()
       ("scene", po::value(&scene), "heat raster whose centre 19 x 20 cells replace the stand-in scene");
-  add_algorithm_option(desc, po::value(&algorithms)->composing(), "planner to include (repeatable; default: the paper's four)");
+  add_algorithm_option(desc, po::value(&algorithms)->composing(), "planner to include (repeatable): " + plan::planner_list() + "; default the paper's: " + plan::paper_planner_list());
   add_svrec_options(desc, o.planner);
   add_order_option(desc, order);
   add_return_option(desc, o.return_variants, "also every algorithm with each UAV returning to its start");

@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "export/Export.hpp"
+#include "export/FormatRegistry.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 #include "pipeline/StageOptions.hpp"
@@ -16,30 +17,36 @@ int export_command(int argc, char** argv) {
   std::string input, output;
   ExportCli e;
   out::ExportOptions& o = e.options;
+  bool list_formats = false;
   po::options_description desc("Options");
   desc.add_options()
       ("routes", po::value(&input), "routes file written by plan (- = stdin)")
       ("output,o", po::value(&output), "output file (- = stdout); format from the extension or -of");
   add_export_options(desc, e, StageScope::Command);
+  desc.add_options()
+      ("formats", po::bool_switch(&list_formats), "list the formats (name, extensions, files, what, -of aliases) on stdout and exit");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("routes", 1);
   ParsedArgs args = parse(stage, argc, argv, desc, pos, common);
   if (args.help) {
     print_help(stage, "ROUTES.geojson -o OUT [options]",
-               "Writes routes for QGIS and ground stations. Formats: .kml (Google Earth/QGIS: one Folder per\n"
-               "UAV, styles, ExtendedData), .gpx (one rte per UAV), .plan (QGroundControl) and .waypoints\n"
-               "(QGC WPL 110 for Mission Planner/ArduPilot): one file per UAV beside OUT, named after OUT's\n"
-               "stem: -o mission.plan writes mission-uav1.plan, mission-uav2.plan, ... (mission-uav<K>-<site>.plan\n"
-               "when the launch file names the site); with --uav K exactly OUT. .gpkg (routes, waypoints,\n"
-               "cells with --heat), .geojson (a copy, filtered by --uav).",
+               "Writes routes for QGIS and ground stations, in the format of OUT's extension or -of NAME:\n" +
+                   out::export_formats_help() +
+                   "Per-UAV formats write one file per UAV beside OUT, named after OUT's stem:\n"
+                   "-o mission.plan writes mission-uav1.plan, mission-uav2.plan, ... (mission-uav<K>-<site>.plan\n"
+                   "when the launch file names the site); with --uav K exactly OUT.",
                desc);
+    return 0;
+  }
+  if (list_formats) {
+    std::cout << out::export_formats_help();
     return 0;
   }
   if (input.empty()) fail(ExitCode::Usage, stage, "", "missing the routes file (heatcover export ROUTES.geojson -o OUT)");
   if (output.empty()) fail(ExitCode::Usage, stage, "", "missing -o OUT");
   finish_export_options(e, args.vm, common, stage);
-  if (!common.output_format.empty()) o.format = out::export_format_from_name(common.output_format, stage);
+  if (!common.output_format.empty()) o.format = out::export_format_from_name(common.output_format, stage).name;
   out::validate(o);
 
   const out::RoutesDocument routes = out::read_routes_geojson(input, stage);

@@ -10,6 +10,7 @@
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/VehicleProfileFile.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::cli {
 
@@ -60,8 +61,8 @@ void finish_search_options(plan::PlannerOptions& planner, const po::variables_ma
   }
 }
 
-void add_algorithm_option(po::options_description& desc, po::value_semantic* value, const char* help) {
-  desc.add_options()("algorithm", value, help);
+void add_algorithm_option(po::options_description& desc, po::value_semantic* value, const std::string& help) {
+  desc.add_options()("algorithm", value, help.c_str());
 }
 
 void add_return_option(po::options_description& desc, bool& value, const char* help) {
@@ -161,8 +162,8 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("launch", po::value(&p.launch)->composing(), "launch point lon,lat (WGS84); once for all, or once per UAV")
       ("launch-file", po::value(&p.launch_file), "launch sites: points in any OGR format and CRS, optional integer field 'uavs'")
       ("start-cell", po::value(&p.start_cell)->composing(), "start cell row,col; once for all, or once per UAV");
-  add_algorithm_option(desc, po::value(&opt.algorithm)->default_value("best"),
-                       "best (the optimiser, default), zigzag, greedy, heuristic-greedy or svrec");
+  add_algorithm_option(desc, po::value(&opt.algorithm)->default_value(opt.algorithm),
+                       "planner: " + plan::planner_list() + " (plan --help describes each)");
   add_seed_option(desc, opt.seed, "seed for random start cells and the optimiser");
   add_flight_options(desc, p.flight, FlightFor::Plan);
   desc.add_options()

@@ -108,7 +108,7 @@ void finish_search_options(plan::PlannerOptions& planner, const po::variables_ma
 // --algorithm (plan: one; bench paper and speed: repeatable), --return (plan, bench paper,
 // bench best), --trials (bench paper, best, sorties), --sizes and --kinds (bench best and
 // sorties): one declaration each, the value semantic (default, composing) the caller's.
-void add_algorithm_option(po::options_description& desc, po::value_semantic* value, const char* help);
+void add_algorithm_option(po::options_description& desc, po::value_semantic* value, const std::string& help);
 void add_return_option(po::options_description& desc, bool& value, const char* help);
 void add_trials_option(po::options_description& desc, int& trials, const char* help);
 void add_map_options(po::options_description& desc, std::string& sizes, std::string& kinds, const char* sizes_help,

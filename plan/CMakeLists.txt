@@ -3,8 +3,9 @@
 add_library(heatcover_plan STATIC
   HeatGraph.cpp
   Route.cpp
-  Planner.cpp
   PlannerOptionsCheck.cpp
+  PlannerRegistry.cpp
+  Planners.cpp
   StepPlanner.cpp
   ZigZag.cpp
   Greedy.cpp

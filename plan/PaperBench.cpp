@@ -7,6 +7,7 @@
 #include "core/Error.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/PlannerOptionsCheck.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -96,7 +97,7 @@ HeatGraph scene_standin() { return random_heat_graph(19, 20, MapKind::Clustered,
 void validate(const PaperBenchOptions& o, const std::string& stage) {
   if (o.trials < 1 || o.trials > 100000) fail(ExitCode::Usage, stage, "", "--trials must be between 1 and 100000");
   for (const auto& a : o.algorithms) {
-    make_planner(a);  // unknown names fail before any work
+    planner_entry(a, stage);  // unknown names fail before any work
     validate(o.planner, a, stage);
   }
   validate(o.planner, stage);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::plan {
 
@@ -19,8 +20,10 @@ void validate(const PlannerOptions& o, const std::string& stage) {
 
 void validate(const PlannerOptions& o, const std::string& algorithm, const std::string& stage) {
   validate(o, stage);
-  if (algorithm == "best" && o.time_limit_s == 0 && o.max_iterations < 0)
-    fail(ExitCode::Usage, stage, "", "--time-limit 0 without --iterations never ends the optimiser's search: give a positive time limit or --iterations N");
+  const PlannerEntry* entry = find_planner(algorithm);
+  if (entry && entry->has(PlannerCapability::Anytime) && o.time_limit_s == 0 && o.max_iterations < 0)
+    fail(ExitCode::Usage, stage, "", "--time-limit 0 without --iterations: the search of " + algorithm +
+                                      " would never end; give a positive time limit or --iterations N");
 }
 
 }  // namespace heatcover::plan

@@ -11,8 +11,9 @@ namespace heatcover::plan {
 // the time limit), --threads >= 1, --exchange-every >= 0.
 void validate(const PlannerOptions& options, const std::string& stage);
 
-// The same, and the search of an anytime planner (best) must end: a positive time limit or
-// an iteration count (--time-limit 0 without --iterations would search until Ctrl-C).
+// The same, and the search of an anytime planner (plan/PlannerRegistry.hpp, e.g. best) must
+// end: a positive time limit or an iteration count (--time-limit 0 without --iterations
+// would search until Ctrl-C).
 void validate(const PlannerOptions& options, const std::string& algorithm, const std::string& stage);
 
 }  // namespace heatcover::plan

@@ -56,6 +56,15 @@ target_compile_options(heatcover_testsupport PRIVATE ${HEATCOVER_WARNINGS})
 target_compile_definitions(heatcover_testsupport PRIVATE HEATCOVER_BIN="$<TARGET_FILE:heatcover>"
   HEATCOVER_SAMPLES="${HEATCOVER_SAMPLES}" HEATCOVER_FIXTURE_DIR="${HEATCOVER_FIXTURE_DIR}")
 
+# Routes, heat rasters and ground-station samples for the tests of export/ and of the
+# commands that export (support/Exports.hpp); links export/, so apart from heatcover_testsupport.
+add_library(heatcover_export_fixtures STATIC support/Exports.cpp)
+target_include_directories(heatcover_export_fixtures PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heatcover_export_fixtures PUBLIC heatcover_export heatcover_testsupport)
+target_compile_options(heatcover_export_fixtures PRIVATE ${HEATCOVER_WARNINGS})
+target_compile_definitions(heatcover_export_fixtures PRIVATE
+  HEATCOVER_TEST_DATA="${HEATCOVER_TEST_DATA}" HEATCOVER_CHECK_OUTPUTS="${HEATCOVER_CHECK_OUTPUTS}")
+
 # The CTest fixture `haiti`: trains the sample once before the tests that need it.
 add_executable(heatcover_make_fixtures support/MakeFixtures.cpp)
 target_link_libraries(heatcover_make_fixtures PRIVATE heatcover_testsupport)
@@ -72,3 +81,20 @@ add_subdirectory(export)
 add_subdirectory(pipeline)
 add_subdirectory(robustness)
 add_subdirectory(qgis)
+
+# The README's shell examples, run as written on the bundled sample in one scratch folder
+# (tests/tools/doc_examples.py: ```sh blocks in order; `<!-- example: ... -->` comments
+# above a block say what is skipped and why, or name an input no earlier block writes).
+add_test(NAME DocExamples.Readme
+  COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_examples.py
+          --doc ${CMAKE_SOURCE_DIR}/README.md --heatcover $<TARGET_FILE:heatcover>
+          --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/readme-examples)
+set_tests_properties(DocExamples.Readme PROPERTIES LABELS "cli;long" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S} COST 1000
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# ... and the runner itself runs, skips and reports a failing example as such.
+add_test(NAME DocExamples.FailingExampleFails
+  COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_examples.py
+          --doc ${CMAKE_CURRENT_SOURCE_DIR}/tools/data/failing-example.md --heatcover $<TARGET_FILE:heatcover>
+          --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/failing-example)
+set_tests_properties(DocExamples.FailingExampleFails PROPERTIES LABELS "cli" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "failing-example.md: 2 blocks run, 1 skipped, 1 failed")

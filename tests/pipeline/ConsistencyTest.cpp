@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "export/ExportFixtures.hpp"
+#include "support/Exports.hpp"
 #include "export/Palette.hpp"
 #include "geo/Gdal.hpp"
 #include "support/HaitiFixture.hpp"
@@ -94,13 +94,13 @@ std::string black_corner_copy(const std::string& dir) {
 
 // 1. The README's plan example: its launch point lies inside the bundled scene.
 TEST(ReadmeAgrees, PlanExampleRunsOnTheSample) {
-  std::vector<std::string> cmd = readme_command("heatcover plan HEAT.tif");
-  ASSERT_GT(cmd.size(), 3u) << "README has no `heatcover plan HEAT.tif` example";
+  std::vector<std::string> cmd = readme_command("heatcover plan heat.tif -o routes.geojson --uavs");
+  ASSERT_GT(cmd.size(), 3u) << "README has no `heatcover plan heat.tif -o routes.geojson --uavs` example";
   const std::string dir = test::temp_dir("readme-plan");
   std::vector<std::string> args(cmd.begin() + 1, cmd.end());
   for (auto& a : args) {
-    if (a == "HEAT.tif") a = test::haiti().heat;
-    if (a == "ROUTES.geojson") a = dir + "/routes.geojson";
+    if (a == "heat.tif") a = test::haiti().heat;
+    if (a == "routes.geojson") a = dir + "/routes.geojson";
   }
   args.insert(args.end(), {"--iterations", "100", "-q"});  // bounded work; the example's options as written
   const auto r = test::run_heatcover(args);
@@ -345,7 +345,8 @@ std::vector<std::string> help_options(const std::string& help) {
 
 // 13. run takes the union of its stages' options: every option of tile, classify, plan and
 // export is in run --help, except the per-stage inputs and outputs run names itself (DIR's
-// files) and export's --uav (DIR holds every UAV); those are refused as unknown options.
+// files), export's --uav (DIR holds every UAV) and --formats (a listing); those are refused
+// as unknown options.
 TEST(RunOptions, HelpListsEveryOptionOfEveryStage) {
   const auto run = test::run_heatcover({"run", "--help"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -356,7 +357,7 @@ TEST(RunOptions, HelpListsEveryOptionOfEveryStage) {
       {"classify",
        {"image", "output", "save-model", "report", "suggest", "suggest-out", "probabilities", "classes-out", "cells"}},
       {"plan", {"input", "output"}},
-      {"export", {"routes", "output", "uav", "heat"}},
+      {"export", {"routes", "output", "uav", "heat", "formats"}},
   };
   for (const auto& [stage, excluded] : stages) {
     const auto help = test::run_heatcover({stage, "--help"});
