@@ -80,17 +80,12 @@ const ExportFormat& export_format_from_path(const std::string& path, const std::
 
 std::vector<std::string> export_routes(const RoutesDocument& routes, const std::string& target,
                                        const ExportOptions& options) {
+  validate(options);
   geo::init_gdal();
   const ExportFormat& fmt = options.format.empty() ? export_format_from_path(target, options.stage)
                                                    : export_format_from_name(options.format, options.stage);
   if (routes.uavs.empty()) fail(ExitCode::Data, options.stage, "", "the routes hold no UAV");
   const auto uavs = selected_uavs(routes, options);
-  if (options.altitude_m && !(*options.altitude_m > 0))
-    fail(ExitCode::Usage, options.stage, "", "--altitude must be positive");
-  if (options.speed_mps && !(*options.speed_mps > 0))
-    fail(ExitCode::Usage, options.stage, "", "--speed must be positive");
-  if (options.hover_s && !(*options.hover_s >= 0))
-    fail(ExitCode::Usage, options.stage, "", "--hover must not be negative");
   const auto dem = open_dem(options);
 
   if (!fmt.per_uav) {
@@ -148,6 +143,7 @@ std::vector<std::string> export_all(const RoutesDocument& routes, const std::str
   ExportOptions options = all.export_options;
   options.uav = 0;
   options.format.clear();
+  validate(options);
   if (routes.uavs.empty()) fail(ExitCode::Data, options.stage, "", "the routes hold no UAV");
   const auto uavs = selected_uavs(routes, options);
   const auto dem = open_dem(options);

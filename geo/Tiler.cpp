@@ -16,8 +16,14 @@
 
 namespace heatcover::geo {
 
+void validate(const TileOptions& options) {
+  validate(options.grid);
+  validate(options.read);
+}
+
 TileResult tile_image(const TileOptions& options, const ProgressFn& progress) {
   const ScopedStage stage("tile");
+  validate(options);
   TileResult result;
   // The output target is checked before any pixel is read (CellLayerWriter refuses an
   // existing file without --overwrite), so a refusal is immediate.

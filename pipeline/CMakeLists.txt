@@ -16,6 +16,8 @@ add_library(heatcover_pipeline STATIC
   RunMission.cpp
   RunOutputs.cpp
   StageOptions.cpp
+  TileStageOptions.cpp
+  ExportStageOptions.cpp
   GridCli.cpp
   MissionRecording.cpp
   MissionsCommand.cpp

@@ -9,6 +9,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
 #include "export/MissionRecord.hpp"
 #include "geo/Tiler.hpp"
@@ -127,10 +128,34 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
 
 }  // namespace
 
-RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
+void validate(const RunOptions& o) {
+  const ScopedStage stage(kStage);
   if (o.output_dir.empty()) fail(ExitCode::Usage, kStage, "", "no output folder given (-o DIR)");
   if (o.image.empty() && o.classify.landcover.empty())
     fail(ExitCode::Usage, kStage, "", "no image given (heatcover run IMAGE --labels LABELS -o DIR)");
+  // The stages' own checks, as the stages will see their options (run names their files).
+  classify::ClassifyOptions c = o.classify;
+  c.image = o.image;
+  c.output = "heat.tif";
+  c.classes_format.clear();
+  classify::validate(c);
+  PlanOptions p = o.plan;
+  p.stage = kStage;
+  validate(p);
+  out::ExportOptions e = o.export_options;
+  e.stage = kStage;
+  e.uav = 0;
+  out::validate(e);
+  geo::PixelReadOptions cells_read;
+  cells_read.max_pixels_per_cell = o.cells_max_pixels_per_cell;
+  geo::validate(cells_read);
+  // An unbudgeted return home.
+  if (o.export_options.end == out::MissionEnd::Rtl && !o.plan.return_to_launch)
+    fail(ExitCode::Usage, kStage, "", "--end rtl with --no-return: the way home would not be budgeted; use --end land or --end loiter");
+}
+
+RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
+  validate(o);
   const fs::path dir(o.output_dir);
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
@@ -159,6 +184,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
     t.output = work.file(run_file::cells);
     t.grid = o.classify.grid;
     t.read.src_nodata = o.classify.src_nodata;
+    t.read.max_pixels_per_cell = o.cells_max_pixels_per_cell;
     t.threads = o.classify.threads;
     const geo::TileResult tiled = geo::tile_image(t, scaled(progress, 0.0, 0.15));
     style_cell_grid(t.output, tiled.driver, "tile");

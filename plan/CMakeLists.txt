@@ -3,6 +3,7 @@
 add_library(heatcover_plan STATIC
   HeatGraph.cpp
   Route.cpp
+  PlannerOptionsCheck.cpp
   PlannerRegistry.cpp
   Planners.cpp
   StepPlanner.cpp

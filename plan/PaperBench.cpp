@@ -5,7 +5,10 @@
 #include <map>
 
 #include "core/ErrorContext.hpp"
+#include "core/Error.hpp"
 #include "plan/Metrics.hpp"
+#include "plan/PlannerOptionsCheck.hpp"
+#include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -92,8 +95,18 @@ std::vector<PaperSetting> paper_settings() {
 
 HeatGraph scene_standin() { return random_heat_graph(19, 20, MapKind::Clustered, 2022); }
 
+void validate(const PaperBenchOptions& o, const std::string& stage) {
+  if (o.trials < 1 || o.trials > 100000) fail(ExitCode::Usage, stage, "", "--trials must be between 1 and 100000");
+  for (const auto& a : o.algorithms) {
+    planner_entry(a, stage);  // unknown names fail before any work
+    validate(o.planner, a, stage);
+  }
+  validate(o.planner, stage);
+}
+
 PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& progress) {
   const ScopedStage stage("bench");
+  validate(o);
   const auto t0 = Clock::now();
   const std::vector<PaperSetting> settings = paper_settings();
   std::vector<std::unique_ptr<Planner>> planners;

@@ -4,6 +4,11 @@ heatcover_add_gtest(export_routes_tests
   LIBS heatcover_export heatcover_testsupport
   LABELS unit)
 
+heatcover_add_gtest(export_options_check_tests
+  SOURCES ExportOptionsCheckTest.cpp
+  LIBS heatcover_export heatcover_testsupport
+  LABELS unit)
+
 heatcover_add_gtest(export_ground_station_tests
   SOURCES GroundStationTest.cpp
   LIBS heatcover_export_fixtures
