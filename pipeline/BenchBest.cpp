@@ -36,10 +36,10 @@ int bench_best_command(int argc, char** argv) {
       ("kinds", po::value(&kinds_text)->default_value(kinds_text), "map kinds: random, clustered, continuous (uniform heat)")
       ("fleets", po::value(&fleets_text)->default_value(fleets_text), "fleet sizes: 1, 6 (the paper's)")
       ("time-limit", po::value(&time_limit), "optimiser time per plan (default 2s)")
-      ("iterations", po::value(&iterations), "optimiser iterations per plan instead (reproducible)")
+      ("iterations", po::value(&iterations), "optimiser iterations per plan instead (reproducible; with --threads N, steps of N perturbations)")
       ("seed", po::value(&seed)->default_value(1), "base seed of maps and start cells")
       ("threads", po::value(&threads), "optimiser threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS)")
-      ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)")
+      ("exchange-every", po::value(&exchange_every), "parallel search: independent workers exchanging their best plan every N iterations instead of parallel proposals (tuning)")
       ("return", po::bool_switch(&ret), "every UAV returns to its start (both planners)");
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -161,7 +161,7 @@ int bench_best_command(int argc, char** argv) {
                 "(%d thread%s, %s)\n",
                 rows, all_best / std::max(1.0, all_sv), all_min, all_best / std::max(1, rows * trials), o.threads,
                 o.threads == 1 ? "" : "s",
-                o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + " iterations per thread").c_str()
+                o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + (o.threads > 1 && o.exchange_every <= 0 ? " steps" : " iterations per thread")).c_str()
                                       : (std::to_string(o.time_limit_s) + " s per plan").c_str());
   std::cout << buf;
   return 0;

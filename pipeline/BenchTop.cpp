@@ -76,22 +76,27 @@ int bench_top_command(int argc, char** argv) {
   uint64_t seed = 1;
   std::string threads;
   long exchange_every = 0;
+  std::string distances = "euclidean";
   po::options_description desc("Options");
   desc.add_options()
       ("input", po::value(&inputs)->composing(), "Chao TOP instance files or folders of them (p*.txt)")
       ("bks", po::value(&bks_path), "best-known scores: chaoResults.txt (name score) or chao_top_bks.csv")
       ("time-limit", po::value(&time_limit), "time per instance (default 2s)")
-      ("iterations", po::value(&iterations), "iterations per instance instead of a time limit (reproducible)")
+      ("iterations", po::value(&iterations), "iterations per instance instead of a time limit (reproducible; with --threads N, N perturbations each)")
       ("seed", po::value(&seed)->default_value(1), "seed of the search")
-      ("threads", po::value(&threads), "search threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS); --iterations is per thread")
-      ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)")
+      ("threads", po::value(&threads), "search threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS)")
+      ("exchange-every", po::value(&exchange_every), "parallel search: independent workers exchanging their best plan every N iterations instead of parallel proposals (tuning)")
+      ("distances", po::value(&distances),
+       "euclidean (the default: exact lengths, as the instance files give the points) or truncated (every "
+       "distance truncated to one decimal, Chao's convention, under which the literature's best-known scores "
+       "such as chao_top_bks.csv were computed: the like-for-like comparison with --bks)")
       ("json", po::value(&json_path), "write every instance's routes (point indices) and scores to this JSON file");
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("input", -1);
   ParsedArgs args = parse("bench top", argc, argv, desc, pos, common);
   if (args.help) {
-    print_help("bench top", "FILE|DIR... [--bks FILE] [--time-limit T] [--threads N] [--json OUT]",
+    print_help("bench top", "FILE|DIR... [--bks FILE] [--distances euclidean|truncated] [--time-limit T] [--threads N] [--json OUT]",
                "Solves Chao team orienteering instances with the optimiser behind --algorithm best and "
                "prints score, best-known score and gap per instance and per set (markdown).",
                desc);
@@ -111,6 +116,8 @@ int bench_top_command(int argc, char** argv) {
   o.threads = parse_threads(threads);
   if (exchange_every < 0) fail(ExitCode::Usage, "bench", "", "--exchange-every must not be negative");
   o.exchange_every = exchange_every;
+  if (distances != "euclidean" && distances != "truncated")
+    fail(ExitCode::Usage, "bench", "", "--distances must be euclidean or truncated, not '" + distances + "'");
 
   const std::vector<std::string> files = instance_files(inputs);
   std::map<std::string, double> bks;
@@ -125,6 +132,7 @@ int bench_top_command(int argc, char** argv) {
     Row r;
     r.file = f;
     r.inst = plan::read_top_instance(f);
+    r.inst.truncated_distances = distances == "truncated";
     r.result = plan::solve_top(r.inst, o);
     // Independent feasibility: lengths recomputed from the points, scores counted once.
     std::vector<uint8_t> seen(r.inst.points.size(), 0);
@@ -185,6 +193,11 @@ int bench_top_command(int argc, char** argv) {
   };
   for (const auto& [name, s] : sets) line(name, s);
   if (sets.size() > 1) line("all", all);
+  std::cout << "\nDistances: "
+            << (distances == "truncated"
+                    ? "truncated to one decimal (Chao's convention, as the literature's best-known scores)"
+                    : "Euclidean (the literature's best-known scores use truncated ones: --distances truncated)")
+            << "\n";
 
   if (!json_path.empty()) {
     CPLJSONObject root;
@@ -192,6 +205,7 @@ int bench_top_command(int argc, char** argv) {
     root.Add("max_iterations", static_cast<GInt64>(o.max_iterations));
     root.Add("seed", static_cast<GInt64>(seed));
     root.Add("threads", o.threads);
+    root.Add("distances", distances);
     CPLJSONArray list;
     for (const auto& r : rows) {
       CPLJSONObject x;

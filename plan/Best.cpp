@@ -242,6 +242,7 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
     stats->final_reward = plan_reward(out);
     stats->iterations = ost.iterations;
     stats->seconds = ost.seconds;
+    stats->adoptions = ost.adoptions;
   }
   return out;
 }

@@ -25,6 +25,7 @@ struct BestStats {
   double final_reward = 0;
   long iterations = 0;
   double seconds = 0;
+  long adoptions = 0;  // OrienteeringStats::adoptions
 };
 
 // start: a plan to improve (for example SVReC's on the same input); nullopt builds a

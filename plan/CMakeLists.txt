@@ -21,6 +21,7 @@ add_library(heatcover_plan STATIC
   orienteering/Destroy.cpp
   orienteering/Driver.cpp
   orienteering/Parallel.cpp
+  orienteering/Proposals.cpp
   Top.cpp
   Transit.cpp
   Best.cpp

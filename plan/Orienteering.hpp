@@ -136,16 +136,20 @@ struct OrienteeringOptions {
   // Called about every 50 ms with the fraction of the time/iteration budget used; returns
   // false to stop (the best solution so far is returned).
   std::function<bool(double)> keep_going;
-  // Independent searches in parallel (plan/orienteering/Parallel.cpp): worker k seeded
-  // seed + k, max_iterations per worker. Without a time limit, every exchange_every
-  // iterations (a barrier) each worker k > 0 whose best is worse than the best of all
-  // continues from that one (ties to the lowest worker); worker 0 is the one-thread search
-  // and never takes another's plan, so for a fixed --iterations, threads > 1 never return
-  // less than threads = 1, and a fixed (seed, iterations, threads) gives the same solution
-  // on every run. With a time limit the exchange never waits (post or take the best).
-  // keep_going is called from worker 0 only.
+  // threads > 1: by default parallel proposals inside one annealing run
+  // (plan/orienteering/Proposals.cpp): each step, every worker perturbs a copy of the
+  // current solution (worker k seeded seed + k), and the best proposal, then any others
+  // that changed other routes, go through the acceptance; max_iterations counts steps of
+  // `threads` perturbations each. With exchange_every > 0 instead: independent searches
+  // (plan/orienteering/Parallel.cpp), max_iterations per worker; without a time limit,
+  // every exchange_every iterations (a barrier) each worker k > 0 whose best is worse than
+  // the best of all continues from that one (ties to the lowest worker); worker 0 is the
+  // one-thread search and never takes another's plan, so at a fixed --iterations they
+  // never return less than threads = 1; with a time limit the exchange never waits. Either
+  // way a fixed (seed, iterations, threads) gives the same solution on every run, and
+  // keep_going is called from worker 0 (the calling thread) only.
   int threads = 1;
-  long exchange_every = 0;  // 0: the default (SearchParams::exchange_every)
+  long exchange_every = 0;  // > 0: independent workers exchanging every this many iterations
   // Internal (set by the parallel driver on each worker): called at the top of
   // iterations exchange_every, 2 x exchange_every, ... with the worker's best solution
   // and its length; returns true after replacing both with the solution to continue from.
@@ -156,8 +160,9 @@ struct OrienteeringStats {
   long iterations = 0;
   double seconds = 0;
   double initial_score = 0;
-  int threads = 1;       // workers that ran (iterations: their sum)
-  long adoptions = 0;    // times a worker continued from another's best
+  int threads = 1;       // workers that ran (iterations: their perturbations, summed)
+  long adoptions = 0;    // independent workers: times one continued from another's best;
+                         // proposals: proposals taken beside the first of their step
 };
 
 // Iterated local search with destroy/repair perturbations and simulated-annealing

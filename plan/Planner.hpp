@@ -29,10 +29,11 @@ struct PlannerOptions {
   uint64_t seed = 1;
   double time_limit_s = 2.0;  // for anytime optimisers
   long max_iterations = -1;   // -1: until time_limit_s; fixed count makes runs reproducible
-  // Worker threads of parallel planners (`best`: its starting walks and its search, each
-  // worker max_iterations); 1 = one thread. Reproducible for a fixed count and --iterations.
+  // Worker threads of parallel planners (`best`: its starting walks and its search, whose
+  // max_iterations are then steps of `threads` parallel proposals; OrienteeringOptions);
+  // 1 = one thread. Reproducible for a fixed count and --iterations.
   int threads = 1;
-  long exchange_every = 0;  // iterations between exchanges of the parallel search; 0: default
+  long exchange_every = 0;  // > 0: independent searches exchanging every this many iterations
 };
 
 class Planner {

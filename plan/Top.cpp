@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/Error.hpp"
@@ -15,7 +16,31 @@ std::string base_name(const std::string& path) {
   return b;
 }
 
+// Chao's one-decimal truncation of every distance (TopInstance::truncated_distances).
+class TruncatedDistances : public DetourOracle {
+ public:
+  explicit TruncatedDistances(const TopInstance& inst) : inst_(inst) {}
+  double length(int a, int b) const override {
+    // Customers are points 1 .. N-2; the start and end nodes follow them (top_problem).
+    return top_distance(inst_, point_of(a), point_of(b));
+  }
+
+ private:
+  int point_of(int node) const {
+    const int customers = int(inst_.points.size()) - 2;
+    if (node < customers) return node + 1;
+    return (node - customers) % 2 == 0 ? 0 : int(inst_.points.size()) - 1;
+  }
+  const TopInstance& inst_;
+};
+
 }  // namespace
+
+double top_distance(const TopInstance& inst, int a, int b) {
+  const double d = std::hypot(inst.points[a].x - inst.points[b].x, inst.points[a].y - inst.points[b].y);
+  // The small epsilon keeps a distance like 8.3 (8.2999999... in binary) at 8.3.
+  return inst.truncated_distances ? std::floor(d * 10.0 + 1e-9) / 10.0 : d;
+}
 
 TopInstance read_top_instance(const std::string& path) {
   std::ifstream in(path);
@@ -121,13 +146,17 @@ OrienteeringProblem top_problem(const TopInstance& inst) {
     v.budget.max_length = inst.tmax;
   }
   OrienteeringProblem p(std::move(customers), std::move(vehicles));
+  // Truncated distances: the matrix is filled through an oracle (used only while building
+  // it; the instance outlives nothing here, so the oracle is dropped right after).
+  if (inst.truncated_distances) p.set_detour_oracle(std::make_shared<TruncatedDistances>(inst));
   p.build_matrix();
+  if (inst.truncated_distances) p.set_detour_oracle(nullptr);
   p.build_neighbours(p.node_count());  // complete, sorted by distance
   return p;
 }
 
 double top_route_length(const TopInstance& inst, const std::vector<int>& route) {
-  auto d = [&](int a, int b) { return std::hypot(inst.points[a].x - inst.points[b].x, inst.points[a].y - inst.points[b].y); };
+  auto d = [&](int a, int b) { return top_distance(inst, a, b); };
   int prev = 0;
   double len = 0;
   for (int i : route) len += d(prev, i), prev = i;

@@ -27,6 +27,9 @@ struct TopInstance {
   int vehicles = 0;
   double tmax = 0;
   std::vector<TopPoint> points;  // points[0] = start, points.back() = end
+  // Chao's convention, under which the literature's best-known scores were computed: every
+  // distance truncated to one decimal (floor(10 d) / 10). Off: exact Euclidean lengths.
+  bool truncated_distances = false;
 };
 
 // Throws Error(Input) if the file cannot be read, Error(Data) naming the line if malformed.
@@ -48,6 +51,9 @@ struct TopResult {
 };
 
 TopResult solve_top(const TopInstance& inst, const OrienteeringOptions& options);
+
+// Distance between two points under the instance's convention (exact or truncated).
+double top_distance(const TopInstance& inst, int a, int b);
 
 // Length of a path through the given point indices from the start to the end point.
 double top_route_length(const TopInstance& inst, const std::vector<int>& route);

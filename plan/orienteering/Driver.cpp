@@ -29,6 +29,75 @@
 #include "plan/orienteering/Parallel.hpp"
 #include "plan/orienteering/Search.hpp"
 
+namespace heatcover::plan::orienteering {
+
+void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int>& all_routes) {
+  std::vector<int> touched = s.visited_nodes();
+  for (int k = 0; k < p.vehicle_count(); ++k) touched.push_back(p.start_node(k));
+  s.local_search(touched, all_routes);
+  // Sparse mode: grow every route into unvisited areas while its budget allows.
+  for (bool grown = !s.full(); grown && !s.stopped();) {
+    grown = false;
+    for (int k = 0; k < p.vehicle_count(); ++k) grown |= s.extend(k);
+  }
+  if (!s.full() && !s.stopped()) s.local_search(s.visited_nodes(), all_routes);
+}
+
+int perturb(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes,
+            long it, bool* give_up) {
+  const int visited = s.visited_count();
+  if (visited == 0 && it > 0) {
+    // Nothing fits at all; keep trying insertions only.
+    std::vector<int> pool = s.unvisited_near(std::vector<int>{});
+    if (s.repair(pool, 0.0) == 0 && s.full()) {
+      *give_up = true;
+      return visited;
+    }
+  }
+  const int qmax = std::max(2, std::min(params.max_destroy, int(params.destroy_share * visited) + 1));
+  const int q = 1 + s.rng().below(qmax);
+  // Grids (sparse lists) re-walk a stretch of a route (Search::rewalk) in one iteration
+  // of params.rewalk_one_in; otherwise destroy q customers and repair greedily.
+  const bool rewalk = !s.full() && s.rng().below(params.rewalk_one_in) == 0;
+  const int op = s.rng().below(p.vehicle_count() > 1 ? 5 : 4);
+  std::vector<int> removed;
+  std::vector<int> ins;
+  if (rewalk) {
+    ins = s.rewalk(q, &removed);
+  } else {
+    removed = s.destroy(op, q);
+  }
+  std::vector<int> touched = removed;
+  std::vector<int> pool = s.unvisited_near(removed);
+  if (!s.full()) {
+    pool.insert(pool.end(), removed.begin(), removed.end());
+  }
+  s.repair(pool, params.noise_levels[s.rng().below(3)], &ins);
+  if (!s.full()) s.extend(s.rng().below(p.vehicle_count()), &ins);
+  touched.insert(touched.end(), ins.begin(), ins.end());
+  // Route neighbours of the removal sites are where 2-opt/relocation can now gain.
+  std::vector<int> routes;
+  if (s.full()) {
+    routes = all_routes;
+  } else {
+    std::vector<uint8_t> mark(p.vehicle_count(), 0);
+    for (int u : touched)
+      if (s.route_of(u) >= 0) mark[s.route_of(u)] = 1;
+    for (int u : removed)
+      for (int v : p.neighbours(u))
+        if (s.route_of(v) >= 0) {
+          mark[s.route_of(v)] = 1;
+          touched.push_back(v);
+        }
+    for (int k = 0; k < p.vehicle_count(); ++k)
+      if (mark[k]) routes.push_back(k);
+  }
+  s.local_search(touched, routes);
+  return visited;
+}
+
+}  // namespace heatcover::plan::orienteering
+
 namespace heatcover::plan {
 namespace {
 
@@ -70,7 +139,9 @@ class StopRule {
 OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                         const OrienteeringOptions& options, OrienteeringStats* stats) {
   using orienteering::Search;
-  if (options.threads > 1 && !options.exchange) return orienteering::solve_parallel(p, initial, options, stats);
+  if (options.threads > 1 && !options.exchange)
+    return options.exchange_every > 0 ? orienteering::solve_parallel(p, initial, options, stats)
+                                      : orienteering::solve_proposals(p, initial, options, stats);
   const orienteering::SearchParams params;
   long it = 0, since_best = 0;
   StopRule rule(options, params, it);
@@ -93,17 +164,7 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
   s.load(init);
   std::vector<int> all_routes(p.vehicle_count());
   for (int k = 0; k < p.vehicle_count(); ++k) all_routes[k] = k;
-  {
-    std::vector<int> touched = s.visited_nodes();
-    for (int k = 0; k < p.vehicle_count(); ++k) touched.push_back(p.start_node(k));
-    s.local_search(touched, all_routes);
-    // Sparse mode: grow every route into unvisited areas while its budget allows.
-    for (bool grown = !s.full(); grown && !s.stopped();) {
-      grown = false;
-      for (int k = 0; k < p.vehicle_count(); ++k) grown |= s.extend(k);
-    }
-    if (!s.full() && !s.stopped()) s.local_search(s.visited_nodes(), all_routes);
-  }
+  orienteering::polish_start(s, p, all_routes);
   auto best = s.snapshot();
   double best_len = s.total_length();
   auto cur = best;
@@ -136,52 +197,9 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
         since_best = 0;
       }
     }
-    const int visited = s.visited_count();
-    if (visited == 0 && it > 0) {
-      // Nothing fits at all; keep trying insertions only.
-      std::vector<int> pool = s.unvisited_near(std::vector<int>{});
-      if (s.repair(pool, 0.0) == 0 && s.full()) break;
-    }
-    const int qmax = std::max(2, std::min(params.max_destroy, int(params.destroy_share * visited) + 1));
-    const int q = 1 + s.rng().below(qmax);
-    // Grids (sparse lists) re-walk a stretch of a route (Search::rewalk) in one iteration
-    // of params.rewalk_one_in; otherwise destroy q customers and repair greedily.
-    const bool rewalk = !s.full() && s.rng().below(params.rewalk_one_in) == 0;
-    const int op = s.rng().below(p.vehicle_count() > 1 ? 5 : 4);
-    std::vector<int> removed;
-    std::vector<int> ins;
-    if (rewalk) {
-      ins = s.rewalk(q, &removed);
-    } else {
-      removed = s.destroy(op, q);
-    }
-    std::vector<int> touched = removed;
-    std::vector<int> pool = s.unvisited_near(removed);
-    if (!s.full()) {
-      pool.insert(pool.end(), removed.begin(), removed.end());
-    }
-    s.repair(pool, params.noise_levels[s.rng().below(3)], &ins);
-    if (!s.full()) s.extend(s.rng().below(p.vehicle_count()), &ins);
-    touched.insert(touched.end(), ins.begin(), ins.end());
-    // Route neighbours of the removal sites are where 2-opt/relocation can now gain.
-    std::vector<int> routes;
-    if (s.full()) {
-      routes = all_routes;
-    } else {
-      std::vector<uint8_t> mark(p.vehicle_count(), 0);
-      for (int u : touched)
-        if (s.route_of(u) >= 0) mark[s.route_of(u)] = 1;
-      for (int u : removed)
-        for (int v : p.neighbours(u))
-          if (s.route_of(v) >= 0) {
-            mark[s.route_of(v)] = 1;
-            touched.push_back(v);
-          }
-      for (int k = 0; k < p.vehicle_count(); ++k)
-        if (mark[k]) routes.push_back(k);
-    }
-    s.local_search(touched, routes);
-
+    bool give_up = false;
+    const int visited = orienteering::perturb(s, p, params, all_routes, it, &give_up);
+    if (give_up) break;
     const double sc = s.score(), ln = s.total_length();
     if (orienteering::better(sc, ln, best.score, best_len)) {
       best = s.snapshot();

@@ -1,9 +1,27 @@
 #pragma once
-// The parallel orienteering search (OrienteeringOptions::threads > 1): see Parallel.cpp.
+// The parallel orienteering searches (OrienteeringOptions::threads > 1) and the pieces of
+// the one-thread loop (Driver.cpp) they share.
+#include <vector>
+
 #include "plan/Orienteering.hpp"
+#include "plan/orienteering/Acceptance.hpp"
 
 namespace heatcover::plan::orienteering {
 
+// The local search (and, on grids, route growth) on the starting solution.
+void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int>& all_routes);
+
+// One perturbation of iteration `it`: destroy or re-walk, repair, local search on what
+// changed. Returns the customers visited before it; *give_up when nothing fits at all.
+int perturb(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes,
+            long it, bool* give_up);
+
+// Parallel proposals inside one annealing run (the default; Proposals.cpp).
+OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const OrienteeringSolution& initial,
+                                     const OrienteeringOptions& options, OrienteeringStats* stats);
+
+// Independent searches exchanging their best every exchange_every iterations
+// (OrienteeringOptions::exchange_every > 0; Parallel.cpp).
 OrienteeringSolution solve_parallel(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                     const OrienteeringOptions& options, OrienteeringStats* stats);
 

@@ -283,6 +283,8 @@ class Search {
   }
 
   const std::vector<int>& route_seq(int k) const { return seq_[k]; }
+  double route_length(int k) const { return len_[k]; }
+  int route_count(int k) const { return cnt_[k]; }
   int route_of(int u) const { return route_of_[u]; }
   bool full() const { return full_; }
   Rng& rng() { return rng_; }

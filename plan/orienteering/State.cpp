@@ -17,7 +17,10 @@ Search::Search(const OrienteeringProblem& p, uint64_t seed) : p_(p), rng_{seed} 
   reach_.assign(size_t(p.customer_count()) * m, 0);
   for (int u = 0; u < p.customer_count(); ++u)
     for (int k = 0; k < m; ++k) {
-      const double lb = p.straight_dist(p.start_node(k), u) + p.straight_dist(u, p.end_node(k));
+      double lb = p.straight_dist(p.start_node(k), u) + p.straight_dist(u, p.end_node(k));
+      // Complete lists (a distance matrix): the exact single-visit length when shorter,
+      // i.e. for distances below the straight line (Chao's truncated ones; bench top).
+      if (full_) lb = std::min(lb, p.dist(p.start_node(k), u) + p.dist(u, p.end_node(k)));
       reach_[size_t(u) * m + k] = p.vehicle(k).budget.fits(lb, 1) ? 1 : 0;
     }
   if (!full_) build_buckets();

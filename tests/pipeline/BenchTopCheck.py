@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Independent checker for `heatcover bench top --json`: re-reads every instance file,
-recomputes each route's length (start point, listed points, end point; plain Euclidean)
-and the total score (each point once), and compares them with tmax and the reported
-score. Prints one line per instance and exits 1 on any violation."""
+recomputes each route's length (start point, listed points, end point; plain Euclidean, or
+every leg truncated to one decimal when the run says "distances": "truncated") and the
+total score (each point once), and compares them with tmax and the reported score. Prints
+one line per instance and exits 1 on any violation."""
 import json
 import math
 import sys
@@ -30,6 +31,12 @@ def read_instance(path):
 
 def main():
     doc = json.load(open(sys.argv[1]))
+    truncated = doc.get("distances", "euclidean") == "truncated"
+
+    def leg(a, b):
+        d = math.dist(a[:2], b[:2])
+        return math.floor(d * 10 + 1e-9) / 10 if truncated else d
+
     bad = 0
     for inst in doc["instances"]:
         m, tmax, pts = read_instance(inst["file"])
@@ -51,7 +58,7 @@ def main():
                     score += pts[i][2]
             if r:
                 seq = [0] + r + [len(pts) - 1]
-                length = sum(math.dist(pts[a][:2], pts[b][:2]) for a, b in zip(seq, seq[1:]))
+                length = sum(leg(pts[a], pts[b]) for a, b in zip(seq, seq[1:]))
                 worst = max(worst, length)
                 if length > tmax + 1e-6:
                     problems.append("route length %.6f > tmax %g" % (length, tmax))

@@ -83,3 +83,36 @@ TEST(BenchTop, BadInputs) {
   EXPECT_EQ(exists.exit_code, 7) << exists.err;
   EXPECT_EQ(heatcover::test::read_file(json), "keep");
 }
+
+// --distances truncated: p5.3.e reaches its listed best-known score 110 (95 is its optimum
+// with Euclidean lengths), the checker accepts the routes under the run's convention and
+// rejects them as Euclidean routes (one is 8.33 long against tmax 8.3).
+TEST(BenchTop, TruncatedDistancesMatchTheBestKnownConvention) {
+  const std::string dir = heatcover::test::temp_dir("bench_top_truncated");
+  const std::string json = dir + "/top.json";
+  const auto r = run_heatcover({"bench", "top", kTop + "p5.3.e.txt", "--distances", "truncated", "--iterations",
+                                "2000", "--json", json, "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Distances: truncated"), std::string::npos) << r.out;
+  const auto check = run_shell("python3 " + shell_quote(kChecker) + " " + shell_quote(json));
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_NE(check.out.find("p5.3.e score 110 "), std::string::npos) << check.out;
+  // The same routes read as Euclidean ones overrun tmax.
+  std::string doc = heatcover::test::read_file(json);
+  const auto at = doc.find("\"truncated\"");
+  ASSERT_NE(at, std::string::npos) << doc;
+  doc.replace(at, 11, "\"euclidean\"");
+  { std::ofstream f(json); f << doc; }
+  const auto euclid = run_shell("python3 " + shell_quote(kChecker) + " " + shell_quote(json));
+  EXPECT_EQ(euclid.exit_code, 1) << euclid.out;
+  EXPECT_NE(euclid.out.find("> tmax"), std::string::npos) << euclid.out;
+
+  const auto plain = run_heatcover({"bench", "top", kTop + "p5.3.e.txt", "--iterations", "2000", "-q"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.out.find("| p5.3.e | 3 | 8.3 | 95 |"), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find("Distances: Euclidean"), std::string::npos) << plain.out;
+
+  const auto bad = run_heatcover({"bench", "top", kTop + "p5.3.e.txt", "--iterations", "10", "--distances", "rounded"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--distances"), std::string::npos) << bad.err;
+}

@@ -1,8 +1,11 @@
-// The parallel search (`--threads`, plan/orienteering/Parallel.cpp) and its starting walks:
-// reproducible for a thread count and an iteration count, valid plans, never worse than
-// one thread at the same iteration budget per thread (worker 0 is the one-thread search),
-// and every worker stops on Ctrl-C or when the caller says stop. Plus p5.3.e, the small
-// Chao instance whose listed best-known score needs truncated distances.
+// The parallel searches (`--threads`): parallel proposals inside one annealing run
+// (plan/orienteering/Proposals.cpp, the default) and independent workers exchanging their
+// best (Parallel.cpp, with exchange_every > 0), and the starting walks: reproducible for a
+// thread count and an iteration count, valid plans, the independent workers never worse
+// than one thread at the same iterations per thread (worker 0 is the one-thread search),
+// proposals taken two per step on a fleet, every worker stops on Ctrl-C or when the caller
+// says stop. Plus p5.3.e, the small Chao instance whose listed best-known score needs
+// truncated distances (bench top --distances truncated).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,8 +26,9 @@ namespace {
 
 const std::string kData = std::string(HEATCOVER_TEST_DATA) + "/top/";
 
-PlannerOptions opts(long iterations, int threads, uint64_t seed = 1) {
+PlannerOptions opts(long iterations, int threads, uint64_t seed = 1, long exchange_every = 0) {
   PlannerOptions o;
+  o.exchange_every = exchange_every;
   o.max_iterations = iterations;
   o.time_limit_s = 0;
   o.seed = seed;
@@ -101,15 +105,39 @@ TEST(ParallelSearch, OneThreadIsTheOneThreadSearch) {
   EXPECT_EQ(s1.iterations, 200);
 }
 
-TEST(ParallelSearch, TwoThreadsNeverWorseAtTheSameIterationsPerThread) {
+TEST(ParallelSearch, IndependentWorkersNeverWorseAtTheSameIterationsPerThread) {
   for (uint64_t seed : {1, 2, 3}) {
     const HeatGraph g = random_heat_graph(40, 40, seed == 2 ? MapKind::Independent : MapKind::Clustered, seed);
     const Fleet f = fleet_on(g, seed == 3 ? 1 : 3, seed == 3 ? 150 : 60, seed + 10, seed == 1);
     BestPlanner planner;
     const Plan one = planner.plan(g, f, opts(400, 1, seed), no_progress());
-    const Plan two = planner.plan(g, f, opts(400, 2, seed), no_progress());
+    const Plan two = planner.plan(g, f, opts(400, 2, seed, 200), no_progress());
+    const Plan again = planner.plan(g, f, opts(400, 2, seed, 200), no_progress());
+    expect_same(two, again);
     EXPECT_TRUE(check_plan(g, f, two).empty()) << "seed " << seed;
     EXPECT_GE(reward(two), reward(one) - 1e-9) << "seed " << seed;
+  }
+}
+
+// Proposals on a fleet and a single UAV, with and without return: valid plans, the same
+// plan again, and never below the starting plan.
+TEST(ParallelSearch, ProposalsGiveValidRepeatablePlans) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const HeatGraph g = random_heat_graph(40, 40, seed == 2 ? MapKind::Independent : MapKind::Clustered, seed);
+    const Fleet f = fleet_on(g, seed == 3 ? 1 : 3, seed == 3 ? 150 : 60, seed + 10, seed == 1);
+    const PlannerOptions o = opts(400, 2, seed);
+    const Plan start = best_starting_plan(g, f, o);
+    BestStats st;
+    const Plan two = plan_best(g, f, o, no_progress(), start, &st);
+    const Plan again = plan_best(g, f, o, no_progress(), start);
+    expect_same(two, again);
+    for (const auto& problem : check_plan(g, f, two)) ADD_FAILURE() << "seed " << seed << ": " << problem;
+    EXPECT_GE(reward(two), reward(start) - 1e-9) << "seed " << seed;
+    EXPECT_EQ(st.iterations, 800) << "seed " << seed;  // 400 steps of 2 perturbations
+    // On a fleet some steps take both proposals (they changed different routes).
+    if (f.uavs.size() > 1) {
+      EXPECT_GT(st.adoptions, 0) << "seed " << seed;
+    }
   }
 }
 
@@ -123,7 +151,9 @@ TEST(ParallelSearch, NoFlyZonesGiveEachWorkerItsOwnDetours) {
   expect_same(a, b);
   for (const auto& problem : check_plan(g, f, a)) ADD_FAILURE() << problem;
   const Plan one = planner.plan(g, f, opts(200, 1, 4), no_progress());
-  EXPECT_GE(reward(a), reward(one) - 1e-9);
+  const Plan ind = planner.plan(g, f, opts(200, 3, 4, 50), no_progress());
+  for (const auto& problem : check_plan(g, f, ind)) ADD_FAILURE() << problem;
+  EXPECT_GE(reward(ind), reward(one) - 1e-9);
 }
 
 // Only the caller's "stop" or Ctrl-C can end these searches (10^12 iterations per
@@ -170,7 +200,7 @@ TEST(ParallelSearch, CancelEndsEveryWorker) {
   EXPECT_GE(reward(p), reward(start) - 1e-9);
 }
 
-TEST(ParallelSearch, TopTwoThreadsRepeatAndNeverWorse) {
+TEST(ParallelSearch, TopTwoThreadsRepeat) {
   const TopInstance inst = read_top_instance(kData + "p5.3.k.txt");
   OrienteeringOptions o;
   o.time_limit_s = 0;
@@ -181,25 +211,29 @@ TEST(ParallelSearch, TopTwoThreadsRepeatAndNeverWorse) {
   const TopResult a = solve_top(inst, o);
   const TopResult b = solve_top(inst, o);
   EXPECT_EQ(a.routes, b.routes);
-  EXPECT_GE(a.score, one.score);
   EXPECT_EQ(a.stats.threads, 2);
   EXPECT_EQ(a.stats.iterations, 1200);
   for (size_t k = 0; k < a.routes.size(); ++k) EXPECT_LE(top_route_length(inst, a.routes[k]), inst.tmax + 1e-9);
+  // Independent workers: worker 0 is the one-thread search.
+  o.exchange_every = 200;
+  const TopResult ind = solve_top(inst, o);
+  EXPECT_GE(ind.score, one.score);
+  EXPECT_EQ(ind.stats.iterations, 1200);
 }
 
-// p5.3.e: 12 of its 64 points are reachable at all; the literature's 110 needs distances
-// truncated to one decimal. The exact optimum with Euclidean lengths, by enumeration of
-// every route (subset DP) and every split over the 3 vehicles, is 95: the search finds it
-// with a fixed iteration count, one thread or two.
-TEST(ParallelSearch, P53eReachesItsEuclideanOptimum) {
-  const TopInstance inst = read_top_instance(kData + "p5.3.e.txt");
+namespace {
+
+// The exact optimum of a small TOP instance by enumeration: every route over the points
+// a vehicle can reach (a subset DP: shortest path from the start through a subset to the
+// end) and every split of them over the vehicles. Distances under the instance's convention.
+double enumerated_optimum(const TopInstance& inst, size_t expect_reachable) {
   const auto& pts = inst.points;
-  auto d = [&](int a, int b) { return std::hypot(pts[a].x - pts[b].x, pts[a].y - pts[b].y); };
+  auto d = [&](int a, int b) { return top_distance(inst, a, b); };
   const int end = int(pts.size()) - 1;
   std::vector<int> reach;
   for (int i = 1; i < end; ++i)
     if (d(0, i) + d(i, end) <= inst.tmax + 1e-9) reach.push_back(i);
-  ASSERT_EQ(reach.size(), 12u);
+  EXPECT_EQ(reach.size(), expect_reachable);
   const int n = int(reach.size());
   const size_t full = (size_t(1) << n);
   std::vector<double> path(full * n, 1e300);  // shortest start -> mask ending at j
@@ -233,12 +267,41 @@ TEST(ParallelSearch, P53eReachesItsEuclideanOptimum) {
       }
     f = nf;
   }
-  const double optimum = f[full - 1];
+  return f[full - 1];
+}
+
+}  // namespace
+
+// p5.3.e: 12 of its 64 points are reachable at all; the literature's 110 needs distances
+// truncated to one decimal. The exact optimum with Euclidean lengths is 95: the search
+// finds it with a fixed iteration count, one thread or two.
+TEST(ParallelSearch, P53eReachesItsEuclideanOptimum) {
+  const TopInstance inst = read_top_instance(kData + "p5.3.e.txt");
+  const double optimum = enumerated_optimum(inst, 12);
   EXPECT_DOUBLE_EQ(optimum, 95);
   OrienteeringOptions o;
   o.time_limit_s = 0;
   o.max_iterations = 2000;
   EXPECT_DOUBLE_EQ(solve_top(inst, o).score, optimum);
+  o.threads = 2;
+  EXPECT_DOUBLE_EQ(solve_top(inst, o).score, optimum);
+}
+
+// The same instance with Chao's truncated distances: the enumeration gives the listed 110,
+// and so does the search, whose routes fit tmax under that convention.
+TEST(ParallelSearch, P53eReachesTheBestKnownScoreWithTruncatedDistances) {
+  TopInstance inst = read_top_instance(kData + "p5.3.e.txt");
+  inst.truncated_distances = true;
+  EXPECT_DOUBLE_EQ(top_distance(inst, 0, 1), std::floor(10 * std::hypot(inst.points[0].x - inst.points[1].x,
+                                                                          inst.points[0].y - inst.points[1].y) + 1e-9) / 10);
+  const double optimum = enumerated_optimum(inst, 12);
+  EXPECT_DOUBLE_EQ(optimum, 110);
+  OrienteeringOptions o;
+  o.time_limit_s = 0;
+  o.max_iterations = 2000;
+  const TopResult r = solve_top(inst, o);
+  EXPECT_DOUBLE_EQ(r.score, optimum);
+  for (size_t k = 0; k < r.routes.size(); ++k) EXPECT_LE(top_route_length(inst, r.routes[k]), inst.tmax + 1e-9);
   o.threads = 2;
   EXPECT_DOUBLE_EQ(solve_top(inst, o).score, optimum);
 }

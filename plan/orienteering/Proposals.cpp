@@ -1,0 +1,329 @@
+// Parallel proposals inside one search (OrienteeringOptions::threads > 1, the default
+// parallel mode): one annealing run whose iterations are computed `threads` at a time.
+//
+// One step: every worker k (its own Search, its own generator seeded seed + k) starts
+// from the same current solution and makes one perturbation of the one-thread loop
+// (destroy or re-walk, repair, local search: perturb() in Driver.cpp). The step then
+// takes the proposals into the current solution one after another, the best proposal
+// first (higher score, then shorter length; ties to the lower worker index), then the
+// others by worker index:
+//   - a proposal whose changed routes are all untouched by the proposals taken so far in
+//     this step, and whose newly visited customers are not visited by those either, is a
+//     move of its own on those routes (routes are independent: each keeps its budget, the
+//     score and the length add up), so it goes through the annealing acceptance against
+//     the current solution with the earlier ones applied, and is applied if accepted;
+//   - a proposal that overlaps one already taken is dropped (its search state is stale).
+// On grids a perturbation touches one or two routes of a fleet, so most steps take two
+// moves; on small maps and TOP instances the second proposal is at least a second draw
+// from the same solution when the first is rejected (most are, late in the annealing).
+// After each step every worker restores the new current solution.
+//
+// Iterations: `max_iterations` counts steps, each of `threads` perturbations (the stats
+// count perturbations); the annealing temperature falls with the steps (or the clock),
+// the return to the best counts perturbations. The decision depends on the proposals
+// only, so for a fixed seed, iteration count and thread count the result is the same on
+// every run. Every step waits for all its proposals: on a loaded machine a descheduled
+// thread delays the step (the timed runs in BENCHMARKS.md measure it).
+//
+// Threads: the problem is shared read-only, except a detour oracle with a cache (grids
+// with no-fly cells), which each worker gets anew (DetourOracle::for_another_thread).
+// Only the calling thread (worker 0) calls keep_going; when it says stop, or on Ctrl-C
+// or the time limit, every worker's search stops and the best solution so far is returned.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/Cancel.hpp"
+#include "plan/orienteering/Acceptance.hpp"
+#include "plan/orienteering/Parallel.hpp"
+
+namespace heatcover::plan::orienteering {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The workers 1..n-1 of a step: start() hands them the step, finish() waits for them.
+class StepPool {
+ public:
+  StepPool(int workers, std::function<void(int)> work) : work_(std::move(work)) {
+    for (int k = 1; k < workers; ++k) threads_.emplace_back([this, k] { loop(k); });
+  }
+  ~StepPool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+      ++generation_;
+    }
+    start_cv_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  void start() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      pending_ = int(threads_.size());
+      ++generation_;
+    }
+    start_cv_.notify_all();
+  }
+  void finish() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_cv_.wait(lock, [&] { return pending_ == 0; });
+  }
+
+ private:
+  void loop(int k) {
+    uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        start_cv_.wait(lock, [&] { return generation_ != seen; });
+        seen = generation_;
+        if (quit_) return;
+      }
+      work_(k);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (--pending_ == 0) done_cv_.notify_one();
+      }
+    }
+  }
+
+  std::function<void(int)> work_;
+  std::mutex mutex_;
+  std::condition_variable start_cv_, done_cv_;
+  std::vector<std::thread> threads_;
+  uint64_t generation_ = 0;
+  int pending_ = 0;
+  bool quit_ = false;
+};
+
+}  // namespace
+
+OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const OrienteeringSolution& initial,
+                                     const OrienteeringOptions& options, OrienteeringStats* stats) {
+  const int n = std::max(1, options.threads);
+  const SearchParams params;
+  const int m = p.vehicle_count();
+  const auto t0 = Clock::now();
+  auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const bool timed = options.time_limit_s > 0;
+
+  OrienteeringSolution init = initial;
+  init.routes.resize(m);
+  init.score = orienteering_score(p, init);
+  if (!orienteering_feasible(p, init)) init = OrienteeringSolution{std::vector<std::vector<int>>(m), 0};
+
+  // Per-worker problems only where the shared one is not thread-safe (a caching oracle).
+  std::vector<std::optional<OrienteeringProblem>> own(n);
+  for (int k = 1; k < n; ++k)
+    if (p.detour_oracle())
+      if (auto fresh = p.detour_oracle()->for_another_thread()) {
+        own[k].emplace(p);
+        own[k]->set_detour_oracle(std::move(fresh));
+      }
+
+  // Stops: Ctrl-C, the time limit, the caller (worker 0 only, throttled), any error.
+  std::atomic<bool> stop_all{false};
+  long step = 0;
+  auto last_report = t0;
+  auto frac_used = [&] {
+    double f = options.max_iterations > 0 ? double(step) / double(options.max_iterations) : 0.0;
+    if (timed) f = std::max(f, elapsed_s() / options.time_limit_s);
+    return f;
+  };
+  auto shared_stop = [&] {
+    return stop_all.load() || cancel_requested() || (timed && elapsed_s() >= options.time_limit_s);
+  };
+  auto caller_stop = [&] {
+    if (shared_stop()) return true;
+    if (options.keep_going && Clock::now() - last_report > std::chrono::milliseconds(params.report_interval_ms)) {
+      last_report = Clock::now();
+      if (!options.keep_going(frac_used())) {
+        stop_all.store(true);
+        return true;
+      }
+    }
+    return false;
+  };
+
+  std::vector<std::unique_ptr<Search>> searches;
+  for (int k = 0; k < n; ++k) {
+    searches.push_back(std::make_unique<Search>(own[k] ? *own[k] : p, options.seed + uint64_t(k)));
+    if (k == 0)
+      searches[k]->set_stop(caller_stop);
+    else
+      searches[k]->set_stop(shared_stop);
+  }
+  std::vector<int> all_routes(m);
+  for (int k = 0; k < m; ++k) all_routes[k] = k;
+
+  Search& s0 = *searches[0];
+  s0.load(init);
+  polish_start(s0, p, all_routes);
+  Search::Snapshot cur = s0.snapshot();
+  double cur_len = s0.total_length();
+  Search::Snapshot best = cur;
+  double best_len = cur_len;
+  for (int k = 1; k < n; ++k) searches[k]->restore(cur);
+
+  double reachable_score = 0;
+  for (int u = 0; u < p.customer_count(); ++u)
+    if (p.score(u) > 0 && s0.reach_any(u)) reachable_score += p.score(u);
+
+  // Node -> route in the current solution (-1: unvisited), kept up to date as proposals
+  // are taken.
+  std::vector<int> route_of(p.node_count(), -1);
+  auto index_routes = [&] {
+    std::fill(route_of.begin(), route_of.end(), -1);
+    for (int r = 0; r < m; ++r)
+      for (size_t i = 1; i + 1 < cur.seq[r].size(); ++i) route_of[cur.seq[r][i]] = r;
+  };
+  index_routes();
+
+  std::vector<uint8_t> give_up(n, 0);
+  std::vector<std::exception_ptr> errors(n);
+  std::vector<uint8_t> restore_first(n, 0);
+  auto propose = [&](int k) {
+    try {
+      Search& s = *searches[k];
+      if (restore_first[k]) s.restore(cur);
+      bool g = false;
+      perturb(s, own[k] ? *own[k] : p, params, all_routes, step, &g);
+      give_up[k] = g;
+    } catch (...) {
+      errors[k] = std::current_exception();
+      stop_all.store(true);
+    }
+  };
+
+  long since_best = 0, perturbations = 0, merged = 0;
+  {
+    StepPool pool(n, propose);
+    std::vector<std::vector<uint8_t>> changed(n, std::vector<uint8_t>(m, 0));
+    std::vector<uint8_t> taken_routes(m, 0);
+    std::vector<int> order;
+    for (;; ++step) {
+      bool any_stopped = false;
+      for (const auto& s : searches) any_stopped |= s->stopped();
+      if (any_stopped || stop_all.load()) break;
+      if (options.max_iterations >= 0 && step >= options.max_iterations) break;
+      if (best.score >= reachable_score - 1e-9) break;
+      if (!timed && options.max_iterations < 0) break;
+      if (caller_stop()) break;
+      const double frac = frac_used();
+      const int visited = s0.visited_count();
+
+      pool.start();
+      propose(0);
+      pool.finish();
+      for (const auto& e : errors)
+        if (e) std::rethrow_exception(e);
+      perturbations += n;
+      if (give_up[0]) break;
+
+      // Which routes each proposal changed; the best proposal first, then by index.
+      int b = 0;
+      for (int k = 0; k < n; ++k) {
+        for (int r = 0; r < m; ++r) changed[k][r] = searches[k]->route_seq(r) != cur.seq[r];
+        if (k > 0 && better(searches[k]->score(), searches[k]->total_length(), searches[b]->score(),
+                            searches[b]->total_length()))
+          b = k;
+      }
+      order.assign(1, b);
+      for (int k = 0; k < n; ++k)
+        if (k != b) order.push_back(k);
+
+      const double temp = temperature(params, s0.full(), best.score, visited, frac);
+      std::fill(taken_routes.begin(), taken_routes.end(), 0);
+      double run_score = cur.score, run_len = cur_len;
+      const double base_score = cur.score, base_len = cur_len;
+      int taken = 0;
+      for (int k : order) {
+        Search& s = *searches[k];
+        bool any = false, clash = false;
+        for (int r = 0; r < m; ++r)
+          if (changed[k][r]) {
+            any = true;
+            clash |= taken_routes[r] != 0;
+          }
+        if (!any) continue;  // the current solution again: nothing to take
+        if (clash) continue;
+        for (int r = 0; r < m && !clash; ++r) {
+          if (!changed[k][r]) continue;
+          const auto& seq = s.route_seq(r);
+          for (size_t i = 1; i + 1 < seq.size() && !clash; ++i) {
+            const int owner = route_of[seq[i]];
+            clash = owner >= 0 && !changed[k][owner];
+          }
+        }
+        if (clash) continue;
+        const double sc = run_score + (s.score() - base_score);
+        const double ln = run_len + (s.total_length() - base_len);
+        if (!accept(s.rng(), params, sc, ln, run_score, run_len, temp)) continue;
+        for (int r = 0; r < m; ++r) {
+          if (!changed[k][r]) continue;
+          for (size_t i = 1; i + 1 < cur.seq[r].size(); ++i) route_of[cur.seq[r][i]] = -1;
+          cur.seq[r] = s.route_seq(r);
+          cur.len[r] = s.route_length(r);
+          cur.cnt[r] = s.route_count(r);
+          for (size_t i = 1; i + 1 < cur.seq[r].size(); ++i) route_of[cur.seq[r][i]] = r;
+          taken_routes[r] = 1;
+        }
+        run_score = sc, run_len = ln;
+        ++taken;
+      }
+      if (taken > 1) merged += taken - 1;
+      if (taken > 0) {
+        // Exact totals (the running sums add differences of doubles).
+        cur.score = 0;
+        cur_len = 0;
+        for (int r = 0; r < m; ++r) {
+          cur_len += cur.len[r];
+          for (size_t i = 1; i + 1 < cur.seq[r].size(); ++i) cur.score += p.score(cur.seq[r][i]);
+        }
+      }
+      if (better(cur.score, cur_len, best.score, best_len)) {
+        best = cur;
+        best_len = cur_len;
+        since_best = 0;
+      } else {
+        since_best += n;
+      }
+      if (since_best > params.restart_after + params.restart_per_visit * visited) {
+        cur = best;
+        cur_len = best_len;
+        index_routes();
+        since_best = 0;
+      }
+      // The next step starts every worker from the current solution (a worker whose
+      // proposal was taken whole, or changed nothing, needs no restore).
+      for (int k = 0; k < n; ++k) {
+        bool same = true;
+        for (int r = 0; r < m && same; ++r) same = searches[k]->route_seq(r) == cur.seq[r];
+        restore_first[k] = !same;
+      }
+    }
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+
+  OrienteeringSolution out;
+  for (const auto& r : best.seq) out.routes.emplace_back(r.begin() + 1, r.end() - 1);
+  if (!orienteering_feasible(p, out) || orienteering_score(p, out) < init.score - 1e-9) out = init;
+  out.score = orienteering_score(p, out);
+  if (stats) {
+    stats->iterations = perturbations;
+    stats->seconds = elapsed_s();
+    stats->initial_score = init.score;
+    stats->threads = n;
+    stats->adoptions = merged;
+  }
+  return out;
+}
+
+}  // namespace heatcover::plan::orienteering
