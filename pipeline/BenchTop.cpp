@@ -82,10 +82,10 @@ int bench_top_command(int argc, char** argv) {
       ("input", po::value(&inputs)->composing(), "Chao TOP instance files or folders of them (p*.txt)")
       ("bks", po::value(&bks_path), "best-known scores: chaoResults.txt (name score) or chao_top_bks.csv")
       ("time-limit", po::value(&time_limit), "time per instance (default 2s)")
-      ("iterations", po::value(&iterations), "iterations per instance instead of a time limit (reproducible; with --threads N, N perturbations each)")
+      ("iterations", po::value(&iterations), "iterations per instance instead of a time limit (reproducible; per thread)")
       ("seed", po::value(&seed)->default_value(1), "seed of the search")
       ("threads", po::value(&threads), "search threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS)")
-      ("exchange-every", po::value(&exchange_every), "parallel search: independent workers exchanging their best plan every N iterations instead of parallel proposals (tuning)")
+      ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the independent workers' best plan (tuning; default 200)")
       ("distances", po::value(&distances),
        "euclidean (the default: exact lengths, as the instance files give the points) or truncated (every "
        "distance truncated to one decimal, Chao's convention, under which the literature's best-known scores "
@@ -196,7 +196,7 @@ int bench_top_command(int argc, char** argv) {
   std::cout << "\nDistances: "
             << (distances == "truncated"
                     ? "truncated to one decimal (Chao's convention, as the literature's best-known scores)"
-                    : "Euclidean (the literature's best-known scores use truncated ones: --distances truncated)")
+                    : "Euclidean (--distances truncated: to one decimal, Chao's convention)")
             << "\n";
 
   if (!json_path.empty()) {

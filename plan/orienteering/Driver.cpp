@@ -139,9 +139,15 @@ class StopRule {
 OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                         const OrienteeringOptions& options, OrienteeringStats* stats) {
   using orienteering::Search;
+  // Two threads or more: parallel proposals on grids (sparse lists, where a perturbation
+  // changes few routes and two proposals often combine), independent workers exchanging
+  // their best on complete lists (TOP instances, where the local search after every
+  // perturbation revisits every route, so proposals never combine and one annealing chain
+  // of N proposals per step measured worse than N exchanging chains: BENCHMARKS.md).
   if (options.threads > 1 && !options.exchange)
-    return options.exchange_every > 0 ? orienteering::solve_parallel(p, initial, options, stats)
-                                      : orienteering::solve_proposals(p, initial, options, stats);
+    return options.exchange_every > 0 || p.neighbours_complete()
+               ? orienteering::solve_parallel(p, initial, options, stats)
+               : orienteering::solve_proposals(p, initial, options, stats);
   const orienteering::SearchParams params;
   long it = 0, since_best = 0;
   StopRule rule(options, params, it);

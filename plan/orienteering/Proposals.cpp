@@ -1,5 +1,6 @@
-// Parallel proposals inside one search (OrienteeringOptions::threads > 1, the default
-// parallel mode): one annealing run whose iterations are computed `threads` at a time.
+// Parallel proposals inside one search (OrienteeringOptions::threads > 1 on sparse
+// neighbour lists, i.e. grids, unless exchange_every > 0): one annealing run whose
+// iterations are computed `threads` at a time.
 //
 // One step: every worker k (its own Search, its own generator seeded seed + k) starts
 // from the same current solution and makes one perturbation of the one-thread loop
@@ -13,9 +14,11 @@
 //     score and the length add up), so it goes through the annealing acceptance against
 //     the current solution with the earlier ones applied, and is applied if accepted;
 //   - a proposal that overlaps one already taken is dropped (its search state is stale).
-// On grids a perturbation touches one or two routes of a fleet, so most steps take two
-// moves; on small maps and TOP instances the second proposal is at least a second draw
-// from the same solution when the first is rejected (most are, late in the annealing).
+// On grids a perturbation touches one or two routes of a fleet, so steps often take two
+// moves; with one UAV the second proposal is at least a second draw from the same
+// solution when the first is rejected (most are, late in the annealing). (On complete
+// lists, TOP instances, the local search after a perturbation revisits every route, so
+// proposals never combine: solve_orienteering runs the independent workers there.)
 // After each step every worker restores the new current solution.
 //
 // Iterations: `max_iterations` counts steps, each of `threads` perturbations (the stats

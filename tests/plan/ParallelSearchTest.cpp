@@ -1,11 +1,12 @@
 // The parallel searches (`--threads`): parallel proposals inside one annealing run
-// (plan/orienteering/Proposals.cpp, the default) and independent workers exchanging their
-// best (Parallel.cpp, with exchange_every > 0), and the starting walks: reproducible for a
-// thread count and an iteration count, valid plans, the independent workers never worse
-// than one thread at the same iterations per thread (worker 0 is the one-thread search),
-// proposals taken two per step on a fleet, every worker stops on Ctrl-C or when the caller
-// says stop. Plus p5.3.e, the small Chao instance whose listed best-known score needs
-// truncated distances (bench top --distances truncated).
+// (plan/orienteering/Proposals.cpp, the default on grids) and independent workers
+// exchanging their best (Parallel.cpp, on TOP instances or with exchange_every > 0), and the
+// starting walks: reproducible for a thread count and an iteration count, valid plans, the
+// independent workers never worse than one thread at the same iterations per thread
+// (worker 0 is the one-thread search), proposals taken two per step on a fleet, every
+// worker stops on Ctrl-C or when the caller says stop. Plus p5.3.e, the small Chao
+// instance whose listed best-known score needs truncated distances (bench top --distances
+// truncated).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -200,7 +201,9 @@ TEST(ParallelSearch, CancelEndsEveryWorker) {
   EXPECT_GE(reward(p), reward(start) - 1e-9);
 }
 
-TEST(ParallelSearch, TopTwoThreadsRepeat) {
+// TOP instances (complete lists) run the independent workers: the same routes twice, never
+// below one thread at the same iterations per thread, and the same as asking for them.
+TEST(ParallelSearch, TopTwoThreadsRepeatAndNeverWorse) {
   const TopInstance inst = read_top_instance(kData + "p5.3.k.txt");
   OrienteeringOptions o;
   o.time_limit_s = 0;
@@ -211,14 +214,12 @@ TEST(ParallelSearch, TopTwoThreadsRepeat) {
   const TopResult a = solve_top(inst, o);
   const TopResult b = solve_top(inst, o);
   EXPECT_EQ(a.routes, b.routes);
+  EXPECT_GE(a.score, one.score);
   EXPECT_EQ(a.stats.threads, 2);
   EXPECT_EQ(a.stats.iterations, 1200);
   for (size_t k = 0; k < a.routes.size(); ++k) EXPECT_LE(top_route_length(inst, a.routes[k]), inst.tmax + 1e-9);
-  // Independent workers: worker 0 is the one-thread search.
-  o.exchange_every = 200;
-  const TopResult ind = solve_top(inst, o);
-  EXPECT_GE(ind.score, one.score);
-  EXPECT_EQ(ind.stats.iterations, 1200);
+  o.exchange_every = 200;  // the default period, asked for
+  EXPECT_EQ(solve_top(inst, o).routes, a.routes);
 }
 
 namespace {
