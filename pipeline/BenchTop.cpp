@@ -87,9 +87,9 @@ int bench_top_command(int argc, char** argv) {
       ("threads", po::value(&threads), "search threads: N or ALL_CPUS (default: GDAL_NUM_THREADS, else ALL_CPUS)")
       ("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the independent workers' best plan (tuning; default 200)")
       ("distances", po::value(&distances),
-       "euclidean (the default: exact lengths, as the instance files give the points) or truncated (every "
-       "distance truncated to one decimal, Chao's convention, under which the literature's best-known scores "
-       "such as chao_top_bks.csv were computed: the like-for-like comparison with --bks)")
+       "euclidean (the default: exact lengths; the convention of chao_top_bks.csv for all but a few instances) "
+       "or truncated (every distance truncated to one decimal, the convention of a few listed scores such as "
+       "p5.3.e's 110; most listed scores are then exceeded)")
       ("json", po::value(&json_path), "write every instance's routes (point indices) and scores to this JSON file");
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -195,8 +195,9 @@ int bench_top_command(int argc, char** argv) {
   if (sets.size() > 1) line("all", all);
   std::cout << "\nDistances: "
             << (distances == "truncated"
-                    ? "truncated to one decimal (Chao's convention, as the literature's best-known scores)"
-                    : "Euclidean (--distances truncated: to one decimal, Chao's convention)")
+                    ? "truncated to one decimal (most best-known scores of chao_top_bks.csv are Euclidean: "
+                      "scores above them show as negative gaps)"
+                    : "Euclidean (--distances truncated: to one decimal)")
             << "\n";
 
   if (!json_path.empty()) {

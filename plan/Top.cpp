@@ -16,7 +16,7 @@ std::string base_name(const std::string& path) {
   return b;
 }
 
-// Chao's one-decimal truncation of every distance (TopInstance::truncated_distances).
+// Every distance truncated to one decimal (TopInstance::truncated_distances).
 class TruncatedDistances : public DetourOracle {
  public:
   explicit TruncatedDistances(const TopInstance& inst) : inst_(inst) {}

@@ -27,8 +27,9 @@ struct TopInstance {
   int vehicles = 0;
   double tmax = 0;
   std::vector<TopPoint> points;  // points[0] = start, points.back() = end
-  // Chao's convention, under which the literature's best-known scores were computed: every
-  // distance truncated to one decimal (floor(10 d) / 10). Off: exact Euclidean lengths.
+  // Every distance truncated to one decimal (floor(10 d) / 10), the convention of a few
+  // listed best-known scores (p5.3.e's 110). Off: exact Euclidean lengths, the convention of
+  // most of them (BENCHMARKS.md "TOP distances").
   bool truncated_distances = false;
 };
 

@@ -288,7 +288,7 @@ TEST(ParallelSearch, P53eReachesItsEuclideanOptimum) {
   EXPECT_DOUBLE_EQ(solve_top(inst, o).score, optimum);
 }
 
-// The same instance with Chao's truncated distances: the enumeration gives the listed 110,
+// The same instance with distances truncated to one decimal: the enumeration gives the listed 110,
 // and so does the search, whose routes fit tmax under that convention.
 TEST(ParallelSearch, P53eReachesTheBestKnownScoreWithTruncatedDistances) {
   TopInstance inst = read_top_instance(kData + "p5.3.e.txt");
