@@ -32,8 +32,8 @@ struct SearchParams {
   // non-improving iterations.
   long restart_after = 2000;
   long restart_per_visit = 20;
-  // Parallel search: workers exchange their best solutions every this many iterations
-  // (OrienteeringOptions::threads; Parallel.cpp).
+  // Independent parallel workers (TOP instances; Parallel.cpp) exchange their best
+  // solutions every this many iterations unless OrienteeringOptions::exchange_every is set.
   long exchange_every = 200;
   // The progress callback is called at most this often (milliseconds).
   int report_interval_ms = 50;

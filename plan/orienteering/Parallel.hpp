@@ -16,12 +16,13 @@ void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int
 int perturb(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes,
             long it, bool* give_up);
 
-// Parallel proposals inside one annealing run (the default; Proposals.cpp).
+// Parallel proposals inside one annealing run (grids, i.e. sparse lists; Proposals.cpp).
 OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                      const OrienteeringOptions& options, OrienteeringStats* stats);
 
 // Independent searches exchanging their best every exchange_every iterations
-// (OrienteeringOptions::exchange_every > 0; Parallel.cpp).
+// (complete neighbour lists, i.e. TOP instances, or OrienteeringOptions::exchange_every > 0;
+// Parallel.cpp).
 OrienteeringSolution solve_parallel(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                     const OrienteeringOptions& options, OrienteeringStats* stats);
 

@@ -9,8 +9,9 @@
 //   Destroy.cpp      destroy operators and the segment re-walk (grids)
 //   Acceptance.hpp   the search parameters, "better" and simulated-annealing acceptance
 //   Driver.cpp       solve_orienteering(): the iterated local search loop
-//   Proposals.cpp    threads > 1: the same loop with each step's perturbations in parallel
-//   Parallel.cpp     threads > 1 with exchange_every: independent loops exchanging their best
+//   Proposals.cpp    threads > 1 on grids: the same loop with each step's perturbations in parallel
+//   Parallel.cpp     threads > 1 on complete lists (TOP) or with exchange_every: independent
+//                    loops exchanging their best
 // Every move keeps the state feasible (each route within its budget) and the score equal
 // to the sum of the visited customers' scores (tests/plan/OrienteeringMovesTest.cpp).
 #include <algorithm>
