@@ -38,7 +38,7 @@ int bench_best_command(int argc, char** argv) {
   desc.add_options()
       ("fleets", po::value(&fleets_text)->default_value(fleets_text), "fleet sizes: 1, 6 (the paper's)");
   add_time_limit_option(desc, time_limit, "optimiser time per plan (default 2s)");
-  add_iterations_option(desc, iterations, "optimiser iterations per plan instead (reproducible)");
+  add_iterations_option(desc, iterations, "optimiser iterations per plan instead (reproducible; with --threads N, steps of N perturbations)");
   add_seed_option(desc, seed, "base seed of maps and start cells");
   add_threads_option(desc, threads);
   add_exchange_every_option(desc, exchange_every);
@@ -159,7 +159,7 @@ int bench_best_command(int argc, char** argv) {
                 "(%d thread%s, %s)\n",
                 rows, all_best / std::max(1.0, all_sv), all_min, all_best / std::max(1, rows * trials), o.threads,
                 o.threads == 1 ? "" : "s",
-                o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + " iterations per thread").c_str()
+                o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + (o.threads > 1 && o.exchange_every <= 0 ? " steps" : " iterations per thread")).c_str()
                                       : (std::to_string(o.time_limit_s) + " s per plan").c_str());
   std::cout << buf;
   return 0;

@@ -78,10 +78,15 @@ int bench_top_command(int argc, char** argv) {
   uint64_t seed = 1;
   std::string threads;
   long exchange_every = 0;
+  std::string distances = "euclidean";
   po::options_description desc("Options");
   desc.add_options()
       ("input", po::value(&inputs)->composing(), "Chao TOP instance files or folders of them (p*.txt)")
       ("bks", po::value(&bks_path), "best-known scores: chaoResults.txt (name score) or chao_top_bks.csv")
+      ("distances", po::value(&distances),
+       "euclidean (the default: exact lengths; the convention of chao_top_bks.csv for all but a few instances) "
+       "or truncated (every distance truncated to one decimal, the convention of a few listed scores such as "
+       "p5.3.e's 110; most listed scores are then exceeded)")
       ("json", po::value(&json_path), "write every instance's routes (point indices) and scores to this JSON file");
   add_time_limit_option(desc, time_limit, "time per instance (default 2s)");
   add_iterations_option(desc, iterations, "iterations per instance (per thread) instead of a time limit (reproducible)");
@@ -93,7 +98,7 @@ int bench_top_command(int argc, char** argv) {
   pos.add("input", -1);
   ParsedArgs args = parse("bench top", argc, argv, desc, pos, common);
   if (args.help) {
-    print_help("bench top", "FILE|DIR... [--bks FILE] [--time-limit T] [--threads N] [--json OUT]",
+    print_help("bench top", "FILE|DIR... [--bks FILE] [--distances euclidean|truncated] [--time-limit T] [--threads N] [--json OUT]",
                "Solves Chao team orienteering instances with the optimiser behind --algorithm best and "
                "prints score, best-known score and gap per instance and per set (markdown).",
                desc);
@@ -113,6 +118,8 @@ int bench_top_command(int argc, char** argv) {
   o.keep_going = [](double) { return !cancel_requested(); };
   o.threads = search.threads;
   o.exchange_every = search.exchange_every;
+  if (distances != "euclidean" && distances != "truncated")
+    fail(ExitCode::Usage, "bench", "", "--distances must be euclidean or truncated, not '" + distances + "'");
 
   const std::vector<std::string> files = instance_files(inputs);
   std::map<std::string, double> bks;
@@ -127,6 +134,7 @@ int bench_top_command(int argc, char** argv) {
     Row r;
     r.file = f;
     r.inst = plan::read_top_instance(f);
+    r.inst.truncated_distances = distances == "truncated";
     r.result = plan::solve_top(r.inst, o);
     // Independent feasibility: lengths recomputed from the points, scores counted once.
     std::vector<uint8_t> seen(r.inst.points.size(), 0);
@@ -187,6 +195,12 @@ int bench_top_command(int argc, char** argv) {
   };
   for (const auto& [name, s] : sets) line(name, s);
   if (sets.size() > 1) line("all", all);
+  std::cout << "\nDistances: "
+            << (distances == "truncated"
+                    ? "truncated to one decimal (most best-known scores of chao_top_bks.csv are Euclidean: "
+                      "scores above them show as negative gaps)"
+                    : "Euclidean (--distances truncated: to one decimal)")
+            << "\n";
 
   if (!json_path.empty()) {
     CPLJSONObject root;
@@ -194,6 +208,7 @@ int bench_top_command(int argc, char** argv) {
     root.Add("max_iterations", static_cast<GInt64>(o.max_iterations));
     root.Add("seed", static_cast<GInt64>(seed));
     root.Add("threads", o.threads);
+    root.Add("distances", distances);
     CPLJSONArray list;
     for (const auto& r : rows) {
       CPLJSONObject x;

@@ -37,7 +37,7 @@ void add_iterations_option(po::options_description& desc, long& iterations, cons
 }
 
 void add_exchange_every_option(po::options_description& desc, long& exchange_every) {
-  desc.add_options()("exchange-every", po::value(&exchange_every), "parallel search: iterations between exchanges of the best plan (tuning)");
+  desc.add_options()("exchange-every", po::value(&exchange_every), "parallel search: independent workers exchanging their best plan every N iterations (tuning; TOP instances always search this way, default 200) instead of parallel proposals inside one search (the default on grids)");
 }
 
 void add_svrec_options(po::options_description& desc, plan::PlannerOptions& planner) {

@@ -9,6 +9,9 @@
 //   Destroy.cpp      destroy operators and the segment re-walk (grids)
 //   Acceptance.hpp   the search parameters, "better" and simulated-annealing acceptance
 //   Driver.cpp       solve_orienteering(): the iterated local search loop
+//   Proposals.cpp    threads > 1 on grids: the same loop with each step's perturbations in parallel
+//   Parallel.cpp     threads > 1 on complete lists (TOP) or with exchange_every: independent
+//                    loops exchanging their best
 // Every move keeps the state feasible (each route within its budget) and the score equal
 // to the sum of the visited customers' scores (tests/plan/OrienteeringMovesTest.cpp).
 #include <algorithm>
@@ -283,6 +286,8 @@ class Search {
   }
 
   const std::vector<int>& route_seq(int k) const { return seq_[k]; }
+  double route_length(int k) const { return len_[k]; }
+  int route_count(int k) const { return cnt_[k]; }
   int route_of(int u) const { return route_of_[u]; }
   bool full() const { return full_; }
   Rng& rng() { return rng_; }
