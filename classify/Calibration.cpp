@@ -184,6 +184,148 @@ cv::Mat probabilities_from(const cv::Mat& d, const std::vector<ClassPair>& pairs
   return p;
 }
 
+double ConfidenceMap::map(double c) const {
+  if (x.empty()) return c;
+  if (c <= x.front()) return y.front();
+  if (c >= x.back()) return y.back();
+  const size_t k = size_t(std::upper_bound(x.begin(), x.end(), c) - x.begin());  // x[k-1] <= c < x[k]
+  const double t = (c - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] + t * (y[k] - y[k - 1]);
+}
+
+void ConfidenceMap::apply(cv::Mat& p) const {
+  if (x.empty()) return;
+  for (int row = 0; row < p.rows; ++row) {
+    float* v = p.ptr<float>(row);
+    const int top = int(std::max_element(v, v + p.cols) - v);
+    const double c = v[top];
+    double second = 0;
+    for (int k = 0; k < p.cols; ++k)
+      if (k != top) second = std::max(second, double(v[k]));
+    const double rest = 1.0 - c;
+    if (rest <= 1e-9 || second <= 0) continue;  // one class left: nothing to share
+    // Never below the level at which the runner-up would overtake the top class.
+    const double mapped = std::clamp(std::max(map(c), second / (rest + second) + 1e-4), 0.0, 1.0);
+    const double scale = (1.0 - mapped) / rest;
+    for (int k = 0; k < p.cols; ++k) v[k] = k == top ? float(mapped) : float(v[k] * scale);
+  }
+}
+
+ConfidenceMap fit_confidence_map(const std::vector<double>& conf, const std::vector<uint8_t>& right, int min_cells) {
+  ConfidenceMap m;
+  const size_t n = conf.size();
+  if (n < size_t(2 * std::max(1, min_cells))) return m;
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return conf[a] < conf[b]; });
+  struct Block {
+    double sum_conf = 0, right = 0;
+    int cells = 0;
+    double rate() const { return right / cells; }
+  };
+  // Pool adjacent violators on the raw hit rate; then pool blocks smaller than min_cells.
+  std::vector<Block> blocks;
+  for (size_t i : order) {
+    blocks.push_back({conf[i], double(right[i] != 0), 1});
+    while (blocks.size() >= 2 && blocks[blocks.size() - 2].rate() >= blocks.back().rate()) {
+      Block b = blocks.back();
+      blocks.pop_back();
+      blocks.back().sum_conf += b.sum_conf;
+      blocks.back().right += b.right;
+      blocks.back().cells += b.cells;
+    }
+  }
+  for (bool merged = true; merged && blocks.size() > 1;) {
+    merged = false;
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      if (blocks[b].cells >= min_cells) continue;
+      // Pool with the smaller neighbour (the last block with the one before it).
+      size_t with = b + 1;
+      if (b + 1 == blocks.size() || (b > 0 && blocks[b - 1].cells < blocks[b + 1].cells)) with = b - 1;
+      const size_t lo = std::min(b, with), hi = std::max(b, with);
+      blocks[lo].sum_conf += blocks[hi].sum_conf;
+      blocks[lo].right += blocks[hi].right;
+      blocks[lo].cells += blocks[hi].cells;
+      blocks.erase(blocks.begin() + std::ptrdiff_t(hi));
+      merged = true;
+      break;
+    }
+  }
+  for (const Block& b : blocks) {
+    const double x = b.sum_conf / b.cells, y = (b.right + 1.0) / (b.cells + 2.0);
+    if (!m.x.empty() && x <= m.x.back()) continue;  // equal confidences: keep the first knot
+    m.x.push_back(x);
+    m.y.push_back(m.y.empty() ? y : std::max(y, m.y.back()));
+  }
+  return m;
+}
+
+Reliability reliability(const cv::Mat& prob, const std::vector<int>& y) {
+  Reliability out;
+  const int n = prob.rows, k_classes = prob.cols;
+  constexpr int kBins = 10;
+  std::vector<double> conf(static_cast<size_t>(n));
+  std::vector<uint8_t> right(static_cast<size_t>(n));
+  double brier = 0;
+  for (int i = 0; i < n; ++i) {
+    const float* p = prob.ptr<float>(i);
+    const int pred = int(std::max_element(p, p + k_classes) - p);
+    conf[size_t(i)] = p[pred];
+    right[size_t(i)] = pred == y[size_t(i)];
+    for (int k = 0; k < k_classes; ++k) {
+      const double e = p[k] - (k == y[size_t(i)] ? 1.0 : 0.0);
+      brier += e * e;
+    }
+  }
+  out.brier = n ? brier / n : 0;
+  auto bin_of = [](const std::vector<size_t>& members, const std::vector<double>& c, const std::vector<uint8_t>& r,
+                   double lo, double hi) {
+    ReliabilityBin b;
+    b.lo = lo;
+    b.hi = hi;
+    b.cells = int(members.size());
+    for (size_t i : members) {
+      b.mean_confidence += c[i];
+      b.accuracy += r[i];
+    }
+    if (b.cells) {
+      b.mean_confidence /= b.cells;
+      b.accuracy /= b.cells;
+    }
+    return b;
+  };
+  std::vector<std::vector<size_t>> equal_width(kBins);
+  for (int i = 0; i < n; ++i) equal_width[size_t(std::min(kBins - 1, int(conf[size_t(i)] * kBins)))].push_back(size_t(i));
+  int non_empty = 0;
+  for (int b = 0; b < kBins; ++b) {
+    const ReliabilityBin rb = bin_of(equal_width[size_t(b)], conf, right, double(b) / kBins, double(b + 1) / kBins);
+    if (rb.cells) {
+      const double gap = std::fabs(rb.accuracy - rb.mean_confidence);
+      out.ece += gap * rb.cells / std::max(1, n);
+      out.mean_bin_gap += gap;
+      ++non_empty;
+    }
+    out.bins.push_back(rb);
+  }
+  if (non_empty) out.mean_bin_gap /= non_empty;
+  // Equal-mass bins: cells in confidence order (index order on ties), ten equal slices.
+  std::vector<size_t> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return conf[a] < conf[b]; });
+  int mass_non_empty = 0;
+  for (int b = 0; b < kBins && n > 0; ++b) {
+    const size_t from = size_t(b) * size_t(n) / kBins, to = size_t(b + 1) * size_t(n) / kBins;
+    if (to <= from) continue;
+    const std::vector<size_t> members(order.begin() + std::ptrdiff_t(from), order.begin() + std::ptrdiff_t(to));
+    const ReliabilityBin rb = bin_of(members, conf, right, conf[order[from]], conf[order[to - 1]]);
+    out.mean_bin_gap_equal_mass += std::fabs(rb.accuracy - rb.mean_confidence);
+    ++mass_non_empty;
+    out.mass_bins.push_back(rb);
+  }
+  if (mass_non_empty) out.mean_bin_gap_equal_mass /= mass_non_empty;
+  return out;
+}
+
 cv::Mat PairwiseModel::decisions(const cv::Mat& samples) const {
   cv::Mat d(samples.rows, int(svms.size()), CV_32F, cv::Scalar(0));
   for (size_t m = 0; m < svms.size(); ++m) {
@@ -197,7 +339,9 @@ cv::Mat PairwiseModel::decisions(const cv::Mat& samples) const {
 cv::Mat PairwiseModel::probabilities(const cv::Mat& samples) const {
   std::vector<uint8_t> present(svms.size());
   for (size_t m = 0; m < svms.size(); ++m) present[m] = svms[m] != nullptr;
-  return probabilities_from(decisions(samples), pairs, sigmoids, present, classes);
+  cv::Mat p = probabilities_from(decisions(samples), pairs, sigmoids, present, classes);
+  confidence_map.apply(p);
+  return p;
 }
 
 PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int n_classes, double c,
@@ -263,14 +407,14 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     fallback[size_t(m)] = sg;
   }
   // Sigmoid of pair m from the out-of-fold values of its two classes' cells whose fold
-  // model knew the pair; exclude_fold >= 0 leaves that fold out (cross-fitting).
-  auto fit_pair_sigmoid = [&](int m, int exclude_fold) {
+  // model knew the pair; folds ex1, ex2 >= 0 are left out (cross-fitting).
+  auto fit_pair_sigmoid = [&](int m, int ex1, int ex2) {
     std::vector<double> dv;
     std::vector<uint8_t> pos;
     const ClassPair& pr = model.pairs[size_t(m)];
     for (int i = 0; i < n; ++i) {
       const int f = fold[size_t(i)];
-      if (f == exclude_fold || !seen[size_t(f)][size_t(m)]) continue;
+      if (f == ex1 || f == ex2 || !seen[size_t(f)][size_t(m)]) continue;
       if (y[size_t(i)] != pr.i && y[size_t(i)] != pr.j) continue;
       dv.push_back(oof.at<float>(i, m));
       pos.push_back(y[size_t(i)] == pr.i);
@@ -280,61 +424,74 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     if (!has_pos || !has_neg) return fallback[size_t(m)];
     return fit_platt(dv, pos);
   };
+  // Coupled probabilities of fold g's cells with sigmoids fitted without folds g and ex.
+  auto fold_probabilities = [&](int g, int ex) {
+    std::vector<PlattSigmoid> sig(static_cast<size_t>(n_pairs));
+    for (int m = 0; m < n_pairs; ++m)
+      if (seen[size_t(g)][size_t(m)]) sig[size_t(m)] = fit_pair_sigmoid(m, g, ex);
+    return probabilities_from(select_rows(oof, test_idx[size_t(g)]), model.pairs, sig, seen[size_t(g)], n_classes);
+  };
+  // Confidence and hit (0/1) of each row of probabilities against the labels of cells idx.
+  auto top_label = [&](const cv::Mat& p, const std::vector<int>& idx, std::vector<double>& conf,
+                       std::vector<uint8_t>& right) {
+    for (int r = 0; r < p.rows; ++r) {
+      const float* v = p.ptr<float>(r);
+      const int pred = int(std::max_element(v, v + n_classes) - v);
+      conf.push_back(v[pred]);
+      right.push_back(pred == y[size_t(idx[size_t(r)])]);
+    }
+  };
   model.sigmoids.resize(size_t(n_pairs));
-  for (int m = 0; m < n_pairs; ++m) model.sigmoids[size_t(m)] = fit_pair_sigmoid(m, -1);
+  for (int m = 0; m < n_pairs; ++m) model.sigmoids[size_t(m)] = fit_pair_sigmoid(m, -1, -1);
+  // Cross-fitted probabilities of every fold (sigmoids without the fold itself).
+  std::vector<cv::Mat> crossfit(static_cast<size_t>(folds));
+  for (int f = 0; f < folds; ++f)
+    if (!test_idx[size_t(f)].empty()) crossfit[size_t(f)] = fold_probabilities(f, -1);
+  // The model's recalibration map: fitted on all of them.
+  {
+    std::vector<double> conf;
+    std::vector<uint8_t> right;
+    for (int f = 0; f < folds; ++f)
+      if (!test_idx[size_t(f)].empty()) top_label(crossfit[size_t(f)], test_idx[size_t(f)], conf, right);
+    model.confidence_map = fit_confidence_map(conf, right);
+  }
   if (!cal) return model;
 
   Calibration& out = *cal;
   out.folds = folds;
+  cv::Mat raw(n, n_classes, CV_32F, cv::Scalar(0));
   out.oof_probabilities = cv::Mat(n, n_classes, CV_32F, cv::Scalar(0));
   for (int f = 0; f < folds; ++f) {
     if (test_idx[size_t(f)].empty()) continue;
-    std::vector<PlattSigmoid> sig(static_cast<size_t>(n_pairs));
-    for (int m = 0; m < n_pairs; ++m)
-      if (seen[size_t(f)][size_t(m)]) sig[size_t(m)] = fit_pair_sigmoid(m, f);
-    const cv::Mat p = probabilities_from(select_rows(oof, test_idx[size_t(f)]), model.pairs, sig, seen[size_t(f)], n_classes);
-    for (size_t i = 0; i < test_idx[size_t(f)].size(); ++i) p.row(int(i)).copyTo(out.oof_probabilities.row(test_idx[size_t(f)][i]));
+    // Nested: fold f's map is fitted on the other folds' probabilities, whose sigmoids
+    // were fitted without fold f as well.
+    std::vector<double> conf;
+    std::vector<uint8_t> right;
+    for (int g = 0; g < folds; ++g)
+      if (g != f && !test_idx[size_t(g)].empty()) top_label(fold_probabilities(g, f), test_idx[size_t(g)], conf, right);
+    const ConfidenceMap map_f = fit_confidence_map(conf, right);
+    const cv::Mat& p = crossfit[size_t(f)];
+    cv::Mat mapped = p.clone();
+    map_f.apply(mapped);
+    for (size_t i = 0; i < test_idx[size_t(f)].size(); ++i) {
+      p.row(int(i)).copyTo(raw.row(test_idx[size_t(f)][i]));
+      mapped.row(int(i)).copyTo(out.oof_probabilities.row(test_idx[size_t(f)][i]));
+    }
   }
+  out.before_map = reliability(raw, y);
+  const Reliability after = reliability(out.oof_probabilities, y);
+  out.ece = after.ece;
+  out.mean_bin_gap = after.mean_bin_gap;
+  out.mean_bin_gap_equal_mass = after.mean_bin_gap_equal_mass;
+  out.brier = after.brier;
+  out.bins = after.bins;
+  out.mass_bins = after.mass_bins;
   out.confusion.assign(size_t(n_classes), std::vector<int>(size_t(n_classes), 0));
-  constexpr int kBins = 10;
-  std::vector<double> conf_sum(kBins, 0), right_sum(kBins, 0);
-  std::vector<int> count(kBins, 0);
-  double brier = 0;
   for (int i = 0; i < n; ++i) {
     const float* p = out.oof_probabilities.ptr<float>(i);
     const int pred = int(std::max_element(p, p + n_classes) - p);
-    const double conf = p[pred];
     ++out.confusion[size_t(y[size_t(i)])][size_t(pred)];
-    const int b = std::min(kBins - 1, int(conf * kBins));
-    conf_sum[size_t(b)] += conf;
-    right_sum[size_t(b)] += pred == y[size_t(i)];
-    ++count[size_t(b)];
-    for (int k = 0; k < n_classes; ++k) {
-      const double e = p[k] - (k == y[size_t(i)] ? 1.0 : 0.0);
-      brier += e * e;
-    }
   }
-  out.brier = n ? brier / n : 0;
-  out.ece = 0;
-  out.mean_bin_gap = 0;
-  int non_empty = 0;
-  out.bins.clear();
-  for (int b = 0; b < kBins; ++b) {
-    ReliabilityBin rb;
-    rb.lo = double(b) / kBins;
-    rb.hi = double(b + 1) / kBins;
-    rb.cells = count[size_t(b)];
-    if (rb.cells) {
-      rb.mean_confidence = conf_sum[size_t(b)] / rb.cells;
-      rb.accuracy = right_sum[size_t(b)] / rb.cells;
-      const double gap = std::fabs(rb.accuracy - rb.mean_confidence);
-      out.ece += gap * rb.cells / std::max(1, n);
-      out.mean_bin_gap += gap;
-      ++non_empty;
-    }
-    out.bins.push_back(rb);
-  }
-  if (non_empty) out.mean_bin_gap /= non_empty;
   long long right = 0;
   double recall_sum = 0;
   int classes_present = 0;

@@ -19,6 +19,12 @@
 // sigmoids fitted on the other folds' out-of-fold values, so the reliability table is not
 // scored on the data the sigmoids were fitted to.
 //
+// Recalibration: pairwise coupling leaves the top probability too high in the middle of
+// the range and too low near 1 on held-out regions. A monotone map of the confidence
+// (ConfidenceMap, isotonic) fitted on the cross-fitted out-of-fold probabilities corrects
+// it; the reported table is nested: the cells of fold f are mapped by a map fitted on the
+// other folds' probabilities, computed with sigmoids that never saw fold f either.
+//
 // Novelty: the mean Euclidean distance from a cell's standardised features to its
 // k = 5 nearest labelled cells. The threshold is the 99th percentile of the same distance
 // for the labelled cells measured against the labelled cells outside their own region
@@ -40,6 +46,25 @@ struct PlattSigmoid {
 // Fits A, B to decision values f and 0/1 targets (Newton with backtracking).
 PlattSigmoid fit_platt(const std::vector<double>& decision, const std::vector<uint8_t>& positive);
 
+// Top-label recalibration: confidence (largest class probability) -> the accuracy seen
+// at that confidence on held-out regions, piecewise linear between the knots of an
+// isotonic (pool-adjacent-violators) fit, constant beyond them. The most probable class
+// gets the mapped confidence and the other classes share the rest in their old
+// proportions, so the most probable class of a cell never changes. Empty = identity.
+struct ConfidenceMap {
+  std::vector<double> x, y;  // knots: x ascending, y non-decreasing, both in [0, 1]
+  bool empty() const { return x.empty(); }
+  double map(double confidence) const;
+  // In place, every row (class probabilities summing to 1) of a CV_32F matrix.
+  void apply(cv::Mat& probabilities) const;
+};
+
+// Isotonic fit of right (0/1) on confidence; blocks of fewer than min_cells cells are
+// pooled with a neighbour, block accuracies are smoothed as (right + 1) / (cells + 2).
+// Fewer than 2 * min_cells samples: the identity (empty map). Deterministic.
+ConfidenceMap fit_confidence_map(const std::vector<double>& confidence, const std::vector<uint8_t>& right,
+                                 int min_cells = 20);
+
 struct ClassPair {
   int i = 0, j = 0;  // the SVM says i (positive) against j
 };
@@ -49,9 +74,10 @@ struct PairwiseModel {
   std::vector<ClassPair> pairs;            // i < j, for every pair of classes
   std::vector<cv::Ptr<cv::ml::SVM>> svms;  // one per pair; null = a class of the pair is absent
   std::vector<PlattSigmoid> sigmoids;      // one per pair
+  ConfidenceMap confidence_map;            // recalibration of the coupled probabilities
   // rows x pairs CV_32F raw decision values (0 for absent pairs).
   cv::Mat decisions(const cv::Mat& samples) const;
-  // rows x classes CV_32F coupled probabilities (sum 1).
+  // rows x classes CV_32F coupled (and recalibrated) probabilities (sum 1).
   cv::Mat probabilities(const cv::Mat& samples) const;
 };
 
@@ -74,17 +100,32 @@ struct ReliabilityBin {
   double mean_confidence = 0, accuracy = 0;
 };
 
+// Reliability of probabilities against true labels: 10 equal-width confidence bins and
+// 10 equal-mass bins (cells sorted by confidence, split into tenths).
+struct Reliability {
+  double ece = 0;           // sum over bins of (cells / N) |accuracy - confidence|
+  double mean_bin_gap = 0;  // mean over non-empty bins of |accuracy - confidence|
+  double mean_bin_gap_equal_mass = 0;  // the same over 10 equal-mass bins
+  double brier = 0;         // mean squared error of the probability vector
+  std::vector<ReliabilityBin> bins, mass_bins;
+};
+Reliability reliability(const cv::Mat& probabilities, const std::vector<int>& labels);
+
 struct Calibration {
   int folds = 0;
   // Region-fold scores of the calibrated classifier (argmax of the probabilities).
   double accuracy = 0, balanced_accuracy = 0;
   std::vector<std::vector<int>> confusion;  // [true][predicted]
   std::vector<double> precision, recall;
+  // Of the recalibrated probabilities (nested cross-fitting, see above).
   double ece = 0;           // sum over bins of (cells / N) |accuracy - confidence|
   double mean_bin_gap = 0;  // mean over non-empty bins of |accuracy - confidence|
+  double mean_bin_gap_equal_mass = 0;
   double brier = 0;         // mean squared error of the probability vector
-  std::vector<ReliabilityBin> bins;
-  // Out-of-fold (cross-fitted) probabilities of each labelled sample, N x K.
+  std::vector<ReliabilityBin> bins, mass_bins;
+  // The same before the recalibration map (coupled Platt probabilities, cross-fitted).
+  Reliability before_map;
+  // Out-of-fold (cross-fitted, recalibrated) probabilities of each labelled sample, N x K.
   cv::Mat oof_probabilities;
 };
 

@@ -61,6 +61,9 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
       }
       fs << "}";
     }
+    // Recalibration of the coupled probabilities (absent in older files: none).
+    fs << "confidence_map_x" << m.pairwise.confidence_map.x;
+    fs << "confidence_map_y" << m.pairwise.confidence_map.y;
     fs << "novelty_k" << m.novelty.k << "novelty_threshold" << m.novelty.threshold;
     fs << "novelty_reference" << m.novelty.reference;
     fs.release();
@@ -140,6 +143,15 @@ ClassifierModel load_model(const std::string& path, const std::string& stage) {
       m.pairwise.pairs.push_back(pr);
       m.pairwise.svms.push_back(svm);
       m.pairwise.sigmoids.push_back(sg);
+    }
+    if (!fs["confidence_map_x"].empty()) {
+      fs["confidence_map_x"] >> m.pairwise.confidence_map.x;
+      fs["confidence_map_y"] >> m.pairwise.confidence_map.y;
+      const ConfidenceMap& cm = m.pairwise.confidence_map;
+      bool ok = cm.x.size() == cm.y.size();
+      for (size_t k = 0; ok && k < cm.x.size(); ++k)
+        ok = cm.x[k] >= 0 && cm.x[k] <= 1 && cm.y[k] >= 0 && cm.y[k] <= 1 && (k == 0 || cm.x[k] > cm.x[k - 1]);
+      if (!ok) fail(ExitCode::Data, stage, path, "damaged model file: confidence_map");
     }
     fs["novelty_k"] >> m.novelty.k;
     fs["novelty_threshold"] >> m.novelty.threshold;

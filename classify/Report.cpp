@@ -54,22 +54,35 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     rf.Add("confusion_matrix", confusion_json(r.model_classes, r.calibration.confusion));
     root.Add("region_folds", rf);
     CPLJSONObject cal;
-    cal.Add("method", "one RBF SVM per pair of classes, Platt sigmoids fitted on out-of-fold decision values, pairwise coupling (Wu, Lin & Weng 2004); "
-                      "scored by cross-fitting on the folds above");
+    cal.Add("method", "one RBF SVM per pair of classes, Platt sigmoids fitted on out-of-fold decision values, pairwise coupling (Wu, Lin & Weng 2004), "
+                      "then an isotonic map of the top probability fitted on the cross-fitted out-of-fold probabilities; "
+                      "scored by nested cross-fitting on the folds above (a fold's cells are mapped by sigmoids and a map fitted without them)");
     cal.Add("ece", r.calibration.ece);
     cal.Add("mean_bin_gap", r.calibration.mean_bin_gap);
+    cal.Add("mean_bin_gap_equal_mass", r.calibration.mean_bin_gap_equal_mass);
     cal.Add("brier", r.calibration.brier);
-    CPLJSONArray bins;
-    for (const auto& b : r.calibration.bins) {
-      CPLJSONObject jb;
-      jb.Add("confidence_from", b.lo);
-      jb.Add("confidence_to", b.hi);
-      jb.Add("cells", b.cells);
-      jb.Add("mean_confidence", b.mean_confidence);
-      jb.Add("accuracy", b.accuracy);
-      bins.Add(jb);
-    }
-    cal.Add("reliability", bins);
+    auto bins_json = [](const std::vector<ReliabilityBin>& bins) {
+      CPLJSONArray out;
+      for (const auto& b : bins) {
+        CPLJSONObject jb;
+        jb.Add("confidence_from", b.lo);
+        jb.Add("confidence_to", b.hi);
+        jb.Add("cells", b.cells);
+        jb.Add("mean_confidence", b.mean_confidence);
+        jb.Add("accuracy", b.accuracy);
+        out.Add(jb);
+      }
+      return out;
+    };
+    cal.Add("reliability", bins_json(r.calibration.bins));
+    cal.Add("reliability_equal_mass", bins_json(r.calibration.mass_bins));
+    CPLJSONObject before;
+    before.Add("ece", r.calibration.before_map.ece);
+    before.Add("mean_bin_gap", r.calibration.before_map.mean_bin_gap);
+    before.Add("mean_bin_gap_equal_mass", r.calibration.before_map.mean_bin_gap_equal_mass);
+    before.Add("brier", r.calibration.before_map.brier);
+    before.Add("reliability", bins_json(r.calibration.before_map.bins));
+    cal.Add("before_map", before);
     root.Add("calibration", cal);
   }
   if (o.landcover.empty() && o.flag_unknown) {

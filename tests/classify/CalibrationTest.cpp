@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -50,6 +51,64 @@ TEST(PairwiseCoupling, RecoversConsistentProbabilities) {
   EXPECT_NEAR(q2[0], 0.6 / 0.7, 0.01);
 }
 
+TEST(ConfidenceMap, IsotonicFitRecoversAnOverconfidentScoreAndKeepsTheClass) {
+  // Confidence c is right with probability c^2 (overconfident everywhere but at 1).
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.34, 1.0), coin(0, 1);
+  std::vector<double> c;
+  std::vector<uint8_t> right;
+  for (int i = 0; i < 6000; ++i) {
+    c.push_back(u(rng));
+    right.push_back(coin(rng) < c.back() * c.back());
+  }
+  const ConfidenceMap m = fit_confidence_map(c, right);
+  ASSERT_GE(m.x.size(), 5u);
+  for (size_t k = 1; k < m.x.size(); ++k) {
+    EXPECT_GT(m.x[k], m.x[k - 1]);
+    EXPECT_GE(m.y[k], m.y[k - 1]);
+  }
+  for (double v : {0.45, 0.6, 0.75, 0.9}) EXPECT_NEAR(m.map(v), v * v, 0.06) << v;
+  // Applied to probability rows: the top class keeps its rank, the rows still sum to 1.
+  cv::Mat p = (cv::Mat_<float>(3, 3) << 0.6f, 0.3f, 0.1f, 0.2f, 0.45f, 0.35f, 0.05f, 0.05f, 0.9f);
+  const cv::Mat before = p.clone();
+  m.apply(p);
+  for (int r = 0; r < 3; ++r) {
+    int a = 0, b = 0;
+    cv::minMaxIdx(before.row(r), nullptr, nullptr, nullptr, &a);
+    cv::minMaxIdx(p.row(r), nullptr, nullptr, nullptr, &b);
+    EXPECT_EQ(a, b) << r;
+    EXPECT_NEAR(cv::sum(p.row(r))[0], 1.0, 1e-5);
+  }
+  // Mapped, but never below the share at which the runner-up (0.3 of the 0.4 left) ties.
+  EXPECT_NEAR(p.at<float>(0, 0), std::max(m.map(0.6), 0.3 / 0.7 + 1e-4), 1e-6);
+  EXPECT_LT(p.at<float>(0, 0), 0.6f);  // overconfident: lowered
+  // The second row: 0.45 maps near 0.2, below the runner-up's share; the class stays.
+  EXPECT_GT(p.at<float>(1, 1), p.at<float>(1, 2));
+  // Too few samples: the identity.
+  EXPECT_TRUE(fit_confidence_map({0.5, 0.9}, {0, 1}).empty());
+  EXPECT_DOUBLE_EQ(ConfidenceMap{}.map(0.37), 0.37);
+}
+
+TEST(Reliability, EqualWidthAndEqualMassBins) {
+  // 20 cells: 10 at confidence 0.95 (9 right), 10 at 0.55 (5 right).
+  cv::Mat p(20, 2, CV_32F);
+  std::vector<int> y;
+  for (int i = 0; i < 20; ++i) {
+    const float c = i < 10 ? 0.95f : 0.55f;
+    p.at<float>(i, 0) = c;
+    p.at<float>(i, 1) = 1 - c;
+    y.push_back(i < 10 ? (i < 9 ? 0 : 1) : (i < 15 ? 0 : 1));
+  }
+  const Reliability r = reliability(p, y);
+  ASSERT_EQ(r.bins.size(), 10u);
+  EXPECT_EQ(r.bins[9].cells, 10);
+  EXPECT_EQ(r.bins[5].cells, 10);
+  EXPECT_NEAR(r.mean_bin_gap, (0.05 + 0.05) / 2, 1e-6);
+  EXPECT_NEAR(r.ece, 0.05, 1e-6);
+  ASSERT_EQ(r.mass_bins.size(), 10u);
+  for (const auto& b : r.mass_bins) EXPECT_EQ(b.cells, 2);
+}
+
 namespace {
 // Three overlapping Gaussian classes in 4-D, in 10 groups ("regions") each.
 void blobs(cv::Mat& x, std::vector<int>& y, std::vector<int>& group, int per_class, uint64_t seed) {
@@ -89,6 +148,8 @@ TEST(CalibratedSvm, ProbabilitiesSumToOneAndAreCalibratedOnHeldOutFolds) {
   EXPECT_GT(cal.accuracy, 0.6);
   EXPECT_LT(cal.accuracy, 0.95);
   EXPECT_LT(cal.ece, 0.08);
+  EXPECT_GT(cal.before_map.ece, 0.0);
+  EXPECT_FALSE(m.confidence_map.empty());
   int binned = 0;
   for (const auto& b : cal.bins) binned += b.cells;
   EXPECT_EQ(binned, x.rows);

@@ -63,6 +63,8 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   cv::Mat probe;
   ClassifierModel m = trained_model(probe);
   m.features.max_pixels_per_cell = 24;
+  m.pairwise.confidence_map.x = {0.4, 0.7, 0.95};
+  m.pairwise.confidence_map.y = {0.3, 0.75, 0.97};
   const std::string path = test::temp_dir("model") + "/model." + GetParam();
   save_model(m, path, path);
   const ClassifierModel back = load_model(path);
@@ -81,6 +83,12 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   const cv::Mat pa = m.pairwise.probabilities(m.standardiser.apply(probe));
   const cv::Mat pb = back.pairwise.probabilities(back.standardiser.apply(probe));
   EXPECT_LT(cv::norm(pa, pb, cv::NORM_INF), 1e-6);
+  // The recalibration map with them.
+  ASSERT_EQ(back.pairwise.confidence_map.x.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(back.pairwise.confidence_map.x[k], m.pairwise.confidence_map.x[k], 1e-12);
+    EXPECT_NEAR(back.pairwise.confidence_map.y[k], m.pairwise.confidence_map.y[k], 1e-12);
+  }
   // The novelty reference and threshold too.
   EXPECT_EQ(back.novelty.k, m.novelty.k);
   EXPECT_NEAR(back.novelty.threshold, m.novelty.threshold, 1e-9 * m.novelty.threshold);
