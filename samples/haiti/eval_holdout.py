@@ -9,11 +9,15 @@ Cells come from labels_cells.csv (the same cells labels.geojson labels). Prints 
 accuracy and per-class right/scored, as the class band (band 2) of heat.tif gives it (a cell
 flagged `unknown` counts as wrong), then the accuracy of the most probable class (from
 --probabilities) on the cells flagged unknown and on the others: the unknown flag means
-something when the first is lower. Run with Debian's python3 (python3-gdal):
-  /usr/bin/python3 samples/haiti/eval_holdout.py build/pipeline/heatcover [region|groups|all] [extra classify args]
+something when the first is lower. Then the reliability of the held-out cells' most probable
+class (10 equal-width confidence bins): mean |confidence - accuracy| over the non-empty bins
+and the cell-weighted ECE. Run with Debian's python3 (python3-gdal):
+  /usr/bin/python3 samples/haiti/eval_holdout.py build/pipeline/heatcover [region|groups|all] [--jobs N] [extra classify args]
+--jobs N runs N classify processes at once (groups mode; the figures do not depend on it).
 """
 import csv
 import os
+from concurrent.futures import ThreadPoolExecutor
 import subprocess
 import sys
 import tempfile
@@ -78,11 +82,13 @@ def classify(exe, label_groups, tmp, extra):
     ds = None
     rows, cols = band.shape
     argmax = [[-1] * cols for _ in range(rows)]
+    top = [[0.0] * cols for _ in range(rows)]
     for r in range(rows):
         for c in range(cols):
             best = max(range(len(names)), key=lambda b: stack[b][r, c])
             argmax[r][c] = CLASSES.index(names[best]) if names[best] in CLASSES else -1
-    return band, argmax, novelty
+            top[r][c] = float(stack[best][r, c])
+    return band, argmax, novelty, top
 
 
 def assign_fids(groups):
@@ -95,10 +101,11 @@ def assign_fids(groups):
 
 UNKNOWN = len(CLASSES)  # class band index of `unknown`
 FLAG = {}  # "unknown"/"known" -> [right by the most probable class, cells]
+RELIABILITY = []  # (confidence of the most probable class, right) of every scored cell
 
 
 def score(result, groups, tally):
-    band, argmax, novelty = result
+    band, argmax, novelty, top = result
     for g in groups:
         k = CLASSES.index(g["class"])
         for (r, c) in g["cells"]:
@@ -108,6 +115,7 @@ def score(result, groups, tally):
             t = tally.setdefault(g["class"], [0, 0])
             t[1] += 1
             t[0] += p == k
+            RELIABILITY.append((top[r][c], argmax[r][c] == k))
             f = FLAG.setdefault("unknown" if p == UNKNOWN else "known", [0, 0])
             f[1] += 1
             f[0] += argmax[r][c] == k
@@ -126,6 +134,20 @@ def report_flags():
         print("  most probable class right on %s cells: %.1f%% (%d/%d)" %
               (name, 100.0 * v[0] / max(v[1], 1), v[0], v[1]))
     FLAG.clear()
+    bins = [[0, 0.0, 0] for _ in range(10)]  # cells, confidence sum, right
+    for conf, right in RELIABILITY:
+        b = bins[min(9, int(conf * 10))]
+        b[0] += 1; b[1] += conf; b[2] += right
+    n = max(1, len(RELIABILITY))
+    gaps = [(abs(b[2] / b[0] - b[1] / b[0]), b[0]) for b in bins if b[0]]
+    if gaps:
+        print("  reliability of the most probable class: mean bin gap %.3f, ECE %.3f over %d cells" %
+              (sum(g for g, _ in gaps) / len(gaps), sum(g * m for g, m in gaps) / n, len(RELIABILITY)))
+        for i, b in enumerate(bins):
+            if b[0]:
+                print("    %.1f-%.1f %4d cells, mean confidence %.3f, accuracy %.3f" %
+                      (i / 10, (i + 1) / 10, b[0], b[1] / b[0], b[2] / b[0]))
+    RELIABILITY.clear()
 
 
 def report(title, tally):
@@ -140,6 +162,10 @@ def main():
     exe = sys.argv[1]
     mode = sys.argv[2] if len(sys.argv) > 2 else "all"
     extra = sys.argv[3:]
+    jobs = 1
+    if len(extra) >= 2 and extra[0] == "--jobs":
+        jobs = max(1, int(extra[1]))
+        extra = extra[2:]
     groups = read_groups()
     assign_fids(groups)
     with tempfile.TemporaryDirectory() as tmp:
@@ -149,16 +175,23 @@ def main():
             report_flags()
         if mode in ("groups", "all"):
             tally = {}
-            for i, g in enumerate(groups):
-                others = [h for j, h in enumerate(groups) if j != i]
-                if not any(h["class"] == g["class"] for h in others):
-                    continue  # a class with a single group cannot be held out
-                band = classify(exe, others, tmp, extra)
-                t = score(band, [g], {})
-                r, n = t[g["class"]] if g["class"] in t else (0, 0)
-                print("  %-45s %-9s %3d/%3d" % (g["name"][:45], g["class"], r, n), flush=True)
-                for k, v in t.items():
-                    a = tally.setdefault(k, [0, 0]); a[0] += v[0]; a[1] += v[1]
+            held = [i for i, g in enumerate(groups)
+                    if any(h["class"] == g["class"] for j, h in enumerate(groups) if j != i)]
+            # (a class with a single group cannot be held out)
+
+            def run(i):
+                sub = os.path.join(tmp, "g%d" % i)
+                os.makedirs(sub, exist_ok=True)
+                return classify(exe, [h for j, h in enumerate(groups) if j != i], sub, extra)
+
+            with ThreadPoolExecutor(max_workers=jobs) as pool:
+                for i, result in zip(held, pool.map(run, held)):
+                    g = groups[i]
+                    t = score(result, [g], {})
+                    r, n = t[g["class"]] if g["class"] in t else (0, 0)
+                    print("  %-45s %-9s %3d/%3d" % (g["name"][:45], g["class"], r, n), flush=True)
+                    for k, v in t.items():
+                        a = tally.setdefault(k, [0, 0]); a[0] += v[0]; a[1] += v[1]
             report("leave-one-group-out", tally)
             report_flags()
 
