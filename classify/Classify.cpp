@@ -132,9 +132,11 @@ void write_text(const std::string& text, const std::string& path, const std::str
   if (!out) fail(ExitCode::Output, stage, display, "cannot write");
 }
 
-// Connected regions (8-neighbours) of labelled cells of one class: one hand-drawn polygon
-// or one run of road points each, the unit an analyst labels.
-std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, int rows, int cols) {
+// Connected regions (8-neighbours) of labelled cells of one class and one polygon
+// (area_of_cell, -1 for points and lines): one hand-drawn polygon or one run of road
+// points each, the unit an analyst labels.
+std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, const std::vector<int>& area_of_cell,
+                                  int rows, int cols) {
   std::vector<int> region(label_of_cell.size(), -1);
   int next = 0;
   std::vector<int> stack;
@@ -151,7 +153,9 @@ std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, int row
           const int rr = r + dr, cc = c + dc;
           if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
           const int j = rr * cols + cc;
-          if (region[size_t(j)] >= 0 || label_of_cell[size_t(j)] != label_of_cell[size_t(i)]) continue;
+          if (region[size_t(j)] >= 0 || label_of_cell[size_t(j)] != label_of_cell[size_t(i)] ||
+              area_of_cell[size_t(j)] != area_of_cell[size_t(i)])
+            continue;
           region[size_t(j)] = next;
           stack.push_back(j);
         }
@@ -357,6 +361,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       // Further label files (e.g. filled --suggest-out layers): a cell two files give
       // different classes is dropped, as within one file.
       int conflicts = 0;
+      int area_offset = labels->features;  // polygons of further files are other polygons
       for (const auto& more : o.more_labels) {
         const CellLabels extra = read_labels(more, grid, *profile, lo);
         for (size_t i = 0; i < n; ++i) {
@@ -364,13 +369,19 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
           if (c < 0 || labels->cell_class[i] == c) continue;
           if (labels->cell_class[i] < 0) {
             labels->cell_class[i] = c;
+            labels->cell_area[i] = extra.cell_area[i] >= 0 ? extra.cell_area[i] + area_offset : -1;
           } else {
             labels->cell_class[i] = -2;  // conflict
             ++conflicts;
           }
         }
+        area_offset += extra.features;
       }
-      for (int& c : labels->cell_class) c = std::max(c, -1);
+      for (size_t i = 0; i < n; ++i)
+        if (labels->cell_class[i] < 0) {
+          labels->cell_class[i] = -1;
+          labels->cell_area[i] = -1;
+        }
       if (conflicts)
         log_warning(stage, std::to_string(conflicts) + " cells have different classes in different --labels files and were ignored");
     }
@@ -439,7 +450,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       // Cross-validation folds by spatial blocks of cells (see SvmOptions::block_cells).
       std::vector<int> blocks;
       if (o.svm.region_folds && o.svm.block_cells <= 0) {
-        blocks = labelled_regions(label_of_cell, grid.rows, grid.cols);
+        blocks = labelled_regions(label_of_cell, labels->cell_area, grid.rows, grid.cols);
         std::vector<int> per_train;
         for (int i : train_cells) per_train.push_back(blocks[size_t(i)]);
         blocks = per_train;

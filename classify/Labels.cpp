@@ -97,6 +97,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   CellLabels out;
   const size_t n_cells = size_t(grid.rows) * grid.cols;
   out.cell_class.assign(n_cells, -1);
+  out.cell_area.assign(n_cells, -1);
   std::vector<uint8_t> conflict(n_cells, 0);
   std::set<std::string> unknown;
   // Lines and other non-areal geometries cannot label a cell; self-intersecting polygons are
@@ -105,10 +106,14 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   std::set<std::string> wrong_type_names;
   const double cell_area = grid.cell_size_m * grid.cell_size_m;
 
-  auto assign = [&](int row, int col, int cls) {
+  auto assign = [&](int row, int col, int cls, int area = -1) {
     const size_t i = size_t(row) * grid.cols + col;
-    if (out.cell_class[i] < 0 && !conflict[i]) out.cell_class[i] = cls;
-    else if (out.cell_class[i] != cls) conflict[i] = 1;
+    if (out.cell_class[i] < 0 && !conflict[i]) {
+      out.cell_class[i] = cls;
+      out.cell_area[i] = area;
+    } else if (out.cell_class[i] != cls) {
+      conflict[i] = 1;
+    }
   };
 
   layer->ResetReading();
@@ -214,7 +219,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
               OGR_GT_IsSurface(t))
             area = OGR_G_Area(OGRGeometry::ToHandle(inter.get()));
           if (area >= o.min_cover * cell_area - 1e-6) {
-            assign(r, c, cls);
+            assign(r, c, cls, out.features - 1);
             touched = true;
           }
         }
@@ -234,6 +239,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
   for (size_t i = 0; i < n_cells; ++i)
     if (conflict[i]) {
       out.cell_class[i] = -1;
+      out.cell_area[i] = -1;
       ++out.conflicting_cells;
     }
   if (out.features == 0) fail(ExitCode::Data, stage, path, "the label layer has no features");

@@ -23,6 +23,10 @@ struct LabelOptions {
 
 struct CellLabels {
   std::vector<int> cell_class;   // rows*cols; profile class index, -1 = unlabelled
+  // rows*cols; the polygon that labels the cell (its feature's number in reading order, from
+  // 0), -1 for cells labelled by points or lines and for unlabelled cells. Two adjacent
+  // polygons of one class are two labelled regions (classify's region folds).
+  std::vector<int> cell_area;
   int features = 0;              // features read
   int features_outside = 0;      // features touching no cell of the grid
   int features_without_class = 0;

@@ -110,6 +110,14 @@ TEST_P(LabelsInAnyCrs, PolygonsCoveringHalfAndPointsLabelCells) {
   EXPECT_EQ(l.conflicting_cells, 1);
   EXPECT_EQ(l.features, 6);
   EXPECT_EQ(l.features_outside, 1);
+  // The polygon of each cell (feature number in reading order); points and lines: -1.
+  ASSERT_EQ(l.cell_area.size(), l.cell_class.size());
+  EXPECT_EQ(l.cell_area[size_t(1) * 5 + 1], 0);
+  EXPECT_EQ(l.cell_area[size_t(3) * 5 + 0], 2);
+  EXPECT_EQ(l.cell_area[size_t(3) * 5 + 2], 2);
+  EXPECT_EQ(l.cell_area[size_t(3) * 5 + 1], -1);  // dropped (conflict)
+  EXPECT_EQ(l.cell_area[size_t(0) * 5 + 4], -1);  // the water point
+  EXPECT_EQ(l.cell_area[size_t(2) * 5 + 2], -1);  // unlabelled
 }
 
 // Same labels stored in WGS84 GeoJSON, Web Mercator and UTM zone 32 (a neighbouring zone).
