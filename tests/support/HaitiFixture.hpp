@@ -17,7 +17,7 @@ namespace heatcover::test {
 
 struct HaitiFixture {
   std::string image;         // samples/haiti/rgbn.tif
-  std::string labels;        // samples/haiti/labels.geojson (57 regions, 507 cells, 6 classes)
+  std::string labels;        // samples/haiti/labels.geojson (hand-drawn polygons and road points, 6 classes)
   std::string small_labels;  // the labels' split=test regions only: trains in a fraction of the time
   std::string launch;        // samples/haiti/launch.geojson
   std::string dir;           // the fixture folder (read-only for tests: copy before changing)
