@@ -153,7 +153,7 @@ ClassifierModel load_model(const std::string& path) {
       bool ok = cm.x.size() == cm.y.size();
       for (size_t k = 0; ok && k < cm.x.size(); ++k)
         ok = cm.x[k] >= 0 && cm.x[k] <= 1 && cm.y[k] >= 0 && cm.y[k] <= 1 && (k == 0 || cm.x[k] > cm.x[k - 1]);
-      if (!ok) fail(ExitCode::Data, stage, path, "damaged model file: confidence_map");
+      if (!ok) fail(ExitCode::Data, path, "damaged model file: confidence_map");
     }
     fs["novelty_k"] >> m.novelty.k;
     fs["novelty_threshold"] >> m.novelty.threshold;
