@@ -204,12 +204,16 @@ def classify(exe, features, tmp, extra, tag):
     return heat, band
 
 
-def score(band, cells, tally, per_group):
+def score(band, cells, tally, per_group, confusion=None):
     for (r, c), (cls, groups, _) in cells.items():
         p = int(band[r, c])
         if p == 255 or p < 0:
             continue
         right = p == CLASSES.index(cls)
+        if confusion is not None:
+            got = CLASSES[p] if p < len(CLASSES) else "unknown"
+            confusion.setdefault(cls, {}).setdefault(got, 0)
+            confusion[cls][got] += 1
         for key, t in ((cls, tally),) + tuple((g, per_group) for g in groups):
             v = t.setdefault(key, [0, 0, cls])
             v[0] += right
@@ -222,6 +226,13 @@ def report(title, tally):
     per = ", ".join("%s %d/%d" % (c, tally[c][0], tally[c][1]) for c in CLASSES if c in tally)
     print("%s: %.1f%% (%d/%d) [%s]" % (title, 100.0 * right / max(total, 1), right, total, per), flush=True)
     return right / max(total, 1)
+
+
+def report_confusion(confusion):
+    for cls in CLASSES:
+        if cls in confusion:
+            got = confusion[cls]
+            print("  %-9s -> %s" % (cls, ", ".join("%s %d" % (k, got[k]) for k in sorted(got, key=lambda k: -got[k]))))
 
 
 def report_groups(per_group):
@@ -242,13 +253,15 @@ def main():
         cells = label_cells(features, grid)
         if mode in ("region", "all"):
             test = {rc: v for rc, v in cells.items() if v[2] == {"test"}}
-            tally, per_group = {}, {}
-            score(band, test, tally, per_group)
+            tally, per_group, confusion = {}, {}, {}
+            score(band, test, tally, per_group, confusion)
             report("region hold-out (train -> test)", tally)
             report_groups(per_group)
+            print("  predicted classes (true -> predicted cells):")
+            report_confusion(confusion)
         if mode in ("groups", "all"):
             groups = sorted({f["group"] for f in features})
-            tally, per_group = {}, {}
+            tally, per_group, confusion = {}, {}, {}
             for g in groups:
                 cls = {f["class"] for f in features if f["group"] == g}
                 others = [f for f in features if f["group"] != g]
@@ -257,7 +270,7 @@ def main():
                 _, band = classify(exe, others, tmp, extra, "group")
                 held = {rc: v for rc, v in cells.items() if g in v[1]}
                 t = {}
-                score(band, {rc: (v[0], {g}, v[2]) for rc, v in held.items()}, t, per_group)
+                score(band, {rc: (v[0], {g}, v[2]) for rc, v in held.items()}, t, per_group, confusion)
                 for k, v in t.items():
                     a = tally.setdefault(k, [0, 0, k])
                     a[0] += v[0]
@@ -265,6 +278,8 @@ def main():
                 r, n, _ = per_group.get(g, [0, 0, ""])
                 print("  %-28s %-9s %3d/%3d" % (g, "/".join(sorted(cls)), r, n), flush=True)
             report("leave-one-group-out", tally)
+            print("  predicted classes (true -> predicted cells):")
+            report_confusion(confusion)
 
 
 if __name__ == "__main__":

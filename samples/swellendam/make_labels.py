@@ -3,9 +3,14 @@
 
   labels.geojson          hand-drawn polygons from regions.csv (fields class, split, region, note)
   osm_roads.geojson       OSM ways clipped to rgb.tif, with split and zone added
-  osm_buildings.geojson   OSM building footprints clipped to rgb.tif, with split and zone added
+  osm_buildings.geojson   OSM building footprints clipped to rgb.tif, each as a point inside it
+                          (OGR PointOnSurface), with split and zone added
 
 The OSM layers keep their tags (highway=*, building=*): class_map.csv turns them into classes.
+Building footprints become points because classify labels a cell with a polygon only when the
+polygon covers half of it (800 m2 of a 40 m cell), which no farm building here does; a point
+labels the cell it lies in, so every cell with a mapped building is a building cell, as the
+fire profile ranks it (people are where the buildings are).
 They are cut by the test zones of zones.csv: the part of a feature inside a test zone gets
 split=test and the zone's name, the part farther than GAP_PX from every test zone split=train
 and the name of the band of rows it lies in (train_north, train_middle, train_south); the part
@@ -112,7 +117,7 @@ def keep_parts(geom, linear):
     return None
 
 
-def clip_osm(source_name, out_name, linear):
+def clip_osm(source_name, out_name, linear, as_points=False):
     src = ogr.Open(os.path.join(SOURCE, source_name))
     sl = src.GetLayer(0)
     defn = sl.GetLayerDefn()
@@ -125,6 +130,8 @@ def clip_osm(source_name, out_name, linear):
             part = keep_parts(g.Intersection(area), linear)
             if part is None:
                 continue
+            if as_points:
+                part = part.PointOnSurface()
             o = ogr.Feature(layer.GetLayerDefn())
             for i in range(defn.GetFieldCount()):
                 if f.IsFieldSetAndNotNull(i):
@@ -140,4 +147,4 @@ def clip_osm(source_name, out_name, linear):
 
 print("labels.geojson, osm_roads.geojson (%d parts), osm_buildings.geojson (%d)" %
       (clip_osm("roads_clip_3420B.geojson", "osm_roads.geojson", True),
-       clip_osm("buildings_clip_3420B.geojson", "osm_buildings.geojson", False)))
+       clip_osm("buildings_clip_3420B.geojson", "osm_buildings.geojson", False, True)))
