@@ -103,3 +103,9 @@ heatcover_add_gtest(threads_tests
   LIBS heatcover_classify heatcover_robustness_support
   LABELS cli
   FIXTURES haiti)
+# The Swellendam sample: classify through --class-map and --profile on its split=train labels
+# (hand polygons, OSM lines and footprints), scored on the split=test regions.
+heatcover_add_gtest(pipeline_swellendam_tests
+  SOURCES SwellendamTest.cpp
+  LIBS heatcover_testsupport
+  LABELS cli integration long)
