@@ -8,8 +8,9 @@
 The labels are the three layers of this folder (labels.geojson, osm_roads.geojson,
 osm_buildings.geojson), passed to classify as three --labels with --class-map class_map.csv
 and --profile fire_fynbos.csv, exactly as an analyst would. The cells a test feature labels
-are found as classify finds them (a polygon covering at least half a cell, a line crossing
-it walked in steps of 1/8 cell, through the class map; a cell two classes claim is dropped),
+are found as classify finds them (a point inside a cell, a polygon covering at least half of
+it, a line crossing it walked in steps of 1/8 cell, through the class map; a cell two classes
+claim is dropped),
 on the grid of the heat raster classify writes. Prints the accuracy (band 2 of heat.tif; a
 cell flagged `unknown` counts as wrong), per class and per region. Run with Debian's python3
 (python3-gdal):

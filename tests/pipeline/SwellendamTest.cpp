@@ -1,8 +1,9 @@
 // The Swellendam sample (samples/swellendam) through the real binary: classify trained on
 // the split=train features of its three label layers (hand-drawn polygons, OSM roads as
-// lines, OSM building footprints) through --class-map and --profile, scored on the cells
+// lines, OSM buildings as points) through --class-map and --profile, scored on the cells
 // the split=test features label (as classify itself labels them, from a second run on the
-// test features). README "Sample scenes", BENCHMARKS.md "Classification (Swellendam sample)".
+// test features). README "Second sample: Swellendam", BENCHMARKS.md "Classification
+// (Swellendam sample)".
 #include <gtest/gtest.h>
 
 #include <algorithm>
