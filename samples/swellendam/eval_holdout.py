@@ -15,9 +15,11 @@ on the grid of the heat raster classify writes. Prints the accuracy (band 2 of h
 cell flagged `unknown` counts as wrong), per class and per region. Run with Debian's python3
 (python3-gdal):
   /usr/bin/python3 samples/swellendam/eval_holdout.py build/pipeline/heatcover [region|groups|all] [extra classify args]
+JOBS=N runs N of the leave-one-group-out classify runs at a time (default 1).
 """
 import csv
 import math
+import multiprocessing
 import os
 import subprocess
 import sys
@@ -205,6 +207,11 @@ def classify(exe, features, tmp, extra, tag):
     return heat, band
 
 
+def classify_band(run):
+    # One held-out group's run (a worker of the pool): the class band.
+    return classify(*run)[1]
+
+
 def score(band, cells, tally, per_group, confusion=None):
     for (r, c), (cls, groups, _) in cells.items():
         p = int(band[r, c])
@@ -263,21 +270,27 @@ def main():
         if mode in ("groups", "all"):
             groups = sorted({f["group"] for f in features})
             tally, per_group, confusion = {}, {}, {}
+            held_out = []
             for g in groups:
                 cls = {f["class"] for f in features if f["group"] == g}
                 others = [f for f in features if f["group"] != g]
                 if not cls <= {f["class"] for f in others}:
                     continue  # a class labelled in this group only cannot be held out
-                _, band = classify(exe, others, tmp, extra, "group")
-                held = {rc: v for rc, v in cells.items() if g in v[1]}
-                t = {}
-                score(band, {rc: (v[0], {g}, v[2]) for rc, v in held.items()}, t, per_group, confusion)
-                for k, v in t.items():
-                    a = tally.setdefault(k, [0, 0, k])
-                    a[0] += v[0]
-                    a[1] += v[1]
-                r, n, _ = per_group.get(g, [0, 0, ""])
-                print("  %-28s %-9s %3d/%3d" % (g, "/".join(sorted(cls)), r, n), flush=True)
+                held_out.append((g, cls, [{"layer": f["layer"], "fid": f["fid"]} for f in others]))
+            jobs = int(os.environ.get("JOBS", "1"))
+            runs = [(exe, others, tmp, extra, "group%d" % i) for i, (_, _, others) in enumerate(held_out)]
+            with multiprocessing.Pool(jobs) as pool:
+                bands = pool.imap(classify_band, runs)
+                for (g, cls, _), band in zip(held_out, bands):
+                    held = {rc: v for rc, v in cells.items() if g in v[1]}
+                    t = {}
+                    score(band, {rc: (v[0], {g}, v[2]) for rc, v in held.items()}, t, per_group, confusion)
+                    for k, v in t.items():
+                        a = tally.setdefault(k, [0, 0, k])
+                        a[0] += v[0]
+                        a[1] += v[1]
+                    r, n, _ = per_group.get(g, [0, 0, ""])
+                    print("  %-28s %-9s %3d/%3d" % (g, "/".join(sorted(cls)), r, n), flush=True)
             report("leave-one-group-out", tally)
             print("  predicted classes (true -> predicted cells):")
             report_confusion(confusion)

@@ -129,7 +129,7 @@ TEST(Swellendam, ClassMapAndLineLabelsLabelRoadsAndBuildings) {
 
 // Trained on the train regions only, the model classifies the cells of the test regions
 // (other zones of the scene, at least two cells away) at an accuracy well above chance
-// (1 in 7). The floor sits well below the measured 74.5% (BENCHMARKS.md).
+// (1 in 7). The floor sits well below the measured 76.6% (BENCHMARKS.md).
 TEST(Swellendam, HoldOutRegionsAboveFloor) {
   const Trained& t = trained();
   ASSERT_EQ(t.train.result.exit_code, 0) << t.train.result.err;
