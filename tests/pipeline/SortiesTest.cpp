@@ -269,8 +269,10 @@ TEST(Sorties, SchemaOneRecordGetsTheSortieColumn) {
   const auto& h = test::haiti();
   const std::string dir = test::temp_dir("sorties-record");
   const std::string db = dir + "/old.gpkg";
+  // Mission 1 searches another part of the map, so that the coverage view (first visit of a
+  // cell) credits both of mission 2's sorties.
   ASSERT_EQ(run_heatcover({"plan", h.heat, "-o", dir + "/a.geojson", "--endurance", "2km", "--iterations", "10",
-                           "--record", db})
+                           "--start-cell", "5,5", "--record", db})
                 .exit_code,
             0);
   sql(db, "DROP VIEW coverage; DROP VIEW mission_1_routes; DROP VIEW mission_1_waypoints; ALTER TABLE uav DROP COLUMN sortie; "
