@@ -4,21 +4,12 @@
 
 #include "core/Error.hpp"
 #include "export/Export.hpp"
+#include "support/TestSupport.hpp"
 
 using namespace heatcover;
 
 namespace {
-std::string usage_error(const out::ExportOptions& o) {
-  try {
-    out::validate(o);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return "";
-}
+std::string usage_error(const out::ExportOptions& o) { return test::usage_error([&] { out::validate(o); }); }
 }  // namespace
 
 TEST(ExportOptionsCheck, RangesAndTheDem) {

@@ -154,19 +154,7 @@ TEST(Tiler, CancelledByProgressLeavesNoFile) {
 }
 
 namespace {
-// A library call refused with a usage error naming the stage, on one line.
-template <class F>
-std::string usage_error(F&& call) {
-  try {
-    call();
-  } catch (const heatcover::Error& e) {
-    EXPECT_EQ(e.code(), heatcover::ExitCode::Usage) << e.what();
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return "";
-}
+using heatcover::test::usage_error;  // tests/support/TestSupport.hpp
 }  // namespace
 
 // The range checks are the library's: a caller of tile_image gets the command line's errors.

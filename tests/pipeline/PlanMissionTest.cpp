@@ -109,19 +109,7 @@ TEST(PlanMission, FleetErrorsAreInfeasibleOrUsage) {
 }
 
 namespace {
-// The one-line usage error of a library call ("" and a failure when it is accepted).
-template <class F>
-std::string usage_error(F&& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return "";
-}
+using test::usage_error;  // tests/support/TestSupport.hpp
 }  // namespace
 
 // The range checks are the library's: what `plan` refuses, pipeline::validate refuses too,

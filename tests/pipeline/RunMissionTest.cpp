@@ -22,17 +22,7 @@ pipeline::RunOptions options() {
   return o;
 }
 
-std::string usage_error(const pipeline::RunOptions& o) {
-  try {
-    pipeline::validate(o);
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return "";
-}
+std::string usage_error(const pipeline::RunOptions& o) { return test::usage_error([&] { pipeline::validate(o); }); }
 
 }  // namespace
 

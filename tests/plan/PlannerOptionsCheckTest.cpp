@@ -8,21 +8,12 @@
 
 #include "core/Error.hpp"
 #include "plan/PaperBench.hpp"
+#include "support/TestSupport.hpp"
 
 using namespace heatcover;
 
 namespace {
-template <class F>
-std::string usage_error(F&& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return "";
-}
+using test::usage_error;  // tests/support/TestSupport.hpp
 }  // namespace
 
 TEST(PlannerOptionsCheck, Limits) {

@@ -3,12 +3,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "core/Error.hpp"
 
 namespace fs = std::filesystem;
 
@@ -84,6 +88,18 @@ RunResult run_heatcover(const std::vector<std::string>& args, const std::string&
   for (const auto& a : args) cmd += " " + shell_quote(a);
   if (!stdin_file.empty()) cmd += " <" + shell_quote(stdin_file);
   return run_shell(cmd);
+}
+
+std::string usage_error(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
 }
 
 }  // namespace heatcover::test

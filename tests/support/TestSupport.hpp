@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for tests that run the real binary and other real clients.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,9 @@ std::string read_file(const std::string& path);
 bool file_exists(const std::string& path);
 // Lists the files in dir (names only), sorted.
 std::vector<std::string> list_dir(const std::string& dir);
+
+// The message of the one-line usage error (Error, ExitCode::Usage) that call throws; a test
+// failure and "" when call accepts, throws another code or a message of several lines.
+std::string usage_error(const std::function<void()>& call);
 
 }  // namespace heatcover::test
