@@ -38,6 +38,16 @@ OUTPUT_OPTIONS = {"-o", "--save-model", "--report", "--classes-out", "--probabil
 ANNOTATION = re.compile(r"^<!--\s*example:\s*(skip|before|after)\s*:\s*(.*?)\s*-->\s*$")
 
 
+def tracked_folders(repo):
+    try:
+        names = subprocess.run(["git", "-C", repo, "ls-files", "-z"], stdout=subprocess.PIPE,
+                               stderr=subprocess.DEVNULL, check=True).stdout.decode().split("\0")
+        tops = {n.split("/")[0] for n in names if "/" in n}
+    except (OSError, subprocess.CalledProcessError):  # not a git checkout: every folder but outputs
+        tops = {n for n in os.listdir(repo) if n not in ("build", "out")}
+    return sorted(n for n in tops if not n.startswith(".") and os.path.isdir(os.path.join(repo, n)))
+
+
 # Ground-station formats written one file per UAV: `-o mission.plan` writes
 # mission-uav1.plan, mission-uav2.plan, ... beside it (README "heatcover export").
 PER_UAV_EXTENSIONS = (".plan", ".waypoints")
@@ -123,9 +133,10 @@ def main():
     if args.work and os.path.isdir(work):
         shutil.rmtree(work)
     os.makedirs(work, exist_ok=True)
-    # The repository's folders (samples/, scripts/, qgis/, build/...), linked.
-    linked = sorted(n for n in os.listdir(repo) if not n.startswith(".") and
-                    os.path.isdir(os.path.join(repo, n)))
+    # The repository's own folders (samples/, scripts/, qgis/, ...), linked: those git tracks,
+    # so that what a user made in the checkout (out/ of the quick start, build/) is neither
+    # seen nor written by the examples.
+    linked = tracked_folders(repo)
     for name in linked:
         os.symlink(os.path.join(repo, name), os.path.join(work, name))
     bindir = os.path.join(work, ".bin")
