@@ -37,6 +37,17 @@
 #include "plan/orienteering/Acceptance.hpp"
 
 namespace heatcover::plan::orienteering {
+
+std::vector<std::optional<OrienteeringProblem>> worker_problems(const OrienteeringProblem& p, int n) {
+  std::vector<std::optional<OrienteeringProblem>> own(size_t(n > 0 ? n : 0));
+  for (int k = 1; k < n; ++k)
+    if (p.detour_oracle())
+      if (auto fresh = p.detour_oracle()->for_another_thread()) {
+        own[k].emplace(p);
+        own[k]->set_detour_oracle(std::move(fresh));
+      }
+  return own;
+}
 namespace {
 
 struct Slot {
@@ -141,13 +152,7 @@ OrienteeringSolution solve_parallel(const OrienteeringProblem& p, const Orientee
   std::atomic<bool> stop_all{false};
 
   // Per-worker problems only where the shared one is not thread-safe (a caching oracle).
-  std::vector<std::optional<OrienteeringProblem>> own(n);
-  for (int k = 1; k < n; ++k)
-    if (p.detour_oracle())
-      if (auto fresh = p.detour_oracle()->for_another_thread()) {
-        own[k].emplace(p);
-        own[k]->set_detour_oracle(std::move(fresh));
-      }
+  const std::vector<std::optional<OrienteeringProblem>> own = worker_problems(p, n);
 
   std::vector<OrienteeringSolution> results(n);
   std::vector<OrienteeringStats> wstats(n);

@@ -1,12 +1,17 @@
 #pragma once
 // The parallel orienteering searches (OrienteeringOptions::threads > 1) and the pieces of
 // the one-thread loop (Driver.cpp) they share.
+#include <optional>
 #include <vector>
 
 #include "plan/Orienteering.hpp"
 #include "plan/orienteering/Acceptance.hpp"
 
 namespace heatcover::plan::orienteering {
+
+// Worker k's own copy of p (k >= 1) where p's detour oracle caches and so is not
+// thread-safe (a fresh oracle for that thread); empty where the workers can share p.
+std::vector<std::optional<OrienteeringProblem>> worker_problems(const OrienteeringProblem& p, int n);
 
 // The local search (and, on grids, route growth) on the starting solution.
 void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int>& all_routes);

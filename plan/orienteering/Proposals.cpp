@@ -122,13 +122,7 @@ OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const Oriente
   if (!orienteering_feasible(p, init)) init = OrienteeringSolution{std::vector<std::vector<int>>(m), 0};
 
   // Per-worker problems only where the shared one is not thread-safe (a caching oracle).
-  std::vector<std::optional<OrienteeringProblem>> own(n);
-  for (int k = 1; k < n; ++k)
-    if (p.detour_oracle())
-      if (auto fresh = p.detour_oracle()->for_another_thread()) {
-        own[k].emplace(p);
-        own[k]->set_detour_oracle(std::move(fresh));
-      }
+  const std::vector<std::optional<OrienteeringProblem>> own = worker_problems(p, n);
 
   // Stops: Ctrl-C, the time limit, the caller (worker 0 only, throttled), any error.
   std::atomic<bool> stop_all{false};
