@@ -479,13 +479,7 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     }
   }
   out.before_map = reliability(raw, y);
-  const Reliability after = reliability(out.oof_probabilities, y);
-  out.ece = after.ece;
-  out.mean_bin_gap = after.mean_bin_gap;
-  out.mean_bin_gap_equal_mass = after.mean_bin_gap_equal_mass;
-  out.brier = after.brier;
-  out.bins = after.bins;
-  out.mass_bins = after.mass_bins;
+  static_cast<Reliability&>(out) = reliability(out.oof_probabilities, y);
   out.confusion.assign(size_t(n_classes), std::vector<int>(size_t(n_classes), 0));
   for (int i = 0; i < n; ++i) {
     const float* p = out.oof_probabilities.ptr<float>(i);

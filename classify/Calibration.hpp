@@ -111,18 +111,13 @@ struct Reliability {
 };
 Reliability reliability(const cv::Mat& probabilities, const std::vector<int>& labels);
 
-struct Calibration {
+// The Reliability part: of the recalibrated probabilities (nested cross-fitting, see above).
+struct Calibration : Reliability {
   int folds = 0;
   // Region-fold scores of the calibrated classifier (argmax of the probabilities).
   double accuracy = 0, balanced_accuracy = 0;
   std::vector<std::vector<int>> confusion;  // [true][predicted]
   std::vector<double> precision, recall;
-  // Of the recalibrated probabilities (nested cross-fitting, see above).
-  double ece = 0;           // sum over bins of (cells / N) |accuracy - confidence|
-  double mean_bin_gap = 0;  // mean over non-empty bins of |accuracy - confidence|
-  double mean_bin_gap_equal_mass = 0;
-  double brier = 0;         // mean squared error of the probability vector
-  std::vector<ReliabilityBin> bins, mass_bins;
   // The same before the recalibration map (coupled Platt probabilities, cross-fitted).
   Reliability before_map;
   // Out-of-fold (cross-fitted, recalibrated) probabilities of each labelled sample, N x K.
