@@ -110,19 +110,24 @@ TEST_F(BadRecord, ReadOnly) {
   fs::permissions(rec, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
   // root ignores permission bits: run as nobody (setpriv) so that the file really is read-only.
   std::string prefix = "cd " + shell_quote(dir_) + " &&";
+  std::string binary;  // the binary under test
   if (::geteuid() == 0) {
     for (fs::path p = dir_; p != p.root_path(); p = p.parent_path()) {
       if (p == fs::temp_directory_path()) break;
       fs::permissions(p, fs::perms::others_read | fs::perms::others_exec, fs::perm_options::add);
     }
     prefix += " setpriv --reuid=65534 --regid=65534 --clear-groups";
+    // nobody may not reach the build folder (a checkout in a mode-700 folder): run a copy
+    // of the binary from the test's own folder, which the loop above opened.
+    binary = dir_ + "/heatcover";
+    fs::copy_file(HEATCOVER_BIN, binary, fs::copy_options::overwrite_existing);
   }
   const auto before = folder_state(dir_);
-  const auto run = run_bounded(add_to("ro.sqlite"), prefix);
+  const auto run = run_bounded(add_to("ro.sqlite"), prefix, kHangTimeoutS, binary);
   EXPECT_TRUE(refused(run, 7, {"ro.sqlite", "read-only"}));
   EXPECT_EQ(before, folder_state(dir_));
   // Listing a read-only record works.
-  const auto list = run_bounded({"missions", "ro.sqlite"}, prefix);
+  const auto list = run_bounded({"missions", "ro.sqlite"}, prefix, kHangTimeoutS, binary);
   EXPECT_EQ(list.r.exit_code, 0) << list.r.err;
 }
 

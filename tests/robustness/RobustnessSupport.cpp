@@ -45,8 +45,10 @@ std::vector<std::string> error_lines(const std::string& err) {
 
 }  // namespace
 
-BoundedRun run_bounded(const std::vector<std::string>& args, const std::string& shell_prefix, int kill_after_s) {
-  std::string cmd = shell_prefix + " timeout -s KILL " + std::to_string(kill_after_s) + " " + shell_quote(HEATCOVER_BIN);
+BoundedRun run_bounded(const std::vector<std::string>& args, const std::string& shell_prefix, int kill_after_s,
+                       const std::string& binary) {
+  std::string cmd = shell_prefix + " timeout -s KILL " + std::to_string(kill_after_s) + " " +
+                    shell_quote(binary.empty() ? std::string(HEATCOVER_BIN) : binary);
   for (const auto& a : args) cmd += " " + shell_quote(a);
   cmd += " </dev/null";
   BoundedRun b;

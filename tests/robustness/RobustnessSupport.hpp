@@ -24,9 +24,10 @@ struct BoundedRun {
   bool timed_out() const { return r.exit_code == 124 || r.exit_code == 137; }
 };
 
-// heatcover with args under `timeout -s KILL <kill_after_s>` (shell_prefix goes before, e.g. "cd D &&").
+// heatcover with args under `timeout -s KILL <kill_after_s>` (shell_prefix goes before, e.g. "cd D &&");
+// binary: another copy of heatcover to run (default the one under test).
 BoundedRun run_bounded(const std::vector<std::string>& args, const std::string& shell_prefix = "",
-                       int kill_after_s = kHangTimeoutS);
+                       int kill_after_s = kHangTimeoutS, const std::string& binary = "");
 
 // Name -> size:hash of every file under dir (recursively), to detect created/changed files.
 std::map<std::string, std::string> folder_state(const std::string& dir);
