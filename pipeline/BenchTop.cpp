@@ -73,7 +73,7 @@ struct Row {
 int bench_top_command(int argc, char** argv) {
   CommonOptions common;
   std::vector<std::string> inputs;
-  std::string bks_path, json_path, time_limit = "2s";
+  std::string bks_path, json_path, deprecated_json, time_limit = "2s";
   long iterations = -1;
   uint64_t seed = 1;
   std::string threads;
@@ -87,7 +87,11 @@ int bench_top_command(int argc, char** argv) {
        "euclidean (the default: exact lengths; the convention of chao_top_bks.csv for all but a few instances) "
        "or truncated (every distance truncated to one decimal, the convention of a few listed scores such as "
        "p5.3.e's 110; most listed scores are then exceeded)")
-      ("json", po::value(&json_path), "write every instance's routes (point indices) and scores to this JSON file");
+      ("output,o", po::value(&json_path), "write every instance's routes (point indices) and scores to this JSON file");
+  // The old spelling `--json FILE` still parses, with a warning: everywhere else --json is a
+  // switch that prints JSON on stdout (missions --json).
+  po::options_description hidden;
+  hidden.add_options()("json", po::value(&deprecated_json));
   add_time_limit_option(desc, time_limit, "time per instance (default 2s)");
   add_iterations_option(desc, iterations, "iterations per instance (per thread) instead of a time limit (reproducible)");
   add_seed_option(desc, seed, "seed of the search");
@@ -96,15 +100,23 @@ int bench_top_command(int argc, char** argv) {
   add_common_options(desc, common);
   po::positional_options_description pos;
   pos.add("input", -1);
-  ParsedArgs args = parse("bench top", argc, argv, desc, pos, common);
+  po::options_description visible_and_hidden;
+  visible_and_hidden.add(desc).add(hidden);
+  ParsedArgs args = parse("bench top", argc, argv, visible_and_hidden, pos, common);
   if (args.help) {
-    print_help("bench top", "FILE|DIR... [--bks FILE] [--distances euclidean|truncated] [--time-limit T] [--threads N] [--json OUT]",
+    print_help("bench top", "FILE|DIR... [--bks FILE] [--distances euclidean|truncated] [--time-limit T] [--threads N] [-o OUT.json]",
                "Solves Chao team orienteering instances with the optimiser behind --algorithm best and "
                "prints score, best-known score and gap per instance and per set (markdown).",
                desc);
     return 0;
   }
   if (inputs.empty()) fail(ExitCode::Usage, "bench", "", "no instance given (heatcover bench top FILE|DIR...)");
+  if (!deprecated_json.empty()) {
+    if (!json_path.empty()) fail(ExitCode::Usage, "bench", "", "give the JSON file once, with -o (--json FILE is its old name)");
+    log_warning("bench", "--json FILE is deprecated here: write the file with -o FILE (--json is a switch "
+                         "that prints JSON on stdout elsewhere, as in missions --json)");
+    json_path = deprecated_json;
+  }
   // plan's rules for the search options (the optimiser behind --algorithm best).
   plan::PlannerOptions search;
   finish_search_options(search, args.vm, time_limit, iterations, "bench");

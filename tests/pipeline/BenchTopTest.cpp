@@ -1,5 +1,5 @@
 // `heatcover bench top` through the real binary: the table, the per-set summary, and the
-// --json routes recomputed by an independent checker (tests/pipeline/BenchTopCheck.py);
+// -o JSON routes recomputed by an independent checker (tests/pipeline/BenchTopCheck.py);
 // bad inputs give the documented exit codes and leave no output.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ TEST(BenchTop, JsonRoutesPassTheIndependentChecker) {
   const std::string dir = heatcover::test::temp_dir("bench_top");
   const std::string json = dir + "/top.json";
   const auto r = run_heatcover({"bench", "top", kTop, "--bks", kTop + "bks.csv", "--iterations", "400",
-                                "--json", json, "-q"});
+                                "-o", json, "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // One row per instance and a summary per set.
   for (const char* name : {"| p2.2.j |", "| p4.4.e |", "| p5.3.k |", "| p2 |", "| p4 |", "| p5 |", "| all |"})
@@ -61,7 +61,7 @@ TEST(BenchTop, BadInputs) {
     f << "n 3\nm 2\ntmax 5\n0 0 0\n1 1\n2 2 0\n";
   }
   const std::string json = dir + "/out.json";
-  auto bad = run_heatcover({"bench", "top", dir + "/p9.2.a.txt", "--json", json});
+  auto bad = run_heatcover({"bench", "top", dir + "/p9.2.a.txt", "-o", json});
   EXPECT_EQ(bad.exit_code, 4) << bad.err;
   EXPECT_NE(bad.err.find("line 5"), std::string::npos) << bad.err;
   EXPECT_FALSE(file_exists(json));
@@ -77,9 +77,9 @@ TEST(BenchTop, BadInputs) {
     EXPECT_NE(t.err.find("--threads"), std::string::npos) << t.err;
   }
 
-  // An existing --json target is not replaced without --overwrite.
+  // An existing -o target is not replaced without --overwrite.
   { std::ofstream f(json); f << "keep"; }
-  auto exists = run_heatcover({"bench", "top", kTop + "p2.2.j.txt", "--iterations", "10", "--json", json});
+  auto exists = run_heatcover({"bench", "top", kTop + "p2.2.j.txt", "--iterations", "10", "-o", json});
   EXPECT_EQ(exists.exit_code, 7) << exists.err;
   EXPECT_EQ(heatcover::test::read_file(json), "keep");
 }
@@ -91,7 +91,7 @@ TEST(BenchTop, TruncatedDistancesMatchTheBestKnownConvention) {
   const std::string dir = heatcover::test::temp_dir("bench_top_truncated");
   const std::string json = dir + "/top.json";
   const auto r = run_heatcover({"bench", "top", kTop + "p5.3.e.txt", "--distances", "truncated", "--iterations",
-                                "2000", "--json", json, "-q"});
+                                "2000", "-o", json, "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Distances: truncated"), std::string::npos) << r.out;
   const auto check = run_shell("python3 " + shell_quote(kChecker) + " " + shell_quote(json));
@@ -115,4 +115,25 @@ TEST(BenchTop, TruncatedDistancesMatchTheBestKnownConvention) {
   const auto bad = run_heatcover({"bench", "top", kTop + "p5.3.e.txt", "--iterations", "10", "--distances", "rounded"});
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("--distances"), std::string::npos) << bad.err;
+}
+
+// --json FILE, the old name of -o, still writes the file, with a warning naming -o; given
+// together with -o it is refused. --help lists -o only.
+TEST(BenchTop, OldJsonSpellingWarnsAndStillWrites) {
+  const std::string dir = heatcover::test::temp_dir("bench_top_json_alias");
+  const std::string json = dir + "/old.json";
+  const auto r = run_heatcover({"bench", "top", kTop + "p2.2.j.txt", "--iterations", "10", "--json", json});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(file_exists(json));
+  EXPECT_NE(r.err.find("--json FILE is deprecated"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("-o FILE"), std::string::npos) << r.err;
+  const auto both = run_heatcover(
+      {"bench", "top", kTop + "p2.2.j.txt", "--iterations", "10", "--json", dir + "/a.json", "-o", dir + "/b.json"});
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_FALSE(file_exists(dir + "/a.json"));
+  EXPECT_FALSE(file_exists(dir + "/b.json"));
+  const auto help = run_heatcover({"bench", "top", "--help"});
+  ASSERT_EQ(help.exit_code, 0);
+  EXPECT_EQ(help.out.find("--json"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("-o [ --output ]"), std::string::npos) << help.out;
 }

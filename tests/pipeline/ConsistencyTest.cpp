@@ -382,7 +382,7 @@ TEST(RunOptions, HelpListsEveryOptionOfEveryStage) {
 
 // 14. Every option name shared by commands is declared once (pipeline/StageOptions.hpp):
 // the option declarations of pipeline/*.cpp name each option once, but for each command's
-// own input and output files and bench top's --json FILE (missions --json is a switch).
+// own input and output files, and --json: missions' switch plus bench top's hidden old name of -o.
 TEST(OptionDeclarations, EverySharedOptionIsDeclaredOnce) {
   const std::regex declaration(R"re(\("([a-z][a-z0-9_-]*)(?:,[a-z])?",\s*(?:po::|new |value,))re");
   std::map<std::string, int> count;
