@@ -1,4 +1,6 @@
 // heatcover plan HEAT.tif -o ROUTES.geojson: a thin command over pipeline::plan_mission.
+#include <iostream>
+
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -17,8 +19,11 @@ int plan_command(int argc, char** argv) {
   CommonOptions common;
   PlanCli p;
   std::string output;
+  bool list_algorithms = false;
   po::options_description desc("Options");
-  desc.add_options()("output,o", po::value(&output), "routes GeoJSON to write (- = stdout)");
+  desc.add_options()("output,o", po::value(&output), "routes GeoJSON to write (- = stdout)")
+      ("algorithms", po::bool_switch(&list_algorithms),
+       "list the planners on stdout (name TAB summary, the default first) and exit");
   add_plan_options(desc, p, StageScope::Command);
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -30,6 +35,10 @@ int plan_command(int argc, char** argv) {
                "Algorithms (--algorithm; anytime: --time-limit or --iterations, Ctrl-C keeps the best plan so far):\n" +
                    plan::planners_help(),
                desc);
+    return 0;
+  }
+  if (list_algorithms) {
+    for (const auto& e : plan::planner_registry()) std::cout << e.name << '\t' << e.summary << '\n';
     return 0;
   }
   pipeline::PlanOptions& opt = p.options;

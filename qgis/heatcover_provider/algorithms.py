@@ -14,9 +14,8 @@ from qgis.core import (QgsProcessing, QgsProcessingAlgorithm, QgsProcessingConte
                        QgsProcessingParameterVectorDestination, QgsProcessingParameterVectorLayer,
                        QgsProcessingParameterString)
 
-from .runner import run_heatcover
+from .runner import planner_names, run_heatcover
 
-ALGORITHMS_ENUM = ["best", "zigzag", "greedy", "heuristic-greedy", "svrec", "lookahead"]
 PROFILES = ["fire", "flood", "earthquake"]
 FIRMWARES = ["ardupilot", "px4"]
 
@@ -120,7 +119,8 @@ def add_plan_parameters(alg):
                                                   minValue=1))
     alg.addParameter(QgsProcessingParameterNumber("ENDURANCE_M", "Endurance per UAV (m of flight)",
                                                   QgsProcessingParameterNumber.Double, 8000.0, minValue=1))
-    alg.addParameter(QgsProcessingParameterEnum("ALGORITHM", "Planner", ALGORITHMS_ENUM, defaultValue=0))
+    alg.planners = planner_names()
+    alg.addParameter(QgsProcessingParameterEnum("ALGORITHM", "Planner", alg.planners, defaultValue=0))
     alg.addParameter(QgsProcessingParameterVectorLayer("LAUNCH_FILE", "Launch sites (points)",
                                                        [QgsProcessing.TypeVectorPoint], optional=True))
     alg.addParameter(QgsProcessingParameterVectorLayer("NO_FLY", "No-fly zones (polygons)",
@@ -145,7 +145,7 @@ def add_plan_parameters(alg):
 def plan_args(alg, parameters, context):
     args = ["--uavs", str(alg.parameterAsInt(parameters, "UAVS", context)),
             "--endurance", "%gm" % alg.parameterAsDouble(parameters, "ENDURANCE_M", context),
-            "--algorithm", ALGORITHMS_ENUM[alg.parameterAsEnum(parameters, "ALGORITHM", context)],
+            "--algorithm", alg.planners[alg.parameterAsEnum(parameters, "ALGORITHM", context)],
             "--seed", str(alg.parameterAsInt(parameters, "SEED", context)),
             "--speed", "%g" % alg.parameterAsDouble(parameters, "SPEED_MPS", context),
             "--hover", "%gs" % alg.parameterAsDouble(parameters, "HOVER_S", context),

@@ -27,6 +27,28 @@ def find_binary():
         "heatcover program not found: set the QGIS setting heatcover/binary, HEATCOVER_BIN, or put heatcover on PATH")
 
 
+_planners = {}
+
+
+def planner_names():
+    """The planners the heatcover program offers (`heatcover plan --algorithms`: name TAB
+    summary, its default first), read once per program; ["best"] (its default) while no
+    program is found, so that the dialog still opens and running says what is missing."""
+    try:
+        binary = find_binary()
+    except QgsProcessingException:
+        return ["best"]
+    if binary not in _planners:
+        try:
+            out = subprocess.run([binary, "plan", "--algorithms"], capture_output=True, text=True,
+                                 timeout=60, check=True).stdout
+            names = [line.split("\t", 1)[0] for line in out.splitlines() if line.strip()]
+        except (OSError, subprocess.SubprocessError):
+            names = []
+        _planners[binary] = names or ["best"]
+    return list(_planners[binary])
+
+
 def progress_percent(text):
     """Percent drawn by heatcover's GDAL-style progress ("0...10...20."): the last number
     plus 2.5 per dot after it; None when text holds no progress."""

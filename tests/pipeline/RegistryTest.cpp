@@ -144,16 +144,21 @@ TEST(PlannerRegistryCli, PlanHelpBenchHelpsErrorsAndReadmeNameEveryPlanner) {
   }
 }
 
-TEST(PlannerRegistryCli, TheQgisPluginOffersExactlyTheRegisteredPlanners) {
-  const std::string py = test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/qgis/heatcover_provider/algorithms.py");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(py, m, std::regex(R"(ALGORITHMS_ENUM = \[([^\]]*)\])")));
-  std::vector<std::string> names;
-  const std::string list = m[1];
-  const std::regex quoted(R"re("([^"]+)")re");
-  for (std::sregex_iterator it(list.begin(), list.end(), quoted), end; it != end; ++it)
-    names.push_back((*it)[1]);
-  EXPECT_EQ(names, plan::planner_names());
+// The QGIS plugin keeps no planner list of its own: it offers what `plan --algorithms`
+// prints (tests/qgis/qgis_test.py checks the dialog's choices against it in QGIS).
+TEST(PlannerRegistryCli, PlanAlgorithmsListsTheRegistryAndThePluginReadsIt) {
+  const auto listed = test::run_heatcover({"plan", "--algorithms"});
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  std::string expected;
+  for (const auto& e : plan::planner_registry())
+    expected += e.name + "\t" + e.summary + "\n";
+  EXPECT_EQ(listed.out, expected);
+  const std::string dir = std::string(HEATCOVER_SOURCE_DIR) + "/qgis/heatcover_provider/";
+  const std::string algorithms = test::read_file(dir + "algorithms.py");
+  EXPECT_NE(algorithms.find("planner_names()"), std::string::npos);
+  EXPECT_NE(test::read_file(dir + "runner.py").find("\"plan\", \"--algorithms\""), std::string::npos);
+  for (const auto& e : plan::planner_registry())
+    EXPECT_EQ(algorithms.find("\"" + e.name + "\""), std::string::npos) << e.name << " is named in algorithms.py";
 }
 
 TEST(FormatRegistryCli, ExportFormatsHelpAndReadmeNameEveryFormat) {

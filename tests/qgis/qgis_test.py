@@ -109,6 +109,11 @@ provider = HeatcoverProvider()
 check(QgsApplication.processingRegistry().addProvider(provider), "heatcover provider registers")
 check(sorted(a.name() for a in provider.algorithms()) == ["classify", "export", "plan", "run", "tile"],
       "provider has tile, classify, plan, export, run")
+listed = subprocess.run([HEATCOVER, "plan", "--algorithms"], capture_output=True, text=True, check=True).stdout
+listed = [line.split("\t")[0] for line in listed.splitlines()]
+offered = [a for a in provider.algorithms() if a.name() == "plan"][0].parameterDefinition("ALGORITHM").options()
+check(len(listed) >= 5 and listed[0] == "best" and offered == listed,
+      "the plan algorithm offers the planners of `heatcover plan --algorithms` (%s / %s)" % (offered, listed))
 check(progress_percent("0...10...20.") == 22.5 and progress_percent("0...10...20...30...40...50...60...70...80"
                                                                         "...90...100 - done.") == 100.0,
       "progress parser reads heatcover's 0...10...20")
