@@ -5,6 +5,7 @@
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "geo/GridCrs.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 #include "plan/HeatGraph.hpp"
@@ -48,9 +49,7 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
 
   geo::DatasetPtr ds(driver->Create(temp_path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!ds) fail(ExitCode::Output, path, "cannot create: " + geo::last_gdal_error());
-  OGRSpatialReference grid_srs;
-  grid_srs.importFromWkt(cells.grid.crs_wkt.c_str());
-  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  OGRSpatialReference grid_srs = geo::grid_srs(cells.grid, path);
   OGRSpatialReference wgs = geo::wgs84();
   OGRSpatialReference* layer_srs = geojson ? &wgs : &grid_srs;
   geo::TransformPtr to_layer;

@@ -9,6 +9,7 @@
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
+#include "geo/GridCrs.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 
@@ -82,10 +83,7 @@ CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const
              "); choose one with --class-field");
   }
 
-  OGRSpatialReference grid_srs;
-  if (grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, "", "the grid CRS is not valid WKT");
-  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  OGRSpatialReference grid_srs = geo::grid_srs(grid, "");
   geo::TransformPtr transform;
   if (const OGRSpatialReference* layer_srs = layer->GetSpatialRef()) {
     OGRSpatialReference src(*layer_srs);

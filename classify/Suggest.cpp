@@ -9,6 +9,7 @@
 #include "classify/ClassesLayer.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "geo/GridCrs.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
 
@@ -66,9 +67,7 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(driver_name.c_str());
   if (!driver) fail(ExitCode::Output, path, "GDAL has no " + driver_name + " driver");
   const bool geojson = driver_name == "GeoJSON";
-  OGRSpatialReference grid_srs;
-  grid_srs.importFromWkt(g.crs_wkt.c_str());
-  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  OGRSpatialReference grid_srs = geo::grid_srs(g, path);
   OGRSpatialReference target = grid_srs;
   if (geojson) {
     target = geo::wgs84();

@@ -1,3 +1,4 @@
+#include "geo/GridCrs.hpp"
 #include "geo/CellLayer.hpp"
 
 #include <cpl_string.h>
@@ -96,9 +97,7 @@ CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid
   impl_ = std::make_unique<Impl>(options, grid, std::move(extra_fields), drv_name);
   Impl& m = *impl_;
   m.wgs84_out = driver_is_wgs84_only(drv_name);
-  if (grid.crs_wkt.empty() || m.grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, options.path, "the cell grid has no usable CRS");
-  m.grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  m.grid_srs = geo::grid_srs(grid, options.path);
   m.ll = wgs84();
   m.to_ll = make_transform(m.grid_srs, m.ll);
 

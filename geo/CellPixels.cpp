@@ -3,6 +3,7 @@
 // pixel size does not divide the cell size); otherwise a warped VRT (GDALWarp, -of VRT)
 // aligned on the cell grid, read row of cells by row of cells. Memory is one row of cells
 // plus GDAL's block cache (capped here unless the user set GDAL_CACHEMAX).
+#include <cpl_string.h>
 #include <gdal_utils.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "geo/GridCrs.hpp"
 #include "geo/BandLayout.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/Georef.hpp"
@@ -34,12 +36,6 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
-
-struct GdalStringList {
-  char** list = nullptr;
-  ~GdalStringList() { CSLDestroy(list); }
-  void add(const std::string& s) { list = CSLAddString(list, s.c_str()); }
-};
 
 }  // namespace
 
@@ -69,27 +65,27 @@ struct CellPixelReader::Impl {
     grid_srs.exportToWkt(&wkt);
     const std::string wkt_s = wkt ? wkt : "";
     CPLFree(wkt);
-    GdalStringList args;
-    for (const char* a : {"-of", "VRT", "-t_srs"}) args.add(a);
-    args.add(wkt_s);
-    args.add("-te");
-    args.add(fmt(grid.origin_x));
-    args.add(fmt(grid.origin_y - grid.rows * grid.cell_size_m));
-    args.add(fmt(grid.origin_x + grid.cols * grid.cell_size_m));
-    args.add(fmt(grid.origin_y));
-    args.add("-ts");
-    args.add(std::to_string(static_cast<long long>(grid.cols) * ppc));
-    args.add(std::to_string(static_cast<long long>(grid.rows) * ppc));
-    args.add("-r");
-    args.add(native > 1.25 * ppc ? "average" : "bilinear");
-    if (layout.alpha_band == 0) args.add("-dstalpha");
+    CPLStringList args;
+    for (const char* a : {"-of", "VRT", "-t_srs"}) args.AddString(a);
+    args.AddString(wkt_s.c_str());
+    args.AddString("-te");
+    args.AddString(fmt(grid.origin_x).c_str());
+    args.AddString(fmt(grid.origin_y - grid.rows * grid.cell_size_m).c_str());
+    args.AddString(fmt(grid.origin_x + grid.cols * grid.cell_size_m).c_str());
+    args.AddString(fmt(grid.origin_y).c_str());
+    args.AddString("-ts");
+    args.AddString(std::to_string(static_cast<long long>(grid.cols) * ppc).c_str());
+    args.AddString(std::to_string(static_cast<long long>(grid.rows) * ppc).c_str());
+    args.AddString("-r");
+    args.AddString(native > 1.25 * ppc ? "average" : "bilinear");
+    if (layout.alpha_band == 0) args.AddString("-dstalpha");
     // The level was chosen when the image was opened (geo/Overview.hpp).
-    args.add("-ovr");
-    args.add("NONE");
-    args.add("-wo");
-    args.add("UNIFIED_SRC_NODATA=YES");
+    args.AddString("-ovr");
+    args.AddString("NONE");
+    args.AddString("-wo");
+    args.AddString("UNIFIED_SRC_NODATA=YES");
     clear_gdal_error();
-    GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(args.list, nullptr);
+    GDALWarpAppOptions* opts = GDALWarpAppOptionsNew(args.List(), nullptr);
     if (!opts) fail(ExitCode::Internal, path, "bad warp options (" + last_gdal_error() + ")");
     GDALDatasetH in[1] = {GDALDataset::ToHandle(src)};
     int usage_error = 0;
@@ -126,11 +122,8 @@ CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid,
   m.roles = m.layout.roles;
   m.roles.alpha = -1;  // indices are into colour bands; alpha is consumed as validity
   m.scale = value_scale(*m.src, m.layout);
-  OGRSpatialReference grid_srs;
-  if (grid.crs_wkt.empty() || grid_srs.importFromWkt(grid.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, path, "the cell grid has no usable CRS");
-  grid_srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  m.sampling = plan_sampling(*m.src, m.georef.srs, grid_srs, grid, path);
+  const OGRSpatialReference grid_crs = geo::grid_srs(grid, path);
+  m.sampling = plan_sampling(*m.src, m.georef.srs, grid_crs, grid, path);
   if (options.max_pixels_per_cell > 0) m.sampling.ppc = std::min(m.sampling.ppc, options.max_pixels_per_cell);
   // Read the coarsest overview that still gives ppc samples per cell side (and only it, so
   // RasterIO does not pick a coarser one); the grid and ppc stay, the pixels get larger.
@@ -143,7 +136,7 @@ CellPixelReader::CellPixelReader(const std::string& path, const CellGrid& grid,
     m.layout = band_layout(*m.src);
   }
   m.read = m.src;
-  if (!m.sampling.same_crs) m.open_warped(grid_srs);
+  if (!m.sampling.same_crs) m.open_warped(grid_crs);
   const int flags = m.read->GetRasterBand(m.layout.colour_bands[0])->GetMaskFlags();
   m.all_valid = (flags & GMF_ALL_VALID) != 0;
   m.mask_per_band = !m.all_valid && !(flags & GMF_PER_DATASET);

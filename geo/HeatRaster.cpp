@@ -1,3 +1,4 @@
+#include "geo/GridCrs.hpp"
 #include "geo/HeatRaster.hpp"
 
 #include <cpl_string.h>
@@ -34,10 +35,9 @@ std::vector<std::string> class_names_of(GDALRasterBand* cls) {
 std::vector<std::string> mosaic_class_names(GDALDataset& ds) {
   GDALDriver* drv = ds.GetDriver();
   if (!drv || std::string(drv->GetDescription()) != "VRT") return {};
-  char** files = ds.GetFileList();
+  const CPLStringList files(ds.GetFileList(), TRUE);
   std::string first;
-  if (files && files[0] && files[1]) first = files[1];
-  CSLDestroy(files);
+  if (files.size() > 1) first = files[1];
   if (first.empty()) return {};
   DatasetPtr src(GDALDataset::Open(first.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
   if (!src || src->GetRasterCount() < 2) return {};
@@ -175,9 +175,7 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
   mem.reset(mem_drv->Create("", g.cols, g.rows, bands, GDT_Float32, nullptr));
   auto gt = g.geotransform();
   mem->SetGeoTransform(gt.data());
-  OGRSpatialReference srs;
-  if (srs.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, path, "grid CRS is not valid WKT");
+  const OGRSpatialReference srs = grid_srs(g, path);
   mem->SetSpatialRef(&srs);
   GDALRasterBand* b1 = mem->GetRasterBand(1);
   b1->SetNoDataValue(kHeatNoData);
@@ -251,9 +249,7 @@ void write_band_stack_to(const CellGrid& g, const std::vector<std::vector<float>
   DatasetPtr mem(mem_drv->Create("", g.cols, g.rows, int(bands.size()), GDT_Float32, nullptr));
   auto gt = g.geotransform();
   mem->SetGeoTransform(gt.data());
-  OGRSpatialReference srs;
-  if (srs.importFromWkt(g.crs_wkt.c_str()) != OGRERR_NONE)
-    fail(ExitCode::Crs, path, "grid CRS is not valid WKT");
+  const OGRSpatialReference srs = grid_srs(g, path);
   mem->SetSpatialRef(&srs);
   for (size_t i = 0; i < bands.size(); ++i) {
     if (bands[i].size() != size_t(g.rows) * g.cols)

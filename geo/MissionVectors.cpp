@@ -1,5 +1,6 @@
 #include "geo/MissionVectors.hpp"
 
+#include <cpl_string.h>
 #include <gdal_alg.h>
 
 #include <cerrno>
@@ -79,10 +80,10 @@ NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid) {
   for (auto& g : in_grid) handles.push_back(OGRGeometry::ToHandle(g.get()));
   int band = 1;
   std::vector<double> burn(handles.size(), 1.0);
-  char** opts = CSLSetNameValue(nullptr, "ALL_TOUCHED", "TRUE");
+  const CPLStringList opts = CPLStringList().SetNameValue("ALL_TOUCHED", "TRUE");
   const CPLErr err = GDALRasterizeGeometries(GDALDataset::ToHandle(raster.get()), 1, &band, int(handles.size()),
-                                             handles.data(), nullptr, nullptr, burn.data(), opts, nullptr, nullptr);
-  CSLDestroy(opts);
+                                             handles.data(), nullptr, nullptr, burn.data(), opts.List(), nullptr,
+                                             nullptr);
   if (err != CE_None) fail(ExitCode::Data, path, "cannot rasterise the no-fly zones: " + last_gdal_error());
   z.blocked.assign(size_t(grid.rows) * grid.cols, 0);
   if (raster->GetRasterBand(1)->RasterIO(GF_Read, 0, 0, grid.cols, grid.rows, z.blocked.data(), grid.cols,
