@@ -49,7 +49,7 @@ function(heatcover_add_gtest name)
 endfunction()
 
 add_library(heatcover_testsupport STATIC support/TestSupport.cpp support/HaitiFixture.cpp support/Rasters.cpp
-  support/SyntheticRaster.cpp support/Grids.cpp)
+  support/SyntheticRaster.cpp support/Grids.cpp support/Vectors.cpp)
 target_include_directories(heatcover_testsupport PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heatcover_testsupport PUBLIC heatcover_geo heatcover_core GDAL::GDAL GTest::gtest)
 target_compile_options(heatcover_testsupport PRIVATE ${HEATCOVER_WARNINGS})

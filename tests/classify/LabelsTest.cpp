@@ -7,6 +7,7 @@
 #include "core/Error.hpp"
 #include "geo/Gdal.hpp"
 #include "support/TestSupport.hpp"
+#include "support/Vectors.hpp"
 
 using namespace heatcover;
 using namespace heatcover::classify;
@@ -37,10 +38,7 @@ struct Label {
   std::string wkt;  // in UTM 33N
 };
 
-std::string rect(double x0, double y0, double x1, double y1) {
-  return CPLSPrintf("POLYGON ((%.3f %.3f,%.3f %.3f,%.3f %.3f,%.3f %.3f,%.3f %.3f))", x0, y0, x0, y1, x1, y1, x1, y0,
-                    x0, y0);
-}
+std::string rect(double x0, double y0, double x1, double y1) { return test::rectangle_wkt(x0, y0, x1, y1); }
 // Cell-relative coordinates (col, row in cell units from the grid's top-left).
 double X(double col) { return kX0 + col * kS; }
 double Y(double row) { return kY0 - row * kS; }
@@ -48,29 +46,15 @@ double Y(double row) { return kY0 - row * kS; }
 // Writes labels with OGR in a format/CRS of choice; GeoJSON output is RFC 7946 (WGS84).
 std::string write_labels(const std::string& path, const std::string& driver, int epsg,
                          const std::vector<Label>& labels, const std::string& field = "class") {
-  geo::init_gdal();
-  GDALDriver* d = GetGDALDriverManager()->GetDriverByName(driver.c_str());
-  geo::DatasetPtr ds(d->Create(path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-  OGRSpatialReference utm, out;
-  utm.importFromEPSG(32633);
-  utm.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  out.importFromEPSG(epsg);
-  out.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  geo::TransformPtr t(OGRCreateCoordinateTransformation(&utm, &out));
-  CPLStringList lco;
-  if (driver == "GeoJSON") lco.SetNameValue("RFC7946", "YES");
-  OGRLayer* layer = ds->CreateLayer("labels", &out, wkbUnknown, lco.List());
-  OGRFieldDefn f(field.c_str(), OFTString);
-  layer->CreateField(&f);
-  for (const Label& l : labels) {
-    geo::FeaturePtr feat(OGRFeature::CreateFeature(layer->GetLayerDefn()));
-    feat->SetField(field.c_str(), l.cls.c_str());
-    OGRGeometry* g = nullptr;
-    OGRGeometryFactory::createFromWkt(l.wkt.c_str(), nullptr, &g);
-    g->transform(t.get());
-    feat->SetGeometryDirectly(g);
-    EXPECT_EQ(layer->CreateFeature(feat.get()), OGRERR_NONE);
-  }
+  test::VectorLayerSpec spec;
+  spec.driver = driver;
+  spec.layer = "labels";
+  spec.srs = test::epsg(epsg);
+  spec.geometry_srs = test::epsg(32633);
+  spec.fields = {{field, OFTString}};
+  std::vector<test::VectorFeature> features;
+  for (const Label& l : labels) features.push_back({l.wkt, {{field, l.cls}}});
+  test::write_vector(path, spec, features);
   return path;
 }
 

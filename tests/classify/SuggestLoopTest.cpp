@@ -10,6 +10,7 @@
 #include "geo/Gdal.hpp"
 #include "support/SyntheticRaster.hpp"
 #include "support/TestSupport.hpp"
+#include "support/Vectors.hpp"
 
 using namespace heatcover;
 using namespace heatcover::classify;
@@ -51,30 +52,17 @@ std::string scene() {
 
 // Cell polygons with a class field, in the grid CRS.
 void write_labels(const std::string& path, const std::vector<std::array<int, 2>>& cells) {
-  geo::init_gdal();
-  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
-  geo::DatasetPtr ds(drv->Create(path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-  ASSERT_TRUE(ds);
-  OGRSpatialReference srs;
-  srs.importFromEPSG(32633);
-  OGRLayer* layer = ds->CreateLayer("labels", &srs, wkbPolygon, nullptr);
-  OGRFieldDefn f("class", OFTString);
-  layer->CreateField(&f);
+  test::VectorLayerSpec spec;
+  spec.layer = "labels";
+  spec.srs = test::epsg(32633);
+  spec.type = wkbPolygon;
+  spec.fields = {{"class", OFTString}};
+  std::vector<test::VectorFeature> features;
   for (const auto& rc : cells) {
-    geo::FeaturePtr feat(OGRFeature::CreateFeature(layer->GetLayerDefn()));
-    feat->SetField("class", truth(rc[0], rc[1]).c_str());
     const double x0 = 500000 + rc[1] * 40.0, y0 = 5000000 - rc[0] * 40.0;
-    OGRLinearRing ring;
-    ring.addPoint(x0, y0);
-    ring.addPoint(x0 + 40, y0);
-    ring.addPoint(x0 + 40, y0 - 40);
-    ring.addPoint(x0, y0 - 40);
-    ring.addPoint(x0, y0);
-    OGRPolygon poly;
-    poly.addRing(&ring);
-    feat->SetGeometry(&poly);
-    ASSERT_EQ(layer->CreateFeature(feat.get()), OGRERR_NONE);
+    features.push_back({test::rectangle_wkt(x0, y0 - 40, x0 + 40, y0), {{"class", truth(rc[0], rc[1])}}});
   }
+  test::write_vector(path, spec, features);
 }
 
 // Fills the empty `class` of the suggested cells from the truth, as the analyst would in QGIS.

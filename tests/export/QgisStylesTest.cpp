@@ -16,6 +16,7 @@
 #include "export/QgisStyles.hpp"
 #include "geo/Gdal.hpp"
 #include "support/TestSupport.hpp"
+#include "support/Vectors.hpp"
 
 using namespace heatcover;
 using namespace heatcover::out;
@@ -81,13 +82,11 @@ TEST(QgisStyles, ColoursComeFromTheQuickLookPalette) {
 TEST(QgisStyles, LayerStylesTableAsQgisCreatesIt) {
   geo::init_gdal();
   const std::string path = test::temp_dir("qgis-styles") + "/x.gpkg";
-  {
-    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
-    geo::DatasetPtr ds(drv->Create(path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-    ASSERT_TRUE(ds);
-    OGRSpatialReference wgs = geo::wgs84();
-    ASSERT_NE(ds->CreateLayer("routes", &wgs, wkbLineString, nullptr), nullptr);
-  }
+  test::VectorLayerSpec routes;
+  routes.layer = "routes";
+  routes.srs = geo::wgs84();
+  routes.type = wkbLineString;
+  test::write_vector(path, routes, {});
   add_layer_styles(path, export_gpkg_styles({1, 2}, true, true), "export");
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR));
   ASSERT_TRUE(ds);

@@ -13,6 +13,7 @@
 #include "plan/RandomMaps.hpp"
 #include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
+#include "support/Vectors.hpp"
 
 using namespace heatcover;
 using namespace heatcover::geo;
@@ -164,27 +165,14 @@ TEST(MissionVectors, LaunchSitesInAnyCrsWithUavCounts) {
   init_gdal();
   const std::string dir = test::temp_dir("launch_file");
   const std::string path = dir + "/sites.gpkg";
-  {
-    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
-    DatasetPtr ds(drv->Create(path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-    OGRSpatialReference merc;
-    merc.importFromEPSG(3857);
-    OGRLayer* l = ds->CreateLayer("sites", &merc, wkbPoint, nullptr);
-    OGRFieldDefn fd("uavs", OFTInteger);
-    l->CreateField(&fd);
-    // lon -72.3, lat 18.5 and lon -72.25, lat 18.45 in Web Mercator.
-    TransformPtr t = make_transform(wgs84(), [&] { merc.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER); return merc; }());
-    const double pts[2][2] = {{-72.3, 18.5}, {-72.25, 18.45}};
-    for (int i = 0; i < 2; ++i) {
-      double x = pts[i][0], y = pts[i][1];
-      t->Transform(1, &x, &y);
-      FeaturePtr f(OGRFeature::CreateFeature(l->GetLayerDefn()));
-      OGRPoint p(x, y);
-      f->SetGeometry(&p);
-      if (i == 0) f->SetField("uavs", 3);  // the second has no count: 1 UAV
-      ASSERT_EQ(l->CreateFeature(f.get()), OGRERR_NONE);
-    }
-  }
+  test::VectorLayerSpec spec;
+  spec.layer = "sites";
+  spec.srs = test::epsg(3857);
+  spec.geometry_srs = wgs84();
+  spec.type = wkbPoint;
+  spec.fields = {{"uavs", OFTInteger}};
+  // lon -72.3, lat 18.5 and lon -72.25, lat 18.45 in Web Mercator; the second has no count: 1 UAV.
+  test::write_vector(path, spec, {{"POINT (-72.3 18.5)", {{"uavs", "3"}}}, {"POINT (-72.25 18.45)", {}}});
   const auto sites = read_launch_file(path);
   ASSERT_EQ(sites.size(), 2u);
   EXPECT_NEAR(sites[0].lon, -72.3, 1e-9);

@@ -13,6 +13,7 @@
 #include "plan/RandomMaps.hpp"
 #include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
+#include "support/Vectors.hpp"
 
 using namespace heatcover;
 using heatcover::test::run_heatcover;
@@ -55,25 +56,14 @@ const Files& files() {
     nf.close();
     // Two launch sites in Web Mercator: 2 UAVs west of the wall, 1 east of it.
     x.sites = x.dir + "/sites.gpkg";
-    GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
-    geo::DatasetPtr ds(drv->Create(x.sites.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-    OGRSpatialReference merc;
-    merc.importFromEPSG(3857);
-    merc.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    OGRLayer* l = ds->CreateLayer("sites", &merc, wkbPoint, nullptr);
-    OGRFieldDefn fd("uavs", OFTInteger);
-    l->CreateField(&fd);
-    geo::TransformPtr to_merc = geo::make_transform(utm18n(), merc, "test");
-    const double pts[2][3] = {{780300, 2039300, 2}, {781500, 2039700, 1}};
-    for (const auto& p : pts) {
-      double px = p[0], py = p[1];
-      to_merc->Transform(1, &px, &py);
-      geo::FeaturePtr feat(OGRFeature::CreateFeature(l->GetLayerDefn()));
-      OGRPoint pt(px, py);
-      feat->SetGeometry(&pt);
-      feat->SetField("uavs", int(p[2]));
-      EXPECT_EQ(l->CreateFeature(feat.get()), OGRERR_NONE);
-    }
+    test::VectorLayerSpec spec;
+    spec.layer = "sites";
+    spec.srs = test::epsg(3857);
+    spec.geometry_srs = utm18n();
+    spec.type = wkbPoint;
+    spec.fields = {{"uavs", OFTInteger}};
+    test::write_vector(x.sites, spec, {{"POINT (780300 2039300)", {{"uavs", "2"}}},
+                                       {"POINT (781500 2039700)", {{"uavs", "1"}}}});
     return x;
   }();
   return f;
