@@ -165,12 +165,7 @@ TEST(MissionVectors, LaunchSitesInAnyCrsWithUavCounts) {
   init_gdal();
   const std::string dir = test::temp_dir("launch_file");
   const std::string path = dir + "/sites.gpkg";
-  test::VectorLayerSpec spec;
-  spec.layer = "sites";
-  spec.srs = test::epsg(3857);
-  spec.geometry_srs = wgs84();
-  spec.type = wkbPoint;
-  spec.fields = {{"uavs", OFTInteger}};
+  const test::VectorLayerSpec spec = test::launch_sites_layer(test::epsg(3857), wgs84());
   // lon -72.3, lat 18.5 and lon -72.25, lat 18.45 in Web Mercator; the second has no count: 1 UAV.
   test::write_vector(path, spec, {{"POINT (-72.3 18.5)", {{"uavs", "3"}}}, {"POINT (-72.25 18.45)", {}}});
   const auto sites = read_launch_file(path);

@@ -56,12 +56,7 @@ const Files& files() {
     nf.close();
     // Two launch sites in Web Mercator: 2 UAVs west of the wall, 1 east of it.
     x.sites = x.dir + "/sites.gpkg";
-    test::VectorLayerSpec spec;
-    spec.layer = "sites";
-    spec.srs = test::epsg(3857);
-    spec.geometry_srs = utm18n();
-    spec.type = wkbPoint;
-    spec.fields = {{"uavs", OFTInteger}};
+    const test::VectorLayerSpec spec = test::launch_sites_layer(test::epsg(3857), utm18n());
     test::write_vector(x.sites, spec, {{"POINT (780300 2039300)", {{"uavs", "2"}}},
                                        {"POINT (781500 2039700)", {{"uavs", "1"}}}});
     return x;

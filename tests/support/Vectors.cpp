@@ -66,6 +66,16 @@ void write_vector(const std::string& path, const VectorLayerSpec& spec, const st
   ds.reset();  // closes the file
 }
 
+VectorLayerSpec launch_sites_layer(const OGRSpatialReference& layer_srs, const OGRSpatialReference& geometry_srs) {
+  VectorLayerSpec spec;
+  spec.layer = "sites";
+  spec.srs = layer_srs;
+  spec.geometry_srs = geometry_srs;
+  spec.type = wkbPoint;
+  spec.fields = {{"uavs", OFTInteger}};
+  return spec;
+}
+
 std::string rectangle_wkt(double x0, double y0, double x1, double y1) {
   return CPLSPrintf("POLYGON ((%.3f %.3f,%.3f %.3f,%.3f %.3f,%.3f %.3f,%.3f %.3f))", x0, y0, x0, y1, x1, y1, x1, y0,
                     x0, y0);

@@ -35,6 +35,10 @@ OGRSpatialReference epsg(int code);
 // std::runtime_error naming path on any OGR failure.
 void write_vector(const std::string& path, const VectorLayerSpec& spec, const std::vector<VectorFeature>& features);
 
+// A launch-site layer as --launch-file reads it: points with an integer `uavs` field, in
+// layer_srs, their WKT in geometry_srs.
+VectorLayerSpec launch_sites_layer(const OGRSpatialReference& layer_srs, const OGRSpatialReference& geometry_srs);
+
 // "POLYGON ((x0 y0, x0 y1, x1 y1, x1 y0, x0 y0))" of an axis-aligned rectangle.
 std::string rectangle_wkt(double x0, double y0, double x1, double y1);
 
