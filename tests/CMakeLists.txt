@@ -96,5 +96,5 @@ add_test(NAME DocExamples.FailingExampleFails
   COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_examples.py
           --doc ${CMAKE_CURRENT_SOURCE_DIR}/tools/data/failing-example.md --heatcover $<TARGET_FILE:heatcover>
           --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/failing-example)
-set_tests_properties(DocExamples.FailingExampleFails PROPERTIES LABELS "cli" TIMEOUT 120
+set_tests_properties(DocExamples.FailingExampleFails PROPERTIES LABELS "cli" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
   PASS_REGULAR_EXPRESSION "failing-example.md: 2 blocks run, 1 skipped, 1 failed")
