@@ -22,6 +22,7 @@ std::array<uint8_t, 256> make_uniform_lbp_table() {
 }
 const std::array<uint8_t, 256> kUniformLbp = make_uniform_lbp_table();
 constexpr int kLbpBins = 10;
+constexpr int kInvariants = 5;
 
 struct Moments {
   double sum = 0, sum2 = 0;
@@ -65,7 +66,8 @@ cv::Mat strip_bgr(const geo::CellRowPixels& px, const BandLayout& layout) {
 }  // namespace
 
 int base_feature_count(const BandLayout& layout, const FeatureOptions& o) {
-  return 6 + o.hue_bins + 4 + 2 + o.orientation_bins + kLbpBins + (layout.has_nir() ? 5 : 0);
+  return 6 + o.hue_bins + 4 + 2 + o.orientation_bins + kLbpBins + (layout.has_nir() ? 5 : 0) +
+         (layout.colour_invariants(o.invariants) ? kInvariants : 0);
 }
 
 std::vector<std::string> base_feature_names(const BandLayout& layout, const FeatureOptions& o) {
@@ -76,6 +78,8 @@ std::vector<std::string> base_feature_names(const BandLayout& layout, const Feat
   for (int i = 0; i < kLbpBins; ++i) n.push_back("lbp_" + std::to_string(i));
   if (layout.has_nir())
     for (const char* s : {"ndvi_mean", "ndvi_std", "ndwi_mean", "ndwi_std", "nir_mean"}) n.push_back(s);
+  if (layout.colour_invariants(o.invariants))
+    for (const char* s : {"chroma_r_mean", "chroma_g_mean", "ngrdi_mean", "ngrdi_std", "nbrdi_mean"}) n.push_back(s);
   return n;
 }
 
@@ -102,13 +106,14 @@ cv::Mat row_features(const geo::CellRowPixels& px, const BandLayout& layout,
   cv::copyMakeBorder(lightness, padded, 1, 1, 1, 1, cv::BORDER_REPLICATE);
 
   const bool nir = layout.has_nir();
+  const bool inv = layout.colour_invariants(o.invariants);
   const size_t plane = size_t(ppc) * w;
   const float s = static_cast<float>(layout.scale);
   static const int dy[8] = {-1, -1, -1, 0, 1, 1, 1, 0};
   static const int dx[8] = {-1, 0, 1, 1, 1, 0, -1, -1};
 
   for (int c = 0; c < cols; ++c) {
-    Moments L, A, B, S, V, G, ndvi, ndwi, nirm;
+    Moments L, A, B, S, V, G, ndvi, ndwi, nirm, cr, cg, ngr, nbr;
     std::vector<double> hue(size_t(o.hue_bins), 0.0), orient(size_t(o.orientation_bins), 0.0);
     std::array<double, kLbpBins> lbp{};
     double grad_total = 0;
@@ -135,6 +140,14 @@ cv::Mat row_features(const geo::CellRowPixels& px, const BandLayout& layout,
         for (int k = 0; k < 8; ++k)
           if (padded.at<float>(y + 1 + dy[k], x + 1 + dx[k]) >= centre) code |= 1 << k;
         lbp[kUniformLbp[size_t(code)]] += 1;
+        if (inv) {
+          const cv::Vec3f p = bgr.at<cv::Vec3f>(y, x);  // B, G, R in [0, 1]
+          const float sum = p[0] + p[1] + p[2];
+          cr.add(sum > 1e-6f ? p[2] / sum : 1.0f / 3.0f);
+          cg.add(sum > 1e-6f ? p[1] / sum : 1.0f / 3.0f);
+          ngr.add(p[1] + p[2] > 1e-6f ? (p[1] - p[2]) / (p[1] + p[2]) : 0.0f);
+          nbr.add(p[0] + p[2] > 1e-6f ? (p[0] - p[2]) / (p[0] + p[2]) : 0.0f);
+        }
         if (nir) {
           const size_t i = size_t(y) * w + x;
           const float vn = px.values[size_t(layout.roles.nir) * plane + i] * s;
@@ -173,6 +186,13 @@ cv::Mat row_features(const geo::CellRowPixels& px, const BandLayout& layout,
       f[k++] = float(ndwi.mean());
       f[k++] = float(ndwi.stddev());
       f[k++] = float(nirm.mean());
+    }
+    if (inv) {
+      f[k++] = float(cr.mean());
+      f[k++] = float(cg.mean());
+      f[k++] = float(ngr.mean());
+      f[k++] = float(ngr.stddev());
+      f[k++] = float(nbr.mean());
     }
   }
   return out;

@@ -10,6 +10,9 @@
 //            histogram weighted by magnitude, uniform LBP(8,1) histogram on L*
 //   indices  NDVI and NDWI (McFeeters, green vs NIR) mean and standard deviation, NIR
 //            mean, when the image has a NIR band
+//   colour   (invariants) rg chromaticity means, normalised green-red difference mean
+//            and standard deviation, normalised blue-red difference mean, when the image
+//            has colour bands and no NIR band
 //   context  (add_context) the mean of the base features of the usable 8-neighbours
 //   window   (window_features) shape and scale features from the pixels of the cell and of
 //            its 3 x 3-cell window: lightness and NDVI percentiles, edge density,
@@ -31,6 +34,12 @@ struct FeatureOptions {
   int hue_bins = 8;         // hue histogram bins (saturation-weighted)
   int orientation_bins = 8; // gradient orientation bins over [0, 180) degrees
   bool context = true;      // append the neighbour-mean of the base features
+  // Colour invariants among the base features of an RGB image without a NIR band: rg
+  // chromaticity and normalised green-red and blue-red differences, which scaling the
+  // brightness of all bands alike (shade, sun angle, exposure) does not move. With a NIR
+  // band, NDVI and NDWI are such normalised differences already (and these measured worse
+  // on the Haiti sample, BENCHMARKS.md), so they are not added there.
+  bool invariants = true;
   bool window = true;       // append the window (multi-scale shape) features
   int line_length_px = 7;   // line structuring element length for the road response
   // Samples per cell side the features are computed from (finer imagery is averaged down
@@ -45,6 +54,8 @@ struct BandLayout {
   double scale = 1.0 / 255.0;  // multiplies raw values into [0, 1]
   bool has_nir() const { return roles.nir >= 0; }
   bool has_colour() const { return roles.red >= 0 && roles.green >= 0 && roles.blue >= 0; }
+  // Whether the colour invariants (FeatureOptions::invariants) are among the base features.
+  bool colour_invariants(bool enabled) const { return enabled && has_colour() && !has_nir(); }
 };
 
 // Number and names of the base features (before context) for a band layout.

@@ -38,7 +38,8 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     fs << "data_type" << m.data_type;
     fs << "features" << "{"
        << "hue_bins" << m.features.hue_bins << "orientation_bins" << m.features.orientation_bins
-       << "context" << int(m.features.context) << "window" << int(m.features.window)
+       << "context" << int(m.features.context) << "invariants" << int(m.features.invariants)
+       << "window" << int(m.features.window)
        << "line_length_px" << m.features.line_length_px
        << "max_pixels_per_cell" << m.features.max_pixels_per_cell << "cnn_dims" << m.cnn_dims
        << "cnn_input_size" << m.cnn_input_size << "}";
@@ -106,6 +107,8 @@ ClassifierModel load_model(const std::string& path) {
     f["orientation_bins"] >> m.features.orientation_bins;
     f["context"] >> context;
     m.features.context = context != 0;
+    // Models saved before the colour invariants existed have no such key: without them.
+    m.features.invariants = !f["invariants"].empty() && int(f["invariants"]) != 0;
     // Models saved before the window features existed have no such key: without them.
     m.features.window = !f["window"].empty() && int(f["window"]) != 0;
     if (!f["line_length_px"].empty()) f["line_length_px"] >> m.features.line_length_px;

@@ -52,7 +52,8 @@ TEST(Features, CountAndNamesAgree) {
   rgb.bands = 3;
   EXPECT_EQ(base_feature_count(rgbn(), o), int(base_feature_names(rgbn(), o).size()));
   EXPECT_EQ(base_feature_count(rgb, o), int(base_feature_names(rgb, o).size()));
-  EXPECT_EQ(base_feature_count(rgbn(), o), base_feature_count(rgb, o) + 5);  // NIR indices
+  // NIR indices instead of the 5 colour invariants of an RGB image.
+  EXPECT_EQ(base_feature_count(rgbn(), o), base_feature_count(rgb, o));
 }
 
 TEST(Features, UniformCellsGiveTheirColourAndIndices) {
@@ -80,6 +81,36 @@ TEST(Features, UniformCellsGiveTheirColourAndIndices) {
   // A flat cell has no gradient inside; its LBP codes are all 255 (every neighbour >=
   // centre), the uniform pattern with 8 ones, except where the neighbour cell is darker.
   EXPECT_GT(f.at<float>(0, index_of(names, "lbp_8")), 0.5f);
+}
+
+TEST(Features, ColourInvariantsIgnoreBrightness) {
+  // Cell 1 is cell 0 at half the brightness in every band (shade, exposure): its Lab and
+  // value features differ, its chromaticity and normalised differences do not.
+  BandLayout rgb = rgbn();
+  rgb.roles.nir = -1;
+  rgb.bands = 3;
+  const auto px = uniform_row({{{160, 200, 80, 0}}, {{80, 100, 40, 0}}}, 8, 3);
+  const FeatureOptions o;
+  const cv::Mat f = row_features(px, rgb, o);
+  const auto names = base_feature_names(rgb, o);
+  ASSERT_EQ(f.cols, int(names.size()));
+  const int cr = index_of(names, "chroma_r_mean"), cg = index_of(names, "chroma_g_mean");
+  const int ngr = index_of(names, "ngrdi_mean"), nbr = index_of(names, "nbrdi_mean");
+  ASSERT_GE(cr, 0);
+  ASSERT_GE(nbr, 0);
+  EXPECT_NEAR(f.at<float>(0, cr), 160.0f / 440, 1e-5);
+  EXPECT_NEAR(f.at<float>(0, cg), 200.0f / 440, 1e-5);
+  EXPECT_NEAR(f.at<float>(0, ngr), (200.0f - 160) / 360, 1e-5);
+  EXPECT_NEAR(f.at<float>(0, nbr), (80.0f - 160) / 240, 1e-5);
+  for (int k : {cr, cg, ngr, nbr}) EXPECT_NEAR(f.at<float>(1, k), f.at<float>(0, k), 1e-5) << names[size_t(k)];
+  EXPECT_NEAR(f.at<float>(0, index_of(names, "ngrdi_std")), 0.0f, 1e-6);
+  EXPECT_GT(f.at<float>(0, index_of(names, "L_mean")), f.at<float>(1, index_of(names, "L_mean")) + 0.1f);
+  // Without them, and on an image with NIR (NDVI and NDWI instead), they are not there.
+  FeatureOptions without;
+  without.invariants = false;
+  EXPECT_EQ(base_feature_count(rgb, without) + 5, base_feature_count(rgb, o));
+  EXPECT_EQ(index_of(base_feature_names(rgb, without), "chroma_r_mean"), -1);
+  EXPECT_EQ(index_of(base_feature_names(rgbn(), o), "chroma_r_mean"), -1);
 }
 
 TEST(Features, TextureSeparatesStripesFromFlat) {
@@ -135,6 +166,7 @@ TEST(Features, GreyImageUsesOneBand) {
   EXPECT_NEAR(f.at<float>(0, index_of(names, "a_mean")), 0.0f, 1e-3);  // grey: no chroma
   EXPECT_NEAR(f.at<float>(0, index_of(names, "V_mean")), 32768.0f / 65535.0f, 1e-4);
   EXPECT_EQ(index_of(names, "ndvi_mean"), -1);
+  EXPECT_EQ(index_of(names, "chroma_r_mean"), -1);  // no colour, no colour invariants
 }
 
 TEST(Features, ContextIsTheMeanOfUsableNeighbours) {

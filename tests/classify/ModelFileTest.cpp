@@ -71,6 +71,7 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   EXPECT_EQ(back.class_names, m.class_names);
   // The features are computed the same way when the model is applied.
   EXPECT_EQ(back.features.max_pixels_per_cell, 24);
+  EXPECT_TRUE(back.features.invariants);
   EXPECT_EQ(back.layout.bands, 4);
   EXPECT_EQ(back.layout.roles.nir, 3);
   EXPECT_DOUBLE_EQ(back.c, m.c);
@@ -96,6 +97,29 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Yaml, ModelFileFormats, ::testing::Values("yml", "json"));
+
+TEST(ModelFile, ModelsWithoutTheColourInvariantsKeyAreReadWithout) {
+  // A model saved before the colour invariants existed was trained without them: it must
+  // be applied to features computed without them, or its feature count does not match.
+  cv::Mat probe;
+  ClassifierModel m = trained_model(probe);
+  const std::string dir = test::temp_dir("model_old");
+  save_model(m, dir + "/new.yml", dir + "/new.yml");
+  std::ifstream in(dir + "/new.yml");
+  std::ofstream out(dir + "/old.yml");
+  int dropped = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("invariants:") != std::string::npos) {
+      ++dropped;
+      continue;
+    }
+    out << line << "\n";
+  }
+  out.close();
+  ASSERT_EQ(dropped, 1);
+  EXPECT_TRUE(load_model(dir + "/new.yml").features.invariants);
+  EXPECT_FALSE(load_model(dir + "/old.yml").features.invariants);
+}
 
 TEST(ModelFile, BandMismatchIsRefused) {
   cv::Mat probe;
