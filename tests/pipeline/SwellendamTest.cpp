@@ -129,7 +129,8 @@ TEST(Swellendam, ClassMapAndLineLabelsLabelRoadsAndBuildings) {
 
 // Trained on the train regions only, the model classifies the cells of the test regions
 // (other zones of the scene, at least two cells away) at an accuracy well above chance
-// (1 in 7). The floor sits well below the measured 76.6% (BENCHMARKS.md).
+// (1 in 7). The floor sits below the measured 85.2% (76.6% before the colour invariants,
+// BENCHMARKS.md).
 TEST(Swellendam, HoldOutRegionsAboveFloor) {
   const Trained& t = trained();
   ASSERT_EQ(t.train.result.exit_code, 0) << t.train.result.err;
@@ -151,9 +152,12 @@ TEST(Swellendam, HoldOutRegionsAboveFloor) {
   for (const auto& [cls, n] : per_class)
     report += cls + " " + std::to_string(n.first) + "/" + std::to_string(n.second) + " ";
   ASSERT_GT(scored, 200) << report;
-  EXPECT_GE(double(right) / scored, 0.6) << right << "/" << scored << ": " << report;
+  EXPECT_GE(double(right) / scored, 0.8) << right << "/" << scored << ": " << report;
   // Fynbos, pasture and plantation, which look alike at a glance, are told apart on their
-  // held-out regions (the fallow field, bare, is not: BENCHMARKS.md).
+  // held-out regions; the fallow field (bare) mostly, since the colour invariants (30 of
+  // 47, none without: BENCHMARKS.md).
+  ASSERT_TRUE(per_class.count("bare")) << report;
+  EXPECT_GE(double(per_class.at("bare").first) / per_class.at("bare").second, 0.45) << "bare: " << report;
   for (const char* cls : {"shrub", "grass", "tree"}) {
     ASSERT_TRUE(per_class.count(cls)) << report;
     EXPECT_GE(double(per_class.at(cls).first) / per_class.at(cls).second, 0.7) << cls << ": " << report;
