@@ -98,6 +98,7 @@ int bench_best_command(int argc, char** argv) {
   std::cout << "| map | kind | n | d_m | SVReC R | start R | best R | mean ratio | min ratio | best s | iterations |\n"
                "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   double all_sv = 0, all_best = 0, all_min = 1e300;
+  double all_search_s = 0, all_perturbations = 0;  // the searches' own time and perturbations
   int rows = 0;
   for (int size : sizes)
     for (auto kind : kinds)
@@ -132,6 +133,8 @@ int bench_best_command(int argc, char** argv) {
             const plan::Plan best = plan::plan_best(g, f, rest, no_progress(), start, &stats);
             start_sum += plan::compute_metrics(g, f, start).total_reward;
             iters += stats.iterations;
+            all_perturbations += double(stats.iterations);
+            all_search_s += stats.seconds;
             secs += std::chrono::duration<double>(Clock::now() - t0).count();
             if (!plan::check_plan(g, f, best).empty())
               fail(ExitCode::Internal, "bench", "", "best made an invalid plan: " + plan::check_plan(g, f, best)[0]);
@@ -161,6 +164,9 @@ int bench_best_command(int argc, char** argv) {
                 o.threads == 1 ? "" : "s",
                 o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + (o.threads > 1 && o.exchange_every <= 0 ? " steps" : " iterations per thread")).c_str()
                                       : (std::to_string(o.time_limit_s) + " s per plan").c_str());
+  std::cout << buf;
+  std::snprintf(buf, sizeof buf, "Search: %.0f perturbations in %.1f s, %.0f per second per thread\n", all_perturbations,
+                all_search_s, all_perturbations / std::max(1e-9, all_search_s) / std::max(1, o.threads));
   std::cout << buf;
   return 0;
 }

@@ -24,6 +24,7 @@ add_library(heatcover_plan STATIC
   orienteering/Driver.cpp
   orienteering/Parallel.cpp
   orienteering/Proposals.cpp
+  orienteering/Async.cpp
   Top.cpp
   Transit.cpp
   Best.cpp

@@ -144,10 +144,15 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
   // their best on complete lists (TOP instances, where the local search after every
   // perturbation revisits every route, so proposals never combine and one annealing chain
   // of N proposals per step measured worse than N exchanging chains: BENCHMARKS.md).
-  if (options.threads > 1 && !options.exchange)
-    return options.exchange_every > 0 || p.neighbours_complete()
-               ? orienteering::solve_parallel(p, initial, options, stats)
-               : orienteering::solve_proposals(p, initial, options, stats);
+  // Proposals run step by step with an iteration count (reproducible), asynchronously
+  // with a time limit alone (no worker waits for another's perturbation).
+  if (options.threads > 1 && !options.exchange) {
+    if (options.exchange_every > 0 || p.neighbours_complete())
+      return orienteering::solve_parallel(p, initial, options, stats);
+    if (options.time_limit_s > 0 && options.max_iterations < 0)
+      return orienteering::solve_async(p, initial, options, stats);
+    return orienteering::solve_proposals(p, initial, options, stats);
+  }
   const orienteering::SearchParams params;
   long it = 0, since_best = 0;
   StopRule rule(options, params, it);

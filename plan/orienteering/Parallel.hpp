@@ -21,9 +21,15 @@ void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int
 int perturb(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes,
             long it, bool* give_up);
 
-// Parallel proposals inside one annealing run (grids, i.e. sparse lists; Proposals.cpp).
+// Parallel proposals inside one annealing run, step by step (grids, i.e. sparse lists, with
+// an iteration count: reproducible; Proposals.cpp).
 OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                      const OrienteeringOptions& options, OrienteeringStats* stats);
+
+// The same without steps (grids with a time limit and no iteration count): the workers
+// perturb copies of the current solution and submit without waiting (Async.cpp).
+OrienteeringSolution solve_async(const OrienteeringProblem& p, const OrienteeringSolution& initial,
+                                 const OrienteeringOptions& options, OrienteeringStats* stats);
 
 // Independent searches exchanging their best every exchange_every iterations
 // (complete neighbour lists, i.e. TOP instances, or OrienteeringOptions::exchange_every > 0;

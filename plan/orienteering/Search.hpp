@@ -9,7 +9,10 @@
 //   Destroy.cpp      destroy operators and the segment re-walk (grids)
 //   Acceptance.hpp   the search parameters, "better" and simulated-annealing acceptance
 //   Driver.cpp       solve_orienteering(): the iterated local search loop
-//   Proposals.cpp    threads > 1 on grids: the same loop with each step's perturbations in parallel
+//   Proposals.cpp    threads > 1 on grids with --iterations: the same loop with each step's
+//                    perturbations in parallel (reproducible)
+//   Async.cpp        threads > 1 on grids with a time limit only: the same loop, each worker
+//                    perturbing its own copy of the current solution without waiting
 //   Parallel.cpp     threads > 1 on complete lists (TOP) or with exchange_every: independent
 //                    loops exchanging their best
 // Every move keeps the state feasible (each route within its budget) and the score equal
@@ -283,6 +286,20 @@ class Search {
     cnt_ = s.cnt;
     score_ = s.score;
     for (int k = 0; k < int(seq_.size()); ++k) index_route(k, 0);
+  }
+
+  // Replaces the given routes by s's; every other route must already equal s's (so the
+  // state becomes s, whose score it takes). Copies only what changed.
+  void restore_routes(const Snapshot& s, const std::vector<int>& routes) {
+    for (int k : routes)
+      for (size_t i = 1; i + 1 < seq_[k].size(); ++i) route_of_[seq_[k][i]] = -1, pos_of_[seq_[k][i]] = -1;
+    for (int k : routes) {
+      seq_[k] = s.seq[k];
+      len_[k] = s.len[k];
+      cnt_[k] = s.cnt[k];
+    }
+    score_ = s.score;
+    for (int k : routes) index_route(k, 0);
   }
 
   const std::vector<int>& route_seq(int k) const { return seq_[k]; }

@@ -201,6 +201,59 @@ TEST(ParallelSearch, CancelEndsEveryWorker) {
   EXPECT_GE(reward(p), reward(start) - 1e-9);
 }
 
+// A time limit and no iteration count on a grid: the asynchronous proposals
+// (plan/orienteering/Async.cpp). On a fleet with return, one UAV, and no-fly zones (each
+// worker its own detour oracle): a valid plan, never below its start, both workers' perturbations
+// counted. (How much it gains in the time is a benchmark, BENCHMARKS.md.)
+TEST(ParallelSearch, AsyncTimedRunImprovesOnItsStart) {
+  for (int variant = 0; variant < 3; ++variant) {
+    const HeatGraph base = random_heat_graph(50, 50, variant == 1 ? MapKind::Independent : MapKind::Clustered, 20 + variant);
+    const Fleet f = fleet_on(base, variant == 1 ? 1 : 3, variant == 1 ? 250 : 90, 30 + variant, variant != 1);
+    const HeatGraph g = variant == 2 ? with_no_fly(base, f) : base;
+    // The start: the fixed untimed walks, so that the search has all of its time limit.
+    const Plan start = best_starting_plan(g, f, opts(100, 2, 5));
+    PlannerOptions o = opts(-1, 2, 5);
+    o.time_limit_s = 0.4;
+    BestStats st;
+    const Plan p = plan_best(g, f, o, no_progress(), start, &st);
+    for (const auto& problem : check_plan(g, f, p)) ADD_FAILURE() << "variant " << variant << ": " << problem;
+    EXPECT_GE(reward(p), reward(start) - 1e-9) << "variant " << variant;
+    EXPECT_GE(st.final_reward, st.start_reward - 1e-9) << "variant " << variant;
+    EXPECT_GT(st.iterations, 0) << "variant " << variant;
+  }
+}
+
+// The same search with an hour's time limit: only Ctrl-C or the caller's stop can end it
+// (a worker that missed either would hang the test until its kill timeout).
+TEST(ParallelSearch, AsyncTimedRunStopsOnCancelAndOnTheCallersStop) {
+  const HeatGraph g = random_heat_graph(80, 80, MapKind::Clustered, 11);
+  const Fleet f = fleet_on(g, 4, 150, 6);
+  const Plan start = best_starting_plan(g, f, opts(100, 2, 3));
+  PlannerOptions o = opts(-1, 2, 3);
+  o.time_limit_s = 3600;
+  int calls = 0;
+  const ProgressFn ctrl_c = [&](double, const std::string&) {
+    if (++calls == 4) request_cancel();
+    return true;
+  };
+  BestStats st;
+  const Plan p = plan_best(g, f, o, ctrl_c, start, &st);
+  const bool cancelled = cancel_requested();
+  reset_cancel();
+  EXPECT_TRUE(cancelled);
+  EXPECT_GE(calls, 4);
+  for (const auto& problem : check_plan(g, f, p)) ADD_FAILURE() << problem;
+  EXPECT_GE(reward(p), reward(start) - 1e-9);
+  EXPECT_GT(st.iterations, 0);
+
+  calls = 0;
+  const ProgressFn stop = [&](double, const std::string&) { return ++calls < 4; };
+  const Plan q = plan_best(g, f, o, stop, start, &st);
+  EXPECT_EQ(calls, 4);
+  for (const auto& problem : check_plan(g, f, q)) ADD_FAILURE() << problem;
+  EXPECT_GE(reward(q), reward(start) - 1e-9);
+}
+
 // TOP instances (complete lists) run the independent workers: the same routes twice, never
 // below one thread at the same iterations per thread, and the same as asking for them.
 TEST(ParallelSearch, TopTwoThreadsRepeatAndNeverWorse) {

@@ -1,0 +1,310 @@
+// Asynchronous parallel proposals (OrienteeringOptions::threads > 1 on sparse neighbour
+// lists, i.e. grids, with a time limit and no iteration count, unless exchange_every > 0):
+// one annealing run whose perturbations are computed by `threads` workers that never wait
+// for each other.
+//
+// Shared under one mutex: the current solution (with a version number per route, bumped
+// whenever that route changes), the best solution, the count of non-improving
+// perturbations since the last improvement and the perturbation count. Each worker k (its
+// own Search, its own generator seeded seed + k) repeats:
+//   1. under the lock: bring its Search up to the current solution, copying only the
+//      routes that differ (those another worker changed since, or that its own last
+//      proposal changed and that were not taken), and read the temperature's inputs;
+//   2. without the lock: one perturbation of the one-thread loop (destroy or re-walk,
+//      repair, local search: perturb() in Driver.cpp);
+//   3. under the lock: submit it against the current solution as it is now:
+//      - if no route it changed has changed in the current solution since its copy, and
+//        none of the customers it newly visits is now visited by a route it did not
+//        change, the routes it changed are a move of their own (routes are independent:
+//        each keeps its budget, score and length add up), so it goes through the
+//        simulated-annealing acceptance against the current solution, as the one-thread
+//        loop's perturbation does, and its routes replace those of the current solution if
+//        accepted (this is the usual case: one UAV, or the other worker changed other
+//        routes meanwhile, which the proposal is then merged with);
+//      - otherwise (its copy is stale where it changed something) the proposal is a
+//        complete feasible plan still: it replaces the current solution whole if better
+//        (more reward, then shorter), else it is dropped;
+//      then the best solution, the return to the best after a run of non-improving
+//      perturbations (counted over all workers) and the stop checks, as in Driver.cpp.
+// The temperature falls with the clock (the share of the time limit used), as in the
+// one-thread timed run. So a worker never waits for another's perturbation, only for the
+// lock (a copy of the routes that changed), and both cores stay busy.
+//
+// Not reproducible (which worker submits first depends on the scheduler); runs with
+// --iterations use the stepwise proposals (Proposals.cpp) instead, which are.
+//
+// Threads: the problem is shared read-only, except a detour oracle with a cache (grids
+// with no-fly cells), which each worker gets anew (worker_problems). Only the calling
+// thread (worker 0) calls keep_going; when it says stop, or on Ctrl-C, the time limit or an
+// error, every worker's search stops (each polls the shared flag from inside its phases)
+// and the best solution so far is returned.
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/Cancel.hpp"
+#include "core/ErrorContext.hpp"
+#include "plan/orienteering/Acceptance.hpp"
+#include "plan/orienteering/Parallel.hpp"
+
+namespace heatcover::plan::orienteering {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int visited_in(const Search::Snapshot& s) {
+  int c = 0;
+  for (int x : s.cnt) c += x;
+  return c;
+}
+
+}  // namespace
+
+OrienteeringSolution solve_async(const OrienteeringProblem& p, const OrienteeringSolution& initial,
+                                 const OrienteeringOptions& options, OrienteeringStats* stats) {
+  const int n = std::max(1, options.threads);
+  const SearchParams params;
+  const int m = p.vehicle_count();
+  const auto t0 = Clock::now();
+  auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const double limit_s = options.time_limit_s;
+
+  OrienteeringSolution init = initial;
+  init.routes.resize(m);
+  init.score = orienteering_score(p, init);
+  if (!orienteering_feasible(p, init)) init = OrienteeringSolution{std::vector<std::vector<int>>(m), 0};
+
+  const std::vector<std::optional<OrienteeringProblem>> own = worker_problems(p, n);
+
+  // Stops: Ctrl-C, the time limit, the caller (worker 0 only, throttled), an error, the
+  // end of the search (everything reachable visited, or nothing fits).
+  std::atomic<bool> stop_all{false};
+  auto last_report = t0;
+  auto frac_used = [&] { return std::min(1.0, elapsed_s() / limit_s); };
+  auto shared_stop = [&] { return stop_all.load() || cancel_requested() || elapsed_s() >= limit_s; };
+  auto caller_stop = [&] {
+    if (shared_stop()) return true;
+    if (options.keep_going && Clock::now() - last_report > std::chrono::milliseconds(params.report_interval_ms)) {
+      last_report = Clock::now();
+      if (!options.keep_going(frac_used())) {
+        stop_all.store(true);
+        return true;
+      }
+    }
+    return false;
+  };
+
+  std::vector<std::unique_ptr<Search>> searches;
+  for (int k = 0; k < n; ++k) {
+    searches.push_back(std::make_unique<Search>(own[k] ? *own[k] : p, options.seed + uint64_t(k)));
+    searches[k]->set_stop(k == 0 ? std::function<bool()>(caller_stop) : std::function<bool()>(shared_stop));
+  }
+  std::vector<int> all_routes(m);
+  for (int k = 0; k < m; ++k) all_routes[k] = k;
+
+  Search& s0 = *searches[0];
+  s0.load(init);
+  polish_start(s0, p, all_routes);
+
+  double reachable_score = 0;
+  for (int u = 0; u < p.customer_count(); ++u)
+    if (p.score(u) > 0 && s0.reach_any(u)) reachable_score += p.score(u);
+
+  // ---- the shared state (guarded by mutex) ----
+  std::mutex mutex;
+  Search::Snapshot cur = s0.snapshot();
+  double cur_len = s0.total_length();
+  Search::Snapshot best = cur;
+  double best_len = cur_len;
+  std::vector<uint64_t> version(m, 0);
+  std::vector<int> route_of(p.node_count(), -1);  // node -> route in cur (-1: unvisited)
+  auto index_routes = [&] {
+    std::fill(route_of.begin(), route_of.end(), -1);
+    for (int r = 0; r < m; ++r)
+      for (size_t i = 1; i + 1 < cur.seq[r].size(); ++i) route_of[cur.seq[r][i]] = r;
+  };
+  index_routes();
+  // Exact totals of cur (running sums would add differences of doubles).
+  auto total_cur = [&] {
+    cur.score = 0;
+    cur_len = 0;
+    for (int r = 0; r < m; ++r) {
+      cur_len += cur.len[r];
+      for (size_t i = 1; i + 1 < cur.seq[r].size(); ++i) cur.score += p.score(cur.seq[r][i]);
+    }
+  };
+  // cur changed where `changed` says: new versions, the index, the totals.
+  auto replaced = [&](const std::vector<uint8_t>& changed) {
+    for (int r = 0; r < m; ++r)
+      if (changed[r]) ++version[r];
+    index_routes();
+    total_cur();
+  };
+  long since_best = 0, perturbations = 0, stale_taken = 0;
+
+  std::vector<std::exception_ptr> errors(n);
+  auto work = [&](int k) {
+    try {
+      Search& s = *searches[k];
+      const OrienteeringProblem& pk = own[k] ? *own[k] : p;
+      // What this worker's Search was copied from: per route, the version and sequence
+      // and length; need[r]: route r differs from that copy (changed by a proposal that
+      // was not taken).
+      std::vector<uint64_t> base_version;
+      std::vector<std::vector<int>> base_seq;
+      std::vector<double> base_len;
+      std::vector<uint8_t> need(m, 0), changed(m, 0), differ(m, 0);
+      std::vector<int> copy;
+      double best_score = 0;
+      int visited = 0;
+      std::unique_lock<std::mutex> lock(mutex);
+      base_version = version;
+      base_seq = cur.seq;
+      base_len = cur.len;
+      if (k > 0) s.restore(cur);
+      for (long it = 0;; ++it) {
+        // 1. (locked) catch up with the current solution.
+        if (stop_all.load()) break;
+        if (best.score >= reachable_score - 1e-9) {
+          stop_all.store(true);
+          break;
+        }
+        copy.clear();
+        for (int r = 0; r < m; ++r)
+          if (need[r] || base_version[r] != version[r]) {
+            copy.push_back(r);
+            base_version[r] = version[r];
+            base_seq[r] = cur.seq[r];
+            base_len[r] = cur.len[r];
+            need[r] = 0;
+          }
+        s.restore_routes(cur, copy);
+        const double base_score = cur.score;
+        best_score = best.score;
+        visited = visited_in(cur);
+        lock.unlock();
+
+        // 2. (unlocked) one perturbation.
+        if (k == 0 ? caller_stop() : shared_stop()) {
+          stop_all.store(true);
+          lock.lock();
+          break;
+        }
+        const double temp = temperature(params, s.full(), best_score, visited, frac_used());
+        bool give_up = false;
+        perturb(s, pk, params, all_routes, it, &give_up);
+        if (give_up) {
+          stop_all.store(true);
+          lock.lock();
+          break;
+        }
+        bool any = false;
+        double dlen = 0;
+        for (int r = 0; r < m; ++r) {
+          changed[r] = s.route_seq(r) != base_seq[r];
+          if (changed[r]) {
+            any = true;
+            dlen += s.route_length(r) - base_len[r];
+          }
+        }
+        const double dscore = s.score() - base_score;
+
+        // 3. (locked) submit against the current solution.
+        lock.lock();
+        ++perturbations;
+        if (any) {
+          bool clash = false;
+          for (int r = 0; r < m && !clash; ++r) clash = changed[r] && version[r] != base_version[r];
+          for (int r = 0; r < m && !clash; ++r) {
+            if (!changed[r]) continue;
+            const auto& seq = s.route_seq(r);
+            for (size_t i = 1; i + 1 < seq.size() && !clash; ++i) {
+              const int owner = route_of[seq[i]];
+              clash = owner >= 0 && !changed[owner];
+            }
+          }
+          bool stale = false;
+          for (int r = 0; r < m && !stale; ++r) stale = version[r] != base_version[r];
+          if (!clash) {
+            const double sc = cur.score + dscore, ln = cur_len + dlen;
+            if (accept(s.rng(), params, sc, ln, cur.score, cur_len, temp)) {
+              for (int r = 0; r < m; ++r) {
+                if (!changed[r]) continue;
+                cur.seq[r] = s.route_seq(r);
+                cur.len[r] = s.route_length(r);
+                cur.cnt[r] = s.route_count(r);
+              }
+              replaced(changed);
+              for (int r = 0; r < m; ++r)
+                if (changed[r]) base_version[r] = version[r], base_seq[r] = cur.seq[r], base_len[r] = cur.len[r];
+              if (stale) ++stale_taken;
+            } else {
+              for (int r = 0; r < m; ++r) need[r] |= changed[r];
+            }
+          } else if (better(s.score(), s.total_length(), cur.score, cur_len)) {
+            for (int r = 0; r < m; ++r) {
+              differ[r] = s.route_seq(r) != cur.seq[r];
+              if (!differ[r]) continue;
+              cur.seq[r] = s.route_seq(r);
+              cur.len[r] = s.route_length(r);
+              cur.cnt[r] = s.route_count(r);
+            }
+            replaced(differ);
+            for (int r = 0; r < m; ++r)
+              base_version[r] = version[r], base_seq[r] = cur.seq[r], base_len[r] = cur.len[r], need[r] = 0;
+            ++stale_taken;
+          } else {
+            for (int r = 0; r < m; ++r) need[r] |= changed[r];
+          }
+        }
+        if (better(cur.score, cur_len, best.score, best_len)) {
+          best = cur;
+          best_len = cur_len;
+          since_best = 0;
+        } else {
+          ++since_best;
+        }
+        if (since_best > params.restart_after + params.restart_per_visit * visited) {
+          for (int r = 0; r < m; ++r) differ[r] = best.seq[r] != cur.seq[r];
+          cur = best;
+          replaced(differ);
+          since_best = 0;
+        }
+        if (s.stopped()) {
+          stop_all.store(true);
+          break;
+        }
+      }
+    } catch (...) {
+      errors[k] = std::current_exception();
+      stop_all.store(true);
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int k = 1; k < n; ++k) pool.emplace_back(carry_stages(work), k);
+    work(0);
+    for (auto& t : pool) t.join();
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+
+  OrienteeringSolution out;
+  for (const auto& r : best.seq) out.routes.emplace_back(r.begin() + 1, r.end() - 1);
+  if (!orienteering_feasible(p, out) || orienteering_score(p, out) < init.score - 1e-9) out = init;
+  out.score = orienteering_score(p, out);
+  if (stats) {
+    stats->iterations = perturbations;
+    stats->seconds = elapsed_s();
+    stats->initial_score = init.score;
+    stats->threads = n;
+    stats->adoptions = stale_taken;
+  }
+  return out;
+}
+
+}  // namespace heatcover::plan::orienteering
