@@ -31,6 +31,7 @@ int bench_best_command(int argc, char** argv) {
   long iterations = -1;
   std::string threads;
   long exchange_every = 0;
+  bool async = false;
   po::options_description desc("Options");
   add_trials_option(desc, trials, "maps per row (new map and start cells each)");
   add_map_options(desc, sizes_text, kinds_text, "map sides, comma-separated",
@@ -42,6 +43,9 @@ int bench_best_command(int argc, char** argv) {
   add_seed_option(desc, seed, "base seed of maps and start cells");
   add_threads_option(desc, threads);
   add_exchange_every_option(desc, exchange_every);
+  desc.add_options()("async", po::bool_switch(&async),
+                     "with --iterations N and --threads T > 1: the asynchronous proposals a time limit alone runs, "
+                     "N x T perturbations in all, not reproducible (tuning)");
   add_return_option(desc, ret, "every UAV returns to its start (both planners)");
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -87,6 +91,7 @@ int bench_best_command(int argc, char** argv) {
   finish_search_options(o, args.vm, time_limit, iterations, "bench");
   o.threads = threads_option(args.vm, threads, "bench");
   o.exchange_every = exchange_every;
+  o.async_proposals = async;
   plan::validate(o, "best", "bench");  // bench best runs the optimiser
   // The paper's budgets (Tables I and II): 50 x 50 and 100 x 100 as published; larger
   // maps use the 100 x 100 budgets.
@@ -162,7 +167,7 @@ int bench_best_command(int argc, char** argv) {
                 "(%d thread%s, %s)\n",
                 rows, all_best / std::max(1.0, all_sv), all_min, all_best / std::max(1, rows * trials), o.threads,
                 o.threads == 1 ? "" : "s",
-                o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + (o.threads > 1 && o.exchange_every <= 0 ? " steps" : " iterations per thread")).c_str()
+                o.max_iterations >= 0 ? (std::to_string(o.max_iterations) + (o.threads > 1 && o.exchange_every <= 0 ? (async ? " x threads perturbations, asynchronous" : " steps") : " iterations per thread")).c_str()
                                       : (std::to_string(o.time_limit_s) + " s per plan").c_str());
   std::cout << buf;
   std::snprintf(buf, sizeof buf, "Search: %.0f perturbations in %.1f s, %.0f per second per thread\n", all_perturbations,

@@ -175,6 +175,7 @@ Plan plan_best(const HeatGraph& g, const Fleet& fleet, const PlannerOptions& opt
   o.max_iterations = options.max_iterations;
   o.threads = options.threads;
   o.exchange_every = options.exchange_every;
+  o.asynchronous = options.async_proposals;
   o.keep_going = [&](double fraction) {
     if (cancel_requested()) return false;
     return !progress || progress(fraction, "optimising");

@@ -150,6 +150,11 @@ struct OrienteeringOptions {
   // keep_going is called from worker 0 (the calling thread) only.
   int threads = 1;
   long exchange_every = 0;  // > 0: independent workers exchanging every this many iterations
+  // Grids, threads > 1, max_iterations >= 0: the asynchronous proposals (as with a time
+  // limit alone) stopping after max_iterations x threads perturbations; not reproducible
+  // (tuning: the quality of the asynchronous search at a count of perturbations, whatever
+  // the machine's load).
+  bool asynchronous = false;
   // Internal (set by the parallel driver on each worker): called at the top of
   // iterations exchange_every, 2 x exchange_every, ... with the worker's best solution
   // and its length; returns true after replacing both with the solution to continue from.

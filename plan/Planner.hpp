@@ -34,6 +34,10 @@ struct PlannerOptions {
   // 1 = one thread. Reproducible for a fixed count and --iterations.
   int threads = 1;
   long exchange_every = 0;  // > 0: independent searches exchanging every this many iterations
+  // Tuning (bench best --async): with max_iterations and threads > 1 on grids, the
+  // asynchronous proposals that a time limit alone runs, max_iterations x threads
+  // perturbations in all (not reproducible), instead of the stepwise ones.
+  bool async_proposals = false;
 };
 
 class Planner {

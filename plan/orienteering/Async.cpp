@@ -31,7 +31,9 @@
 // lock (a copy of the routes that changed), and both cores stay busy.
 //
 // Not reproducible (which worker submits first depends on the scheduler); runs with
-// --iterations use the stepwise proposals (Proposals.cpp) instead, which are.
+// --iterations use the stepwise proposals (Proposals.cpp) instead, which are, unless
+// OrienteeringOptions::asynchronous (tuning) asks for this search with max_iterations x
+// threads perturbations in all (the temperature then falls with their count).
 //
 // Threads: the problem is shared read-only, except a detour oracle with a cache (grids
 // with no-fly cells), which each worker gets anew (worker_problems). Only the calling
@@ -72,6 +74,10 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
   const auto t0 = Clock::now();
   auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   const double limit_s = options.time_limit_s;
+  const bool timed = limit_s > 0;
+  // A count of perturbations (OrienteeringOptions::asynchronous), else -1.
+  const long cap = options.max_iterations >= 0 ? options.max_iterations * n : -1;
+  std::atomic<long> started{0};
 
   OrienteeringSolution init = initial;
   init.routes.resize(m);
@@ -84,8 +90,12 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
   // end of the search (everything reachable visited, or nothing fits).
   std::atomic<bool> stop_all{false};
   auto last_report = t0;
-  auto frac_used = [&] { return std::min(1.0, elapsed_s() / limit_s); };
-  auto shared_stop = [&] { return stop_all.load() || cancel_requested() || elapsed_s() >= limit_s; };
+  auto frac_used = [&] {
+    double f = cap > 0 ? double(started.load()) / double(cap) : 0.0;
+    if (timed) f = std::max(f, elapsed_s() / limit_s);
+    return std::min(1.0, f);
+  };
+  auto shared_stop = [&] { return stop_all.load() || cancel_requested() || (timed && elapsed_s() >= limit_s); };
   auto caller_stop = [&] {
     if (shared_stop()) return true;
     if (options.keep_going && Clock::now() - last_report > std::chrono::milliseconds(params.report_interval_ms)) {
@@ -173,6 +183,9 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
           stop_all.store(true);
           break;
         }
+        // The count is reached: the others finish the perturbations they have begun.
+        if (cap >= 0 && started.load() >= cap) break;
+        started.fetch_add(1);
         copy.clear();
         for (int r = 0; r < m; ++r)
           if (need[r] || base_version[r] != version[r]) {

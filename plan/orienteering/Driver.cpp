@@ -149,7 +149,7 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
   if (options.threads > 1 && !options.exchange) {
     if (options.exchange_every > 0 || p.neighbours_complete())
       return orienteering::solve_parallel(p, initial, options, stats);
-    if (options.time_limit_s > 0 && options.max_iterations < 0)
+    if ((options.time_limit_s > 0 && options.max_iterations < 0) || (options.asynchronous && options.max_iterations >= 0))
       return orienteering::solve_async(p, initial, options, stats);
     return orienteering::solve_proposals(p, initial, options, stats);
   }

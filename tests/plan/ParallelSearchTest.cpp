@@ -223,6 +223,21 @@ TEST(ParallelSearch, AsyncTimedRunImprovesOnItsStart) {
   }
 }
 
+// The asynchronous search at a count of perturbations (bench best --async): exactly
+// iterations x threads of them, a valid plan, never below its start.
+TEST(ParallelSearch, AsyncProposalsAtACountOfPerturbations) {
+  const HeatGraph g = random_heat_graph(50, 50, MapKind::Clustered, 7);
+  const Fleet f = fleet_on(g, 3, 90, 8, true);
+  PlannerOptions o = opts(300, 2, 6);
+  o.async_proposals = true;
+  const Plan start = best_starting_plan(g, f, o);
+  BestStats st;
+  const Plan p = plan_best(g, f, o, no_progress(), start, &st);
+  for (const auto& problem : check_plan(g, f, p)) ADD_FAILURE() << problem;
+  EXPECT_GE(reward(p), reward(start) - 1e-9);
+  EXPECT_EQ(st.iterations, 600);
+}
+
 // The same search with an hour's time limit: only Ctrl-C or the caller's stop can end it
 // (a worker that missed either would hang the test until its kill timeout).
 TEST(ParallelSearch, AsyncTimedRunStopsOnCancelAndOnTheCallersStop) {
