@@ -137,10 +137,12 @@ struct OrienteeringOptions {
   // false to stop (the best solution so far is returned).
   std::function<bool(double)> keep_going;
   // threads > 1 on sparse neighbour lists (grids): parallel proposals inside one annealing
-  // run (plan/orienteering/Proposals.cpp): each step, every worker perturbs a copy of the
-  // current solution (worker k seeded seed + k), and the best proposal, then any others
-  // that changed other routes, go through the acceptance; max_iterations counts steps of
-  // `threads` perturbations each. On complete lists (TOP) or with exchange_every > 0: independent searches
+  // run: with max_iterations (plan/orienteering/Proposals.cpp) each step, every worker
+  // perturbs a copy of the current solution (worker k seeded seed + k), and the best
+  // proposal, then any others that changed other routes, go through the acceptance;
+  // max_iterations counts steps of `threads` perturbations each. With a time limit alone
+  // (Async.cpp) the workers perturb and submit without waiting for each other (not
+  // reproducible). On complete lists (TOP) or with exchange_every > 0: independent searches
   // (plan/orienteering/Parallel.cpp), max_iterations per worker; without a time limit,
   // every exchange_every iterations (a barrier) each worker k > 0 whose best is worse than
   // the best of all continues from that one (ties to the lowest worker); worker 0 is the

@@ -1,6 +1,7 @@
 // Parallel proposals inside one search (OrienteeringOptions::threads > 1 on sparse
-// neighbour lists, i.e. grids, unless exchange_every > 0): one annealing run whose
-// iterations are computed `threads` at a time.
+// neighbour lists, i.e. grids, with max_iterations, unless exchange_every > 0): one
+// annealing run whose iterations are computed `threads` at a time. (A time limit alone
+// runs the asynchronous proposals of Async.cpp instead, which do not wait.)
 //
 // One step: every worker k (its own Search, its own generator seeded seed + k) starts
 // from the same current solution and makes one perturbation of the one-thread loop
