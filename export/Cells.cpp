@@ -9,14 +9,14 @@
 namespace heatcover::out {
 
 std::vector<CellInfo> cells_from_heat(const geo::HeatRaster& heat, const RoutesDocument& routes,
-                                      bool only_covered, const std::string& stage) {
+                                      bool only_covered) {
   std::map<std::pair<int, int>, int> covered;
   for (const auto& u : routes.uavs)
     for (const auto& p : u.points)
       if (p.kind == "launch" || p.kind == "cover") covered.emplace(std::make_pair(p.row, p.col), u.uav);
 
-  OGRSpatialReference grid_srs = geo::srs_from_user(heat.grid.crs_wkt, stage);
-  geo::TransformPtr to_wgs84 = geo::make_transform(grid_srs, geo::wgs84(), stage);
+  OGRSpatialReference grid_srs = geo::srs_from_user(heat.grid.crs_wkt);
+  geo::TransformPtr to_wgs84 = geo::make_transform(grid_srs, geo::wgs84());
   std::vector<CellInfo> out;
   const auto& g = heat.grid;
   for (int r = 0; r < g.rows; ++r)
@@ -41,7 +41,7 @@ std::vector<CellInfo> cells_from_heat(const geo::HeatRaster& heat, const RoutesD
       double xs[5] = {tl.x, tl.x, tl.x + s, tl.x + s, tl.x};
       double ys[5] = {tl.y, tl.y - s, tl.y - s, tl.y, tl.y};
       if (!to_wgs84->Transform(5, xs, ys))
-        fail(ExitCode::Crs, stage, "", "cannot transform cell " + std::to_string(r) + "," +
+        fail(ExitCode::Crs, "", "cannot transform cell " + std::to_string(r) + "," +
                                            std::to_string(c) + " to WGS84");
       for (int k = 0; k < 5; ++k) cell.ring[k] = {xs[k], ys[k]};
       out.push_back(cell);

@@ -24,6 +24,6 @@ struct CellInfo {
 // Every cell with data (or only the covered ones). Throws Error(Crs) when the grid CRS
 // cannot be transformed to WGS84.
 std::vector<CellInfo> cells_from_heat(const geo::HeatRaster& heat, const RoutesDocument& routes,
-                                      bool only_covered, const std::string& stage);
+                                      bool only_covered);
 
 }  // namespace heatcover::out

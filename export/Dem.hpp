@@ -11,7 +11,7 @@ class DemSampler {
  public:
   // Throws Error(Input) when the file cannot be read, Error(Data) when it has no
   // georeferencing, Error(Crs) when it has no CRS.
-  DemSampler(const std::string& path, const std::string& stage);
+  explicit DemSampler(const std::string& path);
   // Elevation in metres at lon/lat (WGS84). Throws Error(Data) naming the DEM and the
   // point when the point is outside the raster or on no-data.
   double elevation_m(double lon, double lat) const;
@@ -19,7 +19,6 @@ class DemSampler {
 
  private:
   std::string path_;
-  std::string stage_;
   geo::DatasetPtr ds_;
   geo::TransformPtr to_dem_;
   double inv_gt_[6]{};

@@ -9,6 +9,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "export/Dem.hpp"
 #include "export/FormatRegistry.hpp"
@@ -25,9 +26,9 @@ namespace {
 
 std::unique_ptr<DemSampler> open_dem(const ExportOptions& options) {
   if (options.amsl && options.dem_path.empty())
-    fail(ExitCode::Usage, options.stage, "", "--amsl needs --dem FILE (ground elevation raster)");
+    fail(ExitCode::Usage, "", "--amsl needs --dem FILE (ground elevation raster)");
   if (options.dem_path.empty()) return nullptr;
-  return std::make_unique<DemSampler>(options.dem_path, options.stage);
+  return std::make_unique<DemSampler>(options.dem_path);
 }
 
 }  // namespace
@@ -46,50 +47,54 @@ std::string uav_file_stem(const UavRoute& u, int sorties) {
          (slug.empty() ? "" : "-" + slug);
 }
 
-void write_text_file(const std::string& path, const std::string& text, const std::string& stage,
+void write_text_file(const std::string& path, const std::string& text,
                      const std::string& target) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
   out.close();
-  if (!out) fail(ExitCode::Output, stage, target, "cannot write (disk full or permission denied?)");
+  if (!out) fail(ExitCode::Output, target, "cannot write (disk full or permission denied?)");
 }
 
-MissionEnd mission_end_from_name(const std::string& name, const std::string& stage) {
+MissionEnd mission_end_from_name(const std::string& name) {
+  const DefaultStage stage("export");
   const std::string n = lower(name);
   if (n == "land") return MissionEnd::Land;
   if (n == "loiter") return MissionEnd::Loiter;
   if (n == "rtl" || n == "return") return MissionEnd::Rtl;
-  fail(ExitCode::Usage, stage, "", "--end '" + name + "': expected land, loiter or rtl");
+  fail(ExitCode::Usage, "", "--end '" + name + "': expected land, loiter or rtl");
 }
 
-const ExportFormat& export_format_from_name(const std::string& name, const std::string& stage) {
+const ExportFormat& export_format_from_name(const std::string& name) {
+  const DefaultStage stage("export");
   if (const ExportFormat* f = find_export_format(name)) return *f;
-  fail(ExitCode::Usage, stage, "", "unknown export format '" + name + "' (formats: " + export_format_list() + ")");
+  fail(ExitCode::Usage, "", "unknown export format '" + name + "' (formats: " + export_format_list() + ")");
 }
 
-const ExportFormat& export_format_from_path(const std::string& path, const std::string& stage) {
+const ExportFormat& export_format_from_path(const std::string& path) {
+  const DefaultStage stage("export");
   const std::string ext = file_extension(path);
   if (ext.empty())
-    fail(ExitCode::Usage, stage, path,
+    fail(ExitCode::Usage, path,
          "cannot tell the format without an extension; use -of " + export_format_list("|"));
   if (const ExportFormat* f = find_export_format(ext)) return *f;
   std::string known;
   for (const auto& f : export_formats()) known += (known.empty() ? "." : ", .") + f.extension();
-  fail(ExitCode::Usage, stage, path, "unknown extension ." + ext + " (" + known + "; or -of)");
+  fail(ExitCode::Usage, path, "unknown extension ." + ext + " (" + known + "; or -of)");
 }
 
 std::vector<std::string> export_routes(const RoutesDocument& routes, const std::string& target,
                                        const ExportOptions& options) {
+  const DefaultStage stage("export");
   validate(options);
   geo::init_gdal();
-  const ExportFormat& fmt = options.format.empty() ? export_format_from_path(target, options.stage)
-                                                   : export_format_from_name(options.format, options.stage);
-  if (routes.uavs.empty()) fail(ExitCode::Data, options.stage, "", "the routes hold no UAV");
+  const ExportFormat& fmt = options.format.empty() ? export_format_from_path(target)
+                                                   : export_format_from_name(options.format);
+  if (routes.uavs.empty()) fail(ExitCode::Data, "", "the routes hold no UAV");
   const auto uavs = selected_uavs(routes, options);
   const auto dem = open_dem(options);
 
   if (!fmt.per_uav) {
-    AtomicOutput out(target, options.overwrite, options.stage);
+    AtomicOutput out(target, options.overwrite);
     fmt.write_file(ExportJob{routes, uavs, target, options, dem.get()}, out.temp_path());
     out.commit();
     return {target};
@@ -101,7 +106,7 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
     targets.push_back(target);
   } else {
     if (target == "-" && uavs.size() > 1)
-      fail(ExitCode::Usage, options.stage, "-",
+      fail(ExitCode::Usage, "-",
            options.uav != 0 ? "one file per sortie cannot go to stdout; give an output file name"
                             : "one file per UAV cannot go to stdout; give --uav K or an output file name");
     if (target == "-") {
@@ -113,10 +118,9 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
         targets.push_back((t.parent_path() / (t.stem().string() + "-" + uav_file_stem(*u, routes.sorties) + ext)).string());
     }
   }
-  AtomicOutputSet set(targets, options.overwrite, options.stage);
+  AtomicOutputSet set(targets, options.overwrite);
   for (size_t i = 0; i < uavs.size(); ++i)
-    write_text_file(set[i].temp_path(), fmt.uav_text(ExportJob{routes, uavs, targets[i], options, dem.get()}, *uavs[i]),
-                    options.stage, targets[i]);
+    write_text_file(set[i].temp_path(), fmt.uav_text(ExportJob{routes, uavs, targets[i], options, dem.get()}, *uavs[i]), targets[i]);
   set.commit();
   return targets;
 }
@@ -139,40 +143,38 @@ std::vector<std::string> export_all_names(const RoutesDocument& routes, const Ex
 
 std::vector<std::string> export_all(const RoutesDocument& routes, const std::string& folder,
                                     const ExportAllOptions& all) {
+  const DefaultStage stage("export");
   geo::init_gdal();
   ExportOptions options = all.export_options;
   options.uav = 0;
   options.format.clear();
   validate(options);
-  if (routes.uavs.empty()) fail(ExitCode::Data, options.stage, "", "the routes hold no UAV");
+  if (routes.uavs.empty()) fail(ExitCode::Data, "", "the routes hold no UAV");
   const auto uavs = selected_uavs(routes, options);
   const auto dem = open_dem(options);
   const fs::path dir(folder);
   std::vector<std::string> targets;
   for (const auto& name : export_all_names(routes, all)) targets.push_back((dir / name).string());
 
-  AtomicOutputSet set(targets, options.overwrite, options.stage);
+  AtomicOutputSet set(targets, options.overwrite);
   size_t k = 0;
   for (const auto& file : all.files) {
-    const ExportFormat& fmt = export_format_from_name(file.format, options.stage);
+    const ExportFormat& fmt = export_format_from_name(file.format);
     if (!fmt.per_uav) {
       fmt.write_file(ExportJob{routes, uavs, targets[k], options, dem.get()}, set[k].temp_path());
       ++k;
       continue;
     }
     for (const auto* u : uavs) {
-      write_text_file(set[k].temp_path(), fmt.uav_text(ExportJob{routes, uavs, targets[k], options, dem.get()}, *u),
-                      options.stage, targets[k]);
+      write_text_file(set[k].temp_path(), fmt.uav_text(ExportJob{routes, uavs, targets[k], options, dem.get()}, *u), targets[k]);
       ++k;
     }
   }
   if (k < targets.size()) {
     geo::HeatReadOptions ro;
-    ro.stage = options.stage;
     RenderOptions rendering;
-    rendering.stage = options.stage;
     const cv::Mat image = render_quicklook_image(geo::read_heat_raster(options.heat_path, ro), &routes, rendering);
-    write_png(image, set[k].temp_path(), targets[k], options.stage);
+    write_png(image, set[k].temp_path(), targets[k]);
   }
   set.commit();
   return targets;

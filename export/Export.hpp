@@ -17,20 +17,19 @@ enum class Firmware { ArduPilot, Px4 };
 // straight line, so it is only allowed when the routes budgeted that way back.
 enum class MissionEnd { Land, Loiter, Rtl };
 // "land", "loiter", "rtl" -> MissionEnd; throws Error(Usage) otherwise.
-MissionEnd mission_end_from_name(const std::string& name, const std::string& stage = "export");
+MissionEnd mission_end_from_name(const std::string& name);
 
 // "ardupilot" (or "apm"), "px4" -> Firmware; throws Error(Usage) otherwise.
-Firmware firmware_from_name(const std::string& name, const std::string& stage = "export");
+Firmware firmware_from_name(const std::string& name);
 
 // A registered format's name, alias or extension ("kml", "LIBKML", "qgc", "wpl", "json"...)
 // -> its entry. Throws Error(Usage) naming the text and listing the formats otherwise.
-const ExportFormat& export_format_from_name(const std::string& name, const std::string& stage = "export");
+const ExportFormat& export_format_from_name(const std::string& name);
 // From the target's extension (matched like a name); throws Error(Usage) when it has none
 // or an unknown one.
-const ExportFormat& export_format_from_path(const std::string& path, const std::string& stage = "export");
+const ExportFormat& export_format_from_path(const std::string& path);
 
 struct ExportOptions {
-  std::string stage = "export";
   bool overwrite = false;
   std::string format;                      // -of: a format name or alias; "": from the target's extension
   int uav = 0;                             // --uav K (1-based); 0 = every UAV
@@ -52,7 +51,7 @@ struct ExportOptions {
 };
 
 // The checks of the option values (export/ExportOptionsCheck.cpp), one line each,
-// Error(Usage) naming options.stage: --uav >= 1 (0 = every UAV), --altitude and --speed
+// Error(Usage) naming the open stage (DefaultStage "export"): --uav >= 1 (0 = every UAV), --altitude and --speed
 // positive, --hover not negative, --amsl needs --dem. export_routes and export_all call it.
 void validate(const ExportOptions& options);
 

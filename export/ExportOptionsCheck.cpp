@@ -3,28 +3,31 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "export/Export.hpp"
 
 namespace heatcover::out {
 
-Firmware firmware_from_name(const std::string& name, const std::string& stage) {
+Firmware firmware_from_name(const std::string& name) {
+  const DefaultStage stage("export");
   const std::string n = lower(name);
   if (n == "ardupilot" || n == "apm") return Firmware::ArduPilot;
   if (n == "px4") return Firmware::Px4;
-  fail(ExitCode::Usage, stage, "", "--firmware must be ardupilot or px4, got '" + name + "'");
+  fail(ExitCode::Usage, "", "--firmware must be ardupilot or px4, got '" + name + "'");
 }
 
 void validate(const ExportOptions& o) {
-  if (o.uav < 0) fail(ExitCode::Usage, o.stage, "", "--uav must be 1 or more");
+  const DefaultStage stage("export");
+  if (o.uav < 0) fail(ExitCode::Usage, "", "--uav must be 1 or more");
   if (o.altitude_m && !(*o.altitude_m > 0 && std::isfinite(*o.altitude_m)))
-    fail(ExitCode::Usage, o.stage, "", "--altitude must be positive");
+    fail(ExitCode::Usage, "", "--altitude must be positive");
   if (o.speed_mps && !(*o.speed_mps > 0 && std::isfinite(*o.speed_mps)))
-    fail(ExitCode::Usage, o.stage, "", "--speed must be positive");
+    fail(ExitCode::Usage, "", "--speed must be positive");
   if (o.hover_s && !(*o.hover_s >= 0 && std::isfinite(*o.hover_s)))
-    fail(ExitCode::Usage, o.stage, "", "--hover must not be negative");
+    fail(ExitCode::Usage, "", "--hover must not be negative");
   if (o.amsl && o.dem_path.empty())
-    fail(ExitCode::Usage, o.stage, "", "--amsl needs --dem FILE (ground elevation raster)");
+    fail(ExitCode::Usage, "", "--amsl needs --dem FILE (ground elevation raster)");
 }
 
 }  // namespace heatcover::out

@@ -29,8 +29,8 @@ void through_vsimem(const ExportJob& job, const std::string& temp_path) {
   write(job.routes, job.uavs, mem, job.target, job.options, job.dem);
   vsi_l_offset size = 0;
   GByte* data = VSIGetMemFileBuffer(mem.c_str(), &size, FALSE);
-  if (!data) fail(ExitCode::Output, job.options.stage, job.target, "the driver wrote nothing");
-  write_text_file(temp_path, std::string(reinterpret_cast<const char*>(data), size), job.options.stage, job.target);
+  if (!data) fail(ExitCode::Output, job.target, "the driver wrote nothing");
+  write_text_file(temp_path, std::string(reinterpret_cast<const char*>(data), size), job.target);
 }
 constexpr char kKml[] = "kml", kGpx[] = "gpx", kGpkg[] = "gpkg";
 
@@ -54,7 +54,6 @@ RoutesDocument filtered(const RoutesDocument& routes, const std::vector<const Ua
 
 void geojson_copy(const ExportJob& job, const std::string& temp_path) {
   RoutesWriteOptions wo;
-  wo.stage = job.options.stage;
   wo.overwrite = true;  // temp_path is the caller's temporary
   write_routes_geojson(filtered(job.routes, job.uavs), temp_path, wo);
 }

@@ -28,7 +28,7 @@ MissionEnd effective_end(const UavRoute& route, const RoutesDocument& routes, co
   const bool budgeted = return_budgeted(route, routes);
   if (!options.end) return budgeted ? MissionEnd::Rtl : MissionEnd::Land;
   if (*options.end == MissionEnd::Rtl && !budgeted)
-    fail(ExitCode::Usage, options.stage, "",
+    fail(ExitCode::Usage, "",
          "--end rtl: UAV " + std::to_string(route.uav) +
              "'s route does not end at its launch with the way back budgeted (planned with --no-return); "
              "use --end land or --end loiter, or plan with the return");
@@ -46,7 +46,7 @@ std::vector<const UavRoute*> selected_uavs(const RoutesDocument& routes, const E
   if (options.uav != 0 && out.empty()) {
     std::string have;
     for (const auto& u : routes.uavs) have += (have.empty() ? "" : ", ") + std::to_string(u.uav);
-    fail(ExitCode::Usage, options.stage, "",
+    fail(ExitCode::Usage, "",
          "--uav " + std::to_string(options.uav) + ": no such UAV in the routes (UAVs: " + have + ")");
   }
   return out;
@@ -55,8 +55,8 @@ std::vector<const UavRoute*> selected_uavs(const RoutesDocument& routes, const E
 UavMission build_uav_mission(const UavRoute& route, const RoutesDocument& routes,
                              const ExportOptions& options, const DemSampler* dem) {
   if (route.points.empty())
-    fail(ExitCode::Data, options.stage, "", "UAV " + std::to_string(route.uav) + " has no waypoints");
-  if (options.amsl && !dem) fail(ExitCode::Usage, options.stage, "", "--amsl needs --dem FILE");
+    fail(ExitCode::Data, "", "UAV " + std::to_string(route.uav) + " has no waypoints");
+  if (options.amsl && !dem) fail(ExitCode::Usage, "", "--amsl needs --dem FILE");
   UavMission m;
   m.uav = route.uav;
   m.altitude_m = effective_altitude_m(routes, options) + route.layer_m;

@@ -15,6 +15,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "export/JsonText.hpp"
 #include "export/Sha256.hpp"
@@ -39,14 +40,14 @@ struct StringList {
 
 class RecordWriter {
  public:
-  RecordWriter(GDALDataset* ds, std::string path, std::string stage)
-      : ds_(ds), path_(std::move(path)), stage_(std::move(stage)) {}
+  RecordWriter(GDALDataset* ds, std::string path)
+      : ds_(ds), path_(std::move(path)) {}
   [[noreturn]] void fail_output(const std::string& what) const {
-    fail(ExitCode::Output, stage_, path_, what + ": " + geo::last_gdal_error());
+    fail(ExitCode::Output, path_, what + ": " + geo::last_gdal_error());
   }
   OGRLayer* layer(const char* name) const {
     OGRLayer* l = ds_->GetLayerByName(name);
-    if (!l) fail(ExitCode::Data, stage_, path_, std::string("not a heatcover mission record (no '") + name + "' table)");
+    if (!l) fail(ExitCode::Data, path_, std::string("not a heatcover mission record (no '") + name + "' table)");
     return l;
   }
   void field(OGRLayer* l, const char* name, OGRFieldType type) const {
@@ -66,19 +67,19 @@ class RecordWriter {
 
  private:
   GDALDataset* ds_;
-  std::string path_, stage_;
+  std::string path_;
 };
 
 // A new, empty record, created under a temporary name and renamed into place.
-void create_record(const std::string& path, const std::string& stage) {
-  AtomicOutput out(path, false, stage);
+void create_record(const std::string& path) {
+  AtomicOutput out(path, false);
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GPKG");
-  if (!drv) fail(ExitCode::Internal, stage, path, "GDAL has no GPKG driver");
+  if (!drv) fail(ExitCode::Internal, path, "GDAL has no GPKG driver");
   {
     geo::clear_gdal_error();
     geo::DatasetPtr ds(drv->Create(out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-    if (!ds) fail(ExitCode::Output, stage, path, "cannot create the mission record: " + geo::last_gdal_error());
-    RecordWriter w(ds.get(), path, stage);
+    if (!ds) fail(ExitCode::Output, path, "cannot create the mission record: " + geo::last_gdal_error());
+    RecordWriter w(ds.get(), path);
     OGRSpatialReference wgs = geo::wgs84();
     auto make = [&](const char* name, OGRwkbGeometryType type, const char* identifier) {
       StringList lco;
@@ -138,12 +139,12 @@ void create_record(const std::string& path, const std::string& stage) {
     geo::clear_gdal_error();
     ds.reset();
     if (!geo::last_gdal_error().empty())
-      fail(ExitCode::Output, stage, path, "cannot create the mission record: " + geo::last_gdal_error());
+      fail(ExitCode::Output, path, "cannot create the mission record: " + geo::last_gdal_error());
   }
   {
     geo::DatasetPtr ds(GDALDataset::Open(out.temp_path().c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, kGpkgOnly));
-    if (!ds) fail(ExitCode::Output, stage, path, "cannot reopen the new mission record: " + geo::last_gdal_error());
-    RecordWriter w(ds.get(), path, stage);
+    if (!ds) fail(ExitCode::Output, path, "cannot reopen the new mission record: " + geo::last_gdal_error());
+    RecordWriter w(ds.get(), path);
     w.sql("CREATE TABLE heatcover_meta (key TEXT PRIMARY KEY NOT NULL, value TEXT)");
     w.sql("INSERT INTO heatcover_meta (key, value) VALUES ('schema_version', '" +
           std::to_string(kMissionRecordSchemaVersion) + "')");
@@ -154,7 +155,7 @@ void create_record(const std::string& path, const std::string& stage) {
                      {{"uav", "geom", "heatcover routes", routes_qml({}), "heatcover: one colour per UAV", true},
                       {"waypoint", "geom", "heatcover waypoints", waypoints_qml(), "heatcover: waypoints by kind", true},
                       {"cell", "geom", "heatcover heat", cells_heat_qml(), "heatcover: cells by heat", true}},
-                     stage, path);
+                     path);
     ds.reset();
   }
   out.commit();
@@ -193,9 +194,9 @@ std::string inputs_json(const std::vector<RecordedInput>& inputs) {
 // Rolls the transaction back unless commit() was reached.
 class Transaction {
  public:
-  Transaction(GDALDataset* ds, const std::string& path, const std::string& stage) : ds_(ds) {
+  Transaction(GDALDataset* ds, const std::string& path) : ds_(ds) {
     if (ds_->StartTransaction(TRUE) != OGRERR_NONE)
-      fail(ExitCode::Output, stage, path, "cannot start a transaction: " + geo::last_gdal_error());
+      fail(ExitCode::Output, path, "cannot start a transaction: " + geo::last_gdal_error());
   }
   ~Transaction() {
     if (!done_) ds_->RollbackTransaction();
@@ -214,7 +215,7 @@ class Transaction {
 // feature layers ("mission 3 routes", "mission 3 waypoints", "mission 3 cells") over the
 // shared tables, so a mission is one click away without writing a filter.
 void add_mission_layers(const RecordWriter& w, GDALDataset* ds, long long id, const RoutesDocument& r, bool with_cells,
-                        const std::string& path, const std::string& stage) {
+                        const std::string& path) {
   double min_x = 180, min_y = 90, max_x = -180, max_y = -90;
   for (const auto& u : r.uavs)
     for (const auto& p : u.points) {
@@ -256,7 +257,7 @@ void add_mission_layers(const RecordWriter& w, GDALDataset* ds, long long id, co
                      {{"uav", "geom", "heatcover routes", routes_qml({}), "heatcover: one colour per UAV", true},
                       {"waypoint", "geom", "heatcover waypoints", waypoints_qml(), "heatcover: waypoints by kind", true},
                       {"cell", "geom", "heatcover heat", cells_heat_qml(), "heatcover: cells by heat", true}},
-                     stage, path);
+                     path);
   }
   std::vector<int> uavs;
   for (const auto& u : r.uavs)
@@ -268,12 +269,13 @@ void add_mission_layers(const RecordWriter& w, GDALDataset* ds, long long id, co
   if (with_cells)
     styles.push_back({"mission_" + m + "_cells", "geom", "heatcover heat", cells_heat_qml(), "heatcover: cells by heat",
                       true});
-  add_layer_styles(ds, styles, stage, path);
+  add_layer_styles(ds, styles, path);
 }
 
 }  // namespace
 
-RecordedInput describe_input(const std::string& path, const std::string& role, const std::string& stage) {
+RecordedInput describe_input(const std::string& path, const std::string& role) {
+  const DefaultStage stage("record");
   RecordedInput in;
   in.role = role;
   in.path = path;
@@ -287,9 +289,9 @@ RecordedInput describe_input(const std::string& path, const std::string& role, c
   }
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
-  if (ec) fail(ExitCode::Input, stage, path, "cannot read its size: " + ec.message());
+  if (ec) fail(ExitCode::Input, path, "cannot read its size: " + ec.message());
   in.size_bytes = static_cast<long long>(size);
-  in.sha256 = sha256_file(path, stage);
+  in.sha256 = sha256_file(path);
   return in;
 }
 
@@ -297,29 +299,29 @@ namespace {
 
 // Opens an existing record for update after the checks that give the user a reason
 // (directory, read-only file or folder, lock, not a record, newer schema).
-geo::DatasetPtr open_record_for_append(const std::string& path, const std::string& stage) {
+geo::DatasetPtr open_record_for_append(const std::string& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) fail(ExitCode::Output, stage, path, "is a directory, not a mission record");
+  if (fs::is_directory(path, ec)) fail(ExitCode::Output, path, "is a directory, not a mission record");
 
   // SQLite writes the file and a journal beside it: say so instead of "not a record".
   if (::access(path.c_str(), W_OK) != 0)
-    fail(ExitCode::Output, stage, path, "is read-only; cannot add a mission (copy it or choose another --record)");
+    fail(ExitCode::Output, path, "is read-only; cannot add a mission (copy it or choose another --record)");
   const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
   if (::access(folder.c_str(), W_OK) != 0)
-    fail(ExitCode::Output, stage, path, "its folder is read-only; SQLite cannot write its journal there");
+    fail(ExitCode::Output, path, "its folder is read-only; SQLite cannot write its journal there");
 
   geo::clear_gdal_error();
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, kGpkgOnly));
   if (!ds && geo::last_gdal_error().find("locked") != std::string::npos)
-    fail(ExitCode::Output, stage, path, "is locked by another process (waited 5 s); try again when it is done");
+    fail(ExitCode::Output, path, "is locked by another process (waited 5 s); try again when it is done");
   if (!ds)
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "not a heatcover mission record (not a GeoPackage GDAL can update" +
              (geo::last_gdal_error().empty() ? std::string(")") : ": " + geo::last_gdal_error() + ")"));
   const int version = schema_version_of(ds.get());
-  if (version < 0) fail(ExitCode::Data, stage, path, "not a heatcover mission record (no heatcover_meta table)");
+  if (version < 0) fail(ExitCode::Data, path, "not a heatcover mission record (no heatcover_meta table)");
   if (version > kMissionRecordSchemaVersion)
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "mission record schema " + std::to_string(version) + " is newer than this heatcover (" +
              std::to_string(kMissionRecordSchemaVersion) + ")");
   return ds;
@@ -327,28 +329,29 @@ geo::DatasetPtr open_record_for_append(const std::string& path, const std::strin
 
 }  // namespace
 
-void check_record_appendable(const std::string& path, const std::string& stage) {
-  check_writable_target(path, true, stage);  // a directory or device; a missing folder
+void check_record_appendable(const std::string& path) {
+  const DefaultStage stage("record");
+  check_writable_target(path, true);  // a directory or device; a missing folder
   geo::init_gdal();
   std::error_code ec;
   if (!fs::exists(path, ec)) return;  // append_mission creates it
-  open_record_for_append(path, stage);
+  open_record_for_append(path);
 }
 
-long long append_mission(const std::string& path, const MissionRecord& m, const MissionRecordOptions& options) {
-  const std::string& stage = options.stage;
+long long append_mission(const std::string& path, const MissionRecord& m, const MissionRecordOptions& /*options*/) {
+  const DefaultStage stage("record");
   geo::init_gdal();
   std::error_code ec;
-  if (!fs::exists(path, ec)) create_record(path, stage);
-  geo::DatasetPtr ds = open_record_for_append(path, stage);
-  RecordWriter w(ds.get(), path, stage);
+  if (!fs::exists(path, ec)) create_record(path);
+  geo::DatasetPtr ds = open_record_for_append(path);
+  RecordWriter w(ds.get(), path);
   OGRLayer* lm = w.layer("mission");
   OGRLayer* li = w.layer("input");
   OGRLayer* lu = w.layer("uav");
   OGRLayer* lw = w.layer("waypoint");
   OGRLayer* lc = w.layer("cell");
   const RoutesDocument& r = m.routes;
-  Transaction tx(ds.get(), path, stage);
+  Transaction tx(ds.get(), path);
   if (schema_version_of(ds.get()) < 2) {
     // Schema 1 -> 2: the sortie column, 1 for the missions already recorded.
     for (OGRLayer* l : {lu, lw}) {
@@ -460,7 +463,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     f->SetGeometry(&poly);
     w.add(lc, f);
   }
-  add_mission_layers(w, ds.get(), id, r, !m.cells.empty(), path, stage);
+  add_mission_layers(w, ds.get(), id, r, !m.cells.empty(), path);
   // The cells searched over all missions: the first launch/cover waypoint of each cell,
   // leaving out what a mission planned after the time another mission resumed it from.
   w.sql(std::string(
@@ -481,27 +484,27 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
 
 // ---- reading -------------------------------------------------------------------------
 
-SqliteDb open_sqlite_readonly(const std::string& path, const std::string& stage) {
+SqliteDb open_sqlite_readonly(const std::string& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) fail(ExitCode::Input, stage, path, "no such file");
+  if (!fs::exists(path, ec)) fail(ExitCode::Input, path, "no such file");
   sqlite3* raw = nullptr;
   const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
   SqliteDb db(raw);
   if (rc != SQLITE_OK)
-    fail(ExitCode::Input, stage, path, std::string("cannot open as SQLite: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
+    fail(ExitCode::Input, path, std::string("cannot open as SQLite: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
   sqlite3_busy_timeout(db.get(), 5000);
   return db;
 }
 
-SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& stage, const std::string& path) {
+SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& path) {
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
     const std::string msg = sqlite3_errmsg(db);
     if (msg.find("locked") != std::string::npos)
-      fail(ExitCode::Input, stage, path, "is locked by another process (waited 5 s); try again when it is done");
+      fail(ExitCode::Input, path, "is locked by another process (waited 5 s); try again when it is done");
     if (msg.find("no such table") != std::string::npos || msg.find("not a database") != std::string::npos)
-      fail(ExitCode::Data, stage, path, "not a heatcover mission record (" + msg + ")");
-    fail(ExitCode::Data, stage, path, "query failed: " + msg);
+      fail(ExitCode::Data, path, "not a heatcover mission record (" + msg + ")");
+    fail(ExitCode::Data, path, "query failed: " + msg);
   }
   return SqliteStatement(s);
 }
@@ -511,13 +514,14 @@ std::string column_text(sqlite3_stmt* s, int i) {
   return t ? reinterpret_cast<const char*>(t) : "";
 }
 
-std::vector<MissionSummary> list_missions(const std::string& path, const std::string& stage) {
-  SqliteDb db = open_sqlite_readonly(path, stage);
+std::vector<MissionSummary> list_missions(const std::string& path) {
+  const DefaultStage stage("missions");
+  SqliteDb db = open_sqlite_readonly(path);
   auto st = prepare(db.get(),
                     "SELECT m.id, m.created_utc, m.algorithm, m.uav_count, m.total_reward, m.cover_rate, "
                     "m.total_length_m, (SELECT group_concat(role || '=' || path, ' ') FROM input i "
                     "WHERE i.mission = m.id) FROM mission m ORDER BY m.id",
-                    stage, path);
+                    path);
   std::vector<MissionSummary> out;
   int rc;
   while ((rc = sqlite3_step(st.get())) == SQLITE_ROW) {
@@ -532,7 +536,7 @@ std::vector<MissionSummary> list_missions(const std::string& path, const std::st
     s.inputs = column_text(st.get(), 7);
     out.push_back(s);
   }
-  if (rc != SQLITE_DONE) fail(ExitCode::Data, stage, path, std::string("cannot read missions: ") + sqlite3_errmsg(db.get()));
+  if (rc != SQLITE_DONE) fail(ExitCode::Data, path, std::string("cannot read missions: ") + sqlite3_errmsg(db.get()));
   return out;
 }
 
@@ -553,18 +557,19 @@ void add_row(CPLJSONObject& o, sqlite3_stmt* s) {
 
 }  // namespace
 
-std::string mission_json(const std::string& path, long long id, bool with_waypoints, const std::string& stage) {
-  SqliteDb db = open_sqlite_readonly(path, stage);
+std::string mission_json(const std::string& path, long long id, bool with_waypoints) {
+  const DefaultStage stage("missions");
+  SqliteDb db = open_sqlite_readonly(path);
   CPLJSONObject root;
   {
     auto st = prepare(db.get(),
                       "SELECT id, created_utc, heatcover_version, command_line, options_json, grid_crs_wkt, "
                       "cell_size_m, algorithm, uav_count, total_reward, cover_rate, total_length_m, speed_mps, "
                       "hover_s, altitude_m, cell_count FROM mission WHERE id = ?",
-                      stage, path);
+                      path);
     sqlite3_bind_int64(st.get(), 1, id);
     if (sqlite3_step(st.get()) != SQLITE_ROW)
-      fail(ExitCode::Data, stage, path, "no mission with id " + std::to_string(id));
+      fail(ExitCode::Data, path, "no mission with id " + std::to_string(id));
     add_row(root, st.get());
     // command_line and options_json hold JSON: embed them as JSON, not as strings.
     for (const char* key : {"command_line", "options_json"}) {
@@ -578,7 +583,7 @@ std::string mission_json(const std::string& path, long long id, bool with_waypoi
   }
   {
     auto st = prepare(db.get(), "SELECT role, path, size_bytes, sha256 FROM input WHERE mission = ? ORDER BY fid",
-                      stage, path);
+                      path);
     sqlite3_bind_int64(st.get(), 1, id);
     CPLJSONArray inputs;
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
@@ -592,11 +597,11 @@ std::string mission_json(const std::string& path, long long id, bool with_waypoi
     auto st = prepare(db.get(),
                       "SELECT uav, launch_lon, launch_lat, endurance_m, endurance_s, length_m, duration_s, "
                       "reward, covered_cells, algorithm FROM uav WHERE mission = ? ORDER BY uav",
-                      stage, path);
+                      path);
     auto wst = prepare(db.get(),
                        "SELECT seq, row, col, lon, lat, altitude_m, kind, reward, cum_length_m, eta_s FROM "
                        "waypoint WHERE mission = ? AND uav = ? ORDER BY seq",
-                       stage, path);
+                       path);
     sqlite3_bind_int64(st.get(), 1, id);
     CPLJSONArray uavs;
     while (sqlite3_step(st.get()) == SQLITE_ROW) {

@@ -50,8 +50,7 @@ struct RecordedInput {
 
 // Size and SHA-256 of a file ("-" gives size -1 and an empty digest: hash the bytes
 // yourself with sha256_bytes and fill them in). Throws Error(Input) naming the file.
-RecordedInput describe_input(const std::string& path, const std::string& role,
-                             const std::string& stage = "record");
+RecordedInput describe_input(const std::string& path, const std::string& role);
 
 struct MissionRecord {
   std::string created_utc;         // ISO 8601 "2026-12-12T06:30:00Z"; "" = now
@@ -72,15 +71,13 @@ struct MissionRecord {
   double resumes_at_s = -1;
 };
 
-struct MissionRecordOptions {
-  std::string stage = "record";
-};
+struct MissionRecordOptions {};
 
 // Throws what append_mission would before writing anything (a directory or device, a missing
 // or read-only folder, a read-only file, a lock, not a mission record, a newer schema); a
 // missing file in a writable folder passes (it is created on append). Lets `plan` and `run`
 // refuse a bad --record before any work.
-void check_record_appendable(const std::string& record_path, const std::string& stage = "record");
+void check_record_appendable(const std::string& record_path);
 
 // Appends one mission (creates the file as a GeoPackage when absent) in one SQLite
 // transaction: a crash or kill leaves the file as it was before the call. Returns the new
@@ -100,7 +97,7 @@ struct CoveredCell {
   std::string created_utc;
   int times_covered = 1;  // launch/cover waypoints on this cell (1 when no cell is searched twice)
 };
-std::vector<CoveredCell> read_coverage(const std::string& record_path, const std::string& stage = "missions");
+std::vector<CoveredCell> read_coverage(const std::string& record_path);
 
 struct MissionProgress {
   long long mission = 0;      // 0 = all missions
@@ -110,12 +107,12 @@ struct MissionProgress {
   double upper_bound = -1;    // the plan's bound (-1: not recorded); overall: the sum
 };
 // Per mission, then the overall row (mission 0).
-std::vector<MissionProgress> record_progress(const std::string& record_path, const std::string& stage = "missions");
+std::vector<MissionProgress> record_progress(const std::string& record_path);
 
 // The coverage view as a polygon layer (cell squares in WGS84, a QGIS default style in
 // layer_styles for GeoPackage), written atomically. Format from the extension or `format`.
 void write_coverage_layer(const std::string& record_path, const std::string& output, const std::string& format,
-                          bool overwrite, const std::string& stage = "missions");
+                          bool overwrite);
 
 // Where each UAV of a mission is at time t_s on its clock (linear between waypoints, held
 // over hovers), with what it has left: one row per UAV airborne at t_s.
@@ -125,10 +122,9 @@ struct UavPositionAt {
   double flown_m = 0;
   std::string endurance_left;  // "3214.5m" or "540.0s" (the budget's kind), empty if unknown
 };
-std::vector<UavPositionAt> positions_at(const std::string& record_path, long long mission, double t_s,
-                                        const std::string& stage = "missions");
+std::vector<UavPositionAt> positions_at(const std::string& record_path, long long mission, double t_s);
 // The id of the last mission in the record.
-long long last_mission(const std::string& record_path, const std::string& stage = "missions");
+long long last_mission(const std::string& record_path);
 
 struct MissionSummary {
   long long id = 0;
@@ -142,11 +138,9 @@ struct MissionSummary {
 };
 
 // Reads the record with the SQLite C API (read-only). Throws Error(Input/Data) naming it.
-std::vector<MissionSummary> list_missions(const std::string& record_path,
-                                          const std::string& stage = "missions");
+std::vector<MissionSummary> list_missions(const std::string& record_path);
 // One mission as a JSON document: the mission row, inputs, UAVs (and their waypoints when
 // with_waypoints). Throws Error(Data) when the id is not in the record.
-std::string mission_json(const std::string& record_path, long long id, bool with_waypoints,
-                         const std::string& stage = "missions");
+std::string mission_json(const std::string& record_path, long long id, bool with_waypoints);
 
 }  // namespace heatcover::out

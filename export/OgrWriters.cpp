@@ -37,16 +37,16 @@ class VectorWriter {
  public:
   VectorWriter(const char* driver_name, const std::string& path, const std::string& target,
                const ExportOptions& options)
-      : target_(target), stage_(options.stage) {
+      : target_(target) {
     geo::init_gdal();
     GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(driver_name);
-    if (!drv) fail(ExitCode::Internal, stage_, target_, std::string("GDAL has no ") + driver_name + " driver");
+    if (!drv) fail(ExitCode::Internal, target_, std::string("GDAL has no ") + driver_name + " driver");
     StringList co;
     for (const auto& kv : options.creation_options) co.add(kv);
     for (const auto& kv : extra_dataset_options_) co.add(kv);
     geo::clear_gdal_error();
     ds_.reset(drv->Create(path.c_str(), 0, 0, 0, GDT_Unknown, co.list));
-    if (!ds_) fail(ExitCode::Output, stage_, target_, "cannot create: " + geo::last_gdal_error());
+    if (!ds_) fail(ExitCode::Output, target_, "cannot create: " + geo::last_gdal_error());
     srs_ = geo::wgs84();
   }
   GDALDataset* dataset() { return ds_.get(); }
@@ -56,28 +56,28 @@ class VectorWriter {
     StringList lco;
     for (const auto& kv : options) lco.add(kv);
     OGRLayer* l = ds_->CreateLayer(name.c_str(), &srs_, type, lco.list);
-    if (!l) fail(ExitCode::Output, stage_, target_, "cannot create layer '" + name + "': " + geo::last_gdal_error());
+    if (!l) fail(ExitCode::Output, target_, "cannot create layer '" + name + "': " + geo::last_gdal_error());
     return l;
   }
   void field(OGRLayer* l, const char* name, OGRFieldType type) {
     OGRFieldDefn def(name, type);
     if (l->CreateField(&def) != OGRERR_NONE)
-      fail(ExitCode::Output, stage_, target_, std::string("cannot create field ") + name + ": " + geo::last_gdal_error());
+      fail(ExitCode::Output, target_, std::string("cannot create field ") + name + ": " + geo::last_gdal_error());
   }
   geo::FeaturePtr feature(OGRLayer* l) { return geo::FeaturePtr(OGRFeature::CreateFeature(l->GetLayerDefn())); }
   void add(OGRLayer* l, geo::FeaturePtr& f) {
     if (l->CreateFeature(f.get()) != OGRERR_NONE)
-      fail(ExitCode::Output, stage_, target_, "cannot write a feature: " + geo::last_gdal_error());
+      fail(ExitCode::Output, target_, "cannot write a feature: " + geo::last_gdal_error());
   }
   void close() {
     geo::clear_gdal_error();
     ds_.reset();
     const std::string err = geo::last_gdal_error();
-    if (!err.empty()) fail(ExitCode::Output, stage_, target_, "cannot finish writing: " + err);
+    if (!err.empty()) fail(ExitCode::Output, target_, "cannot finish writing: " + err);
   }
 
  private:
-  std::string target_, stage_;
+  std::string target_;
   std::vector<std::string> extra_dataset_options_;
   geo::DatasetPtr ds_;
   OGRSpatialReference srs_;
@@ -105,7 +105,7 @@ int heat_band(double heat) { return std::min(4, static_cast<int>(std::floor(heat
 // ...); this wraps each UAV's sortie folders in a folder named after the UAV. A KMZ (zipped)
 // keeps the flat folders.
 void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
-                         const std::string& path, const std::string& target, const std::string& stage) {
+                         const std::string& path, const std::string& target) {
   // The writers work in /vsimem/ (write_through_vsimem): GDAL's virtual file API.
   std::string text;
   {
@@ -142,7 +142,7 @@ void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const U
   VSILFILE* out = VSIFOpenL(path.c_str(), "wb");
   const bool ok = out && VSIFWriteL(text.data(), 1, text.size(), out) == text.size();
   if (out) VSIFCloseL(out);
-  if (!ok) fail(ExitCode::Output, stage, target, "cannot write (disk full or permission denied?)");
+  if (!ok) fail(ExitCode::Output, target, "cannot write (disk full or permission denied?)");
 }
 
 }  // namespace
@@ -275,7 +275,6 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
 
   if (!options.heat_path.empty()) {
     geo::HeatReadOptions ro;
-    ro.stage = options.stage;
     const auto heat = geo::read_heat_raster(options.heat_path, ro);
     OGRLayer* l = w.layer("Covered cells", wkbPolygon, {"FOLDER=YES", "VISIBILITY=1"});
     w.field(l, "name", OFTString);
@@ -286,7 +285,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     w.field(l, "reward", OFTReal);
     w.field(l, "class", OFTString);
     w.field(l, "covered_by", OFTInteger);
-    for (const auto& c : cells_from_heat(heat, routes, true, options.stage)) {
+    for (const auto& c : cells_from_heat(heat, routes, true)) {
       auto f = w.feature(l);
       f->SetField("name", ("cell " + std::to_string(c.row) + "," + std::to_string(c.col)).c_str());
       f->SetField("altitudeMode", "clampToGround");
@@ -303,7 +302,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     }
   }
   w.close();
-  if (routes.sorties > 1) nest_sortie_folders(routes, uavs, path, target, options.stage);
+  if (routes.sorties > 1) nest_sortie_folders(routes, uavs, path, target);
 }
 
 void write_gpx(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
@@ -421,7 +420,6 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
 
   if (!options.heat_path.empty()) {
     geo::HeatReadOptions ro;
-    ro.stage = options.stage;
     const auto heat = geo::read_heat_raster(options.heat_path, ro);
     OGRLayer* l = w.layer("cells", wkbPolygon);
     w.field(l, "row", OFTInteger);
@@ -430,7 +428,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
     w.field(l, "reward", OFTReal);
     w.field(l, "class", OFTString);
     w.field(l, "covered_by", OFTInteger);
-    for (const auto& c : cells_from_heat(heat, routes, false, options.stage)) {
+    for (const auto& c : cells_from_heat(heat, routes, false)) {
       auto f = w.feature(l);
       f->SetField("row", c.row);
       f->SetField("col", c.col);
@@ -446,10 +444,9 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
   // QGIS default styles (export/QgisStyles.hpp), in the same transaction.
   std::vector<int> uav_numbers;
   for (const auto* u : uavs) uav_numbers.push_back(u->uav);
-  add_layer_styles(w.dataset(), export_gpkg_styles(uav_numbers, !routes.no_fly.empty(), !options.heat_path.empty()),
-                   options.stage, target);
+  add_layer_styles(w.dataset(), export_gpkg_styles(uav_numbers, !routes.no_fly.empty(), !options.heat_path.empty()), target);
   if (w.dataset()->CommitTransaction() != OGRERR_NONE)
-    fail(ExitCode::Output, options.stage, target, "cannot commit: " + geo::last_gdal_error());
+    fail(ExitCode::Output, target, "cannot commit: " + geo::last_gdal_error());
   w.close();
 }
 

@@ -189,14 +189,13 @@ std::string raster_document(const std::string& renderer) {
       -1);
 }
 
-void write_text_atomically(const std::string& path, const std::string& text, bool overwrite,
-                           const std::string& stage) {
-  AtomicOutput out(path, overwrite, stage);
+void write_text_atomically(const std::string& path, const std::string& text, bool overwrite) {
+  AtomicOutput out(path, overwrite);
   {
     std::ofstream f(out.temp_path(), std::ios::binary);
     f << text;
     f.flush();
-    if (!f) fail(ExitCode::Output, stage, path, "cannot write");
+    if (!f) fail(ExitCode::Output, path, "cannot write");
   }
   out.commit();
 }
@@ -368,10 +367,10 @@ std::string no_fly_qml() {
   return document(r, 2);
 }
 
-void add_layer_styles(GDALDataset* ds, const std::vector<LayerStyle>& styles, const std::string& stage,
+void add_layer_styles(GDALDataset* ds, const std::vector<LayerStyle>& styles,
                       const std::string& path) {
   auto fail_output = [&](const std::string& what) {
-    fail(ExitCode::Output, stage, path, what + (geo::last_gdal_error().empty() ? "" : ": " + geo::last_gdal_error()));
+    fail(ExitCode::Output, path, what + (geo::last_gdal_error().empty() ? "" : ": " + geo::last_gdal_error()));
   };
   geo::clear_gdal_error();
   OGRLayer* l = ds->GetLayerByName("layer_styles");
@@ -428,21 +427,21 @@ void add_layer_styles(GDALDataset* ds, const std::vector<LayerStyle>& styles, co
   }
 }
 
-void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& styles, const std::string& stage) {
+void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& styles) {
   geo::init_gdal();
   const char* gpkg_only[] = {"GPKG", nullptr};
   geo::clear_gdal_error();
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, gpkg_only));
-  if (!ds) fail(ExitCode::Output, stage, path, "cannot open to add QGIS styles: " + geo::last_gdal_error());
+  if (!ds) fail(ExitCode::Output, path, "cannot open to add QGIS styles: " + geo::last_gdal_error());
   if (ds->StartTransaction() != OGRERR_NONE)
-    fail(ExitCode::Output, stage, path, "cannot start a transaction: " + geo::last_gdal_error());
-  add_layer_styles(ds.get(), styles, stage, path);
+    fail(ExitCode::Output, path, "cannot start a transaction: " + geo::last_gdal_error());
+  add_layer_styles(ds.get(), styles, path);
   if (ds->CommitTransaction() != OGRERR_NONE)
-    fail(ExitCode::Output, stage, path, "cannot commit the QGIS styles: " + geo::last_gdal_error());
+    fail(ExitCode::Output, path, "cannot commit the QGIS styles: " + geo::last_gdal_error());
   geo::clear_gdal_error();
   ds.reset();
   if (!geo::last_gdal_error().empty())
-    fail(ExitCode::Output, stage, path, "cannot finish the QGIS styles: " + geo::last_gdal_error());
+    fail(ExitCode::Output, path, "cannot finish the QGIS styles: " + geo::last_gdal_error());
 }
 
 std::vector<LayerStyle> grid_styles(const std::string& layer_name) {
@@ -471,15 +470,14 @@ std::string class_qml_path(const std::string& raster_path) {
   return std::filesystem::path(raster_path).replace_extension(".class.qml").string();
 }
 
-void write_heat_styles(const std::string& raster_path, const std::vector<std::string>& class_names, bool overwrite,
-                       const std::string& stage) {
+void write_heat_styles(const std::string& raster_path, const std::vector<std::string>& class_names, bool overwrite) {
   if (raster_path.empty() || raster_path == "-") return;
   // Called after the raster is in place: an existing style (perhaps the analyst's own) is
   // kept rather than failing a command whose raster is already written.
   std::error_code ec;
   auto write = [&](const std::string& path, const std::string& qml) {
     if (!overwrite && std::filesystem::exists(path, ec)) return;
-    write_text_atomically(path, qml, overwrite, stage);
+    write_text_atomically(path, qml, overwrite);
   };
   write(raster_qml_path(raster_path), heat_band_qml());
   if (!class_names.empty()) write(class_qml_path(raster_path), class_band_qml(class_names));

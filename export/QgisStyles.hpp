@@ -44,10 +44,10 @@ std::string class_colour_text(const std::string& name, size_t index);
 
 // Adds the styles to an open GeoPackage (creating `layer_styles` as QGIS does when it is
 // missing). Throws Error(Output) naming `path`.
-void add_layer_styles(GDALDataset* ds, const std::vector<LayerStyle>& styles, const std::string& stage,
+void add_layer_styles(GDALDataset* ds, const std::vector<LayerStyle>& styles,
                       const std::string& path);
 // Opens the GeoPackage at `path` for update and adds the styles.
-void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& styles, const std::string& stage);
+void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& styles);
 
 // The default styles of the GeoPackages heatcover writes.
 std::vector<LayerStyle> grid_styles(const std::string& layer = "cells");
@@ -63,6 +63,6 @@ std::string class_qml_path(const std::string& raster_path);
 // raster, each atomically. Nothing for "-". Without overwrite an existing style file is
 // kept (the raster is written before its styles; a command must not fail after it).
 void write_heat_styles(const std::string& raster_path, const std::vector<std::string>& class_names,
-                       bool overwrite, const std::string& stage);
+                       bool overwrite);
 
 }  // namespace heatcover::out

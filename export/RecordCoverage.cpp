@@ -9,6 +9,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "export/MissionRecord.hpp"
 #include "export/QgisStyles.hpp"
@@ -35,22 +36,23 @@ bool has_table(sqlite3* db, const std::string& name) {
   return sqlite3_step(st.get()) == SQLITE_ROW;
 }
 
-void require_coverage_view(sqlite3* db, const std::string& path, const std::string& stage) {
-  if (!has_table(db, "mission")) fail(ExitCode::Data, stage, path, "not a heatcover mission record (no table 'mission')");
+void require_coverage_view(sqlite3* db, const std::string& path) {
+  if (!has_table(db, "mission")) fail(ExitCode::Data, path, "not a heatcover mission record (no table 'mission')");
   if (!has_table(db, "coverage"))
-    fail(ExitCode::Data, stage, path,
+    fail(ExitCode::Data, path,
          "the record has no coverage view (made by an older heatcover: append a mission with this one to add it)");
 }
 
 }  // namespace
 
-std::vector<CoveredCell> read_coverage(const std::string& path, const std::string& stage) {
-  SqliteDb db = open_sqlite_readonly(path, stage);
-  require_coverage_view(db.get(), path, stage);
+std::vector<CoveredCell> read_coverage(const std::string& path) {
+  const DefaultStage stage("missions");
+  SqliteDb db = open_sqlite_readonly(path);
+  require_coverage_view(db.get(), path);
   auto st = prepare(db.get(),
                     "SELECT row, col, mission, uav, sortie, seq, kind, reward, eta_s, created_utc, lon, lat, times_covered "
                     "FROM coverage ORDER BY mission, uav, eta_s, row, col",
-                    stage, path);
+                    path);
   std::vector<CoveredCell> out;
   while (sqlite3_step(st.get()) == SQLITE_ROW) {
     CoveredCell c;
@@ -72,14 +74,15 @@ std::vector<CoveredCell> read_coverage(const std::string& path, const std::strin
   return out;
 }
 
-std::vector<MissionProgress> record_progress(const std::string& path, const std::string& stage) {
-  SqliteDb db = open_sqlite_readonly(path, stage);
-  require_coverage_view(db.get(), path, stage);
+std::vector<MissionProgress> record_progress(const std::string& path) {
+  const DefaultStage stage("missions");
+  SqliteDb db = open_sqlite_readonly(path);
+  require_coverage_view(db.get(), path);
   std::map<long long, MissionProgress> by_id;
   {
     const bool bound = has_column(db.get(), "mission", "upper_bound");
     auto st = prepare(db.get(), std::string("SELECT id, ") + (bound ? "upper_bound" : "NULL") + " FROM mission ORDER BY id",
-                      stage, path);
+                      path);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       MissionProgress p;
       p.mission = sqlite3_column_int64(st.get(), 0);
@@ -88,7 +91,7 @@ std::vector<MissionProgress> record_progress(const std::string& path, const std:
     }
   }
   {
-    auto st = prepare(db.get(), "SELECT mission, COUNT(*), SUM(reward) FROM coverage GROUP BY mission", stage, path);
+    auto st = prepare(db.get(), "SELECT mission, COUNT(*), SUM(reward) FROM coverage GROUP BY mission", path);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       MissionProgress& p = by_id[sqlite3_column_int64(st.get(), 0)];
       p.cells = sqlite3_column_int64(st.get(), 1);
@@ -97,7 +100,7 @@ std::vector<MissionProgress> record_progress(const std::string& path, const std:
   }
   {
     auto st = prepare(db.get(), "SELECT mission, SUM(CASE WHEN reward > 0 THEN reward ELSE 0 END) FROM cell GROUP BY mission",
-                      stage, path);
+                      path);
     while (sqlite3_step(st.get()) == SQLITE_ROW) by_id[sqlite3_column_int64(st.get(), 0)].heat_total = sqlite3_column_double(st.get(), 1);
   }
   std::vector<MissionProgress> out;
@@ -119,15 +122,15 @@ std::vector<MissionProgress> record_progress(const std::string& path, const std:
   return out;
 }
 
-void write_coverage_layer(const std::string& path, const std::string& output, const std::string& format, bool overwrite,
-                          const std::string& stage) {
+void write_coverage_layer(const std::string& path, const std::string& output, const std::string& format, bool overwrite) {
+  const DefaultStage stage("missions");
   geo::init_gdal();
-  const std::vector<CoveredCell> cells = read_coverage(path, stage);
+  const std::vector<CoveredCell> cells = read_coverage(path);
   // Cell squares: the centre in the mission's grid CRS +- half a cell, back to WGS84.
   std::map<long long, std::pair<std::string, double>> grid_of;
   {
-    SqliteDb db = open_sqlite_readonly(path, stage);
-    auto st = prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission", stage, path);
+    SqliteDb db = open_sqlite_readonly(path);
+    auto st = prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission", path);
     while (sqlite3_step(st.get()) == SQLITE_ROW)
       grid_of[sqlite3_column_int64(st.get(), 0)] = {column_text(st.get(), 1), sqlite3_column_double(st.get(), 2)};
   }
@@ -137,18 +140,18 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
     drv_name = ext == ".geojson" || ext == ".json" ? "GeoJSON" : ext == ".shp" ? "ESRI Shapefile" : ext == ".csv" ? "CSV" : "GPKG";
   }
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(drv_name.c_str());
-  if (!drv) fail(ExitCode::Usage, stage, output, "no GDAL vector driver '" + drv_name + "'");
-  AtomicOutput out(output, overwrite, stage);
+  if (!drv) fail(ExitCode::Usage, output, "no GDAL vector driver '" + drv_name + "'");
+  AtomicOutput out(output, overwrite);
   {
     geo::clear_gdal_error();
     geo::DatasetPtr ds(drv->Create(out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-    if (!ds) fail(ExitCode::Output, stage, output, "cannot create: " + geo::last_gdal_error());
+    if (!ds) fail(ExitCode::Output, output, "cannot create: " + geo::last_gdal_error());
     OGRSpatialReference wgs = geo::wgs84();
     OGRLayer* l = ds->CreateLayer("coverage", &wgs, wkbPolygon, nullptr);
-    if (!l) fail(ExitCode::Output, stage, output, "cannot create layer coverage: " + geo::last_gdal_error());
+    if (!l) fail(ExitCode::Output, output, "cannot create layer coverage: " + geo::last_gdal_error());
     auto field = [&](const char* n, OGRFieldType t) {
       OGRFieldDefn d(n, t);
-      if (l->CreateField(&d) != OGRERR_NONE) fail(ExitCode::Output, stage, output, std::string("cannot create field ") + n);
+      if (l->CreateField(&d) != OGRERR_NONE) fail(ExitCode::Output, output, std::string("cannot create field ") + n);
     };
     for (const char* n : {"row", "col"}) field(n, OFTInteger);
     field("mission", OFTInteger64);
@@ -161,21 +164,21 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
     for (const auto& c : cells) {
       const auto g = grid_of.find(c.mission);
       if (g == grid_of.end() || g->second.first.empty() || !(g->second.second > 0))
-        fail(ExitCode::Data, stage, path, "mission " + std::to_string(c.mission) + " has no grid CRS or cell size");
+        fail(ExitCode::Data, path, "mission " + std::to_string(c.mission) + " has no grid CRS or cell size");
       auto& tr = transforms[c.mission];
       if (!tr.first) {
         OGRSpatialReference grid;
         if (grid.importFromWkt(g->second.first.c_str()) != OGRERR_NONE)
-          fail(ExitCode::Crs, stage, path, "mission " + std::to_string(c.mission) + ": grid CRS is not valid WKT");
+          fail(ExitCode::Crs, path, "mission " + std::to_string(c.mission) + ": grid CRS is not valid WKT");
         grid.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-        tr.first = geo::make_transform(wgs, grid, stage);
-        tr.second = geo::make_transform(grid, wgs, stage);
+        tr.first = geo::make_transform(wgs, grid);
+        tr.second = geo::make_transform(grid, wgs);
       }
       double x = c.lon, y = c.lat;
-      if (!tr.first->Transform(1, &x, &y)) fail(ExitCode::Crs, stage, path, "cannot transform a waypoint to its grid CRS");
+      if (!tr.first->Transform(1, &x, &y)) fail(ExitCode::Crs, path, "cannot transform a waypoint to its grid CRS");
       const double h = g->second.second / 2;
       double xs[5] = {x - h, x - h, x + h, x + h, x - h}, ys[5] = {y + h, y - h, y - h, y + h, y + h};
-      if (!tr.second->Transform(5, xs, ys)) fail(ExitCode::Crs, stage, path, "cannot transform a cell to WGS84");
+      if (!tr.second->Transform(5, xs, ys)) fail(ExitCode::Crs, path, "cannot transform a cell to WGS84");
       OGRLinearRing ring;
       for (int i = 0; i < 5; ++i) ring.addPoint(xs[i], ys[i]);
       OGRPolygon poly;
@@ -195,34 +198,36 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
       f->SetField("times_covered", c.times_covered);
       f->SetGeometry(&poly);
       if (l->CreateFeature(f.get()) != OGRERR_NONE)
-        fail(ExitCode::Output, stage, output, "cannot write a cell: " + geo::last_gdal_error());
+        fail(ExitCode::Output, output, "cannot write a cell: " + geo::last_gdal_error());
     }
     if (drv_name == "GPKG")
       add_layer_styles(ds.get(), {{"coverage", "", "heatcover coverage", cells_heat_qml("heat"),
                                    "heatcover: searched cells by heat", true}},
-                       stage, output);
+                       output);
     geo::clear_gdal_error();
     ds.reset();
-    if (!geo::last_gdal_error().empty()) fail(ExitCode::Output, stage, output, "cannot write: " + geo::last_gdal_error());
+    if (!geo::last_gdal_error().empty()) fail(ExitCode::Output, output, "cannot write: " + geo::last_gdal_error());
   }
   out.commit();
 }
 
-long long last_mission(const std::string& path, const std::string& stage) {
-  SqliteDb db = open_sqlite_readonly(path, stage);
-  auto st = prepare(db.get(), "SELECT MAX(id) FROM mission", stage, path);
+long long last_mission(const std::string& path) {
+  const DefaultStage stage("missions");
+  SqliteDb db = open_sqlite_readonly(path);
+  auto st = prepare(db.get(), "SELECT MAX(id) FROM mission", path);
   if (sqlite3_step(st.get()) != SQLITE_ROW || sqlite3_column_type(st.get(), 0) == SQLITE_NULL)
-    fail(ExitCode::Data, stage, path, "the record holds no mission");
+    fail(ExitCode::Data, path, "the record holds no mission");
   return sqlite3_column_int64(st.get(), 0);
 }
 
-std::vector<UavPositionAt> positions_at(const std::string& path, long long mission, double t_s, const std::string& stage) {
-  SqliteDb db = open_sqlite_readonly(path, stage);
+std::vector<UavPositionAt> positions_at(const std::string& path, long long mission, double t_s) {
+  const DefaultStage stage("missions");
+  SqliteDb db = open_sqlite_readonly(path);
   double hover_s = 0;
   {
-    auto st = prepare(db.get(), "SELECT hover_s FROM mission WHERE id = ?", stage, path);
+    auto st = prepare(db.get(), "SELECT hover_s FROM mission WHERE id = ?", path);
     sqlite3_bind_int64(st.get(), 1, mission);
-    if (sqlite3_step(st.get()) != SQLITE_ROW) fail(ExitCode::Data, stage, path, "no mission " + std::to_string(mission) + " in the record");
+    if (sqlite3_step(st.get()) != SQLITE_ROW) fail(ExitCode::Data, path, "no mission " + std::to_string(mission) + " in the record");
     hover_s = sqlite3_column_double(st.get(), 0);
   }
   const bool sorties = has_column(db.get(), "waypoint", "sortie");
@@ -236,7 +241,7 @@ std::vector<UavPositionAt> positions_at(const std::string& path, long long missi
   };
   std::map<int, UavRow> uavs;
   {
-    auto st = prepare(db.get(), "SELECT uav, endurance_m, endurance_s FROM uav WHERE mission = ?", stage, path);
+    auto st = prepare(db.get(), "SELECT uav, endurance_m, endurance_s FROM uav WHERE mission = ?", path);
     sqlite3_bind_int64(st.get(), 1, mission);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       UavRow& u = uavs[sqlite3_column_int(st.get(), 0)];
@@ -249,7 +254,7 @@ std::vector<UavPositionAt> positions_at(const std::string& path, long long missi
                       std::string("SELECT uav, ") + (sorties ? "COALESCE(sortie, 1)" : "1") +
                           ", lon, lat, cum_length_m, eta_s, kind FROM waypoint WHERE mission = ? ORDER BY uav, " +
                           (sorties ? "COALESCE(sortie, 1), " : "") + "seq",
-                      stage, path);
+                      path);
     sqlite3_bind_int64(st.get(), 1, mission);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       const std::string kind = column_text(st.get(), 6);

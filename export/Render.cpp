@@ -9,6 +9,7 @@
 
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "export/Palette.hpp"
 #include "geo/Gdal.hpp"
 
@@ -48,11 +49,11 @@ std::string length_label(double m) { return m >= 1000 ? fmt("%g km", m / 1000) :
 
 // Direction of true north on the (north-up) grid, as a unit vector in image coordinates.
 // Differs from straight up by the meridian convergence of the grid's projection.
-cv::Point2d true_north(const geo::CellGrid& g, const std::string& stage) {
+cv::Point2d true_north(const geo::CellGrid& g) {
   try {
-    OGRSpatialReference srs = geo::srs_from_user(g.crs_wkt, stage);
-    auto to_wgs = geo::make_transform(srs, geo::wgs84(), stage);
-    auto to_grid = geo::make_transform(geo::wgs84(), srs, stage);
+    OGRSpatialReference srs = geo::srs_from_user(g.crs_wkt);
+    auto to_wgs = geo::make_transform(srs, geo::wgs84());
+    auto to_grid = geo::make_transform(geo::wgs84(), srs);
     double x = g.origin_x + g.cols * g.cell_size_m / 2, y = g.origin_y - g.rows * g.cell_size_m / 2;
     double lon = x, lat = y;
     if (!to_wgs->Transform(1, &lon, &lat)) return {0, -1};
@@ -70,8 +71,9 @@ cv::Point2d true_north(const geo::CellGrid& g, const std::string& stage) {
 
 cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument* routes,
                                const RenderOptions& options) {
+  const DefaultStage stage("render");
   const auto& g = heat.grid;
-  if (g.rows <= 0 || g.cols <= 0) fail(ExitCode::Data, options.stage, "", "the heat raster is empty");
+  if (g.rows <= 0 || g.cols <= 0) fail(ExitCode::Data, "", "the heat raster is empty");
   const int s = std::max(1, std::min(40, options.map_size_px / std::max(g.rows, g.cols)));
   const int map_w = g.cols * s, map_h = g.rows * s;
   const int margin = 20, title_h = 70, panel_w = 360;  // room for "UAV 10: 10.00 km, 999 cells, R 9999"
@@ -111,7 +113,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
     for (const auto& u : routes->uavs)
       for (const auto& p : u.points)
         if (p.row < 0 || p.col < 0 || p.row >= g.rows || p.col >= g.cols)
-          fail(ExitCode::Data, options.stage, "",
+          fail(ExitCode::Data, "",
                "UAV " + std::to_string(u.uav) + " waypoint " + std::to_string(p.seq) + " (row " +
                    std::to_string(p.row) + ", col " + std::to_string(p.col) +
                    ") is outside the heat raster: routes and raster do not belong together");
@@ -142,7 +144,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
 
   // North arrow (top right of the map).
   {
-    const cv::Point2d n = true_north(g, options.stage);
+    const cv::Point2d n = true_north(g);
     const cv::Point base(origin.x + map_w - 35, origin.y + 75);
     const cv::Point tip(static_cast<int>(base.x + n.x * 45), static_cast<int>(base.y + n.y * 45));
     cv::circle(img, base + cv::Point(static_cast<int>(n.x * 22), static_cast<int>(n.y * 22)), 30,
@@ -221,31 +223,30 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   return img;
 }
 
-void write_png(const cv::Mat& image, const std::string& path, const std::string& target,
-               const std::string& stage) {
+void write_png(const cv::Mat& image, const std::string& path, const std::string& target) {
   bool ok = false;
   try {
     ok = cv::imwrite(path, image);
   } catch (const cv::Exception& e) {
-    fail(ExitCode::Output, stage, target, std::string("cannot write PNG: ") + e.what());
+    fail(ExitCode::Output, target, std::string("cannot write PNG: ") + e.what());
   }
-  if (!ok) fail(ExitCode::Output, stage, target, "cannot write PNG");
+  if (!ok) fail(ExitCode::Output, target, "cannot write PNG");
 }
 
 void render_quicklook(const std::string& heat_path, const RoutesDocument* routes, const std::string& png_path,
                       const RenderOptions& options) {
+  const DefaultStage stage("render");
   geo::HeatReadOptions ro;
-  ro.stage = options.stage;
   const geo::HeatRaster heat = geo::read_heat_raster(heat_path, ro);
   const cv::Mat image = render_quicklook_image(heat, routes, options);
-  AtomicOutput out(png_path, options.overwrite, options.stage);
+  AtomicOutput out(png_path, options.overwrite);
   // The stdout buffer's temporary name has no .png extension: encode in memory.
   std::vector<uchar> png;
-  if (!cv::imencode(".png", image, png)) fail(ExitCode::Output, options.stage, png_path, "cannot encode PNG");
+  if (!cv::imencode(".png", image, png)) fail(ExitCode::Output, png_path, "cannot encode PNG");
   FILE* f = std::fopen(out.temp_path().c_str(), "wb");
-  if (!f) fail(ExitCode::Output, options.stage, png_path, "cannot write PNG");
+  if (!f) fail(ExitCode::Output, png_path, "cannot write PNG");
   const bool written = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-  if ((std::fclose(f) != 0) || !written) fail(ExitCode::Output, options.stage, png_path, "cannot write PNG");
+  if ((std::fclose(f) != 0) || !written) fail(ExitCode::Output, png_path, "cannot write PNG");
   out.commit();
 }
 

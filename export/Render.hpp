@@ -11,7 +11,6 @@
 namespace heatcover::out {
 
 struct RenderOptions {
-  std::string stage = "render";
   bool overwrite = false;
   int map_size_px = 1000;   // the longer side of the map area (cells are whole pixels)
   std::string title;        // "" = "heatcover: <algorithm>, R = ..., sigma = ..."
@@ -27,7 +26,6 @@ void render_quicklook(const std::string& heat_path, const RoutesDocument* routes
                       const std::string& png_path, const RenderOptions& options);
 
 // Writes image as PNG to path (the temporary of an AtomicOutput); Error(Output) names target.
-void write_png(const cv::Mat& image, const std::string& path, const std::string& target,
-               const std::string& stage);
+void write_png(const cv::Mat& image, const std::string& path, const std::string& target);
 
 }  // namespace heatcover::out

@@ -14,6 +14,7 @@
 #include "core/AtomicOutput.hpp"
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::out {
@@ -23,11 +24,11 @@ namespace {
 // 2: a `sortie` property on every feature (--sorties); version 1 files read as sortie 1.
 constexpr int kRoutesVersion = 2;
 
-void add_field(OGRLayer* layer, const char* name, OGRFieldType type, const std::string& stage,
+void add_field(OGRLayer* layer, const char* name, OGRFieldType type,
                const std::string& path) {
   OGRFieldDefn defn(name, type);
   if (layer->CreateField(&defn) != OGRERR_NONE)
-    fail(ExitCode::Output, stage, path, std::string("cannot create field ") + name);
+    fail(ExitCode::Output, path, std::string("cannot create field ") + name);
 }
 
 CPLJSONObject collection_members(const RoutesDocument& doc) {
@@ -84,14 +85,14 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
 
 void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
                           const RoutesWriteOptions& options) {
+  const DefaultStage stage("plan");
   geo::init_gdal();
-  const std::string& stage = options.stage;
-  AtomicOutput out(path, options.overwrite, stage);
+  AtomicOutput out(path, options.overwrite);
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GeoJSON");
-  if (!drv) fail(ExitCode::Internal, stage, path, "GDAL has no GeoJSON driver");
+  if (!drv) fail(ExitCode::Internal, path, "GDAL has no GeoJSON driver");
   geo::clear_gdal_error();
   geo::DatasetPtr ds(drv->Create(out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-  if (!ds) fail(ExitCode::Output, stage, path, "cannot create GeoJSON: " + geo::last_gdal_error());
+  if (!ds) fail(ExitCode::Output, path, "cannot create GeoJSON: " + geo::last_gdal_error());
 
   OGRSpatialReference wgs = geo::wgs84();
   CPLStringList lco;
@@ -100,35 +101,35 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   lco.SetNameValue("NATIVE_MEDIA_TYPE", "application/vnd.geo+json");
   lco.SetNameValue("NATIVE_DATA", collection_members(doc).Format(CPLJSONObject::PrettyFormat::Plain).c_str());
   OGRLayer* layer = ds->CreateLayer("routes", &wgs, wkbUnknown, lco.List());
-  if (!layer) fail(ExitCode::Output, stage, path, "cannot create layer: " + geo::last_gdal_error());
+  if (!layer) fail(ExitCode::Output, path, "cannot create layer: " + geo::last_gdal_error());
 
   // One schema for both feature kinds; fields that do not apply stay unset and the
   // driver leaves them out of that feature's properties.
-  add_field(layer, "uav", OFTInteger, stage, path);
-  add_field(layer, "sortie", OFTInteger, stage, path);
-  add_field(layer, "algorithm", OFTString, stage, path);
-  add_field(layer, "length_m", OFTReal, stage, path);
-  add_field(layer, "endurance_m", OFTReal, stage, path);
-  add_field(layer, "endurance_s", OFTReal, stage, path);
-  add_field(layer, "reserve_m", OFTReal, stage, path);
-  add_field(layer, "reserve_s", OFTReal, stage, path);
-  add_field(layer, "site", OFTString, stage, path);
-  add_field(layer, "farthest_m", OFTReal, stage, path);
-  add_field(layer, "layer_m", OFTReal, stage, path);
-  add_field(layer, "start_s", OFTReal, stage, path);
-  add_field(layer, "reward", OFTReal, stage, path);
-  add_field(layer, "covered_cells", OFTInteger, stage, path);
-  add_field(layer, "duration_s", OFTReal, stage, path);
-  add_field(layer, "seq", OFTInteger, stage, path);
-  add_field(layer, "row", OFTInteger, stage, path);
-  add_field(layer, "col", OFTInteger, stage, path);
-  add_field(layer, "kind", OFTString, stage, path);
-  add_field(layer, "cum_length_m", OFTReal, stage, path);
-  add_field(layer, "eta_s", OFTReal, stage, path);
+  add_field(layer, "uav", OFTInteger, path);
+  add_field(layer, "sortie", OFTInteger, path);
+  add_field(layer, "algorithm", OFTString, path);
+  add_field(layer, "length_m", OFTReal, path);
+  add_field(layer, "endurance_m", OFTReal, path);
+  add_field(layer, "endurance_s", OFTReal, path);
+  add_field(layer, "reserve_m", OFTReal, path);
+  add_field(layer, "reserve_s", OFTReal, path);
+  add_field(layer, "site", OFTString, path);
+  add_field(layer, "farthest_m", OFTReal, path);
+  add_field(layer, "layer_m", OFTReal, path);
+  add_field(layer, "start_s", OFTReal, path);
+  add_field(layer, "reward", OFTReal, path);
+  add_field(layer, "covered_cells", OFTInteger, path);
+  add_field(layer, "duration_s", OFTReal, path);
+  add_field(layer, "seq", OFTInteger, path);
+  add_field(layer, "row", OFTInteger, path);
+  add_field(layer, "col", OFTInteger, path);
+  add_field(layer, "kind", OFTString, path);
+  add_field(layer, "cum_length_m", OFTReal, path);
+  add_field(layer, "eta_s", OFTReal, path);
 
   auto create = [&](OGRFeature* f) {
     if (layer->CreateFeature(f) != OGRERR_NONE)
-      fail(ExitCode::Output, stage, path, "cannot write feature: " + geo::last_gdal_error());
+      fail(ExitCode::Output, path, "cannot write feature: " + geo::last_gdal_error());
   };
 
   for (const UavRoute& u : doc.uavs) {
@@ -158,7 +159,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   }
   for (const UavRoute& u : doc.uavs) {
     // Hundreds of thousands of waypoints take seconds to write: honour Ctrl-C per UAV.
-    if (cancel_requested()) fail(ExitCode::Interrupted, stage, path, "interrupted");
+    if (cancel_requested()) fail(ExitCode::Interrupted, path, "interrupted");
     for (const RoutePoint& p : u.points) {
       geo::FeaturePtr f(OGRFeature::CreateFeature(layer->GetLayerDefn()));
       f->SetField("uav", p.uav);
@@ -177,7 +178,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   }
   ds.reset();  // flushes and closes the file
   if (!geo::last_gdal_error().empty())
-    fail(ExitCode::Output, stage, path, "cannot write GeoJSON: " + geo::last_gdal_error());
+    fail(ExitCode::Output, path, "cannot write GeoJSON: " + geo::last_gdal_error());
   out.commit();
 }
 
@@ -185,9 +186,8 @@ namespace {
 
 struct Reader {
   std::string path;
-  std::string stage;
 
-  [[noreturn]] void bad(const std::string& what) const { fail(ExitCode::Data, stage, path, what); }
+  [[noreturn]] void bad(const std::string& what) const { fail(ExitCode::Data, path, what); }
 
   double number(const CPLJSONObject& o, const std::string& key, const std::string& where,
                 bool required = true, double fallback = 0) const {
@@ -230,14 +230,15 @@ struct Reader {
 
 }  // namespace
 
-RoutesDocument read_routes_geojson(const std::string& path, const std::string& stage) {
+RoutesDocument read_routes_geojson(const std::string& path) {
+  const DefaultStage stage("export");
   geo::init_gdal();
-  Reader rd{path, stage};
+  Reader rd{path};
   const std::string vsi = path == "-" ? std::string("/vsistdin/") : path;
   if (path != "-") {
     VSIStatBufL st;
-    if (VSIStatL(vsi.c_str(), &st) != 0) fail(ExitCode::Input, stage, path, "no such file");
-    if (VSI_ISDIR(st.st_mode)) fail(ExitCode::Input, stage, path, "is a directory, not a routes file");
+    if (VSIStatL(vsi.c_str(), &st) != 0) fail(ExitCode::Input, path, "no such file");
+    if (VSI_ISDIR(st.st_mode)) fail(ExitCode::Input, path, "is a directory, not a routes file");
   }
   CPLJSONDocument json;
   geo::clear_gdal_error();
@@ -246,12 +247,12 @@ RoutesDocument read_routes_geojson(const std::string& path, const std::string& s
     GByte* bytes = nullptr;
     vsi_l_offset size = 0;
     if (!VSIIngestFile(nullptr, vsi.c_str(), &bytes, &size, -1))
-      fail(ExitCode::Input, stage, path, "cannot read the file (" + geo::last_gdal_error() + ")");
+      fail(ExitCode::Input, path, "cannot read the file (" + geo::last_gdal_error() + ")");
     std::string text(reinterpret_cast<const char*>(bytes), size_t(size));
     VSIFree(bytes);
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
     if (!json.LoadMemory(text))
-      fail(ExitCode::Input, stage, path, "not a JSON file (" + geo::last_gdal_error() + ")");
+      fail(ExitCode::Input, path, "not a JSON file (" + geo::last_gdal_error() + ")");
   }
   const CPLJSONObject root = json.GetRoot();
   if (root.GetString("type") != "FeatureCollection") rd.bad("not a GeoJSON FeatureCollection");

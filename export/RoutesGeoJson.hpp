@@ -68,7 +68,6 @@ struct RoutesDocument {
 };
 
 struct RoutesWriteOptions {
-  std::string stage = "plan";
   bool overwrite = false;
 };
 
@@ -77,6 +76,6 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
                           const RoutesWriteOptions& options);
 // Reads a routes file written by write_routes_geojson ("-" = stdin); throws Error naming
 // the file and the feature that is wrong.
-RoutesDocument read_routes_geojson(const std::string& path, const std::string& stage = "export");
+RoutesDocument read_routes_geojson(const std::string& path);
 
 }  // namespace heatcover::out

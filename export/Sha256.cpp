@@ -48,14 +48,14 @@ class Hasher {
 
 }  // namespace
 
-std::string sha256_file(const std::string& path, const std::string& stage) {
+std::string sha256_file(const std::string& path) {
   std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) fail(ExitCode::Input, stage, path, "cannot open to compute its SHA-256");
+  if (!f) fail(ExitCode::Input, path, "cannot open to compute its SHA-256");
   Hasher h;
   std::vector<unsigned char> buf(1 << 16);
   size_t n;
   while ((n = std::fread(buf.data(), 1, buf.size(), f.get())) > 0) h.update(buf.data(), n);
-  if (std::ferror(f.get())) fail(ExitCode::Input, stage, path, "read error while computing its SHA-256");
+  if (std::ferror(f.get())) fail(ExitCode::Input, path, "read error while computing its SHA-256");
   return h.final_hex();
 }
 

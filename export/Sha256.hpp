@@ -6,7 +6,7 @@
 namespace heatcover::out {
 
 // Lowercase hex digest of the file's bytes; throws Error(Input) naming the file.
-std::string sha256_file(const std::string& path, const std::string& stage);
+std::string sha256_file(const std::string& path);
 std::string sha256_bytes(const std::string& bytes);
 
 }  // namespace heatcover::out

@@ -18,9 +18,9 @@ struct SqliteFinalizer {
 using SqliteStatement = std::unique_ptr<sqlite3_stmt, SqliteFinalizer>;
 
 // Opens read-only; throws Error(Input) naming path.
-SqliteDb open_sqlite_readonly(const std::string& path, const std::string& stage);
+SqliteDb open_sqlite_readonly(const std::string& path);
 // Prepares sql; throws Error(Data) naming path and the SQLite message.
-SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& stage, const std::string& path);
+SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& path);
 // Column text ("" for NULL).
 std::string column_text(sqlite3_stmt* s, int i);
 

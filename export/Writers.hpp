@@ -33,7 +33,7 @@ double waypoint_altitude_m(const RoutePoint& p, double altitude_m, const ExportO
                            const DemSampler* dem);
 
 // Writes text to path; throws Error(Output) naming target on failure.
-void write_text_file(const std::string& path, const std::string& text, const std::string& stage,
+void write_text_file(const std::string& path, const std::string& text,
                      const std::string& target);
 
 }  // namespace heatcover::out

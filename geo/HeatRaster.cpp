@@ -53,8 +53,8 @@ std::optional<std::array<int, 2>> CellGrid::cell_at(double x, double y) const {
   return std::array<int, 2>{int(r), int(c)};
 }
 
-HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& options) {
-  const ScopedStage stage(options.stage);
+HeatRaster read_heat_raster(const std::string& path, const HeatReadOptions& /*options*/) {
+  const DefaultStage stage("plan");
   DatasetPtr ds = open_raster(path);
   const int cols = ds->GetRasterXSize(), rows = ds->GetRasterYSize();
   if (rows <= 0 || cols <= 0 || ds->GetRasterCount() < 1)

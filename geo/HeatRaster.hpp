@@ -33,9 +33,8 @@ struct HeatRaster {
 // Band layout of the heat GeoTIFF (band descriptions as gdalinfo and QGIS show them).
 constexpr int kHeatBand = 1, kClassBand = 2, kConfidenceBand = 3, kNoveltyBand = 4;
 
-struct HeatReadOptions {
-  std::string stage = "plan";  // the stage its errors name (export and pipeline set it)
-};
+// No options yet; errors name the stage open on this thread ("plan" when none is).
+struct HeatReadOptions {};
 
 // Reads a heat raster ("-" = stdin). Validates: north-up square pixels in a projected
 // metric CRS, heat in [0,1] or no-data; throws Error(Input/Data/Crs) naming the file.

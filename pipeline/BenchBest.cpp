@@ -84,10 +84,10 @@ int bench_best_command(int argc, char** argv) {
     }
   }
   plan::PlannerOptions o;
-  finish_search_options(o, args.vm, time_limit, iterations, "bench");
-  o.threads = threads_option(args.vm, threads, "bench");
+  finish_search_options(o, args.vm, time_limit, iterations);
+  o.threads = threads_option(args.vm, threads);
   o.exchange_every = exchange_every;
-  plan::validate(o, "best", "bench");  // bench best runs the optimiser
+  plan::validate(o, "best");  // bench best runs the optimiser
   // The paper's budgets (Tables I and II): 50 x 50 and 100 x 100 as published; larger
   // maps use the 100 x 100 budgets.
   auto budgets = [](int size, int n) -> std::vector<double> {

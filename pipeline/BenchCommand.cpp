@@ -46,7 +46,7 @@ int bench_command(int argc, char** argv) {
     if (sub == s.name) return s.run(argc - 1, argv + 1);
   std::string known;
   for (const auto& s : kSubs) known += (known.empty() ? "" : ", ") + std::string(s.name);
-  fail(ExitCode::Usage, "bench", "", "unknown benchmark '" + sub + "' (known: " + known + ")");
+  fail(ExitCode::Usage, "", "unknown benchmark '" + sub + "' (known: " + known + ")");
 }
 
 }  // namespace heatcover::cli

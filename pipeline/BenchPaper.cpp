@@ -178,11 +178,11 @@ void claims(std::ostream& out, const plan::PaperBenchResult& r) {
 }
 
 void write_text(const std::string& path, const std::string& text, bool overwrite) {
-  AtomicOutput out(path, overwrite, "bench");
+  AtomicOutput out(path, overwrite);
   {
     std::ofstream f(out.temp_path(), std::ios::binary);
     f << text;
-    if (!f) fail(ExitCode::Output, "bench", path, "cannot write");
+    if (!f) fail(ExitCode::Output, path, "cannot write");
   }
   out.commit();
 }
@@ -248,11 +248,10 @@ std::string json(const plan::PaperBenchResult& r, const plan::PaperBenchOptions&
 
 plan::HeatGraph scene_from_raster(const std::string& path) {
   geo::HeatReadOptions ro;
-  ro.stage = "bench";
   const geo::HeatRaster h = geo::read_heat_raster(path, ro);
   constexpr int kRows = 19, kCols = 20;
   if (h.grid.rows < kRows || h.grid.cols < kCols)
-    fail(ExitCode::Data, "bench", path, "scene must be at least 19 x 20 cells (it is " +
+    fail(ExitCode::Data, path, "scene must be at least 19 x 20 cells (it is " +
                                             std::to_string(h.grid.rows) + " x " + std::to_string(h.grid.cols) + ")");
   const int r0 = (h.grid.rows - kRows) / 2, c0 = (h.grid.cols - kCols) / 2;
   std::vector<float> crop;
@@ -329,20 +328,20 @@ int bench_paper_command(int argc, char** argv) {
                "Reproduces the paper's Tables I, II and III (markdown on stdout).", desc);
     return 0;
   }
-  o.planner.order = order_option(order, "bench");
+  o.planner.order = order_option(order);
   if (!algorithms.empty()) o.algorithms = algorithms;
-  finish_search_options(o.planner, args.vm, time_limit, -1, "bench");
-  plan::validate(o, "bench");  // before the scene is read
+  finish_search_options(o.planner, args.vm, time_limit, -1);
+  plan::validate(o);  // before the scene is read
   if (!scene.empty()) o.scene = scene_from_raster(scene);
   std::vector<std::string> targets;
   if (!out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     if (!std::filesystem::is_directory(out_dir, ec))
-      fail(ExitCode::Output, "bench", out_dir, "cannot create the output folder");
+      fail(ExitCode::Output, out_dir, "cannot create the output folder");
     for (const char* f : {"/paper.csv", "/paper.json"}) {
       targets.push_back(out_dir + f);
-      check_writable_target(targets.back(), common.overwrite, "bench");
+      check_writable_target(targets.back(), common.overwrite);
     }
   }
 
@@ -373,7 +372,7 @@ int bench_paper_command(int argc, char** argv) {
   }
   char buf[128];
   std::snprintf(buf, sizeof buf, "%zu cells, %d trials each, %.1f s", r.cells.size(), r.trials, r.seconds);
-  log_info("bench", buf);
+  log_info(buf);
   return 0;
 }
 

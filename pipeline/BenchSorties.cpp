@@ -40,7 +40,7 @@ Outcome evaluate(const plan::HeatGraph& g, const plan::Fleet& uavs, int sorties,
                  const plan::Plan& p, double cpu_s) {
   plan::Fleet vehicles = plan::sortie_fleet(uavs, sorties);
   const auto problems = plan::check_plan(g, vehicles, p);
-  if (!problems.empty()) fail(ExitCode::Internal, "bench", "", "invalid sortie plan: " + problems.front());
+  if (!problems.empty()) fail(ExitCode::Internal, "", "invalid sortie plan: " + problems.front());
   const plan::PlanMetrics m = plan::compute_metrics(g, vehicles, p);
   std::vector<double> durations;
   for (const auto& u : m.uavs) durations.push_back(u.duration_s);
@@ -140,26 +140,24 @@ int bench_sorties_command(int argc, char** argv) {
                "Compares --sorties K (planned together) with K single sorties planned one after another.", desc);
     return 0;
   }
-  finish_plan_options(p, args.vm, "bench");
+  finish_plan_options(p, args.vm);
   pipeline::PlanOptions& opt = p.options;
-  if (opt.sorties < 2) fail(ExitCode::Usage, "bench", "", "give --sorties 2 or more");
-  if (trials < 1) fail(ExitCode::Usage, "bench", "", "--trials must be at least 1");
-  if (fleet < 1) fail(ExitCode::Usage, "bench", "", "--fleet must be at least 1");
-  if (!(d_m >= 2)) fail(ExitCode::Usage, "bench", "", "--d-m must be at least 2 cells");
+  if (opt.sorties < 2) fail(ExitCode::Usage, "", "give --sorties 2 or more");
+  if (trials < 1) fail(ExitCode::Usage, "", "--trials must be at least 1");
+  if (fleet < 1) fail(ExitCode::Usage, "", "--fleet must be at least 1");
+  if (!(d_m >= 2)) fail(ExitCode::Usage, "", "--d-m must be at least 2 cells");
   if (!opt.heat_path.empty() && opt.endurance.empty())
-    fail(ExitCode::Usage, "bench", opt.heat_path, "--endurance is required with a heat raster");
+    fail(ExitCode::Usage, opt.heat_path, "--endurance is required with a heat raster");
   // plan's checks of the plan options (the random maps take their budget from --d-m).
-  opt.stage = "bench";
   if (!opt.heat_path.empty()) pipeline::validate(opt);
-  else plan::validate(opt.planner, opt.algorithm, "bench");
+  else plan::validate(opt.planner, opt.algorithm);
   if (!(opt.turnaround_s >= 0) || !std::isfinite(opt.turnaround_s))
-    fail(ExitCode::Usage, "bench", "", "--turnaround must not be negative");
+    fail(ExitCode::Usage, "", "--turnaround must not be negative");
   print_header();
   if (!opt.heat_path.empty()) {
     // The scene: the raster and the fleet exactly as plan makes them (no-fly zones and
     // --max-range are not applied here).
     geo::HeatReadOptions ro;
-    ro.stage = "bench";
     const geo::HeatRaster heat = geo::read_heat_raster(opt.heat_path, ro);
     const plan::HeatGraph g(heat.grid.rows, heat.grid.cols, heat.heat);
     const plan::Fleet uavs = pipeline::make_fleet(g, heat.grid, opt);
@@ -182,14 +180,14 @@ int bench_sorties_command(int argc, char** argv) {
     while (std::getline(ss, t, ',')) {
       if (t == "random") kinds.emplace_back(t, plan::MapKind::Independent);
       else if (t == "clustered") kinds.emplace_back(t, plan::MapKind::Clustered);
-      else fail(ExitCode::Usage, "bench", "", "--kinds: unknown map kind '" + t + "' (random, clustered)");
+      else fail(ExitCode::Usage, "", "--kinds: unknown map kind '" + t + "' (random, clustered)");
     }
   }
   for (int size : sizes) {
-    if (size < 10 || size > 1000) fail(ExitCode::Usage, "bench", "", "--sizes: each side must be in [10, 1000]");
+    if (size < 10 || size > 1000) fail(ExitCode::Usage, "", "--sizes: each side must be in [10, 1000]");
     for (const auto& [kind_name, kind] : kinds)
       for (int t = 0; t < trials; ++t) {
-        if (cancel_requested()) fail(ExitCode::Interrupted, "bench", "", "interrupted");
+        if (cancel_requested()) fail(ExitCode::Interrupted, "", "interrupted");
         const uint64_t s = opt.seed * 1000003ULL + uint64_t(size) * 101 + uint64_t(t);
         const plan::HeatGraph g = plan::random_heat_graph(size, size, kind, s);
         plan::Fleet uavs;

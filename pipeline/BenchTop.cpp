@@ -37,13 +37,13 @@ std::vector<std::string> instance_files(const std::vector<std::string>& inputs) 
       for (const auto& e : fs::directory_iterator(in, ec))
         if (e.is_regular_file() && e.path().extension() == ".txt" && e.path().filename().string()[0] == 'p')
           here.push_back(e.path().string());
-      if (here.empty()) fail(ExitCode::Input, "bench", in, "no TOP instance files (p*.txt) in this folder");
+      if (here.empty()) fail(ExitCode::Input, in, "no TOP instance files (p*.txt) in this folder");
       std::sort(here.begin(), here.end());
       files.insert(files.end(), here.begin(), here.end());
     } else if (fs::is_regular_file(in, ec)) {
       files.push_back(in);
     } else {
-      fail(ExitCode::Input, "bench", in, "no such file or folder");
+      fail(ExitCode::Input, in, "no such file or folder");
     }
   }
   return files;
@@ -104,13 +104,13 @@ int bench_top_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  if (inputs.empty()) fail(ExitCode::Usage, "bench", "", "no instance given (heatcover bench top FILE|DIR...)");
+  if (inputs.empty()) fail(ExitCode::Usage, "", "no instance given (heatcover bench top FILE|DIR...)");
   // plan's rules for the search options (the optimiser behind --algorithm best).
   plan::PlannerOptions search;
-  finish_search_options(search, args.vm, time_limit, iterations, "bench");
-  search.threads = threads_option(args.vm, threads, "bench");
+  finish_search_options(search, args.vm, time_limit, iterations);
+  search.threads = threads_option(args.vm, threads);
   search.exchange_every = exchange_every;
-  plan::validate(search, "best", "bench");
+  plan::validate(search, "best");
   plan::OrienteeringOptions o;
   o.seed = seed;
   o.time_limit_s = search.time_limit_s;
@@ -119,18 +119,18 @@ int bench_top_command(int argc, char** argv) {
   o.threads = search.threads;
   o.exchange_every = search.exchange_every;
   if (distances != "euclidean" && distances != "truncated")
-    fail(ExitCode::Usage, "bench", "", "--distances must be euclidean or truncated, not '" + distances + "'");
+    fail(ExitCode::Usage, "", "--distances must be euclidean or truncated, not '" + distances + "'");
 
   const std::vector<std::string> files = instance_files(inputs);
   std::map<std::string, double> bks;
   if (!bks_path.empty()) bks = plan::read_top_bks(bks_path);
-  if (!json_path.empty()) check_writable_target(json_path, common.overwrite, "bench");
+  if (!json_path.empty()) check_writable_target(json_path, common.overwrite);
 
   std::vector<Row> rows;
   std::cout << "| instance | m | tmax | score | BKS | gap % | s | iterations |\n"
                "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& f : files) {
-    if (cancel_requested()) fail(ExitCode::Interrupted, "bench", "", "interrupted");
+    if (cancel_requested()) fail(ExitCode::Interrupted, "", "interrupted");
     Row r;
     r.file = f;
     r.inst = plan::read_top_instance(f);
@@ -236,16 +236,16 @@ int bench_top_command(int argc, char** argv) {
       list.Add(x);
     }
     root.Add("instances", list);
-    AtomicOutput out(json_path, common.overwrite, "bench");
+    AtomicOutput out(json_path, common.overwrite);
     {
       std::ofstream f(out.temp_path());
       f << root.Format(CPLJSONObject::PrettyFormat::Pretty) << "\n";
-      if (!f) fail(ExitCode::Output, "bench", json_path, "cannot write");
+      if (!f) fail(ExitCode::Output, json_path, "cannot write");
     }
     out.commit();
   }
   int infeasible = all.infeasible;
-  if (infeasible) log_warning("bench", std::to_string(infeasible) + " instance(s) with an infeasible solution");
+  if (infeasible) log_warning(std::to_string(infeasible) + " instance(s) with an infeasible solution");
   return infeasible ? static_cast<int>(ExitCode::Internal) : 0;
 }
 

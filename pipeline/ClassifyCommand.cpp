@@ -37,11 +37,11 @@ int classify_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  finish_classify_options(c, args.vm, common, "classify");
+  finish_classify_options(c, args.vm, common);
   classify::validate(o);  // the library's range checks (run_classify makes them too)
   const classify::ClassifyResult r = classify::run_classify(o, make_progress(common));
   pipeline::style_classify_outputs(o, r);
-  log_info("classify", r.summary + " -> " + (o.output == "-" ? std::string("stdout") : o.output));
+  log_info(r.summary + " -> " + (o.output == "-" ? std::string("stdout") : o.output));
   return 0;
 }
 

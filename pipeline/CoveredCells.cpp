@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "core/Units.hpp"
 #include "export/RoutesGeoJson.hpp"
@@ -46,11 +47,11 @@ bool is_sqlite(const std::string& path) {
   return head.size() == 16 && std::memcmp(head.data(), "SQLite format 3", 16) == 0;
 }
 
-bool is_heatcover_record(const std::string& path, const std::string& stage) {
+bool is_heatcover_record(const std::string& path) {
   if (!is_sqlite(path)) return false;
-  out::SqliteDb db = out::open_sqlite_readonly(path, stage);
+  out::SqliteDb db = out::open_sqlite_readonly(path);
   auto st = out::prepare(db.get(), "SELECT COUNT(*) FROM sqlite_master WHERE name IN ('heatcover_meta', 'mission', 'waypoint')",
-                         stage, path);
+                         path);
   return sqlite3_step(st.get()) == SQLITE_ROW && sqlite3_column_int(st.get(), 0) == 3;
 }
 
@@ -76,9 +77,9 @@ struct PlannedCell {
 // Every planned cell must lie, by its lon/lat, in the cell its row/col names on this grid:
 // otherwise the file was planned on another grid (CRS, cell size or origin).
 void check_same_grid(const std::vector<PlannedCell>& cells, const geo::CellGrid& grid, const std::string& what,
-                     const std::string& stage, const std::string& path) {
+                     const std::string& path) {
   if (cells.empty()) return;
-  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, stage, path), stage);
+  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, path));
   for (const auto& c : cells) {
     double x = c.lon, y = c.lat;
     const bool ok = to_grid->Transform(1, &x, &y);
@@ -92,7 +93,7 @@ void check_same_grid(const std::vector<PlannedCell>& cells, const geo::CellGrid&
                     cell ? ("cell row " + std::to_string((*cell)[0]) + " col " + std::to_string((*cell)[1])).c_str()
                          : "outside the grid",
                     what.c_str());
-      fail(ExitCode::Data, stage, path, b);
+      fail(ExitCode::Data, path, b);
     }
   }
 }
@@ -107,13 +108,13 @@ long mark(const std::vector<PlannedCell>& cells, const geo::CellGrid& grid, std:
   return n;
 }
 
-long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::string& stage, std::vector<uint8_t>& covered) {
+long from_record(const CoveredSource& s, const geo::CellGrid& grid, std::vector<uint8_t>& covered) {
   const std::string& path = s.path;
-  out::SqliteDb db = out::open_sqlite_readonly(path, stage);
+  out::SqliteDb db = out::open_sqlite_readonly(path);
   std::vector<long long> ids;
   {
-    auto st = out::prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission ORDER BY id", stage, path);
-    OGRSpatialReference mine = geo::grid_srs(grid, stage, path);
+    auto st = out::prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission ORDER BY id", path);
+    OGRSpatialReference mine = geo::grid_srs(grid, path);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       const long long id = sqlite3_column_int64(st.get(), 0);
       if (!s.mission_ids.empty() && std::find(s.mission_ids.begin(), s.mission_ids.end(), id) == s.mission_ids.end())
@@ -122,14 +123,14 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::s
       const std::string wkt = out::column_text(st.get(), 1);
       const double cell = sqlite3_column_double(st.get(), 2);
       if (std::fabs(cell - grid.cell_size_m) > 1e-6 * grid.cell_size_m)
-        fail(ExitCode::Data, stage, path,
+        fail(ExitCode::Data, path,
              "mission " + std::to_string(id) + " is from another grid: cell size " + fmt_cell_size(cell) +
                  ", the heat raster's is " + fmt_cell_size(grid.cell_size_m));
       if (!wkt.empty()) {
         OGRSpatialReference theirs;
         const char* opts[] = {"IGNORE_DATA_AXIS_TO_SRS_AXIS_MAPPING=YES", "CRITERION=EQUIVALENT_EXCEPT_AXIS_ORDER_GEOGCRS", nullptr};
         if (theirs.importFromWkt(wkt.c_str()) != OGRERR_NONE || !theirs.IsSame(&mine, opts))
-          fail(ExitCode::Data, stage, path,
+          fail(ExitCode::Data, path,
                "mission " + std::to_string(id) + " is from another grid: its grid CRS (" +
                    std::string(theirs.GetName() ? theirs.GetName() : "unreadable") + ") is not the heat raster's (" +
                    std::string(mine.GetName() ? mine.GetName() : "?") + ")");
@@ -138,8 +139,8 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::s
   }
   for (long long want : s.mission_ids)
     if (std::find(ids.begin(), ids.end(), want) == ids.end())
-      fail(ExitCode::Data, stage, path, "no mission " + std::to_string(want) + " in the record (heatcover missions " + path + " lists them)");
-  if (ids.empty()) fail(ExitCode::Data, stage, path, "the record holds no mission");
+      fail(ExitCode::Data, path, "no mission " + std::to_string(want) + " in the record (heatcover missions " + path + " lists them)");
+  if (ids.empty()) fail(ExitCode::Data, path, "the record holds no mission");
   // What a mission planned after the time a later mission resumed it from was not flown
   // (the coverage view leaves it out the same way).
   std::map<long long, double> resumed_at;
@@ -160,7 +161,7 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::s
   auto st = out::prepare(db.get(),
                          "SELECT mission, row, col, lon, lat, eta_s FROM waypoint WHERE kind IN ('launch', 'cover') "
                          "ORDER BY mission, uav, seq",
-                         stage, path);
+                         path);
   while (sqlite3_step(st.get()) == SQLITE_ROW) {
     const long long m = sqlite3_column_int64(st.get(), 0);
     if (std::find(ids.begin(), ids.end(), m) == ids.end()) continue;
@@ -170,14 +171,14 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, const std::s
     cells.push_back({m, sqlite3_column_int(st.get(), 1), sqlite3_column_int(st.get(), 2),
                      sqlite3_column_double(st.get(), 3), sqlite3_column_double(st.get(), 4)});
   }
-  check_same_grid(cells, grid, "the record", stage, path);
+  check_same_grid(cells, grid, "the record", path);
   return mark(cells, grid, covered);
 }
 
-long from_routes(const CoveredSource& s, const geo::CellGrid& grid, const std::string& stage, std::vector<uint8_t>& covered) {
-  const out::RoutesDocument doc = out::read_routes_geojson(s.path, stage);
+long from_routes(const CoveredSource& s, const geo::CellGrid& grid, std::vector<uint8_t>& covered) {
+  const out::RoutesDocument doc = out::read_routes_geojson(s.path);
   if (std::fabs(doc.cell_size_m - grid.cell_size_m) > 1e-6 * grid.cell_size_m)
-    fail(ExitCode::Data, stage, s.path,
+    fail(ExitCode::Data, s.path,
          "the routes are from another grid: cell size " + fmt_cell_size(doc.cell_size_m) + ", the heat raster's is " +
              fmt_cell_size(grid.cell_size_m));
   std::vector<PlannedCell> cells;
@@ -185,7 +186,7 @@ long from_routes(const CoveredSource& s, const geo::CellGrid& grid, const std::s
     for (const auto& p : u.points)
       if ((p.kind == "launch" || p.kind == "cover") && p.eta_s <= s.until_s + 1e-9)
         cells.push_back({0, p.row, p.col, p.lon, p.lat});
-  check_same_grid(cells, grid, "the routes file", stage, s.path);
+  check_same_grid(cells, grid, "the routes file", s.path);
   return mark(cells, grid, covered);
 }
 
@@ -207,10 +208,10 @@ void collect(const OGRGeometry* g, std::vector<std::unique_ptr<OGRLineString>>& 
   }
 }
 
-long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footprint_m, const std::string& stage,
+long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footprint_m, 
                 std::vector<uint8_t>& covered) {
-  geo::DatasetPtr ds = open_vector_input(s.path, stage);
-  OGRSpatialReference grid_srs = geo::grid_srs(grid, stage, s.path);
+  geo::DatasetPtr ds = open_vector_input(s.path);
+  OGRSpatialReference grid_srs = geo::grid_srs(grid, s.path);
   std::vector<std::unique_ptr<OGRLineString>> lines;
   // GPX files carry each track twice (tracks and track_points): points count only in
   // layers of points, joined in file order, and only when no layer has lines.
@@ -219,7 +220,7 @@ long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footpr
     const OGRSpatialReference* ls = layer->GetSpatialRef();
     OGRSpatialReference srs = ls ? *ls : geo::wgs84();
     srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    geo::TransformPtr to_grid = geo::make_transform(srs, grid_srs, stage);
+    geo::TransformPtr to_grid = geo::make_transform(srs, grid_srs);
     auto points = std::make_unique<OGRLineString>();
     std::vector<std::unique_ptr<OGRLineString>> layer_lines;
     layer->ResetReading();
@@ -227,14 +228,14 @@ long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footpr
       try {
         collect(f->GetGeometryRef(), layer_lines, *points);
       } catch (const Error& e) {
-        fail(ExitCode::Data, stage, s.path, "feature " + std::to_string(f->GetFID()) + ": " + e.message());
+        fail(ExitCode::Data, s.path, "feature " + std::to_string(f->GetFID()) + ": " + e.message());
       }
     }
     auto to_grid_line = [&](OGRLineString& l) {
       for (int i = 0; i < l.getNumPoints(); ++i) {
         double x = l.getX(i), y = l.getY(i);
         if (!std::isfinite(x) || !std::isfinite(y) || !to_grid->Transform(1, &x, &y))
-          fail(ExitCode::Crs, stage, s.path, "cannot transform a track point to the grid CRS");
+          fail(ExitCode::Crs, s.path, "cannot transform a track point to the grid CRS");
         l.setPoint(i, x, y);
       }
     };
@@ -251,7 +252,7 @@ long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footpr
   size_t n_points = 0;
   for (const auto& l : lines) n_points += size_t(l->getNumPoints());
   if (n_points == 0)
-    fail(ExitCode::Data, stage, s.path,
+    fail(ExitCode::Data, s.path,
          "no track found: expected lines (GPX track, KML LineString) or points (a CSV needs lon and lat columns)");
   std::vector<uint8_t> mine(covered.size(), 0);
   for (const auto& l : lines) mark_cells_near_line(*l, grid, footprint_m, mine);
@@ -263,11 +264,11 @@ long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footpr
 
 }  // namespace
 
-CoveredSource parse_covered_source(const std::string& text, const std::string& stage) {
+CoveredSource parse_covered_source(const std::string& text) {
   CoveredSource s;
   s.text = text;
   std::string rest = text;
-  if (rest.empty()) fail(ExitCode::Usage, stage, "", "--covered needs a file");
+  if (rest.empty()) fail(ExitCode::Usage, "", "--covered needs a file");
   if (!file_exists(rest)) {
     const size_t at = rest.rfind('@');
     if (at != std::string::npos && at > 0) {
@@ -275,9 +276,9 @@ CoveredSource parse_covered_source(const std::string& text, const std::string& s
       try {
         s.until_s = parse_duration_s(t, "covered");
       } catch (const Error&) {
-        fail(ExitCode::Usage, stage, "", "--covered '" + text + "': '" + t + "' after @ is not a time (e.g. @12min)");
+        fail(ExitCode::Usage, "", "--covered '" + text + "': '" + t + "' after @ is not a time (e.g. @12min)");
       }
-      if (!(s.until_s >= 0)) fail(ExitCode::Usage, stage, "", "--covered '" + text + "': the time after @ must not be negative");
+      if (!(s.until_s >= 0)) fail(ExitCode::Usage, "", "--covered '" + text + "': the time after @ must not be negative");
       rest = rest.substr(0, at);
     }
   }
@@ -291,10 +292,10 @@ CoveredSource parse_covered_source(const std::string& text, const std::string& s
         char* end = nullptr;
         const long long id = std::strtoll(item.c_str(), &end, 10);
         if (item.empty() || *end != '\0' || id < 1)
-          fail(ExitCode::Usage, stage, "", "--covered '" + text + "': mission ids after ':' must be whole numbers >= 1, like RECORD.gpkg:1,3");
+          fail(ExitCode::Usage, "", "--covered '" + text + "': mission ids after ':' must be whole numbers >= 1, like RECORD.gpkg:1,3");
         s.mission_ids.push_back(id);
       }
-      if (s.mission_ids.empty()) fail(ExitCode::Usage, stage, "", "--covered '" + text + "': no mission id after ':'");
+      if (s.mission_ids.empty()) fail(ExitCode::Usage, "", "--covered '" + text + "': no mission id after ':'");
       rest = rest.substr(0, colon);
     }
   }
@@ -337,30 +338,30 @@ void mark_cells_near_line(const OGRLineString& line, const geo::CellGrid& grid, 
 CoveredFromSource mark_covered(const std::string& text, const geo::CellGrid& grid, const CoverageReadOptions& o,
                                std::vector<uint8_t>& covered) {
   geo::init_gdal();
-  const std::string& stage = o.stage;
-  const CoveredSource s = parse_covered_source(text, stage);
+  const DefaultStage stage("plan");
+  const CoveredSource s = parse_covered_source(text);
   if (covered.size() != size_t(grid.rows) * grid.cols) covered.assign(size_t(grid.rows) * grid.cols, 0);
-  if (!file_exists(s.path)) fail(ExitCode::Input, stage, s.path, "no such file (--covered)");
+  if (!file_exists(s.path)) fail(ExitCode::Input, s.path, "no such file (--covered)");
   std::error_code ec;
-  if (fs::is_directory(s.path, ec)) fail(ExitCode::Input, stage, s.path, "is a directory, not a --covered source");
+  if (fs::is_directory(s.path, ec)) fail(ExitCode::Input, s.path, "is a directory, not a --covered source");
   CoveredFromSource r;
   r.source = text;
-  if (is_heatcover_record(s.path, stage)) {
+  if (is_heatcover_record(s.path)) {
     r.kind = "record";
-    r.cells = from_record(s, grid, stage, covered);
+    r.cells = from_record(s, grid, covered);
     return r;
   }
   if (!s.mission_ids.empty())
-    fail(ExitCode::Usage, stage, s.path, "mission ids (':ID') apply to a mission record only; this is not one");
+    fail(ExitCode::Usage, s.path, "mission ids (':ID') apply to a mission record only; this is not one");
   if (is_routes_geojson(s.path)) {
     r.kind = "routes";
-    r.cells = from_routes(s, grid, stage, covered);
+    r.cells = from_routes(s, grid, covered);
     return r;
   }
   if (std::isfinite(s.until_s))
-    fail(ExitCode::Usage, stage, s.path, "a time ('@T') applies to a mission record or routes file only; a flown track is what was flown");
+    fail(ExitCode::Usage, s.path, "a time ('@T') applies to a mission record or routes file only; a flown track is what was flown");
   r.kind = "track";
-  r.cells = from_track(s, grid, o.footprint_m, stage, covered);
+  r.cells = from_track(s, grid, o.footprint_m, covered);
   return r;
 }
 

@@ -29,12 +29,11 @@ struct CoveredSource {
 };
 
 // Splits SOURCE into file, mission ids and time; throws Error(Usage) on a bad suffix.
-CoveredSource parse_covered_source(const std::string& text, const std::string& stage);
+CoveredSource parse_covered_source(const std::string& text);
 
 struct CoverageReadOptions {
   // Width of the camera's ground swath, centred on a flown track; 0 = the cell size.
   double footprint_m = 0;
-  std::string stage = "plan";
 };
 
 struct CoveredFromSource {

@@ -43,16 +43,16 @@ int export_command(int argc, char** argv) {
     std::cout << out::export_formats_help();
     return 0;
   }
-  if (input.empty()) fail(ExitCode::Usage, stage, "", "missing the routes file (heatcover export ROUTES.geojson -o OUT)");
-  if (output.empty()) fail(ExitCode::Usage, stage, "", "missing -o OUT");
-  finish_export_options(e, args.vm, common, stage);
-  if (!common.output_format.empty()) o.format = out::export_format_from_name(common.output_format, stage).name;
+  if (input.empty()) fail(ExitCode::Usage, "", "missing the routes file (heatcover export ROUTES.geojson -o OUT)");
+  if (output.empty()) fail(ExitCode::Usage, "", "missing -o OUT");
+  finish_export_options(e, args.vm, common);
+  if (!common.output_format.empty()) o.format = out::export_format_from_name(common.output_format).name;
   out::validate(o);
 
-  const out::RoutesDocument routes = out::read_routes_geojson(input, stage);
+  const out::RoutesDocument routes = out::read_routes_geojson(input);
   const auto written = out::export_routes(routes, output, o);
   for (const auto& w : written)
-    if (w != "-") log_info(stage, "wrote " + w);
+    if (w != "-") log_info("wrote " + w);
   return 0;
 }
 

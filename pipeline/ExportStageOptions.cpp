@@ -36,17 +36,15 @@ void add_export_options(po::options_description& desc, ExportCli& e, StageScope 
       ("camera", po::bool_switch(&o.camera_trigger), ".plan/.waypoints: take one image (MAV_CMD_IMAGE_START_CAPTURE) at the launch and every covered cell");
 }
 
-void finish_export_options(ExportCli& e, const po::variables_map& vm, const CommonOptions& common,
-                           const std::string& stage) {
+void finish_export_options(ExportCli& e, const po::variables_map& vm, const CommonOptions& common) {
   out::ExportOptions& o = e.options;
-  o.stage = stage;
   // --uav 0 would read as "every UAV" (the library's unset value).
-  if (vm.count("uav") && o.uav == 0) fail(ExitCode::Usage, stage, "", "--uav must be 1 or more");
+  if (vm.count("uav") && o.uav == 0) fail(ExitCode::Usage, "", "--uav must be 1 or more");
   if (!e.flight.altitude.empty()) o.altitude_m = parse_length_m(e.flight.altitude, "altitude");
   if (!e.flight.speed.empty()) o.speed_mps = parse_speed_mps(e.flight.speed, "speed");
   if (!e.flight.hover.empty()) o.hover_s = parse_duration_s(e.flight.hover, "hover");
-  if (!e.end.empty()) o.end = out::mission_end_from_name(e.end, stage);
-  if (!e.firmware.empty()) o.firmware = out::firmware_from_name(e.firmware, stage);
+  if (!e.end.empty()) o.end = out::mission_end_from_name(e.end);
+  if (!e.firmware.empty()) o.firmware = out::firmware_from_name(e.firmware);
   o.overwrite = common.overwrite;
   o.creation_options = common.creation_options;
 }

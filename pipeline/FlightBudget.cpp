@@ -28,21 +28,21 @@ double great_circle_m(double lon1, double lat1, double lon2, double lat2) {
 
 }  // namespace
 
-Reserve parse_reserve(const std::string& text, const std::string& stage) {
+Reserve parse_reserve(const std::string& text) {
   Reserve r;
   std::string t = text;
   while (!t.empty() && std::isspace(static_cast<unsigned char>(t.back()))) t.pop_back();
-  if (t.empty()) fail(ExitCode::Usage, stage, "", "--reserve is empty (give a share like 20%, a length like 1km or a time like 3min)");
+  if (t.empty()) fail(ExitCode::Usage, "", "--reserve is empty (give a share like 20%, a length like 1km or a time like 3min)");
   if (t.back() == '%') {
     t.pop_back();
     double pct = 0;
     try {
       pct = parse_number(t, "reserve");
     } catch (const Error&) {
-      fail(ExitCode::Usage, stage, "", "--reserve '" + text + "': not a percentage (like 20%)");
+      fail(ExitCode::Usage, "", "--reserve '" + text + "': not a percentage (like 20%)");
     }
     if (!(pct >= 0 && pct < 100))
-      fail(ExitCode::Usage, stage, "", "--reserve '" + text + "': the share must be from 0% to below 100%");
+      fail(ExitCode::Usage, "", "--reserve '" + text + "': the share must be from 0% to below 100%");
     if (pct > 0) r = {Reserve::Kind::Fraction, pct / 100};
     return r;
   }
@@ -50,9 +50,9 @@ Reserve parse_reserve(const std::string& text, const std::string& stage) {
   try {
     b = parse_budget(t, "reserve");
   } catch (const Error&) {
-    fail(ExitCode::Usage, stage, "", "--reserve '" + text + "': expected a share (20%), a length (1km) or a time (3min)");
+    fail(ExitCode::Usage, "", "--reserve '" + text + "': expected a share (20%), a length (1km) or a time (3min)");
   }
-  if (!(b.value >= 0)) fail(ExitCode::Usage, stage, "", "--reserve '" + text + "' must not be negative");
+  if (!(b.value >= 0)) fail(ExitCode::Usage, "", "--reserve '" + text + "' must not be negative");
   if (b.value > 0) r = {b.kind == heatcover::Budget::Kind::Length ? Reserve::Kind::Length : Reserve::Kind::Duration, b.value};
   return r;
 }
@@ -69,7 +69,7 @@ std::string format_reserve(const Reserve& r) {
 }
 
 heatcover::Budget budget_after_reserve(const heatcover::Budget& e, const Reserve& r, double speed_mps,
-                                       const std::string& stage, const std::string& who) {
+                                       const std::string& who) {
   heatcover::Budget out = e;
   const bool length = e.kind == heatcover::Budget::Kind::Length;
   switch (r.kind) {
@@ -79,14 +79,14 @@ heatcover::Budget budget_after_reserve(const heatcover::Budget& e, const Reserve
     case Reserve::Kind::Duration: out.value = e.value - (length ? r.value * speed_mps : r.value); break;
   }
   if (!(out.value > 0))
-    fail(ExitCode::Usage, stage, "",
+    fail(ExitCode::Usage, "",
          who + ": --reserve " + format_reserve(r) + " leaves nothing of the endurance " +
              (length ? format_length(e.value) : format_duration(e.value)));
   return out;
 }
 
-double ground_length_factor(const geo::CellGrid& grid, const std::string& stage, const std::string& path) {
-  geo::TransformPtr to_wgs = geo::make_transform(geo::grid_srs(grid, stage, path), geo::wgs84(), stage);
+double ground_length_factor(const geo::CellGrid& grid, const std::string& path) {
+  geo::TransformPtr to_wgs = geo::make_transform(geo::grid_srs(grid, path), geo::wgs84());
   const double c = grid.cell_size_m;
   const double w = grid.cols * c, h = grid.rows * c;
   const double dirs[4][2] = {{1, 0}, {0, 1}, {M_SQRT1_2, M_SQRT1_2}, {M_SQRT1_2, -M_SQRT1_2}};
@@ -101,7 +101,7 @@ double ground_length_factor(const geo::CellGrid& grid, const std::string& stage,
                                        great_circle_m(xs[0], ys[0], xs[1], ys[1]));
         factor = std::max(factor, ground / c);
       }
-  if (!(factor > 0)) fail(ExitCode::Crs, stage, path, "cannot transform the grid corners to WGS84");
+  if (!(factor > 0)) fail(ExitCode::Crs, path, "cannot transform the grid corners to WGS84");
   return factor * (1 + kRoundingMargin);
 }
 

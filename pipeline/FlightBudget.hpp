@@ -18,7 +18,7 @@ struct Reserve {
 };
 
 // "20%", "1.5km", "3min", "0". Throws Error(Usage) naming --reserve.
-Reserve parse_reserve(const std::string& text, const std::string& stage);
+Reserve parse_reserve(const std::string& text);
 // "20%", "1.5 km", "3 min", "none".
 std::string format_reserve(const Reserve& r);
 
@@ -26,7 +26,7 @@ std::string format_reserve(const Reserve& r);
 // reserve on a time budget is flown at speed_mps, and the other way round). Throws
 // Error(Usage) when nothing is left; `who` names the UAV in that message.
 heatcover::Budget budget_after_reserve(const heatcover::Budget& endurance, const Reserve& reserve,
-                                       double speed_mps, const std::string& stage, const std::string& who);
+                                       double speed_mps, const std::string& who);
 
 // The largest ratio, over the grid (corners, edge middles, centre; E, N and both diagonal
 // directions), of the ground length of a one-cell step to its grid length; ground lengths
@@ -34,7 +34,7 @@ heatcover::Budget budget_after_reserve(const heatcover::Budget& endurance, const
 // a ground station or a haversine check measures), with 0.05% more for the 7-decimal
 // coordinates of the exported waypoints. Route lengths in grid metres times this factor are
 // never shorter than what the autopilot flies.
-double ground_length_factor(const geo::CellGrid& grid, const std::string& stage, const std::string& path);
+double ground_length_factor(const geo::CellGrid& grid, const std::string& path);
 
 // The ground footprint (width, height in metres) of a nadir camera with these fields of
 // view at altitude_m above flat ground.

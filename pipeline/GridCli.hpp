@@ -22,12 +22,11 @@ void add_grid_options(po::options_description& desc, GridCli& g);
 // Parses and checks the combinations (exit 2): --grid-origin needs --grid-crs; --grid-from
 // excludes --grid-origin, --grid-crs, -t_srs and --cell-size; --grid-crs excludes -t_srs;
 // --srcwin excludes --projwin. Fills grid.placement (and needs vm for what was given).
-void finish_grid_options(const GridCli& g, const po::variables_map& vm, geo::GridOptions& grid,
-                         const std::string& stage);
+void finish_grid_options(const GridCli& g, const po::variables_map& vm, geo::GridOptions& grid);
 
 // The parsers (fuzzed in tests/fuzz/FuzzGridOptions.cpp); throw Error(Usage).
-geo::XY parse_grid_origin(const std::string& text, const std::string& stage);
-std::array<long long, 4> parse_srcwin(const std::vector<std::string>& tokens, const std::string& stage);
-std::array<double, 4> parse_projwin(const std::vector<std::string>& tokens, const std::string& stage);
+geo::XY parse_grid_origin(const std::string& text);
+std::array<long long, 4> parse_srcwin(const std::vector<std::string>& tokens);
+std::array<double, 4> parse_projwin(const std::vector<std::string>& tokens);
 
 }  // namespace heatcover::cli

@@ -33,13 +33,13 @@ int info_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  if (image.empty()) fail(ExitCode::Usage, "info", "", "missing IMAGE (see heatcover info --help)");
+  if (image.empty()) fail(ExitCode::Usage, "", "missing IMAGE (see heatcover info --help)");
   geo::GridOptions grid;
   geo::PixelReadOptions read;
-  finish_tile_options(t, args.vm, grid, read, nullptr, "info");
+  finish_tile_options(t, args.vm, grid, read, nullptr);
   geo::validate(grid);  // the library's range checks (describe_raster makes them too)
   geo::validate(read);
-  const geo::StdinRaster input(image, "info");
+  const geo::StdinRaster input(image);
   geo::RasterInfo info = geo::describe_raster(input.path(), grid, read);
   info.path = image;
   std::cout << geo::raster_info_json(info) << "\n";

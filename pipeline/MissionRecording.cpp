@@ -95,7 +95,7 @@ out::MissionRecord make_mission_record(const PlannedMission& m, const PlanOption
     r.options_json += std::string(r.options_json.find(':') == std::string::npos ? "" : ", ") + "\"separation\": " + sep.Format(CPLJSONObject::PrettyFormat::Plain) + " }";
   }
   for (const auto& [role, path] : inputs.files)
-    if (!path.empty()) r.inputs.push_back(out::describe_input(path, role, options.stage));
+    if (!path.empty()) r.inputs.push_back(out::describe_input(path, role));
   r.grid_crs_wkt = m.heat.grid.crs_wkt;
   r.cell_size_m = m.heat.grid.cell_size_m;
   r.routes = m.routes;
@@ -118,7 +118,7 @@ out::MissionRecord make_mission_record(const PlannedMission& m, const PlanOption
   } else if (options.launch_lonlat.size() == 1) {
     r.launch_lonlat.assign(m.routes.uavs.size(), options.launch_lonlat.front());
   }
-  r.cells = out::cells_from_heat(m.heat, m.routes, false, options.stage);
+  r.cells = out::cells_from_heat(m.heat, m.routes, false);
   return r;
 }
 

@@ -58,7 +58,7 @@ int missions_command(int argc, char** argv) {
   for (auto& a : arg_text) arg_ptrs.push_back(a.data());
   ParsedArgs args = parse(stage, argc, arg_ptrs.data(), all, pos, common);
   if (deprecated_record && !args.help)
-    log_warning(stage, "--record FILE is deprecated here: give the record positionally (heatcover missions FILE); "
+    log_warning("--record FILE is deprecated here: give the record positionally (heatcover missions FILE); "
                        "--record means \"append the mission to FILE\" in plan and run");
   if (args.help) {
     print_help(stage, "RECORD [--show ID [--waypoints]] [--json] [--add ROUTES.geojson [--heat HEAT.tif]] [--progress] [--coverage -o FILE] [--positions-at T -o FILE]",
@@ -69,23 +69,23 @@ int missions_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  if (file.empty()) fail(ExitCode::Usage, stage, "", "missing the mission record (heatcover missions RECORD)");
+  if (file.empty()) fail(ExitCode::Usage, "", "missing the mission record (heatcover missions RECORD)");
   // --progress (a common option: missions has no long work to draw) prints the search's progress.
   progress_table = common.progress;
   if (int(coverage) + int(progress_table) + int(!positions_at_text.empty()) + int(!add.empty()) + int(args.vm.count("show") > 0) > 1)
-    fail(ExitCode::Usage, stage, "", "give one of --add, --show, --coverage, --progress, --positions-at");
+    fail(ExitCode::Usage, "", "give one of --add, --show, --coverage, --progress, --positions-at");
   if ((coverage || !positions_at_text.empty()) && output.empty())
-    fail(ExitCode::Usage, stage, "", std::string(coverage ? "--coverage" : "--positions-at") + " needs -o FILE");
+    fail(ExitCode::Usage, "", std::string(coverage ? "--coverage" : "--positions-at") + " needs -o FILE");
   if (!output.empty() && !coverage && positions_at_text.empty())
-    fail(ExitCode::Usage, stage, "", "-o applies to --coverage and --positions-at");
+    fail(ExitCode::Usage, "", "-o applies to --coverage and --positions-at");
   if (coverage) {
-    check_writable_target(output, common.overwrite, stage);
-    out::write_coverage_layer(file, output, common.output_format, common.overwrite, stage);
-    log_info(stage, "wrote the coverage of " + file + " to " + output);
+    check_writable_target(output, common.overwrite);
+    out::write_coverage_layer(file, output, common.output_format, common.overwrite);
+    log_info("wrote the coverage of " + file + " to " + output);
     return 0;
   }
   if (progress_table) {
-    const auto rows = out::record_progress(file, stage);
+    const auto rows = out::record_progress(file);
     std::printf("%-7s  %7s  %12s  %12s  %7s  %12s  %7s\n", "mission", "cells", "R", "heat_total", "R/heat", "bound",
                 "R/bound");
     for (const auto& r : rows) {
@@ -112,12 +112,12 @@ int missions_command(int argc, char** argv) {
     try {
       t = parse_duration_s(positions_at_text, "positions-at");
     } catch (const Error& e) {
-      fail(ExitCode::Usage, stage, "", e.message());
+      fail(ExitCode::Usage, "", e.message());
     }
-    if (!(t >= 0)) fail(ExitCode::Usage, stage, "", "--positions-at must not be negative");
-    check_writable_target(output, common.overwrite, stage);
-    const long long id = mission > 0 ? mission : out::last_mission(file, stage);
-    const auto at = out::positions_at(file, id, t, stage);
+    if (!(t >= 0)) fail(ExitCode::Usage, "", "--positions-at must not be negative");
+    check_writable_target(output, common.overwrite);
+    const long long id = mission > 0 ? mission : out::last_mission(file);
+    const auto at = out::positions_at(file, id, t);
     std::string csv = "uav,lon,lat,endurance_left,sortie,mission,time_s\n";
     for (const auto& p : at) {
       char b[256];
@@ -125,44 +125,42 @@ int missions_command(int argc, char** argv) {
                     id, t);
       csv += b;
     }
-    AtomicOutput o(output, common.overwrite, stage);
+    AtomicOutput o(output, common.overwrite);
     {
       std::FILE* f = std::fopen(o.temp_path().c_str(), "wb");
       if (!f || std::fwrite(csv.data(), 1, csv.size(), f) != csv.size() || std::fclose(f) != 0)
-        fail(ExitCode::Output, stage, output, "cannot write");
+        fail(ExitCode::Output, output, "cannot write");
     }
     o.commit();
-    log_info(stage, std::to_string(at.size()) + " UAVs of mission " + std::to_string(id) + " in flight at " +
+    log_info(std::to_string(at.size()) + " UAVs of mission " + std::to_string(id) + " in flight at " +
                         format_duration(t) + " -> " + output);
     return 0;
   }
   if (!add.empty()) {
     out::MissionRecord m;
     m.command_line = command_line();
-    m.routes = out::read_routes_geojson(add, stage);
-    m.inputs.push_back(out::describe_input(add, "routes", stage));
+    m.routes = out::read_routes_geojson(add);
+    m.inputs.push_back(out::describe_input(add, "routes"));
     m.cell_size_m = m.routes.cell_size_m;
     if (!heat.empty()) {
       geo::HeatReadOptions ro;
-      ro.stage = stage;
       const auto raster = geo::read_heat_raster(heat, ro);
-      m.inputs.push_back(out::describe_input(heat, "heat", stage));
+      m.inputs.push_back(out::describe_input(heat, "heat"));
       m.grid_crs_wkt = raster.grid.crs_wkt;
       m.cell_size_m = raster.grid.cell_size_m;
-      m.cells = out::cells_from_heat(raster, m.routes, false, stage);
+      m.cells = out::cells_from_heat(raster, m.routes, false);
     }
     out::MissionRecordOptions ro;
-    ro.stage = stage;
     const long long id = out::append_mission(file, m, ro);
     std::printf("%lld\n", id);
-    log_info(stage, "recorded mission " + std::to_string(id) + " in " + file);
+    log_info("recorded mission " + std::to_string(id) + " in " + file);
     return 0;
   }
   if (args.vm.count("show")) {
-    std::cout << out::mission_json(file, show, waypoints, stage);
+    std::cout << out::mission_json(file, show, waypoints);
     return 0;
   }
-  const auto missions = out::list_missions(file, stage);
+  const auto missions = out::list_missions(file);
   if (json) {
     CPLJSONArray a;
     for (const auto& m : missions) {

@@ -33,21 +33,21 @@ int plan_command(int argc, char** argv) {
     return 0;
   }
   pipeline::PlanOptions& opt = p.options;
-  if (opt.heat_path.empty()) fail(ExitCode::Usage, "plan", "", "no heat raster given (heatcover plan HEAT.tif -o ROUTES.geojson)");
-  if (output.empty()) fail(ExitCode::Usage, "plan", "", "no output given (-o ROUTES.geojson, or -o - for stdout)");
-  finish_plan_options(p, args.vm, "plan");
+  if (opt.heat_path.empty()) fail(ExitCode::Usage, "", "no heat raster given (heatcover plan HEAT.tif -o ROUTES.geojson)");
+  if (output.empty()) fail(ExitCode::Usage, "", "no output given (-o ROUTES.geojson, or -o - for stdout)");
+  finish_plan_options(p, args.vm);
   pipeline::validate(opt);  // the library's range checks, before any file is touched
 
   // Refuse an existing output before any work is done.
-  check_writable_target(output, common.overwrite, "plan");
-  if (!p.record.empty()) out::check_record_appendable(p.record, "plan");
+  check_writable_target(output, common.overwrite);
+  if (!p.record.empty()) out::check_record_appendable(p.record);
   const ProgressFn progress = make_progress(common);
   const pipeline::PlannedMission m = pipeline::plan_mission(opt, progress);
   out::RoutesWriteOptions wo;
   wo.overwrite = common.overwrite;
   out::write_routes_geojson(m.routes, output, wo);
 
-  for (const auto& line : plan_summary_lines(m)) log_info("plan", line);
+  for (const auto& line : plan_summary_lines(m)) log_info(line);
   if (!p.record.empty()) {
     pipeline::RecordInputs inputs;
     inputs.files = {{"heat", opt.heat_path == "-" ? std::string() : opt.heat_path},
@@ -55,12 +55,11 @@ int plan_command(int argc, char** argv) {
                     {"launch-file", p.launch_file},
                     {"resume", opt.resume_path}};
     for (const auto& c : opt.covered_sources)
-      inputs.files.push_back({"covered", pipeline::parse_covered_source(c, "plan").path});
+      inputs.files.push_back({"covered", pipeline::parse_covered_source(c).path});
     out::MissionRecordOptions ro;
-    ro.stage = "plan";
     const long long id = out::append_mission(
         p.record, pipeline::make_mission_record(m, opt, inputs, pipeline::plan_options_json(opt)), ro);
-    log_info("plan", "recorded mission " + std::to_string(id) + " in " + p.record);
+    log_info("recorded mission " + std::to_string(id) + " in " + p.record);
   }
   return 0;
 }

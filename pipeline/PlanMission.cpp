@@ -11,6 +11,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/GridCrs.hpp"
@@ -43,7 +44,7 @@ void limit_range(PlannedMission& m, const PlanOptions& o) {
     for (size_t b = a + 1; b < starts.size(); ++b) {
       const double d = std::hypot(starts[a].row - starts[b].row, starts[a].col - starts[b].col) * cell * factor;
       if (d > o.max_range_m)
-        fail(ExitCode::Infeasible, o.stage, o.heat_path,
+        fail(ExitCode::Infeasible, o.heat_path,
              "--max-range " + format_length(o.max_range_m) + ": two launch sites are " + format_length(d) +
                  " apart; with several sites only cells in range of every site are planned, so the range "
                  "must cover the distance between the sites (or plan each site on its own)");
@@ -61,7 +62,7 @@ void limit_range(PlannedMission& m, const PlanOptions& o) {
       if (b && g.in_graph(cell_rc)) ++newly;
     }
   m.graph.set_blocked(blocked);
-  log_info(o.stage, "--max-range " + format_length(o.max_range_m) + ": " + std::to_string(newly) +
+  log_info("--max-range " + format_length(o.max_range_m) + ": " + std::to_string(newly) +
                         " cells with heat beyond range are not planned");
 }
 
@@ -71,12 +72,11 @@ void apply_covered(PlannedMission& m, const PlanOptions& o) {
   std::vector<uint8_t> mask(size_t(grid.rows) * grid.cols, 0);
   CoverageReadOptions co;
   co.footprint_m = o.footprint_m;
-  co.stage = o.stage;
   for (const auto& src : o.covered_sources) {
     const CoveredFromSource r = mark_covered(src, grid, co, mask);
     m.covered_from.push_back({r.source, r.kind, r.cells});
     if (r.cells == 0)
-      log_warning(o.stage, "--covered " + src + ": no cell of the heat raster (check the source's CRS and extent)");
+      log_warning("--covered " + src + ": no cell of the heat raster (check the source's CRS and extent)");
   }
   m.graph.set_precovered(mask);
   m.precovered_cells = 0;
@@ -107,27 +107,26 @@ std::optional<plan::Cell> nearest_usable(const plan::HeatGraph& g, plan::Cell c)
 // --resume: the listed UAVs start where they are with what they have left and return to
 // their launch cell; the others are dropped.
 void apply_resume(PlannedMission& m, const PlanOptions& o) {
-  const std::string& st = o.stage;
   const std::string& path = o.resume_path;
-  const UavPositions pos = read_positions(path, st);
+  const UavPositions pos = read_positions(path);
   const geo::CellGrid& grid = m.heat.grid;
-  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, st, o.heat_path), st);
+  geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, o.heat_path));
   std::vector<UavPosition> order = pos.uavs;
   std::sort(order.begin(), order.end(), [](const UavPosition& a, const UavPosition& b) { return a.uav < b.uav; });
   plan::Fleet resumed;
   for (const auto& p : order) {
     const std::string who = "uav " + std::to_string(p.uav);
     if (p.uav > int(m.fleet.uavs.size()))
-      fail(ExitCode::Data, st, path,
+      fail(ExitCode::Data, path,
            who + " is not in the fleet (" + std::to_string(m.fleet.uavs.size()) + " UAVs: give the first plan's --uavs and launch options)");
     char ll[96];
     std::snprintf(ll, sizeof ll, "%.7f,%.7f", p.lon, p.lat);
     double x = p.lon, y = p.lat;
-    if (!to_grid->Transform(1, &x, &y)) fail(ExitCode::Crs, st, path, who + ": cannot transform " + ll + " to the grid CRS");
+    if (!to_grid->Transform(1, &x, &y)) fail(ExitCode::Crs, path, who + ": cannot transform " + ll + " to the grid CRS");
     const auto cell = grid.cell_at(x, y);
-    if (!cell) fail(ExitCode::Infeasible, st, path, who + " at " + ll + " is outside the heat raster");
+    if (!cell) fail(ExitCode::Infeasible, path, who + " at " + ll + " is outside the heat raster");
     const auto start = nearest_usable(m.graph, {(*cell)[0], (*cell)[1]});
-    if (!start) fail(ExitCode::Infeasible, st, path, who + ": no usable cell to start from");
+    if (!start) fail(ExitCode::Infeasible, path, who + ": no usable cell to start from");
     plan::Uav u = m.fleet.uavs[size_t(p.uav - 1)];
     const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[size_t(p.uav - 1)];
     heatcover::Budget left = e;
@@ -139,13 +138,13 @@ void apply_resume(PlannedMission& m, const PlanOptions& o) {
         left.kind = e.kind;
       }
       if (left.value > e.value * (1 + 1e-9))
-        fail(ExitCode::Data, st, path,
+        fail(ExitCode::Data, path,
              who + ": endurance_left " +
                  (left.kind == heatcover::Budget::Kind::Length ? format_length(left.value) : format_duration(left.value)) +
                  " is more than its endurance " +
                  (e.kind == heatcover::Budget::Kind::Length ? format_length(e.value) : format_duration(e.value)));
     }
-    const heatcover::Budget usable = budget_after_reserve(left, o.reserve, o.speed_mps, st, who);
+    const heatcover::Budget usable = budget_after_reserve(left, o.reserve, o.speed_mps, who);
     u.home = u.start;
     u.start = *start;
     u.start_s = 0;
@@ -160,7 +159,7 @@ void apply_resume(PlannedMission& m, const PlanOptions& o) {
     if (u.return_to_start) {
       const double home = plan::step_length(u.start, *u.home);
       if (!u.budget.fits(home, m.graph.precovered(u.start) ? 0 : 1))
-        fail(ExitCode::Infeasible, st, path,
+        fail(ExitCode::Infeasible, path,
              who + ": what it has left does not bring it back to its launch (" +
                  format_length(home * grid.cell_size_m * u.budget.ground_factor) + " away); land it or give --no-return");
     }
@@ -172,7 +171,7 @@ void apply_resume(PlannedMission& m, const PlanOptions& o) {
   m.fleet = resumed;
   m.resumes_mission = pos.mission;
   m.resumes_at_s = pos.time_s;
-  log_info(st, "--resume: " + std::to_string(resumed.uavs.size()) + " UAVs re-planned from their positions, " +
+  log_info("--resume: " + std::to_string(resumed.uavs.size()) + " UAVs re-planned from their positions, " +
                    std::to_string(lost) + " dropped");
 }
 
@@ -215,7 +214,6 @@ plan::Separation fleet_separation(const PlannedMission& m) {
 }
 
 plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, const PlanOptions& o) {
-  const std::string& st = o.stage;
   plan::Fleet fleet;
   std::vector<plan::Cell> starts;
   // Every UAV covers at least its start cell, so more UAVs than cells cannot all be used.
@@ -223,23 +221,23 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
   for (int r = 0; r < graph.rows(); ++r)
     for (int c = 0; c < graph.cols(); ++c) usable_cells += graph.usable({r, c}) ? 1 : 0;
   if (o.uavs > usable_cells)
-    fail(ExitCode::Infeasible, st, o.heat_path,
+    fail(ExitCode::Infeasible, o.heat_path,
          std::to_string(o.uavs) + " UAVs but only " + std::to_string(usable_cells) +
              " cells with heat to fly over; use at most " + std::to_string(usable_cells) + " UAVs");
   if (!o.launch_lonlat.empty()) {
-    geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, st, o.heat_path), st);
+    geo::TransformPtr to_grid = geo::make_transform(geo::wgs84(), geo::grid_srs(grid, o.heat_path));
     for (const auto& [lon, lat] : o.launch_lonlat) {
       double x = lon, y = lat;
       char buf[96];
       std::snprintf(buf, sizeof buf, "%.7f,%.7f", lon, lat);
       if (!to_grid->Transform(1, &x, &y))
-        fail(ExitCode::Crs, st, o.heat_path, std::string("cannot transform launch point ") + buf + " to the grid CRS");
+        fail(ExitCode::Crs, o.heat_path, std::string("cannot transform launch point ") + buf + " to the grid CRS");
       const auto cell = grid.cell_at(x, y);
       if (!cell)
-        fail(ExitCode::Infeasible, st, o.heat_path, std::string("launch point ") + buf + " is outside the heat raster");
+        fail(ExitCode::Infeasible, o.heat_path, std::string("launch point ") + buf + " is outside the heat raster");
       const plan::Cell c{(*cell)[0], (*cell)[1]};
       if (!graph.usable(c))
-        fail(ExitCode::Infeasible, st, o.heat_path,
+        fail(ExitCode::Infeasible, o.heat_path,
              std::string("launch point ") + buf + " is on a no-data or no-fly cell (row " +
                  std::to_string(c.row) + ", col " + std::to_string(c.col) + ")");
       starts.push_back(c);
@@ -249,18 +247,18 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
       const plan::Cell cell{r, c};
       const std::string rc = std::to_string(r) + "," + std::to_string(c);
       if (!graph.inside(cell))
-        fail(ExitCode::Infeasible, st, o.heat_path,
+        fail(ExitCode::Infeasible, o.heat_path,
              "start cell " + rc + " is outside the heat raster (" + std::to_string(graph.rows()) +
                  " rows x " + std::to_string(graph.cols()) + " cols)");
       if (!graph.usable(cell))
-        fail(ExitCode::Infeasible, st, o.heat_path, "start cell " + rc + " is a no-data or no-fly cell");
+        fail(ExitCode::Infeasible, o.heat_path, "start cell " + rc + " is a no-data or no-fly cell");
       starts.push_back(cell);
     }
   } else {
     starts = plan::random_start_cells(graph, o.uavs, o.seed);
-    if (starts.empty()) fail(ExitCode::Infeasible, st, o.heat_path, "no usable cell to start from");
+    if (starts.empty()) fail(ExitCode::Infeasible, o.heat_path, "no usable cell to start from");
   }
-  const double ground_factor = ground_length_factor(grid, st, o.heat_path);
+  const double ground_factor = ground_length_factor(grid, o.heat_path);
   std::vector<plan::Cell> placed;
   for (int i = 0; i < o.uavs; ++i) {
     plan::Uav u;
@@ -274,7 +272,7 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
     const heatcover::Budget& e = o.endurance.size() == 1 ? o.endurance[0] : o.endurance[size_t(i)];
     // The planner's budget: the endurance less the reserve, with grid lengths scaled to the
     // longest ground length a grid step can have (what the autopilot flies).
-    const heatcover::Budget usable = budget_after_reserve(e, o.reserve, o.speed_mps, st, where_uav(size_t(i)));
+    const heatcover::Budget usable = budget_after_reserve(e, o.reserve, o.speed_mps, where_uav(size_t(i)));
     u.budget.cell_size_m = grid.cell_size_m;
     u.budget.speed_mps = o.speed_mps;
     u.budget.hover_s = o.hover_s;
@@ -295,7 +293,7 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
     if (!u.budget.fits(one_step, 2)) {
       const double need_m = one_step * grid.cell_size_m;
       const double need_s = u.budget.time_s(one_step, 2);
-      fail(ExitCode::Infeasible, st, o.heat_path,
+      fail(ExitCode::Infeasible, o.heat_path,
            where_uav(size_t(i)) + ": endurance " +
                (e.kind == heatcover::Budget::Kind::Length ? format_length(e.value) : format_duration(e.value)) +
                " is too short for one " + format_length(grid.cell_size_m) + " step (needs at least " +
@@ -307,9 +305,10 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
 }
 
 out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOptions& o) {
+  const DefaultStage stage("plan");
   const geo::CellGrid& grid = m.heat.grid;
-  const OGRSpatialReference grid_srs = geo::grid_srs(grid, o.stage, o.heat_path);
-  geo::TransformPtr to_wgs = geo::make_transform(grid_srs, geo::wgs84(), o.stage);
+  const OGRSpatialReference grid_srs = geo::grid_srs(grid, o.heat_path);
+  geo::TransformPtr to_wgs = geo::make_transform(grid_srs, geo::wgs84());
 
   out::RoutesDocument doc;
   doc.algorithm = m.plan.algorithm;
@@ -351,7 +350,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     {
       const heatcover::Budget& e = u < m.uav_endurance.size() ? m.uav_endurance[u]
                                    : o.endurance.size() == 1 ? o.endurance[0] : o.endurance[u];
-      const double kept = e.value - budget_after_reserve(e, o.reserve, o.speed_mps, o.stage, where_uav(u)).value;
+      const double kept = e.value - budget_after_reserve(e, o.reserve, o.speed_mps, where_uav(u)).value;
       const bool length = e.kind == heatcover::Budget::Kind::Length;
       ur.endurance_m = length ? tidy(e.value) : 0;
       ur.endurance_s = length ? 0 : tidy(e.value);
@@ -373,7 +372,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
       ys.push_back(c.y);
     }
     if (!xs.empty() && !to_wgs->Transform(int(xs.size()), xs.data(), ys.data()))
-      fail(ExitCode::Crs, o.stage, o.heat_path, "cannot transform waypoints to WGS84");
+      fail(ExitCode::Crs, o.heat_path, "cannot transform waypoints to WGS84");
     for (const auto& w : r.waypoints)
       ur.farthest_m = std::max(ur.farthest_m, std::hypot(w.cell.row - uav.end_cell().row, w.cell.col - uav.end_cell().col) *
                                                    grid.cell_size_m * uav.budget.ground_factor);
@@ -429,81 +428,82 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
 }
 
 void validate(const PlanOptions& o) {
-  const std::string& st = o.stage;
+  const DefaultStage stage("plan");
   if (o.uavs < 1 || o.uavs > geo::kMaxUavs)
-    fail(ExitCode::Usage, st, "", "--uavs must be between 1 and " + std::to_string(geo::kMaxUavs));
-  if (o.endurance.empty()) fail(ExitCode::Usage, st, "", "--endurance is required (a length like 10.8km or a time like 25min)");
+    fail(ExitCode::Usage, "", "--uavs must be between 1 and " + std::to_string(geo::kMaxUavs));
+  if (o.endurance.empty()) fail(ExitCode::Usage, "", "--endurance is required (a length like 10.8km or a time like 25min)");
   if (o.endurance.size() != 1 && int(o.endurance.size()) != o.uavs)
-    fail(ExitCode::Usage, st, "", "--endurance given " + std::to_string(o.endurance.size()) +
+    fail(ExitCode::Usage, "", "--endurance given " + std::to_string(o.endurance.size()) +
                                       " times for " + std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
   for (const auto& b : o.endurance)
-    if (!(b.value > 0)) fail(ExitCode::Usage, st, "", "--endurance must be positive");
+    if (!(b.value > 0)) fail(ExitCode::Usage, "", "--endurance must be positive");
   for (size_t i = 0; i < o.endurance.size(); ++i)
-    budget_after_reserve(o.endurance[i], o.reserve, o.speed_mps > 0 ? o.speed_mps : 1, st,
+    budget_after_reserve(o.endurance[i], o.reserve, o.speed_mps > 0 ? o.speed_mps : 1,
                          o.endurance.size() == 1 ? std::string("every UAV") : where_uav(i));
   if (!o.launch_lonlat.empty() && !o.start_cells.empty())
-    fail(ExitCode::Usage, st, "", "give --launch or --start-cell, not both");
+    fail(ExitCode::Usage, "", "give --launch or --start-cell, not both");
   const size_t nl = o.launch_lonlat.size(), ns = o.start_cells.size();
   if (nl > 1 && int(nl) != o.uavs)
-    fail(ExitCode::Usage, st, "", "--launch given " + std::to_string(nl) + " times for " +
+    fail(ExitCode::Usage, "", "--launch given " + std::to_string(nl) + " times for " +
                                       std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
   if (ns > 1 && int(ns) != o.uavs)
-    fail(ExitCode::Usage, st, "", "--start-cell given " + std::to_string(ns) + " times for " +
+    fail(ExitCode::Usage, "", "--start-cell given " + std::to_string(ns) + " times for " +
                                       std::to_string(o.uavs) + " UAVs (give it once or once per UAV)");
-  if (!(o.speed_mps > 0)) fail(ExitCode::Usage, st, "", "--speed must be positive");
-  if (!(o.hover_s >= 0)) fail(ExitCode::Usage, st, "", "--hover must not be negative");
-  if (!(o.altitude_m > 0)) fail(ExitCode::Usage, st, "", "--altitude must be positive");
+  if (!(o.speed_mps > 0)) fail(ExitCode::Usage, "", "--speed must be positive");
+  if (!(o.hover_s >= 0)) fail(ExitCode::Usage, "", "--hover must not be negative");
+  if (!(o.altitude_m > 0)) fail(ExitCode::Usage, "", "--altitude must be positive");
   if ((o.camera_hfov_deg > 0) != (o.camera_vfov_deg > 0))
-    fail(ExitCode::Usage, st, "", "give both --camera-hfov and --camera-vfov");
+    fail(ExitCode::Usage, "", "give both --camera-hfov and --camera-vfov");
   if (!(o.camera_hfov_deg >= 0 && o.camera_hfov_deg < 180))
-    fail(ExitCode::Usage, st, "", "--camera-hfov must be between 0 and 180 degrees");
+    fail(ExitCode::Usage, "", "--camera-hfov must be between 0 and 180 degrees");
   if (!(o.camera_vfov_deg >= 0 && o.camera_vfov_deg < 180))
-    fail(ExitCode::Usage, st, "", "--camera-vfov must be between 0 and 180 degrees");
-  if (!(o.altitude_step_m >= 0) || !std::isfinite(o.altitude_step_m)) fail(ExitCode::Usage, st, "", "--altitude-step must not be negative");
-  if (!(o.stagger_s >= 0) || !std::isfinite(o.stagger_s)) fail(ExitCode::Usage, st, "", "--stagger must not be negative");
-  if (!(o.min_separation_m >= 0) || !std::isfinite(o.min_separation_m)) fail(ExitCode::Usage, st, "", "--min-separation must not be negative");
-  if (!(o.max_range_m >= 0) || !std::isfinite(o.max_range_m)) fail(ExitCode::Usage, st, "", "--max-range must be positive");
+    fail(ExitCode::Usage, "", "--camera-vfov must be between 0 and 180 degrees");
+  if (!(o.altitude_step_m >= 0) || !std::isfinite(o.altitude_step_m)) fail(ExitCode::Usage, "", "--altitude-step must not be negative");
+  if (!(o.stagger_s >= 0) || !std::isfinite(o.stagger_s)) fail(ExitCode::Usage, "", "--stagger must not be negative");
+  if (!(o.min_separation_m >= 0) || !std::isfinite(o.min_separation_m)) fail(ExitCode::Usage, "", "--min-separation must not be negative");
+  if (!(o.max_range_m >= 0) || !std::isfinite(o.max_range_m)) fail(ExitCode::Usage, "", "--max-range must be positive");
   if (const std::string bad = plan::profile_problem(o.vehicle); !bad.empty())
-    fail(ExitCode::Usage, st, "", "vehicle profile '" + o.vehicle.name + "': " + bad);
-  if (o.sorties < 1) fail(ExitCode::Usage, st, "", "--sorties must be 1 or more");
-  if (!(o.turnaround_s >= 0) || !std::isfinite(o.turnaround_s)) fail(ExitCode::Usage, st, "", "--turnaround must not be negative");
+    fail(ExitCode::Usage, "", "vehicle profile '" + o.vehicle.name + "': " + bad);
+  if (o.sorties < 1) fail(ExitCode::Usage, "", "--sorties must be 1 or more");
+  if (!(o.turnaround_s >= 0) || !std::isfinite(o.turnaround_s)) fail(ExitCode::Usage, "", "--turnaround must not be negative");
   if (o.sorties > 1 && !o.return_to_launch)
-    fail(ExitCode::Usage, st, "", "--sorties " + std::to_string(o.sorties) + " needs every sortie to end at its launch: drop --no-return");
-  if (!(o.footprint_m >= 0) || !std::isfinite(o.footprint_m)) fail(ExitCode::Usage, st, "", "--footprint must be positive");
-  if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, st, "", "--footprint applies to --covered tracks only");
+    fail(ExitCode::Usage, "", "--sorties " + std::to_string(o.sorties) + " needs every sortie to end at its launch: drop --no-return");
+  if (!(o.footprint_m >= 0) || !std::isfinite(o.footprint_m)) fail(ExitCode::Usage, "", "--footprint must be positive");
+  if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, "", "--footprint applies to --covered tracks only");
   if (o.sorties > 1 && !o.resume_path.empty())
-    fail(ExitCode::Usage, st, "", "--resume re-plans the sortie in flight; plan the later sorties with --covered and --sorties");
-  plan::validate(o.planner, o.algorithm, st);
+    fail(ExitCode::Usage, "", "--resume re-plans the sortie in flight; plan the later sorties with --covered and --sorties");
+  plan::validate(o.planner, o.algorithm);
 }
 
 PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const ProgressFn& progress) {
+  const DefaultStage stage("plan");
   validate(o);
-  const plan::PlannerEntry& planner = plan::planner_entry(o.algorithm, o.stage);
+  const plan::PlannerEntry& planner = plan::planner_entry(o.algorithm);
   PlannedMission m;
   m.heat = std::move(heat);
   m.graph = plan::HeatGraph(m.heat.grid.rows, m.heat.grid.cols, m.heat.heat);
   if (!o.no_fly_path.empty()) {
-    geo::NoFlyZones zones = geo::read_no_fly(o.no_fly_path, m.heat.grid, o.stage);
+    geo::NoFlyZones zones = geo::read_no_fly(o.no_fly_path, m.heat.grid);
     m.graph.set_blocked(zones.blocked);
     m.no_fly_wkt = std::move(zones.wgs84_wkt);
     // A zone that misses the grid is usually a CRS mix-up (lon/lat swapped, a layer without
     // its .prj): the plan is valid but the operator should know nothing was avoided.
     if (zones.blocked_cells == 0)
-      log_warning(o.stage, o.no_fly_path + ": no no-fly polygon touches the grid (" + std::to_string(zones.polygons) +
+      log_warning(o.no_fly_path + ": no no-fly polygon touches the grid (" + std::to_string(zones.polygons) +
                                " polygons, 0 cells blocked); check the zones' CRS");
     else
-      log_info(o.stage, "no-fly: " + std::to_string(zones.polygons) + " polygons, " +
+      log_info("no-fly: " + std::to_string(zones.polygons) + " polygons, " +
                             std::to_string(zones.blocked_cells) + " cells blocked");
   }
   if (!o.covered_sources.empty()) apply_covered(m, o);
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
   if (o.camera_hfov_deg > 0) {
     const std::string w = camera_footprint_warning(o.camera_hfov_deg, o.camera_vfov_deg, o.altitude_m, m.heat.grid.cell_size_m);
-    if (!w.empty()) log_warning(o.stage, w);
+    if (!w.empty()) log_warning(w);
   }
   if (o.max_range_m > 0) limit_range(m, o);
   if (!o.resume_path.empty()) apply_resume(m, o);
-  report_progress(progress, 0.05, "planning", o.stage);
+  report_progress(progress, 0.05, "planning");
   m.uav_count = int(m.fleet.uavs.size());
   if (o.sorties > 1) {
     const plan::Fleet uavs = m.fleet;
@@ -515,7 +515,7 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   // Anytime planners: Ctrl-C during the search ends it with the best plan so far, which
   // is then written as usual (a second Ctrl-C aborts the writing cleanly).
   if (planner.has(plan::PlannerCapability::Anytime) && cancel_requested()) {
-    log_warning(o.stage, "interrupted: keeping the best plan found so far");
+    log_warning("interrupted: keeping the best plan found so far");
     reset_cancel();
   }
   // Cells searched before (--covered) earn nothing, whoever planned the route.
@@ -523,7 +523,7 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   // The planners go through RouteBuilder; this independent check guards the contract.
   const auto problems = plan::check_plan(m.graph, m.fleet, m.plan);
   if (!problems.empty())
-    fail(ExitCode::Internal, o.stage, o.heat_path, o.algorithm + " made an invalid plan: " + problems.front());
+    fail(ExitCode::Internal, o.heat_path, o.algorithm + " made an invalid plan: " + problems.front());
   m.metrics = plan::compute_metrics(m.graph, m.fleet, m.plan);
   if (o.sorties > 1) {
     // Sortie s takes off when sortie s - 1 has landed, plus the turnaround.
@@ -543,16 +543,16 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
                   format_length(o.min_separation_m).c_str(), vehicle_label(m, size_t(m.separation.a)).c_str(),
                   vehicle_label(m, size_t(m.separation.b)).c_str(),
                   m.separation.min_m, m.separation.time_s);
-    fail(ExitCode::Infeasible, o.stage, o.heat_path, buf);
+    fail(ExitCode::Infeasible, o.heat_path, buf);
   }
-  report_progress(progress, 1.0, "planned", o.stage);
+  report_progress(progress, 1.0, "planned");
   return m;
 }
 
 PlannedMission plan_mission(const PlanOptions& o, const ProgressFn& progress) {
+  const DefaultStage stage("plan");
   validate(o);
   geo::HeatReadOptions ro;
-  ro.stage = o.stage;
   return plan_mission(geo::read_heat_raster(o.heat_path, ro), o, progress);
 }
 

@@ -73,7 +73,6 @@ struct PlanOptions {
   // have left, back to their launch cell; the others are dropped (pipeline/ResumePositions.hpp).
   std::string resume_path;
   plan::PlannerOptions planner;
-  std::string stage = "plan";
 };
 
 struct CoveredSourceCount {
@@ -106,7 +105,7 @@ struct PlannedMission {
 };
 
 // The checks of the option values and their combinations (fleet size, budgets, launches,
-// ranges, sorties, the planner's limits), one line each, Error(Usage) naming options.stage.
+// ranges, sorties, the planner's limits), one line each, Error(Usage) naming the open stage (DefaultStage "plan").
 // plan_mission calls it first.
 void validate(const PlanOptions& options);
 

@@ -9,7 +9,7 @@
 namespace heatcover::pipeline {
 
 // After tile: styles a GeoPackage cell grid (other drivers and stdout: nothing).
-void style_cell_grid(const std::string& path, const std::string& driver, const std::string& stage);
+void style_cell_grid(const std::string& path, const std::string& driver);
 
 // After classify: heat.qml/heat.class.qml beside the heat raster (not for stdout) and the
 // styles of a GeoPackage --classes-out.

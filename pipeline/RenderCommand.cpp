@@ -12,7 +12,6 @@ int render_command(int argc, char** argv) {
   CommonOptions common;
   std::string heat, routes_path, output;
   out::RenderOptions o;
-  o.stage = stage;
   po::options_description desc("Options");
   desc.add_options()
       ("heat", po::value(&heat), "heat raster (heat.tif from classify, - = stdin)")
@@ -31,18 +30,18 @@ int render_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  if (heat.empty()) fail(ExitCode::Usage, stage, "", "missing the heat raster (heatcover render HEAT.tif [ROUTES] -o PNG)");
-  if (output.empty()) fail(ExitCode::Usage, stage, "", "missing -o PNG");
-  if (o.map_size_px < 50 || o.map_size_px > 20000) fail(ExitCode::Usage, stage, "", "--size must be in 50..20000");
-  if (heat == "-" && routes_path == "-") fail(ExitCode::Usage, stage, "", "only one input can come from stdin");
+  if (heat.empty()) fail(ExitCode::Usage, "", "missing the heat raster (heatcover render HEAT.tif [ROUTES] -o PNG)");
+  if (output.empty()) fail(ExitCode::Usage, "", "missing -o PNG");
+  if (o.map_size_px < 50 || o.map_size_px > 20000) fail(ExitCode::Usage, "", "--size must be in 50..20000");
+  if (heat == "-" && routes_path == "-") fail(ExitCode::Usage, "", "only one input can come from stdin");
   o.overwrite = common.overwrite;
   if (routes_path.empty()) {
     out::render_quicklook(heat, nullptr, output, o);
   } else {
-    const out::RoutesDocument routes = out::read_routes_geojson(routes_path, stage);
+    const out::RoutesDocument routes = out::read_routes_geojson(routes_path);
     out::render_quicklook(heat, &routes, output, o);
   }
-  if (output != "-") log_info(stage, "wrote " + output);
+  if (output != "-") log_info("wrote " + output);
   return 0;
 }
 

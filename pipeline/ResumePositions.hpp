@@ -31,6 +31,6 @@ struct UavPositions {
 
 // Throws Error(Input) when unreadable, Error(Data) for a missing or bad uav field, a
 // duplicated uav, a bad endurance_left or sortie, a geometry that is not a point, no point.
-UavPositions read_positions(const std::string& path, const std::string& stage);
+UavPositions read_positions(const std::string& path);
 
 }  // namespace heatcover::pipeline

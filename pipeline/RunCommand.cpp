@@ -48,12 +48,12 @@ int run_command(int argc, char** argv) {
   }
   // Every file of DIR has its fixed format (its name says which): -of would be dropped.
   if (!common.output_format.empty())
-    fail(ExitCode::Usage, "run", "", "-of '" + common.output_format +
+    fail(ExitCode::Usage, "", "-of '" + common.output_format +
          "': run writes each output in its own fixed format (see heatcover run --help); "
          "use the stage commands to write other formats");
-  finish_classify_options(c, args.vm, common, "run");
-  finish_plan_options(p, args.vm, "run");
-  finish_export_options(e, args.vm, common, "run");
+  finish_classify_options(c, args.vm, common);
+  finish_plan_options(p, args.vm);
+  finish_export_options(e, args.vm, common);
   o.classify = c.options;
   o.plan = p.options;
   o.export_options = e.options;
@@ -68,7 +68,7 @@ int run_command(int argc, char** argv) {
 
   const pipeline::RunResult r = pipeline::run_mission(o, make_progress(common));
   const auto& cls = r.classification;
-  log_info("run", std::to_string(r.mission.graph.vertex_count()) + " cells with data in a " +
+  log_info(std::to_string(r.mission.graph.vertex_count()) + " cells with data in a " +
                       std::to_string(r.mission.heat.grid.rows) + " x " +
                       std::to_string(r.mission.heat.grid.cols) + " grid of " +
                       format_length(r.mission.heat.grid.cell_size_m) + " cells");
@@ -76,9 +76,9 @@ int run_command(int argc, char** argv) {
   for (size_t k = 0; k < cls.model_classes.size() && k < cls.predicted_per_class.size(); ++k)
     classes += (classes.empty() ? "" : ", ") + cls.model_classes[k] + " " +
                std::to_string(cls.predicted_per_class[k]);
-  if (!classes.empty()) log_info("run", "classes: " + classes);
-  for (const auto& line : plan_summary_lines(r.mission)) log_info("run", line);
-  log_info("run", "mission " + std::to_string(r.mission_id) + " recorded; outputs in " + o.output_dir + ": " +
+  if (!classes.empty()) log_info("classes: " + classes);
+  for (const auto& line : plan_summary_lines(r.mission)) log_info(line);
+  log_info("mission " + std::to_string(r.mission_id) + " recorded; outputs in " + o.output_dir + ": " +
                       r.files_summary);
   return 0;
 }

@@ -48,7 +48,7 @@ class WorkFolder {
     std::error_code ec;
     fs::remove_all(path_, ec);
     if (!fs::create_directories(path_, ec))
-      fail(ExitCode::Output, kStage, target.string(), "cannot create a working folder beside it: " + ec.message());
+      fail(ExitCode::Output, target.string(), "cannot create a working folder beside it: " + ec.message());
   }
   ~WorkFolder() {
     std::error_code ec;
@@ -64,7 +64,7 @@ class WorkFolder {
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
-  if (!out) fail(ExitCode::Output, kStage, path, "cannot write");
+  if (!out) fail(ExitCode::Output, path, "cannot write");
 }
 
 // report.json: the classification report (when there was training) and the plan totals.
@@ -130,20 +130,17 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
 
 void validate(const RunOptions& o) {
   const ScopedStage stage(kStage);
-  if (o.output_dir.empty()) fail(ExitCode::Usage, kStage, "", "no output folder given (-o DIR)");
+  if (o.output_dir.empty()) fail(ExitCode::Usage, "", "no output folder given (-o DIR)");
   if (o.image.empty() && o.classify.landcover.empty())
-    fail(ExitCode::Usage, kStage, "", "no image given (heatcover run IMAGE --labels LABELS -o DIR)");
+    fail(ExitCode::Usage, "", "no image given (heatcover run IMAGE --labels LABELS -o DIR)");
   // The stages' own checks, as the stages will see their options (run names their files).
   classify::ClassifyOptions c = o.classify;
   c.image = o.image;
   c.output = "heat.tif";
   c.classes_format.clear();
   classify::validate(c);
-  PlanOptions p = o.plan;
-  p.stage = kStage;
-  validate(p);
+  validate(o.plan);
   out::ExportOptions e = o.export_options;
-  e.stage = kStage;
   e.uav = 0;
   out::validate(e);
   geo::PixelReadOptions cells_read;
@@ -151,27 +148,28 @@ void validate(const RunOptions& o) {
   geo::validate(cells_read);
   // An unbudgeted return home.
   if (o.export_options.end == out::MissionEnd::Rtl && !o.plan.return_to_launch)
-    fail(ExitCode::Usage, kStage, "", "--end rtl with --no-return: the way home would not be budgeted; use --end land or --end loiter");
+    fail(ExitCode::Usage, "", "--end rtl with --no-return: the way home would not be budgeted; use --end land or --end loiter");
 }
 
 RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
+  const DefaultStage stage(kStage);
   validate(o);
   const fs::path dir(o.output_dir);
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    fail(ExitCode::Output, kStage, o.output_dir, "exists and is not a folder");
+    fail(ExitCode::Output, o.output_dir, "exists and is not a folder");
   // Refuse before any work: files run would replace (mission.gpkg is appended to).
   if (fs::is_directory(dir, ec) && !o.overwrite) {
     for (const auto& e : fs::directory_iterator(dir, ec)) {
       const std::string name = e.path().filename().string();
       if (name != kRecordName && name != kLegacyRecordName && name[0] != '.')
-        fail(ExitCode::Output, kStage, o.output_dir,
+        fail(ExitCode::Output, o.output_dir,
              "folder is not empty (holds " + name + "); use --overwrite to replace heatcover's files in it");
     }
   }
-  for (const auto& r : o.records) out::check_record_appendable(r, kStage);
+  for (const auto& r : o.records) out::check_record_appendable(r);
   // The run folder's own record, when an earlier run left one (the folder may not exist yet).
-  if (!earlier_record(dir).empty()) out::check_record_appendable(earlier_record(dir).string(), kStage);
+  if (!earlier_record(dir).empty()) out::check_record_appendable(earlier_record(dir).string());
 
   WorkFolder work(dir);
   RunResult result;
@@ -187,9 +185,10 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
     t.read.max_pixels_per_cell = o.cells_max_pixels_per_cell;
     t.threads = o.classify.threads;
     const geo::TileResult tiled = geo::tile_image(t, scaled(progress, 0.0, 0.15));
-    style_cell_grid(t.output, tiled.driver, "tile");
+    const ScopedStage tile_stage("tile");  // the cell grid's style, as `tile` adds it
+    style_cell_grid(t.output, tiled.driver);
   }
-  report_progress(progress, 0.15, "tiled", kStage);
+  report_progress(progress, 0.15, "tiled");
 
   // 2. classify onto the same grid (classify derives it from the image exactly as tile
   // does, so run and the shell pipe classify -> plan -> export give the same heat).
@@ -203,27 +202,32 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   c.overwrite = false;
   result.classification = classify::run_classify(c, scaled(progress, 0.15, 0.5));
   style_classify_outputs(c, result.classification);
-  log_info("classify", result.classification.summary);
+  {
+    const ScopedStage classify_stage("classify");  // the summary line `classify` prints
+    log_info(result.classification.summary);
+  }
 
   // 3. plan on the heat raster just written.
   PlanOptions p = o.plan;
   p.heat_path = work.file(run_file::heat);
-  p.stage = "plan";
-  result.mission = plan_mission(p, scaled(progress, 0.5, 0.85));
-  out::RoutesWriteOptions wo;
-  wo.stage = "plan";
-  write_routes_geojson(result.mission.routes, work.file(run_file::routes), wo);
-  // Export what the file says (coordinates rounded as written), so every format matches
-  // routes.geojson exactly, as it does when the stages are chained through files or pipes.
-  result.mission.routes = out::read_routes_geojson(work.file(run_file::routes), "export");
+  {
+    const ScopedStage plan_stage("plan");
+    result.mission = plan_mission(p, scaled(progress, 0.5, 0.85));
+    write_routes_geojson(result.mission.routes, work.file(run_file::routes), out::RoutesWriteOptions{});
+  }
 
   // 4. export for QGIS and the ground stations, and the quick look.
-  out::ExportAllOptions ea = run_export_all_options(o.export_options);
-  ea.export_options.stage = "export";
-  ea.export_options.heat_path = work.file(run_file::heat);
-  ea.export_options.overwrite = false;
-  out::export_all(result.mission.routes, work.path().string(), ea);
-  report_progress(progress, 0.92, "exported", kStage);
+  {
+    const ScopedStage export_stage("export");
+    // Export what the file says (coordinates rounded as written), so every format matches
+    // routes.geojson exactly, as it does when the stages are chained through files or pipes.
+    result.mission.routes = out::read_routes_geojson(work.file(run_file::routes));
+    out::ExportAllOptions ea = run_export_all_options(o.export_options);
+    ea.export_options.heat_path = work.file(run_file::heat);
+    ea.export_options.overwrite = false;
+    out::export_all(result.mission.routes, work.path().string(), ea);
+  }
+  report_progress(progress, 0.92, "exported");
 
   // 5. the mission record: DIR/mission.gpkg keeps the missions of earlier runs.
   RunFacts facts;
@@ -233,13 +237,13 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   const std::string existing_record = earlier_record(dir).string();
   ec.clear();
   if (!existing_record.empty()) fs::copy_file(existing_record, work.file(kRecordName), ec);
-  if (ec) fail(ExitCode::Output, kStage, existing_record, "cannot copy the mission record: " + ec.message());
+  if (ec) fail(ExitCode::Output, existing_record, "cannot copy the mission record: " + ec.message());
   RecordInputs inputs;
   inputs.files = {{"image", o.image},           {"labels", o.classify.labels},
                   {"class-map", o.classify.label_options.class_map},
                   {"model", o.classify.model_in}, {"landcover", o.classify.landcover},
                   {"no-fly", o.plan.no_fly_path}, {"launch-file", o.launch_file}, {"resume", o.plan.resume_path}};
-  for (const auto& src : o.plan.covered_sources) inputs.files.push_back({"covered", parse_covered_source(src, "run").path});
+  for (const auto& src : o.plan.covered_sources) inputs.files.push_back({"covered", parse_covered_source(src).path});
   CPLJSONObject extra, classify_json;
   classify_json.Add("profile", o.classify.profile);
   classify_json.Add("cell_size_m", o.classify.grid.cell_size_m);
@@ -250,10 +254,14 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   std::string extra_text = extra.Format(CPLJSONObject::PrettyFormat::Plain);
   extra_text = extra_text.substr(1, extra_text.size() - 2);  // members only, without { }
   const std::string options_json = plan_options_json(p, extra_text);
-  const out::MissionRecord record = make_mission_record(result.mission, p, inputs, options_json);
-  out::MissionRecordOptions ro;
-  ro.stage = "record";
-  result.mission_id = out::append_mission(work.file(kRecordName), record, ro);
+  const out::MissionRecord record = [&] {
+    const ScopedStage plan_stage("plan");  // the inputs are hashed as `plan --record` does
+    return make_mission_record(result.mission, p, inputs, options_json);
+  }();
+  {
+    const ScopedStage record_stage("record");
+    result.mission_id = out::append_mission(work.file(kRecordName), record);
+  }
 
   write_text(work.file(run_file::report), run_report(classify_report, result.mission, names));
   fs::remove(classify_report, ec);
@@ -262,13 +270,13 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   result.files_summary = run_outputs_summary(result.mission.routes, facts);
 
   // 6. move everything into DIR (each rename is atomic), then the extra records.
-  report_progress(progress, 0.97, "moving into place", kStage);
+  report_progress(progress, 0.97, "moving into place");
   fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) fail(ExitCode::Output, kStage, o.output_dir, "cannot create the folder");
+  if (!fs::is_directory(dir, ec)) fail(ExitCode::Output, o.output_dir, "cannot create the folder");
   for (const auto& name : names) {
     const fs::path from = work.path() / name;
     fs::rename(from, dir / name, ec);
-    if (ec) fail(ExitCode::Output, kStage, (dir / name).string(), "cannot move into place: " + ec.message());
+    if (ec) fail(ExitCode::Output, (dir / name).string(), "cannot move into place: " + ec.message());
     result.files.push_back((dir / name).string());
     // heat.tif's class names travel in its side file.
     if (name == run_file::heat && fs::exists(from.string() + ".aux.xml", ec))
@@ -276,9 +284,10 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   }
   for (const auto& r : o.records) {
     if (fs::equivalent(r, dir / kRecordName, ec)) continue;
-    out::append_mission(r, record, ro);
+    const ScopedStage record_stage("record");
+    out::append_mission(r, record);
   }
-  report_progress(progress, 1.0, "done", kStage);
+  report_progress(progress, 1.0, "done");
   return result;
 }
 

@@ -72,7 +72,7 @@ void require_run_outputs(const std::string& work_dir, const std::string& dest_di
   std::error_code ec;
   for (const auto& name : names)
     if (!std::filesystem::is_regular_file(std::filesystem::path(work_dir) / name, ec))
-      fail(ExitCode::Internal, "run", (std::filesystem::path(dest_dir) / name).string(),
+      fail(ExitCode::Internal, (std::filesystem::path(dest_dir) / name).string(),
            "expected output was not written; nothing was moved into the folder");
 }
 

@@ -14,10 +14,10 @@
 
 namespace heatcover::cli {
 
-plan::FleetOrder order_option(const std::string& s, const std::string& stage) {
+plan::FleetOrder order_option(const std::string& s) {
   if (s == "round-robin") return plan::FleetOrder::RoundRobin;
   if (s == "sequential") return plan::FleetOrder::Sequential;
-  fail(ExitCode::Usage, stage, "", "--order '" + s + "': expected round-robin or sequential");
+  fail(ExitCode::Usage, "", "--order '" + s + "': expected round-robin or sequential");
 }
 
 void add_seed_option(po::options_description& desc, uint64_t& seed, const char* help) {
@@ -47,11 +47,11 @@ void add_svrec_options(po::options_description& desc, plan::PlannerOptions& plan
 }
 
 void finish_search_options(plan::PlannerOptions& planner, const po::variables_map& vm, const std::string& time_limit,
-                           long iterations, const std::string& stage) {
+                           long iterations) {
   try {
     planner.time_limit_s = parse_duration_s(time_limit, "time-limit");
   } catch (const Error& e) {
-    fail(ExitCode::Usage, stage, "", e.message());
+    fail(ExitCode::Usage, "", e.message());
   }
   if (vm.count("iterations")) {
     // Any negative count is refused by plan::validate, as written.
@@ -126,11 +126,10 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
   add_tile_options(desc, c.tile, tile);
 }
 
-void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
-                             const std::string& stage) {
+void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common) {
   classify::ClassifyOptions& o = c.options;
   geo::PixelReadOptions read;
-  finish_tile_options(c.tile, vm, o.grid, read, &o.threads, stage);
+  finish_tile_options(c.tile, vm, o.grid, read, &o.threads);
   o.src_nodata = read.src_nodata;
   if (!c.reduce.empty()) o.landcover_options.reduce = classify::parse_reduce(c.reduce);
   o.features.context = !c.no_context;
@@ -144,7 +143,7 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   }
   if (c.heat_from == "argmax") o.heat_from = classify::ClassifyOptions::HeatFrom::Argmax;
   else if (c.heat_from == "expected") o.heat_from = classify::ClassifyOptions::HeatFrom::Expected;
-  else fail(ExitCode::Usage, stage, "", "--heat-from '" + c.heat_from + "': expected argmax or expected");
+  else fail(ExitCode::Usage, "", "--heat-from '" + c.heat_from + "': expected argmax or expected");
   o.classes_format = common.output_format;
   o.creation_options = common.creation_options;
   o.overwrite = common.overwrite;
@@ -199,16 +198,15 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
   if (scope == StageScope::Command) add_threads_option(desc, p.threads);
 }
 
-void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage) {
+void finish_plan_options(PlanCli& p, const po::variables_map& vm) {
   pipeline::PlanOptions& opt = p.options;
-  opt.stage = stage;
   for (const auto& e : p.endurance) opt.endurance.push_back(parse_budget(e, "endurance"));
   for (const auto& l : p.launch) opt.launch_lonlat.push_back(parse_lonlat(l, "launch"));
   for (const auto& s : p.start_cell) opt.start_cells.push_back(parse_rowcol(s, "start-cell"));
   if (!p.launch_file.empty()) {
     // One launch point per UAV from the file (a site's `uavs` field repeats it).
-    if (!p.launch.empty()) fail(ExitCode::Usage, stage, "", "give --launch or --launch-file, not both");
-    const auto sites = geo::read_launch_file(p.launch_file, stage);
+    if (!p.launch.empty()) fail(ExitCode::Usage, "", "give --launch or --launch-file, not both");
+    const auto sites = geo::read_launch_file(p.launch_file);
     opt.launch_lonlat = geo::launch_points_per_uav(sites);
     for (const auto& s : sites)
       for (int i = 0; i < s.uavs; ++i) opt.launch_site_names.push_back(s.name);
@@ -218,9 +216,9 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
     for (size_t k : {p.endurance.size(), opt.launch_lonlat.size(), p.start_cell.size()}) n = std::max(n, k);
     opt.uavs = int(n);
   }
-  if (p.with_return && p.no_return) fail(ExitCode::Usage, stage, "", "give --return or --no-return, not both");
+  if (p.with_return && p.no_return) fail(ExitCode::Usage, "", "give --return or --no-return, not both");
   opt.return_to_launch = !p.no_return;
-  opt.reserve = pipeline::parse_reserve(p.reserve, stage);
+  opt.reserve = pipeline::parse_reserve(p.reserve);
   auto angle = [&](const std::string& text, const char* option) {
     std::string t = text;
     if (t.size() > 3 && t.compare(t.size() - 3, 3, "deg") == 0) t.erase(t.size() - 3);
@@ -228,7 +226,7 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
     try {
       v = parse_number(t, option);
     } catch (const Error&) {
-      fail(ExitCode::Usage, stage, "", std::string("--") + option + " '" + text + "': expected degrees, like 84deg");
+      fail(ExitCode::Usage, "", std::string("--") + option + " '" + text + "': expected degrees, like 84deg");
     }
     // 0 is the library's "not given": a zero angle is out of range too.
     return v > 0 ? v : 180.0;
@@ -237,7 +235,7 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
   if (!p.camera_vfov.empty()) opt.camera_vfov_deg = angle(p.camera_vfov, "camera-vfov");
   opt.turnaround_s = parse_duration_s(p.turnaround, "turnaround");
   if (vm.count("turnaround") && opt.sorties == 1 && opt.turnaround_s > 0)
-    log_warning(stage, "--turnaround applies between sorties: it has no effect without --sorties 2 or more");
+    log_warning("--turnaround applies between sorties: it has no effect without --sorties 2 or more");
   if (!p.altitude_step.empty()) opt.altitude_step_m = parse_length_m(p.altitude_step, "altitude-step");
   if (!p.stagger.empty()) opt.stagger_s = parse_duration_s(p.stagger, "stagger");
   if (!p.min_separation.empty()) opt.min_separation_m = parse_length_m(p.min_separation, "min-separation");
@@ -252,19 +250,19 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::str
     // 0 is the library's "the cell size": a zero footprint is refused as written.
     if (!(opt.footprint_m > 0)) opt.footprint_m = -1;
   }
-  if (!p.vehicle.empty()) opt.vehicle = pipeline::read_vehicle_profile(p.vehicle, stage);
+  if (!p.vehicle.empty()) opt.vehicle = pipeline::read_vehicle_profile(p.vehicle);
   opt.speed_mps = !p.flight.speed.empty() ? parse_speed_mps(p.flight.speed, "speed") : opt.vehicle.cruise_speed_mps;
   opt.hover_s = !p.flight.hover.empty() ? parse_duration_s(p.flight.hover, "hover") : opt.vehicle.hover_s;
   // The profile's turn speed cannot exceed the cruise speed set here.
   opt.vehicle.cruise_speed_mps = opt.speed_mps;
   opt.vehicle.hover_s = opt.hover_s;
-  opt.planner.order = order_option(p.order, stage);
-  finish_search_options(opt.planner, vm, p.time_limit, p.iterations, stage);
+  opt.planner.order = order_option(p.order);
+  finish_search_options(opt.planner, vm, p.time_limit, p.iterations);
   opt.planner.seed = opt.seed;
   // Whichever option group declared --threads (run shares it with other stages).
   const std::string* threads = vm.count("threads") ? boost::any_cast<std::string>(&vm["threads"].value()) : nullptr;
-  if (threads && threads->empty()) fail(ExitCode::Usage, stage, "", "--threads '': expected a number of threads or ALL_CPUS");
-  opt.planner.threads = parse_threads(threads ? *threads : p.threads, stage);
+  if (threads && threads->empty()) fail(ExitCode::Usage, "", "--threads '': expected a number of threads or ALL_CPUS");
+  opt.planner.threads = parse_threads(threads ? *threads : p.threads);
 }
 
 std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {

@@ -33,14 +33,14 @@ namespace heatcover::cli {
 // of run already declares (--seed, --threads, --altitude, --speed, --hover).
 enum class StageScope { Command, Run };
 
-// --cell-size with units (core/Units.hpp); errors carry the command's stage name.
-double cell_size_option(const std::string& text, const std::string& stage);
+// --cell-size with units (core/Units.hpp); errors name the stage open (the command).
+double cell_size_option(const std::string& text);
 
 // --threads N | ALL_CPUS (tile, classify, plan, run, bench best and top): declared into
 // desc, bound to `threads`; threads_option gives the number (core/Threads.hpp
 // parse_threads; an empty --threads '' is refused).
 void add_threads_option(po::options_description& desc, std::string& threads);
-int threads_option(const po::variables_map& vm, const std::string& threads, const std::string& stage);
+int threads_option(const po::variables_map& vm, const std::string& threads);
 
 // --max-pixels-per-cell N: samples per cell side, for tile's statistics (0 = up to 128) or
 // classify's features (default 32, 0 = every pixel); one name, one meaning.
@@ -63,7 +63,7 @@ struct TileScope {
 void add_tile_options(po::options_description& desc, TileCli& t, TileScope scope);
 // Parses the units into grid, read and threads (threads may be null for info).
 void finish_tile_options(const TileCli& t, const po::variables_map& vm, geo::GridOptions& grid,
-                         geo::PixelReadOptions& read, int* threads, const std::string& stage);
+                         geo::PixelReadOptions& read, int* threads);
 
 // ---- classify group (classify, run); includes the tile group (classify tiles IMAGE here)
 struct ClassifyCli {
@@ -79,9 +79,8 @@ struct ClassifyCli {
   std::vector<std::string> labels;  // --labels, repeatable
 };
 void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope);
-// Parses the units and names; stage names the command in errors.
-void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common,
-                             const std::string& stage);
+// Parses the units and names; errors name the stage open (the command).
+void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const CommonOptions& common);
 
 // ---- flight group (plan, export): unset strings keep the default (plan: 40m and the
 // vehicle profile's; export: the routes file's).
@@ -99,11 +98,11 @@ void add_iterations_option(po::options_description& desc, long& iterations, cons
 void add_exchange_every_option(po::options_description& desc, long& exchange_every);
 void add_svrec_options(po::options_description& desc, plan::PlannerOptions& planner);  // --r-th, --box
 // "sequential" | "round-robin"
-plan::FleetOrder order_option(const std::string& text, const std::string& stage);
+plan::FleetOrder order_option(const std::string& text);
 // --time-limit (units) and --iterations into planner: --iterations alone is a fixed amount
 // of work (no time limit), the same plan on every machine.
 void finish_search_options(plan::PlannerOptions& planner, const po::variables_map& vm, const std::string& time_limit,
-                           long iterations, const std::string& stage);
+                           long iterations);
 
 // --algorithm (plan: one; bench paper and speed: repeatable), --return (plan, bench paper,
 // bench best), --trials (bench paper, best, sorties), --sizes and --kinds (bench best and
@@ -133,7 +132,7 @@ struct PlanCli {
 };
 
 void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scope);
-void finish_plan_options(PlanCli& p, const po::variables_map& vm, const std::string& stage);
+void finish_plan_options(PlanCli& p, const po::variables_map& vm);
 
 // ---- export group (export, run)
 struct ExportCli {
@@ -142,8 +141,7 @@ struct ExportCli {
   std::string firmware, end;
 };
 void add_export_options(po::options_description& desc, ExportCli& e, StageScope scope);
-void finish_export_options(ExportCli& e, const po::variables_map& vm, const CommonOptions& common,
-                           const std::string& stage);
+void finish_export_options(ExportCli& e, const po::variables_map& vm, const CommonOptions& common);
 
 // The stderr lines that close `plan` and `run`: fleet totals, then one line per UAV.
 std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m);

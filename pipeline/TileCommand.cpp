@@ -31,16 +31,16 @@ int tile_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  if (opt.image.empty()) fail(ExitCode::Usage, "tile", "", "missing IMAGE (see heatcover tile --help)");
-  if (opt.output.empty()) fail(ExitCode::Usage, "tile", "", "missing -o CELLS (see heatcover tile --help)");
+  if (opt.image.empty()) fail(ExitCode::Usage, "", "missing IMAGE (see heatcover tile --help)");
+  if (opt.output.empty()) fail(ExitCode::Usage, "", "missing -o CELLS (see heatcover tile --help)");
   opt.format = common.output_format;
   opt.creation_options = common.creation_options;
   opt.overwrite = common.overwrite;
-  finish_tile_options(t, args.vm, opt.grid, opt.read, &opt.threads, "tile");
+  finish_tile_options(t, args.vm, opt.grid, opt.read, &opt.threads);
   geo::validate(opt);  // the library's range checks (tile_image makes them too)
   const geo::TileResult r = geo::tile_image(opt, make_progress(common));
-  pipeline::style_cell_grid(opt.output, r.driver, "tile");
-  log_info("tile", std::to_string(r.info.grid.rows) + " x " + std::to_string(r.info.grid.cols) +
+  pipeline::style_cell_grid(opt.output, r.driver);
+  log_info(std::to_string(r.info.grid.rows) + " x " + std::to_string(r.info.grid.cols) +
                        " cells of " + format_length(r.info.grid.cell_size_m) + " in " +
                        r.info.grid_crs_id + " (" + std::to_string(r.cells_with_data) +
                        " with data) -> " + (opt.output == "-" ? std::string("stdout") : opt.output));

@@ -7,11 +7,11 @@
 
 namespace heatcover::cli {
 
-double cell_size_option(const std::string& text, const std::string& stage) {
+double cell_size_option(const std::string& text) {
   try {
     return parse_length_m(text, "cell-size");
   } catch (const Error& e) {
-    fail(ExitCode::Usage, stage, "", e.message());
+    fail(ExitCode::Usage, "", e.message());
   }
 }
 
@@ -20,10 +20,10 @@ void add_threads_option(po::options_description& desc, std::string& threads) {
       ("threads", po::value(&threads), "worker threads: N or ALL_CPUS (default: GDAL_NUM_THREADS if set, else ALL_CPUS; 1 = one thread). tile and classify read and compute rows of cells on them, the optimiser (--algorithm best) searches on them; the outputs are the same for any N (plans: for a given N with --iterations)");
 }
 
-int threads_option(const po::variables_map& vm, const std::string& threads, const std::string& stage) {
+int threads_option(const po::variables_map& vm, const std::string& threads) {
   if (vm.count("threads") && threads.empty())
-    fail(ExitCode::Usage, stage, "", "--threads '': expected a number of threads or ALL_CPUS");
-  return parse_threads(threads, stage);
+    fail(ExitCode::Usage, "", "--threads '': expected a number of threads or ALL_CPUS");
+  return parse_threads(threads);
 }
 
 void add_max_pixels_option(po::options_description& desc, int& value, PixelsFor what) {
@@ -45,19 +45,19 @@ void add_tile_options(po::options_description& desc, TileCli& t, TileScope scope
 }
 
 void finish_tile_options(const TileCli& t, const po::variables_map& vm, geo::GridOptions& grid,
-                         geo::PixelReadOptions& read, int* threads, const std::string& stage) {
-  grid.cell_size_m = cell_size_option(t.cell_size, stage);
+                         geo::PixelReadOptions& read, int* threads) {
+  grid.cell_size_m = cell_size_option(t.cell_size);
   grid.target_srs = t.t_srs;
-  finish_grid_options(t.grid, vm, grid, stage);
+  finish_grid_options(t.grid, vm, grid);
   if (!t.src_nodata.empty()) {
     try {
       read.src_nodata = parse_number(t.src_nodata, "src-nodata");
     } catch (const Error& e) {
-      fail(ExitCode::Usage, stage, "", e.message());
+      fail(ExitCode::Usage, "", e.message());
     }
   }
   read.max_pixels_per_cell = t.max_pixels;
-  if (threads) *threads = threads_option(vm, t.threads, stage);
+  if (threads) *threads = threads_option(vm, t.threads);
 }
 
 }  // namespace heatcover::cli

@@ -8,6 +8,6 @@
 
 namespace heatcover::pipeline {
 
-geo::DatasetPtr open_vector_input(const std::string& path, const std::string& stage);
+geo::DatasetPtr open_vector_input(const std::string& path);
 
 }  // namespace heatcover::pipeline

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "core/Units.hpp"
 
@@ -38,11 +39,10 @@ double* field(plan::VehicleProfile& v, const std::string& key) {
 struct Setter {
   plan::VehicleProfile& v;
   const std::string& path;
-  const std::string& stage;
   std::vector<std::string> seen;
 
   [[noreturn]] void bad(const std::string& where, const std::string& what) const {
-    fail(ExitCode::Data, stage, path, (where.empty() ? "" : where + ": ") + what);
+    fail(ExitCode::Data, path, (where.empty() ? "" : where + ": ") + what);
   }
   void set(const std::string& key, const std::string& value, bool is_string, const std::string& where) {
     for (const auto& s : seen)
@@ -70,10 +70,10 @@ struct Setter {
 
 }  // namespace
 
-plan::VehicleProfile parse_vehicle_profile(const std::string& text, const std::string& path,
-                                           const std::string& stage) {
+plan::VehicleProfile parse_vehicle_profile(const std::string& text, const std::string& path) {
+  const DefaultStage stage("plan");
   plan::VehicleProfile v = plan::default_quadcopter();
-  Setter s{v, path, stage, {}};
+  Setter s{v, path, {}};
   const std::string t = trim(text);
   if (t.empty()) s.bad("", "empty vehicle profile");
   if (t[0] == '{') {
@@ -113,22 +113,23 @@ plan::VehicleProfile parse_vehicle_profile(const std::string& text, const std::s
   return v;
 }
 
-plan::VehicleProfile read_vehicle_profile(const std::string& name, const std::string& stage) {
+plan::VehicleProfile read_vehicle_profile(const std::string& name) {
+  const DefaultStage stage("plan");
   if (name == "quadcopter") return plan::default_quadcopter();
   if (name == "paper") return plan::VehicleProfile{};
   VSIStatBufL st;
   if (VSIStatL(name.c_str(), &st) != 0)
-    fail(ExitCode::Input, stage, name, "no such vehicle profile (a file, or quadcopter or paper)");
-  if (VSI_ISDIR(st.st_mode)) fail(ExitCode::Input, stage, name, "is a directory, not a vehicle profile");
-  if (st.st_size > 1 << 20) fail(ExitCode::Data, stage, name, "more than 1 MB: not a vehicle profile");
+    fail(ExitCode::Input, name, "no such vehicle profile (a file, or quadcopter or paper)");
+  if (VSI_ISDIR(st.st_mode)) fail(ExitCode::Input, name, "is a directory, not a vehicle profile");
+  if (st.st_size > 1 << 20) fail(ExitCode::Data, name, "more than 1 MB: not a vehicle profile");
   GByte* bytes = nullptr;
   vsi_l_offset size = 0;
   if (!VSIIngestFile(nullptr, name.c_str(), &bytes, &size, 1 << 20))
-    fail(ExitCode::Input, stage, name, "cannot read the file");
+    fail(ExitCode::Input, name, "cannot read the file");
   std::string text(reinterpret_cast<const char*>(bytes), size_t(size));
   VSIFree(bytes);
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
-  return parse_vehicle_profile(text, name, stage);
+  return parse_vehicle_profile(text, name);
 }
 
 }  // namespace heatcover::pipeline

@@ -15,11 +15,10 @@ namespace heatcover::pipeline {
 // acceleration, no take-off or landing time: length / speed + hover), or a file path.
 // Throws Error: Input (unreadable), Data (bad contents: unknown key, not a number, a value
 // out of range), naming the file and the line or key.
-plan::VehicleProfile read_vehicle_profile(const std::string& name_or_path, const std::string& stage);
+plan::VehicleProfile read_vehicle_profile(const std::string& name_or_path);
 
 // The parser behind it: text of either format (JSON when its first non-blank character is
 // '{'); `path` only names the source in errors.
-plan::VehicleProfile parse_vehicle_profile(const std::string& text, const std::string& path,
-                                           const std::string& stage);
+plan::VehicleProfile parse_vehicle_profile(const std::string& text, const std::string& path);
 
 }  // namespace heatcover::pipeline

@@ -95,13 +95,14 @@ std::vector<PaperSetting> paper_settings() {
 
 HeatGraph scene_standin() { return random_heat_graph(19, 20, MapKind::Clustered, 2022); }
 
-void validate(const PaperBenchOptions& o, const std::string& stage) {
-  if (o.trials < 1 || o.trials > 100000) fail(ExitCode::Usage, stage, "", "--trials must be between 1 and 100000");
+void validate(const PaperBenchOptions& o) {
+  const DefaultStage stage("bench");
+  if (o.trials < 1 || o.trials > 100000) fail(ExitCode::Usage, "", "--trials must be between 1 and 100000");
   for (const auto& a : o.algorithms) {
-    planner_entry(a, stage);  // unknown names fail before any work
-    validate(o.planner, a, stage);
+    planner_entry(a);  // unknown names fail before any work
+    validate(o.planner, a);
   }
-  validate(o.planner, stage);
+  validate(o.planner);
 }
 
 PaperBenchResult run_paper_bench(const PaperBenchOptions& o, const ProgressFn& progress) {

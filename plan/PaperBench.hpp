@@ -73,8 +73,8 @@ struct PaperBenchResult {
 };
 
 // --trials from 1 to 100000, known algorithms, the planner's limits (plan::validate of
-// PlannerOptions): one line each, Error(Usage) naming `stage`. run_paper_bench calls it.
-void validate(const PaperBenchOptions& options, const std::string& stage = "bench");
+// PlannerOptions): one line each, Error(Usage) naming the open stage (DefaultStage "bench"). run_paper_bench calls it.
+void validate(const PaperBenchOptions& options);
 
 PaperBenchResult run_paper_bench(const PaperBenchOptions& options, const ProgressFn& progress);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::plan {
 namespace {
@@ -42,9 +43,10 @@ const PlannerEntry* find_planner(const std::string& name) {
   return nullptr;
 }
 
-const PlannerEntry& planner_entry(const std::string& name, const std::string& stage) {
+const PlannerEntry& planner_entry(const std::string& name) {
   if (const PlannerEntry* e = find_planner(name)) return *e;
-  fail(ExitCode::Usage, stage, "", "unknown algorithm '" + name + "' (known: " + planner_list() + ")");
+  const DefaultStage stage("plan");
+  fail(ExitCode::Usage, "", "unknown algorithm '" + name + "' (known: " + planner_list() + ")");
 }
 
 std::string planner_list(const std::string& separator) {
@@ -88,6 +90,12 @@ std::vector<std::string> planner_names() {
   return out;
 }
 
-std::unique_ptr<Planner> make_planner(const std::string& name) { return planner_entry(name).make(); }
+std::unique_ptr<Planner> make_planner(const std::string& name) {
+  const PlannerEntry& entry = [&]() -> const PlannerEntry& {
+    const ScopedStage stage("plan");  // an unknown name is the planner's error, under any caller
+    return planner_entry(name);
+  }();
+  return entry.make();
+}
 
 }  // namespace heatcover::plan

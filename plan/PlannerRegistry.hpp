@@ -53,8 +53,8 @@ void register_planner(PlannerEntry entry);
 const std::deque<PlannerEntry>& planner_registry();
 // The entry named name, or nullptr.
 const PlannerEntry* find_planner(const std::string& name);
-// The entry named name; throws Error(Usage) "unknown algorithm 'x' (known: ...)" (stage).
-const PlannerEntry& planner_entry(const std::string& name, const std::string& stage = "plan");
+// The entry named name; throws Error(Usage) "unknown algorithm 'x' (known: ...)" (the open stage, "plan" when none is).
+const PlannerEntry& planner_entry(const std::string& name);
 // "best, zigzag, greedy, heuristic-greedy, svrec, lookahead" (registration order).
 std::string planner_list(const std::string& separator = ", ");
 // The paper's planners (those with a paper_name), in registration order.

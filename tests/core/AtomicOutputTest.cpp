@@ -20,7 +20,7 @@ TEST(AtomicOutput, NothingAppearsUntilCommit) {
   const std::string dir = temp_dir("atomic");
   const std::string target = dir + "/out.txt";
   {
-    AtomicOutput out(target, false, "test");
+    AtomicOutput out(target, false);
     std::ofstream(out.temp_path()) << "hello";
     EXPECT_FALSE(file_exists(target));
     out.commit();
@@ -34,7 +34,7 @@ TEST(AtomicOutput, AbandonedOutputLeavesNoFileAndKeepsThePreviousOne) {
   const std::string target = dir + "/out.txt";
   std::ofstream(target) << "previous";
   {
-    AtomicOutput out(target, true, "test");
+    AtomicOutput out(target, true);
     std::ofstream(out.temp_path()) << "half";
   }
   EXPECT_EQ(read_file(target), "previous");
@@ -46,7 +46,7 @@ TEST(AtomicOutput, ExistingTargetNeedsOverwrite) {
   const std::string target = dir + "/out.txt";
   std::ofstream(target) << "mine";
   try {
-    AtomicOutput out(target, false, "tile");
+    AtomicOutput out(target, false);
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Output);
@@ -64,7 +64,7 @@ TEST(AtomicOutput, DevicesAndPipesAreNeverReplaced) {
   std::filesystem::create_symlink("/dev/null", link);
   for (const std::string& target : {fifo, link}) {
     try {
-      AtomicOutput out(target, true, "plan");
+      AtomicOutput out(target, true);
       FAIL() << target;
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ExitCode::Output);
@@ -77,18 +77,18 @@ TEST(AtomicOutput, DevicesAndPipesAreNeverReplaced) {
 }
 
 TEST(AtomicOutput, MissingFolderIsRefusedBeforeWriting) {
-  EXPECT_THROW(AtomicOutput("/nonexistent-folder-xyz/out.txt", false, "test"), Error);
+  EXPECT_THROW(AtomicOutput("/nonexistent-folder-xyz/out.txt", false), Error);
 }
 
 TEST(AtomicOutput, TemporaryKeepsTheExtension) {
   const std::string dir = temp_dir("atomic");
-  AtomicOutput out(dir + "/cells.gpkg", false, "test");
+  AtomicOutput out(dir + "/cells.gpkg", false);
   EXPECT_EQ(file_extension(out.temp_path()), "gpkg");
 }
 
 TEST(AtomicOutputSet, OneExistingTargetStopsAll) {
   const std::string dir = temp_dir("atomic");
   std::ofstream(dir + "/b.plan") << "x";
-  EXPECT_THROW(AtomicOutputSet({dir + "/a.plan", dir + "/b.plan"}, false, "export"), Error);
+  EXPECT_THROW(AtomicOutputSet({dir + "/a.plan", dir + "/b.plan"}, false), Error);
   EXPECT_EQ(list_dir(dir).size(), 1u);
 }

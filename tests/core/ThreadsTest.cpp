@@ -11,6 +11,7 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 #include "core/RowPool.hpp"
 
 using namespace heatcover;
@@ -32,7 +33,7 @@ struct EnvThreads {
 
 ExitCode code_of(const std::string& text) {
   try {
-    parse_threads(text, "tile");
+    parse_threads(text);
   } catch (const Error& e) {
     return e.code();
   }
@@ -56,7 +57,8 @@ TEST(ParseThreads, BadValuesAreUsageErrors) {
   for (const char* bad : {"0", "-3", "abc", "2x", " 2", "1.5", "100000", "+2"})
     EXPECT_EQ(code_of(bad), ExitCode::Usage) << bad;
   try {
-    parse_threads("0", "classify");
+    const ScopedStage classify("classify");  // the caller's stage names the error
+    parse_threads("0");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.stage(), "classify");
@@ -82,7 +84,7 @@ TEST(ParseThreads, DefaultFollowsGdalNumThreads) {
   {
     EnvThreads env("lots");
     try {
-      parse_threads("", "tile");
+      parse_threads("");
       FAIL();
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ExitCode::Usage);

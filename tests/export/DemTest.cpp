@@ -36,7 +36,7 @@ std::string make_dem(const std::string& name) {
 }
 
 TEST(Dem, BilinearInTheDemCrs) {
-  const out::DemSampler dem(make_dem("dem1"), "export");
+  const out::DemSampler dem(make_dem("dem1"));
   for (double lon : {-72.395, -72.3712, -72.3333})
     for (double lat : {18.58, 18.5555, 18.52}) {
       const double expected = 1000 * (lon + 72.40) + 2000 * (lat - 18.50) + 300;
@@ -46,7 +46,7 @@ TEST(Dem, BilinearInTheDemCrs) {
 
 TEST(Dem, OutsideAndNoDataAreDataErrors) {
   const std::string path = make_dem("dem2");
-  const out::DemSampler dem(path, "export");
+  const out::DemSampler dem(path);
   for (auto [lon, lat] : {std::pair{-72.5, 18.55}, std::pair{-72.3495, 18.5495}}) {
     try {
       dem.elevation_m(lon, lat);
@@ -60,7 +60,7 @@ TEST(Dem, OutsideAndNoDataAreDataErrors) {
 
 TEST(Dem, UnreadableFile) {
   try {
-    out::DemSampler dem("/nonexistent/dem.tif", "export");
+    out::DemSampler dem("/nonexistent/dem.tif");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Input);

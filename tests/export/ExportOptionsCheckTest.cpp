@@ -5,6 +5,7 @@
 #include "core/Error.hpp"
 #include "export/Export.hpp"
 #include "support/TestSupport.hpp"
+#include "core/ErrorContext.hpp"
 
 using namespace heatcover;
 
@@ -28,8 +29,10 @@ TEST(ExportOptionsCheck, RangesAndTheDem) {
   EXPECT_NE(usage_error(o).find("--hover must not be negative"), std::string::npos);
   o = {};
   o.amsl = true;
-  o.stage = "run";
-  EXPECT_NE(usage_error(o).find("run: --amsl needs --dem FILE"), std::string::npos);
+  {
+    const ScopedStage run("run");  // the caller's stage names the error
+    EXPECT_NE(usage_error(o).find("run: --amsl needs --dem FILE"), std::string::npos);
+  }
   o.dem_path = "dem.tif";
   EXPECT_NO_THROW(out::validate(o));
 }
@@ -52,7 +55,8 @@ TEST(ExportOptionsCheck, FirmwareNames) {
   EXPECT_EQ(out::firmware_from_name("apm"), out::Firmware::ArduPilot);
   EXPECT_EQ(out::firmware_from_name("PX4"), out::Firmware::Px4);
   try {
-    out::firmware_from_name("betaflight", "run");
+    const ScopedStage run("run");
+    out::firmware_from_name("betaflight");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Usage);

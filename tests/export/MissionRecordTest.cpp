@@ -48,7 +48,7 @@ class MissionRecordTest : public ::testing::Test {
     record.grid_crs_wkt = heat.grid.crs_wkt;
     record.cell_size_m = 40;
     record.routes = test::sample_routes(heat, 2);
-    record.cells = cells_from_heat(heat, record.routes, false, "test");
+    record.cells = cells_from_heat(heat, record.routes, false);
     path = dir + "/mission.sqlite";
   }
   std::string dir, path;
@@ -68,7 +68,7 @@ TEST_F(MissionRecordTest, TwoAppendsGiveTwoMissionsReadableBySqlite3) {
   EXPECT_EQ(append_mission(path, record), 1);
   MissionRecord second = record;
   second.routes = test::sample_routes(heat, 3);
-  second.cells = cells_from_heat(heat, second.routes, false, "test");
+  second.cells = cells_from_heat(heat, second.routes, false);
   EXPECT_EQ(append_mission(path, second), 2);
 
   EXPECT_EQ(sql(path, "SELECT COUNT(*) FROM mission"), "2");
@@ -167,7 +167,7 @@ TEST_F(MissionRecordTest, SurvivesSigkillDuringAppend) {
   // A big mission: 300 x 300 cells, so that the append takes long enough to be interrupted.
   const geo::HeatRaster big = test::sample_heat(300, 300);
   MissionRecord large = record;
-  large.cells = cells_from_heat(big, record.routes, false, "test");
+  large.cells = cells_from_heat(big, record.routes, false);
   int interrupted = 0;
   // Each kill lands a while after the append's transaction has opened (its journal file
   // exists): waiting for that instead of a fixed delay keeps the test independent of the

@@ -88,7 +88,7 @@ TEST(QgisStyles, LayerStylesTableAsQgisCreatesIt) {
     OGRSpatialReference wgs = geo::wgs84();
     ASSERT_NE(ds->CreateLayer("routes", &wgs, wkbLineString, nullptr), nullptr);
   }
-  add_layer_styles(path, export_gpkg_styles({1, 2}, true, true), "export");
+  add_layer_styles(path, export_gpkg_styles({1, 2}, true, true));
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR));
   ASSERT_TRUE(ds);
   OGRLayer* l = ds->GetLayerByName("layer_styles");
@@ -107,25 +107,25 @@ TEST(QgisStyles, HeatStylesBesideTheRasterAndNeverOverAnExistingFile) {
   const std::string dir = test::temp_dir("qgis-heat-styles");
   EXPECT_EQ(raster_qml_path(dir + "/heat.tif"), dir + "/heat.qml");
   EXPECT_EQ(class_qml_path(dir + "/heat.tif"), dir + "/heat.class.qml");
-  write_heat_styles(dir + "/heat.tif", {"building", "road"}, false, "classify");
+  write_heat_styles(dir + "/heat.tif", {"building", "road"}, false);
   EXPECT_TRUE(std::filesystem::exists(dir + "/heat.qml"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/heat.class.qml"));
   // Without overwrite an existing style (the analyst's own) is kept; with it, replaced.
   { std::ofstream(dir + "/heat.class.qml") << "mine"; }
-  write_heat_styles(dir + "/heat.tif", {"building"}, false, "classify");
+  write_heat_styles(dir + "/heat.tif", {"building"}, false);
   EXPECT_EQ(test::list_dir(dir).size(), 2u);
   std::string text;
   { std::ifstream in(dir + "/heat.class.qml"); std::getline(in, text); }
   EXPECT_EQ(text, "mine");
-  write_heat_styles(dir + "/heat.tif", {"building"}, true, "classify");
+  write_heat_styles(dir + "/heat.tif", {"building"}, true);
   { std::ifstream in(dir + "/heat.class.qml"); std::getline(in, text); }
   EXPECT_NE(text, "mine");
   EXPECT_EQ(test::list_dir(dir).size(), 2u);
   // No class names: no class style. stdout: nothing.
   const std::string dir2 = test::temp_dir("qgis-heat-styles-1band");
-  write_heat_styles(dir2 + "/h.tif", {}, false, "classify");
+  write_heat_styles(dir2 + "/h.tif", {}, false);
   EXPECT_EQ(test::list_dir(dir2), std::vector<std::string>{"h.qml"});
-  write_heat_styles("-", {"a"}, false, "classify");
+  write_heat_styles("-", {"a"}, false);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ void write_toy_csv(const ExportJob& job, const std::string& path) {
     for (const auto& p : u->points)
       text += std::to_string(u->uav) + "," + std::to_string(p.seq) + "," + std::to_string(p.lon) + "," +
               std::to_string(p.lat) + "\n";
-  write_text_file(path, text, job.options.stage, job.target);
+  write_text_file(path, text, job.target);
 }
 
 // One file per UAV: its waypoint count.

@@ -36,7 +36,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<uint8_t> covered;
   try {
     heatcover::pipeline::CoverageReadOptions o;
-    o.stage = "fuzz";
     const auto r = heatcover::pipeline::mark_covered(path, grid, o, covered);
     if (r.cells < 0 || r.cells > grid.cell_count()) std::abort();
   } catch (const heatcover::Error&) {

@@ -21,16 +21,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     start = sp + 1;
   }
   try {
-    const auto o = heatcover::cli::parse_grid_origin(s, "fuzz");
+    const auto o = heatcover::cli::parse_grid_origin(s);
     if (!std::isfinite(o.x) || !std::isfinite(o.y)) std::abort();
   } catch (const heatcover::Error&) {}
   for (const auto& t : {std::vector<std::string>{s}, tokens}) {
     try {
-      const auto w = heatcover::cli::parse_srcwin(t, "fuzz");
+      const auto w = heatcover::cli::parse_srcwin(t);
       if (w[2] <= 0 || w[3] <= 0) std::abort();
     } catch (const heatcover::Error&) {}
     try {
-      const auto p = heatcover::cli::parse_projwin(t, "fuzz");
+      const auto p = heatcover::cli::parse_projwin(t);
       for (double v : p)
         if (!std::isfinite(v)) std::abort();
     } catch (const heatcover::Error&) {}

@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!f) return 0;
   VSIFCloseL(f);
   try {
-    const auto p = heatcover::pipeline::read_positions(path, "fuzz");
+    const auto p = heatcover::pipeline::read_positions(path);
     std::set<int> seen;
     for (const auto& u : p.uavs) {
       if (u.uav < 1 || !seen.insert(u.uav).second) std::abort();

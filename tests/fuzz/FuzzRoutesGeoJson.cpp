@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!f) return 0;
   VSIFCloseL(f);
   try {
-    const auto doc = heatcover::out::read_routes_geojson(path, "fuzz");
+    const auto doc = heatcover::out::read_routes_geojson(path);
     for (const auto& u : doc.uavs)
       for (const auto& p : u.points)
         if (std::isnan(p.lon) || std::isnan(p.lat)) std::abort();  // NaN coordinates must be refused

@@ -16,9 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto usage_only = [](const heatcover::Error& e) {
     if (e.code() != heatcover::ExitCode::Usage) std::abort();
   };
-  try { check(heatcover::parse_threads(s, "fuzz")); } catch (const heatcover::Error& e) { usage_only(e); }
+  try { check(heatcover::parse_threads(s)); } catch (const heatcover::Error& e) { usage_only(e); }
   heatcover::set_gdal_num_threads(s);
-  try { check(heatcover::parse_threads("", "fuzz")); } catch (const heatcover::Error& e) { usage_only(e); }
+  try { check(heatcover::parse_threads("")); } catch (const heatcover::Error& e) { usage_only(e); }
   heatcover::set_gdal_num_threads("");
   return 0;
 }

@@ -49,8 +49,8 @@ struct Utm {
     OGRSpatialReference u;
     u.importFromEPSG(32618);
     u.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    to_wgs = geo::make_transform(u, geo::wgs84(), "test");
-    to_utm = geo::make_transform(geo::wgs84(), u, "test");
+    to_wgs = geo::make_transform(u, geo::wgs84());
+    to_utm = geo::make_transform(geo::wgs84(), u);
   }
 };
 
@@ -271,7 +271,7 @@ TEST_F(Cli, ResumeStartsAtThePositionsReturnsHomeAndTakesOverTheLostUav) {
   const RunResult r = hc(std::string("plan heat.tif -o resumed.geojson ") + kFleet +
                          " --resume left.csv --covered rec.gpkg:1@4min --record rec.gpkg");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto doc = out::read_routes_geojson(dir + "/resumed.geojson", "test");
+  const auto doc = out::read_routes_geojson(dir + "/resumed.geojson");
   ASSERT_EQ(doc.uavs.size(), 2u);
   EXPECT_EQ(doc.uavs[0].uav, 1);
   EXPECT_EQ(doc.uavs[1].uav, 3);
@@ -326,7 +326,7 @@ TEST_F(Cli, WithBudgetToSpareTheOthersTakeOverTheLostUavsCells) {
   ASSERT_EQ(run_shell("cd " + shell_quote(dir) + " && grep -v '^2,' pos.csv > left.csv").exit_code, 0);
   const RunResult r = hc("plan small.tif -o resumed.geojson --resume left.csv --covered rec.gpkg:1@60s --record rec.gpkg" + fleet);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto doc = out::read_routes_geojson(dir + "/resumed.geojson", "test");
+  const auto doc = out::read_routes_geojson(dir + "/resumed.geojson");
   const double lost = std::stod(sql("SELECT COALESCE(SUM(reward), 0) FROM waypoint WHERE mission = 1 AND uav = 2 AND eta_s > 60"));
   const double others = std::stod(sql("SELECT COALESCE(SUM(reward), 0) FROM waypoint WHERE mission = 1 AND uav != 2 AND eta_s > 60"));
   ASSERT_GT(lost, 0);
@@ -390,7 +390,7 @@ TEST_F(Cli, APositionOnANoDataCellStartsAtTheNearestCellWithData) {
   write_text(dir + "/p.csv", line);
   const RunResult r = hc("plan hole.tif -o r.geojson --endurance 2km --start-cell 2,2 --iterations 50 --resume p.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto doc = out::read_routes_geojson(dir + "/r.geojson", "test");
+  const auto doc = out::read_routes_geojson(dir + "/r.geojson");
   ASSERT_EQ(doc.uavs.size(), 1u);
   const auto& first = doc.uavs[0].points.front();
   EXPECT_EQ(std::abs(first.row - 10) + std::abs(first.col - 10), 1) << first.row << "," << first.col;

@@ -45,7 +45,7 @@ TEST_F(MissionsCommandTest, AddListShow) {
   EXPECT_EQ(root.GetInteger("id"), 1);
   EXPECT_EQ(root.GetArray("uavs").Size(), 2);
   EXPECT_EQ(root.GetArray("inputs").Size(), 2);
-  EXPECT_EQ(root.GetArray("inputs")[0].GetString("sha256"), out::sha256_file(dir + "/routes.geojson", "test"));
+  EXPECT_EQ(root.GetArray("inputs")[0].GetString("sha256"), out::sha256_file(dir + "/routes.geojson"));
   EXPECT_EQ(root.GetArray("command_line")[1].ToString(), "missions");
   double sum = 0;
   for (const auto& u : root.GetArray("uavs"))

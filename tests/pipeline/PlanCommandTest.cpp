@@ -46,8 +46,8 @@ struct Frame {
   Frame() {
     geo::init_gdal();
     const OGRSpatialReference utm = test::utm18n();
-    to_utm = geo::make_transform(geo::wgs84(), utm, "test");
-    to_wgs = geo::make_transform(utm, geo::wgs84(), "test");
+    to_utm = geo::make_transform(geo::wgs84(), utm);
+    to_wgs = geo::make_transform(utm, geo::wgs84());
   }
   std::pair<double, double> utm(double lon, double lat) const {
     double x = lon, y = lat;

@@ -36,7 +36,7 @@ const Files& files() {
     x.heat = x.dir + "/heat.tif";
     geo::write_heat_raster(h, x.heat, {});
     // A wall with a gap and a diagonal strip, written in WGS84.
-    geo::TransformPtr to_wgs = geo::make_transform(utm18n(), geo::wgs84(), "test");
+    geo::TransformPtr to_wgs = geo::make_transform(utm18n(), geo::wgs84());
     const char* zones[] = {"POLYGON ((780800 2039950, 780880 2039950, 780880 2038700, 780800 2038700, 780800 2039950))",
                            "POLYGON ((781200 2039600, 781240 2039600, 781800 2038600, 781760 2038600, 781200 2039600))"};
     x.nofly = x.dir + "/nofly.geojson";
@@ -63,7 +63,7 @@ const Files& files() {
     OGRLayer* l = ds->CreateLayer("sites", &merc, wkbPoint, nullptr);
     OGRFieldDefn fd("uavs", OFTInteger);
     l->CreateField(&fd);
-    geo::TransformPtr to_merc = geo::make_transform(utm18n(), merc, "test");
+    geo::TransformPtr to_merc = geo::make_transform(utm18n(), merc);
     const double pts[2][3] = {{780300, 2039300, 2}, {781500, 2039700, 1}};
     for (const auto& p : pts) {
       double px = p[0], py = p[1];
@@ -81,7 +81,7 @@ const Files& files() {
 
 std::vector<std::unique_ptr<OGRGeometry>> zones_in_utm(const std::string& path) {
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR));
-  geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm18n(), "test");
+  geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm18n());
   std::vector<std::unique_ptr<OGRGeometry>> out;
   for (auto& f : *ds->GetLayer(0)) {
     std::unique_ptr<OGRGeometry> g(f->GetGeometryRef()->clone());
@@ -107,7 +107,7 @@ TEST(PlanConstraints, NoFlyReturnTimeBudgetLaunchFile) {
     const auto zones = zones_in_utm(f.nofly);
     geo::DatasetPtr ds(GDALDataset::Open(out.c_str(), GDAL_OF_VECTOR));
     ASSERT_TRUE(ds);
-    geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm18n(), "test");
+    geo::TransformPtr t = geo::make_transform(geo::wgs84(), utm18n());
     int lines = 0;
     for (auto& feat : *ds->GetLayer(0)) {
       const OGRGeometry* g = feat->GetGeometryRef();

@@ -61,7 +61,7 @@ TEST(PlanMission, PlansFromARasterFile) {
   EXPECT_EQ(m.graph.vertex_count(), 119);
   // Waypoint 0 of UAV 1 is at the centre of cell (5, 5), in WGS84.
   const OGRSpatialReference utm = test::utm18n();
-  auto to_utm = geo::make_transform(geo::wgs84(), utm, "test");
+  auto to_utm = geo::make_transform(geo::wgs84(), utm);
   const auto& p0 = m.routes.uavs[0].points[0];
   double x = p0.lon, y = p0.lat;
   ASSERT_TRUE(to_utm->Transform(1, &x, &y));

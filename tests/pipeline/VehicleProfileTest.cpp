@@ -28,7 +28,7 @@ void expect_same(const plan::VehicleProfile& a, const plan::VehicleProfile& b) {
 
 std::string error_of(const std::string& text) {
   try {
-    pipeline::parse_vehicle_profile(text, "v.ini", "plan");
+    pipeline::parse_vehicle_profile(text, "v.ini");
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Data) << e.what();
     return e.message();
@@ -38,17 +38,16 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(VehicleProfile, BundledFileIsTheBuiltInDefault) {
-  expect_same(pipeline::read_vehicle_profile(kBundled, "plan"), plan::default_quadcopter());
-  expect_same(pipeline::read_vehicle_profile("quadcopter", "plan"), plan::default_quadcopter());
-  EXPECT_EQ(pipeline::read_vehicle_profile("paper", "plan").name, "paper");
+  expect_same(pipeline::read_vehicle_profile(kBundled), plan::default_quadcopter());
+  expect_same(pipeline::read_vehicle_profile("quadcopter"), plan::default_quadcopter());
+  EXPECT_EQ(pipeline::read_vehicle_profile("paper").name, "paper");
 }
 
 TEST(VehicleProfile, IniAndJsonGiveTheSameProfile) {
   const auto ini = pipeline::parse_vehicle_profile(
-      "; hexacopter\n[vehicle]\nname = hexa\ncruise_speed_mps = 10\naccel_mps2 = 1.5 # slow\nlanding_s=20\n", "h.ini",
-      "plan");
+      "; hexacopter\n[vehicle]\nname = hexa\ncruise_speed_mps = 10\naccel_mps2 = 1.5 # slow\nlanding_s=20\n", "h.ini");
   const auto json = pipeline::parse_vehicle_profile(
-      R"({"name": "hexa", "cruise_speed_mps": 10, "accel_mps2": 1.5, "landing_s": 20})", "h.json", "plan");
+      R"({"name": "hexa", "cruise_speed_mps": 10, "accel_mps2": 1.5, "landing_s": 20})", "h.json");
   expect_same(ini, json);
   EXPECT_DOUBLE_EQ(ini.accel_mps2, 1.5);
   EXPECT_DOUBLE_EQ(ini.decel_mps2, 2.5);  // left out: the default's

@@ -9,6 +9,7 @@
 #include "core/Error.hpp"
 #include "plan/PaperBench.hpp"
 #include "support/TestSupport.hpp"
+#include "core/ErrorContext.hpp"
 
 using namespace heatcover;
 
@@ -18,26 +19,32 @@ using test::usage_error;  // tests/support/TestSupport.hpp
 
 TEST(PlannerOptionsCheck, Limits) {
   plan::PlannerOptions o;
-  EXPECT_NO_THROW(plan::validate(o, "plan"));
+  EXPECT_NO_THROW(plan::validate(o));
   o.time_limit_s = 0;  // with --iterations, or the starting plans only
-  EXPECT_NO_THROW(plan::validate(o, "plan"));
+  EXPECT_NO_THROW(plan::validate(o));
   o.time_limit_s = -1;
-  EXPECT_EQ(usage_error([&] { plan::validate(o, "plan"); }), "plan: --time-limit must not be negative");
+  EXPECT_EQ(usage_error([&] { plan::validate(o); }), "plan: --time-limit must not be negative");
   o = {};
   o.time_limit_s = std::nan("");
-  EXPECT_EQ(usage_error([&] { plan::validate(o, "plan"); }), "plan: --time-limit must not be negative");
+  EXPECT_EQ(usage_error([&] { plan::validate(o); }), "plan: --time-limit must not be negative");
   o = {};
   o.max_iterations = -2;
-  EXPECT_EQ(usage_error([&] { plan::validate(o, "bench"); }), "bench: --iterations must not be negative");
+  EXPECT_EQ(usage_error([&] {
+    const ScopedStage bench("bench");
+    plan::validate(o);
+  }), "bench: --iterations must not be negative");
   o = {};
   o.box = 0;
-  EXPECT_NE(usage_error([&] { plan::validate(o, "plan"); }).find("--box must be an odd number"), std::string::npos);
+  EXPECT_NE(usage_error([&] { plan::validate(o); }).find("--box must be an odd number"), std::string::npos);
   o = {};
   o.r_th = INFINITY;
-  EXPECT_EQ(usage_error([&] { plan::validate(o, "plan"); }), "plan: --r-th must be a number");
+  EXPECT_EQ(usage_error([&] { plan::validate(o); }), "plan: --r-th must be a number");
   o = {};
   o.exchange_every = -1;
-  EXPECT_EQ(usage_error([&] { plan::validate(o, "bench"); }), "bench: --exchange-every must not be negative");
+  EXPECT_EQ(usage_error([&] {
+    const ScopedStage bench("bench");
+    plan::validate(o);
+  }), "bench: --exchange-every must not be negative");
 }
 
 // bench paper takes the planner's rule for --time-limit (it had its own, "positive").
@@ -60,11 +67,11 @@ TEST(PlannerOptionsCheck, PaperBenchUsesTheSameRules) {
 TEST(PlannerOptionsCheck, TheOptimisersSearchEnds) {
   plan::PlannerOptions o;
   o.time_limit_s = 0;
-  EXPECT_NO_THROW(plan::validate(o, "svrec", "plan"));
-  EXPECT_NE(usage_error([&] { plan::validate(o, "best", "plan"); }).find("--time-limit 0 without --iterations"),
+  EXPECT_NO_THROW(plan::validate(o, "svrec"));
+  EXPECT_NE(usage_error([&] { plan::validate(o, "best"); }).find("--time-limit 0 without --iterations"),
             std::string::npos);
   o.max_iterations = 0;
-  EXPECT_NO_THROW(plan::validate(o, "best", "plan"));
+  EXPECT_NO_THROW(plan::validate(o, "best"));
   plan::PaperBenchOptions p;
   p.algorithms = {"svrec", "best"};
   p.planner.time_limit_s = 0;

@@ -25,7 +25,7 @@ out::RoutesDocument sample_routes(const geo::HeatRaster& heat, int uavs) {
   OGRSpatialReference srs;
   srs.importFromWkt(heat.grid.crs_wkt.c_str());
   srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  geo::TransformPtr t = geo::make_transform(srs, geo::wgs84(), "test");
+  geo::TransformPtr t = geo::make_transform(srs, geo::wgs84());
   out::RoutesDocument d;
   d.algorithm = "svrec";
   d.cell_size_m = heat.grid.cell_size_m;
