@@ -105,16 +105,6 @@ AtomicOutput::AtomicOutput(std::string target, bool overwrite) : target_(std::mo
   register_temp(temp_);
 }
 
-void check_writable_target(const std::string& target, bool overwrite, const std::string& stage) {
-  const ScopedStage scope(stage);
-  check_writable_target(target, overwrite);
-}
-AtomicOutput::AtomicOutput(std::string target, bool overwrite, const std::string& stage)
-    : AtomicOutput((ScopedStage(stage), std::move(target)), overwrite) {}
-AtomicOutputSet::AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite,
-                                 const std::string& stage)
-    : AtomicOutputSet((ScopedStage(stage), targets), overwrite) {}
-
 AtomicOutput::AtomicOutput(AtomicOutput&& o) noexcept
     : target_(std::move(o.target_)),
       temp_(std::move(o.temp_)),

@@ -20,7 +20,6 @@ class AtomicOutput {
   // target "-" means stdout: the content goes to a temporary file in $TMPDIR and is
   // copied to stdout by commit().
   AtomicOutput(std::string target, bool overwrite);
-  AtomicOutput(std::string target, bool overwrite, const std::string& stage);
   ~AtomicOutput();
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
@@ -44,7 +43,6 @@ class AtomicOutput {
 class AtomicOutputSet {
  public:
   AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite);
-  AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite, const std::string& stage);
   AtomicOutput& operator[](size_t i) { return outputs_[i]; }
   size_t size() const { return outputs_.size(); }
   void commit();
@@ -56,7 +54,6 @@ class AtomicOutputSet {
 // Throws Error(Output) when target exists and overwrite is false, or when its folder
 // does not exist. "-" always passes.
 void check_writable_target(const std::string& target, bool overwrite);
-void check_writable_target(const std::string& target, bool overwrite, const std::string& stage);
 
 // Removes every temporary file still registered (used by the last-chance signal path).
 void remove_pending_temporaries() noexcept;

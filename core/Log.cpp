@@ -29,17 +29,5 @@ void log_warning(const std::string& message) {
   if (g_level >= LogLevel::Info) emit("warning: ", message);
 }
 
-void log_info(const std::string& stage, const std::string& message) {
-  const ScopedStage scope(stage);
-  log_info(message);
-}
-void log_debug(const std::string& stage, const std::string& message) {
-  const ScopedStage scope(stage);
-  log_debug(message);
-}
-void log_warning(const std::string& stage, const std::string& message) {
-  const ScopedStage scope(stage);
-  log_warning(message);
-}
 
 }  // namespace heatcover

@@ -15,9 +15,5 @@ void log_info(const std::string& message);
 void log_debug(const std::string& message);
 // Warnings show unless -q.
 void log_warning(const std::string& message);
-// The same under an explicit stage (while callers move to ScopedStage).
-void log_info(const std::string& stage, const std::string& message);
-void log_debug(const std::string& stage, const std::string& message);
-void log_warning(const std::string& stage, const std::string& message);
 
 }  // namespace heatcover

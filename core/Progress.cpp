@@ -25,10 +25,5 @@ void report_progress(const ProgressFn& fn, double fraction, const std::string& m
     fail(ExitCode::Interrupted, "", "interrupted");
 }
 
-void report_progress(const ProgressFn& fn, double fraction, const std::string& message,
-                     const std::string& stage) {
-  const ScopedStage scope(stage);
-  report_progress(fn, fraction, message);
-}
 
 }  // namespace heatcover

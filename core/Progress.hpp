@@ -18,7 +18,5 @@ ProgressFn scaled(const ProgressFn& parent, double from, double to);
 // Calls fn (if any) and throws Error(Interrupted) when it returns false or
 // when SIGINT/SIGTERM has been received.
 void report_progress(const ProgressFn& fn, double fraction, const std::string& message);
-void report_progress(const ProgressFn& fn, double fraction, const std::string& message,
-                     const std::string& stage);
 
 }  // namespace heatcover

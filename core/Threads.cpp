@@ -67,9 +67,5 @@ int parse_threads(const std::string& text) {
   return int(n);
 }
 
-int parse_threads(const std::string& text, const std::string& stage) {
-  const ScopedStage scope(stage);
-  return parse_threads(text);
-}
 
 }  // namespace heatcover

@@ -14,7 +14,6 @@ int available_cpus();
 // environment variable when set, else ALL_CPUS. Anything else (0, -3, abc, 2x) throws
 // Error(Usage) naming --threads (or GDAL_NUM_THREADS when the value came from it).
 int parse_threads(const std::string& text);
-int parse_threads(const std::string& text, const std::string& stage);
 
 // The value of GDAL's GDAL_NUM_THREADS configuration option when it was set through
 // --config (the command line sets it here; core does not depend on GDAL). Empty = unset.

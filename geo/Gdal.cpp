@@ -180,22 +180,5 @@ TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialRef
   return t;
 }
 
-DatasetPtr open_raster(const std::string& path, const std::string& stage) {
-  const ScopedStage scope(stage);
-  return open_raster(path);
-}
-DatasetPtr open_vector(const std::string& path, const std::string& stage) {
-  const ScopedStage scope(stage);
-  return open_vector(path);
-}
-OGRSpatialReference srs_from_user(const std::string& text, const std::string& stage) {
-  const ScopedStage scope(stage);
-  return srs_from_user(text);
-}
-TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
-                            const std::string& stage) {
-  const ScopedStage scope(stage);
-  return make_transform(from, to);
-}
 
 }  // namespace heatcover::geo

@@ -69,11 +69,4 @@ OGRSpatialReference srs_from_user(const std::string& text);
 // Transformation; throws Error(Crs).
 TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to);
 
-// The same under an explicit stage, for the callers that still pass one (export, pipeline).
-DatasetPtr open_raster(const std::string& path, const std::string& stage);
-DatasetPtr open_vector(const std::string& path, const std::string& stage);
-OGRSpatialReference srs_from_user(const std::string& text, const std::string& stage);
-TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to,
-                            const std::string& stage);
-
 }  // namespace heatcover::geo

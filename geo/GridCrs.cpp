@@ -172,9 +172,5 @@ GridCrsChoice choose_grid_crs(const OGRSpatialReference& image_srs, double cx, d
   return c;
 }
 
-OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& stage, const std::string& path) {
-  const ScopedStage scope(stage);
-  return grid_srs(grid, path);
-}
 
 }  // namespace heatcover::geo

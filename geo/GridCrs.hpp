@@ -13,8 +13,6 @@ namespace heatcover::geo {
 // The CRS of a cell grid (its WKT), GIS axis order (x = easting); Error(Crs, path)
 // "grid CRS is not valid WKT" when it does not parse.
 OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& path);
-// The same under an explicit stage (export, pipeline).
-OGRSpatialReference grid_srs(const CellGrid& grid, const std::string& stage, const std::string& path);
 
 // |map metres / ground metres - 1| at (x, y) of srs (a projected CRS in metres), measured
 // along both axes over a 1 km baseline centred on the point; the larger of the two.

@@ -144,13 +144,5 @@ std::vector<std::pair<double, double>> launch_points_per_uav(const std::vector<L
   return out;
 }
 
-NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage) {
-  const ScopedStage scope(stage);
-  return read_no_fly(path, grid);
-}
-std::vector<LaunchSite> read_launch_file(const std::string& path, const std::string& stage) {
-  const ScopedStage scope(stage);
-  return read_launch_file(path);
-}
 
 }  // namespace heatcover::geo

@@ -43,9 +43,6 @@ struct LaunchSite {
 // to kMaxUavs, or the sites' total above kMaxUavs), Crs.
 std::vector<LaunchSite> read_launch_file(const std::string& path);
 
-// The same under an explicit stage (pipeline).
-NoFlyZones read_no_fly(const std::string& path, const CellGrid& grid, const std::string& stage);
-std::vector<LaunchSite> read_launch_file(const std::string& path, const std::string& stage);
 
 // One lon/lat per UAV: each site repeated `uavs` times, in file order.
 std::vector<std::pair<double, double>> launch_points_per_uav(const std::vector<LaunchSite>& sites);

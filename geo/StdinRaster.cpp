@@ -11,9 +11,6 @@
 
 namespace heatcover::geo {
 
-StdinRaster::StdinRaster(const std::string& path, const std::string& stage)
-    : StdinRaster((ScopedStage(stage), path)) {}
-
 StdinRaster::StdinRaster(const std::string& path) : path_(path) {
   if (path != "-") return;
   const char* tmp = std::getenv("TMPDIR");

@@ -10,7 +10,6 @@ class StdinRaster {
  public:
   // path "-" spools stdin; any other path is used as is.
   explicit StdinRaster(const std::string& path);
-  StdinRaster(const std::string& path, const std::string& stage);  // under an explicit stage
   ~StdinRaster();
   StdinRaster(const StdinRaster&) = delete;
   StdinRaster& operator=(const StdinRaster&) = delete;
