@@ -64,6 +64,10 @@ void fail(ExitCode code, const std::string& path, const std::string& message) {
   throw Error(code, current_stage(), path, message);
 }
 
+void fail_here(ExitCode code, const std::string& message) {
+  throw Error(code, current_stage(), current_path(), message);
+}
+
 void fail(ExitCode code, const std::string& stage, const std::string& path,
           const std::string& message) {
   throw Error(code, stage, path, message);

@@ -39,6 +39,9 @@ class Error : public std::runtime_error {
 // Shorthand so call sites read like the message they produce: the stage is the innermost
 // one open on this thread (core/ErrorContext.hpp), "heatcover" when none is.
 [[noreturn]] void fail(ExitCode code, const std::string& path, const std::string& message);
+// The same naming the innermost path open on this thread (ScopedPath, core/ErrorContext.hpp),
+// for the parsing helpers of a reader that opened the file's path once.
+[[noreturn]] void fail_here(ExitCode code, const std::string& message);
 // With an explicit stage, for a message that belongs to another stage than the open one.
 [[noreturn]] void fail(ExitCode code, const std::string& stage, const std::string& path,
                        const std::string& message);

@@ -184,10 +184,9 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
 
 namespace {
 
+// The parsing helpers; their errors name the file read_routes_geojson opened (ScopedPath).
 struct Reader {
-  std::string path;
-
-  [[noreturn]] void bad(const std::string& what) const { fail(ExitCode::Data, path, what); }
+  [[noreturn]] void bad(const std::string& what) const { fail_here(ExitCode::Data, what); }
 
   double number(const CPLJSONObject& o, const std::string& key, const std::string& where,
                 bool required = true, double fallback = 0) const {
@@ -233,12 +232,13 @@ struct Reader {
 RoutesDocument read_routes_geojson(const std::string& path) {
   const DefaultStage stage("export");
   geo::init_gdal();
-  Reader rd{path};
+  const ScopedPath file(path);
+  Reader rd;
   const std::string vsi = path == "-" ? std::string("/vsistdin/") : path;
   if (path != "-") {
     VSIStatBufL st;
-    if (VSIStatL(vsi.c_str(), &st) != 0) fail(ExitCode::Input, path, "no such file");
-    if (VSI_ISDIR(st.st_mode)) fail(ExitCode::Input, path, "is a directory, not a routes file");
+    if (VSIStatL(vsi.c_str(), &st) != 0) fail_here(ExitCode::Input, "no such file");
+    if (VSI_ISDIR(st.st_mode)) fail_here(ExitCode::Input, "is a directory, not a routes file");
   }
   CPLJSONDocument json;
   geo::clear_gdal_error();
@@ -247,12 +247,12 @@ RoutesDocument read_routes_geojson(const std::string& path) {
     GByte* bytes = nullptr;
     vsi_l_offset size = 0;
     if (!VSIIngestFile(nullptr, vsi.c_str(), &bytes, &size, -1))
-      fail(ExitCode::Input, path, "cannot read the file (" + geo::last_gdal_error() + ")");
+      fail_here(ExitCode::Input, "cannot read the file (" + geo::last_gdal_error() + ")");
     std::string text(reinterpret_cast<const char*>(bytes), size_t(size));
     VSIFree(bytes);
     if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
     if (!json.LoadMemory(text))
-      fail(ExitCode::Input, path, "not a JSON file (" + geo::last_gdal_error() + ")");
+      fail_here(ExitCode::Input, "not a JSON file (" + geo::last_gdal_error() + ")");
   }
   const CPLJSONObject root = json.GetRoot();
   if (root.GetString("type") != "FeatureCollection") rd.bad("not a GeoJSON FeatureCollection");

@@ -38,11 +38,11 @@ double* field(plan::VehicleProfile& v, const std::string& key) {
 
 struct Setter {
   plan::VehicleProfile& v;
-  const std::string& path;
   std::vector<std::string> seen;
 
+  // Names the file parse_vehicle_profile opened (ScopedPath).
   [[noreturn]] void bad(const std::string& where, const std::string& what) const {
-    fail(ExitCode::Data, path, (where.empty() ? "" : where + ": ") + what);
+    fail_here(ExitCode::Data, (where.empty() ? "" : where + ": ") + what);
   }
   void set(const std::string& key, const std::string& value, bool is_string, const std::string& where) {
     for (const auto& s : seen)
@@ -73,7 +73,8 @@ struct Setter {
 plan::VehicleProfile parse_vehicle_profile(const std::string& text, const std::string& path) {
   const DefaultStage stage("plan");
   plan::VehicleProfile v = plan::default_quadcopter();
-  Setter s{v, path, {}};
+  const ScopedPath file(path);
+  Setter s{v, {}};
   const std::string t = trim(text);
   if (t.empty()) s.bad("", "empty vehicle profile");
   if (t[0] == '{') {

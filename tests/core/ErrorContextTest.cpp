@@ -195,3 +195,84 @@ TEST(ErrorContext, AtomicOutputCommitNamesTheStageItWasOpenedIn) {
   EXPECT_EQ(error_of([&] { out->commit(); }), "export: " + target + ": nothing was written to the temporary file");
   EXPECT_EQ(current_stage(), "run");
 }
+
+TEST(ErrorContext, ScopedPathNamesTheInnermostFile) {
+  EXPECT_FALSE(path_open());
+  EXPECT_EQ(current_path(), "");
+  const ScopedStage stage("export");
+  EXPECT_EQ(error_of([] { fail_here(ExitCode::Data, "no routes"); }), "export: no routes");
+  {
+    const ScopedPath outer("mission.gpkg");
+    EXPECT_TRUE(path_open());
+    EXPECT_EQ(error_of([] { fail_here(ExitCode::Data, "no mission 3"); }), "export: mission.gpkg: no mission 3");
+    {
+      const ScopedPath inner("routes.geojson");
+      EXPECT_EQ(current_path(), "routes.geojson");
+      try {
+        fail_here(ExitCode::Data, "feature 2: property 'uav' is missing");
+        ADD_FAILURE() << "fail_here() returned";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.stage(), "export");
+        EXPECT_EQ(e.path(), "routes.geojson");
+        EXPECT_EQ(e.code(), ExitCode::Data);
+        EXPECT_EQ(e.message(), "feature 2: property 'uav' is missing");
+      }
+    }
+    EXPECT_EQ(current_path(), "mission.gpkg");
+    // fail() with its own path is unaffected by the open one.
+    EXPECT_EQ(error_of([] { fail(ExitCode::Input, "heat.tif", "no such file"); }), "export: heat.tif: no such file");
+  }
+  EXPECT_FALSE(path_open());
+}
+
+TEST(ErrorContext, ScopedPathIsPoppedWhenAnExceptionUnwindsIt) {
+  const ScopedPath outer("vehicle.ini");
+  std::string caught;
+  try {
+    const ScopedPath inner("positions.csv");
+    fail_here(ExitCode::Data, "feature 1: field 'uav' is empty");
+  } catch (const Error& e) {
+    caught = e.what();
+  }
+  EXPECT_EQ(caught, "heatcover: positions.csv: feature 1: field 'uav' is empty");
+  EXPECT_EQ(current_path(), "vehicle.ini");
+  EXPECT_THROW(
+      {
+        const ScopedPath a("a.csv");
+        const ScopedPath b("b.csv");
+        throw std::runtime_error("boom");
+      },
+      std::runtime_error);
+  EXPECT_EQ(current_path(), "vehicle.ini");
+}
+
+TEST(ErrorContext, CarryStagesTakesTheOpenPathIntoAThread) {
+  std::string seen_path, error, after, bare;
+  {
+    const ScopedStage stage("plan");
+    const ScopedPath path("track.gpx");
+    std::thread t(carry_stages([&] {
+      seen_path = current_path();
+      error = error_of([] { fail_here(ExitCode::Crs, "cannot transform a track point"); });
+      { const ScopedPath inner("other.gpx"); }
+      after = current_path();
+    }));
+    t.join();
+    std::thread u([&] { bare = current_path(); });  // without carry_stages: no path
+    u.join();
+    EXPECT_EQ(current_path(), "track.gpx");
+  }
+  EXPECT_EQ(seen_path, "track.gpx");
+  EXPECT_EQ(error, "plan: track.gpx: cannot transform a track point");
+  EXPECT_EQ(after, "track.gpx");
+  EXPECT_EQ(bare, "");
+  // The running thread's own paths come back after a carried task ran on it.
+  std::function<void()> task;
+  {
+    const ScopedPath captured("record.gpkg");
+    task = carry_stages([] { EXPECT_EQ(current_path(), "record.gpkg"); });
+  }
+  const ScopedPath mine("routes.geojson");
+  task();
+  EXPECT_EQ(current_path(), "routes.geojson");
+}
