@@ -496,15 +496,15 @@ SqliteDb open_sqlite_readonly(const std::string& path) {
   return db;
 }
 
-SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& path) {
+SqliteStatement prepare(sqlite3* db, const std::string& sql) {
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
     const std::string msg = sqlite3_errmsg(db);
     if (msg.find("locked") != std::string::npos)
-      fail(ExitCode::Input, path, "is locked by another process (waited 5 s); try again when it is done");
+      fail_here(ExitCode::Input, "is locked by another process (waited 5 s); try again when it is done");
     if (msg.find("no such table") != std::string::npos || msg.find("not a database") != std::string::npos)
-      fail(ExitCode::Data, path, "not a heatcover mission record (" + msg + ")");
-    fail(ExitCode::Data, path, "query failed: " + msg);
+      fail_here(ExitCode::Data, "not a heatcover mission record (" + msg + ")");
+    fail_here(ExitCode::Data, "query failed: " + msg);
   }
   return SqliteStatement(s);
 }
@@ -516,12 +516,12 @@ std::string column_text(sqlite3_stmt* s, int i) {
 
 std::vector<MissionSummary> list_missions(const std::string& path) {
   const DefaultStage stage("missions");
+  const ScopedPath file(path);  // the record: prepare() names it
   SqliteDb db = open_sqlite_readonly(path);
   auto st = prepare(db.get(),
                     "SELECT m.id, m.created_utc, m.algorithm, m.uav_count, m.total_reward, m.cover_rate, "
                     "m.total_length_m, (SELECT group_concat(role || '=' || path, ' ') FROM input i "
-                    "WHERE i.mission = m.id) FROM mission m ORDER BY m.id",
-                    path);
+                    "WHERE i.mission = m.id) FROM mission m ORDER BY m.id");
   std::vector<MissionSummary> out;
   int rc;
   while ((rc = sqlite3_step(st.get())) == SQLITE_ROW) {
@@ -559,14 +559,14 @@ void add_row(CPLJSONObject& o, sqlite3_stmt* s) {
 
 std::string mission_json(const std::string& path, long long id, bool with_waypoints) {
   const DefaultStage stage("missions");
+  const ScopedPath file(path);  // the record: prepare() names it
   SqliteDb db = open_sqlite_readonly(path);
   CPLJSONObject root;
   {
     auto st = prepare(db.get(),
                       "SELECT id, created_utc, heatcover_version, command_line, options_json, grid_crs_wkt, "
                       "cell_size_m, algorithm, uav_count, total_reward, cover_rate, total_length_m, speed_mps, "
-                      "hover_s, altitude_m, cell_count FROM mission WHERE id = ?",
-                      path);
+                      "hover_s, altitude_m, cell_count FROM mission WHERE id = ?");
     sqlite3_bind_int64(st.get(), 1, id);
     if (sqlite3_step(st.get()) != SQLITE_ROW)
       fail(ExitCode::Data, path, "no mission with id " + std::to_string(id));
@@ -582,8 +582,7 @@ std::string mission_json(const std::string& path, long long id, bool with_waypoi
     }
   }
   {
-    auto st = prepare(db.get(), "SELECT role, path, size_bytes, sha256 FROM input WHERE mission = ? ORDER BY fid",
-                      path);
+    auto st = prepare(db.get(), "SELECT role, path, size_bytes, sha256 FROM input WHERE mission = ? ORDER BY fid");
     sqlite3_bind_int64(st.get(), 1, id);
     CPLJSONArray inputs;
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
@@ -596,12 +595,10 @@ std::string mission_json(const std::string& path, long long id, bool with_waypoi
   {
     auto st = prepare(db.get(),
                       "SELECT uav, launch_lon, launch_lat, endurance_m, endurance_s, length_m, duration_s, "
-                      "reward, covered_cells, algorithm FROM uav WHERE mission = ? ORDER BY uav",
-                      path);
+                      "reward, covered_cells, algorithm FROM uav WHERE mission = ? ORDER BY uav");
     auto wst = prepare(db.get(),
                        "SELECT seq, row, col, lon, lat, altitude_m, kind, reward, cum_length_m, eta_s FROM "
-                       "waypoint WHERE mission = ? AND uav = ? ORDER BY seq",
-                       path);
+                       "waypoint WHERE mission = ? AND uav = ? ORDER BY seq");
     sqlite3_bind_int64(st.get(), 1, id);
     CPLJSONArray uavs;
     while (sqlite3_step(st.get()) == SQLITE_ROW) {

@@ -47,12 +47,12 @@ void require_coverage_view(sqlite3* db, const std::string& path) {
 
 std::vector<CoveredCell> read_coverage(const std::string& path) {
   const DefaultStage stage("missions");
+  const ScopedPath file(path);  // the record: prepare() names it
   SqliteDb db = open_sqlite_readonly(path);
   require_coverage_view(db.get(), path);
   auto st = prepare(db.get(),
                     "SELECT row, col, mission, uav, sortie, seq, kind, reward, eta_s, created_utc, lon, lat, times_covered "
-                    "FROM coverage ORDER BY mission, uav, eta_s, row, col",
-                    path);
+                    "FROM coverage ORDER BY mission, uav, eta_s, row, col");
   std::vector<CoveredCell> out;
   while (sqlite3_step(st.get()) == SQLITE_ROW) {
     CoveredCell c;
@@ -76,13 +76,13 @@ std::vector<CoveredCell> read_coverage(const std::string& path) {
 
 std::vector<MissionProgress> record_progress(const std::string& path) {
   const DefaultStage stage("missions");
+  const ScopedPath file(path);  // the record: prepare() names it
   SqliteDb db = open_sqlite_readonly(path);
   require_coverage_view(db.get(), path);
   std::map<long long, MissionProgress> by_id;
   {
     const bool bound = has_column(db.get(), "mission", "upper_bound");
-    auto st = prepare(db.get(), std::string("SELECT id, ") + (bound ? "upper_bound" : "NULL") + " FROM mission ORDER BY id",
-                      path);
+    auto st = prepare(db.get(), std::string("SELECT id, ") + (bound ? "upper_bound" : "NULL") + " FROM mission ORDER BY id");
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       MissionProgress p;
       p.mission = sqlite3_column_int64(st.get(), 0);
@@ -91,7 +91,7 @@ std::vector<MissionProgress> record_progress(const std::string& path) {
     }
   }
   {
-    auto st = prepare(db.get(), "SELECT mission, COUNT(*), SUM(reward) FROM coverage GROUP BY mission", path);
+    auto st = prepare(db.get(), "SELECT mission, COUNT(*), SUM(reward) FROM coverage GROUP BY mission");
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       MissionProgress& p = by_id[sqlite3_column_int64(st.get(), 0)];
       p.cells = sqlite3_column_int64(st.get(), 1);
@@ -99,8 +99,7 @@ std::vector<MissionProgress> record_progress(const std::string& path) {
     }
   }
   {
-    auto st = prepare(db.get(), "SELECT mission, SUM(CASE WHEN reward > 0 THEN reward ELSE 0 END) FROM cell GROUP BY mission",
-                      path);
+    auto st = prepare(db.get(), "SELECT mission, SUM(CASE WHEN reward > 0 THEN reward ELSE 0 END) FROM cell GROUP BY mission");
     while (sqlite3_step(st.get()) == SQLITE_ROW) by_id[sqlite3_column_int64(st.get(), 0)].heat_total = sqlite3_column_double(st.get(), 1);
   }
   std::vector<MissionProgress> out;
@@ -124,13 +123,14 @@ std::vector<MissionProgress> record_progress(const std::string& path) {
 
 void write_coverage_layer(const std::string& path, const std::string& output, const std::string& format, bool overwrite) {
   const DefaultStage stage("missions");
+  const ScopedPath file(path);  // the record: prepare() names it
   geo::init_gdal();
   const std::vector<CoveredCell> cells = read_coverage(path);
   // Cell squares: the centre in the mission's grid CRS +- half a cell, back to WGS84.
   std::map<long long, std::pair<std::string, double>> grid_of;
   {
     SqliteDb db = open_sqlite_readonly(path);
-    auto st = prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission", path);
+    auto st = prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission");
     while (sqlite3_step(st.get()) == SQLITE_ROW)
       grid_of[sqlite3_column_int64(st.get(), 0)] = {column_text(st.get(), 1), sqlite3_column_double(st.get(), 2)};
   }
@@ -213,8 +213,9 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
 
 long long last_mission(const std::string& path) {
   const DefaultStage stage("missions");
+  const ScopedPath file(path);  // the record: prepare() names it
   SqliteDb db = open_sqlite_readonly(path);
-  auto st = prepare(db.get(), "SELECT MAX(id) FROM mission", path);
+  auto st = prepare(db.get(), "SELECT MAX(id) FROM mission");
   if (sqlite3_step(st.get()) != SQLITE_ROW || sqlite3_column_type(st.get(), 0) == SQLITE_NULL)
     fail(ExitCode::Data, path, "the record holds no mission");
   return sqlite3_column_int64(st.get(), 0);
@@ -222,10 +223,11 @@ long long last_mission(const std::string& path) {
 
 std::vector<UavPositionAt> positions_at(const std::string& path, long long mission, double t_s) {
   const DefaultStage stage("missions");
+  const ScopedPath file(path);  // the record: prepare() names it
   SqliteDb db = open_sqlite_readonly(path);
   double hover_s = 0;
   {
-    auto st = prepare(db.get(), "SELECT hover_s FROM mission WHERE id = ?", path);
+    auto st = prepare(db.get(), "SELECT hover_s FROM mission WHERE id = ?");
     sqlite3_bind_int64(st.get(), 1, mission);
     if (sqlite3_step(st.get()) != SQLITE_ROW) fail(ExitCode::Data, path, "no mission " + std::to_string(mission) + " in the record");
     hover_s = sqlite3_column_double(st.get(), 0);
@@ -241,7 +243,7 @@ std::vector<UavPositionAt> positions_at(const std::string& path, long long missi
   };
   std::map<int, UavRow> uavs;
   {
-    auto st = prepare(db.get(), "SELECT uav, endurance_m, endurance_s FROM uav WHERE mission = ?", path);
+    auto st = prepare(db.get(), "SELECT uav, endurance_m, endurance_s FROM uav WHERE mission = ?");
     sqlite3_bind_int64(st.get(), 1, mission);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       UavRow& u = uavs[sqlite3_column_int(st.get(), 0)];
@@ -253,8 +255,7 @@ std::vector<UavPositionAt> positions_at(const std::string& path, long long missi
     auto st = prepare(db.get(),
                       std::string("SELECT uav, ") + (sorties ? "COALESCE(sortie, 1)" : "1") +
                           ", lon, lat, cum_length_m, eta_s, kind FROM waypoint WHERE mission = ? ORDER BY uav, " +
-                          (sorties ? "COALESCE(sortie, 1), " : "") + "seq",
-                      path);
+                          (sorties ? "COALESCE(sortie, 1), " : "") + "seq");
     sqlite3_bind_int64(st.get(), 1, mission);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       const std::string kind = column_text(st.get(), 6);

@@ -19,8 +19,9 @@ using SqliteStatement = std::unique_ptr<sqlite3_stmt, SqliteFinalizer>;
 
 // Opens read-only; throws Error(Input) naming path.
 SqliteDb open_sqlite_readonly(const std::string& path);
-// Prepares sql; throws Error(Data) naming path and the SQLite message.
-SqliteStatement prepare(sqlite3* db, const std::string& sql, const std::string& path);
+// Prepares sql; throws Error(Data) naming the SQLite message and the record's path, which
+// the reader opened as a ScopedPath (core/ErrorContext.hpp).
+SqliteStatement prepare(sqlite3* db, const std::string& sql);
 // Column text ("" for NULL).
 std::string column_text(sqlite3_stmt* s, int i);
 

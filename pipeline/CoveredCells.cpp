@@ -49,9 +49,9 @@ bool is_sqlite(const std::string& path) {
 
 bool is_heatcover_record(const std::string& path) {
   if (!is_sqlite(path)) return false;
+  const ScopedPath file(path);  // the record: out::prepare() names it
   out::SqliteDb db = out::open_sqlite_readonly(path);
-  auto st = out::prepare(db.get(), "SELECT COUNT(*) FROM sqlite_master WHERE name IN ('heatcover_meta', 'mission', 'waypoint')",
-                         path);
+  auto st = out::prepare(db.get(), "SELECT COUNT(*) FROM sqlite_master WHERE name IN ('heatcover_meta', 'mission', 'waypoint')");
   return sqlite3_step(st.get()) == SQLITE_ROW && sqlite3_column_int(st.get(), 0) == 3;
 }
 
@@ -110,10 +110,11 @@ long mark(const std::vector<PlannedCell>& cells, const geo::CellGrid& grid, std:
 
 long from_record(const CoveredSource& s, const geo::CellGrid& grid, std::vector<uint8_t>& covered) {
   const std::string& path = s.path;
+  const ScopedPath file(path);  // the record: out::prepare() names it
   out::SqliteDb db = out::open_sqlite_readonly(path);
   std::vector<long long> ids;
   {
-    auto st = out::prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission ORDER BY id", path);
+    auto st = out::prepare(db.get(), "SELECT id, grid_crs_wkt, cell_size_m FROM mission ORDER BY id");
     OGRSpatialReference mine = geo::grid_srs(grid, path);
     while (sqlite3_step(st.get()) == SQLITE_ROW) {
       const long long id = sqlite3_column_int64(st.get(), 0);
@@ -160,8 +161,7 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, std::vector<
   std::vector<PlannedCell> cells;
   auto st = out::prepare(db.get(),
                          "SELECT mission, row, col, lon, lat, eta_s FROM waypoint WHERE kind IN ('launch', 'cover') "
-                         "ORDER BY mission, uav, seq",
-                         path);
+                         "ORDER BY mission, uav, seq");
   while (sqlite3_step(st.get()) == SQLITE_ROW) {
     const long long m = sqlite3_column_int64(st.get(), 0);
     if (std::find(ids.begin(), ids.end(), m) == ids.end()) continue;
