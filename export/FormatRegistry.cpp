@@ -26,6 +26,8 @@ const ExportFormat* find_in(const std::deque<ExportFormat>& all, const std::stri
   return nullptr;
 }
 
+// Registration runs once, under whichever command first asks for the registry: its errors
+// (a bug) name the registry's own stage explicitly.
 void add(std::deque<ExportFormat>& all, ExportFormat f) {
   auto bad = [&](const std::string& why) {
     fail(ExitCode::Internal, "export", "", "export format '" + f.name + "' cannot be registered: " + why);

@@ -31,6 +31,7 @@ std::string hex(const unsigned char* d, unsigned n) {
 class Hasher {
  public:
   Hasher() : ctx_(EVP_MD_CTX_new()) {
+    // A broken OpenSSL is the record's problem whichever stage hashes (explicit stage).
     if (!ctx_ || EVP_DigestInit_ex(ctx_.get(), EVP_sha256(), nullptr) != 1)
       fail(ExitCode::Internal, "record", "", "OpenSSL SHA-256 is not available");
   }

@@ -31,7 +31,7 @@ int bench_speed_command(int argc, char** argv) {
                desc);
     return 0;
   }
-  if (reps < 1) fail(ExitCode::Usage, "bench", "", "--reps must be at least 1");
+  if (reps < 1) fail(ExitCode::Usage, "", "--reps must be at least 1");
   if (algorithms.empty()) algorithms = plan::paper_planner_names();
   using Clock = std::chrono::steady_clock;
   std::cout << "| algorithm | map | UAVs x d_m | plans | median ms | max ms | mean R |\n|---|---|---|---:|---:|---:|---:|\n";

@@ -8,6 +8,8 @@
 namespace heatcover::plan {
 namespace {
 
+// Registration runs once, under whichever command first asks for the registry: its errors
+// (a bug) name the registry's own stage explicitly.
 void add(std::deque<PlannerEntry>& all, PlannerEntry entry) {
   if (entry.name.empty()) fail(ExitCode::Internal, "plan", "", "a planner without a name cannot be registered");
   if (!entry.make) fail(ExitCode::Internal, "plan", "", "planner '" + entry.name + "' has no factory");
