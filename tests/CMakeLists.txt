@@ -49,7 +49,7 @@ function(heatcover_add_gtest name)
 endfunction()
 
 add_library(heatcover_testsupport STATIC support/TestSupport.cpp support/HaitiFixture.cpp support/Rasters.cpp
-  support/SyntheticRaster.cpp support/Grids.cpp)
+  support/SyntheticRaster.cpp support/Grids.cpp support/Vectors.cpp)
 target_include_directories(heatcover_testsupport PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heatcover_testsupport PUBLIC heatcover_geo heatcover_core GDAL::GDAL GTest::gtest)
 target_compile_options(heatcover_testsupport PRIVATE ${HEATCOVER_WARNINGS})
@@ -96,5 +96,5 @@ add_test(NAME DocExamples.FailingExampleFails
   COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_examples.py
           --doc ${CMAKE_CURRENT_SOURCE_DIR}/tools/data/failing-example.md --heatcover $<TARGET_FILE:heatcover>
           --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/failing-example)
-set_tests_properties(DocExamples.FailingExampleFails PROPERTIES LABELS "cli" TIMEOUT 120
+set_tests_properties(DocExamples.FailingExampleFails PROPERTIES LABELS "cli" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
   PASS_REGULAR_EXPRESSION "failing-example.md: 2 blocks run, 1 skipped, 1 failed")
