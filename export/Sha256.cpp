@@ -31,6 +31,7 @@ std::string hex(const unsigned char* d, unsigned n) {
 class Hasher {
  public:
   Hasher() : ctx_(EVP_MD_CTX_new()) {
+    // A broken OpenSSL is the record's problem whichever stage hashes (explicit stage).
     if (!ctx_ || EVP_DigestInit_ex(ctx_.get(), EVP_sha256(), nullptr) != 1)
       fail(ExitCode::Internal, "record", "", "OpenSSL SHA-256 is not available");
   }
@@ -48,14 +49,14 @@ class Hasher {
 
 }  // namespace
 
-std::string sha256_file(const std::string& path, const std::string& stage) {
+std::string sha256_file(const std::string& path) {
   std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) fail(ExitCode::Input, stage, path, "cannot open to compute its SHA-256");
+  if (!f) fail(ExitCode::Input, path, "cannot open to compute its SHA-256");
   Hasher h;
   std::vector<unsigned char> buf(1 << 16);
   size_t n;
   while ((n = std::fread(buf.data(), 1, buf.size(), f.get())) > 0) h.update(buf.data(), n);
-  if (std::ferror(f.get())) fail(ExitCode::Input, stage, path, "read error while computing its SHA-256");
+  if (std::ferror(f.get())) fail(ExitCode::Input, path, "read error while computing its SHA-256");
   return h.final_hex();
 }
 

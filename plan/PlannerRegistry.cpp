@@ -3,10 +3,13 @@
 #include <algorithm>
 
 #include "core/Error.hpp"
+#include "core/ErrorContext.hpp"
 
 namespace heatcover::plan {
 namespace {
 
+// Registration runs once, under whichever command first asks for the registry: its errors
+// (a bug) name the registry's own stage explicitly.
 void add(std::deque<PlannerEntry>& all, PlannerEntry entry) {
   if (entry.name.empty()) fail(ExitCode::Internal, "plan", "", "a planner without a name cannot be registered");
   if (!entry.make) fail(ExitCode::Internal, "plan", "", "planner '" + entry.name + "' has no factory");
@@ -42,9 +45,10 @@ const PlannerEntry* find_planner(const std::string& name) {
   return nullptr;
 }
 
-const PlannerEntry& planner_entry(const std::string& name, const std::string& stage) {
+const PlannerEntry& planner_entry(const std::string& name) {
   if (const PlannerEntry* e = find_planner(name)) return *e;
-  fail(ExitCode::Usage, stage, "", "unknown algorithm '" + name + "' (known: " + planner_list() + ")");
+  const DefaultStage stage("plan");
+  fail(ExitCode::Usage, "", "unknown algorithm '" + name + "' (known: " + planner_list() + ")");
 }
 
 std::string planner_list(const std::string& separator) {
@@ -88,6 +92,12 @@ std::vector<std::string> planner_names() {
   return out;
 }
 
-std::unique_ptr<Planner> make_planner(const std::string& name) { return planner_entry(name).make(); }
+std::unique_ptr<Planner> make_planner(const std::string& name) {
+  const PlannerEntry& entry = [&]() -> const PlannerEntry& {
+    const ScopedStage stage("plan");  // an unknown name is the planner's error, under any caller
+    return planner_entry(name);
+  }();
+  return entry.make();
+}
 
 }  // namespace heatcover::plan

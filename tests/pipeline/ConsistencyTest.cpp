@@ -356,7 +356,7 @@ TEST(RunOptions, HelpListsEveryOptionOfEveryStage) {
       {"tile", {"image", "output"}},
       {"classify",
        {"image", "output", "save-model", "report", "suggest", "suggest-out", "probabilities", "classes-out", "cells"}},
-      {"plan", {"input", "output"}},
+      {"plan", {"input", "output", "algorithms"}},
       {"export", {"routes", "output", "uav", "heat", "formats"}},
   };
   for (const auto& [stage, excluded] : stages) {
