@@ -306,18 +306,7 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
 
-  OrienteeringSolution out;
-  for (const auto& r : best.seq) out.routes.emplace_back(r.begin() + 1, r.end() - 1);
-  if (!orienteering_feasible(p, out) || orienteering_score(p, out) < init.score - 1e-9) out = init;
-  out.score = orienteering_score(p, out);
-  if (stats) {
-    stats->iterations = perturbations;
-    stats->seconds = elapsed_s();
-    stats->initial_score = init.score;
-    stats->threads = n;
-    stats->adoptions = stale_taken;
-  }
-  return out;
+  return shared_search_result(p, best, init, stats, perturbations, elapsed_s(), n, stale_taken);
 }
 
 }  // namespace heatcover::plan::orienteering

@@ -21,6 +21,13 @@ void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int
 int perturb(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes,
             long it, bool* give_up);
 
+// The result of a search over one shared solution (the proposals, stepwise or
+// asynchronous): best's routes without their depots, or initial when they are not feasible
+// or poorer; stats (when given) filled with the counts of the run.
+OrienteeringSolution shared_search_result(const OrienteeringProblem& p, const Search::Snapshot& best,
+                                          const OrienteeringSolution& initial, OrienteeringStats* stats,
+                                          long perturbations, double seconds, int threads, long adoptions);
+
 // Parallel proposals inside one annealing run, step by step (grids, i.e. sparse lists, with
 // an iteration count: reproducible; Proposals.cpp).
 OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const OrienteeringSolution& initial,

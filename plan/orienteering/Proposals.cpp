@@ -108,6 +108,23 @@ class StepPool {
 
 }  // namespace
 
+OrienteeringSolution shared_search_result(const OrienteeringProblem& p, const Search::Snapshot& best,
+                                          const OrienteeringSolution& initial, OrienteeringStats* stats,
+                                          long perturbations, double seconds, int threads, long adoptions) {
+  OrienteeringSolution out;
+  for (const auto& r : best.seq) out.routes.emplace_back(r.begin() + 1, r.end() - 1);
+  if (!orienteering_feasible(p, out) || orienteering_score(p, out) < initial.score - 1e-9) out = initial;
+  out.score = orienteering_score(p, out);
+  if (stats) {
+    stats->iterations = perturbations;
+    stats->seconds = seconds;
+    stats->initial_score = initial.score;
+    stats->threads = threads;
+    stats->adoptions = adoptions;
+  }
+  return out;
+}
+
 OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const OrienteeringSolution& initial,
                                      const OrienteeringOptions& options, OrienteeringStats* stats) {
   const int n = std::max(1, options.threads);
@@ -310,18 +327,7 @@ OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const Oriente
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
 
-  OrienteeringSolution out;
-  for (const auto& r : best.seq) out.routes.emplace_back(r.begin() + 1, r.end() - 1);
-  if (!orienteering_feasible(p, out) || orienteering_score(p, out) < init.score - 1e-9) out = init;
-  out.score = orienteering_score(p, out);
-  if (stats) {
-    stats->iterations = perturbations;
-    stats->seconds = elapsed_s();
-    stats->initial_score = init.score;
-    stats->threads = n;
-    stats->adoptions = merged;
-  }
-  return out;
+  return shared_search_result(p, best, init, stats, perturbations, elapsed_s(), n, merged);
 }
 
 }  // namespace heatcover::plan::orienteering
