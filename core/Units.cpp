@@ -17,6 +17,8 @@ struct UnitScale {
   double factor;
 };
 
+// Named "options" under any command: the message is about the command line, whichever
+// stage reads the value.
 [[noreturn]] void bad(const std::string& option, const std::string& text, const std::string& why) {
   fail(ExitCode::Usage, "options", "", "--" + option + " '" + text + "': " + why);
 }

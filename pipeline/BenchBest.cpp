@@ -55,14 +55,14 @@ int bench_best_command(int argc, char** argv) {
                "Compares --algorithm best with SVReC on random and clustered maps with the paper's budgets.", desc);
     return 0;
   }
-  if (trials < 1) fail(ExitCode::Usage, "bench", "", "--trials must be at least 1");
+  if (trials < 1) fail(ExitCode::Usage, "", "--trials must be at least 1");
   std::vector<int> sizes;
   {
     std::stringstream ss(sizes_text);
     std::string t;
     while (std::getline(ss, t, ',')) {
       const double v = parse_number(t, "sizes");
-      if (v < 10 || v > 2000) fail(ExitCode::Usage, "bench", "", "--sizes: each side must be in [10, 2000]");
+      if (v < 10 || v > 2000) fail(ExitCode::Usage, "", "--sizes: each side must be in [10, 2000]");
       sizes.push_back(int(v));
     }
   }
@@ -74,7 +74,7 @@ int bench_best_command(int argc, char** argv) {
       if (t == "random") kinds.push_back(plan::MapKind::Independent);
       else if (t == "clustered") kinds.push_back(plan::MapKind::Clustered);
       else if (t == "continuous") kinds.push_back(plan::MapKind::Continuous);
-      else fail(ExitCode::Usage, "bench", "", "--kinds: unknown map kind '" + t + "' (random, clustered, continuous)");
+      else fail(ExitCode::Usage, "", "--kinds: unknown map kind '" + t + "' (random, clustered, continuous)");
     }
   }
   std::vector<int> fleets;
@@ -83,7 +83,7 @@ int bench_best_command(int argc, char** argv) {
     std::string t;
     while (std::getline(ss, t, ',')) {
       const double v = parse_number(t, "fleets");
-      if (v != 1 && v != 6) fail(ExitCode::Usage, "bench", "", "--fleets: the paper's budgets exist for 1 and 6 UAVs");
+      if (v != 1 && v != 6) fail(ExitCode::Usage, "", "--fleets: the paper's budgets exist for 1 and 6 UAVs");
       fleets.push_back(int(v));
     }
   }
@@ -113,7 +113,7 @@ int bench_best_command(int argc, char** argv) {
           long iters = 0;
           double start_sum = 0;
           for (int t = 0; t < trials; ++t) {
-            if (cancel_requested()) fail(ExitCode::Interrupted, "bench", "", "interrupted");
+            if (cancel_requested()) fail(ExitCode::Interrupted, "", "interrupted");
             const uint64_t s = seed * 1000003ULL + uint64_t(size) * 101 + uint64_t(t);
             const plan::HeatGraph g = plan::random_heat_graph(size, size, kind, s);
             plan::Fleet f;
@@ -142,7 +142,7 @@ int bench_best_command(int argc, char** argv) {
             all_search_s += stats.seconds;
             secs += std::chrono::duration<double>(Clock::now() - t0).count();
             if (!plan::check_plan(g, f, best).empty())
-              fail(ExitCode::Internal, "bench", "", "best made an invalid plan: " + plan::check_plan(g, f, best)[0]);
+              fail(ExitCode::Internal, "", "best made an invalid plan: " + plan::check_plan(g, f, best)[0]);
             const double r_sv = plan::compute_metrics(g, f, sv).total_reward;
             const double r_best = plan::compute_metrics(g, f, best).total_reward;
             sv_sum += r_sv;
