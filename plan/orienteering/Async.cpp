@@ -79,40 +79,21 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
   const long cap = options.max_iterations >= 0 ? options.max_iterations * n : -1;
   std::atomic<long> started{0};
 
-  OrienteeringSolution init = initial;
-  init.routes.resize(m);
-  init.score = orienteering_score(p, init);
-  if (!orienteering_feasible(p, init)) init = OrienteeringSolution{std::vector<std::vector<int>>(m), 0};
+  const OrienteeringSolution init = feasible_start(p, initial);
 
   const std::vector<std::optional<OrienteeringProblem>> own = worker_problems(p, n);
 
   // Stops: Ctrl-C, the time limit, the caller (worker 0 only, throttled), an error, the
   // end of the search (everything reachable visited, or nothing fits).
-  std::atomic<bool> stop_all{false};
-  auto last_report = t0;
   auto frac_used = [&] {
     double f = cap > 0 ? double(started.load()) / double(cap) : 0.0;
     if (timed) f = std::max(f, elapsed_s() / limit_s);
     return std::min(1.0, f);
   };
-  auto shared_stop = [&] { return stop_all.load() || cancel_requested() || (timed && elapsed_s() >= limit_s); };
-  auto caller_stop = [&] {
-    if (shared_stop()) return true;
-    if (options.keep_going && Clock::now() - last_report > std::chrono::milliseconds(params.report_interval_ms)) {
-      last_report = Clock::now();
-      if (!options.keep_going(frac_used())) {
-        stop_all.store(true);
-        return true;
-      }
-    }
-    return false;
-  };
-
-  std::vector<std::unique_ptr<Search>> searches;
-  for (int k = 0; k < n; ++k) {
-    searches.push_back(std::make_unique<Search>(own[k] ? *own[k] : p, options.seed + uint64_t(k)));
-    searches[k]->set_stop(k == 0 ? std::function<bool()>(caller_stop) : std::function<bool()>(shared_stop));
-  }
+  WorkerStops stops(options, elapsed_s, frac_used);
+  auto shared_stop = [&] { return stops.shared(); };
+  auto caller_stop = [&] { return stops.caller(); };
+  std::vector<std::unique_ptr<Search>> searches = make_workers(p, own, options.seed, stops);
   std::vector<int> all_routes(m);
   for (int k = 0; k < m; ++k) all_routes[k] = k;
 
@@ -178,9 +159,9 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
       if (k > 0) s.restore(cur);
       for (long it = 0;; ++it) {
         // 1. (locked) catch up with the current solution.
-        if (stop_all.load()) break;
+        if (stops.stopped()) break;
         if (best.score >= reachable_score - 1e-9) {
-          stop_all.store(true);
+          stops.stop_all();
           break;
         }
         // The count is reached: the others finish the perturbations they have begun.
@@ -203,7 +184,7 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
 
         // 2. (unlocked) one perturbation.
         if (k == 0 ? caller_stop() : shared_stop()) {
-          stop_all.store(true);
+          stops.stop_all();
           lock.lock();
           break;
         }
@@ -211,7 +192,7 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
         bool give_up = false;
         perturb(s, pk, params, all_routes, it, &give_up);
         if (give_up) {
-          stop_all.store(true);
+          stops.stop_all();
           lock.lock();
           break;
         }
@@ -288,13 +269,13 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
           since_best = 0;
         }
         if (s.stopped()) {
-          stop_all.store(true);
+          stops.stop_all();
           break;
         }
       }
     } catch (...) {
       errors[k] = std::current_exception();
-      stop_all.store(true);
+      stops.stop_all();
     }
   };
   {

@@ -1,6 +1,10 @@
 #pragma once
 // The parallel orienteering searches (OrienteeringOptions::threads > 1) and the pieces of
 // the one-thread loop (Driver.cpp) they share.
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -20,6 +24,36 @@ void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int
 // changed. Returns the customers visited before it; *give_up when nothing fits at all.
 int perturb(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes,
             long it, bool* give_up);
+
+// initial with one route per vehicle, scored; m empty routes when it is not feasible.
+OrienteeringSolution feasible_start(const OrienteeringProblem& p, const OrienteeringSolution& initial);
+
+// The stop checks of one search that several workers run (the proposal searches).
+class WorkerStops {
+ public:
+  // elapsed_s: seconds since the search started; fraction_done: what options.keep_going is told.
+  WorkerStops(const OrienteeringOptions& options, std::function<double()> elapsed_s,
+              std::function<double()> fraction_done);
+  // A worker stopped the run, Ctrl-C, or the time limit passed.
+  bool shared() const;
+  // shared(), or options.keep_going said no (asked at most every report interval), which
+  // stops every worker: worker 0's check.
+  bool caller();
+  void stop_all() { stop_.store(true); }
+  bool stopped() const { return stop_.load(); }
+
+ private:
+  const OrienteeringOptions& options_;
+  std::function<double()> elapsed_s_, fraction_done_;
+  std::chrono::steady_clock::time_point last_report_;
+  std::atomic<bool> stop_{false};
+};
+
+// n searches, worker k seeded seed + k on own[k] where that holds a copy of p (else p);
+// worker 0 stops on stops.caller(), the others on stops.shared().
+std::vector<std::unique_ptr<Search>> make_workers(const OrienteeringProblem& p,
+                                                  const std::vector<std::optional<OrienteeringProblem>>& own,
+                                                  uint64_t seed, WorkerStops& stops);
 
 // The result of a search over one shared solution (the proposals, stepwise or
 // asynchronous): best's routes without their depots, or initial when they are not feasible

@@ -108,6 +108,53 @@ class StepPool {
 
 }  // namespace
 
+OrienteeringSolution feasible_start(const OrienteeringProblem& p, const OrienteeringSolution& initial) {
+  const int m = p.vehicle_count();
+  OrienteeringSolution start = initial;
+  start.routes.resize(m);
+  start.score = orienteering_score(p, start);
+  if (!orienteering_feasible(p, start)) start = OrienteeringSolution{std::vector<std::vector<int>>(m), 0};
+  return start;
+}
+
+WorkerStops::WorkerStops(const OrienteeringOptions& options, std::function<double()> elapsed_s,
+                         std::function<double()> fraction_done)
+    : options_(options),
+      elapsed_s_(std::move(elapsed_s)),
+      fraction_done_(std::move(fraction_done)),
+      last_report_(Clock::now()) {}
+
+bool WorkerStops::shared() const {
+  return stop_.load() || cancel_requested() || (options_.time_limit_s > 0 && elapsed_s_() >= options_.time_limit_s);
+}
+
+bool WorkerStops::caller() {
+  if (shared()) return true;
+  if (options_.keep_going &&
+      Clock::now() - last_report_ > std::chrono::milliseconds(SearchParams().report_interval_ms)) {
+    last_report_ = Clock::now();
+    if (!options_.keep_going(fraction_done_())) {
+      stop_all();
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<std::unique_ptr<Search>> make_workers(const OrienteeringProblem& p,
+                                                  const std::vector<std::optional<OrienteeringProblem>>& own,
+                                                  uint64_t seed, WorkerStops& stops) {
+  std::vector<std::unique_ptr<Search>> searches;
+  for (size_t k = 0; k < own.size(); ++k) {
+    searches.push_back(std::make_unique<Search>(own[k] ? *own[k] : p, seed + uint64_t(k)));
+    if (k == 0)
+      searches[k]->set_stop([&stops] { return stops.caller(); });
+    else
+      searches[k]->set_stop([&stops] { return stops.shared(); });
+  }
+  return searches;
+}
+
 OrienteeringSolution shared_search_result(const OrienteeringProblem& p, const Search::Snapshot& best,
                                           const OrienteeringSolution& initial, OrienteeringStats* stats,
                                           long perturbations, double seconds, int threads, long adoptions) {
@@ -134,46 +181,21 @@ OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const Oriente
   auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   const bool timed = options.time_limit_s > 0;
 
-  OrienteeringSolution init = initial;
-  init.routes.resize(m);
-  init.score = orienteering_score(p, init);
-  if (!orienteering_feasible(p, init)) init = OrienteeringSolution{std::vector<std::vector<int>>(m), 0};
+  const OrienteeringSolution init = feasible_start(p, initial);
 
   // Per-worker problems only where the shared one is not thread-safe (a caching oracle).
   const std::vector<std::optional<OrienteeringProblem>> own = worker_problems(p, n);
 
   // Stops: Ctrl-C, the time limit, the caller (worker 0 only, throttled), any error.
-  std::atomic<bool> stop_all{false};
   long step = 0;
-  auto last_report = t0;
   auto frac_used = [&] {
     double f = options.max_iterations > 0 ? double(step) / double(options.max_iterations) : 0.0;
     if (timed) f = std::max(f, elapsed_s() / options.time_limit_s);
     return f;
   };
-  auto shared_stop = [&] {
-    return stop_all.load() || cancel_requested() || (timed && elapsed_s() >= options.time_limit_s);
-  };
-  auto caller_stop = [&] {
-    if (shared_stop()) return true;
-    if (options.keep_going && Clock::now() - last_report > std::chrono::milliseconds(params.report_interval_ms)) {
-      last_report = Clock::now();
-      if (!options.keep_going(frac_used())) {
-        stop_all.store(true);
-        return true;
-      }
-    }
-    return false;
-  };
-
-  std::vector<std::unique_ptr<Search>> searches;
-  for (int k = 0; k < n; ++k) {
-    searches.push_back(std::make_unique<Search>(own[k] ? *own[k] : p, options.seed + uint64_t(k)));
-    if (k == 0)
-      searches[k]->set_stop(caller_stop);
-    else
-      searches[k]->set_stop(shared_stop);
-  }
+  WorkerStops stops(options, elapsed_s, frac_used);
+  auto caller_stop = [&] { return stops.caller(); };
+  std::vector<std::unique_ptr<Search>> searches = make_workers(p, own, options.seed, stops);
   std::vector<int> all_routes(m);
   for (int k = 0; k < m; ++k) all_routes[k] = k;
 
@@ -212,7 +234,7 @@ OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const Oriente
       give_up[k] = g;
     } catch (...) {
       errors[k] = std::current_exception();
-      stop_all.store(true);
+      stops.stop_all();
     }
   };
 
@@ -225,7 +247,7 @@ OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const Oriente
     for (;; ++step) {
       bool any_stopped = false;
       for (const auto& s : searches) any_stopped |= s->stopped();
-      if (any_stopped || stop_all.load()) break;
+      if (any_stopped || stops.stopped()) break;
       if (options.max_iterations >= 0 && step >= options.max_iterations) break;
       if (best.score >= reachable_score - 1e-9) break;
       if (!timed && options.max_iterations < 0) break;
