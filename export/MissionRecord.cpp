@@ -29,15 +29,6 @@ namespace {
 
 const char* const kGpkgOnly[] = {"GPKG", nullptr};
 
-struct StringList {
-  char** list = nullptr;
-  ~StringList() { CSLDestroy(list); }
-  StringList& add(const std::string& kv) {
-    list = CSLAddString(list, kv.c_str());
-    return *this;
-  }
-};
-
 class RecordWriter {
  public:
   RecordWriter(GDALDataset* ds, std::string path)
@@ -82,11 +73,11 @@ void create_record(const std::string& path) {
     RecordWriter w(ds.get(), path);
     OGRSpatialReference wgs = geo::wgs84();
     auto make = [&](const char* name, OGRwkbGeometryType type, const char* identifier) {
-      StringList lco;
-      lco.add("FID=" + std::string(std::string(name) == "mission" ? "id" : "fid"));
-      lco.add(std::string("IDENTIFIER=") + identifier);
-      if (type != wkbNone) lco.add("GEOMETRY_NAME=geom");
-      OGRLayer* l = ds->CreateLayer(name, type == wkbNone ? nullptr : &wgs, type, lco.list);
+      CPLStringList lco;
+      lco.SetNameValue("FID", std::string(name) == "mission" ? "id" : "fid");
+      lco.SetNameValue("IDENTIFIER", identifier);
+      if (type != wkbNone) lco.SetNameValue("GEOMETRY_NAME", "geom");
+      OGRLayer* l = ds->CreateLayer(name, type == wkbNone ? nullptr : &wgs, type, lco.List());
       if (!l) w.fail_output(std::string("cannot create table ") + name);
       return l;
     };

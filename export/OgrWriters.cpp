@@ -27,12 +27,6 @@ double waypoint_altitude_m(const RoutePoint& p, double altitude_m, const ExportO
 
 namespace {
 
-struct StringList {
-  char** list = nullptr;
-  ~StringList() { CSLDestroy(list); }
-  void add(const std::string& kv) { list = CSLAddString(list, kv.c_str()); }
-};
-
 class VectorWriter {
  public:
   VectorWriter(const char* driver_name, const std::string& path, const std::string& target,
@@ -41,11 +35,11 @@ class VectorWriter {
     geo::init_gdal();
     GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(driver_name);
     if (!drv) fail(ExitCode::Internal, target_, std::string("GDAL has no ") + driver_name + " driver");
-    StringList co;
-    for (const auto& kv : options.creation_options) co.add(kv);
-    for (const auto& kv : extra_dataset_options_) co.add(kv);
+    CPLStringList co;
+    for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
+    for (const auto& kv : extra_dataset_options_) co.AddString(kv.c_str());
     geo::clear_gdal_error();
-    ds_.reset(drv->Create(path.c_str(), 0, 0, 0, GDT_Unknown, co.list));
+    ds_.reset(drv->Create(path.c_str(), 0, 0, 0, GDT_Unknown, co.List()));
     if (!ds_) fail(ExitCode::Output, target_, "cannot create: " + geo::last_gdal_error());
     srs_ = geo::wgs84();
   }
@@ -53,9 +47,9 @@ class VectorWriter {
 
   OGRLayer* layer(const std::string& name, OGRwkbGeometryType type,
                   const std::vector<std::string>& options = {}) {
-    StringList lco;
-    for (const auto& kv : options) lco.add(kv);
-    OGRLayer* l = ds_->CreateLayer(name.c_str(), &srs_, type, lco.list);
+    CPLStringList lco;
+    for (const auto& kv : options) lco.AddString(kv.c_str());
+    OGRLayer* l = ds_->CreateLayer(name.c_str(), &srs_, type, lco.List());
     if (!l) fail(ExitCode::Output, target_, "cannot create layer '" + name + "': " + geo::last_gdal_error());
     return l;
   }
