@@ -94,8 +94,7 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
   auto shared_stop = [&] { return stops.shared(); };
   auto caller_stop = [&] { return stops.caller(); };
   std::vector<std::unique_ptr<Search>> searches = make_workers(p, own, options.seed, stops);
-  std::vector<int> all_routes(m);
-  for (int k = 0; k < m; ++k) all_routes[k] = k;
+  const std::vector<int> all_routes = every_route(p);
 
   Search& s0 = *searches[0];
   s0.load(init);
@@ -150,6 +149,12 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
       std::vector<double> base_len;
       std::vector<uint8_t> need(m, 0), changed(m, 0), differ(m, 0);
       std::vector<int> copy;
+      // Route r of this worker's plan into the current solution (under the lock).
+      auto take_route = [&](int r) {
+        cur.seq[r] = s.route_seq(r);
+        cur.len[r] = s.route_length(r);
+        cur.cnt[r] = s.route_count(r);
+      };
       double best_score = 0;
       int visited = 0;
       std::unique_lock<std::mutex> lock(mutex);
@@ -226,12 +231,8 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
           if (!clash) {
             const double sc = cur.score + dscore, ln = cur_len + dlen;
             if (accept(s.rng(), params, sc, ln, cur.score, cur_len, temp)) {
-              for (int r = 0; r < m; ++r) {
-                if (!changed[r]) continue;
-                cur.seq[r] = s.route_seq(r);
-                cur.len[r] = s.route_length(r);
-                cur.cnt[r] = s.route_count(r);
-              }
+              for (int r = 0; r < m; ++r)
+                if (changed[r]) take_route(r);
               replaced(changed);
               for (int r = 0; r < m; ++r)
                 if (changed[r]) base_version[r] = version[r], base_seq[r] = cur.seq[r], base_len[r] = cur.len[r];
@@ -242,10 +243,7 @@ OrienteeringSolution solve_async(const OrienteeringProblem& p, const Orienteerin
           } else if (better(s.score(), s.total_length(), cur.score, cur_len)) {
             for (int r = 0; r < m; ++r) {
               differ[r] = s.route_seq(r) != cur.seq[r];
-              if (!differ[r]) continue;
-              cur.seq[r] = s.route_seq(r);
-              cur.len[r] = s.route_length(r);
-              cur.cnt[r] = s.route_count(r);
+              if (differ[r]) take_route(r);
             }
             replaced(differ);
             for (int r = 0; r < m; ++r)

@@ -23,6 +23,8 @@
 // phase, the first local search from the starting plan included; a stop leaves a feasible
 // state, so the best solution so far is returned.
 #include <chrono>
+#include <numeric>
+#include <vector>
 
 #include "core/Cancel.hpp"
 #include "plan/orienteering/Acceptance.hpp"
@@ -30,6 +32,12 @@
 #include "plan/orienteering/Search.hpp"
 
 namespace heatcover::plan::orienteering {
+
+std::vector<int> every_route(const OrienteeringProblem& p) {
+  std::vector<int> routes(p.vehicle_count());
+  std::iota(routes.begin(), routes.end(), 0);
+  return routes;
+}
 
 void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int>& all_routes) {
   std::vector<int> touched = s.visited_nodes();
@@ -173,8 +181,7 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
   Search s(p, options.seed);
   s.set_stop(should_stop);
   s.load(init);
-  std::vector<int> all_routes(p.vehicle_count());
-  for (int k = 0; k < p.vehicle_count(); ++k) all_routes[k] = k;
+  const std::vector<int> all_routes = orienteering::every_route(p);
   orienteering::polish_start(s, p, all_routes);
   auto best = s.snapshot();
   double best_len = s.total_length();

@@ -17,6 +17,9 @@ namespace heatcover::plan::orienteering {
 // thread-safe (a fresh oracle for that thread); empty where the workers can share p.
 std::vector<std::optional<OrienteeringProblem>> worker_problems(const OrienteeringProblem& p, int n);
 
+// 0, 1, ..., vehicle_count() - 1: what a move may touch when every route may change.
+std::vector<int> every_route(const OrienteeringProblem& p);
+
 // The local search (and, on grids, route growth) on the starting solution.
 void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int>& all_routes);
 

@@ -196,8 +196,7 @@ OrienteeringSolution solve_proposals(const OrienteeringProblem& p, const Oriente
   WorkerStops stops(options, elapsed_s, frac_used);
   auto caller_stop = [&] { return stops.caller(); };
   std::vector<std::unique_ptr<Search>> searches = make_workers(p, own, options.seed, stops);
-  std::vector<int> all_routes(m);
-  for (int k = 0; k < m; ++k) all_routes[k] = k;
+  const std::vector<int> all_routes = every_route(p);
 
   Search& s0 = *searches[0];
   s0.load(init);

@@ -227,14 +227,11 @@ TEST(ErrorContext, ScopedPathNamesTheInnermostFile) {
 
 TEST(ErrorContext, ScopedPathIsPoppedWhenAnExceptionUnwindsIt) {
   const ScopedPath outer("vehicle.ini");
-  std::string caught;
-  try {
-    const ScopedPath inner("positions.csv");
-    fail_here(ExitCode::Data, "feature 1: field 'uav' is empty");
-  } catch (const Error& e) {
-    caught = e.what();
-  }
-  EXPECT_EQ(caught, "heatcover: positions.csv: feature 1: field 'uav' is empty");
+  EXPECT_EQ(error_of([] {
+              const ScopedPath inner("positions.csv");
+              fail_here(ExitCode::Data, "feature 1: field 'uav' is empty");
+            }),
+            "heatcover: positions.csv: feature 1: field 'uav' is empty");
   EXPECT_EQ(current_path(), "vehicle.ini");
   EXPECT_THROW(
       {
