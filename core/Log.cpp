@@ -29,5 +29,4 @@ void log_warning(const std::string& message) {
   if (g_level >= LogLevel::Info) emit("warning: ", message);
 }
 
-
 }  // namespace heatcover

@@ -4,7 +4,6 @@
 
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
-#include "core/ErrorContext.hpp"
 
 namespace heatcover {
 
@@ -24,6 +23,5 @@ void report_progress(const ProgressFn& fn, double fraction, const std::string& m
   if (fn && !fn(std::clamp(fraction, 0.0, 1.0), message))
     fail(ExitCode::Interrupted, "", "interrupted");
 }
-
 
 }  // namespace heatcover
