@@ -98,3 +98,17 @@ add_test(NAME DocExamples.FailingExampleFails
           --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/failing-example)
 set_tests_properties(DocExamples.FailingExampleFails PROPERTIES LABELS "cli" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
   PASS_REGULAR_EXPRESSION "failing-example.md: 2 blocks run, 1 skipped, 1 failed")
+
+# scripts/top-exact (BENCHMARKS.md "Team orienteering"): exact optima of two Chao instances
+# whose listed best-known scores the search does not reach with Euclidean lengths, each also
+# under the other distance convention (needs cbc, Debian coinor-cbc).
+foreach(case "p5.3.e;;95" "p5.3.e;--truncated;110" "p6.4.k;;528" "p6.4.k;--truncated;564")
+  list(GET case 0 instance)
+  list(GET case 1 flag)
+  list(GET case 2 optimum)
+  set(name "TopExact.${instance}${flag}")
+  add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/top-exact
+           ${HEATCOVER_TEST_DATA}/top/${instance}.txt ${flag})
+  set_tests_properties(${name} PROPERTIES LABELS "unit" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
+    PASS_REGULAR_EXPRESSION "status: Optimal - objective value ${optimum}\\.0+; score of the routes: ${optimum}\n")
+endforeach()

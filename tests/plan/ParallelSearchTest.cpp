@@ -375,6 +375,22 @@ TEST(ParallelSearch, P53eReachesTheBestKnownScoreWithTruncatedDistances) {
   EXPECT_DOUBLE_EQ(solve_top(inst, o).score, optimum);
 }
 
+// p6.4.k: the listed best-known score 546 is reached neither with Euclidean lengths (whose
+// optimum is 528: scripts/top-exact enumerates every feasible route, 102335 customer sets,
+// and solves the covering MIP with CBC; the TopExact tests run it) nor with truncated ones
+// (optimum 564). The search reaches 528 with a fixed iteration count, one thread or two.
+TEST(ParallelSearch, P64kReachesItsProvenEuclideanOptimum) {
+  const TopInstance inst = read_top_instance(kData + "p6.4.k.txt");
+  OrienteeringOptions o;
+  o.time_limit_s = 0;
+  o.max_iterations = 10000;
+  const TopResult r = solve_top(inst, o);
+  EXPECT_DOUBLE_EQ(r.score, 528);
+  for (size_t k = 0; k < r.routes.size(); ++k) EXPECT_LE(top_route_length(inst, r.routes[k]), inst.tmax + 1e-9);
+  o.threads = 2;
+  EXPECT_DOUBLE_EQ(solve_top(inst, o).score, 528);
+}
+
 TEST(ParallelSearch, ThreadCounts) {
   EXPECT_EQ(parse_threads("1"), 1);
   EXPECT_EQ(parse_threads("16"), 16);
