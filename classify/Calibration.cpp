@@ -39,6 +39,95 @@ cv::Ptr<cv::ml::SVM> fit_pair(const cv::Mat& x, const std::vector<int>& y, const
 
 }  // namespace
 
+cv::Ptr<cv::ml::RTrees> fit_forest(const cv::Mat& x, const std::vector<int>& y, int n_classes,
+                                   const ForestOptions& o, bool balance) {
+  std::vector<int> count(size_t(n_classes), 0);
+  for (int v : y) ++count[size_t(v)];
+  int present = 0;
+  for (int k : count) present += k > 0;
+  if (present < 2 || o.trees < 1) return nullptr;
+  auto rf = cv::ml::RTrees::create();
+  rf->setMaxDepth(o.max_depth);
+  rf->setMinSampleCount(o.min_samples);
+  rf->setRegressionAccuracy(0);
+  rf->setUseSurrogates(false);
+  rf->setCVFolds(0);
+  rf->setUse1SERule(false);
+  rf->setTruncatePrunedTree(false);
+  rf->setActiveVarCount(0);  // sqrt(D)
+  rf->setCalculateVarImportance(false);
+  rf->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, o.trees, 0));
+  if (balance) {
+    // One prior per class present, in label order (what OpenCV indexes them by).
+    cv::Mat priors(1, present, CV_32F);
+    int k = 0;
+    for (int c = 0; c < n_classes; ++c)
+      if (count[size_t(c)] > 0) priors.at<float>(0, k++) = float(double(y.size()) / (double(present) * count[size_t(c)]));
+    rf->setPriors(priors);
+  }
+  cv::Mat responses(int(y.size()), 1, CV_32S);
+  for (size_t i = 0; i < y.size(); ++i) responses.at<int>(int(i)) = y[i];
+  // OpenCV 4.6's forest draws its bootstrap samples and split features from the calling
+  // thread's cv::theRNG(): seeded here (and restored after), so the forest depends on its
+  // data and options only, not on what ran before on this thread.
+  cv::RNG& thread_rng = cv::theRNG();
+  const cv::RNG saved = thread_rng;
+  thread_rng = cv::RNG(o.seed);
+  rf->train(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, responses));
+  thread_rng = saved;
+  return rf;
+}
+
+cv::Mat forest_probabilities(const cv::ml::RTrees& forest, const cv::Mat& samples, int n_classes) {
+  cv::Mat p(samples.rows, n_classes, CV_32F, cv::Scalar(0));
+  if (samples.rows == 0) return p;
+  cv::Mat votes;  // first row: the class labels; then one row of vote counts per sample
+  forest.getVotes(samples, votes, 0);
+  for (int r = 0; r < samples.rows; ++r) {
+    double total = 0;
+    for (int c = 0; c < votes.cols; ++c) total += votes.at<int>(r + 1, c);
+    if (total <= 0) continue;
+    for (int c = 0; c < votes.cols; ++c) {
+      const int label = votes.at<int>(0, c);
+      if (label >= 0 && label < n_classes) p.at<float>(r, label) = float(votes.at<int>(r + 1, c) / total);
+    }
+  }
+  return p;
+}
+
+void blend_probabilities(cv::Mat& p, const cv::Mat& q, double w) {
+  CV_Assert(p.rows == q.rows && p.cols == q.cols && p.type() == CV_32F && q.type() == CV_32F);
+  for (int r = 0; r < p.rows; ++r) {
+    float* a = p.ptr<float>(r);
+    const float* b = q.ptr<float>(r);
+    double sum = 0;
+    for (int k = 0; k < p.cols; ++k) sum += (1.0 - w) * a[k] + w * b[k];
+    if (sum <= 0) continue;
+    for (int k = 0; k < p.cols; ++k) a[k] = float(((1.0 - w) * a[k] + w * b[k]) / sum);
+  }
+}
+
+cv::Mat smooth_with_neighbours(const cv::Mat& p, const cv::Mat& q, const std::vector<std::vector<int>>& nb,
+                               double w) {
+  CV_Assert(size_t(p.rows) == nb.size() && p.type() == CV_32F && q.type() == CV_32F && q.cols == p.cols);
+  cv::Mat out = p.clone();
+  if (w <= 0) return out;
+  std::vector<double> acc(size_t(p.cols));
+  for (int r = 0; r < p.rows; ++r) {
+    if (nb[size_t(r)].empty()) continue;
+    std::fill(acc.begin(), acc.end(), 0.0);
+    for (int j : nb[size_t(r)]) {
+      const float* v = q.ptr<float>(j);
+      for (int k = 0; k < p.cols; ++k) acc[size_t(k)] += v[k];
+    }
+    const double m = double(nb[size_t(r)].size());
+    const float* a = p.ptr<float>(r);
+    float* o = out.ptr<float>(r);
+    for (int k = 0; k < p.cols; ++k) o[k] = float((1.0 - w) * a[k] + w * acc[size_t(k)] / m);
+  }
+  return out;
+}
+
 double PlattSigmoid::probability(double f) const {
   const double z = a * f + b;
   return z >= 0 ? std::exp(-z) / (1.0 + std::exp(-z)) : 1.0 / (1.0 + std::exp(z));
@@ -336,17 +425,18 @@ cv::Mat PairwiseModel::decisions(const cv::Mat& samples) const {
   return d;
 }
 
-cv::Mat PairwiseModel::probabilities(const cv::Mat& samples) const {
+cv::Mat PairwiseModel::probabilities(const cv::Mat& samples, bool map) const {
   std::vector<uint8_t> present(svms.size());
   for (size_t m = 0; m < svms.size(); ++m) present[m] = svms[m] != nullptr;
   cv::Mat p = probabilities_from(decisions(samples), pairs, sigmoids, present, classes);
-  confidence_map.apply(p);
+  if (forest && forest_weight > 0) blend_probabilities(p, forest_probabilities(*forest, samples, classes), forest_weight);
+  if (map) confidence_map.apply(p);
   return p;
 }
 
 PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int n_classes, double c,
                                double gamma, bool balance, const std::vector<int>& fold, int folds,
-                               Calibration* cal) {
+                               Calibration* cal, const ForestOptions& forest, const SpatialContext* spatial) {
   const int n = x.rows;
   PairwiseModel model;
   model.classes = n_classes;
@@ -364,6 +454,25 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     train_x[size_t(f)] = select_rows(x, tr);
     for (int i : tr) train_y[size_t(f)].push_back(y[size_t(i)]);
     test_x[size_t(f)] = select_rows(x, test_idx[size_t(f)]);
+  }
+  // The spatial step: fold f's neighbour cells (rows of spatial->x, nb_rows[f]) are scored
+  // by fold f's models too; nb_of[i] = positions in nb_rows[fold i] of sample i's neighbours.
+  const bool use_spatial = spatial && spatial->weight > 0;
+  std::vector<std::vector<int>> nb_rows(static_cast<size_t>(folds)), nb_of(use_spatial ? size_t(n) : 0);
+  std::vector<cv::Mat> nb_x(static_cast<size_t>(folds)), nb_oof(static_cast<size_t>(folds));
+  if (use_spatial) {
+    CV_Assert(spatial->neighbours.size() == size_t(n) && spatial->x.cols == x.cols);
+    for (int f = 0; f < folds; ++f) {
+      std::vector<int>& rows = nb_rows[size_t(f)];
+      for (int i : test_idx[size_t(f)]) rows.insert(rows.end(), spatial->neighbours[size_t(i)].begin(), spatial->neighbours[size_t(i)].end());
+      std::sort(rows.begin(), rows.end());
+      rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+      for (int i : test_idx[size_t(f)])
+        for (int j : spatial->neighbours[size_t(i)])
+          nb_of[size_t(i)].push_back(int(std::lower_bound(rows.begin(), rows.end(), j) - rows.begin()));
+      nb_x[size_t(f)] = select_rows(spatial->x, rows);
+      nb_oof[size_t(f)] = cv::Mat(int(rows.size()), n_pairs, CV_32F, cv::Scalar(0));
+    }
   }
   // Out-of-fold decision values: fold f's cells scored by pair SVMs trained on the other
   // folds. Jobs: (fold, pair), then one per pair for the final model.
@@ -384,8 +493,35 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
       seen[size_t(f)][size_t(m)] = 1;
       const std::vector<float> v = raw_decisions(*svm, test_x[size_t(f)]);
       for (size_t i = 0; i < v.size(); ++i) oof.at<float>(test_idx[size_t(f)][i], m) = v[i];
+      if (use_spatial && !nb_x[size_t(f)].empty()) {
+        const std::vector<float> u = raw_decisions(*svm, nb_x[size_t(f)]);
+        for (size_t i = 0; i < u.size(); ++i) nb_oof[size_t(f)].at<float>(int(i), m) = u[i];
+      }
     }
   });
+  // The forest: out-of-fold vote shares of each fold's cells from a forest trained on the
+  // other folds, and the model's forest on every sample (jobs write disjoint rows).
+  const bool use_forest = forest.weight > 0 && forest.trees > 0;
+  cv::Mat forest_oof;
+  std::vector<cv::Mat> nb_forest(static_cast<size_t>(folds));
+  if (use_forest) {
+    forest_oof = cv::Mat(n, n_classes, CV_32F, cv::Scalar(0));
+    cv::parallel_for_(cv::Range(0, folds + 1), [&](const cv::Range& range) {
+      for (int f = range.start; f < range.end; ++f) {
+        if (f == folds) {
+          model.forest = fit_forest(x, y, n_classes, forest, balance);
+          continue;
+        }
+        if (test_idx[size_t(f)].empty()) continue;
+        const auto rf = fit_forest(train_x[size_t(f)], train_y[size_t(f)], n_classes, forest, balance);
+        if (!rf) continue;
+        const cv::Mat p = forest_probabilities(*rf, test_x[size_t(f)], n_classes);
+        for (size_t i = 0; i < test_idx[size_t(f)].size(); ++i) p.row(int(i)).copyTo(forest_oof.row(test_idx[size_t(f)][i]));
+        if (use_spatial) nb_forest[size_t(f)] = forest_probabilities(*rf, nb_x[size_t(f)], n_classes);
+      }
+    });
+    if (model.forest) model.forest_weight = forest.weight;
+  }
   // A pair whose out-of-fold values lack one of its classes (a class labelled in a single
   // region, held out in the only fold that has it) gets the sigmoid of the final model's
   // own decision values on its training cells, flattened (A / 2): in-sample values are
@@ -429,7 +565,14 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     std::vector<PlattSigmoid> sig(static_cast<size_t>(n_pairs));
     for (int m = 0; m < n_pairs; ++m)
       if (seen[size_t(g)][size_t(m)]) sig[size_t(m)] = fit_pair_sigmoid(m, g, ex);
-    return probabilities_from(select_rows(oof, test_idx[size_t(g)]), model.pairs, sig, seen[size_t(g)], n_classes);
+    cv::Mat p = probabilities_from(select_rows(oof, test_idx[size_t(g)]), model.pairs, sig, seen[size_t(g)], n_classes);
+    if (use_forest) blend_probabilities(p, select_rows(forest_oof, test_idx[size_t(g)]), forest.weight);
+    if (!use_spatial) return p;
+    cv::Mat q = probabilities_from(nb_oof[size_t(g)], model.pairs, sig, seen[size_t(g)], n_classes);
+    if (use_forest && !nb_forest[size_t(g)].empty()) blend_probabilities(q, nb_forest[size_t(g)], forest.weight);
+    std::vector<std::vector<int>> nb;
+    for (int i : test_idx[size_t(g)]) nb.push_back(nb_of[size_t(i)]);
+    return smooth_with_neighbours(p, q, nb, spatial->weight);
   };
   // Confidence and hit (0/1) of each row of probabilities against the labels of cells idx.
   auto top_label = [&](const cv::Mat& p, const std::vector<int>& idx, std::vector<double>& conf,
@@ -441,6 +584,7 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
       right.push_back(pred == y[size_t(idx[size_t(r)])]);
     }
   };
+  if (use_spatial) model.neighbour_weight = spatial->weight;
   model.sigmoids.resize(size_t(n_pairs));
   for (int m = 0; m < n_pairs; ++m) model.sigmoids[size_t(m)] = fit_pair_sigmoid(m, -1, -1);
   // Cross-fitted probabilities of every fold (sigmoids without the fold itself).

@@ -65,6 +65,47 @@ struct ConfidenceMap {
 ConfidenceMap fit_confidence_map(const std::vector<double>& confidence, const std::vector<uint8_t>& right,
                                  int min_cells = 20);
 
+// A random forest (cv::ml::RTrees) beside the SVMs: its vote shares are averaged with the
+// coupled SVM probabilities, p = (1 - weight) p_svm + weight p_forest, before the
+// recalibration map (which is fitted on the averaged out-of-fold probabilities, the forest
+// of each fold trained without that fold like the SVMs). Trees split on sqrt(D) random
+// features; class priors N / (K n_k) when classes are balanced. The generator is seeded
+// with `seed` at every training, so the forest is the same on every run and for any
+// thread count.
+struct ForestOptions {
+  double weight = 0.5;  // share of the forest in the average; 0 = the SVMs alone
+  int trees = 100;
+  int max_depth = 20;
+  int min_samples = 2;  // smallest node that is split further
+  uint64_t seed = 20100112;
+};
+
+// Null when fewer than two classes are present. Deterministic.
+cv::Ptr<cv::ml::RTrees> fit_forest(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
+                                   const ForestOptions& options, bool balance);
+// rows x n_classes CV_32F vote shares (rows sum to 1; classes the forest never saw get 0).
+cv::Mat forest_probabilities(const cv::ml::RTrees& forest, const cv::Mat& samples, int n_classes);
+// In place: p = (1 - weight) p + weight q, rows renormalised to sum 1.
+void blend_probabilities(cv::Mat& p, const cv::Mat& q, double weight);
+
+// Spatial step: each cell's class probabilities averaged with its neighbours',
+// p_i <- (1 - weight) p_i + weight mean_j p_j over the usable 8-neighbours j (a cell without
+// any keeps its own), before the recalibration map. Neighbouring 40 m cells are mostly of one
+// class (a housing block, a field); a one-cell-wide road between roofs loses some of its
+// support, so the weight stays small.
+// rows of p: the cells; neighbour_p: the rows neighbours[r] index; returns a new matrix.
+cv::Mat smooth_with_neighbours(const cv::Mat& p, const cv::Mat& neighbour_p,
+                               const std::vector<std::vector<int>>& neighbours, double weight);
+
+// The neighbours of the labelled samples, for the spatial step in the calibration: the
+// standardised features of every usable cell next to a labelled one (rows of x) and, per
+// labelled sample, the rows of x of its usable 8-neighbours.
+struct SpatialContext {
+  double weight = 0;  // 0: no spatial step
+  cv::Mat x;
+  std::vector<std::vector<int>> neighbours;
+};
+
 struct ClassPair {
   int i = 0, j = 0;  // the SVM says i (positive) against j
 };
@@ -75,10 +116,16 @@ struct PairwiseModel {
   std::vector<cv::Ptr<cv::ml::SVM>> svms;  // one per pair; null = a class of the pair is absent
   std::vector<PlattSigmoid> sigmoids;      // one per pair
   ConfidenceMap confidence_map;            // recalibration of the coupled probabilities
+  cv::Ptr<cv::ml::RTrees> forest;          // null: the SVMs alone (and in older model files)
+  double forest_weight = 0;                // share of the forest (ForestOptions::weight)
+  double neighbour_weight = 0;             // the spatial step's weight (applied by the caller)
   // rows x pairs CV_32F raw decision values (0 for absent pairs).
   cv::Mat decisions(const cv::Mat& samples) const;
-  // rows x classes CV_32F coupled (and recalibrated) probabilities (sum 1).
-  cv::Mat probabilities(const cv::Mat& samples) const;
+  // rows x classes CV_32F coupled (averaged with the forest's votes, then recalibrated)
+  // probabilities (sum 1).
+  // map = false: without the recalibration map (for a caller that applies the spatial step
+  // first: smooth_with_neighbours, then confidence_map.apply).
+  cv::Mat probabilities(const cv::Mat& samples, bool map = true) const;
 };
 
 // Every pair (i < j) of n classes.
@@ -125,10 +172,15 @@ struct Calibration : Reliability {
 };
 
 // Trains the pairwise model on all samples and calibrates it on the folds (fold id per
-// sample, 0..folds-1). Deterministic.
+// sample, 0..folds-1). With forest.weight > 0 a forest is trained too (one per fold for the
+// out-of-fold probabilities, one on all samples for the model). With spatial (weight > 0)
+// the out-of-fold probabilities get the spatial step, each fold's neighbours scored by that
+// fold's models, so the map and the reported calibration include it. Deterministic.
 PairwiseModel train_calibrated(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
                           double c, double gamma, bool balance, const std::vector<int>& fold,
-                          int folds, Calibration* calibration);
+                          int folds, Calibration* calibration,
+                          const ForestOptions& forest = ForestOptions{0.0},
+                          const SpatialContext* spatial = nullptr);
 
 struct NoveltyModel {
   int k = 5;

@@ -130,6 +130,20 @@ std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, const s
   return region;
 }
 
+// The usable 8-neighbours of cell i (cell indices).
+std::vector<int> usable_neighbours(int i, int rows, int cols, const std::vector<uint8_t>& usable) {
+  std::vector<int> out;
+  const int r = i / cols, c = i % cols;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      if (!dr && !dc) continue;
+      const int rr = r + dr, cc = c + dc;
+      if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+      if (usable[size_t(rr * cols + cc)]) out.push_back(rr * cols + cc);
+    }
+  return out;
+}
+
 // What the reported folds are made of.
 std::string fold_kind(const ClassifyOptions& o) {
   if (o.svm.block_cells > 0) return "block";
@@ -294,6 +308,11 @@ void validate(const ClassifyOptions& o) {
   if (!(o.min_valid_fraction > 0 && o.min_valid_fraction <= 1))
     fail(ExitCode::Usage, "", "--min-valid must be in (0, 1]");
   if (o.svm.folds < 2 || o.svm.folds > 20) fail(ExitCode::Usage, "", "--folds must be between 2 and 20");
+  if (!(o.forest.weight >= 0 && o.forest.weight <= 1)) fail(ExitCode::Usage, "", "--forest-weight must be in [0, 1]");
+  if (!(o.neighbour_weight >= 0 && o.neighbour_weight < 1)) fail(ExitCode::Usage, "", "--neighbour-weight must be in [0, 1)");
+  if (o.forest.trees < 1 || o.forest.trees > 10000) fail(ExitCode::Usage, "", "--forest-trees must be from 1 to 10000");
+  if (o.forest.max_depth < 1 || o.forest.max_depth > 64 || o.forest.min_samples < 1)
+    fail(ExitCode::Usage, "", "forest depth must be from 1 to 64 and its smallest split node 1 or more");
   if (!(o.unknown_heat >= 0 && o.unknown_heat <= 1)) fail(ExitCode::Usage, "", "--unknown-heat must be in [0, 1]");
   if (o.suggest < 0 || o.suggest > 100000) fail(ExitCode::Usage, "", "--suggest must be from 1 to 100000");
   if ((o.suggest > 0) != !o.suggest_out.empty())
@@ -473,8 +492,28 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       const TrainedSvm trained = train_svm(standardiser.apply(x), y, int(profile_of_label.size()), o.svm, &res.cv,
                                            scaled(progress, 0.3, 0.9), blocks.empty() ? nullptr : &blocks);
       const cv::Mat xs = standardiser.apply(x);
+      // The neighbours of the labelled cells, for the spatial step's calibration.
+      SpatialContext spatial;
+      spatial.weight = o.neighbour_weight;
+      if (spatial.weight > 0) {
+        std::vector<int> row_of_cell(n, -1), context_cells;
+        for (int i : train_cells) {
+          std::vector<int> nb;
+          for (int j : usable_neighbours(i, grid.rows, grid.cols, cf.usable)) {
+            if (row_of_cell[size_t(j)] < 0) {
+              row_of_cell[size_t(j)] = int(context_cells.size());
+              context_cells.push_back(j);
+            }
+            nb.push_back(row_of_cell[size_t(j)]);
+          }
+          spatial.neighbours.push_back(nb);
+        }
+        cv::Mat cx(int(context_cells.size()), cf.features.cols, CV_32F);
+        for (size_t k = 0; k < context_cells.size(); ++k) cf.features.row(context_cells[k]).copyTo(cx.row(int(k)));
+        spatial.x = standardiser.apply(cx);
+      }
       pairwise = train_calibrated(xs, y, int(profile_of_label.size()), trained.c, trained.gamma, o.svm.balance_classes,
-                             trained.fold, trained.folds, &res.calibration);
+                             trained.fold, trained.folds, &res.calibration, o.forest, &spatial);
       novelty = fit_novelty(xs, trained.fold);
       res.seconds_training = seconds_since(tt);
       res.trained = true;
@@ -520,15 +559,27 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     res.probabilities = cv::Mat(n_usable, pairwise.classes, CV_32F, cv::Scalar(0));
     std::vector<float> distance(size_t(n_usable), 0.0f);
     constexpr int kPredictBlock = 2048;
+    // With the spatial step the map comes after it (below).
+    const bool spatial_step = pairwise.neighbour_weight > 0;
     cv::parallel_for_(cv::Range(0, (n_usable + kPredictBlock - 1) / kPredictBlock), [&](const cv::Range& blocks) {
       for (int b = blocks.start; b < blocks.end; ++b) {
         const int r0 = b * kPredictBlock, r1 = std::min(n_usable, r0 + kPredictBlock);
         const cv::Mat xs = standardiser.apply(xu.rowRange(r0, r1));
-        pairwise.probabilities(xs).copyTo(res.probabilities.rowRange(r0, r1));
+        pairwise.probabilities(xs, !spatial_step).copyTo(res.probabilities.rowRange(r0, r1));
         const std::vector<float> d = novelty.distance(xs);
         std::copy(d.begin(), d.end(), distance.begin() + r0);
       }
     });
+    if (spatial_step) {
+      std::vector<int> row_of_cell(n, -1);
+      for (int j = 0; j < n_usable; ++j) row_of_cell[size_t(usable_cells[size_t(j)])] = j;
+      std::vector<std::vector<int>> nb(static_cast<size_t>(n_usable));
+      for (int j = 0; j < n_usable; ++j)
+        for (int c : usable_neighbours(usable_cells[size_t(j)], grid.rows, grid.cols, cf.usable))
+          nb[size_t(j)].push_back(row_of_cell[size_t(c)]);
+      res.probabilities = smooth_with_neighbours(res.probabilities, res.probabilities, nb, pairwise.neighbour_weight);
+      pairwise.confidence_map.apply(res.probabilities);
+    }
     res.usable_index = usable_cells;
     const double seconds_prediction = seconds_since(tp);
     res.novelty_threshold = novelty.threshold;
@@ -616,6 +667,16 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
                      percent(res.calibration.balanced_accuracy) + ", " + std::to_string(res.calibration.folds) +
                      " folds), cell CV " + percent(res.cv.accuracy) + " (balanced " +
                      percent(res.cv.balanced_accuracy) + "), " + ece + ", " + cg;
+      if (pairwise.forest && pairwise.forest_weight > 0) {
+        char fw[96];
+        std::snprintf(fw, sizeof fw, ", forest of %d trees (weight %g)", o.forest.trees, pairwise.forest_weight);
+        res.summary += fw;
+      }
+      if (pairwise.neighbour_weight > 0) {
+        char nw[64];
+        std::snprintf(nw, sizeof nw, ", neighbour weight %g", pairwise.neighbour_weight);
+        res.summary += nw;
+      }
     } else {
       res.summary += ", model " + o.model_in;
     }

@@ -32,6 +32,10 @@ struct ClassifyOptions {
   double min_valid_fraction = 0.5;
   FeatureOptions features;
   SvmOptions svm;
+  ForestOptions forest;          // --forest-weight, --forest-trees (classify/Calibration.hpp)
+  // --neighbour-weight: the spatial step (smooth_with_neighbours, classify/Calibration.hpp)
+  // before the recalibration map; 0 = none. Stored in the model.
+  double neighbour_weight = 0.3;
   std::string cnn_model;         // --cnn MODEL.onnx
   int cnn_input_size = 224;      // --cnn-size
 

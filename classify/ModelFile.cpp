@@ -66,6 +66,15 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     // Recalibration of the coupled probabilities (absent in older files: none).
     fs << "confidence_map_x" << m.pairwise.confidence_map.x;
     fs << "confidence_map_y" << m.pairwise.confidence_map.y;
+    // The forest averaged with the SVMs (absent in older files: the SVMs alone).
+    if (m.pairwise.forest && m.pairwise.forest_weight > 0) {
+      fs << "forest_weight" << m.pairwise.forest_weight;
+      fs << "forest" << "{";
+      m.pairwise.forest->write(fs);
+      fs << "}";
+    }
+    // The spatial step's weight (absent in older files: none).
+    if (m.pairwise.neighbour_weight > 0) fs << "neighbour_weight" << m.pairwise.neighbour_weight;
     fs << "novelty_k" << m.novelty.k << "novelty_threshold" << m.novelty.threshold;
     fs << "novelty_reference" << m.novelty.reference;
     fs.release();
@@ -158,6 +167,18 @@ ClassifierModel load_model(const std::string& path) {
         ok = cm.x[k] >= 0 && cm.x[k] <= 1 && cm.y[k] >= 0 && cm.y[k] <= 1 && (k == 0 || cm.x[k] > cm.x[k - 1]);
       if (!ok) fail(ExitCode::Data, path, "damaged model file: confidence_map");
     }
+    if (!fs["forest"].empty()) {
+      fs["forest_weight"] >> m.pairwise.forest_weight;
+      m.pairwise.forest = cv::ml::RTrees::create();
+      m.pairwise.forest->read(fs["forest"]);
+      if (!m.pairwise.forest->isTrained() || !(m.pairwise.forest_weight > 0 && m.pairwise.forest_weight <= 1))
+        fail(ExitCode::Data, path, "damaged model file: forest");
+    }
+    if (!fs["neighbour_weight"].empty()) {
+      fs["neighbour_weight"] >> m.pairwise.neighbour_weight;
+      if (!(m.pairwise.neighbour_weight >= 0 && m.pairwise.neighbour_weight < 1))
+        fail(ExitCode::Data, path, "damaged model file: neighbour_weight");
+    }
     fs["novelty_k"] >> m.novelty.k;
     fs["novelty_threshold"] >> m.novelty.threshold;
     fs["novelty_reference"] >> m.novelty.reference;
@@ -177,7 +198,8 @@ ClassifierModel load_model(const std::string& path) {
     fail(ExitCode::Data, path, "incomplete or damaged model file");
   if (var_count != m.standardiser.mean.cols ||
       (!m.novelty.reference.empty() && (m.novelty.reference.cols != var_count || m.novelty.reference.type() != CV_32F)) ||
-      m.novelty.k < 1 || !(m.novelty.threshold > 0))
+      m.novelty.k < 1 || !(m.novelty.threshold > 0) ||
+      (m.pairwise.forest && m.pairwise.forest->getVarCount() != var_count))
     fail(ExitCode::Data, path, "damaged model file: SVM, novelty and standardisation sizes differ");
   return m;
 }

@@ -162,6 +162,19 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
                                    "(optimistic: neighbouring labelled cells share context features; --cv-block 4 gives a spatial estimate)");
     cv.Add("confusion_matrix", confusion_json(r.model_classes, r.cv.confusion));
     root.Add("cross_validation", cv);
+    CPLJSONObject forest;
+    forest.Add("about", "random forest whose vote shares are averaged with the calibrated SVMs' probabilities "
+                        "before the recalibration map (weight 0: the SVMs alone)");
+    forest.Add("weight", o.forest.weight);
+    forest.Add("trees", o.forest.trees);
+    forest.Add("max_depth", o.forest.max_depth);
+    forest.Add("min_samples", o.forest.min_samples);
+    root.Add("forest", forest);
+    CPLJSONObject spatial;
+    spatial.Add("about", "each cell's class probabilities averaged with its usable 8-neighbours' by this weight "
+                         "before the recalibration map, in the calibration too (0: none)");
+    spatial.Add("neighbour_weight", o.neighbour_weight);
+    root.Add("spatial_step", spatial);
   }
   CPLJSONObject t;
   t.Add("features_s", r.seconds_features);

@@ -112,6 +112,9 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
   add_max_pixels_option(desc, o.features.max_pixels_per_cell, PixelsFor::Features);
   desc.add_options()
       ("no-balance", po::bool_switch(&c.no_balance), "do not weight classes by inverse frequency")
+      ("forest-weight", po::value(&o.forest.weight)->default_value(o.forest.weight), "share of a random forest in the class probabilities, averaged with the calibrated SVMs' (0 = SVMs alone)")
+      ("forest-trees", po::value(&o.forest.trees)->default_value(o.forest.trees), "trees of that random forest")
+      ("neighbour-weight", po::value(&o.neighbour_weight)->default_value(o.neighbour_weight), "average each cell's class probabilities with its 8 neighbours' by this weight before the confidence map (0 = none)")
       ("heat-from", po::value(&c.heat_from)->default_value("argmax"), "heat of a predicted cell: argmax (heat of the most probable class) or expected (sum of p(class) x heat(class))")
       ("unknown-heat", po::value(&o.unknown_heat)->default_value(o.unknown_heat), "heat of cells whose features no label resembles (class 'unknown')")
       ("no-unknown", po::bool_switch(&c.no_unknown), "do not flag unseen terrain as 'unknown' (every cell gets its most probable class)")

@@ -160,6 +160,102 @@ TEST(CalibratedSvm, ProbabilitiesSumToOneAndAreCalibratedOnHeldOutFolds) {
   EXPECT_EQ(again.ece, cal.ece);
 }
 
+TEST(Forest, VoteSharesBlendAndCalibrateOnHeldOutFolds) {
+  cv::Mat x;
+  std::vector<int> y, group;
+  blobs(x, y, group, 150, 7);
+  std::vector<int> fold;
+  for (int g : group) fold.push_back(g % 5);
+  // The forest alone: vote shares sum to 1 and mostly name the true class.
+  ForestOptions fo;
+  const auto rf = fit_forest(x, y, 3, fo, true);
+  ASSERT_TRUE(rf);
+  const cv::Mat v = forest_probabilities(*rf, x, 3);
+  int right = 0;
+  for (int i = 0; i < v.rows; ++i) {
+    EXPECT_NEAR(cv::sum(v.row(i))[0], 1.0, 1e-5);
+    cv::Point top;
+    cv::minMaxLoc(v.row(i), nullptr, nullptr, nullptr, &top);
+    right += top.x == y[size_t(i)];
+  }
+  EXPECT_GT(right, int(0.9 * v.rows));  // its own training cells
+  // One class only: no forest.
+  EXPECT_FALSE(fit_forest(x.rowRange(0, 3), std::vector<int>(3, 1), 3, fo, true));
+  // The blend: a weighted mean, renormalised.
+  cv::Mat a = (cv::Mat_<float>(1, 3) << 1, 0, 0), b = (cv::Mat_<float>(1, 3) << 0, 0.5f, 0.5f);
+  blend_probabilities(a, b, 0.25);
+  EXPECT_NEAR(a.at<float>(0, 0), 0.75, 1e-6);
+  EXPECT_NEAR(a.at<float>(0, 1), 0.125, 1e-6);
+  // In the calibrated model: the forest is kept with its weight, the probabilities sum to
+  // 1, differ from the SVMs' alone, are calibrated on the folds and are reproducible.
+  Calibration cal, svm_only;
+  const PairwiseModel m = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &cal, fo);
+  const PairwiseModel s = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &svm_only);
+  ASSERT_TRUE(m.forest);
+  EXPECT_DOUBLE_EQ(m.forest_weight, 0.5);
+  EXPECT_FALSE(s.forest);
+  const cv::Mat p = m.probabilities(x);
+  for (int i = 0; i < p.rows; ++i) EXPECT_NEAR(cv::sum(p.row(i))[0], 1.0, 1e-4);
+  EXPECT_GT(cv::norm(p, s.probabilities(x), cv::NORM_INF), 1e-3);
+  EXPECT_GT(cal.accuracy, 0.6);
+  EXPECT_LT(cal.ece, 0.1);
+  Calibration again;
+  const PairwiseModel m2 = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &again, fo);
+  EXPECT_EQ(cv::norm(m2.probabilities(x), p, cv::NORM_INF), 0.0);
+  EXPECT_EQ(again.ece, cal.ece);
+}
+
+TEST(SpatialStep, NeighboursPullALoneCellAndTheCalibrationSeesIt) {
+  // Three cells: the first has two neighbours that say class 1, the last none.
+  const cv::Mat p = (cv::Mat_<float>(3, 2) << 0.8f, 0.2f, 0.0f, 1.0f, 0.6f, 0.4f);
+  const cv::Mat q = (cv::Mat_<float>(2, 2) << 0.0f, 1.0f, 0.2f, 0.8f);
+  const cv::Mat s = smooth_with_neighbours(p, q, {{0, 1}, {1}, {}}, 0.5);
+  EXPECT_NEAR(s.at<float>(0, 0), 0.5 * 0.8 + 0.5 * 0.1, 1e-6);  // 0.45: class 1 wins now
+  EXPECT_NEAR(s.at<float>(0, 1), 0.5 * 0.2 + 0.5 * 0.9, 1e-6);
+  EXPECT_NEAR(s.at<float>(1, 0), 0.1, 1e-6);
+  EXPECT_NEAR(s.at<float>(2, 0), 0.6, 1e-6);  // no neighbour: unchanged
+  EXPECT_EQ(cv::norm(smooth_with_neighbours(p, q, {{0, 1}, {1}, {}}, 0.0), p, cv::NORM_INF), 0.0);
+
+  // In the calibration: samples on a line, each with its two line neighbours as context
+  // (rows of the context = the samples themselves). Groups of 5 consecutive samples share
+  // a class, so the neighbours mostly agree.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  const int n = 300;
+  cv::Mat x(n, 3, CV_32F);
+  std::vector<int> y, fold;
+  for (int i = 0; i < n; ++i) {
+    const int k = (i / 5) % 3;
+    for (int d = 0; d < 3; ++d) x.at<float>(i, d) = noise(rng) + (d == k ? 1.2f : 0.0f);
+    y.push_back(k);
+    fold.push_back((i / 15) % 5);
+  }
+  SpatialContext ctx;
+  ctx.weight = 0.3;
+  ctx.x = x;
+  for (int i = 0; i < n; ++i) {
+    std::vector<int> nb;
+    if (i > 0) nb.push_back(i - 1);
+    if (i + 1 < n) nb.push_back(i + 1);
+    ctx.neighbours.push_back(nb);
+  }
+  Calibration with, without, zero;
+  const PairwiseModel a = train_calibrated(x, y, 3, 1.0, 0.3, true, fold, 5, &with, ForestOptions{0.0}, &ctx);
+  const PairwiseModel b = train_calibrated(x, y, 3, 1.0, 0.3, true, fold, 5, &without);
+  EXPECT_DOUBLE_EQ(a.neighbour_weight, 0.3);
+  EXPECT_DOUBLE_EQ(b.neighbour_weight, 0.0);
+  // Neighbours of one class help: more right on the held-out folds, and the map is fitted
+  // on the smoothed probabilities (a different map).
+  EXPECT_GT(with.accuracy, without.accuracy);
+  EXPECT_NE(a.confidence_map.x, b.confidence_map.x);
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(cv::sum(with.oof_probabilities.row(i))[0], 1.0, 1e-4);
+  // Weight 0: the same as no context at all.
+  ctx.weight = 0;
+  const PairwiseModel c = train_calibrated(x, y, 3, 1.0, 0.3, true, fold, 5, &zero, ForestOptions{0.0}, &ctx);
+  EXPECT_EQ(zero.mean_bin_gap, without.mean_bin_gap);
+  EXPECT_EQ(cv::norm(c.probabilities(x), b.probabilities(x), cv::NORM_INF), 0.0);
+}
+
 TEST(Novelty, FarCellsAreBeyondTheThresholdLabelledOnesAreNot) {
   cv::Mat x;
   std::vector<int> y, group;

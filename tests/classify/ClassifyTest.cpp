@@ -208,6 +208,15 @@ TEST(ClassifyValidate, RefusesWhatTheCommandLineRefuses) {
   o.label_options.class_field = "kind";
   EXPECT_EQ(refused(o), "classify: --class-map and --class-field exclude each other (the map names the fields)");
   o = base;
+  o.forest.weight = 1.5;
+  EXPECT_EQ(refused(o), "classify: --forest-weight must be in [0, 1]");
+  o = base;
+  o.forest.trees = 0;
+  EXPECT_EQ(refused(o), "classify: --forest-trees must be from 1 to 10000");
+  o = base;
+  o.neighbour_weight = 1;
+  EXPECT_EQ(refused(o), "classify: --neighbour-weight must be in [0, 1)");
+  o = base;
   o.unknown_heat = 2;
   EXPECT_EQ(refused(o), "classify: --unknown-heat must be in [0, 1]");
   {

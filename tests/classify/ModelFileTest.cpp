@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "classify/Svm.hpp"
@@ -13,7 +14,7 @@ using namespace heatcover;
 using namespace heatcover::classify;
 
 namespace {
-ClassifierModel trained_model(cv::Mat& probe) {
+ClassifierModel trained_model(cv::Mat& probe, double forest_weight = 0.0) {
   std::mt19937_64 rng(5);
   std::normal_distribution<float> noise(0.0f, 1.0f);
   cv::Mat x(90, 6, CV_32F);
@@ -37,7 +38,10 @@ ClassifierModel trained_model(cv::Mat& probe) {
   o.gamma_factors = {1};
   const cv::Mat xs = m.standardiser.apply(x);
   const TrainedSvm t = train_svm(xs, y, 3, o, nullptr);
-  m.pairwise = train_calibrated(xs, y, 3, t.c, t.gamma, true, t.fold, t.folds, nullptr);
+  ForestOptions fo;
+  fo.weight = forest_weight;
+  fo.trees = 20;
+  m.pairwise = train_calibrated(xs, y, 3, t.c, t.gamma, true, t.fold, t.folds, nullptr, fo);
   m.novelty = fit_novelty(xs, t.fold);
   m.c = t.c;
   m.gamma = t.gamma;
@@ -97,6 +101,36 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Yaml, ModelFileFormats, ::testing::Values("yml", "json"));
+
+TEST_P(ModelFileFormats, TheForestSurvivesTheRoundTripOlderFilesHaveNone) {
+  cv::Mat probe;
+  ClassifierModel m = trained_model(probe, 0.5);
+  ASSERT_TRUE(m.pairwise.forest);
+  m.pairwise.neighbour_weight = 0.3;
+  const std::string dir = test::temp_dir("model_forest");
+  const std::string path = dir + "/model." + GetParam();
+  save_model(m, path, path);
+  const ClassifierModel back = load_model(path);
+  ASSERT_TRUE(back.pairwise.forest);
+  EXPECT_DOUBLE_EQ(back.pairwise.forest_weight, 0.5);
+  EXPECT_DOUBLE_EQ(back.pairwise.neighbour_weight, 0.3);
+  const cv::Mat xs = m.standardiser.apply(probe);
+  EXPECT_EQ(cv::norm(forest_probabilities(*m.pairwise.forest, xs, 3), forest_probabilities(*back.pairwise.forest, xs, 3),
+                     cv::NORM_INF),
+            0.0);
+  EXPECT_LT(cv::norm(m.pairwise.probabilities(xs), back.pairwise.probabilities(xs), cv::NORM_INF), 1e-6);
+  // A model saved before the forest existed (no forest keys): the SVMs alone, as then.
+  const ClassifierModel plain = trained_model(probe);
+  save_model(plain, dir + "/plain." + GetParam(), dir + "/plain." + GetParam());
+  std::ifstream in(dir + "/plain." + GetParam());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("forest"), std::string::npos);
+  EXPECT_EQ(text.find("neighbour_weight"), std::string::npos);
+  const ClassifierModel old = load_model(dir + "/plain." + GetParam());
+  EXPECT_FALSE(old.pairwise.forest);
+  EXPECT_DOUBLE_EQ(old.pairwise.neighbour_weight, 0.0);
+  EXPECT_EQ(cv::norm(old.pairwise.probabilities(xs), plain.pairwise.probabilities(xs), cv::NORM_INF), 0.0);
+}
 
 TEST(ModelFile, ModelsWithoutTheColourInvariantsKeyAreReadWithout) {
   // A model saved before the colour invariants existed was trained without them: it must
