@@ -124,14 +124,19 @@ void blobs(cv::Mat& x, std::vector<int>& y, std::vector<int>& group, int per_cla
     group.push_back(i / 3 % 10);
   }
 }
+// The blobs and their groups in 5 folds (group % 5).
+std::vector<int> blobs_in_folds(cv::Mat& x, std::vector<int>& y, int per_class = 150, uint64_t seed = 7) {
+  std::vector<int> group, fold;
+  blobs(x, y, group, per_class, seed);
+  for (int g : group) fold.push_back(g % 5);
+  return fold;
+}
 }  // namespace
 
 TEST(CalibratedSvm, ProbabilitiesSumToOneAndAreCalibratedOnHeldOutFolds) {
   cv::Mat x;
-  std::vector<int> y, group;
-  blobs(x, y, group, 150, 7);
-  std::vector<int> fold;
-  for (int g : group) fold.push_back(g % 5);
+  std::vector<int> y;
+  const std::vector<int> fold = blobs_in_folds(x, y);
   Calibration cal;
   const PairwiseModel m = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &cal);
   ASSERT_EQ(m.pairs.size(), 3u);
@@ -162,10 +167,8 @@ TEST(CalibratedSvm, ProbabilitiesSumToOneAndAreCalibratedOnHeldOutFolds) {
 
 TEST(Forest, VoteSharesBlendAndCalibrateOnHeldOutFolds) {
   cv::Mat x;
-  std::vector<int> y, group;
-  blobs(x, y, group, 150, 7);
-  std::vector<int> fold;
-  for (int g : group) fold.push_back(g % 5);
+  std::vector<int> y;
+  const std::vector<int> fold = blobs_in_folds(x, y);
   // The forest alone: vote shares sum to 1 and mostly name the true class.
   ForestOptions fo;
   const auto rf = fit_forest(x, y, 3, fo, true);
@@ -258,10 +261,8 @@ TEST(SpatialStep, NeighboursPullALoneCellAndTheCalibrationSeesIt) {
 
 TEST(Novelty, FarCellsAreBeyondTheThresholdLabelledOnesAreNot) {
   cv::Mat x;
-  std::vector<int> y, group;
-  blobs(x, y, group, 60, 11);
-  std::vector<int> fold;
-  for (int g : group) fold.push_back(g % 5);
+  std::vector<int> y;
+  const std::vector<int> fold = blobs_in_folds(x, y, 60, 11);
   const NoveltyModel nm = fit_novelty(x, fold);
   ASSERT_GT(nm.threshold, 0);
   cv::Mat far(5, 4, CV_32F, cv::Scalar(12.0f));
