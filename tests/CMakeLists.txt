@@ -112,3 +112,8 @@ foreach(case "p5.3.e;;95" "p5.3.e;--truncated;110" "p6.4.k;;528" "p6.4.k;--trunc
   set_tests_properties(${name} PROPERTIES LABELS "unit" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
     PASS_REGULAR_EXPRESSION "status: Optimal - objective value ${optimum}\\.0+; score of the routes: ${optimum}\n")
 endforeach()
+# ... and refuses a file that is not an instance, in one line naming it.
+add_test(NAME TopExact.RefusesANonInstance COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/top-exact
+         ${HEATCOVER_TEST_DATA}/top/README.md)
+set_tests_properties(TopExact.RefusesANonInstance PROPERTIES LABELS "unit" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
+  PASS_REGULAR_EXPRESSION "^top-exact: [^\n]*/top/README.md: not a Chao TOP instance [^\n]*\n$")
