@@ -130,20 +130,6 @@ std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, const s
   return region;
 }
 
-// The usable 8-neighbours of cell i (cell indices).
-std::vector<int> usable_neighbours(int i, int rows, int cols, const std::vector<uint8_t>& usable) {
-  std::vector<int> out;
-  const int r = i / cols, c = i % cols;
-  for (int dr = -1; dr <= 1; ++dr)
-    for (int dc = -1; dc <= 1; ++dc) {
-      if (!dr && !dc) continue;
-      const int rr = r + dr, cc = c + dc;
-      if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
-      if (usable[size_t(rr * cols + cc)]) out.push_back(rr * cols + cc);
-    }
-  return out;
-}
-
 // What the reported folds are made of.
 std::string fold_kind(const ClassifyOptions& o) {
   if (o.svm.block_cells > 0) return "block";

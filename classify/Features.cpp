@@ -212,6 +212,19 @@ std::vector<cv::Mat> row_cell_images(const geo::CellRowPixels& px, const BandLay
   return out;
 }
 
+std::vector<int> usable_neighbours(int i, int rows, int cols, const std::vector<uint8_t>& usable) {
+  std::vector<int> out;
+  const int r = i / cols, c = i % cols;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      if (!dr && !dc) continue;
+      const int rr = r + dr, cc = c + dc;
+      if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+      if (usable[size_t(rr * cols + cc)]) out.push_back(rr * cols + cc);
+    }
+  return out;
+}
+
 cv::Mat add_context(const cv::Mat& base, int rows, int cols, const std::vector<uint8_t>& usable) {
   CV_Assert(base.rows == rows * cols && base.type() == CV_32F);
   const int d = base.cols;
@@ -221,20 +234,13 @@ cv::Mat add_context(const cv::Mat& base, int rows, int cols, const std::vector<u
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       std::fill(acc.begin(), acc.end(), 0.0);
-      int n = 0;
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          if (!dr && !dc) continue;
-          const int rr = r + dr, cc = c + dc;
-          if (rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
-          const int j = rr * cols + cc;
-          if (!usable[size_t(j)]) continue;
-          const float* f = base.ptr<float>(j);
-          for (int k = 0; k < d; ++k) acc[size_t(k)] += f[k];
-          ++n;
-        }
-      }
       const int i = r * cols + c;
+      const std::vector<int> nb = usable_neighbours(i, rows, cols, usable);
+      for (int j : nb) {
+        const float* f = base.ptr<float>(j);
+        for (int k = 0; k < d; ++k) acc[size_t(k)] += f[k];
+      }
+      const int n = int(nb.size());
       float* o = out.ptr<float>(i) + d;
       const float* self = base.ptr<float>(i);
       for (int k = 0; k < d; ++k) o[k] = n ? float(acc[size_t(k)] / n) : self[k];

@@ -84,4 +84,8 @@ cv::Mat window_features(const geo::CellRowPixels* prev, const geo::CellRowPixels
 // (the cell's own features when it has none). usable[i] == 0 marks cells without data.
 cv::Mat add_context(const cv::Mat& base, int rows, int cols, const std::vector<uint8_t>& usable);
 
+// The usable 8-neighbours of cell i of a rows x cols grid (row-major cell indices, in row
+// then column order): the cells add_context averages, and the spatial step of classify.
+std::vector<int> usable_neighbours(int i, int rows, int cols, const std::vector<uint8_t>& usable);
+
 }  // namespace heatcover::classify
