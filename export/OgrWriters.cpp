@@ -92,6 +92,27 @@ std::unique_ptr<OGRPolygon> polygon_from_ring(const std::array<std::pair<double,
   return polygon_from_ring(std::vector<std::pair<double, double>>(ring.begin(), ring.end()));
 }
 
+// A no-fly zone (outer ring, then holes) as one polygon.
+template <class Zone>
+std::unique_ptr<OGRPolygon> zone_polygon(const Zone& zone) {
+  auto poly = polygon_from_ring(zone.front());
+  for (size_t i = 1; i < zone.size(); ++i) poly->addRing(polygon_from_ring(zone[i])->getExteriorRing());
+  return poly;
+}
+
+// The fields every waypoint feature carries, in KML and in the GeoPackage.
+void set_waypoint_fields(OGRFeature& f, const UavRoute& u, const RoutePoint& p, double hover_s) {
+  f.SetField("uav", u.uav);
+  f.SetField("seq", p.seq);
+  f.SetField("row", p.row);
+  f.SetField("col", p.col);
+  f.SetField("kind", p.kind.c_str());
+  f.SetField("reward", p.reward);
+  f.SetField("cum_length_m", p.cum_length_m);
+  f.SetField("eta_s", p.eta_s);
+  f.SetField("hold_s", hold_time_s(p.kind, hover_s));
+}
+
 // Heat classes of the cells layer in KML (five bands of the heat scale).
 int heat_band(double heat) { return std::min(4, static_cast<int>(std::floor(heat * 5))); }
 
@@ -230,15 +251,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
       f->SetField("name", (folder + " #" + std::to_string(p.seq) + " " + p.kind).c_str());
       if (routes.sorties > 1) f->SetField("sortie", u->sortie);
       f->SetField("altitudeMode", altitude_mode);
-      f->SetField("uav", u->uav);
-      f->SetField("seq", p.seq);
-      f->SetField("row", p.row);
-      f->SetField("col", p.col);
-      f->SetField("kind", p.kind.c_str());
-      f->SetField("reward", p.reward);
-      f->SetField("cum_length_m", p.cum_length_m);
-      f->SetField("eta_s", p.eta_s);
-      f->SetField("hold_s", hold_time_s(p.kind, hover));
+      set_waypoint_fields(*f, *u, p, hover);
       const double alt = waypoint_altitude_m(p, altitude + u->layer_m, options, dem);
       f->SetField("altitude_m", alt);
       f->SetStyleString(("@" + p.kind + "_uav" + k).c_str());
@@ -257,11 +270,7 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
       auto f = w.feature(l);
       f->SetField("name", ("no-fly zone " + std::to_string(n++)).c_str());
       f->SetStyleString("@no_fly");
-      auto poly = polygon_from_ring(zone.front());
-      for (size_t i = 1; i < zone.size(); ++i) {
-        auto hole = polygon_from_ring(zone[i]);
-        poly->addRing(hole->getExteriorRing());
-      }
+      auto poly = zone_polygon(zone);
       f->SetGeometry(poly.get());
       w.add(l, f);
     }
@@ -381,16 +390,8 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
   for (const auto* u : uavs)
     for (const auto& p : u->points) {
       auto f = w.feature(pl);
-      f->SetField("uav", u->uav);
+      set_waypoint_fields(*f, *u, p, hover);
       f->SetField("sortie", u->sortie);
-      f->SetField("seq", p.seq);
-      f->SetField("row", p.row);
-      f->SetField("col", p.col);
-      f->SetField("kind", p.kind.c_str());
-      f->SetField("reward", p.reward);
-      f->SetField("cum_length_m", p.cum_length_m);
-      f->SetField("eta_s", p.eta_s);
-      f->SetField("hold_s", hold_time_s(p.kind, hover));
       f->SetField("altitude_m", waypoint_altitude_m(p, altitude + u->layer_m, options, dem));
       OGRPoint pt(p.lon, p.lat);
       f->SetGeometry(&pt);
@@ -405,8 +406,7 @@ void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>
       if (zone.empty()) continue;
       auto f = w.feature(l);
       f->SetField("zone", n++);
-      auto poly = polygon_from_ring(zone.front());
-      for (size_t i = 1; i < zone.size(); ++i) poly->addRing(polygon_from_ring(zone[i])->getExteriorRing());
+      auto poly = zone_polygon(zone);
       f->SetGeometry(poly.get());
       w.add(l, f);
     }
