@@ -61,10 +61,7 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
   OGRLayer* layer = ds->CreateLayer(kClassesLayerName, layer_srs, wkbPolygon, lco.List());
   if (!layer) fail(ExitCode::Output, path, "cannot create the layer: " + geo::last_gdal_error());
   auto add_field = [&](const char* name, OGRFieldType type, OGRFieldSubType sub = OFSTNone) {
-    OGRFieldDefn f(name, type);
-    f.SetSubType(sub);
-    if (layer->CreateField(&f) != OGRERR_NONE)
-      fail(ExitCode::Output, path, std::string("cannot create field ") + name);
+    geo::create_field(layer, name, type, path, sub);
   };
   add_field("row", OFTInteger);
   add_field("col", OFTInteger);

@@ -87,10 +87,7 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   OGRLayer* layer = ds->CreateLayer("suggestions", &target, wkbPolygon, lco.List());
   if (!layer) fail(ExitCode::Output, path, "cannot create the layer: " + geo::last_gdal_error());
   auto add_field = [&](const char* name, OGRFieldType type, OGRFieldSubType sub = OFSTNone) {
-    OGRFieldDefn f(name, type);
-    f.SetSubType(sub);
-    if (layer->CreateField(&f) != OGRERR_NONE)
-      fail(ExitCode::Output, path, std::string("cannot create field ") + name);
+    geo::create_field(layer, name, type, path, sub);
   };
   add_field("class", OFTString);
   add_field("priority", OFTInteger);

@@ -53,11 +53,7 @@ class VectorWriter {
     if (!l) fail(ExitCode::Output, target_, "cannot create layer '" + name + "': " + geo::last_gdal_error());
     return l;
   }
-  void field(OGRLayer* l, const char* name, OGRFieldType type) {
-    OGRFieldDefn def(name, type);
-    if (l->CreateField(&def) != OGRERR_NONE)
-      fail(ExitCode::Output, target_, std::string("cannot create field ") + name + ": " + geo::last_gdal_error());
-  }
+  void field(OGRLayer* l, const char* name, OGRFieldType type) { geo::create_field(l, name, type, target_); }
   geo::FeaturePtr feature(OGRLayer* l) { return geo::FeaturePtr(OGRFeature::CreateFeature(l->GetLayerDefn())); }
   void add(OGRLayer* l, geo::FeaturePtr& f) {
     if (l->CreateFeature(f.get()) != OGRERR_NONE)

@@ -149,10 +149,7 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
     OGRSpatialReference wgs = geo::wgs84();
     OGRLayer* l = ds->CreateLayer("coverage", &wgs, wkbPolygon, nullptr);
     if (!l) fail(ExitCode::Output, output, "cannot create layer coverage: " + geo::last_gdal_error());
-    auto field = [&](const char* n, OGRFieldType t) {
-      OGRFieldDefn d(n, t);
-      if (l->CreateField(&d) != OGRERR_NONE) fail(ExitCode::Output, output, std::string("cannot create field ") + n);
-    };
+    auto field = [&](const char* n, OGRFieldType t) { geo::create_field(l, n, t, output); };
     for (const char* n : {"row", "col"}) field(n, OFTInteger);
     field("mission", OFTInteger64);
     for (const char* n : {"uav", "sortie"}) field(n, OFTInteger);

@@ -26,9 +26,7 @@ constexpr int kRoutesVersion = 2;
 
 void add_field(OGRLayer* layer, const char* name, OGRFieldType type,
                const std::string& path) {
-  OGRFieldDefn defn(name, type);
-  if (layer->CreateField(&defn) != OGRERR_NONE)
-    fail(ExitCode::Output, path, std::string("cannot create field ") + name);
+  geo::create_field(layer, name, type, path);
 }
 
 CPLJSONObject collection_members(const RoutesDocument& doc) {

@@ -130,11 +130,7 @@ CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid
   m.layer = m.ds->CreateLayer(options.layer_name.c_str(), layer_srs, wkbPolygon, lco.List());
   if (!m.layer)
     fail(ExitCode::Output, options.path, "cannot create the layer (" + last_gdal_error() + ")");
-  auto add_field = [&](const std::string& name, OGRFieldType t) {
-    OGRFieldDefn f(name.c_str(), t);
-    if (m.layer->CreateField(&f) != OGRERR_NONE)
-      fail(ExitCode::Output, options.path, "cannot create field '" + name + "' (" + last_gdal_error() + ")");
-  };
+  auto add_field = [&](const std::string& name, OGRFieldType t) { create_field(m.layer, name, t, options.path); };
   add_field("row", OFTInteger);
   add_field("col", OFTInteger);
   add_field("center_x", OFTReal);

@@ -181,4 +181,15 @@ TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialRef
 }
 
 
+void create_field(OGRLayer* layer, const std::string& name, OGRFieldType type, const std::string& path,
+                  OGRFieldSubType subtype) {
+  OGRFieldDefn def(name.c_str(), type);
+  def.SetSubType(subtype);
+  clear_gdal_error();
+  if (layer->CreateField(&def) != OGRERR_NONE) {
+    const std::string err = last_gdal_error();
+    fail(ExitCode::Output, path, "cannot create field " + name + (err.empty() ? "" : " (" + err + ")"));
+  }
+}
+
 }  // namespace heatcover::geo

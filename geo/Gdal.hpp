@@ -69,4 +69,9 @@ OGRSpatialReference srs_from_user(const std::string& text);
 // Transformation; throws Error(Crs).
 TransformPtr make_transform(const OGRSpatialReference& from, const OGRSpatialReference& to);
 
+// Adds a field to a layer being written to path; throws Error(Output) "cannot create field
+// NAME (GDAL's message)" naming path.
+void create_field(OGRLayer* layer, const std::string& name, OGRFieldType type, const std::string& path,
+                  OGRFieldSubType subtype = OFSTNone);
+
 }  // namespace heatcover::geo
