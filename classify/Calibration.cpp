@@ -655,9 +655,57 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
   return model;
 }
 
-std::vector<float> NoveltyModel::distance(const cv::Mat& samples) const {
-  std::vector<float> out(size_t(samples.rows), 0.0f);
-  if (reference.empty() || samples.rows == 0) return out;
+namespace {
+cv::Mat scaled(const cv::Mat& x, const std::vector<float>& w) {
+  if (w.empty()) return x;
+  cv::Mat out = x.clone();
+  for (int r = 0; r < out.rows; ++r) {
+    float* p = out.ptr<float>(r);
+    for (int c = 0; c < out.cols; ++c) p[c] *= w[size_t(c)];
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<float> fisher_weights(const cv::Mat& x, const std::vector<int>& y, int k) {
+  const int d = x.cols, n = x.rows;
+  std::vector<double> mean(size_t(d), 0), between(size_t(d), 0), within(size_t(d), 0);
+  std::vector<std::vector<double>> cm(size_t(k), std::vector<double>(size_t(d), 0));
+  std::vector<int> count(size_t(k), 0);
+  for (int i = 0; i < n; ++i) {
+    const float* p = x.ptr<float>(i);
+    ++count[size_t(y[size_t(i)])];
+    for (int c = 0; c < d; ++c) cm[size_t(y[size_t(i)])][size_t(c)] += p[c], mean[size_t(c)] += p[c];
+  }
+  for (int c = 0; c < d; ++c) mean[size_t(c)] /= std::max(1, n);
+  for (int j = 0; j < k; ++j)
+    if (count[size_t(j)])
+      for (int c = 0; c < d; ++c) cm[size_t(j)][size_t(c)] /= count[size_t(j)];
+  for (int i = 0; i < n; ++i) {
+    const float* p = x.ptr<float>(i);
+    for (int c = 0; c < d; ++c) {
+      const double e = p[c] - cm[size_t(y[size_t(i)])][size_t(c)];
+      within[size_t(c)] += e * e;
+    }
+  }
+  for (int j = 0; j < k; ++j)
+    for (int c = 0; c < d; ++c) {
+      const double e = cm[size_t(j)][size_t(c)] - mean[size_t(c)];
+      between[size_t(c)] += count[size_t(j)] * e * e;
+    }
+  std::vector<double> score(static_cast<size_t>(d));
+  double total = 0;
+  for (int c = 0; c < d; ++c) total += score[size_t(c)] = between[size_t(c)] / std::max(1e-12, within[size_t(c)]);
+  std::vector<float> w(size_t(d), 1.0f);
+  if (!(total > 0)) return w;
+  for (int c = 0; c < d; ++c) w[size_t(c)] = float(std::sqrt(score[size_t(c)] / (total / d)));
+  return w;
+}
+
+std::vector<float> NoveltyModel::distance(const cv::Mat& raw) const {
+  std::vector<float> out(size_t(raw.rows), 0.0f);
+  if (reference.empty() || raw.rows == 0) return out;
+  const cv::Mat samples = scaled(raw, weights);
   const int kk = std::min(k, reference.rows);
   constexpr int kChunk = 4096;
   for (int r0 = 0; r0 < samples.rows; r0 += kChunk) {
@@ -673,10 +721,13 @@ std::vector<float> NoveltyModel::distance(const cv::Mat& samples) const {
   return out;
 }
 
-NoveltyModel fit_novelty(const cv::Mat& x, const std::vector<int>& fold, int k, double quantile) {
+NoveltyModel fit_novelty(const cv::Mat& raw, const std::vector<int>& fold, int k, double quantile,
+                         const std::vector<float>& weights) {
   NoveltyModel m;
   m.k = k;
-  m.reference = x.clone();
+  m.weights = weights;
+  const cv::Mat x = scaled(raw, weights).clone();
+  m.reference = x;
   int folds = 0;
   for (int f : fold) folds = std::max(folds, f + 1);
   std::vector<float> d;

@@ -26,7 +26,11 @@
 // other folds' probabilities, computed with sigmoids that never saw fold f either.
 //
 // Novelty: the mean Euclidean distance from a cell's standardised features to its
-// k = 5 nearest labelled cells. The threshold is the 99th percentile of the same distance
+// k = 5 nearest labelled cells, each feature scaled by sqrt(F / mean F) where F is its
+// Fisher score on the labels (between-class over within-class variance): a cell counts as
+// unlike the labels where the features that tell the classes apart differ, not where a
+// feature that varies as much inside every class does (texture noise, the banks of a
+// dam). The threshold is the 99th percentile of the same distance
 // for the labelled cells measured against the labelled cells outside their own region
 // fold (a held-out region is what unseen terrain looks like). A cell beyond it is
 // `unknown`: no labelled terrain resembles it.
@@ -185,7 +189,8 @@ PairwiseModel train_calibrated(const cv::Mat& samples, const std::vector<int>& l
 struct NoveltyModel {
   int k = 5;
   double threshold = 0;  // distances above it are unknown
-  cv::Mat reference;     // labelled standardised features, N x D CV_32F
+  cv::Mat reference;     // labelled standardised features, N x D CV_32F (weighted)
+  std::vector<float> weights;  // per-feature scale of the distance (empty = all 1)
   // Mean distance to the k nearest reference rows, per sample row.
   std::vector<float> distance(const cv::Mat& samples) const;
   bool empty() const { return reference.empty(); }
@@ -193,6 +198,9 @@ struct NoveltyModel {
 
 // reference = labelled standardised samples; fold as for the calibration.
 NoveltyModel fit_novelty(const cv::Mat& samples, const std::vector<int>& fold, int k = 5,
-                         double quantile = 0.99);
+                         double quantile = 0.99, const std::vector<float>& weights = {});
+// Per-feature Fisher scores (between-class over within-class variance) of labelled samples,
+// as distance scales sqrt(score / mean score).
+std::vector<float> fisher_weights(const cv::Mat& samples, const std::vector<int>& labels, int n_classes);
 
 }  // namespace heatcover::classify

@@ -77,6 +77,8 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     if (m.pairwise.neighbour_weight > 0) fs << "neighbour_weight" << m.pairwise.neighbour_weight;
     fs << "novelty_k" << m.novelty.k << "novelty_threshold" << m.novelty.threshold;
     fs << "novelty_reference" << m.novelty.reference;
+    // The novelty distance's per-feature scales (absent in older files: unweighted).
+    if (!m.novelty.weights.empty()) fs << "novelty_weights" << cv::Mat(m.novelty.weights, true);
     fs.release();
   } catch (const cv::Exception& e) {
     fail(ExitCode::Output, display_path, std::string("cannot write the model: ") + e.what());
@@ -182,6 +184,13 @@ ClassifierModel load_model(const std::string& path) {
     fs["novelty_k"] >> m.novelty.k;
     fs["novelty_threshold"] >> m.novelty.threshold;
     fs["novelty_reference"] >> m.novelty.reference;
+    if (!fs["novelty_weights"].empty()) {
+      cv::Mat w;
+      fs["novelty_weights"] >> w;
+      if (w.type() != CV_32F || w.total() != size_t(m.novelty.reference.cols))
+        fail(ExitCode::Data, path, "damaged model file: novelty_weights");
+      m.novelty.weights.assign(w.begin<float>(), w.end<float>());
+    }
   } catch (const cv::Exception& e) {
     fail(ExitCode::Data, path, std::string("cannot read the model: ") + e.what());
   }

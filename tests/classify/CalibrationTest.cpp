@@ -272,6 +272,43 @@ TEST(Novelty, FarCellsAreBeyondTheThresholdLabelledOnesAreNot) {
   EXPECT_EQ(beyond, 0);  // a labelled cell is its own nearest neighbour
 }
 
+TEST(Novelty, FisherWeightsMeasureDistanceInTheFeaturesThatSeparateTheClasses) {
+  // Feature 0 tells two classes apart (means -2 and +2, spread 0.3); feature 1 varies as
+  // much in both classes (spread 1) and says nothing of the class.
+  std::mt19937 rng(5);
+  std::normal_distribution<float> narrow(0.0f, 0.3f), wide(0.0f, 1.0f);
+  const int n = 200;
+  cv::Mat x(n, 2, CV_32F);
+  std::vector<int> y, fold;
+  for (int i = 0; i < n; ++i) {
+    y.push_back(i % 2);
+    fold.push_back((i / 2) % 5);
+    x.at<float>(i, 0) = (i % 2 ? 2.0f : -2.0f) + narrow(rng);
+    x.at<float>(i, 1) = wide(rng);
+  }
+  const std::vector<float> w = fisher_weights(x, y, 2);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_GT(w[0], 5 * w[1]);
+  EXPECT_NEAR(w[0] * w[0] + w[1] * w[1], 2.0, 1e-4);  // mean squared scale 1
+  const NoveltyModel plain = fit_novelty(x, fold);
+  const NoveltyModel weighted = fit_novelty(x, fold, 5, 0.99, w);
+  EXPECT_EQ(weighted.weights, w);
+  // A cell of class 1 whose noise feature lies far out: unknown to the plain distance,
+  // known to the weighted one.
+  cv::Mat odd_noise = (cv::Mat_<float>(1, 2) << 2.0f, 6.0f);
+  EXPECT_GT(plain.distance(odd_noise)[0], plain.threshold);
+  EXPECT_LT(weighted.distance(odd_noise)[0], weighted.threshold);
+  // Far out in the feature that separates the classes: unknown to both.
+  cv::Mat odd_class = (cv::Mat_<float>(1, 2) << 9.0f, 0.0f);
+  EXPECT_GT(plain.distance(odd_class)[0], plain.threshold);
+  EXPECT_GT(weighted.distance(odd_class)[0], weighted.threshold);
+  // Labelled cells (each its own nearest neighbour) are beyond the 99th percentile of the
+  // held-out distances about as rarely as that says.
+  int beyond = 0;
+  for (float d : weighted.distance(x)) beyond += d > weighted.threshold;
+  EXPECT_LE(beyond, n / 100);
+}
+
 TEST(Suggest, UnknownFirstLeastConfidentNextSpreadAndNeverLabelled) {
   geo::CellGrid g;
   g.rows = 20;

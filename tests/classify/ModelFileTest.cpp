@@ -42,7 +42,7 @@ ClassifierModel trained_model(cv::Mat& probe, double forest_weight = 0.0) {
   fo.weight = forest_weight;
   fo.trees = 20;
   m.pairwise = train_calibrated(xs, y, 3, t.c, t.gamma, true, t.fold, t.folds, nullptr, fo);
-  m.novelty = fit_novelty(xs, t.fold);
+  m.novelty = fit_novelty(xs, t.fold, 5, 0.99, fisher_weights(xs, y, 3));
   m.c = t.c;
   m.gamma = t.gamma;
   probe = cv::Mat(200, 6, CV_32F);
@@ -97,7 +97,33 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   // The novelty reference and threshold too.
   EXPECT_EQ(back.novelty.k, m.novelty.k);
   EXPECT_NEAR(back.novelty.threshold, m.novelty.threshold, 1e-9 * m.novelty.threshold);
+  ASSERT_EQ(m.novelty.weights.size(), 6u);
+  EXPECT_EQ(back.novelty.weights, m.novelty.weights);
   EXPECT_EQ(back.novelty.distance(probe), m.novelty.distance(probe));
+}
+
+TEST(ModelFile, ModelsWithoutNoveltyWeightsMeasureUnweightedDistances) {
+  // Models saved before the weighted novelty distance have no novelty_weights key (the
+  // writer leaves it out when there are none): their distances stay unweighted.
+  cv::Mat probe;
+  ClassifierModel m = trained_model(probe);
+  const std::vector<int> fold = [] {
+    std::vector<int> f;
+    for (int i = 0; i < 90; ++i) f.push_back(i % 5);
+    return f;
+  }();
+  const cv::Mat ref = m.novelty.reference;  // weighted rows
+  m.novelty = fit_novelty(m.standardiser.apply(probe.rowRange(0, 90)), fold);
+  ASSERT_TRUE(m.novelty.weights.empty());
+  const std::string dir = test::temp_dir("model_unweighted");
+  save_model(m, dir + "/m.yml", dir + "/m.yml");
+  std::ifstream in(dir + "/m.yml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("novelty_weights"), std::string::npos);
+  const ClassifierModel back = load_model(dir + "/m.yml");
+  EXPECT_TRUE(back.novelty.weights.empty());
+  EXPECT_EQ(back.novelty.distance(probe), m.novelty.distance(probe));
+  EXPECT_FALSE(ref.empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(Yaml, ModelFileFormats, ::testing::Values("yml", "json"));
