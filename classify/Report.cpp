@@ -89,8 +89,9 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     CPLJSONObject u;
     u.Add("cells", r.unknown_cells);
     u.Add("heat", o.unknown_heat);
-    u.Add("test", "mean distance to the 5 nearest labelled cells (standardised features) above the 99th percentile "
-                  "of the labelled cells' distance to the labelled cells outside their own fold");
+    u.Add("test", "mean distance to the 5 nearest labelled cells (standardised features, each scaled by the square "
+                  "root of its relative Fisher score on the labels) above the 99th percentile of the labelled cells' "
+                  "distance to the labelled cells outside their own fold");
     u.Add("distance_threshold", r.novelty_threshold);
     if (r.unknown_cells > 0) {
       CPLJSONObject box;

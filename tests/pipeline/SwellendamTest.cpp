@@ -162,4 +162,9 @@ TEST(Swellendam, HoldOutRegionsAboveFloor) {
     ASSERT_TRUE(per_class.count(cls)) << report;
     EXPECT_GE(double(per_class.at(cls).first) / per_class.at(cls).second, 0.7) << cls << ": " << report;
   }
+  // The dams' cells (water with their banks) are water, not `unknown`: the novelty distance
+  // weighs the features by how well they tell the classes apart (15 of 18; 11 with an
+  // unweighted distance, which flagged 7 cells of the eastern dam).
+  ASSERT_TRUE(per_class.count("water")) << report;
+  EXPECT_GE(double(per_class.at("water").first) / per_class.at("water").second, 0.75) << "water: " << report;
 }
