@@ -4,11 +4,13 @@
 #include "export/MissionRecord.hpp"
 #include "export/QgisStyles.hpp"
 
+#include <cpl_conv.h>
 #include <cpl_json.h>
 #include <cpl_string.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <unistd.h>
@@ -288,6 +290,23 @@ RecordedInput describe_input(const std::string& path, const std::string& role) {
 
 namespace {
 
+// How long a locked record is waited for, in ms: GDAL's SQLITE_BUSY_TIMEOUT configuration
+// option (environment or --config), which GDAL's GeoPackage driver applies to the writes;
+// the reads (open_sqlite_readonly) take the same figure. Default 5000, as GDAL's.
+int lock_wait_ms() {
+  const char* v = CPLGetConfigOption("SQLITE_BUSY_TIMEOUT", nullptr);
+  if (!v || !*v) return 5000;
+  char* end = nullptr;
+  const long ms = std::strtol(v, &end, 10);
+  return (end && *end == '\0' && ms >= 0 && ms <= 3600000) ? static_cast<int>(ms) : 5000;
+}
+
+std::string locked_message() {
+  const int ms = lock_wait_ms();
+  const std::string waited = ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
+  return "is locked by another process (waited " + waited + "); try again when it is done";
+}
+
 // Opens an existing record for update after the checks that give the user a reason
 // (directory, read-only file or folder, lock, not a record, newer schema).
 geo::DatasetPtr open_record_for_append(const std::string& path) {
@@ -304,7 +323,7 @@ geo::DatasetPtr open_record_for_append(const std::string& path) {
   geo::clear_gdal_error();
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, kGpkgOnly));
   if (!ds && geo::last_gdal_error().find("locked") != std::string::npos)
-    fail(ExitCode::Output, path, "is locked by another process (waited 5 s); try again when it is done");
+    fail(ExitCode::Output, path, locked_message());
   if (!ds)
     fail(ExitCode::Data, path,
          "not a heatcover mission record (not a GeoPackage GDAL can update" +
@@ -483,7 +502,7 @@ SqliteDb open_sqlite_readonly(const std::string& path) {
   SqliteDb db(raw);
   if (rc != SQLITE_OK)
     fail(ExitCode::Input, path, std::string("cannot open as SQLite: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
-  sqlite3_busy_timeout(db.get(), 5000);
+  sqlite3_busy_timeout(db.get(), lock_wait_ms());
   return db;
 }
 
@@ -492,7 +511,7 @@ SqliteStatement prepare(sqlite3* db, const std::string& sql) {
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
     const std::string msg = sqlite3_errmsg(db);
     if (msg.find("locked") != std::string::npos)
-      fail_here(ExitCode::Input, "is locked by another process (waited 5 s); try again when it is done");
+      fail_here(ExitCode::Input, locked_message());
     if (msg.find("no such table") != std::string::npos || msg.find("not a database") != std::string::npos)
       fail_here(ExitCode::Data, "not a heatcover mission record (" + msg + ")");
     fail_here(ExitCode::Data, "query failed: " + msg);

@@ -145,10 +145,14 @@ TEST_F(BadRecord, LockedByAnotherProcess) {
                                    " 'BEGIN IMMEDIATE; ROLLBACK;' 2>&1 | grep -q locked && exit 0; sleep 0.1; done; exit 1");
   ASSERT_EQ(held.exit_code, 0) << "the sqlite3 client never took the lock";
   const auto before = read_file(rec);
-  const auto add = run_bounded(add_to("locked.sqlite"), "cd " + shell_quote(dir_) + " &&");
-  EXPECT_TRUE(refused(add, 7, {"locked.sqlite", "locked"}));
-  const auto list = run_bounded({"missions", "locked.sqlite"}, "cd " + shell_quote(dir_) + " &&");
-  EXPECT_TRUE(refused(list, 3, {"locked.sqlite", "locked"}));
+  // Both commands wait for the lock (5 s by default); GDAL's SQLITE_BUSY_TIMEOUT shortens
+  // the wait, and the message says how long it was: the option reaches both the write
+  // (GDAL) and the read (SQLite C API) paths.
+  const std::string in_dir = "cd " + shell_quote(dir_) + " && SQLITE_BUSY_TIMEOUT=300";
+  const auto add = run_bounded(add_to("locked.sqlite"), in_dir);
+  EXPECT_TRUE(refused(add, 7, {"locked.sqlite", "locked", "waited 300 ms"}));
+  const auto list = run_bounded({"missions", "locked.sqlite"}, in_dir);
+  EXPECT_TRUE(refused(list, 3, {"locked.sqlite", "locked", "waited 300 ms"}));
   write_text(release, "");
   const RunResult freed = run_shell("for i in $(seq 1 1200); do sqlite3 " + shell_quote(rec) +
                                     " 'BEGIN IMMEDIATE; ROLLBACK;' >/dev/null 2>&1 && exit 0; sleep 0.1; done; exit 1");
