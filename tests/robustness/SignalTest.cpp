@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "RobustnessSupport.hpp"
+#include "support/HaitiFixture.hpp"
 
 namespace fs = std::filesystem;
 using namespace heatcover::test;
@@ -156,8 +157,11 @@ TEST_P(Signals, PlanToStdoutLeavesNoTemporaryInTmpdir) {
 
 INSTANTIATE_TEST_SUITE_P(Sig, Signals, ::testing::Values("INT", "TERM"));
 
+// The sample's model comes from the fixture (support/HaitiFixture.hpp): the loop does not
+// train it again.
 TEST(KillLoop, RecordSurvivesTenSigkills) {
-  const RunResult r = run_shell("HEATCOVER=" + shell_quote(HEATCOVER_BIN) + " " +
+  const RunResult r = run_shell("HEATCOVER=" + shell_quote(HEATCOVER_BIN) + " KILL_LOOP_MODEL=" +
+                                shell_quote(haiti().model) + " " +
                                 shell_quote(std::string(HEATCOVER_SOURCE_DIR) + "/scripts/kill-loop") + " 10");
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("record valid every time"), std::string::npos) << r.err << r.out;
