@@ -16,7 +16,8 @@ set(HEATCOVER_TEST_TIMEOUT_S 900)
 # LABELS: unit (no binary run), cli, integration, robustness, and `long` for the programs
 # whose tests train on or run the whole pipeline over real scenes; every other program is
 # labelled `quick`, so `ctest -L quick` is the inner loop (the README's command runs all).
-# FIXTURES: CTest fixtures the tests need (haiti: the trained sample, support/HaitiFixture.hpp).
+# FIXTURES: CTest fixtures the tests need (haiti: the trained sample, support/HaitiFixture.hpp;
+# swellendam: its two classify runs, support/SwellendamFixture.hpp).
 function(heatcover_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;FIXTURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -48,7 +49,7 @@ function(heatcover_add_gtest name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
 
-add_library(heatcover_testsupport STATIC support/TestSupport.cpp support/HaitiFixture.cpp support/Rasters.cpp
+add_library(heatcover_testsupport STATIC support/TestSupport.cpp support/HaitiFixture.cpp support/SwellendamFixture.cpp support/Rasters.cpp
   support/SyntheticRaster.cpp support/Grids.cpp support/Vectors.cpp)
 target_include_directories(heatcover_testsupport PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heatcover_testsupport PUBLIC heatcover_geo heatcover_core GDAL::GDAL GTest::gtest)
@@ -65,13 +66,17 @@ target_compile_options(heatcover_export_fixtures PRIVATE ${HEATCOVER_WARNINGS})
 target_compile_definitions(heatcover_export_fixtures PRIVATE
   HEATCOVER_TEST_DATA="${HEATCOVER_TEST_DATA}" HEATCOVER_CHECK_OUTPUTS="${HEATCOVER_CHECK_OUTPUTS}")
 
-# The CTest fixture `haiti`: trains the sample once before the tests that need it.
+# The CTest fixtures: the samples trained or classified once before the tests that need them.
 add_executable(heatcover_make_fixtures support/MakeFixtures.cpp)
 target_link_libraries(heatcover_make_fixtures PRIVATE heatcover_testsupport)
 add_dependencies(heatcover_make_fixtures heatcover)
-add_test(NAME fixture.haiti COMMAND heatcover_make_fixtures)
+add_test(NAME fixture.haiti COMMAND heatcover_make_fixtures haiti)
 set_tests_properties(fixture.haiti PROPERTIES FIXTURES_SETUP haiti TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
   LABELS "quick;fixture")
+# The CTest fixture `swellendam`: both classify runs of the Swellendam tests, once.
+add_test(NAME fixture.swellendam COMMAND heatcover_make_fixtures swellendam)
+set_tests_properties(fixture.swellendam PROPERTIES FIXTURES_SETUP swellendam TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
+  LABELS "long;fixture")
 
 add_subdirectory(core)
 add_subdirectory(geo)

@@ -110,7 +110,9 @@ heatcover_add_gtest(threads_tests
   FIXTURES haiti)
 # The Swellendam sample: classify through --class-map and --profile on its split=train labels
 # (hand polygons, OSM lines and footprints), scored on the split=test regions.
+# Both classify runs are made once by the fixture `swellendam` (support/SwellendamFixture.hpp).
 heatcover_add_gtest(pipeline_swellendam_tests
   SOURCES SwellendamTest.cpp
   LIBS heatcover_testsupport
-  LABELS cli integration long)
+  LABELS cli integration long
+  FIXTURES swellendam)

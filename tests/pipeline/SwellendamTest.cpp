@@ -12,15 +12,12 @@
 #include <string>
 #include <utility>
 
+#include "support/SwellendamFixture.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover::test;
 
 namespace {
-const std::string kDir = std::string(HEATCOVER_SAMPLES) + "/swellendam";
-const std::string kImage = kDir + "/rgb.tif";
-const std::string kLayers[] = {"labels", "osm_roads", "osm_buildings"};
-
 std::string q(const std::string& s) { return shell_quote(s); }
 
 struct Cell {
@@ -55,35 +52,24 @@ struct SplitRun {
   Cells cells;
 };
 
-// classify over the features of the three layers with split = `split`.
-SplitRun classify_split(const std::string& dir, const std::string& split) {
-  std::vector<std::string> args = {"classify", kImage};
-  for (const std::string& layer : kLayers) {
-    const std::string path = dir + "/" + split + "_" + layer + ".geojson";
-    const RunResult c = run_shell("ogr2ogr -where \"split='" + split + "'\" " + q(path) + " " +
-                                  q(kDir + "/" + layer + ".geojson"));
-    EXPECT_EQ(c.exit_code, 0) << c.err;
-    args.insert(args.end(), {"--labels", path});
-  }
-  const std::string cells = dir + "/" + split + "_cells.gpkg";
-  args.insert(args.end(), {"--class-map", kDir + "/class_map.csv", "--profile", kDir + "/fire_fynbos.csv", "-o",
-                           dir + "/" + split + "_heat.tif", "--classes-out", cells, "-q"});
+// classify over the features of the three layers with split = train and with split = test:
+// run once per build by the fixture (support/SwellendamFixture.hpp), read here.
+SplitRun read_split(const SwellendamSplit& s) {
   SplitRun run;
-  run.result = run_heatcover(args);
-  if (run.result.exit_code == 0) run.cells = read_cells(cells);
+  run.result.exit_code = s.exit_code;
+  run.result.err = s.err;
+  if (run.result.exit_code == 0) run.cells = read_cells(s.cells);
   return run;
 }
 
 struct Trained {
-  std::string dir;
   SplitRun train, test;
 };
 const Trained& trained() {
   static const Trained t = [] {
     Trained x;
-    x.dir = temp_dir("swellendam");
-    x.train = classify_split(x.dir, "train");
-    x.test = classify_split(x.dir, "test");
+    x.train = read_split(swellendam().train);
+    x.test = read_split(swellendam().test);
     return x;
   }();
   return t;

@@ -18,16 +18,16 @@ namespace heatcover::test {
 namespace {
 
 [[noreturn]] void die(const std::string& what) {
-  std::fprintf(stderr, "Haiti fixture: %s\n", what.c_str());
+  std::fprintf(stderr, "test fixture: %s\n", what.c_str());
   std::exit(99);
 }
 
-// The binary the files come from: path, size and modification time.
-std::string binary_stamp() {
+// A file the fixture comes from: path, size and modification time.
+std::string file_stamp(const std::string& path) {
   struct stat st {};
-  if (::stat(HEATCOVER_BIN, &st) != 0) die(std::string("cannot stat ") + HEATCOVER_BIN);
-  return std::string(HEATCOVER_BIN) + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) +
-         "." + std::to_string(st.st_mtim.tv_nsec) + "\n";
+  if (::stat(path.c_str(), &st) != 0) die("cannot stat " + path);
+  return path + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+         std::to_string(st.st_mtim.tv_nsec) + "\n";
 }
 
 // An exclusive lock on a file, released by the destructor.
@@ -44,10 +44,7 @@ class FileLock {
   int fd_;
 };
 
-void make(const HaitiFixture& f, const std::string& stamp_path, const std::string& stamp) {
-  const std::string work = f.dir + "/.making";
-  fs::remove_all(work);
-  fs::create_directories(work);
+void make(const HaitiFixture& f, const std::string& work) {
   const RunResult small = run_shell("ogr2ogr -f GeoJSON -where \"split = 'test'\" " + shell_quote(work + "/small.geojson") +
                                     " " + shell_quote(f.labels));
   if (small.exit_code != 0) die("ogr2ogr: " + small.err);
@@ -56,13 +53,35 @@ void make(const HaitiFixture& f, const std::string& stamp_path, const std::strin
   const RunResult r = run_heatcover(args);
   if (r.exit_code != 0) die("classify exit " + std::to_string(r.exit_code) + ": " + r.err);
   std::ofstream(work + "/classify.stderr") << r.err;
-  fs::remove(stamp_path);
-  for (const auto& e : fs::directory_iterator(work)) fs::rename(e.path(), fs::path(f.dir) / e.path().filename());
-  fs::remove_all(work);
-  std::ofstream(stamp_path) << stamp;
 }
 
 }  // namespace
+
+std::string make_fixture_once(const std::string& name, const std::vector<std::string>& inputs,
+                              const std::function<void(const std::string& work)>& make) {
+  const std::string dir = std::string(HEATCOVER_FIXTURE_DIR) + "/" + name;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) die("cannot create " + dir + ": " + ec.message());
+  std::string stamp = file_stamp(HEATCOVER_BIN);
+  for (const auto& in : inputs) stamp += file_stamp(in);
+  const std::string stamp_path = dir + "/STAMP";
+  FileLock lock(std::string(HEATCOVER_FIXTURE_DIR) + "/" + name + ".lock");
+  if (read_file(stamp_path) == stamp) return dir;
+  const std::string work = dir + "/.making";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  make(work);
+  fs::remove(stamp_path);
+  for (const auto& e : fs::directory_iterator(work)) {
+    const fs::path to = fs::path(dir) / e.path().filename();
+    fs::remove_all(to);
+    fs::rename(e.path(), to);
+  }
+  fs::remove_all(work);
+  std::ofstream(stamp_path) << stamp;
+  return dir;
+}
 
 std::vector<std::string> haiti_classify_outputs(const std::string& dir) {
   return {"-o", dir + "/heat.tif", "--report", dir + "/report.json", "--save-model", dir + "/model.yml",
@@ -85,14 +104,7 @@ const HaitiFixture& haiti() {
     f.classes = f.dir + "/classes.geojson";
     f.probabilities = f.dir + "/probabilities.tif";
     f.todo = f.dir + "/todo.gpkg";
-    std::error_code ec;
-    fs::create_directories(f.dir, ec);
-    if (ec) die("cannot create " + f.dir + ": " + ec.message());
-    const std::string stamp_path = f.dir + "/STAMP", stamp = binary_stamp();
-    {
-      FileLock lock(std::string(HEATCOVER_FIXTURE_DIR) + "/haiti.lock");
-      if (read_file(stamp_path) != stamp) make(f, stamp_path, stamp);
-    }
+    make_fixture_once("haiti", {f.image, f.labels}, [&f](const std::string& work) { make(f, work); });
     f.classify_stderr = read_file(f.dir + "/classify.stderr");
     return f;
   }();

@@ -10,6 +10,7 @@
 // Run directly (a gtest binary outside ctest), haiti() makes the files itself. Either way
 // they are made under a file lock, stamped with the heatcover binary they came from, and
 // made again when the binary changes, so no test reads a model of an older build.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct HaitiFixture {
 // probabilities.tif --suggest 30 --suggest-out todo.gpkg. A test that compares its own
 // training with the fixture's runs the same options.
 std::vector<std::string> haiti_classify_outputs(const std::string& dir);
+
+// The folder HEATCOVER_FIXTURE_DIR/NAME, made by make(work) (which writes into the empty
+// folder work; its files are then moved into the fixture folder) when it is missing or
+// stale: stamped with the heatcover binary and the inputs (size and modification time),
+// made under a file lock. Shared by the fixtures of the samples (SwellendamFixture.hpp).
+std::string make_fixture_once(const std::string& name, const std::vector<std::string>& inputs,
+                              const std::function<void(const std::string& work)>& make);
 
 // Makes the files if they are missing or stale, then returns their paths; aborts the test
 // program with a message when heatcover fails on the sample.
