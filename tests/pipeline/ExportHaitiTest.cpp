@@ -18,7 +18,9 @@ TEST(ExportHaiti, EveryOutputOfARealScenePassesTheChecks) {
   const std::string dir = test::temp_dir("haiti-export");
   // The sample's heat raster, classified once per build (support/HaitiFixture.hpp).
   std::filesystem::copy_file(test::haiti().heat, dir + "/heat.tif");
-  auto r = run_heatcover({"plan", dir + "/heat.tif", "--uavs", "6", "--endurance", "3km", "-o", dir + "/routes.geojson", "-q"});
+  // A fixed amount of optimiser work (the same routes on every machine), not the default 2 s.
+  auto r = run_heatcover({"plan", dir + "/heat.tif", "--uavs", "6", "--endurance", "3km", "--iterations", "300", "-o",
+                          dir + "/routes.geojson", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<std::string> files;
   for (const char* ext : {"kml", "gpx", "gpkg", "plan", "waypoints"}) {

@@ -132,7 +132,7 @@ TEST(PlanCommand, LaunchPointsAndOgrinfo) {
   std::snprintf(launch, sizeof launch, "%.8f,%.8f", ll.first, ll.second);
   const std::string out = test::temp_dir("plan-launch") + "/routes.geojson";
   const auto r = run_heatcover({"plan", heat_file(), "-o", out, "--uavs", "2", "--endurance", "1200m",
-                                "--endurance", "2km", "--launch", launch});
+                                "--endurance", "2km", "--launch", launch, "--iterations", "100"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   check_routes(out, heat);
   const auto doc = out::read_routes_geojson(out);
@@ -155,8 +155,10 @@ TEST(PlanCommand, TimeBudgetAndReturn) {
   const geo::HeatRaster heat = make_heat();
   const std::string out = test::temp_dir("plan-time") + "/routes.geojson";
   // The paper's time model: length / speed + hover x covered cells.
+  // A fixed amount of optimiser work: the same routes on every machine, however loaded.
   const auto r = run_heatcover({"plan", heat_file(), "-o", out, "--endurance", "4min", "--start-cell",
-                                "15,20", "--return", "--speed", "10m/s", "--hover", "3s", "--vehicle", "paper"});
+                                "15,20", "--return", "--speed", "10m/s", "--hover", "3s", "--vehicle", "paper",
+                                "--iterations", "300"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   check_routes(out, heat);
   const auto doc = out::read_routes_geojson(out);
@@ -181,7 +183,7 @@ TEST(PlanCommand, TimeBudgetAndReturn) {
   // all come out of the same 4 minutes, so fewer cells fit.
   const std::string quad = test::temp_dir("plan-time") + "/quad.geojson";
   const auto q = run_heatcover({"plan", heat_file(), "-o", quad, "--endurance", "4min", "--start-cell", "15,20",
-                                "--speed", "10m/s", "--hover", "3s"});
+                                "--speed", "10m/s", "--hover", "3s", "--iterations", "300"});
   ASSERT_EQ(q.exit_code, 0) << q.err;
   const auto qd = out::read_routes_geojson(quad);
   const auto& v = qd.uavs[0];
@@ -274,7 +276,9 @@ TEST(PlanCommand, BadInputsFailCleanly) {
   const auto e = run_heatcover({"plan", heat_file(), "-o", out, "--endurance", "1km"});
   EXPECT_EQ(e.exit_code, 7);
   EXPECT_EQ(test::read_file(out), "keep\n");
-  EXPECT_EQ(run_heatcover({"plan", heat_file(), "-o", out, "--endurance", "1km", "--overwrite"}).exit_code, 0);
+  EXPECT_EQ(run_heatcover({"plan", heat_file(), "-o", out, "--endurance", "1km", "--overwrite", "--iterations", "100"})
+                .exit_code,
+            0);
 }
 
 // No-fly zones that miss the grid (a CRS mix-up) still give a plan, with a warning.
@@ -284,7 +288,8 @@ TEST(PlanCommand, NoFlyZonesOffTheGridAreReported) {
   test::run_shell("echo '{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"properties\":{},"
                   "\"geometry\":{\"type\":\"Polygon\",\"coordinates\":[[[0,0],[1,0],[1,1],[0,1],[0,0]]]}}]}' > " +
                   shell_quote(zones));
-  const auto r = run_heatcover({"plan", heat_file(), "-o", dir + "/routes.geojson", "--endurance", "1km", "--no-fly", zones});
+  const auto r = run_heatcover({"plan", heat_file(), "-o", dir + "/routes.geojson", "--endurance", "1km", "--no-fly", zones,
+                                "--iterations", "100"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("no no-fly polygon touches the grid"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("zones.geojson"), std::string::npos) << r.err;

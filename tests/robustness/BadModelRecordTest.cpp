@@ -75,8 +75,9 @@ class BadRecord : public ::testing::Test {
   static void SetUpTestSuite() {
     shared_ = temp_dir("record");
     make_good_heat(shared_ + "/heat.tif");
+    // Any routes do: a fixed, short search instead of the default 2 s.
     const auto r = run_bounded({"plan", "-q", shared_ + "/heat.tif", "-o", shared_ + "/routes.geojson",
-                                "--endurance", "2km", "--uavs", "2"});
+                                "--endurance", "2km", "--uavs", "2", "--iterations", "100"});
     ASSERT_EQ(r.r.exit_code, 0) << r.r.err;
   }
   void SetUp() override { dir_ = temp_dir("bad-record"); }
