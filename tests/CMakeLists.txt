@@ -17,6 +17,7 @@ set(HEATCOVER_TEST_TIMEOUT_S 900)
 # whose tests train on or run the whole pipeline over real scenes; every other program is
 # labelled `quick`, so `ctest -L quick` is the inner loop (the README's command runs all).
 # FIXTURES: CTest fixtures the tests need (haiti: the trained sample, support/HaitiFixture.hpp;
+# haiti-run: a run folder made with it;
 # swellendam: its two classify runs, support/SwellendamFixture.hpp).
 function(heatcover_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;FIXTURES" ${ARGN})
@@ -73,6 +74,10 @@ add_dependencies(heatcover_make_fixtures heatcover)
 add_test(NAME fixture.haiti COMMAND heatcover_make_fixtures haiti)
 set_tests_properties(fixture.haiti PROPERTIES FIXTURES_SETUP haiti TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
   LABELS "quick;fixture")
+# The CTest fixture `haiti-run`: one run folder of the sample, made with the trained model.
+add_test(NAME fixture.haiti-run COMMAND heatcover_make_fixtures haiti-run)
+set_tests_properties(fixture.haiti-run PROPERTIES FIXTURES_SETUP haiti-run FIXTURES_REQUIRED haiti
+  TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S} LABELS "long;fixture")
 # The CTest fixture `swellendam`: both classify runs of the Swellendam tests, once.
 add_test(NAME fixture.swellendam COMMAND heatcover_make_fixtures swellendam)
 set_tests_properties(fixture.swellendam PROPERTIES FIXTURES_SETUP swellendam TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}

@@ -71,7 +71,7 @@ heatcover_add_gtest(pipeline_fly_tests
   SOURCES FlyAsExportedTest.cpp
   LIBS heatcover_testsupport GDAL::GDAL PROJ::proj
   LABELS cli integration long
-  FIXTURES haiti)
+  FIXTURES haiti haiti-run)
 
 # The README, help texts and BENCHMARKS.md agree with the tool (cheap: --model, small inputs).
 heatcover_add_gtest(pipeline_consistency_tests

@@ -125,16 +125,12 @@ class FlyAsExported : public ::testing::Test {
  protected:
   // run's own outputs (default return, 20% reserve) with the sample's model, trained once
   // per build (support/HaitiFixture.hpp), and its heat raster for the plan + export cases.
-  static void SetUpTestSuite() {
-    dir_ = new std::string(test::temp_dir("fly") + "/run");
-    auto r = test::run_heatcover({"run", kImage, "--model", test::haiti().model, "--launch-file", kLaunch, "--endurance",
-                                  "8km", "--reserve", "20%", "--iterations", "200", "-q", "-o", *dir_});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
-  static void TearDownTestSuite() { delete dir_; }
-  static std::string* dir_;
+  // The run folder made once per build (support/HaitiFixture.hpp: haiti_run_dir, `run` with
+  // the sample's model, --launch-file, --endurance 8km --reserve 20% --iterations 200).
+  static void SetUpTestSuite() { dir_ = &test::haiti_run_dir(); }
+  static const std::string* dir_;
 };
-std::string* FlyAsExported::dir_ = nullptr;
+const std::string* FlyAsExported::dir_ = nullptr;
 
 TEST_F(FlyAsExported, RunDefaultsReturnHomeWithinEnduranceLessReserve) {
   // Six UAVs, each with a .plan and a .waypoints named after its launch site.

@@ -111,4 +111,21 @@ const HaitiFixture& haiti() {
   return fixture;
 }
 
+std::vector<std::string> haiti_run_args(const std::string& dir) {
+  const HaitiFixture& f = haiti();
+  return {"run", f.image, "--model", f.model, "--launch-file", f.launch, "--endurance", "8km", "--reserve", "20%",
+          "--iterations", "200", "-q", "-o", dir};
+}
+
+const std::string& haiti_run_dir() {
+  static const std::string dir = [] {
+    const HaitiFixture& f = haiti();
+    return make_fixture_once("haiti-run", {f.image, f.model, f.launch}, [](const std::string& work) {
+      const RunResult r = run_heatcover(haiti_run_args(work + "/run"));
+      if (r.exit_code != 0) die("run exit " + std::to_string(r.exit_code) + ": " + r.err);
+    }) + "/run";
+  }();
+  return dir;
+}
+
 }  // namespace heatcover::test

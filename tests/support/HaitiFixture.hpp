@@ -44,4 +44,11 @@ std::string make_fixture_once(const std::string& name, const std::vector<std::st
 // program with a message when heatcover fails on the sample.
 const HaitiFixture& haiti();
 
+// The CTest fixture `haiti-run` (needs `haiti`): the folder of one `run` on the sample with
+// the fixture's model, `run IMAGE --model MODEL --launch-file LAUNCH --endurance 8km
+// --reserve 20% --iterations 200 -q -o DIR` (haiti_run_args), made once per build like the
+// files above. Read-only for tests. Aborts the test program when the run fails.
+std::vector<std::string> haiti_run_args(const std::string& dir);
+const std::string& haiti_run_dir();
+
 }  // namespace heatcover::test
