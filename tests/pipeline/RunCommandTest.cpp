@@ -30,10 +30,15 @@ std::string q(const std::string& s) { return test::shell_quote(s); }
 
 TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   const std::string dir = test::temp_dir("run") + "/mission";
+  // Not -q: the summary goes to stderr, stdout carries data only.
   auto r = test::run_heatcover({"run", kImage, "--labels", kLabels, "--launch-file", kLaunch, "--endurance", "8km",
-                                "--iterations", "300", "-q", "-o", dir});
+                                "--iterations", "300", "-o", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << "stdout must carry data only";
+  // The summary names R, sigma and every UAV.
+  EXPECT_NE(r.err.find("R = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sigma = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("uav 6:"), std::string::npos) << r.err;
   const std::vector<std::string> expected = {
       "cells.gpkg", "classes.gpkg", "heat.class.qml", "heat.qml", "heat.tif", "heat.tif.aux.xml", "mission.gpkg",
       "quicklook.png", "report.json", "routes.geojson", "routes.kml",
@@ -67,13 +72,6 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
   auto png = test::run_shell("gdalinfo " + q(dir + "/quicklook.png"));
   EXPECT_EQ(png.exit_code, 0);
   EXPECT_NE(png.out.find("Driver: PNG"), std::string::npos);
-  // The summary names R, sigma and every UAV.
-  auto loud = test::run_heatcover({"run", kImage, "--model", test::haiti().model, "--launch-file", kLaunch,
-                                   "--endurance", "8km", "--iterations", "300", "-o", dir + "2"});
-  ASSERT_EQ(loud.exit_code, 0) << loud.err;
-  EXPECT_NE(loud.err.find("R = "), std::string::npos);
-  EXPECT_NE(loud.err.find("sigma = "), std::string::npos);
-  EXPECT_NE(loud.err.find("uav 6:"), std::string::npos);
 }
 
 TEST(RunCommand, MissionRecordAddsUpAndTwoRunsGiveTwoMissions) {
