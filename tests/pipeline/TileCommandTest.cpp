@@ -65,6 +65,44 @@ double geodesic_distance(double lon1, double lat1, double lon2, double lat2) {
   return s;
 }
 
+// Every scene's GeoPackage (TileScene), and a GeoJSON for each way to the grid CRS (projected UTM in
+// WGS84 and NAD83, geographic to UTM south, World Mercator to UTM, a national grid) pass
+// check-outputs. check-outputs' GeoJSON checks take about 1 s of CPU per 1000 cells, so
+// scenes of more than 1000 cells (Haiti 3315, NAIP 10 647, Swellendam 13 715) are cut to a
+// top-left window of about 1000 cells with gdal_translate -srcwin first: the crop keeps
+// the scene's CRS and georeferencing, which is what the GeoJSON path depends on. The 2009
+// NAIP tile shares the 2020 tile's CRS.
+::testing::AssertionResult check_outputs_accept(const std::string& image, const std::string& full_geojson,
+                                                const std::string& gpkg, const CPLJSONObject& info,
+                                                const std::string& dir) {
+  std::string files = " " + shell_quote(gpkg);
+  const bool with_geojson = image.find("20090818") == std::string::npos;
+  if (with_geojson) {
+    std::string geojson = full_geojson;
+    const double cells = double(info.GetObj("grid").GetLong("cells"));
+    if (cells > 1000) {
+      const double side = std::sqrt(1000 / cells);
+      const long w = long(info.GetObj("size").GetLong("width") * side);
+      const long h = long(info.GetObj("size").GetLong("height") * side);
+      const std::string crop = dir + "/crop.tif";
+      const RunResult c = run_shell("gdal_translate -q -srcwin 0 0 " + std::to_string(w) + " " + std::to_string(h) +
+                                    " " + shell_quote(image) + " " + shell_quote(crop));
+      if (c.exit_code != 0) return ::testing::AssertionFailure() << "gdal_translate: " << c.err;
+      geojson = dir + "/crop.geojson";
+      const RunResult g = run_heatcover({"tile", crop, "-o", geojson, "-q"});
+      if (g.exit_code != 0) return ::testing::AssertionFailure() << "tile of the crop: " << g.err;
+      const long long n = ogrinfo_feature_count(geojson);
+      if (n <= 0) return ::testing::AssertionFailure() << "the crop's GeoJSON has " << n << " cells";
+    }
+    files += " " + shell_quote(geojson);
+  }
+  const RunResult c = run_shell(shell_quote(std::string(HEATCOVER_CHECK_OUTPUTS)) + files);
+  // The GeoJSON validator's summary line (the GeoPackage check prints nothing when it passes).
+  if (c.exit_code != 0 || (with_geojson && (c.out + c.err).find("0 errors") == std::string::npos))
+    return ::testing::AssertionFailure() << "check-outputs exit " << c.exit_code << ": " << c.out << c.err;
+  return ::testing::AssertionSuccess();
+}
+
 class TileScene : public ::testing::TestWithParam<const char*> {};
 
 }  // namespace
@@ -163,51 +201,13 @@ TEST_P(TileScene, TrueFortyMetreCellsCoveringTheImage) {
     EXPECT_NEAR(f->GetFieldAsDouble("lon"), x, 1e-9);
     EXPECT_NEAR(f->GetFieldAsDouble("lat"), y, 1e-9);
   }
+  dg.reset();
+
+  // check-outputs accepts the scene's GeoPackage and (but for the 2009 NAIP tile) a GeoJSON.
+  EXPECT_TRUE(check_outputs_accept(image, gj, gpkg, info, dir)) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(RealScenes, TileScene, ::testing::ValuesIn(kScenes));
-
-// Every scene's GeoPackage, and a GeoJSON for each way to the grid CRS (projected UTM in
-// WGS84 and NAD83, geographic to UTM south, World Mercator to UTM, a national grid) pass
-// check-outputs. check-outputs' GeoJSON checks take about 1 s of CPU per 1000 cells, so
-// scenes of more than 1000 cells (Haiti 3315, NAIP 10 647, Swellendam 13 715) are cut to a
-// top-left window of about 1000 cells with gdal_translate -srcwin first: the crop keeps
-// the scene's CRS and georeferencing, which is what the GeoJSON path depends on. The 2009
-// NAIP tile shares the 2020 tile's CRS.
-TEST(TileCommand, CheckOutputsAcceptsEveryScene) {
-  const std::string dir = temp_dir("tile-check");
-  std::string files;
-  int i = 0;
-  for (const char* s : kScenes) {
-    const std::string name = s;
-    const std::string tag = "scene" + std::to_string(i++);
-    const std::string gpkg = dir + "/" + tag + ".gpkg";
-    const RunResult r = run_heatcover({"tile", scene(s), "-o", gpkg, "-q"});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    files += " " + shell_quote(gpkg);
-    if (name.find("20090818") != std::string::npos) continue;
-    std::string image = scene(s);
-    const CPLJSONObject info = info_json(image);
-    const double cells = double(info.GetObj("grid").GetLong("cells"));
-    if (cells > 1000) {
-      const double side = std::sqrt(1000 / cells);
-      const long w = long(info.GetObj("size").GetLong("width") * side);
-      const long h = long(info.GetObj("size").GetLong("height") * side);
-      image = dir + "/" + tag + "-crop.tif";
-      const RunResult crop = run_shell("gdal_translate -q -srcwin 0 0 " + std::to_string(w) + " " + std::to_string(h) +
-                                       " " + shell_quote(scene(s)) + " " + shell_quote(image));
-      ASSERT_EQ(crop.exit_code, 0) << crop.err;
-    }
-    const std::string geojson = dir + "/" + tag + ".geojson";
-    const RunResult g = run_heatcover({"tile", image, "-o", geojson, "-q"});
-    ASSERT_EQ(g.exit_code, 0) << g.err;
-    EXPECT_GT(ogrinfo_feature_count(geojson), 0) << name;
-    files += " " + shell_quote(geojson);
-  }
-  const RunResult c = run_shell(shell_quote(std::string(HEATCOVER_CHECK_OUTPUTS)) + files);
-  EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
-  EXPECT_NE((c.out + c.err).find("0 errors"), std::string::npos) << c.out << c.err;
-}
 
 TEST(TileCommand, GeoJsonOnStdout) {
   const RunResult r = run_heatcover({"tile", scene(kScenes[0]), "-o", "-", "-q"});
