@@ -32,6 +32,13 @@ struct SearchParams {
   // non-improving iterations.
   long restart_after = 2000;
   long restart_per_visit = 20;
+  // Complete lists (TOP): every kick_every non-improving iterations, a kick from the best
+  // solution, taken as the current one whatever its score: one route rebuilt around a
+  // random unvisited customer without its old customers (or, by a coin, a larger removal:
+  // a whole route, or kick_share of the visited customers at random) and repaired. Lets
+  // a 2-vehicle route move to another region of the map (p4.2.i: BENCHMARKS.md).
+  long kick_every = 500;
+  double kick_share = 0.5;
   // Independent parallel workers (TOP instances; Parallel.cpp) exchange their best
   // solutions every this many iterations unless OrienteeringOptions::exchange_every is set.
   long exchange_every = 200;

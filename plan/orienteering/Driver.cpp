@@ -12,7 +12,9 @@
 // by a better unvisited one. On grids the local search rounds after the first revisit only
 // the nodes whose route edges changed, and repair keeps its candidates in a lazy max-heap.
 // Acceptance: simulated annealing on the score with a linearly falling temperature, and
-// a return to the best solution after a run of non-improving iterations.
+// a return to the best solution after a run of non-improving iterations; on complete
+// lists (TOP), also a kick from the best every SearchParams::kick_every non-improving
+// iterations (one route rebuilt elsewhere, or a large removal), taken whatever its score.
 //
 // Candidate positions come from neighbour lists, so on a grid with tens of thousands of
 // rewarding cells an evaluation touches only nearby route positions; with complete lists
@@ -49,6 +51,46 @@ void polish_start(Search& s, const OrienteeringProblem& p, const std::vector<int
     for (int k = 0; k < p.vehicle_count(); ++k) grown |= s.extend(k);
   }
   if (!s.full() && !s.stopped()) s.local_search(s.visited_nodes(), all_routes);
+}
+
+// The stall kick on complete lists (SearchParams::kick_every), applied to the best
+// solution: rebuild one route around a random unvisited customer, its old customers left
+// out of the repair (so the route goes elsewhere; the local search may take them back),
+// or remove a whole route or kick_share of the visited customers and repair with the
+// largest noise.
+void kick(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes) {
+  const int visited = s.visited_count();
+  const std::vector<int> vis = s.visited_nodes();
+  if (vis.empty()) return;
+  std::vector<int> removed;
+  std::vector<int> ins;
+  if (p.vehicle_count() > 1 && s.rng().below(2) == 0) {
+    const int k = s.route_of(vis[s.rng().below(int(vis.size()))]);
+    for (int u : vis)
+      if (s.route_of(u) == k) removed.push_back(u);
+    for (int u : removed) s.remove_node(u);
+    std::vector<uint8_t> was(p.customer_count(), 0);
+    for (int u : removed) was[u] = 1;
+    std::vector<int> pool;
+    for (int u : s.unvisited_near(std::vector<int>{}))
+      if (!was[u]) pool.push_back(u);
+    if (!pool.empty()) {
+      const int u = pool[s.rng().below(int(pool.size()))];
+      const Insertion c = s.best_in_route(u, k);
+      if (c.route >= 0) s.insert_at(u, k, c.pos), ins.push_back(u);
+    }
+    s.repair(pool, params.noise_levels[0], &ins);
+  } else {
+    if (p.vehicle_count() > 1 && s.rng().below(2) == 0) {
+      removed = s.destroy(4, visited);
+    } else {
+      removed = s.destroy(0, std::max(1, int(params.kick_share * visited)));
+    }
+    s.repair(s.unvisited_near(removed), params.noise_levels[2], &ins);
+  }
+  std::vector<int> touched = removed;
+  touched.insert(touched.end(), ins.begin(), ins.end());
+  s.local_search(touched, all_routes);
 }
 
 int perturb(Search& s, const OrienteeringProblem& p, const SearchParams& params, const std::vector<int>& all_routes,
@@ -229,7 +271,13 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
     // Simulated annealing on the score; ties broken by length (Acceptance.hpp).
     const double temp = orienteering::temperature(params, s.full(), best.score, visited, frac);
     const bool accept = orienteering::accept(s.rng(), params, sc, ln, cur_score, cur_len, temp);
-    if (since_best > params.restart_after + params.restart_per_visit * visited) {
+    if (s.full() && params.kick_every > 0 && since_best > 0 && since_best % params.kick_every == 0) {
+      // Complete lists: a kick from the best, taken whatever its score (Acceptance.hpp).
+      s.restore(best);
+      orienteering::kick(s, p, params, all_routes);
+      cur = s.snapshot();
+      cur_score = s.score(), cur_len = s.total_length();
+    } else if (since_best > params.restart_after + params.restart_per_visit * visited) {
       s.restore(best);
       cur = best;
       cur_score = best.score, cur_len = best_len;

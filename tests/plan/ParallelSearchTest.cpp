@@ -391,6 +391,22 @@ TEST(ParallelSearch, P64kReachesItsProvenEuclideanOptimum) {
   EXPECT_DOUBLE_EQ(solve_top(inst, o).score, 528);
 }
 
+// p4.2.i (listed best-known score 918): without the stall kick (SearchParams::kick_every)
+// one thread x 10000 iterations ends at 872, 867 and 918 for seeds 1-3, one of the two
+// routes stuck in another region of the map; with it, 918 for each of them.
+TEST(ParallelSearch, P42iLeavesItsBasinWithTheStallKick) {
+  const TopInstance inst = read_top_instance(kData + "p4.2.i.txt");
+  for (uint64_t seed : {1, 2, 3}) {
+    OrienteeringOptions o;
+    o.time_limit_s = 0;
+    o.max_iterations = 10000;
+    o.seed = seed;
+    const TopResult r = solve_top(inst, o);
+    EXPECT_DOUBLE_EQ(r.score, 918) << "seed " << seed;
+    for (size_t k = 0; k < r.routes.size(); ++k) EXPECT_LE(top_route_length(inst, r.routes[k]), inst.tmax + 1e-9);
+  }
+}
+
 TEST(ParallelSearch, ThreadCounts) {
   EXPECT_EQ(parse_threads("1"), 1);
   EXPECT_EQ(parse_threads("16"), 16);
