@@ -277,6 +277,11 @@ OrienteeringSolution solve_orienteering(const OrienteeringProblem& p, const Orie
       orienteering::kick(s, p, params, all_routes);
       cur = s.snapshot();
       cur_score = s.score(), cur_len = s.total_length();
+      if (orienteering::better(cur_score, cur_len, best.score, best_len)) {
+        best = cur;
+        best_len = cur_len;
+        since_best = 0;
+      }
     } else if (since_best > params.restart_after + params.restart_per_visit * visited) {
       s.restore(best);
       cur = best;
