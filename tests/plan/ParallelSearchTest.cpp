@@ -392,11 +392,11 @@ TEST(ParallelSearch, P64kReachesItsProvenEuclideanOptimum) {
 }
 
 // p4.2.i (listed best-known score 918): without the stall kick (SearchParams::kick_every)
-// one thread x 10000 iterations ends at 872, 867 and 918 for seeds 1-3, one of the two
-// routes stuck in another region of the map; with it, 918 for each of them.
+// one thread x 10000 iterations ends at 872 and 867 for seeds 1 and 2 (918 for seed 3),
+// one of the two routes stuck in another region of the map; with it, 918 for both.
 TEST(ParallelSearch, P42iLeavesItsBasinWithTheStallKick) {
   const TopInstance inst = read_top_instance(kData + "p4.2.i.txt");
-  for (uint64_t seed : {1, 2, 3}) {
+  for (uint64_t seed : {1, 2}) {
     OrienteeringOptions o;
     o.time_limit_s = 0;
     o.max_iterations = 10000;
