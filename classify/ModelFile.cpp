@@ -2,6 +2,8 @@
 
 #include <opencv2/core/persistence.hpp>
 
+#include <cmath>
+
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
@@ -190,6 +192,8 @@ ClassifierModel load_model(const std::string& path) {
       if (w.type() != CV_32F || w.total() != size_t(m.novelty.reference.cols))
         fail(ExitCode::Data, path, "damaged model file: novelty_weights");
       m.novelty.weights.assign(w.begin<float>(), w.end<float>());
+      for (float v : m.novelty.weights)
+        if (!std::isfinite(v) || v < 0) fail(ExitCode::Data, path, "damaged model file: novelty_weights");
     }
   } catch (const cv::Exception& e) {
     fail(ExitCode::Data, path, std::string("cannot read the model: ") + e.what());

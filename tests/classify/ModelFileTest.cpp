@@ -102,6 +102,39 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   EXPECT_EQ(back.novelty.distance(probe), m.novelty.distance(probe));
 }
 
+TEST(ModelFile, DamagedNoveltyWeightsAreRefusedWithOneLine) {
+  cv::Mat probe;
+  const ClassifierModel m = trained_model(probe);
+  const std::string dir = test::temp_dir("model_bad_weights");
+  save_model(m, dir + "/m.yml", dir + "/m.yml");
+  std::ifstream in(dir + "/m.yml");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  size_t at = 0;
+  while (at < lines.size() && lines[at].rfind("novelty_weights:", 0) != 0) ++at;
+  ASSERT_LT(at, lines.size());
+  // Two ways a file goes bad: one weight too few (rows 5 of 6 features), a negative weight.
+  for (const std::string& data : {std::string("[ 1., 1., 1., 1., 1. ]"), std::string("[ 1., 1., -1., 1., 1., 1. ]")}) {
+    std::ofstream out(dir + "/bad.yml");
+    const bool short_rows = data.find('-') == std::string::npos;
+    for (size_t i = 0; i < lines.size(); ++i) {
+      if (i > at && i <= at + 5 && lines[i].find("rows:") != std::string::npos && short_rows) {
+        out << "   rows: 5\n";
+      } else if (i > at && i <= at + 5 && lines[i].find("data:") != std::string::npos) {
+        out << "   data: " << data << "\n";
+        while (i + 1 < lines.size() && lines[i + 1].rfind("   ", 0) == 0 && lines[i + 1].find(':') == std::string::npos) ++i;
+      } else {
+        out << lines[i] << "\n";
+      }
+    }
+    out.close();
+    std::string what;
+    EXPECT_EQ(code_of([&] { load_model(dir + "/bad.yml"); }, &what), ExitCode::Data) << data;
+    EXPECT_NE(what.find("bad.yml"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
 TEST(ModelFile, ModelsWithoutNoveltyWeightsMeasureUnweightedDistances) {
   // Models saved before the weighted novelty distance have no novelty_weights key (the
   // writer leaves it out when there are none): their distances stay unweighted.
