@@ -43,10 +43,7 @@ class RecordWriter {
     if (!l) fail(ExitCode::Data, path_, std::string("not a heatcover mission record (no '") + name + "' table)");
     return l;
   }
-  void field(OGRLayer* l, const char* name, OGRFieldType type) const {
-    OGRFieldDefn def(name, type);
-    if (l->CreateField(&def) != OGRERR_NONE) fail_output(std::string("cannot create field ") + name);
-  }
+  void field(OGRLayer* l, const char* name, OGRFieldType type) const { geo::create_field(l, name, type, path_); }
   void sql(const std::string& statement) const {
     geo::clear_gdal_error();
     OGRLayer* r = ds_->ExecuteSQL(statement.c_str(), nullptr, nullptr);
