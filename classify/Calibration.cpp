@@ -726,8 +726,8 @@ NoveltyModel fit_novelty(const cv::Mat& raw, const std::vector<int>& fold, int k
   NoveltyModel m;
   m.k = k;
   m.weights = weights;
-  const cv::Mat x = scaled(raw, weights).clone();
-  m.reference = x;
+  m.reference = weights.empty() ? raw.clone() : scaled(raw, weights);  // scaled() copies
+  const cv::Mat& x = m.reference;
   int folds = 0;
   for (int f : fold) folds = std::max(folds, f + 1);
   std::vector<float> d;
