@@ -403,9 +403,16 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
 
     const auto tf = Clock::now();
     const int cnn_size = loaded ? (loaded->cnn_input_size > 0 ? loaded->cnn_input_size : o.cnn_input_size) : o.cnn_input_size;
-    // A shard's features are computed with its neighbour cells (classify/ShardFeatures.hpp).
-    CellFeatures cf = compute_window_features(o.image, grid_info, fo, o.min_valid_fraction, o.cnn_model, cnn_size,
-                                              scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata, o.threads);
+    // A shard's features are computed with its neighbour cells (classify/ShardFeatures.hpp);
+    // with the spatial step, those of the ring of cells around it too, whose probabilities
+    // its border cells are averaged with (as in the one-shot run).
+    const double neighbour_weight = loaded ? loaded->pairwise.neighbour_weight : o.neighbour_weight;
+    geo::GridWindow ring_window = grid_info.window;
+    CellFeatures ring_cf = compute_window_features(o.image, grid_info, fo, o.min_valid_fraction, o.cnn_model, cnn_size,
+                                                   scaled(progress, 0.0, labels ? 0.3 : 0.9), o.src_nodata, o.threads,
+                                                   neighbour_weight > 0 ? 1 : 0, &ring_window);
+    const bool has_ring = ring_window.cols != grid_info.window.cols || ring_window.rows != grid_info.window.rows;
+    CellFeatures cf = has_ring ? cut_features(ring_cf, ring_window, grid_info.window) : std::move(ring_cf);
     res.seconds_features = seconds_since(tf);
     res.feature_count = cf.features.cols;
     for (uint8_t u : cf.usable) res.usable_cells += u;
@@ -560,10 +567,37 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       std::vector<int> row_of_cell(n, -1);
       for (int j = 0; j < n_usable; ++j) row_of_cell[size_t(usable_cells[size_t(j)])] = j;
       std::vector<std::vector<int>> nb(static_cast<size_t>(n_usable));
-      for (int j = 0; j < n_usable; ++j)
-        for (int c : usable_neighbours(usable_cells[size_t(j)], grid.rows, grid.cols, cf.usable))
-          nb[size_t(j)].push_back(row_of_cell[size_t(c)]);
-      res.probabilities = smooth_with_neighbours(res.probabilities, res.probabilities, nb, pairwise.neighbour_weight);
+      cv::Mat source = res.probabilities;
+      if (!has_ring) {
+        for (int j = 0; j < n_usable; ++j)
+          for (int c : usable_neighbours(usable_cells[size_t(j)], grid.rows, grid.cols, cf.usable))
+            nb[size_t(j)].push_back(row_of_cell[size_t(c)]);
+      } else {
+        // A shard: the neighbours on the ring grid, in the order usable_neighbours gives
+        // them, the ring's cells predicted here (rows after the shard's own).
+        const int rc = ring_window.cols, dr = grid_info.window.row_off - ring_window.row_off,
+                  dc = grid_info.window.col_off - ring_window.col_off;
+        std::vector<int> row_of_ring(ring_cf.usable.size(), -1), ring_cells;
+        for (size_t i = 0; i < n; ++i)
+          row_of_ring[size_t((int(i) / grid.cols + dr) * rc + int(i) % grid.cols + dc)] = row_of_cell[i];
+        for (int j = 0; j < n_usable; ++j) {
+          const int i = usable_cells[size_t(j)];
+          const int ri = (i / grid.cols + dr) * rc + i % grid.cols + dc;
+          for (int c : usable_neighbours(ri, ring_window.rows, rc, ring_cf.usable)) {
+            if (row_of_ring[size_t(c)] < 0) {
+              row_of_ring[size_t(c)] = n_usable + int(ring_cells.size());
+              ring_cells.push_back(c);
+            }
+            nb[size_t(j)].push_back(row_of_ring[size_t(c)]);
+          }
+        }
+        if (!ring_cells.empty()) {
+          cv::Mat xr(int(ring_cells.size()), ring_cf.features.cols, CV_32F);
+          for (size_t k = 0; k < ring_cells.size(); ++k) ring_cf.features.row(ring_cells[k]).copyTo(xr.row(int(k)));
+          cv::vconcat(res.probabilities, pairwise.probabilities(standardiser.apply(xr), false), source);
+        }
+      }
+      res.probabilities = smooth_with_neighbours(res.probabilities, source, nb, pairwise.neighbour_weight);
       pairwise.confidence_map.apply(res.probabilities);
     }
     res.usable_index = usable_cells;

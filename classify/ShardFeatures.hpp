@@ -4,6 +4,7 @@
 // shard's features are computed on its window grown by one cell on every side (clipped to
 // the full grid, as the one-shot run sees the grid's edge) and then cut back to the window.
 #include "classify/Classify.hpp"
+#include "geo/GridPlacement.hpp"
 #include "geo/Raster.hpp"
 
 namespace heatcover::classify {
@@ -15,12 +16,20 @@ namespace heatcover::classify {
 // neither. ppc: samples per cell side read.
 int feature_halo_cells(const FeatureOptions& features, int ppc);
 
-// The features of info.grid (a window of info.full_grid), computed on the window grown by
-// feature_halo_cells(features, ppc) cells; the same arguments as compute_cell_features.
+// The features of info.grid (a window of info.full_grid) grown by `ring` cells on every
+// side (clipped to the full grid; into *ring_window, in full-grid cells, when given),
+// computed on that window grown by feature_halo_cells(features, ppc) cells more; the same
+// arguments as compute_cell_features. ring = 1 gives the cells the spatial step
+// (--neighbour-weight) averages a shard's border cells with.
 CellFeatures compute_window_features(const std::string& image, const geo::RasterInfo& info,
                                      const FeatureOptions& features, double min_valid_fraction,
                                      const std::string& cnn_model, int cnn_input_size,
                                      const ProgressFn& progress,
-                                     const std::optional<double>& src_nodata, int threads = 1);
+                                     const std::optional<double>& src_nodata, int threads = 1,
+                                     int ring = 0, geo::GridWindow* ring_window = nullptr);
+
+// The cells of window `to` out of features computed on window `from` (both in full-grid
+// cells; to lies inside from).
+CellFeatures cut_features(const CellFeatures& all, const geo::GridWindow& from, const geo::GridWindow& to);
 
 }  // namespace heatcover::classify
