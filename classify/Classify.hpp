@@ -35,7 +35,7 @@ struct ClassifyOptions {
   ForestOptions forest;          // --forest-weight, --forest-trees (classify/Calibration.hpp)
   // --neighbour-weight: the spatial step (smooth_with_neighbours, classify/Calibration.hpp)
   // before the recalibration map; 0 = none. Stored in the model.
-  double neighbour_weight = 0.0;
+  double neighbour_weight = 0.3;
   std::string cnn_model;         // --cnn MODEL.onnx
   int cnn_input_size = 224;      // --cnn-size
 
