@@ -12,19 +12,39 @@
 namespace heatcover::classify {
 namespace {
 
-std::vector<float> raw_decisions(const cv::ml::SVM& svm, const cv::Mat& samples) {
+// Samples with each column multiplied by its weight (empty weights: the samples as they are).
+cv::Mat scaled(const cv::Mat& x, const std::vector<float>& w) {
+  if (w.empty()) return x;
+  CV_Assert(int(w.size()) == x.cols);
+  cv::Mat out = x.clone();
+  for (int r = 0; r < out.rows; ++r) {
+    float* p = out.ptr<float>(r);
+    for (int c = 0; c < out.cols; ++c) p[c] *= w[size_t(c)];
+  }
+  return out;
+}
+
+// Decision values of a pair's SVM, on the samples scaled by the pair's feature weights.
+std::vector<float> raw_decisions(const cv::ml::SVM& svm, const cv::Mat& samples,
+                                 const std::vector<float>& weights = {}) {
   std::vector<float> out(size_t(samples.rows), 0.0f);
   if (samples.rows == 0) return out;
   cv::Mat raw;
-  svm.predict(samples, raw, cv::ml::StatModel::RAW_OUTPUT);
+  svm.predict(scaled(samples, weights), raw, cv::ml::StatModel::RAW_OUTPUT);
   for (int i = 0; i < samples.rows; ++i) out[size_t(i)] = raw.at<float>(i);
   return out;
 }
 
+struct PairFit {
+  cv::Ptr<cv::ml::SVM> svm;
+  std::vector<float> weights;  // empty: unweighted
+};
+
 // Binary SVM of class i (1) against class j (0) on the samples of those two classes;
-// null when either is absent.
-cv::Ptr<cv::ml::SVM> fit_pair(const cv::Mat& x, const std::vector<int>& y, const ClassPair& pr, double c,
-                              double gamma, bool balance) {
+// null when either is absent. With weighted, its features are scaled by their Fisher
+// scores on those samples (fisher_weights of the two classes).
+PairFit fit_pair(const cv::Mat& x, const std::vector<int>& y, const ClassPair& pr, double c, double gamma,
+                 bool balance, bool weighted) {
   std::vector<int> idx, y01;
   int pos = 0;
   for (size_t k = 0; k < y.size(); ++k)
@@ -33,8 +53,12 @@ cv::Ptr<cv::ml::SVM> fit_pair(const cv::Mat& x, const std::vector<int>& y, const
       y01.push_back(y[k] == pr.i ? 1 : 0);
       pos += y[k] == pr.i;
     }
-  if (pos == 0 || pos == int(idx.size())) return nullptr;
-  return fit_svm(select_rows(x, idx), y01, 2, c, gamma, balance);
+  if (pos == 0 || pos == int(idx.size())) return {};
+  PairFit fit;
+  const cv::Mat xp = select_rows(x, idx);
+  if (weighted) fit.weights = fisher_weights(xp, y01, 2);
+  fit.svm = fit_svm(scaled(xp, fit.weights), y01, 2, c, gamma, balance);
+  return fit;
 }
 
 }  // namespace
@@ -419,7 +443,7 @@ cv::Mat PairwiseModel::decisions(const cv::Mat& samples) const {
   cv::Mat d(samples.rows, int(svms.size()), CV_32F, cv::Scalar(0));
   for (size_t m = 0; m < svms.size(); ++m) {
     if (!svms[m]) continue;
-    const std::vector<float> v = raw_decisions(*svms[m], samples);
+    const std::vector<float> v = raw_decisions(*svms[m], samples, m < pair_weights.size() ? pair_weights[m] : std::vector<float>{});
     for (int i = 0; i < samples.rows; ++i) d.at<float>(i, int(m)) = v[size_t(i)];
   }
   return d;
@@ -436,13 +460,15 @@ cv::Mat PairwiseModel::probabilities(const cv::Mat& samples, bool map) const {
 
 PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int n_classes, double c,
                                double gamma, bool balance, const std::vector<int>& fold, int folds,
-                               Calibration* cal, const ForestOptions& forest, const SpatialContext* spatial) {
+                               Calibration* cal, const ForestOptions& forest, const SpatialContext* spatial,
+                               bool pair_weights) {
   const int n = x.rows;
   PairwiseModel model;
   model.classes = n_classes;
   model.pairs = class_pairs(n_classes);
   const int n_pairs = int(model.pairs.size());
   model.svms.assign(size_t(n_pairs), nullptr);
+  if (pair_weights) model.pair_weights.assign(size_t(n_pairs), {});
   std::vector<std::vector<int>> test_idx(static_cast<size_t>(folds));
   for (int i = 0; i < n; ++i) test_idx[size_t(fold[size_t(i)])].push_back(i);
   std::vector<cv::Mat> train_x(static_cast<size_t>(folds)), test_x(static_cast<size_t>(folds));
@@ -483,18 +509,21 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
     for (int job = range.start; job < range.end; ++job) {
       const int m = job % n_pairs;
       if (job >= folds * n_pairs) {
-        model.svms[size_t(m)] = fit_pair(x, y, model.pairs[size_t(m)], c, gamma, balance);
+        PairFit fit = fit_pair(x, y, model.pairs[size_t(m)], c, gamma, balance, pair_weights);
+        model.svms[size_t(m)] = fit.svm;
+        if (pair_weights && fit.svm) model.pair_weights[size_t(m)] = std::move(fit.weights);
         continue;
       }
       const int f = job / n_pairs;
       if (test_idx[size_t(f)].empty()) continue;
-      auto svm = fit_pair(train_x[size_t(f)], train_y[size_t(f)], model.pairs[size_t(m)], c, gamma, balance);
-      if (!svm) continue;
+      const PairFit fit = fit_pair(train_x[size_t(f)], train_y[size_t(f)], model.pairs[size_t(m)], c, gamma, balance,
+                                   pair_weights);
+      if (!fit.svm) continue;
       seen[size_t(f)][size_t(m)] = 1;
-      const std::vector<float> v = raw_decisions(*svm, test_x[size_t(f)]);
+      const std::vector<float> v = raw_decisions(*fit.svm, test_x[size_t(f)], fit.weights);
       for (size_t i = 0; i < v.size(); ++i) oof.at<float>(test_idx[size_t(f)][i], m) = v[i];
       if (use_spatial && !nb_x[size_t(f)].empty()) {
-        const std::vector<float> u = raw_decisions(*svm, nb_x[size_t(f)]);
+        const std::vector<float> u = raw_decisions(*fit.svm, nb_x[size_t(f)], fit.weights);
         for (size_t i = 0; i < u.size(); ++i) nb_oof[size_t(f)].at<float>(int(i), m) = u[i];
       }
     }
@@ -537,7 +566,8 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
         idx.push_back(i);
         pos.push_back(y[size_t(i)] == pr.i);
       }
-    const std::vector<float> v = raw_decisions(*model.svms[size_t(m)], select_rows(x, idx));
+    const std::vector<float> v = raw_decisions(*model.svms[size_t(m)], select_rows(x, idx),
+                                               pair_weights ? model.pair_weights[size_t(m)] : std::vector<float>{});
     PlattSigmoid sg = fit_platt(std::vector<double>(v.begin(), v.end()), pos);
     sg.a *= 0.5;
     fallback[size_t(m)] = sg;
@@ -654,18 +684,6 @@ PairwiseModel train_calibrated(const cv::Mat& x, const std::vector<int>& y, int 
   out.balanced_accuracy = classes_present ? recall_sum / classes_present : 0;
   return model;
 }
-
-namespace {
-cv::Mat scaled(const cv::Mat& x, const std::vector<float>& w) {
-  if (w.empty()) return x;
-  cv::Mat out = x.clone();
-  for (int r = 0; r < out.rows; ++r) {
-    float* p = out.ptr<float>(r);
-    for (int c = 0; c < out.cols; ++c) p[c] *= w[size_t(c)];
-  }
-  return out;
-}
-}  // namespace
 
 std::vector<float> fisher_weights(const cv::Mat& x, const std::vector<int>& y, int k) {
   const int d = x.cols, n = x.rows;

@@ -4,7 +4,11 @@
 // Probabilities: one RBF SVM per pair of classes (the one-vs-one decomposition that
 // cv::ml::SVM uses inside a multi-class model, trained here pair by pair because OpenCV
 // gives raw decision values for two classes only; the C and gamma chosen by the grid
-// search, class-balanced weights). Each pair's raw decision value is mapped to
+// search, class-balanced weights). Each pair's SVM sees the standardised features scaled
+// by sqrt(F / mean F), F a feature's Fisher score on that pair's two classes, computed on
+// the SVM's own training cells (so the held-out folds never enter it): a feature that
+// separates building from road but varies from region to region within grass counts in
+// the building/road SVM's kernel and little in grass/tree's. Each pair's raw decision value is mapped to
 // P(i | i or j) by a Platt sigmoid p = 1 / (1 + exp(A f + B)) (Platt 1999, with the target
 // smoothing and Newton fit of Lin, Lin & Weng 2007), and the pairwise probabilities are
 // coupled into K class probabilities by the second method of Wu, Lin & Weng (2004), as
@@ -119,6 +123,10 @@ struct PairwiseModel {
   std::vector<ClassPair> pairs;            // i < j, for every pair of classes
   std::vector<cv::Ptr<cv::ml::SVM>> svms;  // one per pair; null = a class of the pair is absent
   std::vector<PlattSigmoid> sigmoids;      // one per pair
+  // Per pair, the scale of each standardised feature in its SVM: sqrt(F / mean F), F the
+  // feature's Fisher score on the pair's two classes (fisher_weights). Empty (and in older
+  // model files): every SVM on the standardised features as they are.
+  std::vector<std::vector<float>> pair_weights;
   ConfidenceMap confidence_map;            // recalibration of the coupled probabilities
   cv::Ptr<cv::ml::RTrees> forest;          // null: the SVMs alone (and in older model files)
   double forest_weight = 0;                // share of the forest (ForestOptions::weight)
@@ -179,12 +187,14 @@ struct Calibration : Reliability {
 // sample, 0..folds-1). With forest.weight > 0 a forest is trained too (one per fold for the
 // out-of-fold probabilities, one on all samples for the model). With spatial (weight > 0)
 // the out-of-fold probabilities get the spatial step, each fold's neighbours scored by that
-// fold's models, so the map and the reported calibration include it. Deterministic.
+// fold's models, so the map and the reported calibration include it. With pair_weights
+// each pair's SVM is trained on Fisher-scaled features (PairwiseModel::pair_weights), in
+// every fold from that fold's training cells. Deterministic.
 PairwiseModel train_calibrated(const cv::Mat& samples, const std::vector<int>& labels, int n_classes,
                           double c, double gamma, bool balance, const std::vector<int>& fold,
                           int folds, Calibration* calibration,
                           const ForestOptions& forest = ForestOptions{0.0},
-                          const SpatialContext* spatial = nullptr);
+                          const SpatialContext* spatial = nullptr, bool pair_weights = false);
 
 struct NoveltyModel {
   int k = 5;

@@ -506,7 +506,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
         spatial.x = standardiser.apply(cx);
       }
       pairwise = train_calibrated(xs, y, int(profile_of_label.size()), trained.c, trained.gamma, o.svm.balance_classes,
-                             trained.fold, trained.folds, &res.calibration, o.forest, &spatial);
+                             trained.fold, trained.folds, &res.calibration, o.forest, &spatial,
+                             o.svm.pair_weights);
       novelty = fit_novelty(xs, trained.fold, 5, 0.99, fisher_weights(xs, y, int(profile_of_label.size())));
       res.seconds_training = seconds_since(tt);
       res.trained = true;

@@ -58,6 +58,9 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
       fs << "i" << m.pairwise.pairs[k].i << "j" << m.pairwise.pairs[k].j;
       fs << "present" << int(m.pairwise.svms[k] != nullptr);
       fs << "platt_a" << m.pairwise.sigmoids[k].a << "platt_b" << m.pairwise.sigmoids[k].b;
+      // The pair's feature scales (absent in older files: unweighted).
+      if (k < m.pairwise.pair_weights.size() && !m.pairwise.pair_weights[k].empty())
+        fs << "feature_weights" << cv::Mat(m.pairwise.pair_weights[k], true);
       if (m.pairwise.svms[k]) {
         fs << "svm" << "{";
         m.pairwise.svms[k]->write(fs);
@@ -157,6 +160,19 @@ ClassifierModel load_model(const std::string& path) {
         svm = cv::ml::SVM::create();
         svm->read(node["svm"]);
         if (!svm->isTrained()) fail(ExitCode::Data, path, "damaged model file: pair_" + std::to_string(k));
+      }
+      std::vector<float> weights;
+      if (!node["feature_weights"].empty()) {
+        cv::Mat w;
+        node["feature_weights"] >> w;
+        if (w.type() != CV_32F || w.total() != size_t(m.standardiser.mean.cols))
+          fail(ExitCode::Data, path, "damaged model file: pair_" + std::to_string(k) + " feature_weights");
+        weights.assign(w.begin<float>(), w.end<float>());
+        for (float v : weights)
+          if (!std::isfinite(v) || v < 0)
+            fail(ExitCode::Data, path, "damaged model file: pair_" + std::to_string(k) + " feature_weights");
+        m.pairwise.pair_weights.resize(size_t(pairs));
+        m.pairwise.pair_weights[size_t(k)] = std::move(weights);
       }
       m.pairwise.pairs.push_back(pr);
       m.pairwise.svms.push_back(svm);

@@ -176,6 +176,11 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
                          "before the recalibration map, in the calibration too (0: none)");
     spatial.Add("neighbour_weight", o.neighbour_weight);
     root.Add("spatial_step", spatial);
+    CPLJSONObject pw;
+    pw.Add("about", "each pair's SVM on the standardised features scaled by sqrt(F / mean F), F a feature's Fisher "
+                    "score on that pair's two classes, computed on the SVM's own training cells (false: unscaled)");
+    pw.Add("enabled", o.svm.pair_weights);
+    root.Add("pair_weights", pw);
   }
   CPLJSONObject t;
   t.Add("features_s", r.seconds_features);

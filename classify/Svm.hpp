@@ -19,6 +19,9 @@ struct SvmOptions {
   std::vector<double> c_values = {0.1, 0.3, 1, 3, 10, 30, 100, 300, 1000};
   std::vector<double> gamma_factors = {0.01, 0.03, 0.1, 0.3, 1, 3};
   bool balance_classes = true;
+  // Each pair's SVM (the calibrated one-vs-one model, classify/Calibration.hpp) on the
+  // standardised features scaled by their Fisher scores on that pair's two classes.
+  bool pair_weights = true;
   // Folds are made of square blocks of block_cells x block_cells cells (0 = cell by cell).
   // Neighbouring labelled cells share most of their context features; splitting them
   // across folds inflates the accuracy and favours over-fitted C/gamma.

@@ -112,6 +112,7 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
   add_max_pixels_option(desc, o.features.max_pixels_per_cell, PixelsFor::Features);
   desc.add_options()
       ("no-balance", po::bool_switch(&c.no_balance), "do not weight classes by inverse frequency")
+      ("no-pair-weights", po::bool_switch(&c.no_pair_weights), "train each pair's SVM on the standardised features as they are, not scaled by their Fisher scores on the pair's two classes")
       ("forest-weight", po::value(&o.forest.weight)->default_value(o.forest.weight), "share of a random forest in the class probabilities, averaged with the calibrated SVMs' (0 = SVMs alone)")
       ("forest-trees", po::value(&o.forest.trees)->default_value(o.forest.trees), "trees of that random forest")
       ("neighbour-weight", po::value(&o.neighbour_weight)->default_value(o.neighbour_weight), "average each cell's class probabilities with its 8 neighbours' by this weight before the confidence map (0 = none)")
@@ -139,6 +140,7 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   o.features.window = !c.no_window;
   o.svm.region_folds = !c.cv_cells;
   o.svm.balance_classes = !c.no_balance;
+  o.svm.pair_weights = !c.no_pair_weights;
   o.flag_unknown = !c.no_unknown;
   if (!c.labels.empty()) {
     o.labels = c.labels[0];

@@ -74,6 +74,7 @@ struct ClassifyCli {
   bool no_window = false;
   bool cv_cells = false;
   bool no_balance = false;
+  bool no_pair_weights = false;
   bool no_unknown = false;
   std::string heat_from = "argmax";
   std::vector<std::string> labels;  // --labels, repeatable

@@ -165,6 +165,59 @@ TEST(CalibratedSvm, ProbabilitiesSumToOneAndAreCalibratedOnHeldOutFolds) {
   EXPECT_EQ(again.ece, cal.ece);
 }
 
+TEST(PairWeights, EachPairsSvmWeighsTheFeaturesThatSeparateItsTwoClasses) {
+  // Class 0 at (0, 0), class 1 at (2, 0), class 2 at (2, 2) in the first two features, six
+  // features of noise after them: feature 0 separates the pair (0, 1) and not (1, 2),
+  // feature 1 the other way round.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<float> noise(0.0f, 1.0f);
+  const int n = 450, d = 8;
+  cv::Mat x(n, d, CV_32F);
+  std::vector<int> y, fold;
+  for (int i = 0; i < n; ++i) {
+    const int k = i % 3;
+    for (int c = 0; c < d; ++c) x.at<float>(i, c) = noise(rng) * (c < 2 ? 0.6f : 1.0f);
+    x.at<float>(i, 0) += k >= 1 ? 2.0f : 0.0f;
+    x.at<float>(i, 1) += k == 2 ? 2.0f : 0.0f;
+    y.push_back(k);
+    fold.push_back(i / 3 % 5);
+  }
+  Calibration with, without;
+  const PairwiseModel w = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &with, ForestOptions{0.0}, nullptr, true);
+  const PairwiseModel u = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, &without);
+  EXPECT_TRUE(u.pair_weights.empty());
+  ASSERT_EQ(w.pair_weights.size(), 3u);
+  for (size_t m = 0; m < 3; ++m) {
+    ASSERT_EQ(w.pair_weights[m].size(), size_t(d));
+    double sq = 0;
+    for (float v : w.pair_weights[m]) sq += double(v) * v;
+    EXPECT_NEAR(sq / d, 1.0, 1e-4);  // sqrt(F / mean F): the mean square is 1
+  }
+  // class_pairs: (0, 1), (0, 2), (1, 2).
+  ASSERT_EQ(w.pairs[0].i, 0);
+  ASSERT_EQ(w.pairs[0].j, 1);
+  ASSERT_EQ(w.pairs[2].i, 1);
+  ASSERT_EQ(w.pairs[2].j, 2);
+  const auto& w01 = w.pair_weights[0];
+  const auto& w12 = w.pair_weights[2];
+  EXPECT_GT(w01[0], 2 * w01[1]);
+  EXPECT_GT(w12[1], 2 * w12[0]);
+  for (int c = 2; c < d; ++c) {
+    EXPECT_LT(w01[size_t(c)], 0.5f * w01[0]) << c;
+    EXPECT_LT(w12[size_t(c)], 0.5f * w12[1]) << c;
+  }
+  // The weights reach the decision values: the probabilities differ from the unweighted
+  // model's, still sum to 1, and the held-out folds are classified at least as well.
+  const cv::Mat pw = w.probabilities(x), pu = u.probabilities(x);
+  EXPECT_GT(cv::norm(pw, pu, cv::NORM_INF), 1e-3);
+  for (int i = 0; i < pw.rows; ++i) EXPECT_NEAR(cv::sum(pw.row(i))[0], 1.0, 1e-4);
+  EXPECT_GE(with.accuracy, without.accuracy);
+  EXPECT_GT(with.accuracy, 0.85);
+  // Reproducible.
+  const PairwiseModel w2 = train_calibrated(x, y, 3, 1.0, 0.25, true, fold, 5, nullptr, ForestOptions{0.0}, nullptr, true);
+  EXPECT_EQ(cv::norm(w2.probabilities(x), pw, cv::NORM_INF), 0.0);
+}
+
 TEST(Forest, VoteSharesBlendAndCalibrateOnHeldOutFolds) {
   cv::Mat x;
   std::vector<int> y;

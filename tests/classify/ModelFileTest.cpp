@@ -14,7 +14,7 @@ using namespace heatcover;
 using namespace heatcover::classify;
 
 namespace {
-ClassifierModel trained_model(cv::Mat& probe, double forest_weight = 0.0) {
+ClassifierModel trained_model(cv::Mat& probe, double forest_weight = 0.0, bool pair_weights = false) {
   std::mt19937_64 rng(5);
   std::normal_distribution<float> noise(0.0f, 1.0f);
   cv::Mat x(90, 6, CV_32F);
@@ -41,7 +41,7 @@ ClassifierModel trained_model(cv::Mat& probe, double forest_weight = 0.0) {
   ForestOptions fo;
   fo.weight = forest_weight;
   fo.trees = 20;
-  m.pairwise = train_calibrated(xs, y, 3, t.c, t.gamma, true, t.fold, t.folds, nullptr, fo);
+  m.pairwise = train_calibrated(xs, y, 3, t.c, t.gamma, true, t.fold, t.folds, nullptr, fo, nullptr, pair_weights);
   m.novelty = fit_novelty(xs, t.fold, 5, 0.99, fisher_weights(xs, y, 3));
   m.c = t.c;
   m.gamma = t.gamma;
@@ -189,6 +189,65 @@ TEST_P(ModelFileFormats, TheForestSurvivesTheRoundTripOlderFilesHaveNone) {
   EXPECT_FALSE(old.pairwise.forest);
   EXPECT_DOUBLE_EQ(old.pairwise.neighbour_weight, 0.0);
   EXPECT_EQ(cv::norm(old.pairwise.probabilities(xs), plain.pairwise.probabilities(xs), cv::NORM_INF), 0.0);
+}
+
+TEST_P(ModelFileFormats, PairWeightsSurviveTheRoundTripOlderFilesHaveNone) {
+  cv::Mat probe;
+  const ClassifierModel m = trained_model(probe, 0.0, true);
+  ASSERT_EQ(m.pairwise.pair_weights.size(), 3u);
+  const std::string dir = test::temp_dir("model_pair_weights");
+  const std::string path = dir + "/model." + GetParam();
+  save_model(m, path, path);
+  const ClassifierModel back = load_model(path);
+  ASSERT_EQ(back.pairwise.pair_weights.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(back.pairwise.pair_weights[k], m.pairwise.pair_weights[k]);
+  const cv::Mat xs = m.standardiser.apply(probe);
+  EXPECT_EQ(cv::norm(m.pairwise.decisions(xs), back.pairwise.decisions(xs), cv::NORM_INF), 0.0);
+  // The decision values are those of the weighted features: dropping the weights changes them.
+  ClassifierModel stripped = back;
+  stripped.pairwise.pair_weights.clear();
+  EXPECT_GT(cv::norm(stripped.pairwise.decisions(xs), back.pairwise.decisions(xs), cv::NORM_INF), 1e-6);
+  // A model saved before the pair weights (no feature_weights key): unweighted, as then.
+  const ClassifierModel plain = trained_model(probe);
+  save_model(plain, dir + "/plain." + GetParam(), dir + "/plain." + GetParam());
+  std::ifstream in(dir + "/plain." + GetParam());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("feature_weights"), std::string::npos);
+  const ClassifierModel old = load_model(dir + "/plain." + GetParam());
+  EXPECT_TRUE(old.pairwise.pair_weights.empty());
+  EXPECT_EQ(cv::norm(old.pairwise.decisions(xs), plain.pairwise.decisions(xs), cv::NORM_INF), 0.0);
+}
+
+TEST(ModelFile, DamagedPairWeightsAreRefusedWithOneLine) {
+  cv::Mat probe;
+  const ClassifierModel m = trained_model(probe, 0.0, true);
+  const std::string dir = test::temp_dir("model_bad_pair_weights");
+  save_model(m, dir + "/m.yml", dir + "/m.yml");
+  std::ifstream in(dir + "/m.yml");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  size_t at = 0;
+  while (at < lines.size() && lines[at].find("feature_weights:") == std::string::npos) ++at;
+  ASSERT_LT(at, lines.size());
+  // Two ways a file goes bad: a negative weight, one weight too few for the 6 features.
+  for (const bool negative : {true, false}) {
+    std::ofstream out(dir + "/bad.yml");
+    for (size_t i = 0; i < lines.size(); ++i) {
+      std::string line = lines[i];
+      if (i > at && i <= at + 5) {
+        const size_t data = line.find("data: [");
+        if (negative && data != std::string::npos) line.insert(data + 7, " -");
+        const size_t rows = line.find("rows: 6");
+        if (!negative && rows != std::string::npos) line.replace(rows, 7, "rows: 5");
+      }
+      out << line << "\n";
+    }
+    out.close();
+    std::string what;
+    EXPECT_EQ(code_of([&] { load_model(dir + "/bad.yml"); }, &what), ExitCode::Data) << negative;
+    EXPECT_NE(what.find("bad.yml"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
 }
 
 TEST(ModelFile, ModelsWithoutTheColourInvariantsKeyAreReadWithout) {
