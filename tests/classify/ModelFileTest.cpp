@@ -50,6 +50,29 @@ ClassifierModel trained_model(cv::Mat& probe, double forest_weight = 0.0, bool p
   return m;
 }
 
+// Saves m to path and returns the file's text.
+std::string saved_text(const ClassifierModel& m, const std::string& path) {
+  save_model(m, path, path);
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Saves m to path and returns the file's lines.
+std::vector<std::string> saved_lines(const ClassifierModel& m, const std::string& path) {
+  save_model(m, path, path);
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The first line that contains key (lines.size() if none).
+size_t line_with(const std::vector<std::string>& lines, const std::string& key) {
+  size_t at = 0;
+  while (at < lines.size() && lines[at].find(key) == std::string::npos) ++at;
+  return at;
+}
+
 ExitCode code_of(const std::function<void()>& f, std::string* what = nullptr) {
   try {
     f();
@@ -106,12 +129,8 @@ TEST(ModelFile, DamagedNoveltyWeightsAreRefusedWithOneLine) {
   cv::Mat probe;
   const ClassifierModel m = trained_model(probe);
   const std::string dir = test::temp_dir("model_bad_weights");
-  save_model(m, dir + "/m.yml", dir + "/m.yml");
-  std::ifstream in(dir + "/m.yml");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  size_t at = 0;
-  while (at < lines.size() && lines[at].rfind("novelty_weights:", 0) != 0) ++at;
+  const std::vector<std::string> lines = saved_lines(m, dir + "/m.yml");
+  const size_t at = line_with(lines, "novelty_weights:");
   ASSERT_LT(at, lines.size());
   // Two ways a file goes bad: one weight too few (rows 5 of 6 features), a negative weight.
   for (const std::string& data : {std::string("[ 1., 1., 1., 1., 1. ]"), std::string("[ 1., 1., -1., 1., 1., 1. ]")}) {
@@ -180,9 +199,7 @@ TEST_P(ModelFileFormats, TheForestSurvivesTheRoundTripOlderFilesHaveNone) {
   EXPECT_LT(cv::norm(m.pairwise.probabilities(xs), back.pairwise.probabilities(xs), cv::NORM_INF), 1e-6);
   // A model saved before the forest existed (no forest keys): the SVMs alone, as then.
   const ClassifierModel plain = trained_model(probe);
-  save_model(plain, dir + "/plain." + GetParam(), dir + "/plain." + GetParam());
-  std::ifstream in(dir + "/plain." + GetParam());
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = saved_text(plain, dir + "/plain." + GetParam());
   EXPECT_EQ(text.find("forest"), std::string::npos);
   EXPECT_EQ(text.find("neighbour_weight"), std::string::npos);
   const ClassifierModel old = load_model(dir + "/plain." + GetParam());
@@ -209,9 +226,7 @@ TEST_P(ModelFileFormats, PairWeightsSurviveTheRoundTripOlderFilesHaveNone) {
   EXPECT_GT(cv::norm(stripped.pairwise.decisions(xs), back.pairwise.decisions(xs), cv::NORM_INF), 1e-6);
   // A model saved before the pair weights (no feature_weights key): unweighted, as then.
   const ClassifierModel plain = trained_model(probe);
-  save_model(plain, dir + "/plain." + GetParam(), dir + "/plain." + GetParam());
-  std::ifstream in(dir + "/plain." + GetParam());
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = saved_text(plain, dir + "/plain." + GetParam());
   EXPECT_EQ(text.find("feature_weights"), std::string::npos);
   const ClassifierModel old = load_model(dir + "/plain." + GetParam());
   EXPECT_TRUE(old.pairwise.pair_weights.empty());
@@ -222,12 +237,8 @@ TEST(ModelFile, DamagedPairWeightsAreRefusedWithOneLine) {
   cv::Mat probe;
   const ClassifierModel m = trained_model(probe, 0.0, true);
   const std::string dir = test::temp_dir("model_bad_pair_weights");
-  save_model(m, dir + "/m.yml", dir + "/m.yml");
-  std::ifstream in(dir + "/m.yml");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  size_t at = 0;
-  while (at < lines.size() && lines[at].find("feature_weights:") == std::string::npos) ++at;
+  const std::vector<std::string> lines = saved_lines(m, dir + "/m.yml");
+  const size_t at = line_with(lines, "feature_weights:");
   ASSERT_LT(at, lines.size());
   // Two ways a file goes bad: a negative weight, one weight too few for the 6 features.
   for (const bool negative : {true, false}) {
