@@ -82,6 +82,16 @@ ExitCode code_of(const std::function<void()>& f, std::string* what = nullptr) {
   }
   return ExitCode::Ok;
 }
+// load_model refuses the file as invalid data, with one line that names it.
+::testing::AssertionResult refused_as_damaged(const std::string& path) {
+  std::string what;
+  const ExitCode code = code_of([&] { load_model(path); }, &what);
+  if (code != ExitCode::Data) return ::testing::AssertionFailure() << "exit code " << int(code) << ": " << what;
+  const std::string name = path.substr(path.find_last_of('/') + 1);
+  if (what.find(name) == std::string::npos) return ::testing::AssertionFailure() << "no file name: " << what;
+  if (what.find('\n') != std::string::npos) return ::testing::AssertionFailure() << "more than one line: " << what;
+  return ::testing::AssertionSuccess();
+}
 }  // namespace
 
 class ModelFileFormats : public ::testing::TestWithParam<std::string> {};
@@ -147,10 +157,7 @@ TEST(ModelFile, DamagedNoveltyWeightsAreRefusedWithOneLine) {
       }
     }
     out.close();
-    std::string what;
-    EXPECT_EQ(code_of([&] { load_model(dir + "/bad.yml"); }, &what), ExitCode::Data) << data;
-    EXPECT_NE(what.find("bad.yml"), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_TRUE(refused_as_damaged(dir + "/bad.yml")) << data;
   }
 }
 
@@ -254,10 +261,7 @@ TEST(ModelFile, DamagedPairWeightsAreRefusedWithOneLine) {
       out << line << "\n";
     }
     out.close();
-    std::string what;
-    EXPECT_EQ(code_of([&] { load_model(dir + "/bad.yml"); }, &what), ExitCode::Data) << negative;
-    EXPECT_NE(what.find("bad.yml"), std::string::npos) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_TRUE(refused_as_damaged(dir + "/bad.yml")) << negative;
   }
 }
 
