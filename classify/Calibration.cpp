@@ -443,7 +443,9 @@ cv::Mat PairwiseModel::decisions(const cv::Mat& samples) const {
   cv::Mat d(samples.rows, int(svms.size()), CV_32F, cv::Scalar(0));
   for (size_t m = 0; m < svms.size(); ++m) {
     if (!svms[m]) continue;
-    const std::vector<float> v = raw_decisions(*svms[m], samples, m < pair_weights.size() ? pair_weights[m] : std::vector<float>{});
+    static const std::vector<float> unweighted;
+    const std::vector<float>& w = m < pair_weights.size() ? pair_weights[m] : unweighted;
+    const std::vector<float> v = raw_decisions(*svms[m], samples, w);
     for (int i = 0; i < samples.rows; ++i) d.at<float>(i, int(m)) = v[size_t(i)];
   }
   return d;
