@@ -46,6 +46,8 @@ double nice_length(double target_m) {
 }
 
 std::string length_label(double m) { return m >= 1000 ? fmt("%g km", m / 1000) : fmt("%g m", m); }
+// A flown length (whole metres): km always with three decimals, so the legend lines align.
+std::string flight_label(double m) { return m >= 1000 ? fmt("%.3f km", m / 1000) : fmt("%.0f m", m); }
 
 // Direction of true north on the (north-up) grid, as a unit vector in image coordinates.
 // Differs from straight up by the meridian convergence of the grid's projection.
@@ -179,7 +181,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
   text(img, title, {margin, 30}, 0.7, kBlack, 2);
   text(img,
        std::to_string(g.rows) + " x " + std::to_string(g.cols) + " cells of " + fmt("%g m", g.cell_size_m) +
-           (routes ? ", total flight " + length_label(std::round(routes->total_length_m)) : std::string()),
+           (routes ? ", total flight " + flight_label(std::round(routes->total_length_m)) : std::string()),
        {margin, 55}, 0.5, kGrey);
 
   // Legend panel: heat colour bar, then one line per UAV.
@@ -214,7 +216,7 @@ cv::Mat render_quicklook_image(const geo::HeatRaster& heat, const RoutesDocument
       cv::line(img, {px, py - 5}, {px + 30, py - 5}, kWhite, line_w + 2, cv::LINE_AA);
       cv::line(img, {px, py - 5}, {px + 30, py - 5}, route_colour(u), line_w, cv::LINE_AA);
       text(img,
-           "UAV " + std::to_string(u.uav) + (sorties > 1 ? " s" + std::to_string(u.sortie) : std::string()) + ": " + length_label(std::round(u.length_m)) + ", " +
+           "UAV " + std::to_string(u.uav) + (sorties > 1 ? " s" + std::to_string(u.sortie) : std::string()) + ": " + flight_label(std::round(u.length_m)) + ", " +
                std::to_string(u.covered_cells) + " cells, R " + fmt("%.0f", u.reward),
            {px + 38, py}, 0.45, kBlack);
       py += 22;
