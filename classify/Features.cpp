@@ -23,6 +23,7 @@ std::array<uint8_t, 256> make_uniform_lbp_table() {
 const std::array<uint8_t, 256> kUniformLbp = make_uniform_lbp_table();
 constexpr int kLbpBins = 10;
 constexpr int kInvariants = 5;
+constexpr int kOrientationShape = 3;  // peak, beside-peak and perpendicular shares
 
 struct Moments {
   double sum = 0, sum2 = 0;
@@ -67,7 +68,8 @@ cv::Mat strip_bgr(const geo::CellRowPixels& px, const BandLayout& layout) {
 
 int base_feature_count(const BandLayout& layout, const FeatureOptions& o) {
   return 6 + o.hue_bins + 4 + 2 + o.orientation_bins + kLbpBins + (layout.has_nir() ? 5 : 0) +
-         (layout.colour_invariants(o.invariants) ? kInvariants : 0);
+         (layout.colour_invariants(o.invariants) ? kInvariants : 0) +
+         (o.orientation_shape ? kOrientationShape : 0);
 }
 
 std::vector<std::string> base_feature_names(const BandLayout& layout, const FeatureOptions& o) {
@@ -80,6 +82,8 @@ std::vector<std::string> base_feature_names(const BandLayout& layout, const Feat
     for (const char* s : {"ndvi_mean", "ndvi_std", "ndwi_mean", "ndwi_std", "nir_mean"}) n.push_back(s);
   if (layout.colour_invariants(o.invariants))
     for (const char* s : {"chroma_r_mean", "chroma_g_mean", "ngrdi_mean", "ngrdi_std", "nbrdi_mean"}) n.push_back(s);
+  if (o.orientation_shape)
+    for (const char* s : {"grad_orient_peak", "grad_orient_beside_peak", "grad_orient_perpendicular"}) n.push_back(s);
   return n;
 }
 
@@ -193,6 +197,16 @@ cv::Mat row_features(const geo::CellRowPixels& px, const BandLayout& layout,
       f[k++] = float(ngr.mean());
       f[k++] = float(ngr.stddev());
       f[k++] = float(nbr.mean());
+    }
+    if (o.orientation_shape) {
+      // The histogram seen from its largest bin (the first, on ties): rotating the cell
+      // moves the bins but not these shares.
+      const size_t nb = orient.size();
+      const size_t top = size_t(std::max_element(orient.begin(), orient.end()) - orient.begin());
+      const double t = grad_total > 1e-9 ? grad_total : 1.0;
+      f[k++] = float(orient[top] / t);
+      f[k++] = float((orient[(top + 1) % nb] + orient[(top + nb - 1) % nb]) / t);
+      f[k++] = float(orient[(top + nb / 2) % nb] / t);
     }
   }
   return out;

@@ -8,6 +8,10 @@
 //            saturation, saturation and value mean and standard deviation
 //   texture  Sobel gradient magnitude mean and standard deviation, gradient orientation
 //            histogram weighted by magnitude, uniform LBP(8,1) histogram on L*
+//   shape    (orientation_shape) of that orientation histogram, whatever its direction:
+//            the share of its largest bin, of the two bins beside it and of the bin at
+//            90 degrees from it (a road or a row of roofs in any direction, against
+//            gradients in every direction)
 //   indices  NDVI and NDWI (McFeeters, green vs NIR) mean and standard deviation, NIR
 //            mean, when the image has a NIR band
 //   colour   (invariants) rg chromaticity means, normalised green-red difference mean
@@ -40,6 +44,11 @@ struct FeatureOptions {
   // band, NDVI and NDWI are such normalised differences already (and these measured worse
   // on the Haiti sample, BENCHMARKS.md), so they are not added there.
   bool invariants = true;
+  // The orientation histogram's shape (peak, beside-peak and perpendicular shares) among
+  // the base features: one direction of gradients whatever that direction is. The
+  // histogram itself tells a north-south road from an east-west one, which no label of
+  // one road teaches about another (BENCHMARKS.md).
+  bool orientation_shape = true;
   bool window = true;       // append the window (multi-scale shape) features
   int line_length_px = 7;   // line structuring element length for the road response
   // Samples per cell side the features are computed from (finer imagery is averaged down

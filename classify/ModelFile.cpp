@@ -41,7 +41,7 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     fs << "features" << "{"
        << "hue_bins" << m.features.hue_bins << "orientation_bins" << m.features.orientation_bins
        << "context" << int(m.features.context) << "invariants" << int(m.features.invariants)
-       << "window" << int(m.features.window)
+       << "window" << int(m.features.window) << "orientation_shape" << int(m.features.orientation_shape)
        << "line_length_px" << m.features.line_length_px
        << "max_pixels_per_cell" << m.features.max_pixels_per_cell << "cnn_dims" << m.cnn_dims
        << "cnn_input_size" << m.cnn_input_size << "}";
@@ -127,6 +127,8 @@ ClassifierModel load_model(const std::string& path) {
     m.features.invariants = !f["invariants"].empty() && int(f["invariants"]) != 0;
     // Models saved before the window features existed have no such key: without them.
     m.features.window = !f["window"].empty() && int(f["window"]) != 0;
+    // Models saved before the orientation histogram's shape existed: without it.
+    m.features.orientation_shape = !f["orientation_shape"].empty() && int(f["orientation_shape"]) != 0;
     if (!f["line_length_px"].empty()) f["line_length_px"] >> m.features.line_length_px;
     // Models saved before the cap read every pixel.
     m.features.max_pixels_per_cell = 0;

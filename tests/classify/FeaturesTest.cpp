@@ -132,6 +132,48 @@ TEST(Features, TextureSeparatesStripesFromFlat) {
   EXPECT_GT(f.at<float>(1, index_of(names, "grad_orient_0")), 0.5f);
 }
 
+TEST(Features, OrientationShapeIsTheSameForALineInAnyDirection) {
+  // One 8 x 8 cell with a bright line two pixels wide: across the cell (rows 3-4), down it
+  // (columns 3-4), then a cell with a 2 x 2 bright blob (gradients in every direction).
+  auto cell = [](int kind) {
+    auto px = uniform_row({{{60, 60, 60, 60}}}, 8);
+    for (int b = 0; b < 4; ++b)
+      for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) {
+          const bool on = kind == 0 ? (y == 3 || y == 4) : kind == 1 ? (x == 3 || x == 4)
+                                                        : (x == 3 || x == 4) && (y == 3 || y == 4);
+          if (on) px.values[(size_t(b) * 8 + y) * 8 + x] = 220;
+        }
+    return px;
+  };
+  const FeatureOptions o;
+  const auto names = base_feature_names(rgbn(), o);
+  const cv::Mat across = row_features(cell(0), rgbn(), o), down = row_features(cell(1), rgbn(), o);
+  const cv::Mat blob = row_features(cell(2), rgbn(), o);
+  ASSERT_EQ(across.cols, int(names.size()));
+  const int peak = index_of(names, "grad_orient_peak"), beside = index_of(names, "grad_orient_beside_peak");
+  const int perpendicular = index_of(names, "grad_orient_perpendicular");
+  ASSERT_GE(peak, 0);
+  ASSERT_GE(beside, 0);
+  ASSERT_GE(perpendicular, 0);
+  // The histogram tells the two directions apart (vertical gradients: bin 4 of 8; horizontal: bin 0) ...
+  EXPECT_GT(across.at<float>(0, index_of(names, "grad_orient_4")), 0.5f);
+  EXPECT_GT(down.at<float>(0, index_of(names, "grad_orient_0")), 0.5f);
+  EXPECT_LT(down.at<float>(0, index_of(names, "grad_orient_4")), 0.1f);
+  // ... its shape does not.
+  for (int k : {peak, beside, perpendicular})
+    EXPECT_NEAR(across.at<float>(0, k), down.at<float>(0, k), 1e-5) << names[size_t(k)];
+  EXPECT_GT(across.at<float>(0, peak), 0.5f);
+  EXPECT_LT(across.at<float>(0, perpendicular), 0.1f);
+  // A blob has gradients in every direction: no bin holds half of them.
+  EXPECT_LT(blob.at<float>(0, peak), 0.3f);
+  // Without it, the three are not there.
+  FeatureOptions without;
+  without.orientation_shape = false;
+  EXPECT_EQ(base_feature_count(rgbn(), without) + 3, base_feature_count(rgbn(), o));
+  EXPECT_EQ(index_of(base_feature_names(rgbn(), without), "grad_orient_peak"), -1);
+}
+
 TEST(Features, InvalidPixelsAreIgnoredAndCounted) {
   auto px = uniform_row({{{40, 120, 40, 200}}}, 4);
   // Half the cell is invalid and holds a wildly different colour.

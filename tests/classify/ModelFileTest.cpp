@@ -109,6 +109,7 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   // The features are computed the same way when the model is applied.
   EXPECT_EQ(back.features.max_pixels_per_cell, 24);
   EXPECT_TRUE(back.features.invariants);
+  EXPECT_TRUE(back.features.orientation_shape);
   EXPECT_EQ(back.layout.bands, 4);
   EXPECT_EQ(back.layout.roles.nir, 3);
   EXPECT_DOUBLE_EQ(back.c, m.c);
@@ -265,27 +266,34 @@ TEST(ModelFile, DamagedPairWeightsAreRefusedWithOneLine) {
   }
 }
 
-TEST(ModelFile, ModelsWithoutTheColourInvariantsKeyAreReadWithout) {
-  // A model saved before the colour invariants existed was trained without them: it must
-  // be applied to features computed without them, or its feature count does not match.
+TEST(ModelFile, ModelsWithoutAFeatureGroupsKeyAreReadWithoutIt) {
+  // A model saved before the colour invariants (or the orientation histogram's shape)
+  // existed was trained without them: it must be applied to features computed without
+  // them, or its feature count does not match.
   cv::Mat probe;
   ClassifierModel m = trained_model(probe);
   const std::string dir = test::temp_dir("model_old");
   save_model(m, dir + "/new.yml", dir + "/new.yml");
-  std::ifstream in(dir + "/new.yml");
-  std::ofstream out(dir + "/old.yml");
-  int dropped = 0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.find("invariants:") != std::string::npos) {
-      ++dropped;
-      continue;
-    }
-    out << line << "\n";
-  }
-  out.close();
-  ASSERT_EQ(dropped, 1);
   EXPECT_TRUE(load_model(dir + "/new.yml").features.invariants);
-  EXPECT_FALSE(load_model(dir + "/old.yml").features.invariants);
+  EXPECT_TRUE(load_model(dir + "/new.yml").features.orientation_shape);
+  for (const std::string key : {"invariants:", "orientation_shape:"}) {
+    std::ifstream in(dir + "/new.yml");
+    const std::string old = dir + "/old_" + key.substr(0, key.size() - 1) + ".yml";
+    std::ofstream out(old);
+    int dropped = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.find(key) != std::string::npos) {
+        ++dropped;
+        continue;
+      }
+      out << line << "\n";
+    }
+    out.close();
+    ASSERT_EQ(dropped, 1) << key;
+    const ClassifierModel back = load_model(old);
+    EXPECT_EQ(back.features.invariants, key != "invariants:") << key;
+    EXPECT_EQ(back.features.orientation_shape, key != "orientation_shape:") << key;
+  }
 }
 
 TEST(ModelFile, BandMismatchIsRefused) {
