@@ -324,10 +324,12 @@ void ConfidenceMap::apply(cv::Mat& p) const {
   }
 }
 
-ConfidenceMap fit_confidence_map(const std::vector<double>& conf, const std::vector<uint8_t>& right, int min_cells) {
+ConfidenceMap fit_confidence_map(const std::vector<double>& conf, const std::vector<uint8_t>& right, int min_cells,
+                                 int max_blocks) {
   ConfidenceMap m;
   const size_t n = conf.size();
   if (n < size_t(2 * std::max(1, min_cells))) return m;
+  if (max_blocks > 0) min_cells = std::max(min_cells, int(n / size_t(max_blocks)));
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return conf[a] < conf[b]; });

@@ -67,11 +67,16 @@ struct ConfidenceMap {
   void apply(cv::Mat& probabilities) const;
 };
 
-// Isotonic fit of right (0/1) on confidence; blocks of fewer than min_cells cells are
-// pooled with a neighbour, block accuracies are smoothed as (right + 1) / (cells + 2).
-// Fewer than 2 * min_cells samples: the identity (empty map). Deterministic.
+// Isotonic fit of right (0/1) on confidence; blocks of fewer than min_cells cells, or of
+// fewer than N / max_blocks (0 = no such bound), are pooled with a neighbour, block
+// accuracies are smoothed as (right + 1) / (cells + 2). The out-of-fold confidences of one
+// labelled region are alike and right or wrong together, so a block of 20 cells is often one
+// region's luck; blocks of a sixth of the cells span several regions (on the bundled labels
+// the region-fold calibration error went 0.061 -> 0.040 on Haiti and 0.121 -> 0.024 on
+// Swellendam, BENCHMARKS.md). Fewer than 2 * min_cells samples: the identity (empty map).
+// Deterministic.
 ConfidenceMap fit_confidence_map(const std::vector<double>& confidence, const std::vector<uint8_t>& right,
-                                 int min_cells = 20);
+                                 int min_cells = 20, int max_blocks = 6);
 
 // A random forest (cv::ml::RTrees) beside the SVMs: its vote shares are averaged with the
 // coupled SVM probabilities, p = (1 - weight) p_svm + weight p_forest, before the

@@ -89,6 +89,42 @@ TEST(ConfidenceMap, IsotonicFitRecoversAnOverconfidentScoreAndKeepsTheClass) {
   EXPECT_DOUBLE_EQ(ConfidenceMap{}.map(0.37), 0.37);
 }
 
+TEST(ConfidenceMap, OneRegionsLuckDoesNotBendTheMap) {
+  // Out-of-fold scores come in regions: 40 regions of 15 cells, each region at one
+  // confidence, its cells right at that rate give or take a region's own luck (calibrated
+  // on average, lumpy region by region). Blocks of 20 cells follow single regions; blocks of
+  // a sixth of the cells average several, and the map stays nearer the identity. Eight
+  // draws of such labels.
+  auto worst = [](const ConfidenceMap& m) {
+    double w = 0;
+    for (double v = 0.35; v <= 0.95; v += 0.05) w = std::max(w, std::abs(m.map(v) - v));
+    return w;
+  };
+  double coarse_sum = 0, fine_sum = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.3, 1.0), coin(0, 1), luck(-0.3, 0.3);
+    std::vector<double> c;
+    std::vector<uint8_t> right;
+    for (int region = 0; region < 40; ++region) {
+      const double conf = u(rng), rate = std::clamp(conf + luck(rng), 0.0, 1.0);
+      for (int i = 0; i < 15; ++i) {
+        c.push_back(conf + 1e-4 * i);
+        right.push_back(coin(rng) < rate);
+      }
+    }
+    const ConfidenceMap coarse = fit_confidence_map(c, right), fine = fit_confidence_map(c, right, 20, 0);
+    ASSERT_FALSE(coarse.empty()) << seed;
+    EXPECT_LE(coarse.x.size(), 6u) << seed;
+    EXPECT_GT(fine.x.size(), coarse.x.size()) << seed;
+    coarse_sum += worst(coarse);
+    fine_sum += worst(fine);
+  }
+  // Measured: 0.079 against 0.120 (the largest |map(v) - v| over v, averaged over the draws).
+  EXPECT_LT(coarse_sum, 0.8 * fine_sum) << coarse_sum / 8 << " against " << fine_sum / 8;
+  EXPECT_LT(coarse_sum / 8, 0.1);
+}
+
 TEST(Reliability, EqualWidthAndEqualMassBins) {
   // 20 cells: 10 at confidence 0.95 (9 right), 10 at 0.55 (5 right).
   cv::Mat p(20, 2, CV_32F);
