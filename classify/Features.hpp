@@ -8,15 +8,15 @@
 //            saturation, saturation and value mean and standard deviation
 //   texture  Sobel gradient magnitude mean and standard deviation, gradient orientation
 //            histogram weighted by magnitude, uniform LBP(8,1) histogram on L*
-//   shape    (orientation_shape) of that orientation histogram, whatever its direction:
-//            the share of its largest bin, of the two bins beside it and of the bin at
-//            90 degrees from it (a road or a row of roofs in any direction, against
-//            gradients in every direction)
 //   indices  NDVI and NDWI (McFeeters, green vs NIR) mean and standard deviation, NIR
 //            mean, when the image has a NIR band
 //   colour   (invariants) rg chromaticity means, normalised green-red difference mean
 //            and standard deviation, normalised blue-red difference mean, when the image
 //            has colour bands and no NIR band
+//   shape    (orientation_shape) of the orientation histogram, whatever its direction:
+//            the share of its largest bin, of the two bins beside it and of the bin at
+//            90 degrees from it (a road or a row of roofs in any direction, against
+//            gradients in every direction)
 //   context  (add_context) the mean of the base features of the usable 8-neighbours
 //   window   (window_features) shape and scale features from the pixels of the cell and of
 //            its 3 x 3-cell window: lightness and NDVI percentiles, edge density,

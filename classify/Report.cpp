@@ -55,7 +55,7 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     root.Add("region_folds", rf);
     CPLJSONObject cal;
     cal.Add("method", "one RBF SVM per pair of classes, Platt sigmoids fitted on out-of-fold decision values, pairwise coupling (Wu, Lin & Weng 2004), "
-                      "then an isotonic map of the top probability fitted on the cross-fitted out-of-fold probabilities; "
+                      "then an isotonic map of the top probability fitted on the cross-fitted out-of-fold probabilities (blocks of at least a sixth of the cells); "
                       "scored by nested cross-fitting on the folds above (a fold's cells are mapped by sigmoids and a map fitted without them)");
     cal.Add("ece", r.calibration.ece);
     cal.Add("mean_bin_gap", r.calibration.mean_bin_gap);
