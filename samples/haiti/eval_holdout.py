@@ -11,7 +11,8 @@ flagged `unknown` counts as wrong), then the accuracy of the most probable class
 --probabilities) on the cells flagged unknown and on the others: the unknown flag means
 something when the first is lower. Then the reliability of the held-out cells' most probable
 class (10 equal-width confidence bins): mean |confidence - accuracy| over the non-empty bins
-and the cell-weighted ECE. Run with Debian's python3 (python3-gdal):
+and the cell-weighted ECE, then the mean gap over 10 equal-mass bins (tenths of the cells by
+confidence), which a bin of one or two cells does not swing. Run with Debian's python3 (python3-gdal):
   /usr/bin/python3 samples/haiti/eval_holdout.py build/pipeline/heatcover [region|groups|all] [--jobs N] [extra classify args]
 --jobs N runs N classify processes at once (groups mode; the figures do not depend on it).
 """
@@ -140,9 +141,14 @@ def report_flags():
         b[0] += 1; b[1] += conf; b[2] += right
     n = max(1, len(RELIABILITY))
     gaps = [(abs(b[2] / b[0] - b[1] / b[0]), b[0]) for b in bins if b[0]]
+    # 10 equal-mass bins: the cells sorted by confidence, cut into tenths.
+    ranked = sorted(RELIABILITY, key=lambda t: t[0])
+    mass = [ranked[len(ranked) * i // 10:len(ranked) * (i + 1) // 10] for i in range(10)]
+    mass_gaps = [abs(sum(r for _, r in m) / len(m) - sum(c for c, _ in m) / len(m)) for m in mass if m]
     if gaps:
-        print("  reliability of the most probable class: mean bin gap %.3f, ECE %.3f over %d cells" %
-              (sum(g for g, _ in gaps) / len(gaps), sum(g * m for g, m in gaps) / n, len(RELIABILITY)))
+        print("  reliability of the most probable class: mean bin gap %.3f, ECE %.3f, equal-mass gap %.3f over %d cells" %
+              (sum(g for g, _ in gaps) / len(gaps), sum(g * m for g, m in gaps) / n,
+               sum(mass_gaps) / len(mass_gaps), len(RELIABILITY)))
         for i, b in enumerate(bins):
             if b[0]:
                 print("    %.1f-%.1f %4d cells, mean confidence %.3f, accuracy %.3f" %
