@@ -12,7 +12,10 @@ are found as classify finds them (a point inside a cell, a polygon covering at l
 it, a line crossing it walked in steps of 1/8 cell, through the class map; a cell two classes
 claim is dropped),
 on the grid of the heat raster classify writes. Prints the accuracy (band 2 of heat.tif; a
-cell flagged `unknown` counts as wrong), per class and per region. Run with Debian's python3
+cell flagged `unknown` counts as wrong), per class and per region, then the reliability of the
+most probable class (from --probabilities) on the scored cells: the mean |confidence -
+accuracy| over 10 equal-width bins, the cell-weighted ECE and the mean gap over 10 equal-mass
+bins. Run with Debian's python3
 (python3-gdal):
   /usr/bin/python3 samples/swellendam/eval_holdout.py build/pipeline/heatcover [region|groups|all] [extra classify args]
 JOBS=N runs N of the leave-one-group-out classify runs at a time (default 1).
@@ -24,6 +27,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import numpy
 from osgeo import gdal, ogr, osr
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -199,24 +203,37 @@ def classify(exe, features, tmp, extra, tag):
         src = None
         args += ["--labels", path]
     heat = os.path.join(tmp, tag + "_heat.tif")
+    probs = os.path.join(tmp, tag + "_probabilities.tif")
     subprocess.run([exe, "classify", IMAGE] + args + ["--class-map", CLASS_MAP, "--profile", PROFILE,
-                    "-o", heat, "--overwrite", "-q"] + extra, check=True)
+                    "-o", heat, "--probabilities", probs, "--overwrite", "-q"] + extra, check=True)
     ds = gdal.Open(heat)
     band = ds.GetRasterBand(2).ReadAsArray()
     ds = None
-    return heat, band
+    # The most probable class (as a CLASSES index) and its probability, per cell.
+    ds = gdal.Open(probs)
+    index = [CLASSES.index(ds.GetRasterBand(b + 1).GetDescription()) for b in range(ds.RasterCount)]
+    stack = numpy.stack([ds.GetRasterBand(b + 1).ReadAsArray() for b in range(ds.RasterCount)])
+    ds = None
+    top = numpy.argmax(stack, axis=0)
+    return heat, (band, numpy.array(index)[top], numpy.max(stack, axis=0))
 
 
 def classify_band(run):
-    # One held-out group's run (a worker of the pool): the class band.
+    # One held-out group's run (a worker of the pool): the class band, most probable class
+    # and its probability.
     return classify(*run)[1]
 
 
-def score(band, cells, tally, per_group, confusion=None):
+RELIABILITY = []  # (probability of the most probable class, right) of every scored cell
+
+
+def score(result, cells, tally, per_group, confusion=None):
+    band, argmax, top = result
     for (r, c), (cls, groups, _) in cells.items():
         p = int(band[r, c])
         if p == 255 or p < 0:
             continue
+        RELIABILITY.append((float(top[r, c]), int(argmax[r, c]) == CLASSES.index(cls)))
         right = p == CLASSES.index(cls)
         if confusion is not None:
             got = CLASSES[p] if p < len(CLASSES) else "unknown"
@@ -234,6 +251,30 @@ def report(title, tally):
     per = ", ".join("%s %d/%d" % (c, tally[c][0], tally[c][1]) for c in CLASSES if c in tally)
     print("%s: %.1f%% (%d/%d) [%s]" % (title, 100.0 * right / max(total, 1), right, total, per), flush=True)
     return right / max(total, 1)
+
+
+def report_reliability():
+    # 10 equal-width confidence bins (mean gap over the non-empty ones, cell-weighted ECE)
+    # and 10 equal-mass bins (tenths of the cells by confidence).
+    bins = [[0, 0.0, 0] for _ in range(10)]
+    for conf, right in RELIABILITY:
+        b = bins[min(9, int(conf * 10))]
+        b[0] += 1
+        b[1] += conf
+        b[2] += right
+    gaps = [(abs(b[2] / b[0] - b[1] / b[0]), b[0]) for b in bins if b[0]]
+    ranked = sorted(RELIABILITY, key=lambda t: t[0])
+    mass = [ranked[len(ranked) * i // 10:len(ranked) * (i + 1) // 10] for i in range(10)]
+    mass_gaps = [abs(sum(r for _, r in m) / len(m) - sum(c for c, _ in m) / len(m)) for m in mass if m]
+    if gaps:
+        print("  reliability of the most probable class: mean bin gap %.3f, ECE %.3f, equal-mass gap %.3f over %d cells" %
+              (sum(g for g, _ in gaps) / len(gaps), sum(g * m for g, m in gaps) / len(RELIABILITY),
+               sum(mass_gaps) / len(mass_gaps), len(RELIABILITY)))
+        for i, b in enumerate(bins):
+            if b[0]:
+                print("    %.1f-%.1f %4d cells, mean confidence %.3f, accuracy %.3f" %
+                      (i / 10, (i + 1) / 10, b[0], b[1] / b[0], b[2] / b[0]))
+    RELIABILITY.clear()
 
 
 def report_confusion(confusion):
@@ -256,17 +297,18 @@ def main():
     features = read_features()
     with tempfile.TemporaryDirectory() as tmp:
         train = [f for f in features if f["split"] == "train"]
-        heat, band = classify(exe, train, tmp, extra, "region")
+        heat, result = classify(exe, train, tmp, extra, "region")
         grid = Grid(heat)
         cells = label_cells(features, grid)
         if mode in ("region", "all"):
             test = {rc: v for rc, v in cells.items() if v[2] == {"test"}}
             tally, per_group, confusion = {}, {}, {}
-            score(band, test, tally, per_group, confusion)
+            score(result, test, tally, per_group, confusion)
             report("region hold-out (train -> test)", tally)
             report_groups(per_group)
             print("  predicted classes (true -> predicted cells):")
             report_confusion(confusion)
+            report_reliability()
         if mode in ("groups", "all"):
             groups = sorted({f["group"] for f in features})
             tally, per_group, confusion = {}, {}, {}
@@ -280,11 +322,11 @@ def main():
             jobs = int(os.environ.get("JOBS", "1"))
             runs = [(exe, others, tmp, extra, "group%d" % i) for i, (_, _, others) in enumerate(held_out)]
             with multiprocessing.Pool(jobs) as pool:
-                bands = pool.imap(classify_band, runs)
-                for (g, cls, _), band in zip(held_out, bands):
+                results = pool.imap(classify_band, runs)
+                for (g, cls, _), result in zip(held_out, results):
                     held = {rc: v for rc, v in cells.items() if g in v[1]}
                     t = {}
-                    score(band, {rc: (v[0], {g}, v[2]) for rc, v in held.items()}, t, per_group, confusion)
+                    score(result, {rc: (v[0], {g}, v[2]) for rc, v in held.items()}, t, per_group, confusion)
                     for k, v in t.items():
                         a = tally.setdefault(k, [0, 0, k])
                         a[0] += v[0]
@@ -294,6 +336,7 @@ def main():
             report("leave-one-group-out", tally)
             print("  predicted classes (true -> predicted cells):")
             report_confusion(confusion)
+            report_reliability()
 
 
 if __name__ == "__main__":
