@@ -30,6 +30,9 @@ import tempfile
 import numpy
 from osgeo import gdal, ogr, osr
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from reliability import print_reliability  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 IMAGE = os.path.join(HERE, "rgb.tif")
 LAYERS = ("labels.geojson", "osm_roads.geojson", "osm_buildings.geojson")
@@ -254,26 +257,7 @@ def report(title, tally):
 
 
 def report_reliability():
-    # 10 equal-width confidence bins (mean gap over the non-empty ones, cell-weighted ECE)
-    # and 10 equal-mass bins (tenths of the cells by confidence).
-    bins = [[0, 0.0, 0] for _ in range(10)]
-    for conf, right in RELIABILITY:
-        b = bins[min(9, int(conf * 10))]
-        b[0] += 1
-        b[1] += conf
-        b[2] += right
-    gaps = [(abs(b[2] / b[0] - b[1] / b[0]), b[0]) for b in bins if b[0]]
-    ranked = sorted(RELIABILITY, key=lambda t: t[0])
-    mass = [ranked[len(ranked) * i // 10:len(ranked) * (i + 1) // 10] for i in range(10)]
-    mass_gaps = [abs(sum(r for _, r in m) / len(m) - sum(c for c, _ in m) / len(m)) for m in mass if m]
-    if gaps:
-        print("  reliability of the most probable class: mean bin gap %.3f, ECE %.3f, equal-mass gap %.3f over %d cells" %
-              (sum(g for g, _ in gaps) / len(gaps), sum(g * m for g, m in gaps) / len(RELIABILITY),
-               sum(mass_gaps) / len(mass_gaps), len(RELIABILITY)))
-        for i, b in enumerate(bins):
-            if b[0]:
-                print("    %.1f-%.1f %4d cells, mean confidence %.3f, accuracy %.3f" %
-                      (i / 10, (i + 1) / 10, b[0], b[1] / b[0], b[2] / b[0]))
+    print_reliability(RELIABILITY)
     RELIABILITY.clear()
 
 
