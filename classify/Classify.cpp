@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include <opencv2/core/utility.hpp>
 
@@ -158,6 +159,31 @@ std::vector<std::string> model_warnings(const ClassifyResult& r, const ClassifyO
     w.push_back("the model predicts '" + r.model_classes[size_t(top)] + "' for " +
                 percent(double(r.predicted_per_class[size_t(top)]) / double(predicted)) +
                 " of the cells; label the other classes where the image shows them (more or different labels)");
+  // Per class: what the folds say of the cells of each class.
+  const auto& confusion = r.calibration.confusion;
+  if (!r.trained || k < 2 || int(confusion.size()) != k) return w;
+  for (int c = 0; c < k; ++c) {
+    const std::string name = "'" + r.model_classes[size_t(c)] + "'";
+    int labelled = 0;
+    for (int v : confusion[size_t(c)]) labelled += v;
+    if (labelled == 0) continue;
+    if (size_t(c) < r.regions_per_class.size() && r.regions_per_class[size_t(c)] == 1) {
+      w.push_back(name + " is labelled in one region only (" + std::to_string(labelled) +
+                  " cells): the region folds cannot test it where it was not trained, and the map may miss it "
+                  "elsewhere; label it in a second place");
+      continue;
+    }
+    const int right = confusion[size_t(c)][size_t(c)];
+    if (2 * right >= labelled) continue;
+    int instead = c == 0 ? 1 : 0;
+    for (int j = 0; j < k; ++j)
+      if (j != c && confusion[size_t(c)][size_t(j)] > confusion[size_t(c)][size_t(instead)]) instead = j;
+    w.push_back(fold_kind(o) + " folds find " + name + " in " + std::to_string(right) + " of its " +
+                std::to_string(labelled) + " labelled cells (" + percent(double(right) / labelled) + "; " +
+                std::to_string(confusion[size_t(c)][size_t(instead)]) + " read as '" +
+                r.model_classes[size_t(instead)] + "'): its cells are the least reliable of the map; label it in "
+                "more places and settings");
+  }
   return w;
 }
 
@@ -474,8 +500,13 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       if (o.svm.region_folds && o.svm.block_cells <= 0) {
         blocks = labelled_regions(label_of_cell, labels->cell_area, grid.rows, grid.cols);
         std::vector<int> per_train;
-        for (int i : train_cells) per_train.push_back(blocks[size_t(i)]);
+        std::vector<std::set<int>> regions(profile_of_label.size());
+        for (int i : train_cells) {
+          per_train.push_back(blocks[size_t(i)]);
+          regions[size_t(label_of_cell[size_t(i)])].insert(blocks[size_t(i)]);
+        }
         blocks = per_train;
+        for (const auto& set : regions) res.regions_per_class.push_back(int(set.size()));
       } else if (o.svm.block_cells > 0)
         for (int i : train_cells) {
           const int r = i / grid.cols, c = i % grid.cols;

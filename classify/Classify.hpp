@@ -73,6 +73,9 @@ struct ClassifyResult {
   std::vector<std::string> model_classes;  // SVM label -> class name
   std::vector<int> labelled_per_class;     // per model class
   std::vector<int> predicted_per_class;    // per model class (all usable cells)
+  // Labelled regions (one polygon, or one connected run of points or lines) per model
+  // class, with region folds; empty otherwise.
+  std::vector<int> regions_per_class;
   CrossValidation cv;
   Calibration calibration;              // region-fold scores of the calibrated classifier
   std::vector<float> confidence;        // rows*cols, probability of the chosen class; -1 no data
@@ -99,7 +102,10 @@ void validate(const ClassifyOptions& options);
 ClassifyResult run_classify(const ClassifyOptions& options, const ProgressFn& progress = no_progress());
 
 // The warnings of a classification: balanced fold accuracy below 1.5 / classes (not
-// clearly better than chance), or one class predicted for at least 95% of the cells.
+// clearly better than chance), one class predicted for at least 95% of the cells, a class
+// labelled in one region only (region folds never test it where it was not trained), or
+// a class the folds find in fewer than half of its labelled cells (with what they read
+// there instead): the classes whose heat the map is least sure of.
 std::vector<std::string> model_warnings(const ClassifyResult& result, const ClassifyOptions& options);
 
 // Features of every cell (the same path for training and prediction): base features

@@ -450,3 +450,33 @@ TEST(ModelWarnings, NamesChanceLevelAndOneClassEverywhere) {
   r.predicted_per_class = {600, 400};
   EXPECT_TRUE(model_warnings(r, o).empty());
 }
+
+TEST(ModelWarnings, NameAClassOfOneRegionAndAClassTheFoldsMostlyMiss) {
+  ClassifyOptions o;
+  ClassifyResult r;
+  r.trained = true;
+  r.model_classes = {"building", "road", "tree", "water"};
+  r.calibration.balanced_accuracy = 0.7;
+  r.predicted_per_class = {400, 200, 300, 100};
+  r.regions_per_class = {4, 3, 5, 1};
+  // rows = labelled class: road found in 9 of 20 (10 read as building), water never.
+  r.calibration.confusion = {{50, 3, 2, 0}, {10, 9, 1, 0}, {1, 0, 60, 0}, {0, 0, 4, 0}};
+  std::vector<std::string> w = model_warnings(r, o);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("region folds find 'road' in 9 of its 20 labelled cells (45.0%; 10 read as 'building')"),
+            std::string::npos)
+      << w[0];
+  EXPECT_NE(w[1].find("'water' is labelled in one region only (4 cells)"), std::string::npos) << w[1];
+  EXPECT_NE(w[1].find("second place"), std::string::npos) << w[1];
+  // Half found is not "fewer than half"; a second water region lifts its warning.
+  r.calibration.confusion[1] = {9, 10, 1, 0};
+  r.regions_per_class[3] = 2;
+  r.calibration.confusion[3] = {0, 0, 1, 3};
+  EXPECT_TRUE(model_warnings(r, o).empty());
+  // A second region that the folds still miss is named as such.
+  r.calibration.confusion[3] = {0, 0, 4, 0};
+  w = model_warnings(r, o);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("find 'water' in 0 of its 4 labelled cells (0.0%; 4 read as 'tree')"), std::string::npos)
+      << w[0];
+}

@@ -416,7 +416,12 @@ TEST(ClassifyCommand, ReportLeadsWithRegionFoldsAndCarriesCalibrationAndUnknown)
   CPLJSONDocument doc;
   ASSERT_TRUE(doc.LoadMemory(text));
   const CPLJSONObject root = doc.GetRoot();
-  EXPECT_EQ(root.GetArray("warnings").Size(), 0);
+  // The sample labels water in one place only (the pond): the one warning says so.
+  const CPLJSONArray warnings = root.GetArray("warnings");
+  ASSERT_EQ(warnings.Size(), 1);
+  EXPECT_NE(warnings[0].ToString().find("'water' is labelled in one region only"), std::string::npos)
+      << warnings[0].ToString();
+  EXPECT_NE(t.err.find("classify: warning: 'water' is labelled in one region only"), std::string::npos) << t.err;
   const double acc = root.GetDouble("region_folds/accuracy");
   EXPECT_GT(acc, 0.5);
   EXPECT_LT(acc, root.GetDouble("cross_validation/accuracy"));  // a held-out region is harder
