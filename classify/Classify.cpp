@@ -691,13 +691,33 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     res.heat.confidence = res.confidence;
     res.heat.novelty = res.novelty;
     if (o.suggest > 0) {
+      int second_place_chosen = 0;
       SuggestCandidates sc;
       sc.usable = cf.usable;
       sc.labelled = res.cells.labelled;
       sc.unknown.assign(n, 0);
       for (size_t i = 0; i < n; ++i) sc.unknown[i] = o.flag_unknown && res.heat.class_index[i] == unknown_index;
       sc.confidence = res.confidence;
-      res.suggested = suggest_cells(grid, sc, o.suggest);
+      // A class labelled in one region only (model_warnings asks for a second place of
+      // it): the cells likeliest to be it, away from its labels, first.
+      const SecondPlace second = second_place_scores(grid, label_of_cell, res.probabilities, res.usable_index,
+                                                     res.regions_per_class);
+      if (second.classes > 0) {
+        sc.second_place = second.score;
+        sc.second_place_count = std::min(o.suggest / 2, std::max(1, o.suggest / 10) * second.classes);
+      }
+      res.suggested = suggest_cells(grid, sc, o.suggest, &second_place_chosen);
+      for (size_t k = 0; k < res.suggested.size(); ++k) {
+        const int i = res.suggested[k];
+        if (int(k) < second_place_chosen) {
+          char p[16];
+          std::snprintf(p, sizeof p, "%.2f", double(sc.second_place[size_t(i)]));
+          res.suggested_reason.push_back("likeliest '" + res.model_classes[size_t(second.class_of[size_t(i)])] +
+                                         "' away from its one labelled region (p = " + p + ")");
+        } else {
+          res.suggested_reason.push_back(sc.unknown[size_t(i)] ? "unknown terrain" : "least confident");
+        }
+      }
     }
     res.cells.grid = grid;
     res.cells.class_names = res.heat.class_names;
@@ -778,8 +798,8 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     }
     SuggestLayerOptions so;
     so.crs_from = o.labels;
-    write_suggestions_to(res.heat.grid, res.suggested, predicted, conf, unknown, pending.back()->temp_path(),
-                         o.suggest_out, so);
+    write_suggestions_to(res.heat.grid, res.suggested, predicted, conf, unknown, res.suggested_reason,
+                         pending.back()->temp_path(), o.suggest_out, so);
   }
   if (!o.probabilities.empty()) {
     pending.push_back(std::make_unique<AtomicOutput>(o.probabilities, o.overwrite));

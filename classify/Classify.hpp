@@ -84,6 +84,7 @@ struct ClassifyResult {
   std::vector<int> usable_index;        // cell index of each probabilities row
   int unknown_cells = 0;
   std::vector<int> suggested;           // --suggest: cell indices, most needed first
+  std::vector<std::string> suggested_reason;  // why each was chosen
   int unknown_row_min = -1, unknown_row_max = -1, unknown_col_min = -1, unknown_col_max = -1;
   double novelty_threshold = 0;
   std::vector<std::string> warnings;    // model not clearly better than chance, ...

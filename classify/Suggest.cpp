@@ -15,7 +15,41 @@
 
 namespace heatcover::classify {
 
-std::vector<int> suggest_cells(const geo::CellGrid& grid, const SuggestCandidates& c, int n) {
+SecondPlace second_place_scores(const geo::CellGrid& grid, const std::vector<int>& label_of_cell,
+                                const cv::Mat& probabilities, const std::vector<int>& usable_index,
+                                const std::vector<int>& regions_per_class) {
+  SecondPlace out;
+  std::vector<int> lonely;
+  for (size_t c = 0; c < regions_per_class.size(); ++c)
+    if (regions_per_class[c] == 1 && int(c) < probabilities.cols) lonely.push_back(int(c));
+  out.classes = int(lonely.size());
+  if (lonely.empty()) return out;
+  const size_t cells = size_t(grid.rows) * size_t(grid.cols);
+  out.score.assign(cells, 0.0f);
+  out.class_of.assign(cells, -1);
+  const auto beside = [&](int i, int label) {
+    const int r = i / grid.cols, c = i % grid.cols;
+    for (int rr = std::max(0, r - 2); rr <= std::min(grid.rows - 1, r + 2); ++rr)
+      for (int cc = std::max(0, c - 2); cc <= std::min(grid.cols - 1, c + 2); ++cc)
+        if (label_of_cell[size_t(rr * grid.cols + cc)] == label) return true;
+    return false;
+  };
+  for (size_t row = 0; row < usable_index.size(); ++row) {
+    const int i = usable_index[row];
+    if (label_of_cell[size_t(i)] >= 0) continue;
+    for (int label : lonely) {
+      const float p = probabilities.at<float>(int(row), label);
+      if (p > out.score[size_t(i)] && !beside(i, label)) {
+        out.score[size_t(i)] = p;
+        out.class_of[size_t(i)] = label;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<int> suggest_cells(const geo::CellGrid& grid, const SuggestCandidates& c, int n,
+                               int* second_place_chosen) {
   std::vector<int> cand;
   const int cells = grid.rows * grid.cols;
   int usable = 0;
@@ -24,43 +58,61 @@ std::vector<int> suggest_cells(const geo::CellGrid& grid, const SuggestCandidate
     ++usable;
     if (!c.labelled[size_t(i)]) cand.push_back(i);
   }
+  // Sought classes first (highest score), in index order before the sort below.
+  std::vector<int> seek;
+  if (c.second_place.size() == size_t(cells) && c.second_place_count > 0)
+    for (int i : cand)
+      if (c.second_place[size_t(i)] > 0) seek.push_back(i);
+  std::stable_sort(seek.begin(), seek.end(),
+                   [&](int a, int b) { return c.second_place[size_t(a)] > c.second_place[size_t(b)]; });
   // Unknown first, then lowest confidence; ties to the lower index.
   std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) {
     if (c.unknown[size_t(a)] != c.unknown[size_t(b)]) return c.unknown[size_t(a)] > c.unknown[size_t(b)];
     return c.confidence[size_t(a)] < c.confidence[size_t(b)];
   });
   std::vector<int> chosen;
+  if (second_place_chosen) *second_place_chosen = 0;
   if (n <= 0 || cand.empty()) return chosen;
   std::vector<uint8_t> taken(size_t(cells), 0);
-  double spacing = 0.5 * std::sqrt(double(usable) / n);
-  while (int(chosen.size()) < n) {
-    const double s2 = spacing * spacing;
-    for (int i : cand) {
-      if (int(chosen.size()) >= n) break;
-      if (taken[size_t(i)]) continue;
-      const int r = i / grid.cols, col = i % grid.cols;
-      bool near = false;
-      for (int j : chosen) {
-        const double dr = r - j / grid.cols, dc = col - j % grid.cols;
-        if (dr * dr + dc * dc < s2) {
-          near = true;
-          break;
+  const double start = 0.5 * std::sqrt(double(usable) / n);
+  // Takes cells of list in order until chosen holds upto, skipping those nearer than the
+  // spacing to a chosen cell; the spacing halves until enough are found.
+  auto pick = [&](const std::vector<int>& list, int upto) {
+    double spacing = start;
+    while (int(chosen.size()) < upto) {
+      const double s2 = spacing * spacing;
+      for (int i : list) {
+        if (int(chosen.size()) >= upto) break;
+        if (taken[size_t(i)]) continue;
+        const int r = i / grid.cols, col = i % grid.cols;
+        bool near = false;
+        for (int j : chosen) {
+          const double dr = r - j / grid.cols, dc = col - j % grid.cols;
+          if (dr * dr + dc * dc < s2) {
+            near = true;
+            break;
+          }
         }
+        if (near) continue;
+        taken[size_t(i)] = 1;
+        chosen.push_back(i);
       }
-      if (near) continue;
-      taken[size_t(i)] = 1;
-      chosen.push_back(i);
+      if (spacing < 1) break;  // every candidate has been considered at spacing 0 or 1
+      spacing = spacing >= 2 ? spacing / 2 : 0;
     }
-    if (spacing < 1) break;  // every candidate has been considered at spacing 0 or 1
-    spacing = spacing >= 2 ? spacing / 2 : 0;
+  };
+  if (!seek.empty()) {
+    pick(seek, std::min(n, c.second_place_count));
+    if (second_place_chosen) *second_place_chosen = int(chosen.size());
   }
+  pick(cand, n);
   return chosen;
 }
 
 void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
                           const std::vector<std::string>& predicted, const std::vector<float>& confidence,
-                          const std::vector<uint8_t>& unknown, const std::string& temp_path,
-                          const std::string& path, const SuggestLayerOptions& o) {
+                          const std::vector<uint8_t>& unknown, const std::vector<std::string>& reason,
+                          const std::string& temp_path, const std::string& path, const SuggestLayerOptions& o) {
   const DefaultStage stage("classify");
   geo::init_gdal();
   const std::string driver_name = classes_driver_for(path, o.format);
@@ -94,6 +146,7 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   add_field("predicted", OFTString);
   add_field("confidence", OFTReal);
   add_field("unknown", OFTInteger, OFSTBoolean);
+  add_field("reason", OFTString);
   add_field("row", OFTInteger);
   add_field("col", OFTInteger);
   const bool transaction = ds->StartTransaction() == OGRERR_NONE;
@@ -106,6 +159,7 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
     f->SetField("predicted", predicted[k].c_str());
     f->SetField("confidence", double(confidence[k]));
     f->SetField("unknown", int(unknown[k]));
+    f->SetField("reason", reason[k].c_str());
     f->SetField("row", r);
     f->SetField("col", c);
     const std::unique_ptr<OGRPolygon> poly = geo::cell_polygon(g, r, c);

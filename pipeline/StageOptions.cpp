@@ -88,8 +88,8 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
         ("output,o", po::value(&o.output), "heat raster (GeoTIFF, one pixel per cell; - = stdout, streamable)")
         ("save-model", po::value(&o.model_out), "save the trained model (OpenCV FileStorage: .yml, or .json)")
         ("report", po::value(&o.report), "write REPORT.json: labelled cells per class, cross-validated accuracy, confusion matrix, C, gamma")
-        ("suggest", po::value(&o.suggest), "choose N cells to label next (unknown first, then least confident, spread over the scene)")
-        ("suggest-out", po::value(&o.suggest_out), "write the --suggest cells: polygons in the labels' CRS with an empty 'class' to fill, predicted, confidence, unknown")
+        ("suggest", po::value(&o.suggest), "choose N cells to label next (a second place of a class labelled in one region only first, then unknown, then least confident, spread over the scene)")
+        ("suggest-out", po::value(&o.suggest_out), "write the --suggest cells: polygons in the labels' CRS with an empty 'class' to fill, predicted, confidence, unknown, reason")
         ("probabilities", po::value(&o.probabilities), "write FILE.tif: one Float32 band per model class, its calibrated probability (band descriptions = class names)")
         ("classes-out", po::value(&o.classes_out), "write the cells with class, heat, reward, labelled (.gpkg, .geojson, ...; -of sets the format)")
         ("cells", po::value(&o.cells), "reuse the cell grid written by heatcover tile (default: tile IMAGE here)");

@@ -433,6 +433,81 @@ TEST(Suggest, UnknownFirstLeastConfidentNextSpreadAndNeverLabelled) {
   EXPECT_EQ(suggest_cells(g, c, 399).size(), 399u);
 }
 
+TEST(Suggest, ASecondPlaceOfALonelyClassComesFirstSpreadAndThenTheRest) {
+  geo::CellGrid g;
+  g.rows = 20;
+  g.cols = 20;
+  g.cell_size_m = 40;
+  SuggestCandidates c;
+  const size_t n = 400;
+  c.usable.assign(n, 1);
+  c.labelled.assign(n, 0);
+  c.unknown.assign(n, 0);
+  c.confidence.assign(n, 0.9f);
+  c.unknown[size_t(19 * 20 + 19)] = 1;
+  // The sought class is likeliest in a patch at rows 10-12, cols 10-12 (the centre cell
+  // most), and at a labelled cell, which is never suggested.
+  c.second_place.assign(n, 0.01f);
+  for (int r = 10; r <= 12; ++r)
+    for (int col = 10; col <= 12; ++col) c.second_place[size_t(r * 20 + col)] = 0.5f;
+  c.second_place[size_t(11 * 20 + 11)] = 0.7f;
+  c.labelled[size_t(5 * 20 + 5)] = 1;
+  c.second_place[size_t(5 * 20 + 5)] = 0.9f;
+  c.second_place_count = 2;
+  int sought = -1;
+  const std::vector<int> s = suggest_cells(g, c, 10, &sought);
+  ASSERT_EQ(s.size(), 10u);
+  EXPECT_EQ(sought, 2);
+  EXPECT_EQ(s[0], 11 * 20 + 11);
+  // The second is the next likeliest outside the spacing (0.5 sqrt(400 / 10) = 3.2 cells),
+  // not a neighbour of the first: the whole patch is nearer than that, so a 0.01 cell.
+  const int dr = s[1] / 20 - 11, dc = s[1] % 20 - 11;
+  EXPECT_GE(dr * dr + dc * dc, 10) << s[1];
+  EXPECT_EQ(s[2], 19 * 20 + 19);  // then the unknown cell, as without a sought class
+  for (int i : s) EXPECT_NE(i, 5 * 20 + 5);
+  // Without second_place the choice is the plain one, and says none was sought.
+  SuggestCandidates plain = c;
+  plain.second_place.clear();
+  const std::vector<int> p = suggest_cells(g, plain, 10, &sought);
+  EXPECT_EQ(sought, 0);
+  EXPECT_EQ(p[0], 19 * 20 + 19);
+  EXPECT_EQ(suggest_cells(g, c, 10), s);  // deterministic
+}
+
+TEST(Suggest, SecondPlaceScoresSeekOnlyClassesOfOneRegionAwayFromTheirLabels) {
+  geo::CellGrid g;
+  g.rows = 10;
+  g.cols = 10;
+  g.cell_size_m = 40;
+  // Class 0 labelled in two regions, class 1 (the pond) in one, at row 0, col 0-1.
+  std::vector<int> label_of_cell(100, -1);
+  label_of_cell[0] = label_of_cell[1] = 1;
+  label_of_cell[55] = label_of_cell[99] = 0;
+  // Every cell usable but the last row; p(class 1) grows with the cell index.
+  std::vector<int> usable_index;
+  for (int i = 0; i < 90; ++i) usable_index.push_back(i);
+  cv::Mat p(90, 2, CV_32F);
+  for (int i = 0; i < 90; ++i) {
+    p.at<float>(i, 1) = 0.001f * float(i);
+    p.at<float>(i, 0) = 1.0f - p.at<float>(i, 1);
+  }
+  SecondPlace s = second_place_scores(g, label_of_cell, p, usable_index, {2, 1});
+  EXPECT_EQ(s.classes, 1);
+  ASSERT_EQ(s.score.size(), 100u);
+  EXPECT_EQ(s.score[0], 0.0f);               // labelled
+  EXPECT_EQ(s.score[2 * 10 + 3], 0.0f);      // two cells from the pond's labels
+  EXPECT_EQ(s.class_of[2 * 10 + 3], -1);
+  EXPECT_FLOAT_EQ(s.score[2 * 10 + 4], 0.024f);  // three cells away
+  EXPECT_EQ(s.class_of[2 * 10 + 4], 1);
+  EXPECT_FLOAT_EQ(s.score[3 * 10], 0.030f);  // three rows below
+  EXPECT_EQ(s.score[55], 0.0f);              // labelled (class 0)
+  EXPECT_EQ(s.score[95], 0.0f);              // not usable
+  // Class 0's regions are two: with both classes in two regions nothing is sought.
+  s = second_place_scores(g, label_of_cell, p, usable_index, {2, 2});
+  EXPECT_EQ(s.classes, 0);
+  EXPECT_TRUE(s.score.empty());
+}
+
 TEST(ModelWarnings, NamesChanceLevelAndOneClassEverywhere) {
   ClassifyOptions o;
   ClassifyResult r;

@@ -451,16 +451,29 @@ TEST(ClassifyCommand, SuggestionsAreSpreadUnlabelledCellsWithAnEmptyClass) {
   std::string line;
   int features = 0, null_class = 0;
   std::vector<std::pair<int, int>> rc;
+  std::vector<std::string> reasons;
   int row = -1;
   while (std::getline(in, line)) {
     features += line.rfind("OGRFeature(", 0) == 0;
     null_class += line.find("class (String) = (null)") != std::string::npos;
+    if (line.find("  reason (String) = ") == 0) reasons.push_back(line.substr(20));
     if (line.find("  row (Integer) = ") == 0) row = std::stoi(line.substr(18));
     if (line.find("  col (Integer) = ") == 0) rc.push_back({row, std::stoi(line.substr(18))});
   }
   EXPECT_EQ(features, 30);
   EXPECT_EQ(null_class, 30);
   ASSERT_EQ(rc.size(), 30u);
+  // Water is labelled in one place (the pond): a tenth of the suggestions look for a second
+  // place of it first, then the unknown cells, then the least confident.
+  ASSERT_EQ(reasons.size(), 30u);
+  for (size_t k = 0; k < 3; ++k)
+    EXPECT_EQ(reasons[k].rfind("likeliest 'water' away from its one labelled region (p = 0.", 0), 0u) << reasons[k];
+  EXPECT_EQ(reasons[3], "unknown terrain");
+  EXPECT_EQ(reasons.back(), "least confident");
+  // ... and not beside the pond (rows 37-38, cols 59-60).
+  for (size_t k = 0; k < 3; ++k)
+    EXPECT_TRUE(rc[k].first < 35 || rc[k].first > 40 || rc[k].second < 57 || rc[k].second > 62)
+        << rc[k].first << " " << rc[k].second;
   // Not N neighbours of one patch: no two suggestions share a cell or touch.
   for (size_t a = 0; a < rc.size(); ++a)
     for (size_t b = a + 1; b < rc.size(); ++b)
