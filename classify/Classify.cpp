@@ -170,7 +170,7 @@ std::vector<std::string> model_warnings(const ClassifyResult& r, const ClassifyO
     if (size_t(c) < r.regions_per_class.size() && r.regions_per_class[size_t(c)] == 1) {
       w.push_back(name + " is labelled in one region only (" + std::to_string(labelled) +
                   " cells): the region folds cannot test it where it was not trained, and the map may miss it "
-                  "elsewhere; label it in a second place");
+                  "elsewhere; label it in a second place (--suggest lists the likeliest cells first)");
       continue;
     }
     const int right = confusion[size_t(c)][size_t(c)];
