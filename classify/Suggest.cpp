@@ -136,7 +136,7 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   if (!ds) fail(ExitCode::Output, path, "cannot create: " + geo::last_gdal_error());
   CPLStringList lco;
   if (geojson) lco.SetNameValue("RFC7946", "YES");
-  OGRLayer* layer = ds->CreateLayer("suggestions", &target, wkbPolygon, lco.List());
+  OGRLayer* layer = ds->CreateLayer(kSuggestionsLayerName, &target, wkbPolygon, lco.List());
   if (!layer) fail(ExitCode::Output, path, "cannot create the layer: " + geo::last_gdal_error());
   auto add_field = [&](const char* name, OGRFieldType type, OGRFieldSubType sub = OFSTNone) {
     geo::create_field(layer, name, type, path, sub);

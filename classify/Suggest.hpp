@@ -27,6 +27,8 @@
 
 namespace heatcover::classify {
 
+inline constexpr const char* kSuggestionsLayerName = "suggestions";
+
 struct SuggestCandidates {
   std::vector<uint8_t> usable;      // rows*cols
   std::vector<uint8_t> labelled;    // rows*cols

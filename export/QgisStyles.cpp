@@ -367,6 +367,14 @@ std::string no_fly_qml() {
   return document(r, 2);
 }
 
+std::string suggestions_qml() {
+  // The cells to look at next stand out over the imagery and leave it visible.
+  const std::string r = "<renderer-v2 type=\"singleSymbol\" forceraster=\"0\" symbollevels=\"0\" enableorderby=\"0\" "
+                        "referencescale=\"-1\"><symbols>" + fill("0", "0,0,0,0", "255,215,0,255", 0.8) +
+                        "</symbols><rotation/><sizescale/></renderer-v2>";
+  return document(r, 2);
+}
+
 void add_layer_styles(GDALDataset* ds, const std::vector<LayerStyle>& styles,
                       const std::string& path) {
   auto fail_output = [&](const std::string& what) {
@@ -446,6 +454,10 @@ void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& st
 
 std::vector<LayerStyle> grid_styles(const std::string& layer_name) {
   return {{layer_name, "", "heatcover grid", grid_qml(), "heatcover: cell grid outlines", true}};
+}
+
+std::vector<LayerStyle> suggestions_styles(const std::string& layer) {
+  return {{layer, "", "heatcover suggestions", suggestions_qml(), "heatcover: cells to label next", true}};
 }
 
 std::vector<LayerStyle> classes_styles(const std::vector<std::string>& class_names, const std::string& layer_name) {

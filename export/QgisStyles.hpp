@@ -35,6 +35,7 @@ std::string cells_heat_qml(const std::string& heat_field = "heat");  // heat ram
 std::string classes_qml(const std::vector<std::string>& class_names);  // by class
 std::string grid_qml();    // tile's cell grid: outlines only
 std::string no_fly_qml();  // red, hatched
+std::string suggestions_qml();  // classify --suggest-out: thick yellow outlines, no fill
 
 // Quick-look colours of the classes (qualitative, none close to the heat ramp's ends).
 std::string class_colour_text(size_t index);  // "r,g,b,255"
@@ -53,6 +54,7 @@ void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& st
 std::vector<LayerStyle> grid_styles(const std::string& layer = "cells");
 std::vector<LayerStyle> classes_styles(const std::vector<std::string>& class_names,
                                        const std::string& layer = "classes");
+std::vector<LayerStyle> suggestions_styles(const std::string& layer = "suggestions");
 // export -o x.gpkg: routes, waypoints, no_fly, cells (those present).
 std::vector<LayerStyle> export_gpkg_styles(const std::vector<int>& uavs, bool with_no_fly, bool with_cells);
 

@@ -1,6 +1,7 @@
 #include "pipeline/QgisOutputs.hpp"
 
 #include "classify/ClassesLayer.hpp"
+#include "classify/Suggest.hpp"
 #include "core/ErrorContext.hpp"
 #include "export/QgisStyles.hpp"
 
@@ -17,6 +18,8 @@ void style_classify_outputs(const classify::ClassifyOptions& o, const classify::
   if (!o.classes_out.empty() && o.classes_out != "-" &&
       classify::classes_driver_for(o.classes_out, o.classes_format) == "GPKG")
     out::add_layer_styles(o.classes_out, out::classes_styles(r.heat.class_names, classify::kClassesLayerName));
+  if (!o.suggest_out.empty() && classify::classes_driver_for(o.suggest_out, "") == "GPKG")
+    out::add_layer_styles(o.suggest_out, out::suggestions_styles(classify::kSuggestionsLayerName));
 }
 
 }  // namespace heatcover::pipeline

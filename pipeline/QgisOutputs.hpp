@@ -1,7 +1,7 @@
 #pragma once
 // QGIS default styles for the files the tile and classify stages write (export/QgisStyles.hpp
-// has the styles): the cell grid's and the classes' GeoPackages get `layer_styles`, a heat
-// raster gets heat.qml (band 1) and heat.class.qml (band 2) beside it.
+// has the styles): the cell grid's, the classes' and the suggestions' GeoPackages get
+// `layer_styles`, a heat raster gets heat.qml (band 1) and heat.class.qml (band 2) beside it.
 #include <string>
 
 #include "classify/Classify.hpp"

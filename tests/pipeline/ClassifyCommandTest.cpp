@@ -445,7 +445,7 @@ TEST(ClassifyCommand, ReportLeadsWithRegionFoldsAndCarriesCalibrationAndUnknown)
 TEST(ClassifyCommand, SuggestionsAreSpreadUnlabelledCellsWithAnEmptyClass) {
   const Trained& t = trained();
   ASSERT_EQ(t.code, 0) << t.err;
-  const RunResult r = run_shell("ogrinfo -ro -al -q " + q(t.todo));
+  const RunResult r = run_shell("ogrinfo -ro -q " + q(t.todo) + " suggestions");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(r.out);
   std::string line;
@@ -481,6 +481,31 @@ TEST(ClassifyCommand, SuggestionsAreSpreadUnlabelledCellsWithAnEmptyClass) {
   // In the labels' CRS (WGS84 for labels.geojson).
   const RunResult srs = run_shell("ogrinfo -ro -so -al " + q(t.todo) + " | grep -c 'WGS 84'");
   EXPECT_EQ(srs.exit_code, 0) << srs.out;
+}
+
+TEST(ClassifyCommand, AFilledSuggestionLayerWithItsQgisStyleComesBackAsLabels) {
+  const Trained& t = trained();
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string dir = temp_dir("classify-todo-back");
+  const std::string todo = dir + "/todo.gpkg";
+  std::filesystem::copy_file(t.todo, todo);
+  // The CLI styled it for QGIS: the suggestions layer first, then layer_styles.
+  const RunResult layers = run_shell("ogrinfo -ro -q " + q(todo));
+  ASSERT_EQ(layers.exit_code, 0) << layers.err;
+  EXPECT_NE(layers.out.find("1: suggestions (Polygon)"), std::string::npos) << layers.out;
+  EXPECT_NE(layers.out.find("layer_styles"), std::string::npos) << layers.out;
+  // The analyst fills three cells (in QGIS; here with SQL through ogrinfo).
+  const RunResult fill = run_shell("ogrinfo -q " + q(todo) + " -dialect SQLite -sql " +
+                                   q("UPDATE suggestions SET class = 'tree' WHERE priority <= 3"));
+  ASSERT_EQ(fill.exit_code, 0) << fill.err;
+  const RunResult r = run_heatcover({"classify", kImage, "--labels", kLabels, "--labels", todo, "-o",
+                                     dir + "/heat.tif", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  CPLJSONDocument before, after;
+  ASSERT_TRUE(before.Load(t.report));
+  ASSERT_TRUE(after.Load(dir + "/report.json"));
+  EXPECT_EQ(after.GetRoot().GetInteger("grid/labelled_cells"), before.GetRoot().GetInteger("grid/labelled_cells") + 3)
+      << r.err;
 }
 
 TEST(ClassifyCommand, TrustOptionsAreChecked) {

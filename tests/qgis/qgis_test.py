@@ -5,7 +5,8 @@ One run on the bundled Haiti sample (fixed --iterations, short endurance), made 
 processing.run("heatcover:run") and compared with the CLI's routes for the same options, then:
 - heat.tif loads with heat.qml: a pseudocolour renderer on band 1 with the quick look's ramp;
   heat.class.qml gives a paletted renderer on band 2 with the class names;
-- every layer of every GeoPackage (cells, classes, mission record, export -o x.gpkg) is valid
+- every layer of every GeoPackage (cells, classes, mission record, export -o x.gpkg, classify
+  --suggest-out) is valid
   and comes up with its default style from layer_styles (renderer type and symbol checked);
 - no GDAL or QGIS warning while opening any output (QGIS's message log, GDAL's error handler,
   and gdalinfo/ogrinfo stderr);
@@ -152,7 +153,11 @@ run([HEATCOVER, "plan", os.path.join(OUT, "heat.tif"), "-o", os.path.join(WORK, 
      "--uavs", "6"] + PLAN_OPTS)
 run([HEATCOVER, "export", os.path.join(OUT, "routes.geojson"), "-o", os.path.join(WORK, "x.gpkg"),
      "--heat", os.path.join(OUT, "heat.tif"), "-q"])
-print("heatcover run (processing) + plan + export: %.1f s" % (time.time() - T0))
+# The cells to label next (classify trains a second time here, on the same labels).
+TODO = os.path.join(WORK, "todo.gpkg")
+run([HEATCOVER, "classify", os.path.join(HAITI, "rgbn.tif"), "--labels", os.path.join(HAITI, "labels.geojson"),
+     "-o", os.path.join(WORK, "heat-suggest.tif"), "--suggest", "10", "--suggest-out", TODO, "-q"])
+print("heatcover run (processing) + plan + export + classify --suggest: %.1f s" % (time.time() - T0))
 check(route_lines(os.path.join(OUT, "routes.geojson")) == route_lines(os.path.join(WORK, "routes-cli.geojson")),
       "heatcover:run writes the CLI's routes for the same options")
 messages.clear()  # Processing's own notes on GRASS/SAGA/OTB; the outputs are checked from here
@@ -225,10 +230,11 @@ EXPECTED = {  # layer -> (renderer type, attribute or symbol-layer check)
     ("mission.gpkg", "mission_1_routes"): ("categorizedSymbol", "uav"),
     ("mission.gpkg", "mission_1_waypoints"): ("categorizedSymbol", "kind"),
     ("mission.gpkg", "mission_1_cells"): ("graduatedSymbol", "heat"),
+    ("todo.gpkg", "suggestions"): ("singleSymbol", "suggestions"),
 }
 seen = set()
 for path in [os.path.join(OUT, n) for n in ("cells.gpkg", "classes.gpkg", "mission.gpkg")] + \
-        [os.path.join(WORK, "x.gpkg")]:
+        [os.path.join(WORK, "x.gpkg"), TODO]:
     base = os.path.basename(path)
     for name in gpkg_layers(path):
         layer = QgsVectorLayer("%s|layername=%s" % (path, name), name, "ogr")
@@ -287,6 +293,13 @@ for path in [os.path.join(OUT, n) for n in ("cells.gpkg", "classes.gpkg", "missi
         if kind == "grid":
             sym = rend.symbol()
             check(sym.symbolLayer(0).color().alpha() == 0, "%s %s: grid outlines only" % (base, name))
+        if kind == "suggestions":
+            sl = rend.symbol().symbolLayer(0)
+            check(sl.color().alpha() == 0 and sl.strokeColor().name() == "#ffd700" and sl.strokeWidth() == 0.8,
+                  "%s %s: thick yellow outlines, no fill (%s %s)" % (base, name, sl.strokeColor().name(),
+                                                                     sl.strokeWidth()))
+            check(layer.featureCount() == 10 and "reason" in layer.fields().names(),
+                  "%s %s: the 10 cells, with their reason" % (base, name))
 check(seen == set(EXPECTED), "every expected GeoPackage layer was found (missing %s)" % (set(EXPECTED) - seen))
 check(not messages, "no warning in QGIS's message log opening the outputs (%s)" % messages[:5])
 print("QGIS loading: %.1f s" % (time.time() - T0))
