@@ -398,17 +398,30 @@ TEST(Novelty, FisherWeightsMeasureDistanceInTheFeaturesThatSeparateTheClasses) {
   EXPECT_LE(beyond, n / 100);
 }
 
-TEST(Suggest, UnknownFirstLeastConfidentNextSpreadAndNeverLabelled) {
+namespace {
+// A 20 x 20 grid of 40 m cells, and candidates where every cell is usable, unlabelled,
+// known and at confidence 0.9.
+geo::CellGrid grid_20() {
   geo::CellGrid g;
   g.rows = 20;
   g.cols = 20;
   g.cell_size_m = 40;
+  return g;
+}
+
+SuggestCandidates plain_candidates() {
   SuggestCandidates c;
-  const size_t n = 400;
-  c.usable.assign(n, 1);
-  c.labelled.assign(n, 0);
-  c.unknown.assign(n, 0);
-  c.confidence.assign(n, 0.9f);
+  c.usable.assign(400, 1);
+  c.labelled.assign(400, 0);
+  c.unknown.assign(400, 0);
+  c.confidence.assign(400, 0.9f);
+  return c;
+}
+}  // namespace
+
+TEST(Suggest, UnknownFirstLeastConfidentNextSpreadAndNeverLabelled) {
+  const geo::CellGrid g = grid_20();
+  SuggestCandidates c = plain_candidates();
   // A low-confidence patch in one corner; labelled cells with the lowest confidence.
   for (int r = 0; r < 5; ++r)
     for (int col = 0; col < 5; ++col) c.confidence[size_t(r * 20 + col)] = 0.3f + 0.01f * float(r + col);
@@ -434,20 +447,12 @@ TEST(Suggest, UnknownFirstLeastConfidentNextSpreadAndNeverLabelled) {
 }
 
 TEST(Suggest, ASecondPlaceOfALonelyClassComesFirstSpreadAndThenTheRest) {
-  geo::CellGrid g;
-  g.rows = 20;
-  g.cols = 20;
-  g.cell_size_m = 40;
-  SuggestCandidates c;
-  const size_t n = 400;
-  c.usable.assign(n, 1);
-  c.labelled.assign(n, 0);
-  c.unknown.assign(n, 0);
-  c.confidence.assign(n, 0.9f);
+  const geo::CellGrid g = grid_20();
+  SuggestCandidates c = plain_candidates();
   c.unknown[size_t(19 * 20 + 19)] = 1;
   // The sought class is likeliest in a patch at rows 10-12, cols 10-12 (the centre cell
   // most), and at a labelled cell, which is never suggested.
-  c.second_place.assign(n, 0.01f);
+  c.second_place.assign(400, 0.01f);
   for (int r = 10; r <= 12; ++r)
     for (int col = 10; col <= 12; ++col) c.second_place[size_t(r * 20 + col)] = 0.5f;
   c.second_place[size_t(11 * 20 + 11)] = 0.7f;
