@@ -130,6 +130,7 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
     CPLJSONObject c;
     c.Add("class", r.model_classes[k]);
     if (k < r.labelled_per_class.size()) c.Add("labelled_cells", r.labelled_per_class[k]);
+    if (k < r.regions_per_class.size()) c.Add("labelled_regions", r.regions_per_class[k]);
     if (k < r.predicted_per_class.size()) c.Add("predicted_cells", r.predicted_per_class[k]);
     if (r.trained && k < r.calibration.precision.size()) {
       // From the region folds (README: cell folds overstate them).

@@ -16,8 +16,8 @@
 // The layer holds one polygon per suggested cell in the CRS of the first --labels file
 // (the grid CRS otherwise; GeoJSON in WGS84), with `class` empty for the analyst to fill,
 // `predicted` and `confidence` (what the model thinks), `unknown` (boolean), `priority`
-// (1 = most needed), `reason` (why it was chosen), `row` and `col`. Passed back as another --labels, the cells whose
-// `class` was filled become labels; the others are ignored.
+// (1 = most needed), `reason` (why it was chosen), `row` and `col`. Passed back as another
+// --labels, the cells whose `class` was filled become labels; the others are ignored.
 #include <string>
 #include <vector>
 

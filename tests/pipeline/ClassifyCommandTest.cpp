@@ -156,6 +156,11 @@ TEST(ClassifyCommand, ReportHoldsCountsAccuracyConfusionAndParameters) {
   int labelled = 0;
   for (int i = 0; i < classes.Size(); ++i) {
     labelled += classes[i].GetInteger("labelled_cells");
+    // The pond is water's only region; every other class is labelled in several places.
+    if (classes[i].GetString("class") == "water")
+      EXPECT_EQ(classes[i].GetInteger("labelled_regions"), 1);
+    else
+      EXPECT_GE(classes[i].GetInteger("labelled_regions"), 3) << classes[i].GetString("class");
     EXPECT_GE(classes[i].GetDouble("recall"), 0.0);
     EXPECT_LE(classes[i].GetDouble("precision"), 1.0);
   }
