@@ -192,12 +192,21 @@ class TileAlgorithm(HeatcoverAlgorithm):
 class ClassifyAlgorithm(HeatcoverAlgorithm):
     NAME, DISPLAY = "classify", "Classify cells into heat"
     HELP = ("heatcover classify: every cell gets a class and a heat (SVM trained on labels, a saved model, or a "
-            "land-cover raster). Writes the heat raster (band 1 heat, band 2 class) with its QGIS styles.")
+            "land-cover raster). Writes the heat raster (band 1 heat, band 2 class) with its QGIS styles. "
+            "'Cells to label next' writes the cells that would most improve the model (unknown or least "
+            "confident, spread over the scene; first a second place of a class labelled in one region only), "
+            "each with an empty 'class': fill it for the cells you can see and add the layer as more labels.")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         add_classify_parameters(self, image_optional=True)
         self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", "Heat raster"))
         self.addParameter(QgsProcessingParameterVectorDestination("CLASSES", "Classified cells",
+                                                                  QgsProcessing.TypeVectorPolygon, optional=True,
+                                                                  createByDefault=False))
+        self.addParameter(QgsProcessingParameterNumber("SUGGEST", "How many cells to label next",
+                                                       QgsProcessingParameterNumber.Integer, 30, minValue=1,
+                                                       maxValue=100000))
+        self.addParameter(QgsProcessingParameterVectorDestination("SUGGEST_OUT", "Cells to label next",
                                                                   QgsProcessing.TypeVectorPolygon, optional=True,
                                                                   createByDefault=False))
 
@@ -207,10 +216,15 @@ class ClassifyAlgorithm(HeatcoverAlgorithm):
         classes = self.parameterAsOutputLayer(parameters, "CLASSES", context) if parameters.get("CLASSES") else ""
         if classes:
             args += ["--classes-out", classes]
+        todo = self.parameterAsOutputLayer(parameters, "SUGGEST_OUT", context) if parameters.get("SUGGEST_OUT") else ""
+        if todo:
+            args += ["--suggest", str(self.parameterAsInt(parameters, "SUGGEST", context)), "--suggest-out", todo]
         run_heatcover(args, feedback)
         result = {"OUTPUT": out}
         if classes:
             result["CLASSES"] = classes
+        if todo:
+            result["SUGGEST_OUT"] = todo
         return result
 
 

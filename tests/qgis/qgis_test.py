@@ -153,10 +153,14 @@ run([HEATCOVER, "plan", os.path.join(OUT, "heat.tif"), "-o", os.path.join(WORK, 
      "--uavs", "6"] + PLAN_OPTS)
 run([HEATCOVER, "export", os.path.join(OUT, "routes.geojson"), "-o", os.path.join(WORK, "x.gpkg"),
      "--heat", os.path.join(OUT, "heat.tif"), "-q"])
-# The cells to label next (classify trains a second time here, on the same labels).
+# The cells to label next, through processing.run("heatcover:classify") (it trains a second
+# time here, on the same labels).
 TODO = os.path.join(WORK, "todo.gpkg")
-run([HEATCOVER, "classify", os.path.join(HAITI, "rgbn.tif"), "--labels", os.path.join(HAITI, "labels.geojson"),
-     "-o", os.path.join(WORK, "heat-suggest.tif"), "--suggest", "10", "--suggest-out", TODO, "-q"])
+res = processing.run("heatcover:classify", {
+    "IMAGE": os.path.join(HAITI, "rgbn.tif"), "LABELS": os.path.join(HAITI, "labels.geojson"),
+    "OUTPUT": os.path.join(WORK, "heat-suggest.tif"), "SUGGEST": 10, "SUGGEST_OUT": TODO}, feedback=Feedback())
+check(res.get("SUGGEST_OUT") == TODO and os.path.exists(TODO),
+      "heatcover:classify writes the cells to label next (%s)" % res)
 print("heatcover run (processing) + plan + export + classify --suggest: %.1f s" % (time.time() - T0))
 check(route_lines(os.path.join(OUT, "routes.geojson")) == route_lines(os.path.join(WORK, "routes-cli.geojson")),
       "heatcover:run writes the CLI's routes for the same options")
