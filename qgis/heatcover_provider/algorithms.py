@@ -5,11 +5,13 @@ load styled. Lengths and durations are numbers in metres and seconds."""
 import os
 import re
 
-from qgis.core import (QgsProcessing, QgsProcessingAlgorithm, QgsProcessingContext,
+from osgeo import ogr
+from qgis.core import (QgsProcessing, QgsProcessingAlgorithm, QgsProcessingContext, QgsProcessingException,
                        QgsProcessingOutputNumber, QgsProcessingParameterBoolean,
                        QgsProcessingParameterCrs, QgsProcessingParameterEnum,
                        QgsProcessingParameterFile, QgsProcessingParameterFileDestination,
-                       QgsProcessingParameterFolderDestination, QgsProcessingParameterNumber,
+                       QgsProcessingParameterFolderDestination, QgsProcessingParameterMultipleLayers,
+                       QgsProcessingParameterNumber,
                        QgsProcessingParameterRasterDestination, QgsProcessingParameterRasterLayer,
                        QgsProcessingParameterVectorDestination, QgsProcessingParameterVectorLayer,
                        QgsProcessingParameterString)
@@ -18,6 +20,12 @@ from .runner import planner_names, run_heatcover
 
 PROFILES = ["fire", "flood", "earthquake"]
 FIRMWARES = ["ardupilot", "px4"]
+
+
+def first_layer_name(path):
+    """Name of the first layer of a vector file (None when OGR cannot open it)."""
+    ds = ogr.Open(path)
+    return ds.GetLayer(0).GetName() if ds is not None and ds.GetLayerCount() else None
 
 
 def layer_path(layer):
@@ -83,6 +91,9 @@ def add_classify_parameters(alg, image_optional):
                                                        optional=image_optional))
     alg.addParameter(QgsProcessingParameterVectorLayer("LABELS", "Labels (points/polygons with a class field)",
                                                        [QgsProcessing.TypeVectorAnyGeometry], optional=True))
+    alg.addParameter(QgsProcessingParameterMultipleLayers(
+        "MORE_LABELS", "More labels (e.g. filled 'Cells to label next'; the same class field)",
+        QgsProcessing.TypeVectorAnyGeometry, optional=True))
     alg.addParameter(QgsProcessingParameterString("CLASS_FIELD", "Class field of the labels", "class"))
     alg.addParameter(QgsProcessingParameterFile("MODEL", "Saved model (.yml) instead of labels", optional=True))
     alg.addParameter(QgsProcessingParameterRasterLayer("LANDCOVER", "Land-cover raster instead of an image",
@@ -102,6 +113,13 @@ def classify_args(alg, parameters, context):
         args += ["--labels", labels, "--class-field", alg.parameterAsString(parameters, "CLASS_FIELD", context)]
         if labels_layer:
             args += ["--labels-layer", labels_layer]
+        for layer in alg.parameterAsLayerList(parameters, "MORE_LABELS", context) or []:
+            path, name = layer_path(layer)
+            if name and name != first_layer_name(path):
+                # heatcover reads the first layer of each further labels file.
+                raise QgsProcessingException("More labels: %s is not the first layer of %s; save it as a file "
+                                             "of its own" % (name, path))
+            args += ["--labels", path]
     model = alg.parameterAsFile(parameters, "MODEL", context)
     if model:
         args += ["--model", model]

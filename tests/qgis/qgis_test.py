@@ -161,6 +161,29 @@ res = processing.run("heatcover:classify", {
     "OUTPUT": os.path.join(WORK, "heat-suggest.tif"), "SUGGEST": 10, "SUGGEST_OUT": TODO}, feedback=Feedback())
 check(res.get("SUGGEST_OUT") == TODO and os.path.exists(TODO),
       "heatcover:classify writes the cells to label next (%s)" % res)
+# The loop inside QGIS: three cells filled, then classify again with them as more labels.
+FILLED = os.path.join(WORK, "todo-filled.gpkg")
+shutil.copy(TODO, FILLED)
+d = ogr.Open(FILLED, 1)
+d.ExecuteSQL("UPDATE suggestions SET class = 'tree' WHERE priority <= 3", dialect="SQLite")
+d = None
+fb = Feedback()
+processing.run("heatcover:classify", {
+    "IMAGE": os.path.join(HAITI, "rgbn.tif"), "LABELS": os.path.join(HAITI, "labels.geojson"),
+    "MORE_LABELS": [FILLED + "|layername=suggestions"], "OUTPUT": os.path.join(WORK, "heat-more.tif")}, feedback=fb)
+check(any("597 labelled in 6 classes" in line for line in fb.info),
+      "heatcover:classify with more labels trains on the 594 labels and the 3 filled cells (%s)"
+      % [line for line in fb.info if "labelled" in line])
+try:
+    processing.run("heatcover:classify", {
+        "IMAGE": os.path.join(HAITI, "rgbn.tif"), "LABELS": os.path.join(HAITI, "labels.geojson"),
+        "MORE_LABELS": [os.path.join(WORK, "x.gpkg") + "|layername=waypoints"],
+        "OUTPUT": os.path.join(WORK, "heat-bad.tif")}, feedback=Feedback())
+    refused = ""
+except Exception as e:  # QgsProcessingException through processing.run
+    refused = str(e)
+check("waypoints is not the first layer of" in refused and not os.path.exists(os.path.join(WORK, "heat-bad.tif")),
+      "more labels that heatcover would not read (not a file's first layer) are refused (%s)" % refused)
 print("heatcover run (processing) + plan + export + classify --suggest: %.1f s" % (time.time() - T0))
 check(route_lines(os.path.join(OUT, "routes.geojson")) == route_lines(os.path.join(WORK, "routes-cli.geojson")),
       "heatcover:run writes the CLI's routes for the same options")
