@@ -213,7 +213,8 @@ class ClassifyAlgorithm(HeatcoverAlgorithm):
             "land-cover raster). Writes the heat raster (band 1 heat, band 2 class) with its QGIS styles. "
             "'Cells to label next' writes the cells that would most improve the model (unknown or least "
             "confident, spread over the scene; first a second place of a class labelled in one region only), "
-            "each with an empty 'class': fill it for the cells you can see and add the layer as more labels.")
+            "each with an empty 'class': fill it for the cells you can see and run again with the layer under "
+            "More labels.")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         add_classify_parameters(self, image_optional=True)
