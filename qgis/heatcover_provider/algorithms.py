@@ -111,12 +111,17 @@ def classify_args(alg, parameters, context):
     labels, labels_layer = alg._vector(parameters, "LABELS", context)
     if labels:
         args += ["--labels", labels, "--class-field", alg.parameterAsString(parameters, "CLASS_FIELD", context)]
-        if labels_layer:
+        more = alg.parameterAsLayerList(parameters, "MORE_LABELS", context) or []
+        # --labels-layer names the layer of every labels file; without it heatcover reads the
+        # first layer of each.
+        if labels_layer and labels_layer != first_layer_name(labels):
+            if more:
+                raise QgsProcessingException("More labels need the labels to be the first layer of their file "
+                                             "(%s is not the first layer of %s)" % (labels_layer, labels))
             args += ["--labels-layer", labels_layer]
-        for layer in alg.parameterAsLayerList(parameters, "MORE_LABELS", context) or []:
+        for layer in more:
             path, name = layer_path(layer)
             if name and name != first_layer_name(path):
-                # heatcover reads the first layer of each further labels file.
                 raise QgsProcessingException("More labels: %s is not the first layer of %s; save it as a file "
                                              "of its own" % (name, path))
             args += ["--labels", path]
