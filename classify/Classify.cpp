@@ -707,17 +707,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
         sc.second_place_count = std::min(o.suggest / 2, std::max(1, o.suggest / 10) * second.classes);
       }
       res.suggested = suggest_cells(grid, sc, o.suggest, &second_place_chosen);
-      for (size_t k = 0; k < res.suggested.size(); ++k) {
-        const int i = res.suggested[k];
-        if (int(k) < second_place_chosen) {
-          char p[16];
-          std::snprintf(p, sizeof p, "%.2f", double(sc.second_place[size_t(i)]));
-          res.suggested_reason.push_back("likeliest '" + res.model_classes[size_t(second.class_of[size_t(i)])] +
-                                         "' away from its one labelled region (p = " + p + ")");
-        } else {
-          res.suggested_reason.push_back(sc.unknown[size_t(i)] ? "unknown terrain" : "least confident");
-        }
-      }
+      res.suggested_reason = suggestion_reasons(res.suggested, second_place_chosen, sc, second, res.model_classes);
     }
     res.cells.grid = grid;
     res.cells.class_names = res.heat.class_names;

@@ -3,6 +3,7 @@
 #include <cpl_string.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numeric>
 
@@ -107,6 +108,24 @@ std::vector<int> suggest_cells(const geo::CellGrid& grid, const SuggestCandidate
   }
   pick(cand, n);
   return chosen;
+}
+
+std::vector<std::string> suggestion_reasons(const std::vector<int>& cells, int second_place_chosen,
+                                            const SuggestCandidates& c, const SecondPlace& second,
+                                            const std::vector<std::string>& class_names) {
+  std::vector<std::string> out;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const size_t i = size_t(cells[k]);
+    if (int(k) < second_place_chosen) {
+      char p[16];
+      std::snprintf(p, sizeof p, "%.2f", double(c.second_place[i]));
+      out.push_back("likeliest '" + class_names[size_t(second.class_of[i])] +
+                    "' away from its one labelled region (p = " + p + ")");
+    } else {
+      out.push_back(c.unknown[i] ? "unknown terrain" : "least confident");
+    }
+  }
+  return out;
 }
 
 void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,

@@ -59,6 +59,13 @@ SecondPlace second_place_scores(const geo::CellGrid& grid, const std::vector<int
 std::vector<int> suggest_cells(const geo::CellGrid& grid, const SuggestCandidates& c, int n,
                                int* second_place_chosen = nullptr);
 
+// Why each of cells (suggest_cells' result, whose first second_place_chosen were chosen
+// for second_place) was chosen: "likeliest 'water' away from its one labelled region
+// (p = 0.04)", "unknown terrain" or "least confident" (the layer's `reason`).
+std::vector<std::string> suggestion_reasons(const std::vector<int>& cells, int second_place_chosen,
+                                            const SuggestCandidates& c, const SecondPlace& second,
+                                            const std::vector<std::string>& class_names);
+
 struct SuggestLayerOptions {
   std::string format;          // OGR driver; empty = from the extension
   std::string crs_from;        // a vector file whose layer CRS the polygons take (the labels)
