@@ -8,6 +8,7 @@
 #include "geo/GridCrs.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/StagedWrite.hpp"
 #include "plan/HeatGraph.hpp"
 
 namespace heatcover::classify {
@@ -47,7 +48,9 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
   if (!driver) fail(ExitCode::Output, path, "GDAL has no " + driver_name + " driver");
   const bool geojson = driver_name == "GeoJSON";
 
-  geo::DatasetPtr ds(driver->Create(temp_path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+  geo::clear_gdal_error();
+  geo::GdalStaging staged(temp_path, driver_name);
+  geo::DatasetPtr ds(driver->Create(staged.path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!ds) fail(ExitCode::Output, path, "cannot create: " + geo::last_gdal_error());
   OGRSpatialReference grid_srs = geo::grid_srs(cells.grid, path);
   OGRSpatialReference wgs = geo::wgs84();
@@ -111,6 +114,7 @@ void write_cell_classes_to(const CellClasses& cells, const std::string& temp_pat
   if (transaction && ds->CommitTransaction() != OGRERR_NONE)
     fail(ExitCode::Output, path, "cannot commit: " + geo::last_gdal_error());
   ds.reset();
+  staged.finish(path);
 }
 
 }  // namespace heatcover::classify

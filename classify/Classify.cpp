@@ -18,6 +18,7 @@
 #include "classify/ShardFeatures.hpp"
 #include "classify/Standardiser.hpp"
 #include "classify/Suggest.hpp"
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
@@ -92,10 +93,7 @@ geo::CellGrid choose_grid(const ClassifyOptions& o, const std::string& raster) {
 }
 
 void write_text(const std::string& text, const std::string& path, const std::string& display) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) fail(ExitCode::Output, display, "cannot write");
+  write_file_checked(path, text, display);
 }
 
 // Connected regions (8-neighbours) of labelled cells of one class and one polygon

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
@@ -27,8 +28,9 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
   const DefaultStage stage("classify");
   const bool json = file_extension(display_path) == "json";
   try {
-    cv::FileStorage fs(path, cv::FileStorage::WRITE |
-                                 (json ? cv::FileStorage::FORMAT_JSON : cv::FileStorage::FORMAT_YAML));
+    // Made in memory and written by write_file_checked: FileStorage does not report a full disk.
+    cv::FileStorage fs(json ? ".json" : ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
+                                                    (json ? cv::FileStorage::FORMAT_JSON : cv::FileStorage::FORMAT_YAML));
     if (!fs.isOpened()) fail(ExitCode::Output, display_path, "cannot create the model file");
     fs << "format" << kFormatTag;
     fs << "version" << kModelFormatVersion;
@@ -84,7 +86,7 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     fs << "novelty_reference" << m.novelty.reference;
     // The novelty distance's per-feature scales (absent in older files: unweighted).
     if (!m.novelty.weights.empty()) fs << "novelty_weights" << cv::Mat(m.novelty.weights, true);
-    fs.release();
+    write_file_checked(path, fs.releaseAndGetString(), display_path);
   } catch (const cv::Exception& e) {
     fail(ExitCode::Output, display_path, std::string("cannot write the model: ") + e.what());
   }

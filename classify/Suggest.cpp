@@ -13,6 +13,7 @@
 #include "geo/GridCrs.hpp"
 #include "geo/CellLayer.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/StagedWrite.hpp"
 
 namespace heatcover::classify {
 
@@ -151,7 +152,9 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   geo::TransformPtr to_layer;
   if (!target.IsSame(&grid_srs)) to_layer = geo::make_transform(grid_srs, target);
 
-  geo::DatasetPtr ds(driver->Create(temp_path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+  geo::clear_gdal_error();
+  geo::GdalStaging staged(temp_path, driver_name);
+  geo::DatasetPtr ds(driver->Create(staged.path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!ds) fail(ExitCode::Output, path, "cannot create: " + geo::last_gdal_error());
   CPLStringList lco;
   if (geojson) lco.SetNameValue("RFC7946", "YES");
@@ -191,6 +194,7 @@ void write_suggestions_to(const geo::CellGrid& g, const std::vector<int>& cells,
   if (transaction && ds->CommitTransaction() != OGRERR_NONE)
     fail(ExitCode::Output, path, "cannot commit: " + geo::last_gdal_error());
   ds.reset();
+  staged.finish(path);
 }
 
 }  // namespace heatcover::classify

@@ -15,7 +15,9 @@
 #include <set>
 
 #include "core/Cancel.hpp"
+#include "core/CheckedFile.hpp"
 #include "core/Error.hpp"
+#include "core/OutputBatch.hpp"
 
 namespace fs = std::filesystem;
 
@@ -121,6 +123,15 @@ AtomicOutput::~AtomicOutput() {
   }
 }
 
+AtomicOutput AtomicOutput::companion(const std::string& suffix) const {
+  AtomicOutput c;
+  c.target_ = target_ + suffix;
+  c.temp_ = temp_ + suffix;
+  c.opened_in_ = opened_in_;
+  register_temp(c.temp_);
+  return c;
+}
+
 void AtomicOutput::commit() {
   if (committed_) return;
   const AdoptedStages stages(opened_in_);
@@ -129,26 +140,44 @@ void AtomicOutput::commit() {
   std::error_code ec;
   if (!fs::exists(temp_, ec))
     fail(ExitCode::Internal, target_, "nothing was written to the temporary file");
-  if (is_stdout()) {
-    std::ifstream in(temp_, std::ios::binary);
+  // What the writer could not get onto the disk is reported here, before the rename.
+  if (!is_stdout()) sync_file_checked(temp_, target_);
+  committed_ = true;
+  if (detail::hand_to_batch(target_, temp_)) return;  // the batch renames it (OutputBatch)
+  try {
+    detail::move_into_place(target_, temp_);
+  } catch (...) {
+    remove_quietly(temp_);
+    unregister_temp(temp_);
+    throw;
+  }
+  unregister_temp(temp_);
+}
+
+namespace detail {
+
+void move_into_place(const std::string& target, const std::string& temp) {
+  if (target == "-") {
+    std::ifstream in(temp, std::ios::binary);
     std::cout.flush();
     std::cout << in.rdbuf();
     std::cout.flush();
     in.close();
-    remove_quietly(temp_);
+    remove_quietly(temp);
     if (!std::cout) fail(ExitCode::Output, "-", "cannot write to stdout");
-  } else {
-    if (std::rename(temp_.c_str(), target_.c_str()) != 0) {
-      const std::string why = std::strerror(errno);
-      remove_quietly(temp_);
-      unregister_temp(temp_);
-      committed_ = true;
-      fail(ExitCode::Output, target_, "cannot move the finished file into place: " + why);
-    }
+    return;
   }
-  unregister_temp(temp_);
-  committed_ = true;
+  if (std::rename(temp.c_str(), target.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    remove_quietly(temp);
+    fail(ExitCode::Output, target, "cannot move the finished file into place: " + why);
+  }
 }
+
+void remove_temporary(const std::string& temp) noexcept { remove_quietly(temp); }
+void unregister_temporary(const std::string& temp) noexcept { unregister_temp(temp); }
+
+}  // namespace detail
 
 AtomicOutputSet::AtomicOutputSet(const std::vector<std::string>& targets, bool overwrite) {
   for (const auto& t : targets) check_writable_target(t, overwrite);

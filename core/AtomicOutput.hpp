@@ -29,9 +29,15 @@ class AtomicOutput {
   const std::string& temp_path() const { return temp_; }
   const std::string& target() const { return target_; }
   bool is_stdout() const { return target_ == "-"; }
+  // Checks the finished temporary (fsync: what the disk could not take is an error here)
+  // and renames it into place, or hands it to the open OutputBatch (core/OutputBatch.hpp).
   void commit();
+  // A side file that belongs to this output (GDAL's TARGET.aux.xml beside TARGET): its
+  // temporary is this one's temporary plus suffix; it replaces an earlier side file.
+  AtomicOutput companion(const std::string& suffix) const;
 
  private:
+  AtomicOutput() = default;
   std::string target_;
   std::string temp_;
   StageSnapshot opened_in_;  // the stages open where it was made: commit()'s errors name them

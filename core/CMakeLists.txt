@@ -7,6 +7,8 @@ add_library(heatcover_core STATIC
   Text.cpp
   Progress.cpp
   AtomicOutput.cpp
+  CheckedFile.cpp
+  OutputBatch.cpp
   Cancel.cpp
   Log.cpp
   Threads.cpp

@@ -19,6 +19,7 @@ add_library(heatcover_export STATIC
   Render.cpp
   Sha256.cpp
   MissionRecord.cpp
+  RecordLock.cpp
   RecordCoverage.cpp
   QgisStyles.cpp
 )

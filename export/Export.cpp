@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/AtomicOutput.hpp"
+#include "core/CheckedFile.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
@@ -49,10 +50,7 @@ std::string uav_file_stem(const UavRoute& u, int sorties) {
 
 void write_text_file(const std::string& path, const std::string& text,
                      const std::string& target) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) fail(ExitCode::Output, target, "cannot write (disk full or permission denied?)");
+  write_file_checked(path, text, target);
 }
 
 MissionEnd mission_end_from_name(const std::string& name) {

@@ -20,6 +20,7 @@
 #include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
 #include "export/JsonText.hpp"
+#include "export/RecordLock.hpp"
 #include "export/Sha256.hpp"
 #include "export/Sqlite.hpp"
 #include "geo/Gdal.hpp"
@@ -148,7 +149,9 @@ void create_record(const std::string& path) {
                      path);
     ds.reset();
   }
-  out.commit();
+  // Another process may have created the record meanwhile: its record is kept, and this
+  // one's temporary goes (AtomicOutput's destructor); both then append to the same file.
+  publish_new_record(out.temp_path(), path);
 }
 
 int schema_version_of(GDALDataset* ds) {
@@ -187,6 +190,7 @@ class Transaction {
   Transaction(GDALDataset* ds, const std::string& path) : ds_(ds) {
     if (ds_->StartTransaction(TRUE) != OGRERR_NONE)
       fail(ExitCode::Output, path, "cannot start a transaction: " + geo::last_gdal_error());
+    take_record_write_lock(ds_, path);  // export/RecordLock.hpp: one writer at a time
   }
   ~Transaction() {
     if (!done_) ds_->RollbackTransaction();
@@ -287,23 +291,6 @@ RecordedInput describe_input(const std::string& path, const std::string& role) {
 
 namespace {
 
-// How long a locked record is waited for, in ms: GDAL's SQLITE_BUSY_TIMEOUT configuration
-// option (environment or --config), which GDAL's GeoPackage driver applies to the writes;
-// the reads (open_sqlite_readonly) take the same figure. Default 5000, as GDAL's.
-int lock_wait_ms() {
-  const char* v = CPLGetConfigOption("SQLITE_BUSY_TIMEOUT", nullptr);
-  if (!v || !*v) return 5000;
-  char* end = nullptr;
-  const long ms = std::strtol(v, &end, 10);
-  return (end && *end == '\0' && ms >= 0 && ms <= 3600000) ? static_cast<int>(ms) : 5000;
-}
-
-std::string locked_message() {
-  const int ms = lock_wait_ms();
-  const std::string waited = ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
-  return "is locked by another process (waited " + waited + "); try again when it is done";
-}
-
 // Opens an existing record for update after the checks that give the user a reason
 // (directory, read-only file or folder, lock, not a record, newer schema).
 geo::DatasetPtr open_record_for_append(const std::string& path) {
@@ -318,9 +305,10 @@ geo::DatasetPtr open_record_for_append(const std::string& path) {
     fail(ExitCode::Output, path, "its folder is read-only; SQLite cannot write its journal there");
 
   geo::clear_gdal_error();
+  const RecordLockWait wait;  // GDAL's connection waits for a writer's commit too
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, kGpkgOnly));
   if (!ds && geo::last_gdal_error().find("locked") != std::string::npos)
-    fail(ExitCode::Output, path, locked_message());
+    fail(ExitCode::Output, path, record_locked_message(path));
   if (!ds)
     fail(ExitCode::Data, path,
          "not a heatcover mission record (not a GeoPackage GDAL can update" +
@@ -483,7 +471,11 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
         "AS k, COUNT(*) OVER (PARTITION BY w.row, w.col) AS times_covered FROM waypoint w JOIN mission m ON m.id = "
         "w.mission WHERE w.kind IN ('launch', 'cover') AND NOT EXISTS (SELECT 1 FROM mission r WHERE "
         "r.resumes_mission = w.mission AND w.eta_s > r.resumes_at_s)) WHERE k = 1");
-  if (!tx.commit()) w.fail_output("cannot commit the mission");
+  if (!tx.commit()) {
+    // COMMIT waits for the readers to finish (the busy handler); past the wait it is a lock.
+    if (geo::last_gdal_error().find("locked") != std::string::npos) fail(ExitCode::Output, path, record_locked_message(path));
+    w.fail_output("cannot commit the mission");
+  }
   geo::clear_gdal_error();
   ds.reset();
   return id;
@@ -499,7 +491,7 @@ SqliteDb open_sqlite_readonly(const std::string& path) {
   SqliteDb db(raw);
   if (rc != SQLITE_OK)
     fail(ExitCode::Input, path, std::string("cannot open as SQLite: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
-  sqlite3_busy_timeout(db.get(), lock_wait_ms());
+  sqlite3_busy_timeout(db.get(), record_lock_wait_ms());
   return db;
 }
 
@@ -508,7 +500,7 @@ SqliteStatement prepare(sqlite3* db, const std::string& sql) {
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK) {
     const std::string msg = sqlite3_errmsg(db);
     if (msg.find("locked") != std::string::npos)
-      fail_here(ExitCode::Input, locked_message());
+      fail_here(ExitCode::Input, record_locked_message(""));
     if (msg.find("no such table") != std::string::npos || msg.find("not a database") != std::string::npos)
       fail_here(ExitCode::Data, "not a heatcover mission record (" + msg + ")");
     fail_here(ExitCode::Data, "query failed: " + msg);

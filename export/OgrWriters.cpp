@@ -17,6 +17,7 @@
 #include "export/Writers.hpp"
 
 #include "geo/Gdal.hpp"
+#include "geo/StagedWrite.hpp"
 
 namespace heatcover::out {
 
@@ -39,7 +40,8 @@ class VectorWriter {
     for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
     for (const auto& kv : extra_dataset_options_) co.AddString(kv.c_str());
     geo::clear_gdal_error();
-    ds_.reset(drv->Create(path.c_str(), 0, 0, 0, GDT_Unknown, co.List()));
+    staged_ = std::make_unique<geo::GdalStaging>(path, driver_name);
+    ds_.reset(drv->Create(staged_->path().c_str(), 0, 0, 0, GDT_Unknown, co.List()));
     if (!ds_) fail(ExitCode::Output, target_, "cannot create: " + geo::last_gdal_error());
     srs_ = geo::wgs84();
   }
@@ -64,11 +66,13 @@ class VectorWriter {
     ds_.reset();
     const std::string err = geo::last_gdal_error();
     if (!err.empty()) fail(ExitCode::Output, target_, "cannot finish writing: " + err);
+    staged_->finish(target_);
   }
 
  private:
   std::string target_;
   std::vector<std::string> extra_dataset_options_;
+  std::unique_ptr<geo::GdalStaging> staged_;  // declared before ds_: the dataset closes first
   geo::DatasetPtr ds_;
   OGRSpatialReference srs_;
 };
@@ -117,7 +121,6 @@ int heat_band(double heat) { return std::min(4, static_cast<int>(std::floor(heat
 // keeps the flat folders.
 void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
                          const std::string& path, const std::string& target) {
-  // The writers work in /vsimem/ (write_through_vsimem): GDAL's virtual file API.
   std::string text;
   {
     GByte* bytes = nullptr;
@@ -150,10 +153,11 @@ void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const U
     text.insert(end + 9, "</Folder>");
     text.insert(first_at, "<Folder id=\"" + slug + "\"><name>" + name + "</name>");
   }
+  // path is a /vsimem/ file (Formats.cpp: through_vsimem), copied out with checked writes.
   VSILFILE* out = VSIFOpenL(path.c_str(), "wb");
   const bool ok = out && VSIFWriteL(text.data(), 1, text.size(), out) == text.size();
-  if (out) VSIFCloseL(out);
-  if (!ok) fail(ExitCode::Output, target, "cannot write (disk full or permission denied?)");
+  if (out && VSIFCloseL(out) != 0) fail(ExitCode::Output, target, "cannot write the nested folders");
+  if (!ok) fail(ExitCode::Output, target, "cannot write the nested folders");
 }
 
 }  // namespace

@@ -14,7 +14,9 @@
 #include <fstream>
 #include <map>
 
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
+#include "core/OutputBatch.hpp"
 #include "core/Error.hpp"
 #include "core/Text.hpp"
 #include "export/Palette.hpp"
@@ -191,12 +193,7 @@ std::string raster_document(const std::string& renderer) {
 
 void write_text_atomically(const std::string& path, const std::string& text, bool overwrite) {
   AtomicOutput out(path, overwrite);
-  {
-    std::ofstream f(out.temp_path(), std::ios::binary);
-    f << text;
-    f.flush();
-    if (!f) fail(ExitCode::Output, path, "cannot write");
-  }
+  write_file_checked(out.temp_path(), text, path);
   out.commit();
 }
 
@@ -439,7 +436,9 @@ void add_layer_styles(const std::string& path, const std::vector<LayerStyle>& st
   geo::init_gdal();
   const char* gpkg_only[] = {"GPKG", nullptr};
   geo::clear_gdal_error();
-  geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, gpkg_only));
+  // A file the command has written but not yet moved into place (core/OutputBatch.hpp).
+  const std::string file = pending_path(path);
+  geo::DatasetPtr ds(GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_UPDATE, gpkg_only));
   if (!ds) fail(ExitCode::Output, path, "cannot open to add QGIS styles: " + geo::last_gdal_error());
   if (ds->StartTransaction() != OGRERR_NONE)
     fail(ExitCode::Output, path, "cannot start a transaction: " + geo::last_gdal_error());

@@ -15,6 +15,7 @@
 #include "export/QgisStyles.hpp"
 #include "export/Sqlite.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/StagedWrite.hpp"
 
 namespace heatcover::out {
 namespace {
@@ -144,7 +145,8 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
   AtomicOutput out(output, overwrite);
   {
     geo::clear_gdal_error();
-    geo::DatasetPtr ds(drv->Create(out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    geo::GdalStaging staged(out.temp_path(), drv_name);
+    geo::DatasetPtr ds(drv->Create(staged.path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
     if (!ds) fail(ExitCode::Output, output, "cannot create: " + geo::last_gdal_error());
     OGRSpatialReference wgs = geo::wgs84();
     OGRLayer* l = ds->CreateLayer("coverage", &wgs, wkbPolygon, nullptr);
@@ -203,7 +205,7 @@ void write_coverage_layer(const std::string& path, const std::string& output, co
                        output);
     geo::clear_gdal_error();
     ds.reset();
-    if (!geo::last_gdal_error().empty()) fail(ExitCode::Output, output, "cannot write: " + geo::last_gdal_error());
+    staged.finish(output);
   }
   out.commit();
 }

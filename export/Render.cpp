@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
@@ -245,10 +246,8 @@ void render_quicklook(const std::string& heat_path, const RoutesDocument* routes
   // The stdout buffer's temporary name has no .png extension: encode in memory.
   std::vector<uchar> png;
   if (!cv::imencode(".png", image, png)) fail(ExitCode::Output, png_path, "cannot encode PNG");
-  FILE* f = std::fopen(out.temp_path().c_str(), "wb");
-  if (!f) fail(ExitCode::Output, png_path, "cannot write PNG");
-  const bool written = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-  if ((std::fclose(f) != 0) || !written) fail(ExitCode::Output, png_path, "cannot write PNG");
+  write_file_checked(out.temp_path(), std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+                     png_path);
   out.commit();
 }
 

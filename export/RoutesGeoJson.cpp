@@ -16,6 +16,7 @@
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
+#include "geo/StagedWrite.hpp"
 
 namespace heatcover::out {
 namespace {
@@ -89,7 +90,8 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GeoJSON");
   if (!drv) fail(ExitCode::Internal, path, "GDAL has no GeoJSON driver");
   geo::clear_gdal_error();
-  geo::DatasetPtr ds(drv->Create(out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+  geo::GdalStaging staged(out.temp_path(), "GeoJSON");
+  geo::DatasetPtr ds(drv->Create(staged.path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!ds) fail(ExitCode::Output, path, "cannot create GeoJSON: " + geo::last_gdal_error());
 
   OGRSpatialReference wgs = geo::wgs84();
@@ -175,8 +177,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     }
   }
   ds.reset();  // flushes and closes the file
-  if (!geo::last_gdal_error().empty())
-    fail(ExitCode::Output, path, "cannot write GeoJSON: " + geo::last_gdal_error());
+  staged.finish(path);
   out.commit();
 }
 

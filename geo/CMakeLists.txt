@@ -1,6 +1,7 @@
 # heatcover_geo: rasters, CRSs, the cell grid, tiling, vector I/O (GDAL/OGR/PROJ).
 add_library(heatcover_geo STATIC
   Gdal.cpp
+  StagedWrite.cpp
   HeatRaster.cpp
   BandLayout.cpp
   Georef.cpp

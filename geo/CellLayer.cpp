@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/AtomicOutput.hpp"
+#include "geo/StagedWrite.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
@@ -75,6 +76,7 @@ struct CellLayerWriter::Impl {
   std::string driver;
   bool wgs84_out = false;
   AtomicOutput out;
+  std::unique_ptr<GdalStaging> staged;  // before ds: the dataset closes into it first
   DatasetPtr ds;
   OGRLayer* layer = nullptr;
   OGRSpatialReference grid_srs, ll;
@@ -103,7 +105,9 @@ CellLayerWriter::CellLayerWriter(const CellLayerOptions& options, const CellGrid
 
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(drv_name.c_str());
   clear_gdal_error();
-  m.ds.reset(drv->Create(m.out.temp_path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+  // A GeoPackage of up to half a million cells (about 150 MB) is made in memory first.
+  m.staged = std::make_unique<GdalStaging>(m.out.temp_path(), drv_name, grid.cell_count() > 500000);
+  m.ds.reset(drv->Create(m.staged->path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!m.ds)
     fail(ExitCode::Output, options.path, "cannot create the output (" + last_gdal_error() + ")");
   CPLStringList lco;
@@ -229,6 +233,7 @@ void CellLayerWriter::commit() {
   GDALClose(GDALDataset::ToHandle(raw));
   if (!last_gdal_error().empty())
     fail(ExitCode::Output, m.options.path, "cannot finish the output (" + last_gdal_error() + ")");
+  m.staged->finish(m.options.path);
   m.out.commit();
 }
 

@@ -5,6 +5,7 @@
 #include <gdal_utils.h>
 
 #include <cstdio>
+#include <cstring>
 
 #include <algorithm>
 #include <filesystem>
@@ -17,9 +18,17 @@
 namespace heatcover::geo {
 namespace {
 thread_local std::string t_last_error;
+thread_local bool t_disk_full = false;  // an error since clear_gdal_error() said the disk is full
+
+bool says_disk_full(const char* msg) {
+  return std::strstr(msg, "disk is full") || std::strstr(msg, "No space left") || std::strstr(msg, "SQLITE_FULL");
+}
 
 void CPL_STDCALL collect_error(CPLErr level, CPLErrorNum, const char* msg) {
-  if (level >= CE_Failure && msg) t_last_error = msg;
+  if (level >= CE_Failure && msg) {
+    t_last_error = msg;
+    if (says_disk_full(msg)) t_disk_full = true;
+  }
 }
 }  // namespace
 
@@ -33,6 +42,8 @@ void init_gdal() {
 }
 
 std::string last_gdal_error() {
+  // A full disk makes SQLite fail statement after statement; the first cause is what counts.
+  if (t_disk_full) return "the disk is full (no space left on device)";
   std::string s = t_last_error;
   for (auto& c : s)
     if (c == '\n' || c == '\r') c = ' ';
@@ -40,6 +51,7 @@ std::string last_gdal_error() {
 }
 void clear_gdal_error() {
   t_last_error.clear();
+  t_disk_full = false;
   CPLErrorReset();
 }
 

@@ -7,18 +7,16 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <algorithm>
+
 #include "core/AtomicOutput.hpp"
+#include "geo/StagedWrite.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
 namespace {
-bool file_ok(const std::string& p) {
-  VSIStatBufL st;
-  return VSIStatL(p.c_str(), &st) == 0 && st.st_size > 0;
-}
-
 std::vector<std::string> class_names_of(GDALRasterBand* cls) {
   std::vector<std::string> names;
   if (char** c = cls->GetCategoryNames())
@@ -217,24 +215,26 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
   clear_gdal_error();
   // Category names go to heat.tif.aux.xml (GDAL's PAM side file) for file outputs.
   const bool side_file = with_classes && !out.is_stdout();
-  DatasetPtr tif(drv->CreateCopy(out.temp_path().c_str(), mem.get(), FALSE, co.List(), nullptr, nullptr));
-  if (tif && side_file) {
+  GdalStaging staged(out.temp_path(), "GTiff");
+  DatasetPtr tif(drv->CreateCopy(staged.path().c_str(), mem.get(), FALSE, co.List(), nullptr, nullptr));
+  if (!tif) fail(ExitCode::Output, path, "cannot write GeoTIFF: " + last_gdal_error());
+  if (side_file) {
     CPLStringList names;
     for (const auto& n : h.class_names) names.AddString(n.c_str());
     tif->GetRasterBand(2)->SetCategoryNames(names.List());
   }
-  if (tif) tif.reset();
-  const std::string temp_aux = out.temp_path() + ".aux.xml";
-  if (!file_ok(out.temp_path())) {
-    std::remove(temp_aux.c_str());
-    fail(ExitCode::Output, path, "cannot write GeoTIFF: " + last_gdal_error());
+  tif.reset();
+  const std::vector<std::string> sides = staged.finish(path);
+  const bool have_aux = std::find(sides.begin(), sides.end(), ".aux.xml") != sides.end();
+  // heat.tif and its side file of class names are committed together (to the open OutputBatch).
+  if (side_file && have_aux) {
+    AtomicOutput aux = out.companion(".aux.xml");
+    out.commit();
+    aux.commit();
+  } else {
+    std::remove((out.temp_path() + ".aux.xml").c_str());
+    out.commit();
   }
-  out.commit();
-  if (side_file) {
-    const std::string aux = path + ".aux.xml";
-    if (std::rename(temp_aux.c_str(), aux.c_str()) != 0) std::remove(temp_aux.c_str());
-  }
-  std::remove(temp_aux.c_str());
 }
 
 void write_band_stack_to(const CellGrid& g, const std::vector<std::vector<float>>& bands,
@@ -265,11 +265,12 @@ void write_band_stack_to(const CellGrid& g, const std::vector<std::vector<float>
   for (const auto& kv : options.creation_options) co.AddString(kv.c_str());
   if (!co.FetchNameValue("COMPRESS")) co.SetNameValue("COMPRESS", "DEFLATE");
   clear_gdal_error();
-  DatasetPtr tif(drv->CreateCopy(temp_path.c_str(), mem.get(), FALSE, co.List(), nullptr, nullptr));
-  const bool ok = tif != nullptr;
+  GdalStaging staged(temp_path, "GTiff");
+  DatasetPtr tif(drv->CreateCopy(staged.path().c_str(), mem.get(), FALSE, co.List(), nullptr, nullptr));
+  if (!tif) fail(ExitCode::Output, path, "cannot write GeoTIFF: " + last_gdal_error());
   tif.reset();
+  staged.finish(path);
   std::remove((temp_path + ".aux.xml").c_str());
-  if (!ok || !file_ok(temp_path)) fail(ExitCode::Output, path, "cannot write GeoTIFF: " + last_gdal_error());
 }
 
 }  // namespace heatcover::geo

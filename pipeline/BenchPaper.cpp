@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Units.hpp"
 #include "core/Error.hpp"
@@ -179,11 +180,7 @@ void claims(std::ostream& out, const plan::PaperBenchResult& r) {
 
 void write_text(const std::string& path, const std::string& text, bool overwrite) {
   AtomicOutput out(path, overwrite);
-  {
-    std::ofstream f(out.temp_path(), std::ios::binary);
-    f << text;
-    if (!f) fail(ExitCode::Output, path, "cannot write");
-  }
+  write_file_checked(out.temp_path(), text, path);
   out.commit();
 }
 

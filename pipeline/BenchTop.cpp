@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
@@ -249,11 +250,7 @@ int bench_top_command(int argc, char** argv) {
     }
     root.Add("instances", list);
     AtomicOutput out(json_path, common.overwrite);
-    {
-      std::ofstream f(out.temp_path());
-      f << root.Format(CPLJSONObject::PrettyFormat::Pretty) << "\n";
-      if (!f) fail(ExitCode::Output, json_path, "cannot write");
-    }
+    write_file_checked(out.temp_path(), root.Format(CPLJSONObject::PrettyFormat::Pretty) + "\n", json_path);
     out.commit();
   }
   int infeasible = all.infeasible;

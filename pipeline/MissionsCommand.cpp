@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/Units.hpp"
@@ -126,11 +127,7 @@ int missions_command(int argc, char** argv) {
       csv += b;
     }
     AtomicOutput o(output, common.overwrite);
-    {
-      std::FILE* f = std::fopen(o.temp_path().c_str(), "wb");
-      if (!f || std::fwrite(csv.data(), 1, csv.size(), f) != csv.size() || std::fclose(f) != 0)
-        fail(ExitCode::Output, output, "cannot write");
-    }
+    write_file_checked(o.temp_path(), csv, output);
     o.commit();
     log_info(std::to_string(at.size()) + " UAVs of mission " + std::to_string(id) + " in flight at " +
                         format_duration(t) + " -> " + output);

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/CheckedFile.hpp"
 #include "core/AtomicOutput.hpp"
+#include "core/OutputBatch.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
@@ -62,9 +64,7 @@ class WorkFolder {
 };
 
 void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) fail(ExitCode::Output, path, "cannot write");
+  write_file_checked(path, text, path);
 }
 
 // report.json: the classification report (when there was training) and the plan totals.
@@ -172,6 +172,9 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   if (!earlier_record(dir).empty()) out::check_record_appendable(earlier_record(dir).string());
 
   WorkFolder work(dir);
+  // The working folder is the unit here: its files are read back by the later stages, and
+  // only a complete folder is moved into DIR.
+  const ImmediateOutputs immediate;
   RunResult result;
 
   // 1. tile: the cell grid with per-band statistics (what classify reuses).

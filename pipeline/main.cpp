@@ -9,6 +9,7 @@
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "core/OutputBatch.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 
@@ -44,7 +45,11 @@ int main(int argc, char** argv) {
     if (cmd != c.name) continue;
     try {
       const ScopedStage stage(c.name);  // what the command's errors and log lines are named by
-      return c.run(argc - 1, argv + 1);
+      // The command's outputs appear together when it returns, or none of them when it throws.
+      OutputBatch batch;
+      const int status = c.run(argc - 1, argv + 1);
+      batch.commit();
+      return status;
     } catch (const Error& e) {
       remove_pending_temporaries();
       std::fprintf(stderr, "ERROR: %s\n", e.what());

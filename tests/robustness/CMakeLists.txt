@@ -15,3 +15,7 @@ foreach(t SignalTest DeterminismTest)
   heatcover_add_gtest(robustness_${t} SOURCES ${t}.cpp LIBS heatcover_robustness_support LABELS robustness long
     FIXTURES haiti)
 endforeach()
+# A full disk (a tmpfs as root, a file-size limit otherwise), many writers on one record,
+# signals during run: every command's outputs whole or absent.
+heatcover_add_gtest(robustness_FaultTest SOURCES FaultTest.cpp LIBS heatcover_robustness_support
+  LABELS robustness long FIXTURES haiti haiti-run)
