@@ -76,6 +76,13 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
     zones.Add(rings);
   }
   o.Add("no_fly", zones);
+  if (doc.wind_speed_mps >= 0) {
+    CPLJSONObject w;
+    w.Add("speed_mps", doc.wind_speed_mps);
+    if (doc.wind_worst_case) w.Add("worst_case", true);
+    else w.Add("from_deg", doc.wind_from_deg);
+    o.Add("wind", w);
+  }
   return o;
 }
 
@@ -124,6 +131,18 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   add_field(layer, "kind", OFTString, path);
   add_field(layer, "cum_length_m", OFTReal, path);
   add_field(layer, "eta_s", OFTReal, path);
+  // Wind and launch spacing: declared only when written, so files without them keep their schema.
+  bool wind = false, landing = false;
+  for (const UavRoute& u : doc.uavs) wind = wind || u.flight_time_s >= 0, landing = landing || u.land_s >= 0;
+  if (wind) {
+    add_field(layer, "flight_time_s", OFTReal, path);
+    add_field(layer, "worst_wind_from_deg", OFTReal, path);
+    add_field(layer, "ground_speed_mps", OFTReal, path);
+  }
+  if (landing) {
+    add_field(layer, "land_s", OFTReal, path);
+    add_field(layer, "hold_s", OFTReal, path);
+  }
 
   auto create = [&](OGRFeature* f) {
     if (layer->CreateFeature(f) != OGRERR_NONE)
@@ -147,6 +166,10 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     line->SetField("reward", u.reward);
     line->SetField("covered_cells", u.covered_cells);
     line->SetField("duration_s", u.duration_s);
+    if (wind && u.flight_time_s >= 0) line->SetField("flight_time_s", u.flight_time_s);
+    if (wind && u.worst_wind_from_deg >= 0) line->SetField("worst_wind_from_deg", u.worst_wind_from_deg);
+    if (landing && u.land_s >= 0) line->SetField("land_s", u.land_s);
+    if (landing && u.hold_s >= 0) line->SetField("hold_s", u.hold_s);
     OGRLineString ls;
     for (const auto& p : u.points) ls.addPoint(p.lon, p.lat);
     // A LineString needs two positions: a UAV that never left its launch cell gets a
@@ -169,6 +192,7 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
       f->SetField("reward", p.reward);
       f->SetField("cum_length_m", p.cum_length_m);
       f->SetField("eta_s", p.eta_s);
+      if (wind && p.ground_speed_mps >= 0) f->SetField("ground_speed_mps", p.ground_speed_mps);
       OGRPoint pt(p.lon, p.lat);
       f->SetGeometry(&pt);
       create(f.get());
@@ -285,6 +309,15 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       v.push_back(d);
     }
   }
+  {
+    const CPLJSONObject w = root.GetObj("wind");
+    if (w.IsValid() && w.GetType() == CPLJSONObject::Type::Object) {
+      doc.wind_speed_mps = rd.number(w, "speed_mps", "collection: wind");
+      if (doc.wind_speed_mps < 0) rd.bad("collection: wind: speed_mps must not be negative");
+      doc.wind_worst_case = w.GetBool("worst_case", false);
+      doc.wind_from_deg = rd.number(w, "from_deg", "collection: wind", !doc.wind_worst_case);
+    }
+  }
   const CPLJSONArray zones = root.GetArray("no_fly");
   if (zones.IsValid()) {
     for (int z = 0; z < zones.Size(); ++z) {
@@ -349,6 +382,10 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       u.reward = rd.number(props, "reward", where);
       u.covered_cells = rd.integer(props, "covered_cells", where);
       u.duration_s = rd.number(props, "duration_s", where);
+      u.flight_time_s = rd.number(props, "flight_time_s", where, false, -1);
+      u.worst_wind_from_deg = rd.number(props, "worst_wind_from_deg", where, false, -1);
+      u.land_s = rd.number(props, "land_s", where, false, -1);
+      u.hold_s = rd.number(props, "hold_s", where, false, -1);
       const CPLJSONArray coords = geom.GetArray("coordinates");
       if (!coords.IsValid()) rd.bad(where + ": the route line has no coordinates");
       for (int k = 0; k < coords.Size(); ++k) line_points[key].push_back(rd.position(coords[k].ToArray(), where));
@@ -366,6 +403,7 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       p.reward = rd.number(props, "reward", where);
       p.cum_length_m = rd.number(props, "cum_length_m", where);
       p.eta_s = rd.number(props, "eta_s", where);
+      p.ground_speed_mps = rd.number(props, "ground_speed_mps", where, false, -1);
       const auto ll = rd.position(geom.GetArray("coordinates"), where);
       p.lon = ll.first;
       p.lat = ll.second;

@@ -17,6 +17,8 @@ struct RoutePoint {
   double reward = 0;
   double cum_length_m = 0;
   double eta_s = 0;
+  // ---- wind and launch spacing (--wind): the ground speed of the leg arriving here; < 0 = not written.
+  double ground_speed_mps = -1;
 };
 
 // One route line: one sortie of one UAV (--sorties K gives K lines per UAV).
@@ -36,6 +38,11 @@ struct UavRoute {
   double reward = 0;
   int covered_cells = 0;
   double duration_s = 0;
+  // ---- wind and launch spacing; < 0 = not written.
+  double flight_time_s = -1;         // --wind: take-off to landing in that wind, the return included
+  double worst_wind_from_deg = -1;   // --wind: the direction a wind of that speed makes this flight longest
+  double land_s = -1;                // --stagger: landing on the mission clock
+  double hold_s = -1;                // --stagger: hold at the layer before landing (arrival spacing)
   std::vector<RoutePoint> points;
 };
 
@@ -65,6 +72,11 @@ struct RoutesDocument {
   std::vector<double> reward_by_time;
   // No-fly zones as WGS84 rings (outer ring first), exported as geofence exclusions.
   std::vector<std::vector<std::vector<std::pair<double, double>>>> no_fly;
+  // ---- wind and launch spacing: top level "wind" {"speed_mps", "from_deg"} or
+  // {"speed_mps", "worst_case": true}; wind_speed_mps < 0 = not written.
+  double wind_speed_mps = -1;
+  double wind_from_deg = 0;
+  bool wind_worst_case = false;
 };
 
 struct RoutesWriteOptions {

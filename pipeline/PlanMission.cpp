@@ -18,6 +18,7 @@
 #include "geo/MissionVectors.hpp"
 #include "pipeline/CoveredCells.hpp"
 #include "pipeline/ResumePositions.hpp"
+#include "pipeline/WindAndLaunch.hpp"
 #include "plan/PlannerOptionsCheck.hpp"
 #include "plan/PlannerRegistry.hpp"
 #include "plan/RandomMaps.hpp"
@@ -156,6 +157,8 @@ void apply_resume(PlannedMission& m, const PlanOptions& o) {
       u.budget.max_time_s = usable.value;
       u.budget.max_length_cells = std::numeric_limits<double>::infinity();
     }
+    u.budget.wind_mps = 0;
+    wind_budget(u.budget, o.wind.speed_mps, u.return_to_start && u.start == u.end_cell());
     if (u.return_to_start) {
       const double home = plan::step_length(u.start, *u.home);
       if (!u.budget.fits(home, m.graph.precovered(u.start) ? 0 : 1))
@@ -288,6 +291,7 @@ plan::Fleet make_fleet(const plan::HeatGraph& graph, const geo::CellGrid& grid, 
     u.budget.departure_s = plan::departure_s(o.vehicle, altitude);
     u.budget.arrival_s = plan::arrival_s(o.vehicle, altitude);
     u.return_to_start = o.return_to_launch;
+    wind_budget(u.budget, o.wind.speed_mps, o.return_to_launch);
     // One step to a side neighbour (and back, with --return) must fit.
     const double one_step = o.return_to_launch ? 2.0 : 1.0;
     if (!u.budget.fits(one_step, 2)) {
@@ -362,7 +366,10 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     ur.start_s = tidy(uav.start_s);
     ur.covered_cells = m.metrics.uavs[v].covered_cells;
     ur.duration_s = tidy(m.metrics.uavs[v].duration_s);
-    const std::vector<double> eta = plan::waypoint_eta_s(r, uav.budget);
+    const bool wind = v < m.wind_flights.size();
+    const std::vector<double> eta = wind ? m.wind_flights[v].times.eta_s : plan::waypoint_eta_s(r, uav.budget);
+    if (wind) ur.flight_time_s = ur.duration_s, ur.worst_wind_from_deg = m.worst_flights[v].from_deg;
+    if (o.stagger_s > 0) ur.land_s = tidy(uav.start_s + m.metrics.uavs[v].duration_s), ur.hold_s = 0;
     std::vector<double> xs, ys;
     xs.reserve(r.waypoints.size());
     ys.reserve(r.waypoints.size());
@@ -394,6 +401,7 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
       ur.reward += p.reward;
       p.cum_length_m = tidy(cum * grid.cell_size_m);
       p.eta_s = tidy(uav.start_s + eta[i]);
+      if (wind) p.ground_speed_mps = tidy(m.wind_flights[v].ground_speed_mps[i]);
       ur.points.push_back(p);
     }
     // R as the sum of the rounded waypoint rewards, so every table that lists waypoints
@@ -403,6 +411,8 @@ out::RoutesDocument make_routes_document(const PlannedMission& m, const PlanOpti
     total_length_m += ur.length_m;
     doc.uavs.push_back(std::move(ur));
   }
+  if (!m.wind_flights.empty())
+    doc.wind_speed_mps = tidy(o.wind.speed_mps), doc.wind_from_deg = tidy(o.wind.from_deg), doc.wind_worst_case = o.wind.worst_case;
   doc.total_reward = tidy(total_reward);
   doc.total_length_m = tidy(total_length_m);
   if (o.sorties > 1) {
@@ -472,6 +482,12 @@ void validate(const PlanOptions& o) {
   if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, "", "--footprint applies to --covered tracks only");
   if (o.sorties > 1 && !o.resume_path.empty())
     fail(ExitCode::Usage, "", "--resume re-plans the sortie in flight; plan the later sorties with --covered and --sorties");
+  if (o.wind.speed_mps > 0 && !(o.wind.speed_mps < o.speed_mps)) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "--wind %s is at or above the cruise airspeed %.1f m/s: a leg into it cannot be flown "
+                  "(fly faster with --speed, or wait for the wind to drop)", plan::format_wind(o.wind).c_str(), o.speed_mps);
+    fail(ExitCode::Infeasible, "", buf);
+  }
   plan::validate(o.planner, o.algorithm);
 }
 
@@ -525,12 +541,14 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   if (!problems.empty())
     fail(ExitCode::Internal, o.heat_path, o.algorithm + " made an invalid plan: " + problems.front());
   m.metrics = plan::compute_metrics(m.graph, m.fleet, m.plan);
+  fly_in_wind(m, o);
   if (o.sorties > 1) {
     // Sortie s takes off when sortie s - 1 has landed, plus the turnaround.
     std::vector<double> durations;
     for (const auto& um : m.metrics.uavs) durations.push_back(um.duration_s);
     plan::schedule_sorties(m.fleet, m.uav_count, durations, o.turnaround_s);
   }
+  space_arrivals(m, o);
   m.routes = make_routes_document(m, o);
   m.separation = fleet_separation(m);
   m.routes.min_separation_m = m.separation.shared_layer && std::isfinite(m.separation.min_m) ? tidy(m.separation.min_m)
@@ -544,6 +562,15 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
                   vehicle_label(m, size_t(m.separation.b)).c_str(),
                   m.separation.min_m, m.separation.time_s);
     fail(ExitCode::Infeasible, o.heat_path, buf);
+  }
+  if (o.min_separation_m == 0 && m.separation.shared_layer && m.separation.min_m < 20) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%s and %s are %.1f m apart on one altitude layer at t = %.0f s (under 20 m): give UAVs sharing a "
+                  "launch --altitude-step or --stagger, and --min-separation to refuse such a plan",
+                  vehicle_label(m, size_t(m.separation.a)).c_str(), vehicle_label(m, size_t(m.separation.b)).c_str(),
+                  m.separation.min_m, m.separation.time_s);
+    log_warning(buf);
   }
   report_progress(progress, 1.0, "planned");
   return m;

@@ -17,6 +17,7 @@
 #include "plan/Planner.hpp"
 #include "plan/Separation.hpp"
 #include "plan/VehicleModel.hpp"
+#include "plan/Wind.hpp"
 
 namespace heatcover::pipeline {
 
@@ -73,6 +74,9 @@ struct PlanOptions {
   // have left, back to their launch cell; the others are dropped (pipeline/ResumePositions.hpp).
   std::string resume_path;
   plan::PlannerOptions planner;
+  // ---- wind and launch spacing (pipeline/WindAndLaunch.hpp)
+  // --wind: budgets bounded for this speed from any direction, times in it (plan/Wind.hpp).
+  plan::Wind wind;
 };
 
 struct CoveredSourceCount {
@@ -102,6 +106,13 @@ struct PlannedMission {
   std::vector<heatcover::Budget> uav_endurance;
   long long resumes_mission = 0;
   double resumes_at_s = -1;
+  // ---- wind and launch spacing (pipeline/WindAndLaunch.hpp)
+  // --wind: per vehicle its flight in the wind (the given direction, or its worst) and in
+  // the direction worst for it; empty without --wind.
+  std::vector<plan::WindFlight> wind_flights, worst_flights;
+  double grid_north_deg = 0;
+  // --stagger: take-offs were delayed so that arrivals at a shared launch are spaced.
+  bool launches_spaced = false;
 };
 
 // The checks of the option values and their combinations (fleet size, budgets, launches,

@@ -10,6 +10,7 @@
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/VehicleProfileFile.hpp"
+#include "pipeline/WindAndLaunch.hpp"
 #include "plan/PlannerRegistry.hpp"
 
 namespace heatcover::cli {
@@ -179,7 +180,8 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("no-return", po::bool_switch(&p.no_return), "open routes (the paper's): the way home is not budgeted; ground-station files then end with --end land or loiter")
       ("max-range", po::value(&p.max_range), "radio range / line of sight: no waypoint farther than this from its UAV's launch (e.g. 1.5km)")
       ("altitude-step", po::value(&p.altitude_step), "UAVs sharing a launch fly on layers: the k-th (from 0) at --altitude + k x this (e.g. 5m)")
-      ("stagger", po::value(&p.stagger), "UAVs sharing a launch take off one after the other, this far apart (e.g. 30s)")
+      ("stagger", po::value(&p.stagger), "UAVs sharing a launch take off one after the other, this far apart (e.g. 30s); take-offs are delayed so that their arrivals there are this far apart too")
+      ("wind", po::value(&p.wind), "plan in a steady wind: SPEED@FROM (meteorological, where it blows from: 8m/s@270deg, 15kn@NW); SPEED alone plans each route for its worst direction")
       ("min-separation", po::value(&p.min_separation), "refuse (exit 6) a plan where two UAVs on one altitude layer come closer than this at the same time (e.g. 20m)")
       ("camera-hfov", po::value(&p.camera_hfov), "camera horizontal field of view (e.g. 84deg): warns when the footprint at --altitude is smaller than a cell")
       ("camera-vfov", po::value(&p.camera_vfov), "camera vertical field of view (e.g. 62deg)")
@@ -243,6 +245,7 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm) {
     log_warning("--turnaround applies between sorties: it has no effect without --sorties 2 or more");
   if (!p.altitude_step.empty()) opt.altitude_step_m = parse_length_m(p.altitude_step, "altitude-step");
   if (!p.stagger.empty()) opt.stagger_s = parse_duration_s(p.stagger, "stagger");
+  if (vm.count("wind")) opt.wind = plan::parse_wind(p.wind);
   if (!p.min_separation.empty()) opt.min_separation_m = parse_length_m(p.min_separation, "min-separation");
   if (!p.max_range.empty()) {
     opt.max_range_m = parse_length_m(p.max_range, "max-range");
@@ -301,6 +304,7 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
     else
       std::snprintf(sep, sizeof sep, "minimum separation: no two UAVs on one altitude layer at the same time");
     lines.emplace_back(sep);
+    if (const std::string w = pipeline::wind_summary_line(m); !w.empty()) lines.push_back(w);
   }
   if (m.routes.sorties > 1) {
     const auto& r = m.routes;
@@ -332,8 +336,10 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
     const auto& uav = m.fleet.uavs[u];
     if (uav.layer_m != 0) line += ", at " + format_length(uav.budget.altitude_m);
     if (uav.start_s != 0) line += ", take-off at +" + format_duration(uav.start_s);
+    line += pipeline::wind_vehicle_text(m, u);
     lines.emplace_back(line);
   }
+  for (const auto& l : pipeline::landing_order_lines(m)) lines.push_back(l);
   return lines;
 }
 

@@ -28,6 +28,7 @@ add_library(heatcover_plan STATIC
   Top.cpp
   Transit.cpp
   Best.cpp
+  Wind.cpp
   VehicleModel.cpp
   Separation.cpp
   Sorties.cpp

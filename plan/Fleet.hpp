@@ -32,15 +32,29 @@ struct Budget {
   double departure_s = 0;  // take-off and climb
   double arrival_s = 0;    // descent and landing
   double altitude_m = 40;
+  // --wind (plan/Wind.hpp): the bound holds for a wind of wind_mps from any direction;
+  // wind_closed: the route ends where it starts (the along-wind legs cancel). The length
+  // budget is divided by wind_factor() where the fleet is made. 0 = still air.
+  double wind_mps = 0;
+  bool wind_closed = false;
+  double wind_factor() const {
+    if (wind_mps == 0) return 1;
+    if (!(wind_mps < speed_mps)) return std::numeric_limits<double>::infinity();
+    return wind_closed ? speed_mps * speed_mps / (speed_mps * speed_mps - wind_mps * wind_mps)
+                       : speed_mps / (speed_mps - wind_mps);
+  }
 
   // The most a stop-and-go adds to one leg; each leg is at least one cell long, so the
-  // bound charges it per cell of length.
+  // bound charges it per cell of length. In a wind a leg cruises at up to speed + wind.
   double stop_s() const {
-    return speed_mps * ((std::isfinite(accel_mps2) ? 1 / accel_mps2 : 0) +
-                        (std::isfinite(decel_mps2) ? 1 / decel_mps2 : 0)) / 2;
+    return (wind_mps == 0 ? speed_mps : speed_mps + wind_mps) *
+           ((std::isfinite(accel_mps2) ? 1 / accel_mps2 : 0) + (std::isfinite(decel_mps2) ? 1 / decel_mps2 : 0)) / 2;
   }
   // Seconds per cell of route length in the bound (cruise plus the stop-and-go charge).
-  double time_per_cell_s() const { return cell_size_m * ground_factor / speed_mps + stop_s(); }
+  double time_per_cell_s() const {
+    if (wind_mps == 0) return cell_size_m * ground_factor / speed_mps + stop_s();
+    return cell_size_m * ground_factor * wind_factor() / speed_mps + stop_s();
+  }
   // An upper bound of the model's flight time for any route of this length and cover.
   double time_s(double length_cells, int covered_cells) const {
     return departure_s + arrival_s + length_cells * time_per_cell_s() + hover_s * covered_cells;

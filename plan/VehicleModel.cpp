@@ -57,7 +57,8 @@ FlightTimes flight_times(const std::vector<FlightPoint>& pts, const VehicleProfi
     if (i > 0) {
       const double v0 = (i == 1 || pts[i - 1].hover) ? 0.0 : turn;
       const double v1 = (i + 1 == pts.size() || pts[i].hover) ? 0.0 : turn;
-      t += leg_time_s(pts[i].leg_m, v0, v1, v.cruise_speed_mps, v.accel_mps2, v.decel_mps2);
+      const double vmax = pts[i].ground_speed_mps > 0 ? pts[i].ground_speed_mps : v.cruise_speed_mps;
+      t += leg_time_s(pts[i].leg_m, v0, v1, vmax, v.accel_mps2, v.decel_mps2);
     }
     out.eta_s.push_back(t);
     if (pts[i].hover) t += v.hover_s;

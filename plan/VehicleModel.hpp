@@ -56,6 +56,8 @@ double arrival_s(const VehicleProfile& v, double altitude_m);
 struct FlightPoint {
   double leg_m = 0;
   bool hover = true;
+  // The leg's cruise over the ground (a wind, plan/Wind.hpp); 0 = cruise_speed_mps.
+  double ground_speed_mps = 0;
 };
 
 struct FlightTimes {

@@ -14,7 +14,7 @@ heatcover_add_gtest(pipeline_plan_tests
   LIBS heatcover_export heatcover_geo heatcover_plan heatcover_testsupport
   LABELS cli)
 heatcover_add_gtest(pipeline_plan_mission_tests
-  SOURCES PlanMissionTest.cpp VehicleProfileTest.cpp RunMissionTest.cpp
+  SOURCES PlanMissionTest.cpp VehicleProfileTest.cpp RunMissionTest.cpp WindAndLaunchTest.cpp
   LIBS heatcover_pipeline heatcover_testsupport
   LABELS unit)
 heatcover_add_gtest(pipeline_bench_tests
