@@ -145,7 +145,8 @@ void space_arrivals(PlannedMission& m, const PlanOptions& o) {
     plan::Uav& u = f.uavs[v];
     if (u.sortie > 1 && v >= uav_count) u.start_s = landing_s(m, v - uav_count) + o.turnaround_s;
     const double decel = u.budget.decel_mps2;
-    const double approach = std::isfinite(decel) ? std::sqrt(2 * sep / decel) : sep / u.budget.speed_mps;
+    // From (sep + 5 m) out: the separation with a margin for the sampling.
+    const double approach = std::isfinite(decel) ? std::sqrt(2 * (sep + 5) / decel) : (sep + 5) / u.budget.speed_mps;
     const LaunchEvents e = events(m, v, approach);
     std::vector<LaunchEvents> pe;
     std::vector<double> ps;

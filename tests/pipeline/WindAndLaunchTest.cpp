@@ -167,7 +167,9 @@ TEST(WindAndLaunch, ArrivalsAtASharedLaunchAreSpaced) {
       }
     }
     // Accepted with --min-separation: no two UAVs on one layer closer than 20 m.
-    if (m.separation.shared_layer) EXPECT_GE(m.separation.min_m, 20.0);
+    if (m.separation.shared_layer) {
+      EXPECT_GE(m.separation.min_m, 20.0);
+    }
     const auto lines = pipeline::landing_order_lines(m);
     ASSERT_EQ(lines.size(), 1u);
     EXPECT_EQ(lines[0].rfind("landing order at row 6 col 7: uav ", 0), 0u) << lines[0];
