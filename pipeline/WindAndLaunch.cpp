@@ -77,6 +77,7 @@ void wind_budget(plan::Budget& b, double wind_mps, bool closed) {
   if (!(wind_mps > 0)) return;
   b.wind_mps = wind_mps;
   b.wind_closed = closed;
+  b.wind_extra_s_per_m = plan::wind_extra_s_per_m(b.speed_mps, wind_mps, closed);
   if (std::isfinite(b.max_length_cells)) b.max_length_cells /= b.wind_factor();
 }
 
@@ -203,10 +204,10 @@ std::string wind_summary_line(const PlannedMission& m) {
   const plan::Budget& b = m.fleet.uavs.front().budget;
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "wind %.1f m/s%s: budgets hold for it from any direction (cruise time at most x%.2f of still air), "
-                "times and etas %s",
+                "wind %.1f m/s%s: budgets hold for it from any direction (at most %.1f s more per km, a still-air "
+                "length x%.2f), times and etas %s",
                 b.wind_mps, m.routes.wind_worst_case ? "" : (" from " + std::to_string(int(std::lround(m.routes.wind_from_deg))) + " deg").c_str(),
-                b.wind_factor(), m.routes.wind_worst_case ? "in each route's worst direction" : "in that wind");
+                1000 * b.wind_extra_s_per_m, b.wind_factor(), m.routes.wind_worst_case ? "in each route's worst direction" : "in that wind");
   return buf;
 }
 

@@ -32,11 +32,13 @@ struct Budget {
   double departure_s = 0;  // take-off and climb
   double arrival_s = 0;    // descent and landing
   double altitude_m = 40;
-  // --wind (plan/Wind.hpp): the bound holds for a wind of wind_mps from any direction;
-  // wind_closed: the route ends where it starts (the along-wind legs cancel). The length
-  // budget is divided by wind_factor() where the fleet is made. 0 = still air.
+  // --wind (plan/Wind.hpp): the bound holds for a wind of wind_mps from any direction.
+  // Times: wind_extra_s_per_m more per ground metre than in still air. Lengths (a still-air
+  // length budget): wind_factor() still-air metres per ground metre at most, wind_closed when
+  // the route ends where it starts; the fleet's max_length_cells is divided by it. 0 = still air.
   double wind_mps = 0;
   bool wind_closed = false;
+  double wind_extra_s_per_m = 0;
   double wind_factor() const {
     if (wind_mps == 0) return 1;
     if (!(wind_mps < speed_mps)) return std::numeric_limits<double>::infinity();
@@ -45,15 +47,16 @@ struct Budget {
   }
 
   // The most a stop-and-go adds to one leg; each leg is at least one cell long, so the
-  // bound charges it per cell of length. In a wind a leg cruises at up to speed + wind.
+  // bound charges it per cell of length.
   double stop_s() const {
-    return (wind_mps == 0 ? speed_mps : speed_mps + wind_mps) *
-           ((std::isfinite(accel_mps2) ? 1 / accel_mps2 : 0) + (std::isfinite(decel_mps2) ? 1 / decel_mps2 : 0)) / 2;
+    return speed_mps * ((std::isfinite(accel_mps2) ? 1 / accel_mps2 : 0) +
+                        (std::isfinite(decel_mps2) ? 1 / decel_mps2 : 0)) / 2;
   }
-  // Seconds per cell of route length in the bound (cruise plus the stop-and-go charge).
+  // Seconds per cell of route length in the bound (cruise plus the stop-and-go charge, plus
+  // the wind's).
   double time_per_cell_s() const {
     if (wind_mps == 0) return cell_size_m * ground_factor / speed_mps + stop_s();
-    return cell_size_m * ground_factor * wind_factor() / speed_mps + stop_s();
+    return cell_size_m * ground_factor / speed_mps + stop_s() + cell_size_m * ground_factor * wind_extra_s_per_m;
   }
   // An upper bound of the model's flight time for any route of this length and cover.
   double time_s(double length_cells, int covered_cells) const {

@@ -34,7 +34,8 @@ bool same_budget(const Budget& a, const Budget& b) {
          a.cell_size_m == b.cell_size_m && a.speed_mps == b.speed_mps && a.hover_s == b.hover_s &&
          a.ground_factor == b.ground_factor && a.accel_mps2 == b.accel_mps2 && a.decel_mps2 == b.decel_mps2 &&
          a.turn_speed_mps == b.turn_speed_mps && a.departure_s == b.departure_s && a.arrival_s == b.arrival_s &&
-         a.altitude_m == b.altitude_m && a.wind_mps == b.wind_mps && a.wind_closed == b.wind_closed;
+         a.altitude_m == b.altitude_m && a.wind_mps == b.wind_mps && a.wind_closed == b.wind_closed &&
+         a.wind_extra_s_per_m == b.wind_extra_s_per_m;
 }
 
 PlannerOptions share(const PlannerOptions& o, double fraction) {

@@ -1,5 +1,6 @@
 #include "plan/Wind.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -93,6 +94,29 @@ double wind_time_factor(double va, double wind, bool closed) {
   if (wind == 0) return 1;
   if (!(wind < va)) return INFINITY;
   return closed ? va * va / (va * va - wind * wind) : va / (va - wind);
+}
+
+double wind_extra_s_per_m(double va, double wind, bool closed) {
+  if (wind == 0) return 0;
+  if (!(wind < va)) return INFINITY;
+  const double h0 = 1 / (va - wind) - 1 / va;
+  if (!closed) return h0;
+  // max over phi in [0, pi] (h is symmetric) of h(phi) - a cos(phi) at a = h0 / 2, sampled,
+  // plus the most the function can rise between two samples (its largest sampled slope).
+  const int n = 7200;
+  const double a = h0 / 2, step = kPi / n;
+  auto f = [&](double phi) {
+    const double s = std::sin(phi), g = std::sqrt(va * va - wind * wind * s * s) - wind * std::cos(phi);
+    return std::max(0.0, 1 / g - 1 / va) - a * std::cos(phi);
+  };
+  double best = f(0), slope = 0, prev = best;
+  for (int k = 1; k <= n; ++k) {
+    const double y = f(k * step);
+    best = std::max(best, y);
+    slope = std::max(slope, std::fabs(y - prev) / step);
+    prev = y;
+  }
+  return best + 2 * slope * step + 1e-12;
 }
 
 WindFlight route_wind_flight(const Route& route, const Budget& b, double wind, double from_deg, double grid_north_deg) {

@@ -10,12 +10,21 @@
 // g = sqrt(va^2 - wc^2) + wa. With W < va every leg can be flown; with W >= va the legs
 // into the wind cannot (refused, ExitCode::Infeasible).
 //
-// Budget bound: d / g = d (sqrt(va^2 - wc^2) - wa) / (va^2 - W^2). Over a closed route the
-// along-track terms cancel (their sum is W times the route's net displacement along the
-// wind, 0), so its cruise time is at most L va / (va^2 - W^2) for a wind from any direction:
-// the still-air time times va^2 / (va^2 - W^2) (1.40 at 8 m/s against 15 m/s). An open route
-// is bounded by L / (va - W), the factor va / (va - W). A leg accelerates to its own ground
-// speed, at most va + W, so the stop-and-go charge uses va + W (Budget::time_per_cell_s).
+// Budget bounds, for a wind of speed W from any direction (the planners' budgets do not
+// know the legs' directions):
+// - A length endurance is still air: a leg of d ground metres is worth d va / g. As
+//   va / g = va (sqrt(va^2 - wc^2) - wa) / (va^2 - W^2) and, over a closed route, the
+//   along-track terms cancel (their sum is W times the net displacement along the wind, 0),
+//   a closed route of L ground metres is worth at most L va^2 / (va^2 - W^2) (x1.40 at 8 m/s
+//   against 15 m/s); an open one at most L va / (va - W).
+// - Times: a leg's speed profile capped at g instead of va is, at every point, min(its
+//   still-air speed, g), so the leg takes at most d max(0, 1/g - 1/va) longer than in still
+//   air (never shorter: the accelerations cap a short leg below va anyway). Over a closed
+//   route the largest length-weighted mean of h = max(0, 1/g - 1/va) whose directions sum
+//   to nothing is at most min_a max_phi (h(phi) - a cos phi) (weak duality, any a); at
+//   a = h(0) / 2 that is h(0) / 2 = W / (2 va (va - W)) seconds per metre (a route half
+//   into the wind and half with it), evaluated on a fine grid of directions with a margin;
+//   an open route: h(0) = W / (va (va - W)).
 #include <string>
 #include <vector>
 
@@ -42,8 +51,12 @@ std::string format_wind(const Wind& w);
 // cannot be flown.
 double ground_speed_mps(double airspeed_mps, double wind_mps, double from_deg, double track_deg);
 
-// The bound's factor over still air (above): 1 without wind, +inf when wind >= airspeed.
+// The still-air length a ground metre is worth at most (above): 1 without wind, +inf when
+// wind >= airspeed.
 double wind_time_factor(double airspeed_mps, double wind_mps, bool closed_route);
+// The most a wind adds to the flight time per ground metre over still air (above), s/m;
+// +inf when wind >= airspeed.
+double wind_extra_s_per_m(double airspeed_mps, double wind_mps, bool closed_route);
 
 // A route flown in a wind from from_deg: the vehicle model's times (plan/VehicleModel.hpp)
 // with each leg's cruise capped at its ground speed, the ground speed of the leg arriving

@@ -116,3 +116,8 @@ heatcover_add_gtest(pipeline_swellendam_tests
   LIBS heatcover_testsupport
   LABELS cli integration long
   FIXTURES swellendam)
+heatcover_add_gtest(pipeline_wind_launch_tests
+  SOURCES WindLaunchCommandTest.cpp
+  LIBS heatcover_testsupport GDAL::GDAL
+  LABELS cli
+  FIXTURES haiti)

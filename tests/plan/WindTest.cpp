@@ -138,6 +138,7 @@ TEST(Wind, BudgetBoundHoldsFromAnyDirection) {
     b.departure_s = 10, b.arrival_s = 20;
     b.wind_mps = speed(rng);
     b.wind_closed = closed;
+    b.wind_extra_s_per_m = wind_extra_s_per_m(15, b.wind_mps, closed);
     const Route r = random_route(rng, closed);
     const WindFlight f = route_wind_flight(r, b, b.wind_mps, dir(rng), dir(rng));
     ASSERT_TRUE(f.flyable);
@@ -152,11 +153,20 @@ TEST(Wind, TimeFactor) {
   EXPECT_NEAR(wind_time_factor(15, 8, true), 225.0 / 161, 1e-12);
   EXPECT_NEAR(wind_time_factor(15, 8, false), 15.0 / 7, 1e-12);
   EXPECT_EQ(wind_time_factor(15, 15, true), kInf);
+  // Extra seconds per metre: half the headwind leg's for a closed route (half into the wind
+  // and half with it), the headwind leg's for an open one.
+  const double h0 = 1.0 / 7 - 1.0 / 15;
+  EXPECT_EQ(wind_extra_s_per_m(15, 0, true), 0);
+  EXPECT_GE(wind_extra_s_per_m(15, 8, true), h0 / 2);
+  EXPECT_LE(wind_extra_s_per_m(15, 8, true), h0 / 2 * 1.01);
+  EXPECT_DOUBLE_EQ(wind_extra_s_per_m(15, 8, false), h0);
+  EXPECT_EQ(wind_extra_s_per_m(15, 16, true), kInf);
   Budget b = paper_budget();
   const double still = b.time_per_cell_s();
   b.wind_mps = 8;
   b.wind_closed = true;
-  EXPECT_NEAR(b.time_per_cell_s(), still * 225.0 / 161, 1e-12);
+  b.wind_extra_s_per_m = wind_extra_s_per_m(15, 8, true);
+  EXPECT_NEAR(b.time_per_cell_s(), still + 40 * b.wind_extra_s_per_m, 1e-12);
 }
 
 TEST(Wind, ParsesSpeedAndDirection) {
