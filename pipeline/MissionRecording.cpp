@@ -45,6 +45,13 @@ std::string plan_options_json(const PlanOptions& o, const std::string& extra_mem
   j.Add("altitude_step_m", o.altitude_step_m);
   j.Add("stagger_s", o.stagger_s);
   j.Add("min_separation_m", o.min_separation_m);
+  if (o.wind.speed_mps > 0) {  // --wind only: records without it stay as they were
+    CPLJSONObject w;
+    w.Add("speed_mps", o.wind.speed_mps);
+    if (o.wind.worst_case) w.Add("worst_case", true);
+    else w.Add("from_deg", o.wind.from_deg);
+    j.Add("wind", w);
+  }
   CPLJSONObject v;
   v.Add("name", o.vehicle.name);
   const auto num = [&](const char* key, double x) {
