@@ -249,6 +249,16 @@ struct Reader {
   }
 };
 
+// The top-level "wind" member (--wind), when there is one.
+void read_wind(const Reader& rd, const CPLJSONObject& root, RoutesDocument& doc) {
+  const CPLJSONObject w = root.GetObj("wind");
+  if (!w.IsValid() || w.GetType() != CPLJSONObject::Type::Object) return;
+  doc.wind_speed_mps = rd.number(w, "speed_mps", "collection: wind");
+  if (doc.wind_speed_mps < 0) rd.bad("collection: wind: speed_mps must not be negative");
+  doc.wind_worst_case = w.GetBool("worst_case", false);
+  doc.wind_from_deg = rd.number(w, "from_deg", "collection: wind", !doc.wind_worst_case);
+}
+
 }  // namespace
 
 RoutesDocument read_routes_geojson(const std::string& path) {
@@ -309,15 +319,7 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       v.push_back(d);
     }
   }
-  {
-    const CPLJSONObject w = root.GetObj("wind");
-    if (w.IsValid() && w.GetType() == CPLJSONObject::Type::Object) {
-      doc.wind_speed_mps = rd.number(w, "speed_mps", "collection: wind");
-      if (doc.wind_speed_mps < 0) rd.bad("collection: wind: speed_mps must not be negative");
-      doc.wind_worst_case = w.GetBool("worst_case", false);
-      doc.wind_from_deg = rd.number(w, "from_deg", "collection: wind", !doc.wind_worst_case);
-    }
-  }
+  read_wind(rd, root, doc);
   const CPLJSONArray zones = root.GetArray("no_fly");
   if (zones.IsValid()) {
     for (int z = 0; z < zones.Size(); ++z) {

@@ -183,3 +183,52 @@ TEST(RoutesGeoJson, ReaderRefusesALineApartFromItsWaypoints) {
     }
   }
 }
+
+// The wind and launch-spacing members (--wind, --stagger): written only when set, read back,
+// and a broken wind member refused naming it.
+TEST(RoutesGeoJson, WindAndLandingMembersRoundTrip) {
+  const std::string dir = test::temp_dir("routes-wind");
+  RoutesDocument in = sample_document();
+  in.wind_speed_mps = 8;
+  in.wind_from_deg = 270;
+  for (auto& u : in.uavs) {
+    u.flight_time_s = u.duration_s;
+    u.worst_wind_from_deg = 95.5;
+    u.land_s = u.start_s + u.duration_s;
+    u.hold_s = 0;
+    for (size_t i = 0; i < u.points.size(); ++i) u.points[i].ground_speed_mps = i ? 7.25 : 0;
+  }
+  write_routes_geojson(in, dir + "/wind.geojson", {});
+  const RoutesDocument back = read_routes_geojson(dir + "/wind.geojson");
+  EXPECT_DOUBLE_EQ(back.wind_speed_mps, 8);
+  EXPECT_DOUBLE_EQ(back.wind_from_deg, 270);
+  EXPECT_FALSE(back.wind_worst_case);
+  ASSERT_EQ(back.uavs.size(), in.uavs.size());
+  EXPECT_DOUBLE_EQ(back.uavs[0].worst_wind_from_deg, 95.5);
+  EXPECT_DOUBLE_EQ(back.uavs[0].land_s, in.uavs[0].land_s);
+  EXPECT_DOUBLE_EQ(back.uavs[0].hold_s, 0);
+  EXPECT_DOUBLE_EQ(back.uavs[0].points[1].ground_speed_mps, 7.25);
+  // Without them, none is written or read.
+  write_routes_geojson(sample_document(), dir + "/calm.geojson", {});
+  const std::string calm = test::read_file(dir + "/calm.geojson");
+  for (const char* key : {"wind", "flight_time_s", "ground_speed_mps", "land_s", "hold_s"})
+    EXPECT_EQ(calm.find(key), std::string::npos) << key;
+  EXPECT_LT(read_routes_geojson(dir + "/calm.geojson").wind_speed_mps, 0);
+  // A wind without a direction must say it is the worst case; a negative speed is refused.
+  std::string text = test::read_file(dir + "/wind.geojson");
+  const std::string member = "\"wind\": { \"speed_mps\": 8.0, \"from_deg\": 270.0 }";
+  const auto pos = text.find(member);
+  ASSERT_NE(pos, std::string::npos) << text.substr(0, 600);
+  for (const std::string bad : {"\"wind\": { \"speed_mps\": 8.0 }", "\"wind\": { \"speed_mps\": -8.0, \"from_deg\": 270.0 }"}) {
+    std::string t = text;
+    t.replace(pos, member.size(), bad);
+    std::ofstream(dir + "/bad.geojson") << t;
+    try {
+      read_routes_geojson(dir + "/bad.geojson");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ExitCode::Data);
+      EXPECT_NE(std::string(e.what()).find("wind"), std::string::npos) << e.what();
+    }
+  }
+}
