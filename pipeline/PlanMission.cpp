@@ -482,6 +482,8 @@ void validate(const PlanOptions& o) {
   if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, "", "--footprint applies to --covered tracks only");
   if (o.sorties > 1 && !o.resume_path.empty())
     fail(ExitCode::Usage, "", "--resume re-plans the sortie in flight; plan the later sorties with --covered and --sorties");
+  if (!(o.wind.speed_mps >= 0) || !std::isfinite(o.wind.speed_mps) || !(o.wind.from_deg >= 0 && o.wind.from_deg < 360))
+    fail(ExitCode::Usage, "", "--wind: the speed must not be negative and the direction must be from 0 to 360 degrees");
   if (o.wind.speed_mps > 0 && !(o.wind.speed_mps < o.speed_mps)) {
     char buf[240];
     std::snprintf(buf, sizeof buf, "--wind %s is at or above the cruise airspeed %.1f m/s: a leg into it cannot be flown "

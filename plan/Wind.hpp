@@ -1,7 +1,7 @@
 #pragma once
-// Flight in a steady wind (--wind): the wind triangle per leg, the factor by which the
-// planners' budget bound grows, and a route's times in a wind from one direction or from
-// the direction that makes it longest.
+// Flight in a steady wind (--wind): the wind triangle per leg, how much the planners'
+// budget bounds grow, and a route's times in a wind from one direction or from the
+// direction that makes it longest.
 //
 // Directions are meteorological: from_deg is where the wind blows from, clockwise from true
 // north (270 = a west wind, blowing towards the east). On a leg of true track b flown at

@@ -139,6 +139,11 @@ TEST(WindAndLaunch, ImpossibleHeadwindIsRefused) {
   }
   o.wind = plan::parse_wind("15m/s");
   EXPECT_THROW(pipeline::validate(o), Error);
+  // Values only a library caller can give: usage errors.
+  o.wind = plan::Wind{-1, 90, false};
+  EXPECT_NE(test::usage_error([&] { pipeline::validate(o); }).find("--wind"), std::string::npos);
+  o.wind = plan::Wind{5, 361, false};
+  EXPECT_NE(test::usage_error([&] { pipeline::validate(o); }).find("--wind"), std::string::npos);
 }
 
 TEST(WindAndLaunch, ArrivalsAtASharedLaunchAreSpaced) {
