@@ -240,9 +240,14 @@ TEST_F(FlyAsExported, RangeLayersStaggerSeparationAndCamera) {
   const auto uavs = read_routes(routes, 2, &min_sep);
   ASSERT_EQ(uavs.size(), 6u);
   for (size_t k = 0; k < 6; ++k) {
-    // Three UAVs per site: layers 0, 5, 10 m and take-offs 30 s apart.
+    // Three UAVs per site: layers 0, 5, 10 m; take-offs at least 30 s apart, the k-th no
+    // earlier than k x 30 s (later where that spaces the arrivals back at the site).
     EXPECT_DOUBLE_EQ(uavs[k].layer, 5.0 * (k % 3)) << k;
-    EXPECT_DOUBLE_EQ(uavs[k].start, 30.0 * (k % 3)) << k;
+    if (k % 3 == 0) {
+      EXPECT_DOUBLE_EQ(uavs[k].start, 0) << k;
+    }
+    EXPECT_GE(uavs[k].start, 30.0 * (k % 3) - 1e-9) << k;
+    for (size_t j = k - k % 3; j < k; ++j) EXPECT_GE(std::fabs(uavs[k].start - uavs[j].start), 30 - 1e-3) << k << " " << j;
     EXPECT_NEAR(uavs[k].pts.front().eta, uavs[k].start + 5 + (40 + uavs[k].layer) / 2.5, 1e-3);
     // Every waypoint within 1.2 km of the launch, measured on the sphere.
     for (const auto& w : uavs[k].pts)
