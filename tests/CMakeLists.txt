@@ -92,14 +92,23 @@ add_subdirectory(pipeline)
 add_subdirectory(robustness)
 add_subdirectory(qgis)
 
-# The README's shell examples, run as written on the bundled sample in one scratch folder
-# (tests/tools/doc_examples.py: ```sh blocks in order; `<!-- example: ... -->` comments
-# above a block say what is skipped and why, or name an input no earlier block writes).
-add_test(NAME DocExamples.Readme
+# The shell examples of the README and of every page of docs/, run as written on the bundled
+# sample in one scratch folder (tests/tools/doc_examples.py: ```sh blocks in order; `<!--
+# example: ... -->` comments above a block say what is skipped and why, or name an input no
+# earlier block writes). The pages run in this order, as a reader would go through them (a
+# page uses the heat raster, routes and record of the pages before it); any other page of
+# docs/ runs after them, by name.
+set(HEATCOVER_DOC_PAGES info tile classify samples plan sorties missions-over-time export render run
+    missions bench large-imagery mission-record qgis)
+set(doc_args --doc ${CMAKE_SOURCE_DIR}/README.md)
+foreach(page ${HEATCOVER_DOC_PAGES})
+  list(APPEND doc_args --doc ${CMAKE_SOURCE_DIR}/docs/${page}.md)
+endforeach()
+add_test(NAME DocExamples.ReadmeAndDocs
   COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_examples.py
-          --doc ${CMAKE_SOURCE_DIR}/README.md --heatcover $<TARGET_FILE:heatcover>
-          --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/readme-examples)
-set_tests_properties(DocExamples.Readme PROPERTIES LABELS "cli;long" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S} COST 1000
+          ${doc_args} --pages ${CMAKE_SOURCE_DIR}/docs --heatcover $<TARGET_FILE:heatcover>
+          --repo ${CMAKE_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/doc-examples)
+set_tests_properties(DocExamples.ReadmeAndDocs PROPERTIES LABELS "cli;long" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S} COST 1000
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # ... and the runner itself runs, skips and reports a failing example as such.
 add_test(NAME DocExamples.FailingExampleFails

@@ -1,6 +1,6 @@
-// The README, the help texts and the tool agree: each test runs what a newcomer would
-// (a README example, a documented key, a documented file or layer name) and checks the
-// tool does what the text says. On the bundled Haiti sample with its trained model
+// The documentation (README.md and the pages of docs/), the help texts and the tool agree:
+// each test runs what a newcomer would (an example, a documented key, a documented file or
+// layer name) and checks the tool does what the page that says it says. On the bundled Haiti sample with its trained model
 // (support/HaitiFixture.hpp) and small synthetic inputs.
 #include <cpl_json.h>
 #include <gdal_priv.h>
@@ -30,11 +30,24 @@ const std::string kLaunch = std::string(HEATCOVER_SAMPLES) + "/haiti/launch.geoj
 
 std::string readme() { return test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/README.md"); }
 
+// A page of the manual, docs/<name>.md.
+std::string page(const std::string& name) {
+  return test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/docs/" + name + ".md");
+}
+
+// README.md and every page of docs/, one after the other (for what no page may say).
+std::string all_docs() {
+  std::string text = readme();
+  for (const auto& e : fs::directory_iterator(std::string(HEATCOVER_SOURCE_DIR) + "/docs"))
+    if (e.path().extension() == ".md") text += test::read_file(e.path().string());
+  return text;
+}
+
 std::string q(const std::string& s) { return test::shell_quote(s); }
 
-// The README line that starts with `prefix` (inside a code block), whitespace-split.
-std::vector<std::string> readme_command(const std::string& prefix) {
-  std::istringstream in(readme());
+// The line of `text` that starts with `prefix` (inside a code block), whitespace-split.
+std::vector<std::string> doc_command(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
   std::string line;
   while (std::getline(in, line))
     if (line.rfind(prefix, 0) == 0) {
@@ -92,10 +105,10 @@ std::string black_corner_copy(const std::string& dir) {
 
 }  // namespace
 
-// 1. The README's plan example: its launch point lies inside the bundled scene.
+// 1. The plan page's example (docs/plan.md): its launch point lies inside the bundled scene.
 TEST(ReadmeAgrees, PlanExampleRunsOnTheSample) {
-  std::vector<std::string> cmd = readme_command("heatcover plan heat.tif -o routes.geojson --uavs");
-  ASSERT_GT(cmd.size(), 3u) << "README has no `heatcover plan heat.tif -o routes.geojson --uavs` example";
+  std::vector<std::string> cmd = doc_command(page("plan"), "heatcover plan heat.tif -o routes.geojson --uavs");
+  ASSERT_GT(cmd.size(), 3u) << "docs/plan.md has no `heatcover plan heat.tif -o routes.geojson --uavs` example";
   const std::string dir = test::temp_dir("readme-plan");
   std::vector<std::string> args(cmd.begin() + 1, cmd.end());
   for (auto& a : args) {
@@ -108,7 +121,7 @@ TEST(ReadmeAgrees, PlanExampleRunsOnTheSample) {
   EXPECT_TRUE(test::file_exists(dir + "/routes.geojson"));
 }
 
-// 2. The render text names the colours of export/Palette.hpp.
+// 2. The render page (docs/render.md) names the colours of export/Palette.hpp.
 TEST(ReadmeAgrees, HeatColoursAreThePalettes) {
   const out::Rgb low = out::heat_colour(0), high = out::heat_colour(1);
   EXPECT_EQ(low.r, 255);  // pale yellow
@@ -116,10 +129,10 @@ TEST(ReadmeAgrees, HeatColoursAreThePalettes) {
   EXPECT_EQ(low.b, 204);
   EXPECT_EQ(high.r, 128);  // dark red
   EXPECT_EQ(high.g, 0);
-  const std::string text = readme();
+  const std::string text = page("render");
   EXPECT_NE(text.find("pale yellow 0 = nobody"), std::string::npos);
   EXPECT_NE(text.find("dark red 1 = people in danger"), std::string::npos);
-  EXPECT_EQ(text.find("dark blue 0"), std::string::npos);
+  EXPECT_EQ(all_docs().find("dark blue 0"), std::string::npos);
 }
 
 // 4. --cv-block: the help's default and its meaning.
@@ -136,7 +149,7 @@ TEST(ReadmeAgrees, CvBlockHelpSaysWhatZeroMeans) {
   EXPECT_EQ(entry.find("0 = single cells"), std::string::npos) << entry;
 }
 
-// 5. missions --show: the members the README names.
+// 5. missions --show: the members docs/missions.md names.
 TEST(ReadmeAgrees, MissionsShowHasTheDocumentedMembers) {
   const std::string dir = test::write_sample_inputs(test::temp_dir("readme-missions"), 2);
   const std::string record = dir + "/mission.gpkg";
@@ -146,14 +159,14 @@ TEST(ReadmeAgrees, MissionsShowHasTheDocumentedMembers) {
   CPLJSONDocument doc;
   ASSERT_TRUE(doc.LoadMemory(r.out));
   const CPLJSONObject root = doc.GetRoot();
-  // The mission row's columns at the top level, as the README now says; no `mission` key.
+  // The mission row's columns at the top level, as docs/missions.md says; no `mission` key.
   EXPECT_EQ(root.GetInteger("id"), 1);
   EXPECT_FALSE(root.GetString("created_utc").empty());
   EXPECT_FALSE(root.GetObj("mission").IsValid());
   EXPECT_EQ(root.GetObj("command_line").GetType(), CPLJSONObject::Type::Array);
   EXPECT_TRUE(root.GetObj("inputs").IsValid());
   EXPECT_TRUE(root.GetObj("uavs").IsValid());
-  const std::string text = readme();
+  const std::string text = page("missions");
   EXPECT_NE(text.find("the columns of the mission's row of the `mission` table as its\ntop-level members"),
             std::string::npos);
 }
@@ -169,7 +182,7 @@ TEST(ReadmeAgrees, ExportPlanNamesAreTheHelps) {
   EXPECT_NE(help.out.find("-o mission.plan writes mission-uav1.plan, mission-uav2.plan"), std::string::npos)
       << help.out;
   EXPECT_EQ(help.out.find("OUT-uav<K>"), std::string::npos) << help.out;
-  EXPECT_NE(readme().find("mission-uav1.plan, mission-uav2.plan"), std::string::npos);
+  EXPECT_NE(page("export").find("mission-uav1.plan, mission-uav2.plan"), std::string::npos);
   const auto run_help = test::run_heatcover({"run", "--help"});
   EXPECT_NE(run_help.out.find("uav<K>-<site>.plan"), std::string::npos) << run_help.out;
 }
@@ -184,8 +197,8 @@ TEST(ReadmeAgrees, WebMercatorGridWarnsWithItsScaleError) {
   // The larger of the two axes: north-south, 1 / cos(18.51 deg) x a / M(18.51 deg) - 1 on WGS 84
   // (the east-west error is 5.45%).
   EXPECT_NEAR(std::stod(m[1]), 6.06, 0.05);
-  // The README quotes the same figure.
-  EXPECT_NE(readme().find("-t_srs EPSG:3857 has a scale error of " + std::string(m[1]) + "%"), std::string::npos);
+  // docs/cell-grid.md quotes the same figure.
+  EXPECT_NE(page("cell-grid").find("-t_srs EPSG:3857 has a scale error of " + std::string(m[1]) + "%"), std::string::npos);
   // The UTM zone of the sample: no warning.
   const auto utm = test::run_heatcover({"info", kImage, "-t_srs", "EPSG:32618"});
   ASSERT_EQ(utm.exit_code, 0) << utm.err;
@@ -229,11 +242,11 @@ TEST(SrcNodata, ClassifyAndRunTakeItAsTileDoes) {
                                 " \"SELECT DISTINCT f_table_name FROM layer_styles\"");
   EXPECT_EQ(styles.out, "classes\n") << styles.err;
 
-  // 3. The README's keys of run's report.json (no labels here: plan totals only).
+  // 3. The keys of run's report.json that docs/run.md gives (no labels here: plan totals only).
   const CPLJSONObject report = load_json(out + "/report.json");
   EXPECT_GT(report.GetDouble("plan/total_reward"), 0);
   EXPECT_FALSE(report.GetObj("classify").IsValid());
-  EXPECT_NE(readme().find("`jq .plan.total_reward report.json`"), std::string::npos);
+  EXPECT_NE(page("run").find("`jq .plan.total_reward report.json`"), std::string::npos);
 }
 
 // Bad values of the new option: usage errors, nothing written.
@@ -251,7 +264,7 @@ TEST(SrcNodata, BadValueIsAUsageError) {
   EXPECT_TRUE(test::list_dir(dir).empty());
 }
 
-// 3. run trained on labels: the classify report sits under `classify`, as the README says.
+// 3. run trained on labels: the classify report sits under `classify`, as docs/run.md says.
 TEST(ReadmeAgrees, RunReportHoldsTheClassifySummaryWhereTheReadmeSays) {
   const std::string out = test::temp_dir("run-report") + "/mission";
   auto r = test::run_heatcover({"run", kImage, "--labels", test::haiti().small_labels, "--launch-file", kLaunch,
@@ -260,7 +273,7 @@ TEST(ReadmeAgrees, RunReportHoldsTheClassifySummaryWhereTheReadmeSays) {
   const CPLJSONObject report = load_json(out + "/report.json");
   EXPECT_FALSE(report.GetString("classify/summary").empty());
   EXPECT_GT(report.GetDouble("plan/total_reward"), 0);
-  EXPECT_NE(readme().find("(`jq .classify.summary report.json`)"), std::string::npos);
+  EXPECT_NE(page("run").find("(`jq .classify.summary report.json`)"), std::string::npos);
 }
 
 // 10. run has no -of to honour: refused before any work, nothing written.
@@ -311,7 +324,7 @@ TEST(BuildOptions, EveryOptionIsUsed) {
     EXPECT_GE(uses, 2u) << name << " is declared but never read";
   }
   EXPECT_GE(options, 3);
-  EXPECT_EQ(readme().find("HEATCOVER_BUILD_BENCH"), std::string::npos);
+  EXPECT_EQ(all_docs().find("HEATCOVER_BUILD_BENCH"), std::string::npos);
 }
 
 // 12. BENCHMARKS.md names the sample's grid rows x cols, as the tool prints it.
@@ -417,13 +430,16 @@ TEST(OptionDeclarations, RecordAlwaysMeansAppend) {
   }
 }
 
-// 16. The README's command table: one row per command, its input written positionally.
+// 16. The README's command table: one row per command, its input written positionally,
+// linked to the command's page, which exists.
 TEST(ReadmeAgrees, CommandTableNamesEveryCommand) {
   const std::string text = readme();
-  const auto table = text.find("| command | input (positional) | output | option groups |");
+  const auto table = text.find("| command | input (positional) | output | what it does |");
   ASSERT_NE(table, std::string::npos);
   const std::string rows = text.substr(table, text.find("\n\n", table) - table);
-  for (const char* c : {"info", "tile", "classify", "plan", "export", "render", "run", "missions", "bench"})
-    EXPECT_NE(rows.find(std::string("| `") + c + "` |"), std::string::npos) << c;
-  EXPECT_EQ(text.find("missions --record"), std::string::npos);
+  for (const std::string c : {"info", "tile", "classify", "plan", "export", "render", "run", "missions", "bench"}) {
+    EXPECT_NE(rows.find("| [`" + c + "`](docs/" + c + ".md) |"), std::string::npos) << c;
+    EXPECT_TRUE(test::file_exists(std::string(HEATCOVER_SOURCE_DIR) + "/docs/" + c + ".md")) << c;
+  }
+  EXPECT_EQ(all_docs().find("missions --record"), std::string::npos);
 }

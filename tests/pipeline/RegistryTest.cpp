@@ -1,6 +1,6 @@
 // The registries seen from outside: run's outputs table (pipeline/RunOutputs.hpp) is
 // consistent with the export formats, and every list a user reads (plan --help, bench
-// helps, export --help and --formats, run --help, the README, the QGIS plugin's choices)
+// helps, export --help and --formats, run --help, the pages of docs/, the QGIS plugin's choices)
 // names exactly what is registered.
 #include <gtest/gtest.h>
 
@@ -21,11 +21,14 @@ using namespace heatcover::pipeline;
 
 namespace {
 
-std::string readme() { return test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/README.md"); }
+// A page of the manual, docs/<name>.md.
+std::string page(const std::string& name) {
+  return test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/docs/" + name + ".md");
+}
 
-// The README from the heading `title` to the next heading of the same or a higher level.
-std::string readme_section(const std::string& title) {
-  const std::string text = readme();
+// The page from the heading `title` to the next heading of the same or a higher level.
+std::string doc_section(const std::string& name, const std::string& title) {
+  const std::string text = page(name);
   const size_t start = text.find("\n" + title + "\n");
   if (start == std::string::npos) return "";
   const size_t level = title.find(' ');
@@ -34,8 +37,8 @@ std::string readme_section(const std::string& title) {
   return text.substr(start, end == std::string::npos ? std::string::npos : end - start);
 }
 
-std::string readme_line(const std::string& prefix) {
-  const std::string text = readme();
+std::string doc_line(const std::string& name, const std::string& prefix) {
+  const std::string text = page(name);
   const size_t at = text.find(prefix);
   if (at == std::string::npos) return "";
   return text.substr(at, text.find('\n', at) - at);
@@ -108,11 +111,12 @@ TEST(RunOutputs, AMissingOutputIsAnInternalErrorNamingTheFile) {
 TEST(RunOutputs, RunHelpAndTheReadmeListEveryOutput) {
   const auto help = test::run_heatcover({"run", "--help"});
   ASSERT_EQ(help.exit_code, 0) << help.err;
-  const std::string section = readme_section("### heatcover run");
+  // docs/run.md's table of the files written.
+  const std::string section = doc_section("run", "## Files written");
   ASSERT_FALSE(section.empty());
   for (const auto& o : run_outputs()) {
     EXPECT_NE(help.out.find("  " + o.name + " "), std::string::npos) << o.name << "\n" << help.out;
-    EXPECT_NE(section.find("`" + o.name + "`"), std::string::npos) << o.name << " is not in the README's run table";
+    EXPECT_NE(section.find("`" + o.name + "`"), std::string::npos) << o.name << " is not in the table of docs/run.md";
   }
   EXPECT_NE(help.out.find(run_outputs_help()), std::string::npos);
 }
@@ -133,14 +137,14 @@ TEST(PlannerRegistryCli, PlanHelpBenchHelpsErrorsAndReadmeNameEveryPlanner) {
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("unknown algorithm 'astar' (known: " + plan::planner_list() + ")"), std::string::npos)
       << bad.err;
-  // The README's option row and its descriptions.
-  const std::string row = readme_line("| `--algorithm A` |");
-  const std::string text = readme();
+  // docs/plan.md's option row and its descriptions.
+  const std::string row = doc_line("plan", "| `--algorithm A` |");
+  const std::string text = page("plan");
   for (const auto& e : plan::planner_registry()) {
     EXPECT_NE(row.find("`" + e.name + "`"), std::string::npos) << e.name << ": " << row;
     EXPECT_TRUE(text.find("- **" + e.name + "**") != std::string::npos ||
                 text.find("(`--algorithm " + e.name + "`") != std::string::npos)
-        << e.name << " is not described in the README";
+        << e.name << " is not described in docs/plan.md";
   }
 }
 
@@ -168,7 +172,7 @@ TEST(FormatRegistryCli, ExportFormatsHelpAndReadmeNameEveryFormat) {
   const auto help = test::run_heatcover({"export", "--help"});
   ASSERT_EQ(help.exit_code, 0) << help.err;
   EXPECT_NE(help.out.find(out::export_formats_help()), std::string::npos) << help.out;
-  const std::string row = readme_line("The format comes from the extension of `-o` or from `-of`");
+  const std::string row = doc_line("export", "The format comes from the extension of `-o` or from `-of`");
   for (const auto& f : out::export_formats())
     EXPECT_NE(row.find("`" + f.name + "`"), std::string::npos) << f.name << ": " << row;
   const auto bad = test::run_heatcover({"export", "routes.geojson", "-o", "x.kml", "-of", "shapefile"});

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Runs the shell examples of a Markdown file (README.md, BENCHMARKS.md) as written.
+"""Runs the shell examples of Markdown files (README.md, the pages of docs/) as written.
 
-Every ```sh block is run with bash (-e -u -o pipefail), in file order, in one scratch
-folder that holds links to the repository's samples/, scripts/, tests/ and build/ (so the
+Every ```sh block is run with bash (-e -u -o pipefail), in file order, the files in the
+order given (--doc, repeated; then, with --pages DIR, every DIR/*.md not named by --doc,
+by name), in one scratch folder that holds links to the repository's samples/, scripts/, tests/ and build/ (so the
 examples' relative paths work) and with the heatcover under test first on PATH. A block
 is annotated by HTML comments on the lines right above its fence:
 
@@ -18,8 +19,12 @@ what --save-model, --report, ... name) is removed before the block runs, after i
 commands, as if the example were started afresh (heatcover refuses to replace a file
 without --overwrite). --work DIR: the scratch folder, emptied first.
 
-Usage: doc_examples.py --doc README.md --heatcover BIN [--repo DIR] [--work DIR]
-                       [--list] [--only LINE,...] [--keep]
+A page may use what an earlier page wrote (the heat raster of docs/classify.md, the routes
+of docs/plan.md): the pages run in one folder, as a reader going through them would.
+
+Usage: doc_examples.py --doc README.md [--doc docs/PAGE.md ...] [--pages docs]
+                       --heatcover BIN [--repo DIR] [--work DIR]
+                       [--list] [--only [PAGE.md:]LINE,...] [--keep]
 """
 import argparse
 import glob
@@ -102,29 +107,40 @@ def outputs(text):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--doc", required=True)
+    ap.add_argument("--doc", action="append", default=[], help="a Markdown file (repeatable, run in order)")
+    ap.add_argument("--pages", help="a folder whose other *.md files run after the --doc files, by name")
     ap.add_argument("--heatcover", required=True)
     ap.add_argument("--repo", default=os.path.dirname(os.path.dirname(os.path.dirname(
         os.path.abspath(__file__)))))
     ap.add_argument("--work")
     ap.add_argument("--list", action="store_true", help="list the blocks and what is done with them")
-    ap.add_argument("--only", help="comma-separated fence lines: run only these blocks")
+    ap.add_argument("--only", help="comma-separated fence lines (PAGE.md:LINE or LINE): run only these blocks")
     ap.add_argument("--keep", action="store_true", help="keep the scratch folder")
     args = ap.parse_args()
 
-    doc = os.path.abspath(args.doc)
-    repo = os.path.abspath(args.repo)
-    all_blocks = [b for b in blocks(doc) if b[1] == "sh"]
-    only = {int(x) for x in args.only.split(",")} if args.only else None
-    bad_notes = [b[0] for b in all_blocks for kind, value in b[3] if kind == "skip" and not value]
-    if bad_notes:
-        print(f"{doc}: a skip needs a reason (blocks at lines {bad_notes})", file=sys.stderr)
+    docs = [os.path.abspath(d) for d in args.doc]
+    if args.pages:
+        docs += sorted(p for p in glob.glob(os.path.join(os.path.abspath(args.pages), "*.md"))
+                       if p not in docs)
+    if not docs:
+        print("doc_examples.py: no file to run (--doc or --pages)", file=sys.stderr)
         return 1
+    repo = os.path.abspath(args.repo)
+    only = set(args.only.split(",")) if args.only else None
+    pages = []
+    for doc in docs:
+        sh = [b for b in blocks(doc) if b[1] == "sh"]
+        bad_notes = [b[0] for b in sh for kind, value in b[3] if kind == "skip" and not value]
+        if bad_notes:
+            print(f"{doc}: a skip needs a reason (blocks at lines {bad_notes})", file=sys.stderr)
+            return 1
+        pages.append((doc, sh))
     if args.list:
-        for line, _, text, notes in all_blocks:
-            skip = [v for k, v in notes if k == "skip"]
-            first = text.strip().split("\n")[0]
-            print(f"{line}\t{'skip: ' + skip[0] if skip else 'run'}\t{first}")
+        for doc, sh in pages:
+            for line, _, text, notes in sh:
+                skip = [v for k, v in notes if k == "skip"]
+                first = text.strip().split("\n")[0]
+                print(f"{os.path.basename(doc)}:{line}\t{'skip: ' + skip[0] if skip else 'run'}\t{first}")
         return 0
 
     # A fresh scratch folder each run (a --work folder left by an earlier run is emptied;
@@ -147,12 +163,28 @@ def main():
     env = dict(os.environ)
     env["PATH"] = bindir + os.pathsep + env.get("PATH", "")
     env.setdefault("QT_QPA_PLATFORM", "offscreen")
-    failures, ran, skipped = [], 0, 0
-    for line, _, text, notes in all_blocks:
-        if only is not None and line not in only:
+    failures, total_ran = [], 0
+    for doc, sh in pages:
+        ran, skipped, failed = run_page(doc, sh, work, linked, env, only, failures)
+        total_ran += ran
+        print(f"{os.path.basename(doc)}: {ran} blocks run, {skipped} skipped, {failed} failed",
+              file=sys.stderr)
+    for f in failures:
+        print(f, file=sys.stderr)
+    if not args.keep and not args.work:
+        shutil.rmtree(work, ignore_errors=True)
+    return 1 if failures or total_ran == 0 else 0
+
+
+def run_page(doc, sh, work, linked, env, only, failures):
+    """Runs the ```sh blocks of one file; returns (run, skipped, failed)."""
+    ran, skipped, failed = 0, 0, 0
+    name = os.path.basename(doc)
+    for line, _, text, notes in sh:
+        if only is not None and str(line) not in only and f"{name}:{line}" not in only:
             continue
         skip = [v for k, v in notes if k == "skip"]
-        where = f"{os.path.basename(doc)}:{line}"
+        where = f"{name}:{line}"
         if skip:
             skipped += 1
             print(f"{where}: skipped: {skip[0]}", file=sys.stderr)
@@ -182,15 +214,11 @@ def main():
         if proc.returncode != 0:
             tail = "\n".join(proc.stderr.strip().split("\n")[-8:])
             failures.append(f"{where}: exit {proc.returncode}\n{tail}")
+            failed += 1
         elif missing:
             failures.append(f"{where}: did not write {', '.join(missing)}")
-    print(f"{os.path.basename(doc)}: {ran} blocks run, {skipped} skipped, {len(failures)} failed",
-          file=sys.stderr)
-    for f in failures:
-        print(f, file=sys.stderr)
-    if not args.keep and not args.work:
-        shutil.rmtree(work, ignore_errors=True)
-    return 1 if failures or ran == 0 else 0
+            failed += 1
+    return ran, skipped, failed
 
 
 if __name__ == "__main__":
