@@ -16,7 +16,7 @@ from qgis.core import (QgsProcessing, QgsProcessingAlgorithm, QgsProcessingConte
                        QgsProcessingParameterVectorDestination, QgsProcessingParameterVectorLayer,
                        QgsProcessingParameterString)
 
-from .runner import planner_names, run_heatcover
+from .runner import export_formats, planner_names, run_heatcover
 
 PROFILES = ["fire", "flood", "earthquake"]
 FIRMWARES = ["ardupilot", "px4"]
@@ -273,7 +273,8 @@ class PlanAlgorithm(HeatcoverAlgorithm):
 class ExportAlgorithm(HeatcoverAlgorithm):
     NAME, DISPLAY = "export", "Export routes"
     HELP = ("heatcover export: routes for QGIS and ground stations; the format comes from the extension "
-            "(.gpkg styled layers, .kml, .gpx, .plan, .waypoints, .geojson).")
+            "of the output (the formats of `heatcover export --formats`; a GeoPackage's styled layers are "
+            "loaded).")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         self.addParameter(QgsProcessingParameterFile("ROUTES", "Routes (routes.geojson)", extension="geojson"))
@@ -282,10 +283,8 @@ class ExportAlgorithm(HeatcoverAlgorithm):
                                                        QgsProcessingParameterNumber.Integer, 0, minValue=0))
         self.addParameter(QgsProcessingParameterEnum("FIRMWARE", "Firmware of .plan files", FIRMWARES,
                                                      defaultValue=0))
-        self.addParameter(QgsProcessingParameterFileDestination(
-            "OUTPUT", "Output",
-            "GeoPackage (*.gpkg);;KML (*.kml);;GPX (*.gpx);;QGroundControl plan (*.plan);;"
-            "Mission Planner (*.waypoints);;GeoJSON (*.geojson)"))
+        self.formats = export_formats()
+        self.addParameter(QgsProcessingParameterFileDestination("OUTPUT", "Output", export_filter(self.formats)))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
@@ -333,6 +332,15 @@ class RunAlgorithm(HeatcoverAlgorithm):
         for suffix in ("cells", "routes", "waypoints"):
             self._load(context, "%s|layername=mission_%d_%s" % (record, mission, suffix), suffix, "OUTPUT")
         return {"OUTPUT": out, "MISSION_ID": mission}
+
+
+def export_filter(formats):
+    """The file filter of the export destination, one entry per format of `heatcover export
+    --formats` in its order, the GeoPackage first (the default output: its styled layers are
+    loaded into the project)."""
+    ordered = sorted(formats, key=lambda f: f[0] != "gpkg")
+    return ";;".join("%s (%s)" % (label, " ".join("*" + e for e in extensions))
+                     for _, extensions, label in ordered)
 
 
 def mission_id(record):

@@ -49,6 +49,41 @@ def planner_names():
     return list(_planners[binary])
 
 
+_formats = {}
+
+
+def export_formats():
+    """The export formats the heatcover program writes (`heatcover export --formats`: one line
+    per format, name, extensions, one file or per UAV, summary), read once per program, as
+    (name, [extensions], label) tuples in the program's order; the GeoPackage alone while no
+    program is found, so that the dialog still opens and running says what is missing."""
+    try:
+        binary = find_binary()
+    except QgsProcessingException:
+        return [("gpkg", [".gpkg"], "GeoPackage")]
+    if binary not in _formats:
+        try:
+            out = subprocess.run([binary, "export", "--formats"], capture_output=True, text=True,
+                                 timeout=60, check=True).stdout
+            found = [parse_format_line(line) for line in out.splitlines() if line.strip()]
+        except (OSError, subprocess.SubprocessError):
+            found = []
+        _formats[binary] = [f for f in found if f] or [("gpkg", [".gpkg"], "GeoPackage")]
+    return list(_formats[binary])
+
+
+def parse_format_line(line):
+    """One line of `heatcover export --formats` ("  kml  .kml  one file  Google Earth / QGIS: ...
+    (also -of libkml)") as (name, [extensions], label), the label being the summary up to its
+    first colon or parenthesis; None for a line that is not one."""
+    fields = re.split(r"\s{2,}", line.strip(), maxsplit=3)
+    if len(fields) < 4 or not fields[1].startswith("."):
+        return None
+    name, extensions, summary = fields[0], fields[1].split(), fields[3]
+    label = re.split(r"[:(]", summary, maxsplit=1)[0].strip() or name
+    return name, extensions, label
+
+
 def progress_percent(text):
     """Percent drawn by heatcover's GDAL-style progress ("0...10...20."): the last number
     plus 2.5 per dot after it; None when text holds no progress."""

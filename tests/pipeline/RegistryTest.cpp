@@ -179,3 +179,19 @@ TEST(FormatRegistryCli, ExportFormatsHelpAndReadmeNameEveryFormat) {
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("(formats: " + out::export_format_list() + ")"), std::string::npos) << bad.err;
 }
+
+// Nor a list of export formats: its export destination offers what `export --formats` prints
+// (tests/qgis/qgis_test.py checks the dialog's file filter against it in QGIS).
+TEST(FormatRegistryCli, ThePluginReadsTheFormatsFromTheBinary) {
+  const std::string dir = std::string(HEATCOVER_SOURCE_DIR) + "/qgis/heatcover_provider/";
+  const std::string algorithms = test::read_file(dir + "algorithms.py");
+  EXPECT_NE(algorithms.find("export_formats()"), std::string::npos);
+  EXPECT_NE(test::read_file(dir + "runner.py").find("\"export\", \"--formats\""), std::string::npos);
+  // The export algorithm's class (plan's destination is routes.geojson, its one format).
+  const size_t from = algorithms.find("class ExportAlgorithm");
+  ASSERT_NE(from, std::string::npos);
+  const std::string export_alg = algorithms.substr(from, algorithms.find("\nclass ", from + 1) - from);
+  for (const auto& f : out::export_formats())
+    for (const auto& ext : f.extensions)
+      EXPECT_EQ(export_alg.find("(*." + ext + ")"), std::string::npos) << ext << " is named in ExportAlgorithm";
+}

@@ -11,7 +11,8 @@ processing.run("heatcover:run") and compared with the CLI's routes for the same 
 - no GDAL or QGIS warning while opening any output (QGIS's message log, GDAL's error handler,
   and gdalinfo/ogrinfo stderr);
 - the Processing provider (qgis/heatcover_provider): heatcover:plan and heatcover:export through
-  processing.run() give the CLI's routes, heatcover:tile the run's grid; errors and Cancel;
+  processing.run() give the CLI's routes, heatcover:tile the run's grid; errors and Cancel; its
+  planner and export-format choices are the binary's (`plan --algorithms`, `export --formats`);
 - scripts/qgis-project writes mission.qgz; it opens with every layer valid, in the grid CRS,
   with relative paths, and its print layout renders to PNG.
 
@@ -20,6 +21,7 @@ Fails (never skips) when QGIS is missing: scripts/install-deps installs it.
 """
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -115,6 +117,20 @@ listed = [line.split("\t")[0] for line in listed.splitlines()]
 offered = [a for a in provider.algorithms() if a.name() == "plan"][0].parameterDefinition("ALGORITHM").options()
 check(len(listed) >= 5 and listed[0] == "best" and offered == listed,
       "the plan algorithm offers the planners of `heatcover plan --algorithms` (%s / %s)" % (offered, listed))
+# The export destination offers the formats of `heatcover export --formats` (each line: name,
+# its extensions, one file or per UAV, summary), in the binary's order with the GeoPackage
+# first (the default output, whose styled layers are loaded).
+formats = subprocess.run([HEATCOVER, "export", "--formats"], capture_output=True, text=True, check=True).stdout
+formats = [line.split() for line in formats.splitlines() if line.strip()]
+formats = [(w[0], [x for x in w[1:] if x.startswith(".")]) for w in formats]
+formats = [f for f in formats if f[0] == "gpkg"] + [f for f in formats if f[0] != "gpkg"]
+export_alg = [a for a in provider.algorithms() if a.name() == "export"][0]
+export_filter = export_alg.parameterDefinition("OUTPUT").fileFilter()
+offered_exts = [re.findall(r"\*(\.[A-Za-z0-9]+)", entry) for entry in export_filter.split(";;")]
+check(len(formats) >= 6 and offered_exts == [exts for _, exts in formats]
+      and export_alg.parameterDefinition("OUTPUT").defaultFileExtension() == "gpkg",
+      "the export algorithm offers the formats of `heatcover export --formats`, GeoPackage first (%s / %s)"
+      % (offered_exts, formats))
 check(progress_percent("0...10...20.") == 22.5 and progress_percent("0...10...20...30...40...50...60...70...80"
                                                                         "...90...100 - done.") == 100.0,
       "progress parser reads heatcover's 0...10...20")
