@@ -1,43 +1,12 @@
 #pragma once
-// Calibrated class probabilities and the novelty ("unknown terrain") test.
-//
-// Probabilities: one RBF SVM per pair of classes (the one-vs-one decomposition that
-// cv::ml::SVM uses inside a multi-class model, trained here pair by pair because OpenCV
-// gives raw decision values for two classes only; the C and gamma chosen by the grid
-// search, class-balanced weights). Each pair's SVM sees the standardised features scaled
-// by sqrt(F / mean F), F a feature's Fisher score on that pair's two classes, computed on
-// the SVM's own training cells (so the held-out folds never enter it): a feature that
-// separates building from road but varies from region to region within grass counts in
-// the building/road SVM's kernel and little in grass/tree's. Each pair's raw decision value is mapped to
-// P(i | i or j) by a Platt sigmoid p = 1 / (1 + exp(A f + B)) (Platt 1999, with the target
-// smoothing and Newton fit of Lin, Lin & Weng 2007), and the pairwise probabilities are
-// coupled into K class probabilities by the second method of Wu, Lin & Weng (2004), as
-// libsvm does. The sigmoids are fitted on out-of-fold decision values over the region
-// folds (whole labelled regions held out), so they learn how sure the SVM should be on
-// terrain it has not seen, not on its own training cells. The class of a cell is the most
-// probable one and its confidence that probability. (One-vs-rest SVMs were tried first:
-// with the small C the region folds choose, they never predicted the classes with one or
-// two labelled regions, grass and road on Haiti.)
-//
-// Calibration is reported on the region folds by cross-fitting: the cells of fold f get
-// sigmoids fitted on the other folds' out-of-fold values, so the reliability table is not
-// scored on the data the sigmoids were fitted to.
-//
-// Recalibration: pairwise coupling leaves the top probability too high in the middle of
-// the range and too low near 1 on held-out regions. A monotone map of the confidence
-// (ConfidenceMap, isotonic) fitted on the cross-fitted out-of-fold probabilities corrects
-// it; the reported table is nested: the cells of fold f are mapped by a map fitted on the
-// other folds' probabilities, computed with sigmoids that never saw fold f either.
-//
-// Novelty: the mean Euclidean distance from a cell's standardised features to its
-// k = 5 nearest labelled cells, each feature scaled by sqrt(F / mean F) where F is its
-// Fisher score on the labels (between-class over within-class variance): a cell counts as
-// unlike the labels where the features that tell the classes apart differ, not where a
-// feature that varies as much inside every class does (texture noise, the banks of a
-// dam). The threshold is the 99th percentile of the same distance
-// for the labelled cells measured against the labelled cells outside their own region
-// fold (a held-out region is what unseen terrain looks like). A cell beyond it is
-// `unknown`: no labelled terrain resembles it.
+// Calibrated class probabilities and the novelty ("unknown terrain") test: one RBF SVM per
+// pair of classes (features scaled per pair by their Fisher scores), Platt sigmoids on the
+// pairs' decision values, pairwise coupling into class probabilities (Wu, Lin & Weng 2004),
+// then a monotone confidence map; novelty is the Fisher-weighted distance to the 5 nearest
+// labelled cells against a threshold.
+// The one idea: every calibration is fitted on out-of-fold values over whole labelled
+// regions, so the probabilities say how often the model is right on terrain it has not seen.
+// The method: docs/classifier.md; how it came to be: docs/experiments/file-comments.md.
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 

@@ -1,30 +1,9 @@
 #pragma once
-// Handcrafted per-cell features computed with OpenCV from the pixels of each 40 m cell.
-// The same functions serve training and prediction, so a model always sees features
-// computed exactly the way it was trained.
-//
-// Per cell (valid pixels only):
-//   colour   Lab mean and standard deviation (L*, a*, b*); HSV hue histogram weighted by
-//            saturation, saturation and value mean and standard deviation
-//   texture  Sobel gradient magnitude mean and standard deviation, gradient orientation
-//            histogram weighted by magnitude, uniform LBP(8,1) histogram on L*
-//   indices  NDVI and NDWI (McFeeters, green vs NIR) mean and standard deviation, NIR
-//            mean, when the image has a NIR band
-//   colour   (invariants) rg chromaticity means, normalised green-red difference mean
-//            and standard deviation, normalised blue-red difference mean, when the image
-//            has colour bands and no NIR band
-//   shape    (orientation_shape) of the orientation histogram, whatever its direction:
-//            the share of its largest bin, of the two bins beside it and of the bin at
-//            90 degrees from it (a road or a row of roofs in any direction, against
-//            gradients in every direction)
-//   context  (add_context) the mean of the base features of the usable 8-neighbours
-//   window   (window_features) shape and scale features from the pixels of the cell and of
-//            its 3 x 3-cell window: lightness and NDVI percentiles, edge density,
-//            structure-tensor coherence (one dominant direction = a road), bright small
-//            blobs (white top-hat, buildings) against bright long lines (opening with
-//            line elements in 4 directions, roads), the same colour statistics over the
-//            whole window. At 5 m pixels a cell is 8 x 8 pixels: a road is a 1-2 pixel
-//            line that continues into the neighbours, houses are 1-4 pixel blobs.
+// Handcrafted per-cell features computed with OpenCV from the pixels of each 40 m cell:
+// colour, texture, NDVI/NDWI (or colour invariants without NIR), the orientation
+// histogram's shape, neighbour context and window (shape) features.
+// The one idea: the same functions serve training and prediction, so a model always sees
+// features computed exactly the way it was trained. The list in full: docs/classifier.md.
 #include <opencv2/core.hpp>
 
 #include <string>

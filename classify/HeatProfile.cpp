@@ -13,7 +13,7 @@
 namespace heatcover::classify {
 namespace {
 
-// The built-in tables, identical to classify/profiles/<name>.csv (README "Heat profiles"
+// The built-in tables, identical to classify/profiles/<name>.csv (docs/heat-profiles.md
 // explains the values; ProfileTest checks that these copies equal the shipped files).
 const char* const kFireCsv =
     "class,heat\n"

@@ -1,28 +1,12 @@
 #pragma once
-// Which stage and which file an error belongs to, without handing them down every call.
-//
-// Stage: the command (or each step of `run`) opens a ScopedStage, and fail(code, path,
-// message) (core/Error.hpp) names the innermost stage open on the calling thread.
-//
-//   ScopedStage scope("classify");        // pushed here, popped when scope ends (also on a throw)
-//   fail(ExitCode::Data, path, "...");    // Error "classify: path: ..."
-//
-// A library entry point names itself with DefaultStage, which only applies when its
-// caller opened no stage (a library user calling it directly). A message that belongs to
-// another stage than the open one opens a nested ScopedStage around the call (run opens
-// "plan", "export", "record" around those steps); fail(code, stage, path, message) names
-// a stage explicitly for the rare message that cannot.
-//
-// Path: a reader opens a ScopedPath with the file it parses, and the parsing helpers below
-// it call fail_here(code, message) (core/Error.hpp), which names the innermost stage and
-// the innermost open path, instead of taking the path only to build their messages.
-//
-//   ScopedPath file(path);                            // the routes file being read
-//   fail_here(ExitCode::Data, "feature 3: ...");      // Error "export: routes.geojson: feature 3: ..."
-//
-// Worker threads start with no stage and no path: wrap what they run with carry_stages()
-// (or adopt a StageSnapshot taken on the spawning thread) so their errors name the stage
-// and the path open where they were started.
+// Which stage and which file an error belongs to, without handing them down every call: a
+// ScopedStage (the command, each step of run) and a ScopedPath (the file a reader parses) are
+// kept per thread, and fail() / fail_here() (core/Error.hpp) name the innermost ones:
+//   ScopedStage scope("classify");  ScopedPath file(path);
+//   fail_here(ExitCode::Data, "feature 3: ...");   // Error "classify: path: feature 3: ..."
+// DefaultStage names a library entry point called with no stage open; worker threads start
+// with none: wrap what they run with carry_stages() (or adopt a StageSnapshot). In full:
+// docs/experiments/file-comments.md.
 #include <string>
 #include <utility>
 #include <vector>

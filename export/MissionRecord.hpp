@@ -1,33 +1,10 @@
 #pragma once
-// The mission record: an SQLite database that is also a GeoPackage, one row in `mission`
-// per planned mission, appended in one SQLite transaction (README "Mission record").
-//
-// Tables (all registered in gpkg_contents, so QGIS lists them; filter by `mission`):
-//   mission  (attributes) id, created_utc, heatcover_version, command_line (JSON array),
-//            options_json, inputs_json, grid_crs_wkt, cell_size_m, algorithm, uav_count,
-//            total_reward (R), cover_rate (sigma), total_length_m, speed_mps, hover_s,
-//            altitude_m, cell_count
-//   input    (attributes) mission, role, path, size_bytes, sha256
-//   uav      (LineString, the route) mission, uav, launch_lon, launch_lat, endurance_m,
-//            endurance_s, length_m, duration_s, reward, covered_cells, algorithm
-//   waypoint (Point) mission, uav, seq, row, col, lon, lat, altitude_m, kind, reward,
-//            cum_length_m, eta_s
-//   cell     (Polygon, WGS84 outline) mission, row, col, heat, reward, class, covered_by
-//   heatcover_meta (plain table) key, value: schema_version
-//
-// PRAGMA user_version holds the GeoPackage version (10200) as the GeoPackage standard
-// requires; the record's own schema version is heatcover_meta.schema_version.
-//
-// How `plan --record` / `run --record` fill a MissionRecord:
-//   MissionRecord m;
-//   m.command_line = cli::command_line();
-//   m.options_json = <the typed options of every stage as a JSON object>;
-//   m.inputs.push_back(describe_input(heat_path, "heat"));   // and image, labels, model...
-//   m.grid_crs_wkt = heat.grid.crs_wkt;  m.cell_size_m = heat.grid.cell_size_m;
-//   m.routes = <the RoutesDocument that plan writes to routes.geojson>;
-//   m.launch_lonlat = <the --launch points, one per UAV> (optional);
-//   m.cells = cells_from_heat(heat, m.routes, false, "plan");  // optional, big
-//   long long id = append_mission(record_path, m);
+// The mission record: an SQLite database that is also a GeoPackage, one `mission` row per
+// planned mission with its inputs, UAVs, waypoints and cells.
+// The one idea: each mission is appended in one SQLite transaction, so a crash leaves the
+// record as it was. The schema (PRAGMA user_version is the GeoPackage version; the record's
+// own is heatcover_meta.schema_version) and how code fills a MissionRecord (describe_input,
+// cells_from_heat, append_mission): docs/mission-record.md.
 #include <string>
 #include <utility>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // routes.geojson: the contract between plan, export, the mission record and independent
-// checkers (README "routes.geojson"). RFC 7946, WGS84 lon/lat. Per UAV one LineString
+// checkers (docs/routes-geojson.md). RFC 7946, WGS84 lon/lat. Per UAV one LineString
 // Feature and one Point Feature per waypoint.
 #include <string>
 #include <vector>

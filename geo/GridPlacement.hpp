@@ -2,7 +2,7 @@
 // Where the cell grid lies: one global lattice of cells shared by shards cut from different
 // files or windows (--grid-origin X,Y --grid-crs EPSG:N, or --grid-from REF.tif), and the
 // window of it one run processes (--srcwin in cells, --projwin in the grid CRS, as in
-// gdal_translate). README "Sharded runs" gives the rules:
+// gdal_translate). docs/large-imagery.md ("Sharded runs") gives the rules:
 // - the lattice: cell (i, j) of the lattice spans [x0 + j s, x0 + (j+1) s] x
 //   [y0 - (i+1) s, y0 - i s]; without a lattice option the lattice starts at the image's
 //   top-left corner (the grid of `tile`);

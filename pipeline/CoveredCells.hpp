@@ -3,7 +3,7 @@
 // routes.geojson (planned, assumed flown) or a flown track in any OGR format. The plan
 // gives these cells reward 0 and flies over them as transits (plan::HeatGraph::set_precovered).
 //
-// SOURCE forms (README "heatcover plan", --covered):
+// SOURCE forms (docs/missions-over-time.md, --covered):
 //   RECORD.gpkg | RECORD.sqlite         every mission of a heatcover mission record
 //   RECORD.gpkg:ID[,ID...]              chosen missions
 //   ROUTES.geojson                      routes written by `plan` (their launch and cover waypoints)

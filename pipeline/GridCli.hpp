@@ -1,6 +1,6 @@
 #pragma once
 // The options that place a run on a global cell grid and cut one shard out of it
-// (geo/GridPlacement.hpp, README "Sharded runs"), declared once for info, tile, classify
+// (geo/GridPlacement.hpp, docs/large-imagery.md, "Sharded runs"), declared once for info, tile, classify
 // and run: --grid-origin X,Y --grid-crs EPSG:N, --grid-from REF.tif, --srcwin XOFF YOFF
 // XSIZE YSIZE (cells), --projwin ULX ULY LRX LRY (grid CRS).
 #include <array>

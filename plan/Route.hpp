@@ -1,6 +1,6 @@
 #pragma once
 // Routes are sequences of waypoints at cell centres. This is what every planner returns
-// and what routes.geojson serialises (see README "routes.geojson").
+// and what routes.geojson serialises (see docs/routes-geojson.md).
 #include <memory>
 #include <string>
 #include <vector>

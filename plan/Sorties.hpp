@@ -1,25 +1,11 @@
 #pragma once
-// Several sorties per UAV (--sorties K, --turnaround T): each UAV flies K closed routes
-// from its launch cell, each within the UAV's budget, with T on the ground between them
-// (battery swap). The n UAVs x K sorties are planned together as one team orienteering
-// problem with n x K vehicles (each with start = end = the launch cell), the fleet's
-// distinct-cell reward as the objective.
-//
-// Objective (README "Several sorties"): sortie-lexicographic, then total.
-//  1. The fleet's first sorties collect at least the R of the single-sortie plan (the
-//     plan --sorties 1 makes with the same options, computed first).
-//  2. Subject to 1, the total R over all sorties is maximised: the joint n x K problem is
-//     optimised from the naive loop (each later sortie planned alone on the cells the
-//     earlier ones left), so the result is never below the naive loop's total.
-//  3. Reward early: routes are assigned to sortie slots by reward, richest first, among the
-//     UAVs that share a launch cell and a budget (their routes are interchangeable), so a
-//     UAV's earlier sortie carries at least as much as its later ones.
-// That search is the optimiser's (plan_sorties_best, registered as best's sortie search in
-// plan/Planners.cpp). A planner registered without one runs once on the n x K vehicles (in
-// sortie-major order, so its sequential fleet order plans the first sorties first), then 3.
-//
-// Vehicle order everywhere (plans, metrics, routes): sortie-major, vehicle (s - 1) x n + u
-// is sortie s (1-based) of UAV u (0-based).
+// Several sorties per UAV (--sorties K, --turnaround T): the n UAVs x K closed sorties are
+// planned together as one team orienteering problem with n x K vehicles.
+// The one idea, the objective: the first sorties collect at least the single-sortie plan's R,
+// then the total R is maximised (never below the naive loop's), then the richest routes fly
+// first among interchangeable UAVs (docs/sorties.md). Vehicle order everywhere: sortie-major,
+// vehicle (s - 1) x n + u is sortie s (1-based) of UAV u (0-based). In full:
+// docs/experiments/file-comments.md.
 #include <string>
 #include <vector>
 

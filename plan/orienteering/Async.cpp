@@ -1,45 +1,13 @@
-// Asynchronous parallel proposals (OrienteeringOptions::threads > 1 on sparse neighbour
-// lists, i.e. grids, with a time limit and no iteration count, unless exchange_every > 0):
-// one annealing run whose perturbations are computed by `threads` workers that never wait
-// for each other.
-//
-// Shared under one mutex: the current solution (with a version number per route, bumped
-// whenever that route changes), the best solution, the count of non-improving
-// perturbations since the last improvement and the perturbation count. Each worker k (its
-// own Search, its own generator seeded seed + k) repeats:
-//   1. under the lock: bring its Search up to the current solution, copying only the
-//      routes that differ (those another worker changed since, or that its own last
-//      proposal changed and that were not taken), and read the temperature's inputs;
-//   2. without the lock: one perturbation of the one-thread loop (destroy or re-walk,
-//      repair, local search: perturb() in Driver.cpp);
-//   3. under the lock: submit it against the current solution as it is now:
-//      - if no route it changed has changed in the current solution since its copy, and
-//        none of the customers it newly visits is now visited by a route it did not
-//        change, the routes it changed are a move of their own (routes are independent:
-//        each keeps its budget, score and length add up), so it goes through the
-//        simulated-annealing acceptance against the current solution, as the one-thread
-//        loop's perturbation does, and its routes replace those of the current solution if
-//        accepted (this is the usual case: one UAV, or the other worker changed other
-//        routes meanwhile, which the proposal is then merged with);
-//      - otherwise (its copy is stale where it changed something) the proposal is a
-//        complete feasible plan still: it replaces the current solution whole if better
-//        (more reward, then shorter), else it is dropped;
-//      then the best solution, the return to the best after a run of non-improving
-//      perturbations (counted over all workers) and the stop checks, as in Driver.cpp.
-// The temperature falls with the clock (the share of the time limit used), as in the
-// one-thread timed run. So a worker never waits for another's perturbation, only for the
-// lock (a copy of the routes that changed), and both cores stay busy.
-//
-// Not reproducible (which worker submits first depends on the scheduler); runs with
-// --iterations use the stepwise proposals (Proposals.cpp) instead, which are, unless
-// OrienteeringOptions::asynchronous (tuning) asks for this search with max_iterations x
-// threads perturbations in all (the temperature then falls with their count).
-//
-// Threads: the problem is shared read-only, except a detour oracle with a cache (grids
-// with no-fly cells), which each worker gets anew (worker_problems). Only the calling
-// thread (worker 0) calls keep_going; when it says stop, or on Ctrl-C, the time limit or an
-// error, every worker's search stops (each polls the shared flag from inside its phases)
-// and the best solution so far is returned.
+// Asynchronous parallel proposals for timed runs on grids (OrienteeringOptions::threads > 1,
+// a time limit and no iteration count): one annealing run whose perturbations `threads`
+// workers compute without waiting for each other.
+// The one idea: a worker perturbs its own copy of the current solution outside the lock and
+// submits it under the lock; if the routes it changed are unchanged in the current solution
+// since its copy, they go through the annealing acceptance as a move of their own (merged
+// with what the other workers changed), otherwise the whole proposal replaces the current
+// solution only if better. Not reproducible (runs with --iterations use Proposals.cpp). Only
+// worker 0 calls keep_going; a stop reaches every worker. In full:
+// docs/experiments/file-comments.md.
 #include <atomic>
 #include <chrono>
 #include <exception>

@@ -1,29 +1,12 @@
-// Driver of the orienteering optimiser behind `--algorithm best` and `bench top`: an
-// iterated local search with destroy/repair perturbations (an ALNS without adaptive
-// weights) for the team orienteering problem. The phases live beside this file
-// (Search.hpp lists them); the loop's constants are SearchParams (Acceptance.hpp).
-//
-// One iteration: remove q customers (random, a route segment, a spatial cluster, the
-// worst score-per-length, or a whole route) or, on grids, re-walk a stretch of a route
-// with a beam search (Search::rewalk); re-insert greedily by score per resource used
-// (with noise), then local search on what changed: 2-opt and relocation within and
-// between routes (shorter routes free budget), 1-1 swaps and (grids) tail exchanges
-// between routes, insertion of unvisited customers and replacement of a visited customer
-// by a better unvisited one. On grids the local search rounds after the first revisit only
-// the nodes whose route edges changed, and repair keeps its candidates in a lazy max-heap.
-// Acceptance: simulated annealing on the score with a linearly falling temperature, and
-// a return to the best solution after a run of non-improving iterations; on complete
-// lists (TOP), also a kick from the best every SearchParams::kick_every non-improving
-// iterations (one route rebuilt elsewhere, or a large removal), taken whatever its score.
-//
-// Candidate positions come from neighbour lists, so on a grid with tens of thousands of
-// rewarding cells an evaluation touches only nearby route positions; with complete lists
-// (TOP instances) every position is tried.
-//
-// Every loop that can run long (greedy repair over a huge pool, local search over a whole
-// fleet's routes) polls stop() between moves, so the time limit and Ctrl-C hold in every
-// phase, the first local search from the starting plan included; a stop leaves a feasible
-// state, so the best solution so far is returned.
+// Driver of the orienteering optimiser behind `--algorithm best` and `bench top`: an iterated
+// local search for the team orienteering problem. One iteration: a destroy or re-walk
+// perturbation, greedy repair and local search on what changed, then simulated-annealing
+// acceptance with a return to the best (and, on complete lists, a stall kick). The phases
+// live beside this file (Search.hpp lists them), the constants in SearchParams
+// (Acceptance.hpp).
+// The one idea for a reader: every long loop polls stop() between moves and leaves a feasible
+// state, so the time limit and Ctrl-C return the best solution so far. In full:
+// docs/experiments/file-comments.md.
 #include <chrono>
 #include <numeric>
 #include <vector>

@@ -1,29 +1,10 @@
-// Parallel driver of the orienteering search: `threads` independent runs of the one-thread
-// loop (Driver.cpp), worker k seeded seed + k, that meet at fixed iteration counts.
-//
-// Exchange without a time limit (reproducible runs): every exchange_every iterations each
-// worker still running stops at a barrier with its best solution. When the last one
-// arrives (a worker whose search has ended counts with its final solution), the best of
-// all (higher score, then shorter length; ties to the lowest worker index) is copied into
-// the inbox of every worker k > 0 whose own best is worse; those continue from it (as
-// their best and current solution), the others go on with their own state. Worker 0 never
-// takes another's solution: it is the one-thread search, step for step, so with a fixed
-// iteration count more threads never give a worse result, and the other workers spend
-// their time around the best plan found so far. The meeting points depend on iteration
-// counts only, so for a fixed seed, iteration count and thread count the result is the
-// same on every run.
-//
-// With a time limit the result depends on the machine's speed anyway, and a barrier would
-// make every worker wait for the slowest (on a loaded machine, for one descheduled
-// thread): every exchange_every iterations a worker posts its best to a shared slot if it
-// beats the best posted so far, or continues from the posted one if that beats its own
-// (every worker, worker 0 included), without waiting.
-//
-// Threads: every worker has its own Search; the problem is shared read-only, except a
-// detour oracle with a cache (grids with no-fly cells), which each worker gets anew
-// (DetourOracle::for_another_thread). Only worker 0 calls keep_going (the progress
-// callback); when it says stop, the other workers stop too. Ctrl-C reaches every worker
-// through the global cancel flag, the time limit through each worker's own clock.
+// Independent parallel runs of the one-thread search (Driver.cpp), for complete neighbour
+// lists (TOP instances) or exchange_every > 0: worker k seeded seed + k, the workers meeting
+// every exchange_every iterations.
+// The one idea: at a meeting each worker k > 0 whose best is worse continues from the best of
+// all, while worker 0 stays the one-thread search step for step, so at a fixed iteration count
+// more threads never give less; with a time limit nobody waits (post or take the best). In
+// full: docs/experiments/file-comments.md.
 #include "plan/orienteering/Parallel.hpp"
 
 #include <atomic>

@@ -1,38 +1,11 @@
-// Parallel proposals inside one search (OrienteeringOptions::threads > 1 on sparse
-// neighbour lists, i.e. grids, with max_iterations, unless exchange_every > 0): one
-// annealing run whose iterations are computed `threads` at a time. (A time limit alone
-// runs the asynchronous proposals of Async.cpp instead, which do not wait.)
-//
-// One step: every worker k (its own Search, its own generator seeded seed + k) starts
-// from the same current solution and makes one perturbation of the one-thread loop
-// (destroy or re-walk, repair, local search: perturb() in Driver.cpp). The step then
-// takes the proposals into the current solution one after another, the best proposal
-// first (higher score, then shorter length; ties to the lower worker index), then the
-// others by worker index:
-//   - a proposal whose changed routes are all untouched by the proposals taken so far in
-//     this step, and whose newly visited customers are not visited by those either, is a
-//     move of its own on those routes (routes are independent: each keeps its budget, the
-//     score and the length add up), so it goes through the annealing acceptance against
-//     the current solution with the earlier ones applied, and is applied if accepted;
-//   - a proposal that overlaps one already taken is dropped (its search state is stale).
-// On grids a perturbation touches one or two routes of a fleet, so steps often take two
-// moves; with one UAV the second proposal is at least a second draw from the same
-// solution when the first is rejected (most are, late in the annealing). (On complete
-// lists, TOP instances, the local search after a perturbation revisits every route, so
-// proposals never combine: solve_orienteering runs the independent workers there.)
-// After each step every worker restores the new current solution.
-//
-// Iterations: `max_iterations` counts steps, each of `threads` perturbations (the stats
-// count perturbations); the annealing temperature falls with the steps (or the clock),
-// the return to the best counts perturbations. The decision depends on the proposals
-// only, so for a fixed seed, iteration count and thread count the result is the same on
-// every run. Every step waits for all its proposals: on a loaded machine a descheduled
-// thread delays the step (the timed runs in BENCHMARKS.md measure it).
-//
-// Threads: the problem is shared read-only, except a detour oracle with a cache (grids
-// with no-fly cells), which each worker gets anew (DetourOracle::for_another_thread).
-// Only the calling thread (worker 0) calls keep_going; when it says stop, or on Ctrl-C
-// or the time limit, every worker's search stops and the best solution so far is returned.
+// Stepwise parallel proposals on grids with an iteration count (OrienteeringOptions::threads
+// > 1, max_iterations): one annealing run whose steps are `threads` perturbations of the same
+// current solution.
+// The one idea: the best proposal of a step goes through the acceptance first, then every
+// other proposal whose changed routes and newly visited customers no taken proposal touched,
+// as a move of its own; so a step often makes two moves, and the result depends on the
+// proposals only: the same for a given seed, iteration count and thread count. In full:
+// docs/experiments/file-comments.md.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>

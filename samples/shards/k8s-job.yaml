@@ -1,4 +1,4 @@
-# A sharded classify as a Kubernetes Indexed Job: pod k runs shard k (README "Sharded runs").
+# A sharded classify as a Kubernetes Indexed Job: pod k runs shard k (docs/large-imagery.md, "Sharded runs").
 # completions = the number of shards: samples/shards/shard.sh count IMAGE OUT CELLS (6 for the
 # Haiti sample in windows of 32 x 32 cells). The container image holds heatcover, GDAL and
 # python3 with this repository at /opt/heatcover; the outputs go to a shared volume, and the

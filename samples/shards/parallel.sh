@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A sharded classify on one machine with GNU parallel (Debian package `parallel`), then the
-# mosaic of the shards (README "Sharded runs"):
+# mosaic of the shards (docs/large-imagery.md, "Sharded runs"):
 #
 #   samples/shards/parallel.sh IMAGE OUTDIR CELLS --model MODEL.yml [classify options]
 #

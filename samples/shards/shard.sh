@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# One shard of a sharded classify (README "Sharded runs"): the grid of IMAGE is cut into
+# One shard of a sharded classify (docs/large-imagery.md, "Sharded runs"): the grid of IMAGE is cut into
 # windows of CELLS x CELLS cells, numbered row by row from the top-left (0, 1, ...); shard
 # INDEX classifies its window into OUTDIR/heat-<INDEX>.tif. The last windows of a row or
 # column are clipped to the grid, so the windows cover every cell exactly once.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A sharded classify as a Slurm job array: one array task per shard (README "Sharded runs").
+# A sharded classify as a Slurm job array: one array task per shard (docs/large-imagery.md, "Sharded runs").
 #
 #   n=$(samples/shards/shard.sh count IMAGE OUTDIR/shards CELLS)
 #   job=$(sbatch --parsable --array=0-$((n - 1)) samples/shards/slurm.sh IMAGE OUTDIR CELLS --model MODEL.yml)

@@ -73,7 +73,7 @@ heatcover_add_gtest(pipeline_fly_tests
   LABELS cli integration long
   FIXTURES haiti haiti-run)
 
-# The README, help texts and BENCHMARKS.md agree with the tool (cheap: --model, small inputs).
+# The README and docs/, help texts and BENCHMARKS.md agree with the tool (cheap: --model, small inputs).
 heatcover_add_gtest(pipeline_consistency_tests
   SOURCES ConsistencyTest.cpp
   LIBS heatcover_export_fixtures GDAL::GDAL
@@ -81,7 +81,7 @@ heatcover_add_gtest(pipeline_consistency_tests
   FIXTURES haiti)
 
 # Cloud-Optimized GeoTIFFs over HTTP (tests/geo/range_server.py on 127.0.0.1) and sharded
-# runs on one grid (samples/shards, GNU parallel, gdalbuildvrt): README "Large imagery".
+# runs on one grid (samples/shards, GNU parallel, gdalbuildvrt): docs/large-imagery.md.
 heatcover_add_gtest(pipeline_cog_http_tests
   SOURCES CogHttpTest.cpp
   LIBS heatcover_testsupport GDAL::GDAL

@@ -1,6 +1,6 @@
 // Cloud-Optimized GeoTIFFs over HTTP: info, tile, classify and run read /vsicurl/ URLs
 // served by tests/geo/range_server.py on 127.0.0.1 (Range requests, bytes counted), and
-// read only the windows and the overview level they need (README "Cloud-Optimized GeoTIFFs").
+// read only the windows and the overview level they need (docs/large-imagery.md, "Cloud-Optimized GeoTIFFs over HTTP").
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -57,7 +57,7 @@ class CogHttp : public ::testing::Test {
     for (int i = 0; i < 600 && !file_exists(port_file); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_TRUE(file_exists(port_file)) << "range_server.py did not start";
     g_base = "http://127.0.0.1:" + read_file(port_file);
-    // GDAL's usual settings for COGs on object storage (README): no directory listing,
+    // GDAL's usual settings for COGs on object storage (docs/large-imagery.md): no directory listing,
     // only .tif URLs, no proxy for the local server.
     setenv("GDAL_DISABLE_READDIR_ON_OPEN", "EMPTY_DIR", 1);
     setenv("CPL_VSIL_CURL_ALLOWED_EXTENSIONS", ".tif", 1);

@@ -1,4 +1,4 @@
-// Sharded runs on one global grid (README "Sharded runs"): the README's commands (GNU
+// Sharded runs on one global grid (docs/large-imagery.md, "Sharded runs"): its commands (GNU
 // parallel over samples/shards/shard.sh, gdalbuildvrt, plan) on the Haiti sample give the
 // one-shot heat raster cell for cell and the same plan; Slurm's array task and the lattice
 // options place shards of different files on one grid.
@@ -77,7 +77,7 @@ TEST(Shards, ParallelShardsMosaicEqualsOneShotAndPlansTheSame) {
   // One shot (the model trained once; classify with --model on the whole scene).
   const RunResult one = run_heatcover({"classify", kImage, "--model", h.model, "-q", "-o", dir + "/heat.tif"});
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  // README "Sharded runs": 51 x 65 cells in windows of 32 x 32 = 6 shards (the last column
+  // docs/large-imagery.md, "Sharded runs": 51 x 65 cells in windows of 32 x 32 = 6 shards (the last column
   // of windows is 1 cell wide, the last row 19 cells high), 2 at a time.
   const RunResult count = run_shell(env() + shell_quote(kShards + "/shard.sh") + " count " + shell_quote(kImage) + " " +
                                     shell_quote(dir + "/sharded/shards") + " 32");

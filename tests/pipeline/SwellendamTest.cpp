@@ -2,7 +2,7 @@
 // the split=train features of its three label layers (hand-drawn polygons, OSM roads as
 // lines, OSM buildings as points) through --class-map and --profile, scored on the cells
 // the split=test features label (as classify itself labels them, from a second run on the
-// test features). README "Second sample: Swellendam", BENCHMARKS.md "Classification
+// test features). docs/samples.md "Swellendam", BENCHMARKS.md "Classification
 // (Swellendam sample)".
 #include <gtest/gtest.h>
 

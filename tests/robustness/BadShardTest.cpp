@@ -1,4 +1,4 @@
-// Bad shard and grid options (README "Sharded runs") given to info, tile, classify and run:
+// Bad shard and grid options (docs/large-imagery.md, "Sharded runs") given to info, tile, classify and run:
 // exit 2 (3 or 4 for a --grid-from file that is unreadable or not a grid), one ERROR line
 // naming the problem, and nothing written.
 #include <gtest/gtest.h>

@@ -54,7 +54,7 @@ def tracked_folders(repo):
 
 
 # Ground-station formats written one file per UAV: `-o mission.plan` writes
-# mission-uav1.plan, mission-uav2.plan, ... beside it (README "heatcover export").
+# mission-uav1.plan, mission-uav2.plan, ... beside it (docs/export.md).
 PER_UAV_EXTENSIONS = (".plan", ".waypoints")
 
 
