@@ -43,7 +43,7 @@ TEST(ClassifyHaiti, CrossValidatedAccuracyAboveFloor) {
   const std::string dir = test::temp_dir("haiti-cv");
   const ClassifyResult r = run_classify(haiti(kLabels, dir));
   ASSERT_TRUE(r.trained);
-  // Floor 0.87: the cell-wise k-fold of the chosen (C, gamma) measures 89.2% (BENCHMARKS.md;
+  // Floor 0.87: the cell-wise k-fold of the chosen (C, gamma) measures 89.2% (docs/experiments;
   // 93.8% when the two halves of the north-east fields, adjacent polygons, made one
   // region and the region folds chose a 10x narrower kernel). The cell-wise figure is
   // optimistic for a narrow kernel; 0.87 leaves room for OpenCV/libm differences across
@@ -80,7 +80,7 @@ TEST(ClassifyHaiti, HoldOutRegionsAboveFloor) {
   }
   ASSERT_GE(scored, 150);
   const double accuracy = double(right) / scored;
-  // Floor 0.86: measured 88.2% (150 of 170, BENCHMARKS.md; samples/haiti/eval_holdout.py
+  // Floor 0.86: measured 88.2% (150 of 170, docs/experiments; samples/haiti/eval_holdout.py
   // gives the same figure through the CLI; 91.8% before the road runs between roofs were
   // labelled). The test regions are spatially separate; most remaining errors are large
   // flat roofs and plazas of the test housing block called road. Without the window

@@ -98,8 +98,9 @@ TEST(Swellendam, ClassMapAndLineLabelsLabelRoadsAndBuildings) {
     EXPECT_GT(test.count(cls) ? test.at(cls) : 0, 0) << cls;
   }
   // The OSM ways (trunk, unclassified and service roads; tracks and residential streets are
-  // mapped to `-`) label 145 training and 90 test cells (BENCHMARKS.md); a map or a line
-  // walk that dropped them would leave none.
+  // mapped to `-`) label 145 training and 90 test cells
+  // (docs/experiments/classification-swellendam.md); a map or a line walk that dropped them
+  // would leave none.
   EXPECT_GE(train.at("road"), 100);
   EXPECT_GE(test.at("road"), 60);
   const std::map<std::string, double> heat = {{"building", 1.0}, {"road", 0.8}, {"bare", 0.6}, {"grass", 0.6},
@@ -116,7 +117,7 @@ TEST(Swellendam, ClassMapAndLineLabelsLabelRoadsAndBuildings) {
 // Trained on the train regions only, the model classifies the cells of the test regions
 // (other zones of the scene, at least two cells away) at an accuracy well above chance
 // (1 in 7). The floor sits below the measured 85.2% (76.6% before the colour invariants,
-// BENCHMARKS.md).
+// docs/experiments/classification-swellendam.md).
 TEST(Swellendam, HoldOutRegionsAboveFloor) {
   const Trained& t = trained();
   ASSERT_EQ(t.train.result.exit_code, 0) << t.train.result.err;
@@ -141,7 +142,7 @@ TEST(Swellendam, HoldOutRegionsAboveFloor) {
   EXPECT_GE(double(right) / scored, 0.8) << right << "/" << scored << ": " << report;
   // Fynbos, pasture and plantation, which look alike at a glance, are told apart on their
   // held-out regions; the fallow field (bare) mostly, since the colour invariants (30 of
-  // 47, none without: BENCHMARKS.md).
+  // 47, none without: docs/experiments/classification-swellendam.md).
   ASSERT_TRUE(per_class.count("bare")) << report;
   EXPECT_GE(double(per_class.at("bare").first) / per_class.at("bare").second, 0.45) << "bare: " << report;
   for (const char* cls : {"shrub", "grass", "tree"}) {

@@ -4,7 +4,7 @@
 // once the command has shown 10% progress, after `before_s`; finishing would take about
 // 9 x before_s more, so a command that honours the signal ends in well under 2 x before_s
 // (kLatencyRatio). A loaded machine slows both figures alike. The latencies themselves are
-// benchmarks (BENCHMARKS.md, "Interrupting a command"; scripts/bench-signals).
+// benchmarks (BENCHMARKS.md, "Peak memory and interrupt latency"; scripts/bench-large).
 // SIGKILL during mission-record writes: scripts/kill-loop (a short loop runs here).
 #include <gtest/gtest.h>
 
