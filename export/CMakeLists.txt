@@ -1,4 +1,4 @@
-# heatcover_export (namespace heatcover::out): routes GeoJSON, KML, GPX, .plan, .waypoints,
+# heatcover_export (namespace heatcover::out): routes GeoJSON, KML, GPX, .plan, .waypoints, DJI .kmz, Litchi .csv,
 # GeoPackage, the SQLite mission record, the quick-look PNG.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(PkgConfig REQUIRED)
@@ -14,6 +14,10 @@ add_library(heatcover_export STATIC
   QgcPlan.cpp
   JsonText.cpp
   Wpl.cpp
+  Dji.cpp
+  DjiWpml.cpp
+  Litchi.cpp
+  WaypointCeiling.cpp
   OgrWriters.cpp
   Cells.cpp
   Render.cpp

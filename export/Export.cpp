@@ -15,6 +15,7 @@
 #include "export/FormatRegistry.hpp"
 #include "export/MissionItems.hpp"
 #include "export/Render.hpp"
+#include "export/WaypointCeiling.hpp"
 #include "export/Writers.hpp"
 #include "geo/Gdal.hpp"
 #include "geo/HeatRaster.hpp"
@@ -29,6 +30,18 @@ std::unique_ptr<DemSampler> open_dem(const ExportOptions& options) {
     fail(ExitCode::Usage, "", "--amsl needs --dem FILE (ground elevation raster)");
   if (options.dem_path.empty()) return nullptr;
   return std::make_unique<DemSampler>(options.dem_path);
+}
+
+size_t uav_file_count(const ExportFormat& fmt, const RoutesDocument& routes, const UavRoute& u, const ExportOptions& o) {
+  return fmt.uav_file_count ? fmt.uav_file_count(routes, u, o) : 1;
+}
+
+// The texts of one UAV's files; exactly `count` of them (uav_file_count).
+std::vector<std::string> uav_texts(const ExportFormat& fmt, const ExportJob& job, const UavRoute& u, size_t count) {
+  std::vector<std::string> texts = fmt.uav_files ? fmt.uav_files(job, u) : std::vector<std::string>{fmt.uav_text(job, u)};
+  if (texts.size() != count)
+    fail(ExitCode::Internal, job.target, "the " + fmt.name + " writer made " + std::to_string(texts.size()) + " files, not " + std::to_string(count));
+  return texts;
 }
 
 }  // namespace
@@ -90,6 +103,8 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
   const ExportFormat& fmt = options.format.empty() ? export_format_from_path(target)
                                                    : export_format_from_name(options.format);
   if (routes.uavs.empty()) fail(ExitCode::Data, "", "the routes hold no UAV");
+  if (options.max_waypoints && !fmt.uav_file_count)
+    fail(ExitCode::Usage, "", "--max-waypoints: " + fmt.name + " files have no waypoint ceiling (it applies to -of dji and litchi)");
   const auto uavs = selected_uavs(routes, options);
   const auto dem = open_dem(options);
 
@@ -100,43 +115,54 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
     return {target};
   }
 
-  // One file per UAV.
+  // One file per UAV (per consecutive mission with a waypoint ceiling).
+  std::vector<size_t> counts;
+  size_t total = 0;
+  for (const auto* u : uavs) total += counts.emplace_back(uav_file_count(fmt, routes, *u, options));
   std::vector<std::string> targets;
-  if (options.uav != 0 && uavs.size() == 1) {
-    targets.push_back(target);
-  } else {
-    if (target == "-" && uavs.size() > 1)
+  const fs::path t(target);
+  const std::string ext = t.extension().string().empty() ? "." + fmt.extension() : t.extension().string();
+  if (target == "-") {
+    if (total > 1)
       fail(ExitCode::Usage, "-",
-           options.uav != 0 ? "one file per sortie cannot go to stdout; give an output file name"
-                            : "one file per UAV cannot go to stdout; give --uav K or an output file name");
-    if (target == "-") {
-      targets.push_back(target);
-    } else {
-      const fs::path t(target);
-      const std::string ext = t.extension().string().empty() ? "." + fmt.extension() : t.extension().string();
-      for (const auto* u : uavs)
-        targets.push_back((t.parent_path() / (t.stem().string() + "-" + uav_file_stem(*u, routes.sorties) + ext)).string());
-    }
+           options.uav == 0 ? "one file per UAV cannot go to stdout; give --uav K or an output file name"
+           : uavs.size() > 1 ? "one file per sortie cannot go to stdout; give an output file name"
+                             : "the route is split into " + std::to_string(total) + " missions; give an output file name");
+    targets.push_back(target);
+  } else if (options.uav != 0 && uavs.size() == 1) {
+    for (const auto& n : part_file_names(t.stem().string(), ext.substr(1), counts[0]))
+      targets.push_back((t.parent_path() / n).string());
+  } else {
+    for (size_t i = 0; i < uavs.size(); ++i)
+      for (const auto& n : part_file_names(t.stem().string() + "-" + uav_file_stem(*uavs[i], routes.sorties), ext.substr(1), counts[i]))
+        targets.push_back((t.parent_path() / n).string());
   }
   AtomicOutputSet set(targets, options.overwrite);
+  size_t k = 0;
   for (size_t i = 0; i < uavs.size(); ++i)
-    write_text_file(set[i].temp_path(), fmt.uav_text(ExportJob{routes, uavs, targets[i], options, dem.get()}, *uavs[i]), targets[i]);
+    for (const auto& text : uav_texts(fmt, ExportJob{routes, uavs, targets[k], options, dem.get()}, *uavs[i], counts[i])) {
+      write_text_file(set[k].temp_path(), text, targets[k]);
+      ++k;
+    }
   set.commit();
   return targets;
 }
 
-std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllFile& file) {
+std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllFile& file,
+                                          const ExportOptions& options) {
   const ExportFormat& fmt = export_format_from_name(file.format);
   if (!fmt.per_uav) return {file.name};
   std::vector<std::string> names;
-  for (const auto& u : routes.uavs) names.push_back(uav_file_stem(u, routes.sorties) + "." + fmt.extension());
+  for (const auto& u : routes.uavs)
+    for (auto& n : part_file_names(uav_file_stem(u, routes.sorties), fmt.extension(), uav_file_count(fmt, routes, u, options)))
+      names.push_back(std::move(n));
   return names;
 }
 
 std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllOptions& all) {
   std::vector<std::string> names;
   for (const auto& f : all.files)
-    for (auto& n : export_all_names(routes, f)) names.push_back(std::move(n));
+    for (auto& n : export_all_names(routes, f, all.export_options)) names.push_back(std::move(n));
   if (all.quicklook && !all.export_options.heat_path.empty()) names.push_back(all.quicklook_name);
   return names;
 }
@@ -165,10 +191,12 @@ std::vector<std::string> export_all(const RoutesDocument& routes, const std::str
       ++k;
       continue;
     }
-    for (const auto* u : uavs) {
-      write_text_file(set[k].temp_path(), fmt.uav_text(ExportJob{routes, uavs, targets[k], options, dem.get()}, *u), targets[k]);
-      ++k;
-    }
+    for (const auto* u : uavs)
+      for (const auto& text : uav_texts(fmt, ExportJob{routes, uavs, targets[k], options, dem.get()}, *u,
+                                        uav_file_count(fmt, routes, *u, options))) {
+        write_text_file(set[k].temp_path(), text, targets[k]);
+        ++k;
+      }
   }
   if (k < targets.size()) {
     geo::HeatReadOptions ro;

@@ -48,16 +48,22 @@ struct ExportOptions {
   bool camera_trigger = false;
   std::string heat_path;                   // heat raster: adds the cells layer (gpkg, kml)
   std::vector<std::string> creation_options;  // -co, passed to the OGR driver (kml, gpx, gpkg)
+  // DJI WPML (.kmz) and Litchi (.csv), docs/fly-dji-litchi.md.
+  std::string dji_drone;              // --dji-drone (export/Dji.hpp); "": the app's default aircraft
+  std::string dji_app;                // --dji-app pilot2|fly; "": the drone's app (pilot2 without --dji-drone)
+  std::optional<int> max_waypoints;   // --max-waypoints N (>= 2); unset: the format's and app's ceiling
 };
 
 // The checks of the option values (export/ExportOptionsCheck.cpp), one line each,
 // Error(Usage) naming the open stage (DefaultStage "export"): --uav >= 1 (0 = every UAV), --altitude and --speed
-// positive, --hover not negative, --amsl needs --dem. export_routes and export_all call it.
+// positive, --hover not negative, --amsl needs --dem, --max-waypoints >= 2, --dji-drone and --dji-app
+// known and matching. export_routes and export_all call it.
 void validate(const ExportOptions& options);
 
 // Writes one export target ("-" = stdout for single-file formats). For per-UAV formats
-// (.plan, .waypoints) without --uav, one file per UAV: <stem>-uav<K>.<ext> beside target;
-// with --uav K exactly target. All files appear together or none (AtomicOutputSet).
+// (.plan, .waypoints, .kmz, .csv) without --uav, one file per UAV: <stem>-uav<K>.<ext> beside target;
+// with --uav K exactly target; a route over the waypoint ceiling of .kmz/.csv adds -part<K>
+// per consecutive mission. All files appear together or none (AtomicOutputSet).
 // Returns the paths written.
 std::vector<std::string> export_routes(const RoutesDocument& routes, const std::string& target,
                                        const ExportOptions& options);
@@ -89,7 +95,9 @@ std::vector<std::string> export_all(const RoutesDocument& routes, const std::str
                                     const ExportAllOptions& options);
 // The file names (no folder) export_all() writes for these routes, in its order.
 std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllOptions& options);
-// The file names of one ExportAllFile for these routes (one per UAV for per-UAV formats).
-std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllFile& file);
+// The file names of one ExportAllFile for these routes (one per UAV for per-UAV formats,
+// one per consecutive mission for a route over its format's waypoint ceiling).
+std::vector<std::string> export_all_names(const RoutesDocument& routes, const ExportAllFile& file,
+                                          const ExportOptions& options = ExportOptions{});
 
 }  // namespace heatcover::out

@@ -5,6 +5,7 @@
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
+#include "export/Dji.hpp"
 #include "export/Export.hpp"
 
 namespace heatcover::out {
@@ -28,6 +29,10 @@ void validate(const ExportOptions& o) {
     fail(ExitCode::Usage, "", "--hover must not be negative");
   if (o.amsl && o.dem_path.empty())
     fail(ExitCode::Usage, "", "--amsl needs --dem FILE (ground elevation raster)");
+  if (o.max_waypoints && *o.max_waypoints < 2)
+    fail(ExitCode::Usage, "",
+         "--max-waypoints must be 2 or more (a mission flies from one waypoint to another), got " + std::to_string(*o.max_waypoints));
+  if (!o.dji_drone.empty() || !o.dji_app.empty()) dji_profile(o);
 }
 
 }  // namespace heatcover::out

@@ -34,7 +34,9 @@ void add(std::deque<ExportFormat>& all, ExportFormat f) {
   };
   if (f.name.empty()) bad("no name");
   if (f.extensions.empty()) bad("no extension");
-  if (f.per_uav ? !f.uav_text : !f.write_file) bad(f.per_uav ? "a per-UAV format needs uav_text" : "no write_file");
+  if (f.per_uav ? !f.uav_text && !f.uav_files : !f.write_file)
+    bad(f.per_uav ? "a per-UAV format needs uav_text or uav_files" : "no write_file");
+  if (!f.uav_files != !f.uav_file_count) bad("uav_files and uav_file_count go together");
   for (const auto& k : keys(f))
     if (const ExportFormat* other = find_in(all, k)) bad("'" + k + "' already selects " + other->name);
   all.push_back(std::move(f));

@@ -40,6 +40,11 @@ struct ExportFormat {
   std::function<void(const ExportJob& job, const std::string& path)> write_file;
   // Per-UAV formats: the text of one UAV's file.
   std::function<std::string(const ExportJob& job, const UavRoute& uav)> uav_text;
+  // Per-UAV formats with a waypoint ceiling (export/WaypointCeiling.hpp), instead of
+  // uav_text: the files of one UAV, one per consecutive mission, and how many there are
+  // (from the routes and options alone, so every name is known before writing).
+  std::function<std::vector<std::string>(const ExportJob& job, const UavRoute& uav)> uav_files;
+  std::function<size_t(const RoutesDocument& routes, const UavRoute& uav, const ExportOptions& options)> uav_file_count;
 
   const std::string& extension() const { return extensions.front(); }
 };

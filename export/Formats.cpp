@@ -5,6 +5,8 @@
 #include <cpl_vsi.h>
 
 #include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "export/Dji.hpp"
 #include "export/FormatRegistry.hpp"
 #include "export/MissionItems.hpp"
 #include "export/Writers.hpp"
@@ -66,16 +68,63 @@ std::string wpl(const ExportJob& job, const UavRoute& u) {
   return wpl_text(build_uav_mission(u, job.routes, job.options, job.dem));
 }
 
+// Waypoint ceilings: --max-waypoints, else the app's.
+int dji_ceiling(const ExportOptions& o) {
+  return o.max_waypoints ? *o.max_waypoints
+                         : (dji_profile(o).app == DjiApp::Fly ? kDjiFlyMaxWaypoints : kPilot2MaxWaypoints);
+}
+int litchi_ceiling(const ExportOptions& o) { return o.max_waypoints ? *o.max_waypoints : kLitchiMaxWaypoints; }
+
+CeilingPlan ceiling_plan(const RoutesDocument& r, const UavRoute& u, const ExportOptions& o, int ceiling) {
+  return plan_waypoint_ceiling(u, r, ceiling, o.camera_trigger, o.amsl);
+}
+
+// The parts of one UAV's route as files: write(part mission, photo stem) per part; the
+// operator is told when the route was thinned or split.
+template <typename Write>
+std::vector<std::string> part_files(const ExportJob& job, const UavRoute& u, int ceiling, const std::string& app,
+                                    Write write) {
+  const CeilingPlan plan = ceiling_plan(job.routes, u, job.options, ceiling);
+  const std::string notice = ceiling_notice(u, job.routes.sorties, plan, ceiling, app);
+  if (!notice.empty()) log_warning(notice);
+  const UavMission mission = build_uav_mission(u, job.routes, job.options, job.dem);
+  const std::string stem = uav_file_stem(u, job.routes.sorties);
+  std::vector<std::string> files;
+  for (size_t k = 0; k < plan.parts.size(); ++k)
+    files.push_back(write(part_mission(mission, u, plan.parts[k]),
+                          stem + (plan.parts.size() > 1 ? "-part" + std::to_string(k + 1) : std::string())));
+  return files;
+}
+
+std::vector<std::string> dji_files(const ExportJob& job, const UavRoute& u) {
+  const DjiProfile profile = dji_profile(job.options);
+  return part_files(job, u, dji_ceiling(job.options), dji_app_name(profile.app),
+                    [&](const PartMission& m, const std::string& stem) { return dji_kmz_bytes(m, profile, stem, job.target); });
+}
+size_t dji_file_count(const RoutesDocument& r, const UavRoute& u, const ExportOptions& o) {
+  return ceiling_plan(r, u, o, dji_ceiling(o)).parts.size();
+}
+
+std::vector<std::string> litchi_files(const ExportJob& job, const UavRoute& u) {
+  return part_files(job, u, litchi_ceiling(job.options), "Litchi",
+                    [&](const PartMission& m, const std::string&) { return litchi_csv_text(m, u.uav); });
+}
+size_t litchi_file_count(const RoutesDocument& r, const UavRoute& u, const ExportOptions& o) {
+  return ceiling_plan(r, u, o, litchi_ceiling(o)).parts.size();
+}
+
 }  // namespace
 
 std::deque<ExportFormat> builtin_export_formats() {
   return {
-      {"kml", {"libkml"}, {"kml"}, "Google Earth / QGIS: one Folder per UAV, styles, ExtendedData (covered cells with --heat)", false, through_vsimem<write_kml, kKml>, nullptr},
-      {"gpx", {}, {"gpx"}, "GPX 1.1: one <rte> per UAV", false, through_vsimem<write_gpx, kGpx>, nullptr},
-      {"plan", {"qgc", "qgroundcontrol"}, {"plan"}, "QGroundControl mission (geofence from the no-fly zones)", true, nullptr, qgc_plan},
-      {"waypoints", {"wpl", "qgc-wpl", "mission-planner"}, {"waypoints"}, "QGC WPL 110 for Mission Planner / ArduPilot", true, nullptr, wpl},
-      {"gpkg", {"geopackage"}, {"gpkg"}, "GeoPackage: layers routes, waypoints (cells with --heat)", false, through_vsimem<write_gpkg, kGpkg>, nullptr},
-      {"geojson", {}, {"geojson", "json"}, "a copy of the routes file, filtered by --uav", false, geojson_copy, nullptr},
+      {"kml", {"libkml"}, {"kml"}, "Google Earth / QGIS: one Folder per UAV, styles, ExtendedData (covered cells with --heat)", false, through_vsimem<write_kml, kKml>, nullptr, nullptr, nullptr},
+      {"gpx", {}, {"gpx"}, "GPX 1.1: one <rte> per UAV", false, through_vsimem<write_gpx, kGpx>, nullptr, nullptr, nullptr},
+      {"plan", {"qgc", "qgroundcontrol"}, {"plan"}, "QGroundControl mission (geofence from the no-fly zones)", true, nullptr, qgc_plan, nullptr, nullptr},
+      {"waypoints", {"wpl", "qgc-wpl", "mission-planner"}, {"waypoints"}, "QGC WPL 110 for Mission Planner / ArduPilot", true, nullptr, wpl, nullptr, nullptr},
+      {"gpkg", {"geopackage"}, {"gpkg"}, "GeoPackage: layers routes, waypoints (cells with --heat)", false, through_vsimem<write_gpkg, kGpkg>, nullptr, nullptr, nullptr},
+      {"geojson", {}, {"geojson", "json"}, "a copy of the routes file, filtered by --uav", false, geojson_copy, nullptr, nullptr, nullptr},
+      {"dji", {"wpml", "dji-wpml"}, {"kmz"}, "DJI WPML waypoint mission for DJI Pilot 2 / DJI Fly (--dji-drone, --dji-app)", true, nullptr, nullptr, dji_files, dji_file_count},
+      {"litchi", {"litchi-csv"}, {"csv"}, "Litchi mission CSV (Litchi Mission Hub import)", true, nullptr, nullptr, litchi_files, litchi_file_count},
   };
 }
 

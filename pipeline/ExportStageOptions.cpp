@@ -2,6 +2,7 @@
 // once here (pipeline/StageOptions.hpp).
 #include "core/Error.hpp"
 #include "core/Units.hpp"
+#include "export/Dji.hpp"
 #include "pipeline/StageOptions.hpp"
 
 namespace heatcover::cli {
@@ -33,7 +34,10 @@ void add_export_options(po::options_description& desc, ExportCli& e, StageScope 
       ("dem", po::value(&o.dem_path), "ground elevation raster (any GDAL raster, metres); also gives the home altitude AMSL")
       ("firmware", po::value(&e.firmware), "autopilot of .plan files: ardupilot (default; also apm) or px4")
       ("end", po::value(&e.end), "after the last waypoint of .plan/.waypoints: rtl (default when the return was budgeted), land (default for open routes) or loiter; rtl is refused for open routes")
-      ("camera", po::bool_switch(&o.camera_trigger), ".plan/.waypoints: take one image (MAV_CMD_IMAGE_START_CAPTURE) at the launch and every covered cell");
+      ("camera", po::bool_switch(&o.camera_trigger), ".plan/.waypoints: take one image (MAV_CMD_IMAGE_START_CAPTURE) at the launch and every covered cell; .kmz/.csv: a photo there")
+      ("dji-drone", po::value(&o.dji_drone), ("aircraft of .kmz files: " + out::dji_drone_list() + " (default: m3t with pilot2, mini4 with fly)").c_str())
+      ("dji-app", po::value(&o.dji_app), "app that flies .kmz files: pilot2 (enterprise aircraft, the default) or fly (DJI Fly, consumer aircraft)")
+      ("max-waypoints", po::value(&e.max_waypoints), "waypoints per .kmz/.csv mission (>= 2; default: Litchi 99, DJI Fly 99, DJI Pilot 2 65535): longer routes are thinned, then split into consecutive missions");
 }
 
 void finish_export_options(ExportCli& e, const po::variables_map& vm, const CommonOptions& common) {
@@ -45,6 +49,7 @@ void finish_export_options(ExportCli& e, const po::variables_map& vm, const Comm
   if (!e.flight.hover.empty()) o.hover_s = parse_duration_s(e.flight.hover, "hover");
   if (!e.end.empty()) o.end = out::mission_end_from_name(e.end);
   if (!e.firmware.empty()) o.firmware = out::firmware_from_name(e.firmware);
+  if (vm.count("max-waypoints")) o.max_waypoints = e.max_waypoints;
   o.overwrite = common.overwrite;
   o.creation_options = common.creation_options;
 }

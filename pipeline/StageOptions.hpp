@@ -140,6 +140,7 @@ struct ExportCli {
   out::ExportOptions options;
   FlightCli flight;  // export only (run: plan's --altitude, --speed, --hover)
   std::string firmware, end;
+  int max_waypoints = 0;  // --max-waypoints (0: not given)
 };
 void add_export_options(po::options_description& desc, ExportCli& e, StageScope scope);
 void finish_export_options(ExportCli& e, const po::variables_map& vm, const CommonOptions& common);

@@ -112,11 +112,11 @@ TEST(FormatRegistry, MessagesAndHelpListEveryRegisteredFormat) {
 TEST(FormatRegistry, RefusesClashesAndIncompleteEntries) {
   const size_t before = export_formats().size();
   auto write = [](const ExportJob&, const std::string&) {};
-  for (const ExportFormat& bad : {ExportFormat{"kml2", {"KML"}, {"kml2"}, "alias taken", false, write, nullptr},
-                                  ExportFormat{"gpx2", {}, {"gpx"}, "extension taken", false, write, nullptr},
-                                  ExportFormat{"noext", {}, {}, "no extension", false, write, nullptr},
-                                  ExportFormat{"nowriter", {}, {"nw"}, "no writer", false, nullptr, nullptr},
-                                  ExportFormat{"", {}, {"nn"}, "no name", false, write, nullptr}})
+  for (const ExportFormat& bad : {ExportFormat{"kml2", {"KML"}, {"kml2"}, "alias taken", false, write, nullptr, nullptr, nullptr},
+                                  ExportFormat{"gpx2", {}, {"gpx"}, "extension taken", false, write, nullptr, nullptr, nullptr},
+                                  ExportFormat{"noext", {}, {}, "no extension", false, write, nullptr, nullptr, nullptr},
+                                  ExportFormat{"nowriter", {}, {"nw"}, "no writer", false, nullptr, nullptr, nullptr, nullptr},
+                                  ExportFormat{"", {}, {"nn"}, "no name", false, write, nullptr, nullptr, nullptr}})
     EXPECT_EQ(code_of([&] { register_export_format(bad); }), ExitCode::Internal) << bad.summary;
   EXPECT_EQ(export_formats().size(), before);
 }

@@ -22,8 +22,8 @@ std::string toy_uav_text(const ExportJob&, const UavRoute& u) {
 }
 
 // The registration lines.
-[[maybe_unused]] const bool registered_csv = (register_export_format({"toy-csv", {"toycsv"}, {"toy"}, "test-only waypoint table", false, write_toy_csv, nullptr}), true);
-[[maybe_unused]] const bool registered_uav = (register_export_format({"toy-uav", {}, {"toyuav"}, "test-only per-UAV summary", true, nullptr, toy_uav_text}), true);
+[[maybe_unused]] const bool registered_csv = (register_export_format({"toy-csv", {"toycsv"}, {"toy"}, "test-only waypoint table", false, write_toy_csv, nullptr, nullptr, nullptr}), true);
+[[maybe_unused]] const bool registered_uav = (register_export_format({"toy-uav", {}, {"toyuav"}, "test-only per-UAV summary", true, nullptr, toy_uav_text, nullptr, nullptr}), true);
 
 }  // namespace
 }  // namespace heatcover::out::test
