@@ -233,7 +233,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   RunFacts facts;
   facts.image = have_image;
   facts.class_names = !result.classification.heat.class_names.empty();
-  const std::vector<std::string> names = run_output_names(result.mission.routes, facts);
+  const std::vector<std::string> names = run_output_names(result.mission.routes, facts, o.export_options);
   const std::string existing_record = earlier_record(dir).string();
   ec.clear();
   if (!existing_record.empty()) fs::copy_file(existing_record, work.file(kRecordName), ec);
@@ -267,7 +267,7 @@ RunResult run_mission(const RunOptions& o, const ProgressFn& progress) {
   fs::remove(classify_report, ec);
   // Every output of the table, before anything moves: a stage that skipped one is a bug.
   require_run_outputs(work.path().string(), dir.string(), names);
-  result.files_summary = run_outputs_summary(result.mission.routes, facts);
+  result.files_summary = run_outputs_summary(result.mission.routes, facts, o.export_options);
 
   // 6. move everything into DIR (each rename is atomic), then the extra records.
   report_progress(progress, 0.97, "moving into place");

@@ -38,6 +38,8 @@ const std::vector<RunOutput>& run_outputs() {
       {"routes.kml", "export", "kml", W::Always, "routes, waypoints and covered cells for Google Earth / QGIS"},
       {"uav<K>.plan", "export", "plan", W::Always, "one QGroundControl plan per UAV (and sortie)"},
       {"uav<K>.waypoints", "export", "waypoints", W::Always, "one QGC WPL 110 file per UAV (and sortie)"},
+      {"uav<K>.kmz", "export", "dji", W::Always, "one DJI WPML mission per UAV (and sortie) for DJI Pilot 2 / DJI Fly; -part<N> past the app's waypoint ceiling"},
+      {"uav<K>.csv", "export", "litchi", W::Always, "one Litchi mission per UAV (and sortie); -part<N> past 99 waypoints"},
       {run_file::quicklook, "export", "", W::Always, "the mission at a glance"},
       {run_file::report, "run", "", W::Always, "the classification report (with labels), the plan's totals, these files"},
       {run_file::record, "record", "", W::Always, "the folder's mission record; each run appends one mission"},
@@ -54,7 +56,8 @@ bool expected(const RunOutput& o, const RunFacts& facts) {
   return true;
 }
 
-std::vector<std::string> run_output_names(const out::RoutesDocument& routes, const RunFacts& facts) {
+std::vector<std::string> run_output_names(const out::RoutesDocument& routes, const RunFacts& facts,
+                                          const out::ExportOptions& export_options) {
   std::vector<std::string> names;
   for (const auto& o : run_outputs()) {
     if (!expected(o, facts)) continue;
@@ -62,7 +65,8 @@ std::vector<std::string> run_output_names(const out::RoutesDocument& routes, con
       names.push_back(o.name);
       continue;
     }
-    for (auto& n : out::export_all_names(routes, out::ExportAllFile{o.export_format, o.name})) names.push_back(n);
+    for (auto& n : out::export_all_names(routes, out::ExportAllFile{o.export_format, o.name}, export_options))
+      names.push_back(n);
   }
   return names;
 }
@@ -97,11 +101,15 @@ std::string run_outputs_help() {
   return out;
 }
 
-std::string run_outputs_summary(const out::RoutesDocument& routes, const RunFacts& facts) {
+std::string run_outputs_summary(const out::RoutesDocument& routes, const RunFacts& facts,
+                                const out::ExportOptions& export_options) {
   std::string out;
   for (const auto& o : run_outputs()) {
     if (!expected(o, facts)) continue;
-    const std::string item = per_uav(o) ? std::to_string(routes.uavs.size()) + " x " + o.name : o.name;
+    // Per-UAV files: how many (more than the UAVs when a route is split at a waypoint ceiling).
+    const size_t files =
+        per_uav(o) ? out::export_all_names(routes, out::ExportAllFile{o.export_format, o.name}, export_options).size() : 1;
+    const std::string item = per_uav(o) ? std::to_string(files) + " x " + o.name : o.name;
     out += (out.empty() ? "" : ", ") + item;
   }
   return out;

@@ -47,7 +47,9 @@ struct RunFacts {
 bool expected(const RunOutput& output, const RunFacts& facts);
 
 // The file names run writes into DIR for these routes (per-UAV files expanded), in order.
-std::vector<std::string> run_output_names(const out::RoutesDocument& routes, const RunFacts& facts = {});
+// export_options decide the parts of routes over a waypoint ceiling (.kmz, .csv).
+std::vector<std::string> run_output_names(const out::RoutesDocument& routes, const RunFacts& facts = {},
+                                          const out::ExportOptions& export_options = out::ExportOptions{});
 // Every name must be a file in work_dir, else Error(Internal, exit 1) "expected output was
 // not written" naming dest_dir/name (a stage skipped a file of the table: a bug).
 void require_run_outputs(const std::string& work_dir, const std::string& dest_dir,
@@ -57,6 +59,7 @@ out::ExportAllOptions run_export_all_options(const out::ExportOptions& export_op
 // One line per output for `run --help`: name, writer, summary, condition.
 std::string run_outputs_help();
 // "cells.gpkg, classes.gpkg, ..., 6 x uav<K>.plan, ..." for the summary on stderr.
-std::string run_outputs_summary(const out::RoutesDocument& routes, const RunFacts& facts);
+std::string run_outputs_summary(const out::RoutesDocument& routes, const RunFacts& facts,
+                                const out::ExportOptions& export_options = out::ExportOptions{});
 
 }  // namespace heatcover::pipeline

@@ -43,3 +43,18 @@ heatcover_add_gtest(export_format_registry_tests
   SOURCES FormatRegistryTest.cpp ToyFormat.cpp
   LIBS heatcover_export_fixtures
   LABELS unit)
+
+heatcover_add_gtest(export_dji_wpml_tests
+  SOURCES DjiWpmlTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)
+
+heatcover_add_gtest(export_litchi_tests
+  SOURCES LitchiTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)
+
+heatcover_add_gtest(export_waypoint_ceiling_tests
+  SOURCES WaypointCeilingTest.cpp
+  LIBS heatcover_export_fixtures
+  LABELS unit)

@@ -45,7 +45,8 @@ TEST(FormatRegistry, EveryFormatRoundTripsThroughItsNameAliasesAndExtensions) {
   for (const auto& f : export_formats()) {
     EXPECT_FALSE(f.summary.empty()) << f.name;
     ASSERT_FALSE(f.extensions.empty()) << f.name;
-    EXPECT_TRUE(f.per_uav ? bool(f.uav_text) : bool(f.write_file)) << f.name;
+    EXPECT_TRUE(f.per_uav ? bool(f.uav_text) || bool(f.uav_files) : bool(f.write_file)) << f.name;
+    EXPECT_EQ(bool(f.uav_files), bool(f.uav_file_count)) << f.name;
     EXPECT_EQ(&export_format_from_name(f.name), &f);
     EXPECT_EQ(&export_format_from_name(upper(f.name)), &f);  // case-insensitive
     EXPECT_EQ(&export_format_from_name(f.extension()), &f) << f.name;
@@ -65,9 +66,9 @@ TEST(FormatRegistry, TheProductsFormatsAsBefore) {
     extensions.push_back(f.extension());
     if (f.per_uav) per_uav.push_back(f.name);
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"kml", "gpx", "plan", "waypoints", "gpkg", "geojson"}));
-  EXPECT_EQ(extensions, names);
-  EXPECT_EQ(per_uav, (std::vector<std::string>{"plan", "waypoints"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"kml", "gpx", "plan", "waypoints", "gpkg", "geojson", "dji", "litchi"}));
+  EXPECT_EQ(extensions, (std::vector<std::string>{"kml", "gpx", "plan", "waypoints", "gpkg", "geojson", "kmz", "csv"}));
+  EXPECT_EQ(per_uav, (std::vector<std::string>{"plan", "waypoints", "dji", "litchi"}));
   // The names -of has always accepted.
   for (const auto& [alias, name] : std::vector<std::pair<std::string, std::string>>{
            {"LIBKML", "kml"}, {"qgc", "plan"}, {"qgroundcontrol", "plan"}, {"wpl", "waypoints"}, {"qgc-wpl", "waypoints"},
@@ -116,7 +117,9 @@ TEST(FormatRegistry, RefusesClashesAndIncompleteEntries) {
                                   ExportFormat{"gpx2", {}, {"gpx"}, "extension taken", false, write, nullptr, nullptr, nullptr},
                                   ExportFormat{"noext", {}, {}, "no extension", false, write, nullptr, nullptr, nullptr},
                                   ExportFormat{"nowriter", {}, {"nw"}, "no writer", false, nullptr, nullptr, nullptr, nullptr},
-                                  ExportFormat{"", {}, {"nn"}, "no name", false, write, nullptr, nullptr, nullptr}})
+                                  ExportFormat{"", {}, {"nn"}, "no name", false, write, nullptr, nullptr, nullptr},
+                                  ExportFormat{"nocount", {}, {"nc"}, "files without their count", true, nullptr, nullptr,
+                                               [](const ExportJob&, const UavRoute&) { return std::vector<std::string>{}; }, nullptr}})
     EXPECT_EQ(code_of([&] { register_export_format(bad); }), ExitCode::Internal) << bad.summary;
   EXPECT_EQ(export_formats().size(), before);
 }

@@ -105,6 +105,10 @@ TEST_F(ExportCommandTest, BadInputs) {
       {{"export", routes, "-o", dir + "/nofolder/x.kml"}, 7, "nofolder"},
       {{"export", routes}, 2, "-o"},
       {{"export", routes, "-o", "-", "-of", "plan"}, 2, "stdout"},
+      {{"export", routes, "-o", dir + "/bad.kmz", "--dji-drone", "phantom9"}, 2, "--dji-drone 'phantom9'"},
+      {{"export", routes, "-o", dir + "/bad.kmz", "--dji-drone", "mini4", "--dji-app", "pilot2"}, 2, "DJI Fly"},
+      {{"export", routes, "-o", dir + "/bad.csv", "--max-waypoints", "1"}, 2, "--max-waypoints"},
+      {{"export", routes, "-o", dir + "/bad.plan", "--max-waypoints", "50"}, 2, "--max-waypoints"},
   };
   for (const auto& c : cases) {
     const auto r = run_heatcover(c.args);
@@ -114,7 +118,10 @@ TEST_F(ExportCommandTest, BadInputs) {
     EXPECT_EQ(r.err.rfind("ERROR: ", 0), 0u) << r.err;
   }
   EXPECT_FALSE(test::file_exists(out));
-  for (const auto& f : test::list_dir(dir)) EXPECT_EQ(f.find(".tmp-"), std::string::npos) << f;
+  for (const auto& f : test::list_dir(dir)) {
+    EXPECT_EQ(f.find(".tmp-"), std::string::npos) << f;
+    EXPECT_EQ(f.rfind("bad", 0), std::string::npos) << f;
+  }
 }
 
 TEST_F(ExportCommandTest, ExistingOutputNeedsOverwrite) {
@@ -238,6 +245,11 @@ TEST_F(ExportCommandTest, Help) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("--firmware"), std::string::npos);
   EXPECT_NE(r.out.find("--amsl"), std::string::npos);
+  EXPECT_NE(r.out.find("--dji-drone"), std::string::npos);
+  EXPECT_NE(r.out.find("--max-waypoints"), std::string::npos);
+  const auto formats = run_heatcover({"export", "--formats"});
+  EXPECT_NE(formats.out.find("dji        .kmz"), std::string::npos) << formats.out;
+  EXPECT_NE(formats.out.find("litchi     .csv"), std::string::npos) << formats.out;
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
-// Missions flown as exported stay within their budget: every .plan and .waypoints that
+// Missions flown as exported stay within their budget: every .plan, .waypoints, .kmz and .csv that
 // `run` and `plan` + `export` write on the Haiti sample, read back with their own parsers
-// (GDAL's JSON reader, a TAB split) and measured independently of the planner (PROJ's
-// WGS84 geodesic and a great circle on the mean-radius sphere), flies home -> waypoints ->
-// home (or -> landing) within endurance minus reserve.
+// (GDAL's JSON reader, a TAB split, python zipfile + xml.etree, a comma split) and measured
+// independently of the planner (PROJ's WGS84 geodesic and a great circle on the mean-radius
+// sphere), flies home -> waypoints -> home (or -> landing) within endurance minus reserve.
 #include <geodesic.h>
 #include <gtest/gtest.h>
 
@@ -101,14 +101,60 @@ Flight read_waypoints(const std::string& path) {
   return f;
 }
 
+bool ends_with(const std::string& s, const std::string& end) {
+  return s.size() > end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+// A DJI WPML KMZ read by tests/tools/read_kmz.py (python zipfile + xml.etree): home is the
+// take-off point (waypoint 0, the launch); goHome flies back to it like an RTL (20),
+// autoLand lands where it is (21), noAction hovers there (17).
+Flight read_kmz(const std::string& path, std::vector<double>* heights = nullptr) {
+  const auto r = test::run_shell("python3 " + test::shell_quote(std::string(HEATCOVER_SOURCE_DIR) + "/tests/tools/read_kmz.py") +
+                                 " " + test::shell_quote(path));
+  EXPECT_EQ(r.exit_code, 0) << path << r.out << r.err;
+  EXPECT_EQ(r.out.find("missing"), std::string::npos) << path << r.out;
+  Flight f;
+  std::istringstream in(r.out);
+  std::string line;
+  int index = 0;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag, a, b, c, d;
+    ls >> tag >> a >> b >> c >> d;
+    if (tag == "config" && a == "finishAction") f.last_command = b == "goHome" ? 20 : b == "autoLand" ? 21 : 17;
+    if (tag != "wp") continue;
+    EXPECT_EQ(std::stoi(a), index++) << path;
+    f.path.emplace_back(std::stod(c), std::stod(b));
+    if (heights) heights->push_back(std::stod(d));
+  }
+  if (!f.path.empty()) f.home_lat = f.path.front().first, f.home_lon = f.path.front().second;
+  return f;
+}
+
 // Every ground-station file in dir flies within limit_m; returns how many were checked.
+// A .kmz also holds exactly its .plan's waypoints (0.5 m) and altitudes.
 int check_folder(const std::string& dir, double limit_m, int expected_end) {
   int n = 0;
   for (const auto& name : test::list_dir(dir)) {
-    const bool plan = name.size() > 5 && name.substr(name.size() - 5) == ".plan";
-    const bool wpl = name.size() > 10 && name.substr(name.size() - 10) == ".waypoints";
-    if (!plan && !wpl) continue;
-    const Flight f = plan ? read_plan(dir + "/" + name) : read_waypoints(dir + "/" + name);
+    const bool plan = ends_with(name, ".plan"), wpl = ends_with(name, ".waypoints"), kmz = ends_with(name, ".kmz");
+    if (!plan && !wpl && !kmz) continue;
+    std::vector<double> heights;
+    const Flight f = plan ? read_plan(dir + "/" + name) : kmz ? read_kmz(dir + "/" + name, &heights) : read_waypoints(dir + "/" + name);
+    if (kmz) {
+      const std::string plan_name = dir + "/" + name.substr(0, name.size() - 4) + ".plan";
+      const Flight p = read_plan(plan_name);
+      CPLJSONDocument doc;
+      EXPECT_TRUE(doc.Load(plan_name));
+      std::vector<double> plan_heights;
+      for (const auto& item : doc.GetRoot().GetArray("mission/items"))
+        if (item.GetInteger("command") == 16) plan_heights.push_back(item.GetArray("params")[6].ToDouble());
+      EXPECT_EQ(plan_heights.size(), heights.size()) << name;
+      EXPECT_EQ(p.path.size(), f.path.size() + (p.last_command == 20 ? 0 : 1)) << name;
+      for (size_t i = 0; i < std::min(heights.size(), plan_heights.size()) && i < p.path.size(); ++i) {
+        EXPECT_LT(haversine_m(f.path[i].first, f.path[i].second, p.path[i].first, p.path[i].second), 0.5) << name << " " << i;
+        EXPECT_DOUBLE_EQ(heights[i], plan_heights[i]) << name << " " << i;
+      }
+    }
     EXPECT_GT(f.path.size(), 2u) << name;
     EXPECT_EQ(f.last_command, expected_end) << name;
     const double geo = flown_m(f, geodesic_m), gc = flown_m(f, haversine_m);
@@ -133,8 +179,8 @@ class FlyAsExported : public ::testing::Test {
 const std::string* FlyAsExported::dir_ = nullptr;
 
 TEST_F(FlyAsExported, RunDefaultsReturnHomeWithinEnduranceLessReserve) {
-  // Six UAVs, each with a .plan and a .waypoints named after its launch site.
-  EXPECT_EQ(check_folder(*dir_, 8000 * 0.8, 20), 12);
+  // Six UAVs, each with a .plan, a .waypoints and a .kmz named after its launch site.
+  EXPECT_EQ(check_folder(*dir_, 8000 * 0.8, 20), 18);
   EXPECT_TRUE(test::file_exists(*dir_ + "/uav1-north-river-bed-beside-the-road-bridge.plan"));
   EXPECT_TRUE(test::file_exists(*dir_ + "/uav6-south-river-bed.waypoints"));
   // Offline-safe KML: nothing to fetch (the only URL is the KML namespace).
@@ -144,6 +190,44 @@ TEST_F(FlyAsExported, RunDefaultsReturnHomeWithinEnduranceLessReserve) {
   for (size_t at = kml.find("http"); at != std::string::npos; at = kml.find("http", at + 1)) ++urls;
   EXPECT_EQ(urls, 1u);
   EXPECT_NE(kml.find("http://www.opengis.net/kml/2.2"), std::string::npos);
+}
+
+// Litchi: every file within 99 waypoints, each one of its .plan's waypoints in order, and a
+// UAV's consecutive missions (-part<K>) together fly home -> waypoints -> home within the budget.
+TEST_F(FlyAsExported, RunsLitchiMissionsStayUnderTheirCeilingAndFlyTheRouteWithinTheBudget) {
+  int uavs = 0;
+  for (const auto& name : test::list_dir(*dir_)) {
+    if (!ends_with(name, ".plan")) continue;
+    const std::string stem = name.substr(0, name.size() - 5);
+    std::vector<std::string> parts;
+    for (const auto& other : test::list_dir(*dir_))
+      if (other == stem + ".csv" || (other.rfind(stem + "-part", 0) == 0 && ends_with(other, ".csv"))) parts.push_back(other);
+    ASSERT_FALSE(parts.empty()) << stem;
+    std::sort(parts.begin(), parts.end());
+    const Flight p = read_plan(*dir_ + "/" + name);
+    Flight f;
+    f.home_lat = p.home_lat, f.home_lon = p.home_lon;
+    f.last_command = 20;
+    size_t at = 0;
+    for (const auto& part : parts) {
+      std::istringstream in(test::read_file(*dir_ + "/" + part));
+      std::string line;
+      std::getline(in, line);
+      EXPECT_EQ(line.rfind("latitude,longitude,altitude(m),heading(deg),curvesize(m),rotationdir,gimbalmode", 0), 0u);
+      int rows = 0;
+      while (std::getline(in, line)) {
+        ++rows;
+        const double lat = std::stod(line), lon = std::stod(line.substr(line.find(',') + 1));
+        while (at < p.path.size() && haversine_m(lat, lon, p.path[at].first, p.path[at].second) > 0.01) ++at;
+        ASSERT_LT(at, p.path.size()) << part << " row " << rows << " is not one of the .plan's waypoints";
+        if (f.path.empty() || f.path.back() != std::make_pair(lat, lon)) f.path.emplace_back(lat, lon);
+      }
+      EXPECT_LE(rows, 99) << part;
+    }
+    EXPECT_LE(flown_m(f, geodesic_m), 8000 * 0.8) << stem;
+    ++uavs;
+  }
+  EXPECT_EQ(uavs, 6);
 }
 
 TEST_F(FlyAsExported, OpenRoutesLandAtTheLastWaypointAndRefuseAnUnbudgetedReturn) {

@@ -23,6 +23,16 @@ namespace {
 
 std::string readme() { return test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/README.md"); }
 
+// The user pages of docs/ (docs/<topic>.md), one after the other: formats and outputs
+// documented on their own page count as documented.
+std::string docs_pages() {
+  std::string all;
+  for (const auto& name : test::list_dir(std::string(HEATCOVER_SOURCE_DIR) + "/docs"))
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, ".md") == 0)
+      all += test::read_file(std::string(HEATCOVER_SOURCE_DIR) + "/docs/" + name) + "\n";
+  return all;
+}
+
 // The README from the heading `title` to the next heading of the same or a higher level.
 std::string readme_section(const std::string& title) {
   const std::string text = readme();
@@ -65,7 +75,7 @@ TEST(RunOutputs, TheTableIsConsistentWithTheExportFormats) {
   const auto ea = run_export_all_options(out::ExportOptions{});
   std::vector<std::string> formats;
   for (const auto& f : ea.files) formats.push_back(f.format);
-  EXPECT_EQ(formats, (std::vector<std::string>{"kml", "plan", "waypoints"}));
+  EXPECT_EQ(formats, (std::vector<std::string>{"kml", "plan", "waypoints", "dji", "litchi"}));
   EXPECT_EQ(ea.quicklook_name, run_file::quicklook);
 }
 
@@ -74,7 +84,8 @@ TEST(RunOutputs, NamesExpandPerUavAndDropWhatTheRunDoesNotWrite) {
   const std::vector<std::string> all = run_output_names(routes, {});
   EXPECT_EQ(all, (std::vector<std::string>{"cells.gpkg", "classes.gpkg", "heat.tif", "heat.qml", "heat.class.qml",
                                            "routes.geojson", "routes.kml", "uav1.plan", "uav2.plan", "uav1.waypoints",
-                                           "uav2.waypoints", "quicklook.png", "report.json", "mission.gpkg"}));
+                                           "uav2.waypoints", "uav1.kmz", "uav2.kmz", "uav1.csv", "uav2.csv",
+                                           "quicklook.png", "report.json", "mission.gpkg"}));
   RunFacts landcover_only;
   landcover_only.image = false;
   landcover_only.class_names = false;
@@ -112,7 +123,9 @@ TEST(RunOutputs, RunHelpAndTheReadmeListEveryOutput) {
   ASSERT_FALSE(section.empty());
   for (const auto& o : run_outputs()) {
     EXPECT_NE(help.out.find("  " + o.name + " "), std::string::npos) << o.name << "\n" << help.out;
-    EXPECT_NE(section.find("`" + o.name + "`"), std::string::npos) << o.name << " is not in the README's run table";
+    EXPECT_TRUE(section.find("`" + o.name + "`") != std::string::npos ||
+                docs_pages().find("`" + o.name + "`") != std::string::npos)
+        << o.name << " is not in the README's run table nor on a docs/ page";
   }
   EXPECT_NE(help.out.find(run_outputs_help()), std::string::npos);
 }
@@ -170,7 +183,9 @@ TEST(FormatRegistryCli, ExportFormatsHelpAndReadmeNameEveryFormat) {
   EXPECT_NE(help.out.find(out::export_formats_help()), std::string::npos) << help.out;
   const std::string row = readme_line("The format comes from the extension of `-o` or from `-of`");
   for (const auto& f : out::export_formats())
-    EXPECT_NE(row.find("`" + f.name + "`"), std::string::npos) << f.name << ": " << row;
+    EXPECT_TRUE(row.find("`" + f.name + "`") != std::string::npos ||
+                docs_pages().find("`-of " + f.name + "`") != std::string::npos)
+        << f.name << " is neither in the README's line nor on a docs/ page: " << row;
   const auto bad = test::run_heatcover({"export", "routes.geojson", "-o", "x.kml", "-of", "shapefile"});
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("(formats: " + out::export_format_list() + ")"), std::string::npos) << bad.err;

@@ -49,8 +49,9 @@ def tracked_folders(repo):
 
 
 # Ground-station formats written one file per UAV: `-o mission.plan` writes
-# mission-uav1.plan, mission-uav2.plan, ... beside it (README "heatcover export").
-PER_UAV_EXTENSIONS = (".plan", ".waypoints")
+# mission-uav1.plan, mission-uav2.plan, ... beside it (README "heatcover export"); a route
+# over its app's waypoint ceiling writes -part1, -part2, ... (docs/fly-dji-litchi.md).
+PER_UAV_EXTENSIONS = (".plan", ".waypoints", ".kmz", ".csv")
 
 
 def written(work, f):
@@ -58,7 +59,7 @@ def written(work, f):
     if os.path.exists(path):
         return True
     stem, ext = os.path.splitext(path)
-    return ext in PER_UAV_EXTENSIONS and bool(glob.glob(glob.escape(stem) + "-uav*" + ext))
+    return ext in PER_UAV_EXTENSIONS and any(glob.glob(glob.escape(stem) + suffix + ext) for suffix in ("-uav*", "-part*"))
 
 
 def blocks(path):
