@@ -2,8 +2,8 @@
 // the mission record consistent, the shell pipe equal to run, nothing left on failure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
-
 #include <string>
 #include <vector>
 
@@ -43,12 +43,26 @@ TEST(RunCommand, WritesEveryOutputAndEachPassesItsReader) {
       "cells.gpkg", "classes.gpkg", "heat.class.qml", "heat.qml", "heat.tif", "heat.tif.aux.xml", "mission.gpkg",
       "quicklook.png", "report.json", "routes.geojson", "routes.kml",
       // Named after the launch sites of the launch file.
-      "uav1-north-river-bed-beside-the-road-bridge.plan", "uav1-north-river-bed-beside-the-road-bridge.waypoints",
+      "uav1-north-river-bed-beside-the-road-bridge.kmz", "uav1-north-river-bed-beside-the-road-bridge.plan",
+      "uav1-north-river-bed-beside-the-road-bridge.waypoints", "uav2-north-river-bed-beside-the-road-bridge.kmz",
       "uav2-north-river-bed-beside-the-road-bridge.plan", "uav2-north-river-bed-beside-the-road-bridge.waypoints",
-      "uav3-north-river-bed-beside-the-road-bridge.plan", "uav3-north-river-bed-beside-the-road-bridge.waypoints",
-      "uav4-south-river-bed.plan", "uav4-south-river-bed.waypoints", "uav5-south-river-bed.plan",
-      "uav5-south-river-bed.waypoints", "uav6-south-river-bed.plan", "uav6-south-river-bed.waypoints"};
-  EXPECT_EQ(test::list_dir(dir), expected);
+      "uav3-north-river-bed-beside-the-road-bridge.kmz", "uav3-north-river-bed-beside-the-road-bridge.plan",
+      "uav3-north-river-bed-beside-the-road-bridge.waypoints", "uav4-south-river-bed.kmz", "uav4-south-river-bed.plan",
+      "uav4-south-river-bed.waypoints", "uav5-south-river-bed.kmz", "uav5-south-river-bed.plan",
+      "uav5-south-river-bed.waypoints", "uav6-south-river-bed.kmz", "uav6-south-river-bed.plan",
+      "uav6-south-river-bed.waypoints"};
+  // Litchi files: one per UAV, or -part1, -part2, ... when the route is over Litchi's 99
+  // waypoints (docs/fly-dji-litchi.md); every UAV has its first one.
+  std::vector<std::string> listed, csv;
+  for (const auto& f : test::list_dir(dir)) (f.size() > 4 && f.substr(f.size() - 4) == ".csv" ? csv : listed).push_back(f);
+  EXPECT_EQ(listed, expected);
+  for (const auto& f : expected) {
+    if (f.substr(f.size() - 4) != ".kmz") continue;
+    const std::string stem = f.substr(0, f.size() - 4);
+    EXPECT_TRUE(std::count(csv.begin(), csv.end(), stem + ".csv") + std::count(csv.begin(), csv.end(), stem + "-part1.csv") == 1)
+        << stem;
+  }
+  for (const auto& f : csv) EXPECT_EQ(f.rfind("uav", 0), 0u) << f;
   std::string files;
   for (const auto& f : {"routes.geojson", "routes.kml", "uav1-north-river-bed-beside-the-road-bridge.plan",
                         "uav6-south-river-bed.plan", "uav1-north-river-bed-beside-the-road-bridge.waypoints",
