@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -105,41 +106,56 @@ bool ends_with(const std::string& s, const std::string& end) {
   return s.size() > end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
-// A DJI WPML KMZ read by tests/tools/read_kmz.py (python zipfile + xml.etree): home is the
-// take-off point (waypoint 0, the launch); goHome flies back to it like an RTL (20),
-// autoLand lands where it is (21), noAction hovers there (17).
-Flight read_kmz(const std::string& path, std::vector<double>* heights = nullptr) {
+// DJI WPML KMZ files read by tests/tools/read_kmz.py (python zipfile + xml.etree), by
+// path: home is the take-off point (waypoint 0, the launch); goHome flies back to it like
+// an RTL (20), autoLand lands where it is (21), noAction hovers there (17).
+struct KmzFlight {
+  Flight flight;
+  std::vector<double> heights;
+};
+std::map<std::string, KmzFlight> read_kmz(const std::vector<std::string>& paths) {
+  std::map<std::string, KmzFlight> out;
+  if (paths.empty()) return out;
+  std::string args;
+  for (const auto& p : paths) args += " " + test::shell_quote(p);
   const auto r = test::run_shell("python3 " + test::shell_quote(std::string(HEATCOVER_SOURCE_DIR) + "/tests/tools/read_kmz.py") +
-                                 " " + test::shell_quote(path));
-  EXPECT_EQ(r.exit_code, 0) << path << r.out << r.err;
-  EXPECT_EQ(r.out.find("missing"), std::string::npos) << path << r.out;
-  Flight f;
+                                 args);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("missing"), std::string::npos) << r.out;
   std::istringstream in(r.out);
   std::string line;
+  KmzFlight* k = nullptr;
   int index = 0;
   while (std::getline(in, line)) {
     std::istringstream ls(line);
     std::string tag, a, b, c, d;
     ls >> tag >> a >> b >> c >> d;
+    if (tag == "file") k = &out[line.substr(5)], k->flight = Flight{}, k->heights.clear(), index = 0;
+    if (!k) continue;
+    Flight& f = k->flight;
     if (tag == "config" && a == "finishAction") f.last_command = b == "goHome" ? 20 : b == "autoLand" ? 21 : 17;
     if (tag != "wp") continue;
-    EXPECT_EQ(std::stoi(a), index++) << path;
+    EXPECT_EQ(std::stoi(a), index++) << line;
     f.path.emplace_back(std::stod(c), std::stod(b));
-    if (heights) heights->push_back(std::stod(d));
+    k->heights.push_back(std::stod(d));
+    f.home_lat = f.path.front().first, f.home_lon = f.path.front().second;
   }
-  if (!f.path.empty()) f.home_lat = f.path.front().first, f.home_lon = f.path.front().second;
-  return f;
+  return out;
 }
 
 // Every ground-station file in dir flies within limit_m; returns how many were checked.
 // A .kmz also holds exactly its .plan's waypoints (0.5 m) and altitudes.
 int check_folder(const std::string& dir, double limit_m, int expected_end) {
   int n = 0;
+  std::vector<std::string> kmz_files;
+  for (const auto& name : test::list_dir(dir))
+    if (ends_with(name, ".kmz")) kmz_files.push_back(dir + "/" + name);
+  const auto kmzs = read_kmz(kmz_files);
   for (const auto& name : test::list_dir(dir)) {
     const bool plan = ends_with(name, ".plan"), wpl = ends_with(name, ".waypoints"), kmz = ends_with(name, ".kmz");
     if (!plan && !wpl && !kmz) continue;
-    std::vector<double> heights;
-    const Flight f = plan ? read_plan(dir + "/" + name) : kmz ? read_kmz(dir + "/" + name, &heights) : read_waypoints(dir + "/" + name);
+    const std::vector<double> heights = kmz ? kmzs.at(dir + "/" + name).heights : std::vector<double>{};
+    const Flight f = plan ? read_plan(dir + "/" + name) : kmz ? kmzs.at(dir + "/" + name).flight : read_waypoints(dir + "/" + name);
     if (kmz) {
       const std::string plan_name = dir + "/" + name.substr(0, name.size() - 4) + ".plan";
       const Flight p = read_plan(plan_name);

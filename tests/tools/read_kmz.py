@@ -9,8 +9,9 @@ prints what the tests compare, one fact per line:
   tpl INDEX LON LAT HEIGHT         each template.kml Placemark (height)
   action INDEX TRIGGER FUNC PARAM  each action of each actionGroup (PARAM: hoverTime or the
                                    distance of a multipleDistance trigger, else -)
-Exit 1 when the file is not a ZIP or an XML member is not well formed.
-Usage: read_kmz.py FILE.kmz"""
+  file PATH                        before each file's lines
+Exit 1 when a file is not a ZIP or an XML member is not well formed.
+Usage: read_kmz.py FILE.kmz [FILE.kmz ...]"""
 import sys
 import xml.etree.ElementTree as ET
 import zipfile
@@ -82,4 +83,8 @@ def main(path):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1]))
+    status = 0
+    for path in sys.argv[1:]:
+        print("file", path)
+        status = max(status, main(path))
+    sys.exit(status)
