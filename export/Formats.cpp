@@ -80,13 +80,14 @@ CeilingPlan ceiling_plan(const RoutesDocument& r, const UavRoute& u, const Expor
 }
 
 // The parts of one UAV's route as files: write(part mission, photo stem) per part; the
-// operator is told when the route was thinned or split.
+// operator is told on stderr (an information line, not a warning: nothing is wrong) when
+// the route was thinned or split.
 template <typename Write>
 std::vector<std::string> part_files(const ExportJob& job, const UavRoute& u, int ceiling, const std::string& app,
                                     Write write) {
   const CeilingPlan plan = ceiling_plan(job.routes, u, job.options, ceiling);
   const std::string notice = ceiling_notice(u, job.routes.sorties, plan, ceiling, app);
-  if (!notice.empty()) log_warning(notice);
+  if (!notice.empty()) log_info(notice);
   const UavMission mission = build_uav_mission(u, job.routes, job.options, job.dem);
   const std::string stem = uav_file_stem(u, job.routes.sorties);
   std::vector<std::string> files;

@@ -162,14 +162,14 @@ std::string ceiling_notice(const UavRoute& route, int sorties, const CeilingPlan
                            const std::string& app) {
   if (plan.route_waypoints <= static_cast<size_t>(max_waypoints)) return "";
   std::string s = "UAV " + std::to_string(route.uav) + (sorties > 1 ? " sortie " + std::to_string(route.sortie) : "") +
-                  ": " + std::to_string(plan.route_waypoints) + " waypoints, over " + app + "'s ceiling of " +
+                  ": " + std::to_string(plan.route_waypoints) + " waypoints, over " + app + "'s " +
                   std::to_string(max_waypoints);
   if (plan.thinned_waypoints < plan.route_waypoints)
-    s += "; " + std::to_string(plan.thinned_waypoints) + " after merging straight legs (every cell still flown over)";
+    s += ": " + std::to_string(plan.thinned_waypoints) + " after merging straight legs (every cell still flown over)";
   if (plan.parts.size() > 1)
-    s += "; flown as " + std::to_string(plan.parts.size()) +
-         " consecutive missions (-part1 ... -part" + std::to_string(plan.parts.size()) +
-         "), each starting where the previous one ended: the earlier ones end hovering, load the next one in the air";
+    s += (plan.thinned_waypoints < plan.route_waypoints ? ", " : ": ") + std::string("flown as ") +
+         std::to_string(plan.parts.size()) + " consecutive missions -part1..-part" + std::to_string(plan.parts.size()) +
+         " (each starts where the previous one ended, hovering: load the next one in the air)";
   return s;
 }
 

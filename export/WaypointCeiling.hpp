@@ -69,7 +69,7 @@ PartMission part_mission(const UavMission& mission, const UavRoute& route, const
 // The file names of one UAV: "<stem>.<ext>" for one part, "<stem>-part<K>.<ext>" otherwise.
 std::vector<std::string> part_file_names(const std::string& stem, const std::string& ext, size_t parts);
 
-// The notice for the operator when the route was thinned or split, "" otherwise.
+// The line that tells the operator the route was thinned or split, "" otherwise.
 // app names the ceiling ("Litchi", "DJI Fly"); sorties > 1 names the sortie.
 std::string ceiling_notice(const UavRoute& route, int sorties, const CeilingPlan& plan, int max_waypoints,
                            const std::string& app);
