@@ -32,15 +32,18 @@ std::unique_ptr<DemSampler> open_dem(const ExportOptions& options) {
   return std::make_unique<DemSampler>(options.dem_path);
 }
 
-size_t uav_file_count(const ExportFormat& fmt, const RoutesDocument& routes, const UavRoute& u, const ExportOptions& o) {
+size_t uav_file_count(const ExportFormat& fmt, const RoutesDocument& routes, const UavRoute& u,
+                      const ExportOptions& o) {
   return fmt.uav_file_count ? fmt.uav_file_count(routes, u, o) : 1;
 }
 
 // The texts of one UAV's files; exactly `count` of them (uav_file_count).
 std::vector<std::string> uav_texts(const ExportFormat& fmt, const ExportJob& job, const UavRoute& u, size_t count) {
-  std::vector<std::string> texts = fmt.uav_files ? fmt.uav_files(job, u) : std::vector<std::string>{fmt.uav_text(job, u)};
+  std::vector<std::string> texts =
+      fmt.uav_files ? fmt.uav_files(job, u) : std::vector<std::string>{fmt.uav_text(job, u)};
   if (texts.size() != count)
-    fail(ExitCode::Internal, job.target, "the " + fmt.name + " writer made " + std::to_string(texts.size()) + " files, not " + std::to_string(count));
+    fail(ExitCode::Internal, job.target,
+         "the " + fmt.name + " writer made " + std::to_string(texts.size()) + " files, not " + std::to_string(count));
   return texts;
 }
 
@@ -104,7 +107,8 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
                                                    : export_format_from_name(options.format);
   if (routes.uavs.empty()) fail(ExitCode::Data, "", "the routes hold no UAV");
   if (options.max_waypoints && !fmt.uav_file_count)
-    fail(ExitCode::Usage, "", "--max-waypoints: " + fmt.name + " files have no waypoint ceiling (it applies to -of dji and litchi)");
+    fail(ExitCode::Usage, "",
+         "--max-waypoints: " + fmt.name + " files have no waypoint ceiling (it applies to -of dji and litchi)");
   const auto uavs = selected_uavs(routes, options);
   const auto dem = open_dem(options);
 
@@ -129,18 +133,22 @@ std::vector<std::string> export_routes(const RoutesDocument& routes, const std::
            : uavs.size() > 1 ? "one file per sortie cannot go to stdout; give an output file name"
                              : "the route is split into " + std::to_string(total) + " missions; give an output file name");
     targets.push_back(target);
+  } else if (options.uav != 0 && uavs.size() == 1 && counts[0] == 1) {
+    targets.push_back(target);  // exactly OUT
   } else if (options.uav != 0 && uavs.size() == 1) {
     for (const auto& n : part_file_names(t.stem().string(), ext.substr(1), counts[0]))
       targets.push_back((t.parent_path() / n).string());
   } else {
     for (size_t i = 0; i < uavs.size(); ++i)
-      for (const auto& n : part_file_names(t.stem().string() + "-" + uav_file_stem(*uavs[i], routes.sorties), ext.substr(1), counts[i]))
+      for (const auto& n :
+           part_file_names(t.stem().string() + "-" + uav_file_stem(*uavs[i], routes.sorties), ext.substr(1), counts[i]))
         targets.push_back((t.parent_path() / n).string());
   }
   AtomicOutputSet set(targets, options.overwrite);
   size_t k = 0;
   for (size_t i = 0; i < uavs.size(); ++i)
-    for (const auto& text : uav_texts(fmt, ExportJob{routes, uavs, targets[k], options, dem.get()}, *uavs[i], counts[i])) {
+    for (const auto& text :
+         uav_texts(fmt, ExportJob{routes, uavs, targets[k], options, dem.get()}, *uavs[i], counts[i])) {
       write_text_file(set[k].temp_path(), text, targets[k]);
       ++k;
     }

@@ -1,8 +1,9 @@
 #pragma once
 // `heatcover export`: routes.geojson -> the registered formats (export/FormatRegistry.hpp:
 // KML, GPX, QGroundControl .plan, QGC WPL 110 .waypoints, GeoPackage, a filtered GeoJSON
-// copy). One library function per use: export_routes() writes one target (one file per UAV
-// for per-UAV formats), export_all() writes a set of formats into one folder (`run`'s).
+// copy, DJI WPML .kmz, Litchi .csv). One library function per use: export_routes() writes
+// one target (one file per UAV for per-UAV formats), export_all() writes a set of formats
+// into one folder (`run`'s).
 #include <optional>
 #include <string>
 #include <vector>
