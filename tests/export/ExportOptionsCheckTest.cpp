@@ -37,6 +37,25 @@ TEST(ExportOptionsCheck, RangesAndTheDem) {
   EXPECT_NO_THROW(out::validate(o));
 }
 
+TEST(ExportOptionsCheck, WaypointCeilingAndDjiAircraft) {
+  out::ExportOptions o;
+  o.max_waypoints = 1;
+  EXPECT_NE(usage_error(o).find("export: --max-waypoints must be 2 or more"), std::string::npos);
+  o.max_waypoints = 2;
+  EXPECT_NO_THROW(out::validate(o));
+  o = {};
+  o.dji_drone = "M30T";  // case-insensitive
+  EXPECT_NO_THROW(out::validate(o));
+  o.dji_app = "fly";
+  EXPECT_NE(usage_error(o).find("--dji-drone m30t (Matrice 30T) flies with DJI Pilot 2, not DJI Fly"), std::string::npos);
+  o = {};
+  o.dji_drone = "inspire3";
+  {
+    const ScopedStage run("run");
+    EXPECT_NE(usage_error(o).find("run: --dji-drone 'inspire3': unknown aircraft"), std::string::npos);
+  }
+}
+
 // The routes are never read when an option is out of range.
 TEST(ExportOptionsCheck, ExportRoutesChecksFirst) {
   out::RoutesDocument empty;  // no UAV: a data error, were the options accepted

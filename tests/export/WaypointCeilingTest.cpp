@@ -144,6 +144,27 @@ TEST(WaypointCeiling, FourHundredWaypointsUnder99AreThinnedThenSplitAndEveryCell
   }
 }
 
+TEST(WaypointCeiling, OneUavsSplitRouteIsNamedAfterOutAndCannotGoToStdout) {
+  geo::init_gdal();
+  const RoutesDocument routes = long_route();
+  const std::string dir = test::temp_dir("ceiling-uav");
+  ExportOptions o;
+  o.uav = 1;
+  o.format = "dji";
+  o.dji_app = "fly";  // 99 waypoints
+  EXPECT_EQ(export_routes(routes, dir + "/one.kmz", o),
+            (std::vector<std::string>{dir + "/one-part1.kmz", dir + "/one-part2.kmz", dir + "/one-part3.kmz"}));
+  try {
+    export_routes(routes, "-", o);
+    FAIL() << "three missions went to stdout";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::Usage);
+    EXPECT_NE(std::string(e.what()).find("split into 3 missions"), std::string::npos) << e.what();
+  }
+  o.max_waypoints = 400;  // under the ceiling: exactly OUT
+  EXPECT_EQ(export_routes(routes, dir + "/whole.kmz", o), std::vector<std::string>{dir + "/whole.kmz"});
+}
+
 TEST(WaypointCeiling, UnderTheCeilingNothingChangesAndWithAmslNothingIsMerged) {
   const RoutesDocument routes = long_route();
   const UavRoute& u = routes.uavs[0];
