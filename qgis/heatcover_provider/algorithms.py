@@ -273,7 +273,7 @@ class PlanAlgorithm(HeatcoverAlgorithm):
 class ExportAlgorithm(HeatcoverAlgorithm):
     NAME, DISPLAY = "export", "Export routes"
     HELP = ("heatcover export: routes for QGIS and ground stations; the format comes from the extension "
-            "(.gpkg styled layers, .kml, .gpx, .plan, .waypoints, .geojson).")
+            "(.gpkg styled layers, .kml, .gpx, .plan, .waypoints, .geojson, DJI .kmz, Litchi .csv).")
 
     def initAlgorithm(self, config=None):  # noqa: N802
         self.addParameter(QgsProcessingParameterFile("ROUTES", "Routes (routes.geojson)", extension="geojson"))
@@ -285,7 +285,7 @@ class ExportAlgorithm(HeatcoverAlgorithm):
         self.addParameter(QgsProcessingParameterFileDestination(
             "OUTPUT", "Output",
             "GeoPackage (*.gpkg);;KML (*.kml);;GPX (*.gpx);;QGroundControl plan (*.plan);;"
-            "Mission Planner (*.waypoints);;GeoJSON (*.geojson)"))
+            "Mission Planner (*.waypoints);;GeoJSON (*.geojson);;DJI Pilot 2 / DJI Fly (*.kmz);;Litchi (*.csv)"))
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
