@@ -9,17 +9,18 @@ namespace heatcover::out {
 
 const std::vector<DjiDrone>& dji_drones() {
   // DJI Cloud API, Product Support: aircraft type/sub_type, camera type (gimbal 0). M300 and
-  // M350 carry a Zenmuse: the H20T is written (the camera Pilot 2 then expects).
+  // M350 carry a Zenmuse: the H20T is written (the camera Pilot 2 then expects). Thermal
+  // cameras store the wide and the infrared image (imageFormat "wide,ir").
   static const std::vector<DjiDrone> table = {
-      {"m30", "Matrice 30", 67, 0, 52, DjiApp::Pilot2},
-      {"m30t", "Matrice 30T", 67, 1, 53, DjiApp::Pilot2},
-      {"m300", "Matrice 300 RTK with Zenmuse H20T", 60, 0, 43, DjiApp::Pilot2},
-      {"m350", "Matrice 350 RTK with Zenmuse H20T", 89, 0, 43, DjiApp::Pilot2},
-      {"m3e", "Mavic 3 Enterprise", 77, 0, 66, DjiApp::Pilot2},
-      {"m3t", "Mavic 3 Thermal", 77, 1, 67, DjiApp::Pilot2},
-      {"m3d", "Matrice 3D", 91, 0, 80, DjiApp::Pilot2},
-      {"m3td", "Matrice 3TD", 91, 1, 81, DjiApp::Pilot2},
-      {"mini4", "Mini 4 Pro", 68, 0, -1, DjiApp::Fly},
+      {"m30", "Matrice 30", 67, 0, 52, DjiApp::Pilot2, "wide"},
+      {"m30t", "Matrice 30T", 67, 1, 53, DjiApp::Pilot2, "wide,ir"},
+      {"m300", "Matrice 300 RTK with Zenmuse H20T", 60, 0, 43, DjiApp::Pilot2, "wide,ir"},
+      {"m350", "Matrice 350 RTK with Zenmuse H20T", 89, 0, 43, DjiApp::Pilot2, "wide,ir"},
+      {"m3e", "Mavic 3 Enterprise", 77, 0, 66, DjiApp::Pilot2, "wide"},
+      {"m3t", "Mavic 3 Thermal", 77, 1, 67, DjiApp::Pilot2, "wide,ir"},
+      {"m3d", "Matrice 3D", 91, 0, 80, DjiApp::Pilot2, "wide"},
+      {"m3td", "Matrice 3TD", 91, 1, 81, DjiApp::Pilot2, "wide,ir"},
+      {"mini4", "Mini 4 Pro", 68, 0, -1, DjiApp::Fly, ""},
   };
   return table;
 }

@@ -19,6 +19,7 @@ struct DjiDrone {
   int drone_sub_enum = 0;
   int payload_enum = -1;  // wpml:payloadEnumValue of the camera written; -1: no payloadInfo
   DjiApp app = DjiApp::Pilot2;
+  std::string image_format;  // wpml:imageFormat of the template's payloadParam ("wide", "wide,ir")
 };
 
 // Every aircraft, in the order `--help` lists them.

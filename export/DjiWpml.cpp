@@ -177,6 +177,12 @@ std::string dji_template_kml(const PartMission& m, const DjiProfile& p, const st
   x.leaf("wpml:heightMode", "relativeToStartPoint");
   x.close();
   x.leaf("wpml:autoFlightSpeed", m.speed_mps);
+  if (p.drone->payload_enum >= 0) {
+    x.open("wpml:payloadParam");
+    x.leaf_int("wpml:payloadPositionIndex", 0);
+    x.leaf("wpml:imageFormat", p.drone->image_format);
+    x.close();
+  }
   x.leaf("wpml:globalHeight", m.waypoints.front().height_m, 2);
   x.leaf("wpml:gimbalPitchMode", "manual");
   x.open("wpml:globalWaypointHeadingParam");

@@ -30,7 +30,7 @@ struct Wp {
 struct Kmz {
   int exit_code = 0;
   std::vector<std::string> missing;
-  std::map<std::string, std::string> config, folder;
+  std::map<std::string, std::string> config, folder, tpl_folder;
   std::vector<Wp> wp, tpl;
   std::vector<std::vector<std::string>> actions;  // index, trigger, func, param
   std::string entries, raw;
@@ -50,10 +50,10 @@ Kmz read_kmz(const std::string& path) {
     ls >> tag;
     if (tag == "missing") {
       k.missing.push_back(line);
-    } else if (tag == "config" || tag == "folder") {
+    } else if (tag == "config" || tag == "folder" || tag == "template") {
       std::string name, value;
       ls >> name >> value;
-      (tag == "config" ? k.config : k.folder)[name] = value;
+      (tag == "config" ? k.config : tag == "folder" ? k.folder : k.tpl_folder)[name] = value;
     } else if (tag == "wp" || tag == "tpl") {
       Wp w{};
       ls >> w.index >> w.lon >> w.lat >> w.height;
@@ -162,6 +162,9 @@ TEST_F(DjiWpmlTest, OpenRoutesLandOrHoverAndTheCameraPhotographsEveryCoverWaypoi
   EXPECT_EQ(f.config.at("droneEnumValue"), "67");
   EXPECT_EQ(f.config.at("droneSubEnumValue"), "1");
   EXPECT_EQ(f.config.at("payloadEnumValue"), "53");
+  EXPECT_EQ(f.tpl_folder.at("templateType"), "waypoint");
+  EXPECT_EQ(f.tpl_folder.at("heightMode"), "relativeToStartPoint");
+  EXPECT_EQ(f.tpl_folder.at("imageFormat"), "wide,ir");  // the M30T's thermal camera keeps both images
   std::vector<std::string> photographed;
   for (const auto& a : f.actions)
     if (a[2] == "takePhoto") photographed.push_back(a[0]);
@@ -207,6 +210,7 @@ TEST_F(DjiWpmlTest, DjiFlyProfileWritesTheMini4WithoutPayload) {
   EXPECT_EQ(f.exit_code, 0) << f.raw;
   EXPECT_EQ(f.config.at("droneEnumValue"), "68");
   EXPECT_EQ(f.config.count("payloadEnumValue"), 0u);
+  EXPECT_EQ(f.tpl_folder.count("imageFormat"), 0u);
   const DjiProfile p = dji_profile(o);
   EXPECT_EQ(p.drone->name, "mini4");
   EXPECT_EQ(p.app, DjiApp::Fly);

@@ -4,6 +4,7 @@ prints what the tests compare, one fact per line:
   entries NAME...                  the ZIP's members
   config ELEMENT VALUE             each wpml:missionConfig child of waylines.wpml (droneInfo flattened)
   folder ELEMENT VALUE             each wpml: child of the waylines Folder that holds text
+  template ELEMENT VALUE           each wpml: child of the template Folder (one level flattened)
   missing FILE ELEMENT             a required element (DJI WPML specification) that is absent
   wp INDEX LON LAT HEIGHT          each waylines.wpml Placemark (executeHeight)
   tpl INDEX LON LAT HEIGHT         each template.kml Placemark (height)
@@ -75,10 +76,14 @@ def main(path):
         folder = placemarks(doc, name, "executeHeight" if name == "waylines" else "height",
                             WAYLINE_POINT if name == "waylines" else TEMPLATE_POINT)
         need(folder, WAYLINE_FOLDER if name == "waylines" else TEMPLATE_FOLDER, name)
-        if name == "waylines":
-            for child in folder:
-                if child.tag.startswith(WPML) and child.text and child.text.strip():
-                    print("folder", child.tag.replace(WPML, ""), child.text.strip())
+        for child in folder:
+            if not child.tag.startswith(WPML):
+                continue
+            if name == "waylines" and child.text and child.text.strip():
+                print("folder", child.tag.replace(WPML, ""), child.text.strip())
+            if name == "template":
+                for leaf in (child if len(child) else [child]):
+                    print("template", leaf.tag.replace(WPML, ""), (leaf.text or "").strip())
     return 0
 
 
