@@ -68,7 +68,7 @@ TEST(RunOutputs, TheTableIsConsistentWithTheExportFormats) {
   const auto ea = run_export_all_options(out::ExportOptions{});
   std::vector<std::string> formats;
   for (const auto& f : ea.files) formats.push_back(f.format);
-  EXPECT_EQ(formats, (std::vector<std::string>{"kml", "plan", "waypoints"}));
+  EXPECT_EQ(formats, (std::vector<std::string>{"kml", "plan", "waypoints", "dji", "litchi"}));
   EXPECT_EQ(ea.quicklook_name, run_file::quicklook);
 }
 
@@ -77,7 +77,8 @@ TEST(RunOutputs, NamesExpandPerUavAndDropWhatTheRunDoesNotWrite) {
   const std::vector<std::string> all = run_output_names(routes, {});
   EXPECT_EQ(all, (std::vector<std::string>{"cells.gpkg", "classes.gpkg", "heat.tif", "heat.qml", "heat.class.qml",
                                            "routes.geojson", "routes.kml", "uav1.plan", "uav2.plan", "uav1.waypoints",
-                                           "uav2.waypoints", "quicklook.png", "report.json", "mission.gpkg"}));
+                                           "uav2.waypoints", "uav1.kmz", "uav2.kmz", "uav1.csv", "uav2.csv",
+                                           "quicklook.png", "report.json", "mission.gpkg"}));
   RunFacts landcover_only;
   landcover_only.image = false;
   landcover_only.class_names = false;
