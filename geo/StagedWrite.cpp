@@ -17,7 +17,26 @@ namespace fs = std::filesystem;
 namespace heatcover::geo {
 namespace {
 std::atomic<unsigned> g_staging_counter{0};
+
+// Copies a /vsimem/ file, or a folder of them (a driver that writes a folder dataset, such as
+// FlatGeobuf for a name without .fgb), to the disk with checked writes.
+void copy_out(const std::string& from, const std::string& to, const std::string& display) {
+  VSIStatBufL st;
+  if (VSIStatL(from.c_str(), &st) == 0 && VSI_ISDIR(st.st_mode)) {
+    std::error_code ec;
+    fs::create_directory(to, ec);
+    if (ec) fail(ExitCode::Output, display, "cannot write: " + ec.message());
+    char** names = VSIReadDir(from.c_str());
+    for (char** n = names; n && *n; ++n)
+      if (std::string(*n) != "." && std::string(*n) != "..") copy_out(from + "/" + *n, to + "/" + *n, display);
+    CSLDestroy(names);
+    return;
+  }
+  vsi_l_offset size = 0;
+  GByte* data = VSIGetMemFileBuffer(from.c_str(), &size, FALSE);
+  write_file_checked(to, std::string_view(reinterpret_cast<const char*>(data), data ? size_t(size) : 0), display);
 }
+}  // namespace
 
 bool driver_writes_in_place(const std::string& driver, bool large) {
   return driver == "ESRI Shapefile" || (large && (driver == "GPKG" || driver == "SQLite"));
@@ -60,10 +79,7 @@ std::vector<std::string> GdalStaging::finish(const std::string& display) {
     } else {
       continue;
     }
-    vsi_l_offset size = 0;
-    GByte* data = VSIGetMemFileBuffer((dir_ + "/" + name).c_str(), &size, FALSE);
-    write_file_checked(temp_ + suffix,
-                       std::string_view(reinterpret_cast<const char*>(data), data ? size_t(size) : 0), display);
+    copy_out(dir_ + "/" + name, temp_ + suffix, display);
   }
   if (!have_main) fail(ExitCode::Output, display, "cannot write: GDAL wrote nothing");
   return side_suffixes;
