@@ -12,6 +12,8 @@ endif()
 option(HEATCOVER_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HEATCOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEATCOVER_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# The commit `heatcover --version` names; empty: git describe of the source tree at build time.
+set(HEATCOVER_COMMIT "" CACHE STRING "commit to report instead of git describe (for builds outside git)")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -33,6 +35,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml dnn)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # packaging/: completion from --help
 
 # Warnings apply to our code only; third-party headers come in as SYSTEM.
 set(HEATCOVER_WARNINGS -Wall -Wextra -Wpedantic)
@@ -53,6 +56,10 @@ add_subdirectory(classify)
 add_subdirectory(plan)
 add_subdirectory(export)
 add_subdirectory(pipeline)
+# `make install` and CPack (scripts/package) install what is built and build nothing: the
+# package test packs the tree the suite runs on.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+add_subdirectory(packaging)
 
 if(HEATCOVER_FUZZ)
   add_subdirectory(tests/fuzz)

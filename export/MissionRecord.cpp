@@ -19,6 +19,7 @@
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "core/Text.hpp"
+#include "core/Version.hpp"
 #include "export/JsonText.hpp"
 #include "export/Sha256.hpp"
 #include "export/Sqlite.hpp"
@@ -375,7 +376,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     if (lm->GetLayerDefn()->GetFieldIndex(name) < 0) w.field(lm, name, type);
   auto mf = w.feature(lm);
   mf->SetField("created_utc", (m.created_utc.empty() ? utc_timestamp_now() : m.created_utc).c_str());
-  mf->SetField("heatcover_version", (m.heatcover_version.empty() ? HEATCOVER_VERSION : m.heatcover_version).c_str());
+  mf->SetField("heatcover_version", (m.heatcover_version.empty() ? version_string() : m.heatcover_version).c_str());
   mf->SetField("command_line", json_array_text(m.command_line).c_str());
   mf->SetField("options_json", (m.options_json.empty() ? "{}" : m.options_json).c_str());
   mf->SetField("inputs_json", inputs_json(m.inputs).c_str());

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "export/Cells.hpp"
 #include "export/Dem.hpp"
 #include "export/Palette.hpp"
@@ -115,18 +116,27 @@ int heat_band(double heat) { return std::min(4, static_cast<int>(std::floor(heat
 // --sorties: OGR writes one flat KML folder per layer ("UAV 2 sortie 1", "UAV 2 sortie 2",
 // ...); this wraps each UAV's sortie folders in a folder named after the UAV. A KMZ (zipped)
 // keeps the flat folders.
+// The writers work in /vsimem/ (write_through_vsimem): GDAL's virtual file API.
+bool read_vsi_text(const std::string& path, std::string& text) {
+  GByte* bytes = nullptr;
+  vsi_l_offset size = 0;
+  if (!VSIIngestFile(nullptr, path.c_str(), &bytes, &size, -1)) return false;
+  text.assign(reinterpret_cast<const char*>(bytes), size_t(size));
+  VSIFree(bytes);
+  return true;
+}
+
+void write_vsi_text(const std::string& path, const std::string& text, const std::string& target) {
+  VSILFILE* out = VSIFOpenL(path.c_str(), "wb");
+  bool ok = out && VSIFWriteL(text.data(), 1, text.size(), out) == text.size();
+  if (out && VSIFCloseL(out) != 0) ok = false;
+  if (!ok) fail(ExitCode::Output, target, "cannot write (disk full or permission denied?)");
+}
+
 void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,
                          const std::string& path, const std::string& target) {
-  // The writers work in /vsimem/ (write_through_vsimem): GDAL's virtual file API.
   std::string text;
-  {
-    GByte* bytes = nullptr;
-    vsi_l_offset size = 0;
-    if (!VSIIngestFile(nullptr, path.c_str(), &bytes, &size, -1)) return;
-    text.assign(reinterpret_cast<const char*>(bytes), size_t(size));
-    VSIFree(bytes);
-  }
-  if (text.compare(0, 5, "<?xml") != 0) return;
+  if (!read_vsi_text(path, text) || text.compare(0, 5, "<?xml") != 0) return;
   std::vector<int> ids;
   for (const auto* u : uavs)
     if (std::find(ids.begin(), ids.end(), u->uav) == ids.end()) ids.push_back(u->uav);
@@ -150,10 +160,21 @@ void nest_sortie_folders(const RoutesDocument& routes, const std::vector<const U
     text.insert(end + 9, "</Folder>");
     text.insert(first_at, "<Folder id=\"" + slug + "\"><name>" + name + "</name>");
   }
-  VSILFILE* out = VSIFOpenL(path.c_str(), "wb");
-  const bool ok = out && VSIFWriteL(text.data(), 1, text.size(), out) == text.size();
-  if (out) VSIFCloseL(out);
-  if (!ok) fail(ExitCode::Output, target, "cannot write (disk full or permission denied?)");
+  write_vsi_text(path, text, target);
+}
+
+// GDAL's GPX writer names itself in <gpx creator="GDAL ...">; the file names heatcover.
+void set_gpx_creator(const std::string& path, const std::string& target) {
+  std::string text;
+  if (!read_vsi_text(path, text)) return;
+  const size_t gpx = text.find("<gpx ");
+  const size_t close = text.find('>', gpx);
+  const size_t at = text.find("creator=\"", gpx);
+  if (gpx == std::string::npos || close == std::string::npos || at == std::string::npos || at > close) return;
+  const size_t end = text.find('"', at + 9);
+  if (end == std::string::npos || end > close) return;
+  text.replace(at + 9, end - (at + 9), "heatcover " + version_string());
+  write_vsi_text(path, text, target);
 }
 
 }  // namespace
@@ -163,6 +184,8 @@ void write_kml(const RoutesDocument& routes, const std::vector<const UavRoute*>&
                const DemSampler* dem) {
   ExportOptions o = options;
   o.creation_options.insert(o.creation_options.begin(), "NAME=heatcover routes (" + routes.algorithm + ")");
+  // <atom:author><atom:name>: the program that wrote the file (KML has no creator attribute).
+  o.creation_options.insert(o.creation_options.begin(), "AUTHOR_NAME=heatcover " + version_string());
   // ExtendedData as <Data name><value> instead of a Schema with SimpleData: GDAL 3.6's
   // LIBKML writer slows down with the square of the placemarks in SchemaData mode
   // (5000 waypoints: 9.9 s against 0.7 s; a 50-UAV mission of 240 000 waypoints did not
@@ -345,6 +368,7 @@ void write_gpx(const RoutesDocument& routes, const std::vector<const UavRoute*>&
     }
   }
   w.close();
+  set_gpx_creator(path, target);
 }
 
 void write_gpkg(const RoutesDocument& routes, const std::vector<const UavRoute*>& uavs,

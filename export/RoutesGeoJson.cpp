@@ -15,6 +15,7 @@
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "core/Version.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::out {
@@ -33,6 +34,7 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
   CPLJSONObject o;
   o.Add("type", "FeatureCollection");
   o.Add("heatcover_routes", kRoutesVersion);
+  o.Add("heatcover_version", doc.heatcover_version.empty() ? version_string() : doc.heatcover_version);
   o.Add("algorithm", doc.algorithm);
   {
     std::vector<int> ids;
@@ -272,6 +274,7 @@ RoutesDocument read_routes_geojson(const std::string& path) {
   doc.altitude_m = rd.number(root, "altitude_m", "collection", false, 40);
   doc.return_to_launch = root.GetBool("return_to_launch", false);
   doc.vehicle = root.GetString("vehicle", "");
+  doc.heatcover_version = rd.text(root, "heatcover_version", "collection", false);
   doc.min_separation_m = rd.number(root, "min_separation_m", "collection", false, -1);
   doc.turnaround_s = rd.number(root, "turnaround_s", "collection", false, 0);
   doc.day_s = rd.number(root, "day_s", "collection", false, 0);

@@ -65,6 +65,11 @@ struct RoutesDocument {
   std::vector<double> reward_by_time;
   // No-fly zones as WGS84 rings (outer ring first), exported as geofence exclusions.
   std::vector<std::vector<std::vector<std::pair<double, double>>>> no_fly;
+
+  // ---- ship branch: the heatcover that wrote the file (top level `heatcover_version`,
+  // always written). "" = this build's version_string() (core/Version.hpp); a file read
+  // back keeps its own ("" for files written before the member existed).
+  std::string heatcover_version;
 };
 
 struct RoutesWriteOptions {

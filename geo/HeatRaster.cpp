@@ -10,6 +10,7 @@
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "core/Version.hpp"
 #include "geo/Gdal.hpp"
 
 namespace heatcover::geo {
@@ -177,6 +178,7 @@ void write_heat_raster(const HeatRaster& h, const std::string& path, const HeatW
   mem->SetGeoTransform(gt.data());
   const OGRSpatialReference srs = grid_srs(g, path);
   mem->SetSpatialRef(&srs);
+  mem->SetMetadataItem("TIFFTAG_SOFTWARE", ("heatcover " + version_string()).c_str());
   GDALRasterBand* b1 = mem->GetRasterBand(1);
   b1->SetNoDataValue(kHeatNoData);
   b1->SetDescription("heat");
@@ -251,6 +253,7 @@ void write_band_stack_to(const CellGrid& g, const std::vector<std::vector<float>
   mem->SetGeoTransform(gt.data());
   const OGRSpatialReference srs = grid_srs(g, path);
   mem->SetSpatialRef(&srs);
+  mem->SetMetadataItem("TIFFTAG_SOFTWARE", ("heatcover " + version_string()).c_str());
   for (size_t i = 0; i < bands.size(); ++i) {
     if (bands[i].size() != size_t(g.rows) * g.cols)
       fail(ExitCode::Internal, path, "band size does not match the grid");

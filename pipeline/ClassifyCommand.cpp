@@ -1,6 +1,9 @@
 // heatcover classify IMAGE (--labels LABELS | --model MODEL) -o HEAT.tif, or
 // heatcover classify --landcover LC.tif [--table TABLE.csv] -o HEAT.tif (classify/Classify.hpp).
+#include <iostream>
+
 #include "classify/Classify.hpp"
+#include "classify/HeatProfile.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "core/Units.hpp"
@@ -15,7 +18,10 @@ int classify_command(int argc, char** argv) {
   CommonOptions common;
   ClassifyCli c;
   classify::ClassifyOptions& o = c.options;
+  bool list_profiles = false;
   po::options_description desc("Options");
+  desc.add_options()("profiles", po::bool_switch(&list_profiles),
+                     "list the built-in heat profiles (--profile NAME) on stdout, one a line, and exit");
   add_classify_options(desc, c, StageScope::Command);
   add_common_options(desc, common);
   po::positional_options_description pos;
@@ -35,6 +41,10 @@ int classify_command(int argc, char** argv) {
                "unknown). The summary leads with the region-fold accuracy.\n"
                "-co options go to the GeoTIFF driver; -of sets the --classes-out format.",
                desc);
+    return 0;
+  }
+  if (list_profiles) {
+    for (const auto& name : classify::builtin_profile_names()) std::cout << name << '\n';
     return 0;
   }
   finish_classify_options(c, args.vm, common);

@@ -11,6 +11,7 @@
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
 #include "core/Log.hpp"
+#include "core/Version.hpp"
 #include "export/MissionRecord.hpp"
 #include "geo/Tiler.hpp"
 #include "pipeline/CoveredCells.hpp"
@@ -75,7 +76,7 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
   CPLJSONObject root;
   root.Add("type", "FeatureCollection");
   root.Add("features", CPLJSONArray());
-  root.Add("heatcover_version", HEATCOVER_VERSION);
+  root.Add("heatcover_version", version_string());
   CPLJSONDocument doc;
   if (!classify_report_path.empty() && fs::exists(classify_report_path) &&
       doc.Load(classify_report_path)) {

@@ -9,6 +9,7 @@
 #include "core/Cancel.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "core/Version.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 
@@ -33,7 +34,10 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = argv[1];
   if (cmd == "--version" || cmd == "version") {
-    std::printf("heatcover %s\n", HEATCOVER_VERSION);
+    // The release and the commit; outputs carry both as version_string() ("0.1.0+ebb4ce0").
+    const std::string commit = heatcover::commit();
+    std::printf("heatcover %s (commit %s)\n", heatcover::release(),
+                commit.empty() ? "unknown: built outside a git checkout" : commit.c_str());
     return 0;
   }
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {

@@ -91,6 +91,7 @@ add_subdirectory(export)
 add_subdirectory(pipeline)
 add_subdirectory(robustness)
 add_subdirectory(qgis)
+add_subdirectory(packaging)
 
 # The README's shell examples, run as written on the bundled sample in one scratch folder
 # (tests/tools/doc_examples.py: ```sh blocks in order; `<!-- example: ... -->` comments
