@@ -47,14 +47,14 @@ def options(text):
         if not m:
             continue
         short, long_a, long_b, arg = m.groups()
-        spellings = (["-" + short] if short else []) + ["--" + (long_a or long_b)]
+        name = long_a or long_b
+        spellings = (["-" + short] if short else []) + ["--" + name]
+        # GDAL's single-dash spelling of -of, -co and -t_srs, which heatcover accepts too.
+        if name in ("of", "co", "t_srs"):
+            spellings.insert(0, "-" + name)
         words += spellings
         if arg:
             valued += spellings
-            # GDAL-style single-dash long options (-of, -co, -t_srs) are accepted too.
-            name = long_a or long_b
-            if name in ("of", "co", "t_srs"):
-                valued.append("-" + name)
     return words, valued
 
 

@@ -1,4 +1,4 @@
 heatcover_add_gtest(core_tests
-  SOURCES UnitsTest.cpp AtomicOutputTest.cpp ErrorTest.cpp ErrorContextTest.cpp ThreadsTest.cpp
+  SOURCES UnitsTest.cpp AtomicOutputTest.cpp ErrorTest.cpp ErrorContextTest.cpp ThreadsTest.cpp VersionTest.cpp
   LIBS heatcover_core heatcover_testsupport
   LABELS unit)

@@ -14,6 +14,7 @@
 
 #include "support/Exports.hpp"
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "export/MissionRecord.hpp"
 #include "export/Sha256.hpp"
 #include "geo/Gdal.hpp"
@@ -98,6 +99,8 @@ TEST_F(MissionRecordTest, TwoAppendsGiveTwoMissionsReadableBySqlite3) {
   EXPECT_EQ(sql(path, "SELECT COUNT(*) FROM cell WHERE mission=1 AND covered_by=1"),
             std::to_string(record.routes.uavs[0].covered_cells));
   EXPECT_EQ(sql(path, "SELECT json_extract(command_line, '$[1]') FROM mission WHERE id=1"), "plan");
+  // Which heatcover recorded each mission: this build's release and commit.
+  EXPECT_EQ(sql(path, "SELECT DISTINCT heatcover_version FROM mission"), version_string());
 }
 
 TEST_F(MissionRecordTest, IsAValidGeoPackage) {

@@ -9,6 +9,7 @@
 
 #include "support/Exports.hpp"
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "export/Export.hpp"
 #include "export/FormatRegistry.hpp"
 #include "geo/Gdal.hpp"
@@ -94,6 +95,8 @@ TEST_F(OgrWritersTest, KmlHasStylesFoldersExtendedDataAndAltitudeMode) {
   EXPECT_NE(kml.find("<altitudeMode>relativeToGround</altitudeMode>"), std::string::npos);
   EXPECT_NE(kml.find("Covered cells"), std::string::npos);
   EXPECT_NE(kml.find("No-fly zones"), std::string::npos);
+  EXPECT_NE(kml.find("<atom:author>\n      <atom:name>heatcover " + version_string() + "</atom:name>"), std::string::npos)
+      << kml.substr(0, 600);
   expect_points_match(read_points(path), 60);
 }
 
@@ -108,6 +111,8 @@ TEST_F(OgrWritersTest, GpxIsValidGpx11WithOneRoutePerUav) {
   size_t rte = 0;
   for (size_t at = gpx.find("<rte>"); at != std::string::npos; at = gpx.find("<rte>", at + 1)) ++rte;
   EXPECT_EQ(rte, 3u);
+  EXPECT_NE(gpx.find("<gpx version=\"1.1\" creator=\"heatcover " + version_string() + "\""), std::string::npos)
+      << gpx.substr(0, 300);
   // Read back the route points through OGR's GPX reader.
   geo::DatasetPtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR));
   ASSERT_TRUE(ds);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -182,4 +183,35 @@ TEST(RoutesGeoJson, ReaderRefusesALineApartFromItsWaypoints) {
       EXPECT_NE(std::string(e.what()).find("moved.geojson"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(RoutesGeoJson, NamesTheHeatcoverThatWroteItAndKeepsItOnACopy) {
+  const std::string dir = test::temp_dir("routes-version");
+  write_routes_geojson(sample_document(), dir + "/routes.geojson", {});
+  // Top level, as JSON readers see it (python3's json, not our reader).
+  const auto top = test::run_shell("/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))"
+                                   "[\"heatcover_version\"])' " + test::shell_quote(dir + "/routes.geojson"));
+  ASSERT_EQ(top.exit_code, 0) << top.err;
+  EXPECT_EQ(top.out, version_string() + "\n");
+  const RoutesDocument back = read_routes_geojson(dir + "/routes.geojson");
+  EXPECT_EQ(back.heatcover_version, version_string());
+  // A document read from another version's file is written again under that version.
+  RoutesDocument older = sample_document();
+  older.heatcover_version = "0.0.9+abc1234";
+  write_routes_geojson(older, dir + "/copy.geojson", {});
+  EXPECT_EQ(read_routes_geojson(dir + "/copy.geojson").heatcover_version, "0.0.9+abc1234");
+}
+
+TEST(RoutesGeoJson, AFileWithoutAVersionStillReads) {
+  const std::string dir = test::temp_dir("routes-noversion");
+  write_routes_geojson(sample_document(), dir + "/routes.geojson", {});
+  std::string text = test::read_file(dir + "/routes.geojson");
+  const std::string member = "\"heatcover_version\": \"" + version_string() + "\",\n";
+  const size_t at = text.find(member);
+  ASSERT_NE(at, std::string::npos) << text.substr(0, 300);
+  text.erase(at, member.size());
+  std::ofstream(dir + "/old.geojson") << text;
+  const RoutesDocument back = read_routes_geojson(dir + "/old.geojson");
+  EXPECT_EQ(back.heatcover_version, "");
+  EXPECT_EQ(back.uavs.size(), 2u);
 }

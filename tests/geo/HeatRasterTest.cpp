@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "geo/Gdal.hpp"
 #include "support/Grids.hpp"
 #include "support/TestSupport.hpp"
@@ -42,6 +43,8 @@ TEST(HeatRaster, WriteThenReadGivesTheSameGridHeatAndClasses) {
   EXPECT_NE(info.out.find("UTM zone 18N"), std::string::npos);
   EXPECT_NE(info.out.find("Categories:"), std::string::npos) << info.out;
   EXPECT_NE(info.out.find("building"), std::string::npos);
+  // The TIFF's Software tag names the heatcover that wrote it.
+  EXPECT_NE(info.out.find("TIFFTAG_SOFTWARE=heatcover " + version_string() + "\n"), std::string::npos) << info.out;
 }
 
 TEST(HeatRaster, StreamsThroughAPipe) {

@@ -126,6 +126,9 @@ check("<atom:name>heatcover %s</atom:name>" % version in open("routes.kml").read
 check('creator="heatcover %s"' % version in open("routes.gpx").read(), "the GPX's creator is heatcover " + version)
 
 # ---- removed, nothing is left ----------------------------------------------------------
+# QGIS, loading the provider as root, writes its byte-code beside it; prerm removes it.
+os.makedirs(os.path.join(root, "usr/share/qgis/python/plugins/heatcover_provider/__pycache__"))
+open(os.path.join(root, "usr/share/qgis/python/plugins/heatcover_provider/__pycache__/plugin.cpython-311.pyc"), "w").close()
 run(*dpkg, "-r", "heatcover")
 left = []
 for d, _, files in os.walk(root):
