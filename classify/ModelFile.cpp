@@ -7,6 +7,7 @@
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
+#include "core/Version.hpp"
 
 namespace heatcover::classify {
 namespace {
@@ -32,6 +33,7 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
     if (!fs.isOpened()) fail(ExitCode::Output, display_path, "cannot create the model file");
     fs << "format" << kFormatTag;
     fs << "version" << kModelFormatVersion;
+    fs << "heatcover_version" << version_string();  // which heatcover trained it (not read back)
     fs << "bands" << m.layout.bands;
     fs << "band_roles" << "{"
        << "red" << m.layout.roles.red << "green" << m.layout.roles.green << "blue" << m.layout.roles.blue

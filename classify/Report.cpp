@@ -3,6 +3,7 @@
 #include <cpl_json.h>
 
 #include "classify/Classify.hpp"
+#include "core/Version.hpp"
 
 namespace heatcover::classify {
 
@@ -36,6 +37,7 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
   root.Add("type", "FeatureCollection");
   root.Add("features", CPLJSONArray());
   root.Add("report_version", 2);
+  root.Add("heatcover_version", version_string());
   // What matters first: the one-line summary, the warnings, the region-fold scores.
   root.Add("summary", r.summary);
   CPLJSONArray warnings;

@@ -83,6 +83,7 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
     CPLJSONObject classify = doc.GetRoot();
     classify.Delete("type");
     classify.Delete("features");
+    classify.Delete("heatcover_version");  // the run's, at the top
     root.Add("classify", classify);
   }
   CPLJSONObject plan;

@@ -8,6 +8,7 @@
 
 #include "classify/Svm.hpp"
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -104,6 +105,12 @@ TEST_P(ModelFileFormats, SavedAndLoadedModelPredictsIdentically) {
   m.pairwise.confidence_map.y = {0.3, 0.75, 0.97};
   const std::string path = test::temp_dir("model") + "/model." + GetParam();
   save_model(m, path, path);
+  // The heatcover that trained it is named in the file (not read back).
+  const std::string text = test::read_file(path);
+  const size_t key = text.find("heatcover_version");
+  ASSERT_NE(key, std::string::npos) << text.substr(0, 300);
+  const std::string line = text.substr(key, text.find('\n', key) - key);
+  EXPECT_NE(line.find(version_string()), std::string::npos) << line;
   const ClassifierModel back = load_model(path);
   EXPECT_EQ(back.class_names, m.class_names);
   // The features are computed the same way when the model is applied.

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/Version.hpp"
 #include "support/Exports.hpp"
 #include "export/Palette.hpp"
 #include "geo/Gdal.hpp"
@@ -261,6 +262,11 @@ TEST(ReadmeAgrees, RunReportHoldsTheClassifySummaryWhereTheReadmeSays) {
   EXPECT_FALSE(report.GetString("classify/summary").empty());
   EXPECT_GT(report.GetDouble("plan/total_reward"), 0);
   EXPECT_NE(readme().find("(`jq .classify.summary report.json`)"), std::string::npos);
+  // The heatcover that wrote it, once at the top (docs/install.md "Versions"), as in the
+  // classify report of the fixture.
+  EXPECT_EQ(report.GetString("heatcover_version"), version_string());
+  EXPECT_FALSE(report.GetObj("classify/heatcover_version").IsValid());
+  EXPECT_EQ(load_json(test::haiti().report).GetString("heatcover_version"), version_string());
 }
 
 // 10. run has no -of to honour: refused before any work, nothing written.
