@@ -74,6 +74,8 @@ run(*dpkg, "--force-depends", "-i", deb)
 check("heatcover" in run(*dpkg, "-l", "heatcover"), "dpkg in the root lists heatcover installed")
 bin_ = os.path.join(root, "usr", "bin", "heatcover")
 check("not found" not in run("ldd", bin_), "the installed binary finds its libraries")
+binary = open(bin_, "rb").read()
+check(build.encode() not in binary and source.encode() not in binary, "the binary names no build or source path")
 version_line = run(bin_, "--version").strip()
 m = re.fullmatch(r"heatcover (\d+\.\d+\.\d+) \(commit (.+)\)", version_line)
 check(m is not None, "heatcover --version gives the release and the commit: " + version_line)
@@ -99,8 +101,10 @@ comp plan --algo
 comp plan --algorithm ""
 comp export -of ""
 comp classify --profile ea
+comp plan "$SAMPLES/lau"
+comp missions --show 1 --coverage -o "$SAMPLES/labels.g"
 '''
-out = run("bash", "-c", script, "bash", completion, env=dict(os.environ, BIN=bin_)).splitlines()
+out = run("bash", "-c", script, "bash", completion, env=dict(os.environ, BIN=bin_, SAMPLES=os.path.join(source, "samples", "haiti"))).splitlines()
 check(out[0] == "complete -F _heatcover heatcover", "complete -p heatcover: " + out[0])
 check(out[1] == "plan", "a command completes: " + out[1])
 check(out[2].split() == ["--algorithms", "--algorithm"], "an option completes: " + out[2])
@@ -109,6 +113,9 @@ check(out[3].split() == planners, "--algorithm completes the planners: " + out[3
 formats = [l.split()[0] for l in run(bin_, "export", "--formats").splitlines()]
 check(out[4].split() == formats, "-of completes the export formats: " + out[4])
 check(out[5].split()[:1] == ["earthquake"], "--profile completes the profiles: " + out[5])
+samples = os.path.join(source, "samples", "haiti")
+check(out[6].split() == [os.path.join(samples, "launch.geojson")], "a file argument completes a file name: " + out[6])
+check(out[7].split() == [os.path.join(samples, "labels.geojson")], "an option's value completes a file name: " + out[7])
 
 # ---- the reduced quick start with the installed binary ---------------------------------
 os.chdir(work)
