@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "support/TestSupport.hpp"
 
 using namespace heatcover;
@@ -88,7 +89,10 @@ TEST(Cli, MissingConfigFileIsAnInputError) {
 TEST(CliBinary, VersionHelpAndUnknownCommand) {
   auto v = test::run_heatcover({"--version"});
   EXPECT_EQ(v.exit_code, 0);
-  EXPECT_NE(v.out.find("heatcover "), std::string::npos);
+  // The release and the commit this build was made from (docs/install.md "Versions").
+  const std::string c = commit();
+  EXPECT_EQ(v.out, std::string("heatcover ") + release() + " (commit " +
+                       (c.empty() ? "unknown: built outside a git checkout" : c) + ")\n");
   auto h = test::run_heatcover({"--help"});
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("tile"), std::string::npos);
