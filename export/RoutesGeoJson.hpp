@@ -77,6 +77,11 @@ struct RoutesDocument {
   double wind_speed_mps = -1;
   double wind_from_deg = 0;
   bool wind_worst_case = false;
+
+  // ---- ship branch: the heatcover that wrote the file (top level `heatcover_version`,
+  // always written). "" = this build's version_string() (core/Version.hpp); a file read
+  // back keeps its own ("" for files written before the member existed).
+  std::string heatcover_version;
 };
 
 struct RoutesWriteOptions {
