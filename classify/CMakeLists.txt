@@ -9,6 +9,9 @@ add_library(heatcover_classify STATIC
   ModelFile.cpp
   ClassMap.cpp
   Labels.cpp
+  Footprints.cpp
+  ChangeFeatures.cpp
+  VhrFeatures.cpp
   LandCover.cpp
   CnnFeatures.cpp
   ClassesLayer.cpp
@@ -24,5 +27,5 @@ target_compile_options(heatcover_classify PRIVATE ${HEATCOVER_WARNINGS})
 
 # The shipped tables (same content as the built-in copies in HeatProfile.cpp), installed
 # next to the binary's share folder for users who want a starting point for their own.
-install(FILES profiles/fire.csv profiles/flood.csv profiles/earthquake.csv profiles/worldcover.csv
+install(FILES profiles/fire.csv profiles/flood.csv profiles/earthquake.csv profiles/damage.csv profiles/worldcover.csv
         DESTINATION share/heatcover/profiles)

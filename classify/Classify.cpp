@@ -11,6 +11,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "classify/CellsInput.hpp"
+#include "classify/ChangeFeatures.hpp"
 #include "classify/CnnFeatures.hpp"
 #include "classify/HeatProfile.hpp"
 #include "classify/ModelFile.hpp"
@@ -131,6 +132,27 @@ std::vector<int> labelled_regions(const std::vector<int>& label_of_cell, const s
   return region;
 }
 
+// The model --save-model writes.
+ClassifierModel model_of(const CellFeatures& cf, const std::string& data_type, const FeatureOptions& fo,
+                         int cnn_input_size, const std::string& profile, const std::vector<std::string>& classes,
+                         const Standardiser& standardiser, const TrainedSvm& trained, const PairwiseModel& pairwise,
+                         const NoveltyModel& novelty) {
+  ClassifierModel m;
+  m.layout = cf.layout;
+  m.data_type = data_type;
+  m.features = fo;
+  m.cnn_dims = cf.cnn_dims;
+  m.cnn_input_size = cnn_input_size;
+  m.profile = profile;
+  m.class_names = classes;
+  m.standardiser = standardiser;
+  m.c = trained.c;
+  m.gamma = trained.gamma;
+  m.pairwise = pairwise;
+  m.novelty = novelty;
+  return m;
+}
+
 // What the reported folds are made of.
 std::string fold_kind(const ClassifyOptions& o) {
   if (o.svm.block_cells > 0) return "block";
@@ -206,6 +228,11 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   const int n = grid.rows * grid.cols;
   const int base_dims = base_feature_count(out.layout, fo);
   const int window_dims = fo.window ? window_feature_count(out.layout) : 0;
+  // The pre-event image (--before) is read on the same grid with the same samples per cell.
+  geo::PixelReadOptions pre_read = read;
+  pre_read.max_pixels_per_cell = first_reader->pixels_per_cell();
+  cv::Mat change(fo.change ? n : 0, change_feature_count(), CV_32F);
+  std::vector<float> pre_valid(fo.change ? size_t(n) : 0, 0.0f);
   // Every row of cells writes its own rows of these (pre-sized, so the result does not
   // depend on which thread computed which row); the deep features' width is known only
   // after the network ran once, so they are kept per row and joined at the end.
@@ -219,11 +246,11 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   // Rows of cells go to the workers in contiguous ranges (RowPool Ranges): the window
   // features need the rows above and below, which a worker keeps from one row to the next.
   struct Worker {
-    std::shared_ptr<geo::CellPixelReader> reader;
+    std::shared_ptr<geo::CellPixelReader> reader, pre;
     std::unique_ptr<CnnFeatures> cnn;
     std::optional<geo::CellRowPixels> prev, cur, next;
     int last = -2;
-    std::vector<float> vf;
+    std::vector<float> vf, pre_vf;
   };
   RowPoolOptions pool;
   pool.threads = threads;
@@ -239,7 +266,9 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
           worker->reader = std::make_shared<geo::CellPixelReader>(image, grid, read);
           if (!cnn_model.empty()) worker->cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size});
         }
-        return [worker, &grid, &out, &fo, &base, &window, &deep_rows, base_dims, window_dims, &image](int r) -> char {
+        if (fo.change) worker->pre = std::make_shared<geo::CellPixelReader>(fo.before, grid, pre_read);
+        return [worker, &grid, &out, &fo, &base, &window, &deep_rows, base_dims, window_dims, &image, &change,
+                &pre_valid](int r) -> char {
           Worker& k = *worker;
           if (r == k.last + 1 && k.next) {
             k.prev = std::move(k.cur);
@@ -265,6 +294,11 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
             wf.copyTo(window.rowRange(r * grid.cols, (r + 1) * grid.cols));
           }
           std::copy(k.vf.begin(), k.vf.end(), out.valid_fraction.begin() + size_t(r) * grid.cols);
+          if (k.pre) {
+            change_row_features(px, k.pre->read_row(r), out.layout, k.pre_vf)
+                .copyTo(change.rowRange(r * grid.cols, (r + 1) * grid.cols));
+            std::copy(k.pre_vf.begin(), k.pre_vf.end(), pre_valid.begin() + size_t(r) * grid.cols);
+          }
           return 0;
         };
       },
@@ -278,9 +312,12 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
     cv::hconcat(base, deep, base);
   }
   out.usable.resize(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) out.usable[size_t(i)] = out.valid_fraction[size_t(i)] >= min_valid_fraction - 1e-6;
+  for (int i = 0; i < n; ++i)
+    out.usable[size_t(i)] = out.valid_fraction[size_t(i)] >= min_valid_fraction - 1e-6 &&
+                            (!fo.change || pre_valid[size_t(i)] >= min_valid_fraction - 1e-6);
   out.features = fo.context ? add_context(base, grid.rows, grid.cols, out.usable) : base;
   if (fo.window && !window.empty()) cv::hconcat(out.features, window, out.features);
+  if (fo.change) cv::hconcat(out.features, change, out.features);
   report_progress(progress, 1.0, "features");
   return out;
 }
@@ -301,8 +338,8 @@ void validate(const ClassifyOptions& o) {
     fail(ExitCode::Usage, "", "--table applies to --landcover only (use --profile for labels)");
   if (o.threads < 0) fail(ExitCode::Usage, "", "--threads must be 1 or more");
   if (!o.landcover.empty()) {
-    if (!o.labels.empty() || !o.model_in.empty() || !o.cnn_model.empty() || !o.model_out.empty())
-      fail(ExitCode::Usage, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn or --save-model");
+    if (!o.labels.empty() || !o.model_in.empty() || !o.cnn_model.empty() || !o.model_out.empty() || !o.before.empty())
+      fail(ExitCode::Usage, "", "--landcover needs no training: do not combine it with --labels, --model, --cnn, --before or --save-model");
     if (!o.image.empty())
       fail(ExitCode::Usage, "", "give either IMAGE (with --labels or --model) or --landcover, not both");
     if (!o.suggest_out.empty())
@@ -330,6 +367,10 @@ void validate(const ClassifyOptions& o) {
   if ((o.suggest > 0) != !o.suggest_out.empty())
     fail(ExitCode::Usage, "", "--suggest N and --suggest-out TODO.gpkg go together");
   if (!o.more_labels.empty() && o.labels.empty()) fail(ExitCode::Usage, "", "--labels is empty");
+  if (o.label_options.footprints.enabled && o.labels.empty())
+    fail(ExitCode::Usage, "", "--footprints, --footprint-min-share and --open-class need --labels FOOTPRINTS");
+  if (!(o.label_options.footprints.min_share > 0 && o.label_options.footprints.min_share <= 1))
+    fail(ExitCode::Usage, "", "--footprint-min-share must be in (0, 1]");
   if (!o.suggest_out.empty() && o.suggest_out == "-")
     fail(ExitCode::Usage, "", "--suggest-out needs a file name (not '-')");
   if (!o.probabilities.empty() && o.probabilities == "-")
@@ -391,6 +432,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
                    " profile does not know (known: " + profile->known_classes() + ")");
     }
     const geo::RasterInfo grid_info = choose_grid_info(o, o.image);
+    fo = prepare_image_features(fo, grid_info, o.before, o.model_in);  // VHR, --before
     const geo::CellGrid& grid = grid_info.grid;
     const size_t n = size_t(grid.rows) * grid.cols;
 
@@ -399,6 +441,7 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
     if (!o.labels.empty()) {
       LabelOptions lo = o.label_options;
       labels = read_labels(o.labels, grid, *profile, lo);
+      res.footprints = labels->footprints;
       // Further label files (e.g. filled --suggest-out layers): a cell two files give
       // different classes is dropped, as within one file.
       int conflicts = 0;
@@ -542,21 +585,10 @@ ClassifyResult run_classify(const ClassifyOptions& o, const ProgressFn& progress
       novelty = fit_novelty(xs, trained.fold, 5, 0.99, fisher_weights(xs, y, int(profile_of_label.size())));
       res.seconds_training = seconds_since(tt);
       res.trained = true;
-      if (!o.model_out.empty()) {
-        model_to_save = std::make_unique<ClassifierModel>();
-        model_to_save->layout = cf.layout;
-        model_to_save->data_type = grid_info.data_type;
-        model_to_save->features = fo;
-        model_to_save->cnn_dims = cf.cnn_dims;
-        model_to_save->cnn_input_size = cf.cnn_dims ? o.cnn_input_size : 0;
-        model_to_save->profile = profile->name;
-        model_to_save->class_names = res.model_classes;
-        model_to_save->standardiser = standardiser;
-        model_to_save->c = trained.c;
-        model_to_save->gamma = trained.gamma;
-        model_to_save->pairwise = pairwise;
-        model_to_save->novelty = novelty;
-      }
+      if (!o.model_out.empty())
+        model_to_save = std::make_unique<ClassifierModel>(model_of(cf, grid_info.data_type, fo, cf.cnn_dims ? o.cnn_input_size : 0,
+                                                                   profile->name, res.model_classes, standardiser, trained,
+                                                                   pairwise, novelty));
     } else {
       check_compatible(*loaded, cf.layout, o.model_in, o.image);
       if (loaded->standardiser.dims() != cf.features.cols)

@@ -36,6 +36,7 @@ struct ClassifyOptions {
   // --neighbour-weight: the spatial step (smooth_with_neighbours, classify/Calibration.hpp)
   // before the recalibration map; 0 = none. Stored in the model.
   double neighbour_weight = 0.3;
+  std::string before;            // --before PRE.tif: change features (classify/ChangeFeatures.hpp)
   std::string cnn_model;         // --cnn MODEL.onnx
   int cnn_input_size = 224;      // --cnn-size
 
@@ -93,6 +94,7 @@ struct ClassifyResult {
   int feature_count = 0;
   double seconds_features = 0, seconds_training = 0, seconds_total = 0;
   std::string summary;                  // the one-line summary for stderr
+  FootprintCounts footprints;           // --footprints: what the rule kept and dropped
 };
 
 // The checks of the option values and their combinations (ranges, what excludes or needs

@@ -1,5 +1,7 @@
 #include "classify/Features.hpp"
 
+#include "classify/VhrFeatures.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -69,7 +71,7 @@ cv::Mat strip_bgr(const geo::CellRowPixels& px, const BandLayout& layout) {
 int base_feature_count(const BandLayout& layout, const FeatureOptions& o) {
   return 6 + o.hue_bins + 4 + 2 + o.orientation_bins + kLbpBins + (layout.has_nir() ? 5 : 0) +
          (layout.colour_invariants(o.invariants) ? kInvariants : 0) +
-         (o.orientation_shape ? kOrientationShape : 0);
+         (o.orientation_shape ? kOrientationShape : 0) + (o.vhr ? vhr_feature_count() : 0);
 }
 
 std::vector<std::string> base_feature_names(const BandLayout& layout, const FeatureOptions& o) {
@@ -84,6 +86,8 @@ std::vector<std::string> base_feature_names(const BandLayout& layout, const Feat
     for (const char* s : {"chroma_r_mean", "chroma_g_mean", "ngrdi_mean", "ngrdi_std", "nbrdi_mean"}) n.push_back(s);
   if (o.orientation_shape)
     for (const char* s : {"grad_orient_peak", "grad_orient_beside_peak", "grad_orient_perpendicular"}) n.push_back(s);
+  if (o.vhr)
+    for (const auto& v : vhr_feature_names()) n.push_back(v);
   return n;
 }
 
@@ -208,6 +212,10 @@ cv::Mat row_features(const geo::CellRowPixels& px, const BandLayout& layout,
       f[k++] = float((orient[(top + 1) % nb] + orient[(top + nb - 1) % nb]) / t);
       f[k++] = float(orient[(top + nb / 2) % nb] / t);
     }
+  }
+  if (o.vhr) {
+    const int v = vhr_feature_count();
+    vhr_row_features(lightness, px).copyTo(out.colRange(dims - v, dims));
   }
   return out;
 }

@@ -25,6 +25,8 @@
 //            line elements in 4 directions, roads), the same colour statistics over the
 //            whole window. At 5 m pixels a cell is 8 x 8 pixels: a road is a 1-2 pixel
 //            line that continues into the neighbours, houses are 1-4 pixel blobs.
+//   vhr      (vhr) texture and shape at 0.3-1 m pixels (classify/VhrFeatures.hpp)
+//   change   (change) against the pre-event image (classify/ChangeFeatures.hpp)
 #include <opencv2/core.hpp>
 
 #include <string>
@@ -54,6 +56,13 @@ struct FeatureOptions {
   // Samples per cell side the features are computed from (finer imagery is averaged down
   // while reading); 0 = the image's own resolution. Stored in the model file.
   int max_pixels_per_cell = 32;
+  // The VHR texture and shape features (classify/VhrFeatures.hpp) among the base features:
+  // set for a new model when the image's pixels are 1 m or finer; stored in the model file.
+  bool vhr = false;
+  // The change features against a pre-event image (classify/ChangeFeatures.hpp), after the
+  // window features; stored in the model file (which then needs --before).
+  bool change = false;
+  std::string before;       // the pre-event image of the change features (not stored)
 };
 
 // What the pixels are: how many colour bands, which is which, and the value scale.

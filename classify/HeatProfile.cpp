@@ -42,6 +42,21 @@ const char* const kEarthquakeCsv =
     "tree,0.2\n"
     "water,0.2\n";
 
+// Damage (docs/damage.md): people are under collapsed buildings far more than beside damaged
+// ones, and beside damaged ones more than intact ones; an ungraded building counts as intact.
+const char* const kDamageCsv =
+    "class,heat\n"
+    "collapsed,1.0\n"
+    "damaged,0.8\n"
+    "intact,0.6\n"
+    "building,0.6\n"
+    "road,0.4\n"
+    "bare,0.4\n"
+    "open,0.3\n"
+    "grass,0.3\n"
+    "tree,0.2\n"
+    "water,0.1\n";
+
 const char* const kWorldCoverCsv =
     "code,heat,name\n"
     "10,0.4,tree\n"
@@ -144,12 +159,13 @@ std::string HeatProfile::known_classes() const {
   return out;
 }
 
-std::vector<std::string> builtin_profile_names() { return {"fire", "flood", "earthquake"}; }
+std::vector<std::string> builtin_profile_names() { return {"fire", "flood", "earthquake", "damage"}; }
 
 std::string builtin_profile_csv(const std::string& name) {
   if (name == "fire") return kFireCsv;
   if (name == "flood") return kFloodCsv;
   if (name == "earthquake") return kEarthquakeCsv;
+  if (name == "damage") return kDamageCsv;
   return "";
 }
 
@@ -190,7 +206,7 @@ HeatProfile load_profile(const std::string& spec) {
   if (!builtin.empty()) return parse_profile_csv(builtin, spec);
   if (!looks_like_file(spec))
     fail(ExitCode::Usage, "",
-         "--profile '" + spec + "' is neither a built-in profile (fire, flood, earthquake) nor a .csv file");
+         "--profile '" + spec + "' is neither a built-in profile (fire, flood, earthquake, damage) nor a .csv file");
   return parse_profile_csv(read_text_file(spec), spec);
 }
 

@@ -15,7 +15,7 @@ struct ProfileEntry {
 };
 
 struct HeatProfile {
-  std::string name;  // "fire", "flood", "earthquake" or the CSV path
+  std::string name;  // "fire", "flood", "earthquake", "damage" or the CSV path
   std::vector<ProfileEntry> entries;
 
   // Index of a class name (case-insensitive), -1 when unknown.
@@ -26,12 +26,12 @@ struct HeatProfile {
   std::string known_classes() const;
 };
 
-// Names of the built-in profiles ("fire", "flood", "earthquake").
+// Names of the built-in profiles ("fire", "flood", "earthquake", "damage").
 std::vector<std::string> builtin_profile_names();
 // The embedded CSV text of a built-in profile; empty when there is none of that name.
 std::string builtin_profile_csv(const std::string& name);
 
-// "fire" | "flood" | "earthquake" | FILE.csv. Throws Error(Input) when the file cannot be
+// "fire" | "flood" | "earthquake" | "damage" | FILE.csv. Throws Error(Input) when the file cannot be
 // read, Error(Data) on a bad row, a heat outside [0, 1], a duplicate class or an empty table.
 HeatProfile load_profile(const std::string& spec);
 // Parses "class,heat" rows (a header row "class,heat" is optional; '#' starts a comment).

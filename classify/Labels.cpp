@@ -42,6 +42,7 @@ int CellLabels::labelled_cells() const {
 CellLabels read_labels(const std::string& path, const geo::CellGrid& grid, const HeatProfile& profile,
                        const LabelOptions& o) {
   const DefaultStage stage("classify");
+  if (o.footprints.enabled) return footprint_labels(path, grid, profile, o);
   geo::DatasetPtr ds = geo::open_vector(path);
   OGRLayer* layer = nullptr;
   if (!o.layer.empty()) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "classify/Footprints.hpp"
 #include "classify/HeatProfile.hpp"
 #include "geo/CellGrid.hpp"
 
@@ -18,6 +19,7 @@ struct LabelOptions {
   std::string class_map;     // --class-map MAP.csv (classify/ClassMap.hpp); replaces class_field
   std::string layer;         // layer name; empty = the first layer
   double min_cover = 0.5;    // share of a cell a polygon must cover
+  FootprintOptions footprints;  // --footprints: the building-footprint rule (classify/Footprints.hpp)
 };
 
 struct CellLabels {
@@ -30,6 +32,7 @@ struct CellLabels {
   int features_outside = 0;      // features touching no cell of the grid
   int features_without_class = 0;
   int conflicting_cells = 0;     // cells dropped because labels disagreed
+  FootprintCounts footprints;    // with LabelOptions::footprints: what the rule kept and dropped
   int labelled_cells() const;
 };
 

@@ -44,7 +44,11 @@ void save_model(const ClassifierModel& m, const std::string& path, const std::st
        << "window" << int(m.features.window) << "orientation_shape" << int(m.features.orientation_shape)
        << "line_length_px" << m.features.line_length_px
        << "max_pixels_per_cell" << m.features.max_pixels_per_cell << "cnn_dims" << m.cnn_dims
-       << "cnn_input_size" << m.cnn_input_size << "}";
+       << "cnn_input_size" << m.cnn_input_size;
+    // Written only when set, so models without them stay as they were.
+    if (m.features.vhr) fs << "vhr" << 1;
+    if (m.features.change) fs << "change" << 1;
+    fs << "}";
     fs << "profile" << m.profile;
     fs << "class_names" << "[";
     for (const auto& n : m.class_names) fs << n;
@@ -135,6 +139,8 @@ ClassifierModel load_model(const std::string& path) {
     if (!f["max_pixels_per_cell"].empty()) f["max_pixels_per_cell"] >> m.features.max_pixels_per_cell;
     f["cnn_dims"] >> m.cnn_dims;
     f["cnn_input_size"] >> m.cnn_input_size;
+    m.features.vhr = !f["vhr"].empty() && int(f["vhr"]) != 0;
+    m.features.change = !f["change"].empty() && int(f["change"]) != 0;
     fs["profile"] >> m.profile;
     for (const auto& n : fs["class_names"]) m.class_names.push_back(std::string(n));
     fs["standardise_mean"] >> m.standardiser.mean;

@@ -114,6 +114,22 @@ std::string report_json(const ClassifyResult& r, const ClassifyOptions& o, const
   root.Add("image", !o.landcover.empty() ? o.landcover : o.image);
   if (!o.labels.empty()) root.Add("labels", o.labels);
   if (!o.model_in.empty()) root.Add("model", o.model_in);
+  if (!o.before.empty()) root.Add("before", o.before);
+  if (r.footprints.used) {
+    const FootprintCounts& f = r.footprints;
+    CPLJSONObject fp;
+    fp.Add("min_share", o.label_options.footprints.min_share);
+    if (!o.label_options.footprints.open_class.empty()) fp.Add("open_class", o.label_options.footprints.open_class);
+    fp.Add("buildings", f.buildings);
+    fp.Add("buildings_without_class", f.buildings_without_class);
+    fp.Add("building_cells", f.building_cells);
+    fp.Add("open_cells", f.open_cells);
+    fp.Add("cells_without_building_unlabelled", f.empty_cells);
+    fp.Add("dropped_under_min_share", f.dropped_small_share);
+    fp.Add("dropped_unclassified_buildings_only", f.dropped_unclassified);
+    fp.Add("outside_extent", f.outside_extent);
+    root.Add("footprints", fp);
+  }
   root.Add("profile", profile_name);
   CPLJSONObject grid;
   grid.Add("rows", r.heat.grid.rows);

@@ -101,8 +101,12 @@ void add_classify_options(po::options_description& desc, ClassifyCli& c, StageSc
       ("class-field", po::value(&o.label_options.class_field)->default_value("class"), "label field holding the class name")
       ("class-map", po::value(&o.label_options.class_map), "MAP.csv (field,value,class rules, first match wins, * = any value) giving the class from the labels' attributes, e.g. OSM building=* -> building; replaces --class-field")
       ("labels-layer", po::value(&o.label_options.layer), "layer of LABELS to read (default: the first)")
+      ("footprints", po::bool_switch(&c.footprints), "LABELS are building footprints: a cell covered by buildings for at least --footprint-min-share takes their area-weighted grade (docs/damage.md)")
+      ("footprint-min-share", po::value(&o.label_options.footprints.min_share)->default_value(o.label_options.footprints.min_share, "0.1"), "share of a cell the footprints must cover to label it (implies --footprints)")
+      ("open-class", po::value(&o.label_options.footprints.open_class), "class of the cells with no footprint inside the footprints' extent (implies --footprints)")
+      ("before", po::value(&o.before), "pre-event image of the same place (same bands and pixel size): change features per cell (docs/damage.md)")
       ("model", po::value(&o.model_in), "classify with a model saved by --save-model (no labels needed)")
-      ("profile", po::value(&o.profile)->default_value("fire"), "class -> heat: fire, flood, earthquake or a class,heat CSV file")
+      ("profile", po::value(&o.profile)->default_value("fire"), "class -> heat: fire, flood, earthquake, damage or a class,heat CSV file")
       ("min-valid", po::value(&o.min_valid_fraction)->default_value(0.5), "cells with a smaller share of valid pixels get no-data")
       ("folds", po::value(&o.svm.folds)->default_value(5), "k of the k-fold cross-validation that chooses C and gamma")
       ("cv-cells", po::bool_switch(&c.cv_cells), "choose C and gamma with folds of single cells instead of whole labelled regions")
@@ -142,6 +146,8 @@ void finish_classify_options(ClassifyCli& c, const po::variables_map& vm, const 
   o.svm.balance_classes = !c.no_balance;
   o.svm.pair_weights = !c.no_pair_weights;
   o.flag_unknown = !c.no_unknown;
+  o.label_options.footprints.enabled = c.footprints || !vm["footprint-min-share"].defaulted() ||
+                                       !o.label_options.footprints.open_class.empty();
   if (!c.labels.empty()) {
     o.labels = c.labels[0];
     o.more_labels.assign(c.labels.begin() + 1, c.labels.end());

@@ -78,6 +78,7 @@ struct ClassifyCli {
   bool no_unknown = false;
   std::string heat_from = "argmax";
   std::vector<std::string> labels;  // --labels, repeatable
+  bool footprints = false;          // --footprints (classify/Footprints.hpp)
 };
 void add_classify_options(po::options_description& desc, ClassifyCli& c, StageScope scope);
 // Parses the units and names; errors name the stage open (the command).

@@ -18,7 +18,7 @@ from qgis.core import (QgsProcessing, QgsProcessingAlgorithm, QgsProcessingConte
 
 from .runner import planner_names, run_heatcover
 
-PROFILES = ["fire", "flood", "earthquake"]
+PROFILES = ["fire", "flood", "earthquake", "damage"]
 FIRMWARES = ["ardupilot", "px4"]
 
 
