@@ -83,8 +83,12 @@ cv::Mat vhr_row_features(const cv::Mat& grey, const geo::CellRowPixels& px) {
   cv::GaussianBlur(gx.mul(gx), jxx, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
   cv::GaussianBlur(gy.mul(gy), jyy, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
   cv::GaussianBlur(gx.mul(gy), jxy, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
-  cv::Mat mbi, dark;
-  top_hats(grey, ppc, mbi, dark);
+  // The top-hats on a half-resolution copy when the cells are large (the lines shorten
+  // with it, so the ground lengths stay), read back at each pixel's half-resolution sample.
+  const int step = ppc >= 32 ? 2 : 1;
+  cv::Mat mbi, dark, small = grey;
+  if (step > 1) cv::resize(grey, small, cv::Size(grey.cols / step, grey.rows / step), 0, 0, cv::INTER_AREA);
+  top_hats(small, ppc / step, mbi, dark);
   cv::copyMakeBorder(grey, padded, 2, 2, 2, 2, cv::BORDER_REPLICATE);
   static const int dy[8] = {-2, -1, 0, 1, 2, 1, 0, -1};
   static const int dx[8] = {0, 1, 2, 1, 0, -1, -2, -1};
@@ -114,12 +118,13 @@ cv::Mat vhr_row_features(const cv::Mat& grey, const geo::CellRowPixels& px) {
         sxx += gx.at<float>(y, x) * gx.at<float>(y, x);
         syy += gy.at<float>(y, x) * gy.at<float>(y, x);
         sxy += gx.at<float>(y, x) * gy.at<float>(y, x);
-        const double m = mbi.at<float>(y, x);
+        const int ys = std::min(mbi.rows - 1, y / step), xs = std::min(mbi.cols - 1, x / step);
+        const double m = mbi.at<float>(ys, xs);
         m1 += m;
         m2 += m * m;
         mbi5 += m > 0.05;
         mbi10 += m > 0.1;
-        dk += dark.at<float>(y, x);
+        dk += dark.at<float>(ys, xs);
         lp += std::abs(lap.at<float>(y, x));
         darkp += centre < 0.15f;
       }

@@ -8,7 +8,8 @@
 //   mbi       morphological building index (Huang & Zhang 2011): white top-hats by linear
 //             openings of 5, 10, 20, 40 and 60 % of the cell side (2-24 m at 40 m cells) in
 //             4 directions, averaged; its mean, standard deviation and shares above 0.05
-//             and 0.1; the dark top-hat mean (shadows)
+//             and 0.1; the dark top-hat mean (shadows); from 32 samples per cell side on
+//             a half-resolution copy (the lines halve with it)
 //   rough     mean absolute Laplacian, share of dark (< 0.15) pixels
 // Lengths scale with the samples per cell, so the features mean the same ground sizes at
 // any pixel size. Each row strip is filtered on its own (no neighbour rows).

@@ -8,9 +8,13 @@ heatcover_add_gtest(classify_tests
 
 # classify() on the real Haiti sample: accuracy floors, grid, labels kept, nothing written on error.
 heatcover_add_gtest(classify_integration_tests
-  SOURCES ClassifyTest.cpp SuggestLoopTest.cpp
+  SOURCES ClassifyTest.cpp SuggestLoopTest.cpp FootprintsJoplinTest.cpp
   LIBS heatcover_classify
   LABELS integration long)
+# The VHR scenes are used from ../shared beside the source tree (never copied: Joplin is
+# non-commercial); HEATCOVER_SHARED_IMAGERY in the environment overrides the place.
+target_compile_definitions(classify_integration_tests PRIVATE
+  HEATCOVER_SHARED_IMAGERY="${CMAKE_SOURCE_DIR}/../shared/data/imagery")
 
 # --cnn is tested with a tiny ONNX network built at test time by Debian's python3-onnx.
 # Debian's interpreter is preferred (a python3 earlier on PATH may lack the module).
