@@ -20,6 +20,9 @@
 namespace heatcover::classify {
 namespace {
 
+// Side of the blocks of cells that make labelled regions (classify's region folds).
+constexpr int kRegionCells = 3;
+
 // The class of one footprint: from the class map, or the class field; "" = none.
 struct ClassSource {
   ClassMap map;
@@ -200,9 +203,11 @@ CellLabels footprint_labels(const std::string& path, const geo::CellGrid& grid, 
   out.cell_area.assign(n, -1);
   out.features = counts.buildings + counts.buildings_without_class;
   const double cell_area = grid.cell_size_m * grid.cell_size_m;
+  const int blocks_per_row = (grid.cols + kRegionCells - 1) / kRegionCells;
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < grid.cols; ++c) {
       const size_t i = size_t(r) * grid.cols + c;
+      out.cell_area[i] = (r / kRegionCells) * blocks_per_row + c / kRegionCells;
       const auto it = classified.find(i);
       double built = 0;
       if (it != classified.end())
@@ -227,6 +232,8 @@ CellLabels footprint_labels(const std::string& path, const geo::CellGrid& grid, 
         }
       }
     }
+  for (size_t i = 0; i < n; ++i)
+    if (out.cell_class[i] < 0) out.cell_area[i] = -1;
   out.footprints = counts;
   log_info(path + ": " + counts.summary());
   return out;

@@ -11,8 +11,10 @@
 //   open cell      no building at all and the cell's centre lies inside the layer's extent
 //                  (the bounding box of its footprints, in the grid CRS): the class
 //                  open_class, only when it is given (else unlabelled)
-// Cells outside the layer's extent stay unlabelled. Each cell's region (CellLabels::cell_area)
-// is -1: connected cells of one class form a labelled region.
+// Cells outside the layer's extent stay unlabelled. A labelled region (CellLabels::cell_area,
+// the unit of classify's region folds) is the cells of one class in one block of 3 x 3 cells:
+// the open land or the collapsed blocks of a scene are one connected run of cells, and a
+// fold holding all of one class out would train without it.
 #include <string>
 
 #include "classify/HeatProfile.hpp"

@@ -106,6 +106,10 @@ TEST(Footprints, AreaWeightedGradeShareAndOpenCells) {
   EXPECT_EQ(n.open_cells, l.labelled_cells() - n.building_cells);
   EXPECT_EQ(n.outside_extent, 5);  // column 4
   EXPECT_EQ(n.open_cells, 13);
+  // Regions: blocks of 3 x 3 cells (labelled cells only).
+  EXPECT_EQ(l.cell_area[size_t(0 * 5 + 0)], l.cell_area[size_t(0 * 5 + 1)]);
+  EXPECT_NE(l.cell_area[size_t(2 * 5 + 2)], l.cell_area[size_t(2 * 5 + 3)]);
+  EXPECT_EQ(l.cell_area[size_t(1 * 5 + 0)], -1);
 }
 
 TEST(Footprints, TieGoesToTheHigherGradeAndShareIsAnOption) {
