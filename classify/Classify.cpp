@@ -19,6 +19,7 @@
 #include "classify/ShardFeatures.hpp"
 #include "classify/Standardiser.hpp"
 #include "classify/Suggest.hpp"
+#include "classify/VhrFeatures.hpp"
 #include "core/AtomicOutput.hpp"
 #include "core/Error.hpp"
 #include "core/ErrorContext.hpp"
@@ -223,6 +224,7 @@ CellFeatures compute_cell_features(const std::string& image, const geo::CellGrid
   out.layout.bands = first_reader->band_count();
   out.layout.roles = first_reader->roles();
   out.layout.scale = first_reader->scale();
+  if (fo.vhr) out.layout.scale *= vhr_value_gain(image, std::max(0, out.layout.roles.gray >= 0 ? out.layout.roles.gray : out.layout.roles.red), out.layout.scale);
   std::unique_ptr<CnnFeatures> first_cnn;
   if (!cnn_model.empty()) first_cnn = std::make_unique<CnnFeatures>(CnnOptions{cnn_model, cnn_input_size});
   const int n = grid.rows * grid.cols;

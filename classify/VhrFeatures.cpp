@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 
+#include "geo/Gdal.hpp"
+
 namespace heatcover::classify {
 namespace {
 
@@ -55,6 +57,24 @@ void top_hats(const cv::Mat& grey, int ppc, cv::Mat& mbi, cv::Mat& dark) {
 }
 
 }  // namespace
+
+double vhr_value_gain(const std::string& image, int band, double scale) {
+  // The mean of a 256 x 256 decimated read (no statistics are computed into the image's
+  // side files).
+  geo::DatasetPtr ds = geo::open_raster(image);
+  GDALRasterBand* b = ds->GetRasterBand(band + 1);
+  if (!b) return 1.0;
+  std::vector<float> v(size_t(256) * 256);
+  if (b->RasterIO(GF_Read, 0, 0, ds->GetRasterXSize(), ds->GetRasterYSize(), v.data(), 256, 256, GDT_Float32, 0, 0,
+                  nullptr) != CE_None) {
+    CPLErrorReset();
+    return 1.0;
+  }
+  double sum = 0;
+  for (float x : v) sum += x;
+  const double m = sum / double(v.size()) * scale;
+  return m > 1e-6 && m < 0.2 ? 0.4 / m : 1.0;
+}
 
 int vhr_feature_count() { return kLbp + int(kEdge.size()) + 3 + 5 + 2; }
 

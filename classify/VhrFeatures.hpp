@@ -29,6 +29,13 @@ inline bool is_vhr_pixel(double pixel_size_m) { return pixel_size_m > 0 && pixel
 // left at its default (every pixel of a 40 m cell at 0.42 m or coarser).
 constexpr int kVhrPixelsPerCell = 96;
 
+// The gain on the values (after the band layout's scale to [0, 1]) of a dark VHR image: a
+// 16-bit panchromatic band scaled by its maximum has a mean of a few hundredths, where the
+// lightness thresholds of the features see nothing. 0.4 / mean when the mean (of a 256 x
+// 256 decimated read of the grey or red band) is under 0.2, else 1. Per image, so a
+// model applied to another image sees that image's values brought to the same level.
+double vhr_value_gain(const std::string& image, int band, double scale);
+
 int vhr_feature_count();
 std::vector<std::string> vhr_feature_names();
 

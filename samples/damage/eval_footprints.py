@@ -114,6 +114,28 @@ def clip(footprints, dst, x_split, west):
     out = None
 
 
+def clip_path(tmp):
+    return os.path.join(tmp, "train.gpkg")
+
+
+def write_cells(path, image, cells, cell=40.0):
+    """The cells of the footprint rule as squares with a `class` field."""
+    ds = gdal.Open(image)
+    gt = ds.GetGeoTransform()
+    srs = osr.SpatialReference(wkt=ds.GetProjection())
+    out = ogr.GetDriverByName("GPKG").CreateDataSource(path)
+    layer = out.CreateLayer("cells", srs, ogr.wkbPolygon)
+    layer.CreateField(ogr.FieldDefn("class", ogr.OFTString))
+    for (r, c), cls in cells.items():
+        x0, y1 = gt[0] + c * cell, gt[3] - r * cell
+        wkt = "POLYGON((%f %f,%f %f,%f %f,%f %f,%f %f))" % (x0, y1, x0 + cell, y1, x0 + cell, y1 - cell, x0, y1 - cell, x0, y1)
+        f = ogr.Feature(layer.GetLayerDefn())
+        f.SetField("class", cls)
+        f.SetGeometry(ogr.CreateGeometryFromWkt(wkt))
+        layer.CreateFeature(f)
+    out = None
+
+
 def auc(pos, neg):
     if not pos or not neg:
         return float("nan")
@@ -129,6 +151,9 @@ def main():
     ap.add_argument("--train", default="west", choices=["west", "east"])
     ap.add_argument("--map", default=os.path.join(HERE, "xbd_grades.csv"))
     ap.add_argument("--profile", default="damage")
+    ap.add_argument("--cell-labels", action="store_true",
+                    help="train on the footprint rule's cells of the training side written as cell squares "
+                         "(for a heatcover without --footprints)")
     a, extra = ap.parse_known_args()
     a.extra = [x for x in extra if x != "--"]
     rules = read_map(a.map) if a.map != "none" else []
@@ -143,8 +168,13 @@ def main():
     clip(a.footprints, train, x_split, a.train == "west")
     heat = os.path.join(tmp, "heat.tif")
     labels = ["--class-map", a.map] if rules else []
+    if a.cell_labels:
+        train = os.path.join(tmp, "cells.gpkg")
+        write_cells(train, a.image, truth(clip_path(tmp), rules, gt, cols_all, int(info["size"][1] * -gt[5] // cell), cell))
+        labels = []
+    footprints = [] if a.cell_labels else ["--footprints", "--open-class", "open"]
     cmd = [a.heatcover, "classify", a.image, "--labels", train, *labels, "--profile", a.profile,
-           "--footprints", "--open-class", "open", "--heat-from", "expected", "-o", heat, "-q", *a.extra]
+           *footprints, "--heat-from", "expected", "-o", heat, "-q", *a.extra]
     subprocess.run(cmd, check=True)
     ds = gdal.Open(heat)
     hgt = ds.GetGeoTransform()
