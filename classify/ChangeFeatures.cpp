@@ -212,7 +212,7 @@ void check_before_image(const geo::RasterInfo& image, const std::string& before)
   for (int i = 1; i <= b->GetRasterCount(); ++i)
     bands_b += b->GetRasterBand(i)->GetColorInterpretation() != GCI_AlphaBand;
   if (bands_b != image.band_count)
-    fail(ExitCode::Data, before, "has " + std::to_string(bands_b) + " bands, the image " + image.path + " " +
+    fail(ExitCode::Data, before, "has " + std::to_string(bands_b) + " bands, the image " + image.path + " has " +
                                      std::to_string(image.band_count) + ": --before needs the same bands");
   OGRSpatialReference sa, sb;
   const bool has_a = a->GetSpatialRef() != nullptr, has_b = b->GetSpatialRef() != nullptr;

@@ -328,3 +328,24 @@ TEST(ModelFile, WrongFilesAndVersionsAreRefused) {
   EXPECT_NE(what.find("retrain"), std::string::npos) << what;
   EXPECT_EQ(code_of([&] { load_model(dir + "/missing.yml"); }), ExitCode::Input);
 }
+
+TEST_P(ModelFileFormats, VhrAndChangeFeaturesSurviveTheRoundTripOthersHaveNoKey) {
+  cv::Mat probe;
+  ClassifierModel m = trained_model(probe);
+  m.features.vhr = true;
+  m.features.change = true;
+  m.features.before = "/not/stored.tif";
+  const std::string dir = test::temp_dir("model_vhr_change");
+  const std::string path = dir + "/model." + GetParam();
+  save_model(m, path, path);
+  const ClassifierModel back = load_model(path);
+  EXPECT_TRUE(back.features.vhr);
+  EXPECT_TRUE(back.features.change);
+  EXPECT_TRUE(back.features.before.empty());  // the image is given again with --before
+  const std::string text = saved_text(trained_model(probe), dir + "/plain." + GetParam());
+  EXPECT_EQ(text.find("vhr"), std::string::npos);
+  EXPECT_EQ(text.find("change"), std::string::npos);
+  const ClassifierModel old = load_model(dir + "/plain." + GetParam());
+  EXPECT_FALSE(old.features.vhr);
+  EXPECT_FALSE(old.features.change);
+}
