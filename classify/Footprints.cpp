@@ -118,12 +118,14 @@ int graded_class(const std::vector<double>& area_of_class, const HeatProfile& pr
 }  // namespace
 
 std::string FootprintCounts::summary() const {
-  return std::to_string(buildings) + " footprints (" + std::to_string(buildings_without_class) +
-         " without a class): " + std::to_string(building_cells) + " building cells, " + std::to_string(open_cells) +
-          " open cells kept (" + std::to_string(empty_cells) +
-         " cells without a building left unlabelled: no --open-class); dropped " + std::to_string(dropped_small_share) + " cells under the building share, " +
-         std::to_string(dropped_unclassified) + " with unclassified buildings only, " + std::to_string(outside_extent) +
-         " outside the footprints' extent";
+  std::string s = std::to_string(buildings) + " footprints (" + std::to_string(buildings_without_class) +
+                  " without a class): kept " + std::to_string(building_cells) + " building cells and " +
+                  std::to_string(open_cells) + " open cells; dropped " + std::to_string(dropped_small_share) +
+                  " cells under the building share and " + std::to_string(dropped_unclassified) +
+                  " with unclassified buildings only; " + std::to_string(outside_extent) +
+                  " outside the footprints' extent";
+  if (empty_cells > 0) s += ", " + std::to_string(empty_cells) + " without a building left unlabelled (no --open-class)";
+  return s;
 }
 
 CellLabels footprint_labels(const std::string& path, const geo::CellGrid& grid, const HeatProfile& profile,
