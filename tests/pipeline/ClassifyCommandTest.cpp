@@ -593,3 +593,24 @@ TEST(ClassifyCommand, ClassMapTurnsOsmTagsIntoLabels) {
                   out + "/heat.tif"},
                  out, "--class-map and --class-field exclude each other", 2);
 }
+
+// --before and --footprints refuse bad input with one line, exit 4, nothing written.
+TEST(ClassifyCommand, BadBeforeAndFootprintsAreOneLine) {
+  const std::string out = temp_dir("classify-damage-bad");
+  const std::string samples = HEATCOVER_SAMPLES;
+  const std::string footprints = samples + "/atlanta_sn4/footprints.geojson";
+  // Haiti's 4 bands against Atlanta's 3.
+  expect_refused({"classify", kImage, "--labels", kLabels, "--before", samples + "/atlanta_sn4/rgb.tif", "-o",
+                  out + "/h.tif", "--report", out + "/r.json"},
+                 out, "--before needs the same bands");
+  // Footprints without the class field ('class' by default).
+  expect_refused({"classify", samples + "/atlanta_sn4/rgb.tif", "--labels", footprints, "--footprints", "--profile",
+                  "damage", "-o", out + "/h.tif"},
+                 out, "field 'class' not found");
+  expect_refused({"classify", samples + "/atlanta_sn4/rgb.tif", "--labels", footprints, "--class-map",
+                  samples + "/damage/building_map.csv", "--open-class", "meadow", "--profile", "damage", "-o",
+                  out + "/h.tif"},
+                 out, "--open-class 'meadow'");
+  expect_refused({"classify", kImage, "--footprints", "--model", "m.yml", "-o", out + "/h.tif"}, out,
+                 "need --labels FOOTPRINTS", 2);
+}
