@@ -1,7 +1,9 @@
 #pragma once
 // Handcrafted per-cell features computed with OpenCV from the pixels of each 40 m cell:
 // colour, texture, NDVI/NDWI (or colour invariants without NIR), the orientation
-// histogram's shape, neighbour context and window (shape) features.
+// histogram's shape, neighbour context and window (shape) features; at 0.3-1 m pixels texture
+// and shape features (VhrFeatures.hpp); with a pre-event image, change features
+// (ChangeFeatures.hpp).
 // The one idea: the same functions serve training and prediction, so a model always sees
 // features computed exactly the way it was trained. The list in full: docs/classifier.md.
 #include <opencv2/core.hpp>
@@ -33,6 +35,13 @@ struct FeatureOptions {
   // Samples per cell side the features are computed from (finer imagery is averaged down
   // while reading); 0 = the image's own resolution. Stored in the model file.
   int max_pixels_per_cell = 32;
+  // The VHR texture and shape features (classify/VhrFeatures.hpp) among the base features:
+  // set for a new model when the image's pixels are 1 m or finer; stored in the model file.
+  bool vhr = false;
+  // The change features against a pre-event image (classify/ChangeFeatures.hpp), after the
+  // window features; stored in the model file (which then needs --before).
+  bool change = false;
+  std::string before;       // the pre-event image of the change features (not stored)
 };
 
 // What the pixels are: how many colour bands, which is which, and the value scale.
