@@ -374,7 +374,8 @@ TEST(RunOptions, HelpListsEveryOptionOfEveryStage) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> stages = {
       {"tile", {"image", "output"}},
       {"classify",
-       {"image", "output", "save-model", "report", "suggest", "suggest-out", "probabilities", "classes-out", "cells"}},
+       {"image", "output", "save-model", "report", "suggest", "suggest-out", "probabilities", "classes-out", "cells",
+        "profiles"}},
       {"plan", {"input", "output", "algorithms"}},
       {"export", {"routes", "output", "uav", "heat", "formats"}},
   };

@@ -199,13 +199,15 @@ TEST_F(FlyAsExported, RunDefaultsReturnHomeWithinEnduranceLessReserve) {
   EXPECT_EQ(check_folder(*dir_, 8000 * 0.8, 20), 18);
   EXPECT_TRUE(test::file_exists(*dir_ + "/uav1-north-river-bed-beside-the-road-bridge.plan"));
   EXPECT_TRUE(test::file_exists(*dir_ + "/uav6-south-river-bed.waypoints"));
-  // Offline-safe KML: nothing to fetch (the only URL is the KML namespace).
+  // Offline-safe KML: nothing to fetch (the only URLs are the KML and Atom namespaces, the
+  // latter for the <atom:author> naming the heatcover that wrote it).
   const std::string kml = test::read_file(*dir_ + "/routes.kml");
   EXPECT_EQ(kml.find("<href>"), std::string::npos);
   size_t urls = 0;
   for (size_t at = kml.find("http"); at != std::string::npos; at = kml.find("http", at + 1)) ++urls;
-  EXPECT_EQ(urls, 1u);
-  EXPECT_NE(kml.find("http://www.opengis.net/kml/2.2"), std::string::npos);
+  EXPECT_EQ(urls, 2u);
+  EXPECT_NE(kml.find("xmlns=\"http://www.opengis.net/kml/2.2\""), std::string::npos);
+  EXPECT_NE(kml.find("xmlns:atom=\"http://www.w3.org/2005/Atom\""), std::string::npos);
 }
 
 // Litchi: every file within 99 waypoints, each one of its .plan's waypoints in order, and a

@@ -143,9 +143,8 @@ TEST(FullDisk, TileGeoJsonAndGeoPackage) {
   for (const std::string out : {"cells.geojson", "cells.gpkg"}) {
     SCOPED_TRACE(out);
     const int refused_levels =
-        run_at_fill_levels(disk, {"tile", sample_image(), "-o", out, "-q"}, {0, 40, 600, 6000}, {out});
-    EXPECT_GE(refused_levels, 2);  // 0 and 40 KB cannot hold either file
-    EXPECT_LE(refused_levels, 3);  // 6 MB holds both
+        run_at_fill_levels(disk, {"tile", sample_image(), "-o", out, "-q"}, {0, 40, 6000}, {out});
+    EXPECT_EQ(refused_levels, 2);  // 0 and 40 KB cannot hold either file, 6 MB holds both
   }
 }
 
@@ -156,9 +155,8 @@ TEST(FullDisk, ClassifyWritesHeatStylesAndReportTogetherOrNothing) {
       disk,
       {"classify", f.image, "--model", f.model, "--srcwin", "0", "0", "20", "20", "-o", "heat.tif", "--report",
        "report.json", "--classes-out", "classes.geojson", "-q"},
-      {0, 4, 12, 40, 5000}, {"heat.tif", "report.json", "classes.geojson", "heat.qml", "heat.class.qml"});
-  EXPECT_GE(refused_levels, 2);
-  EXPECT_LE(refused_levels, 4);
+      {0, 12, 5000}, {"heat.tif", "report.json", "classes.geojson", "heat.qml", "heat.class.qml"});
+  EXPECT_EQ(refused_levels, 2);  // 12 KB holds some of the five files, not all
 }
 
 TEST(FullDisk, PlanWithRecordLeavesNeitherRoutesNorAMissionBehind) {
@@ -179,12 +177,12 @@ TEST(FullDisk, ExportPerUavFilesAppearTogetherOrNotAtAll) {
   const HaitiFixture& f = haiti();
   SmallDisk disk("fault-export");
   const std::string routes = haiti_run_dir() + "/routes.geojson";
-  for (const std::string out : {"mission.plan", "mission.kml", "mission.waypoints"}) {
+  for (const std::string out : {"mission.plan", "mission.kml", "mission.waypoints", "mission.kmz"}) {
     SCOPED_TRACE(out);
     const std::string stem = fs::path(out).stem().string();
-    const int refused_levels = run_at_fill_levels(disk, {"export", routes, "-o", out, "-q"}, {0, 8, 3000}, {stem});
-    EXPECT_GE(refused_levels, 1);
-    EXPECT_LE(refused_levels, 2);
+    // 40 KB holds a few of the six per-UAV files, not all of them.
+    const int refused_levels = run_at_fill_levels(disk, {"export", routes, "-o", out, "-q"}, {40, 3000}, {stem});
+    EXPECT_EQ(refused_levels, 1);
   }
   (void)f;
 }
@@ -195,9 +193,8 @@ TEST(FullDisk, RunLeavesNoFolderAndNoWorkingFolder) {
   const int refused_levels = run_at_fill_levels(
       disk, {"run", f.image, "--model", f.model, "--srcwin", "0", "0", "25", "25", "--start-cell", "12,12", "--uavs", "2",
              "--endurance", "2km", "--iterations", "30", "-q", "-o", "out"},
-      {0, 100, 12000}, {"out"});
-  EXPECT_GE(refused_levels, 1);
-  EXPECT_LE(refused_levels, 2);
+      {100, 12000}, {"out"});
+  EXPECT_EQ(refused_levels, 1);
 }
 
 // 3 shells x 8 `plan --record` on one record that none of them has made yet, and a reader
@@ -240,9 +237,9 @@ TEST(ManyWriters, ALockHeldPastTheWaitNamesItsHolderAndLeavesNoRoutes) {
   ASSERT_TRUE(succeeds({"plan", f.heat, "--launch-file", f.launch, "--endurance", "8km", "--iterations", "20", "-q", "-o",
                         dir + "/first.geojson", "--record", dir + "/team.gpkg"}));
   const auto before = folder_state(dir);
-  // sqlite3 holds the write lock for 4 s; plan waits 500 ms.
-  const std::string script = "cd " + shell_quote(dir) + " && { (printf 'BEGIN IMMEDIATE;\\n'; sleep 4; "
-                             "printf 'ROLLBACK;\\n') | sqlite3 team.gpkg & } ; sleep 1; SQLITE_BUSY_TIMEOUT=500 "
+  // sqlite3 holds the write lock for 3 s; plan waits 300 ms.
+  const std::string script = "cd " + shell_quote(dir) + " && { (printf 'BEGIN IMMEDIATE;\\n'; sleep 3; "
+                             "printf 'ROLLBACK;\\n') | sqlite3 team.gpkg & } ; sleep 0.5; SQLITE_BUSY_TIMEOUT=300 "
                              "timeout -s KILL 300 " + shell_quote(HEATCOVER_BIN) + " plan " + shell_quote(f.heat) +
                              " --launch-file " + shell_quote(f.launch) + " --endurance 8km --iterations 20 -q -o second.geojson "
                              "--record team.gpkg; echo rc=$?; wait";
