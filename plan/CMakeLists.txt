@@ -31,6 +31,8 @@ add_library(heatcover_plan STATIC
   VehicleModel.cpp
   Separation.cpp
   Sorties.cpp
+  Detection.cpp
+  DetectionPlan.cpp
 )
 target_link_libraries(heatcover_plan PUBLIC heatcover_core Eigen3::Eigen Threads::Threads)
 target_compile_options(heatcover_plan PRIVATE ${HEATCOVER_WARNINGS})

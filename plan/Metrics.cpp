@@ -139,7 +139,7 @@ std::vector<double> time_to_reward(const HeatGraph& g, const Fleet& fleet, const
   return out;
 }
 
-std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan) {
+std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan, bool repeat_passes) {
   std::vector<std::string> problems;
   auto bad = [&](size_t u, const std::string& what) {
     problems.push_back("uav " + std::to_string(u + 1) + ": " + what);
@@ -160,6 +160,8 @@ std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, cons
     }
     if (r.waypoints.front().cell != uav.start) bad(u, "does not start at its start cell");
     int covered = 0;
+    std::vector<uint8_t> mine;  // repeat_passes: the cells this route passed
+    if (repeat_passes) mine.assign(cover_count.size(), 0);
     for (size_t i = 0; i < r.waypoints.size(); ++i) {
       const Waypoint& w = r.waypoints[i];
       const std::string at = "waypoint " + std::to_string(i);
@@ -172,8 +174,15 @@ std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, cons
       if (covers(w)) {
         ++covered;
         if (g.precovered(w.cell)) bad(u, at + ": covers a cell searched before this plan (--covered)");
-        if (cover_count[size_t(g.index(w.cell))] > 1) bad(u, at + ": cell covered more than once");
-        if (std::fabs(w.reward - g.reward(w.cell)) > 1e-9) bad(u, at + ": reward differs from the graph");
+        if (repeat_passes) {
+          uint8_t& m = mine[size_t(g.index(w.cell))];
+          if (m) bad(u, at + ": cell covered twice by one route");
+          m = 1;
+          if (std::fabs(w.reward - g.reward(w.cell)) > 1e-9 && w.reward != 0) bad(u, at + ": reward differs from the graph");
+        } else {
+          if (cover_count[size_t(g.index(w.cell))] > 1) bad(u, at + ": cell covered more than once");
+          if (std::fabs(w.reward - g.reward(w.cell)) > 1e-9) bad(u, at + ": reward differs from the graph");
+        }
         if (i > 0 && w.kind == WaypointKind::Launch) bad(u, at + ": launch waypoint after the start");
       } else {
         if (w.reward != 0) bad(u, at + ": transit with a reward");

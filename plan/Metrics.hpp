@@ -59,6 +59,9 @@ std::vector<double> time_to_reward(const HeatGraph& g, const Fleet& fleet, const
 // usable cells, segments clear of no-fly cells, each cell covered at most once across the
 // fleet, transits only over covered cells, waypoint rewards equal to the graph's, the
 // budget (and the return to the start when required). Empty when the plan is valid.
-std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan);
+// repeat_passes (a detection model, plan/DetectionPlan.hpp): a cell may be covered again by
+// another route (not twice by one), a repeat pass with reward 0.
+std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan,
+                                    bool repeat_passes = false);
 
 }  // namespace heatcover::plan

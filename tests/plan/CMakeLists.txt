@@ -8,6 +8,7 @@ heatcover_add_gtest(plan_tests
   SOURCES PlannerOptionsCheckTest.cpp GreedyTest.cpp SvrecTest.cpp ZigZagTest.cpp MetricsTest.cpp VertexIndexTest.cpp
           RandomMapsTest.cpp PlannerPropertyTest.cpp PaperBenchTest.cpp BoxSumsTest.cpp
           VehicleModelTest.cpp SeparationTest.cpp SortiesTest.cpp PrecoveredTest.cpp
+          DetectionTest.cpp DetectionPlanTest.cpp
   LIBS heatcover_plan heatcover_testsupport
   LABELS unit)
 heatcover_add_gtest(plan_registry_tests
