@@ -60,6 +60,22 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
     o.Add("reward_by_sortie", by_sortie);
     o.Add("reward_by_time", by_time);
   }
+  if (!doc.detection.model.empty()) {
+    // ---- detection members
+    CPLJSONObject d;
+    d.Add("model", doc.detection.model);
+    if (doc.detection.pod >= 0) d.Add("pod", doc.detection.pod);
+    if (doc.detection.sweep_width_m >= 0) d.Add("sweep_width_m", doc.detection.sweep_width_m);
+    if (!doc.detection.sweep_width_by_class.empty()) {
+      CPLJSONObject by;
+      for (const auto& [name, w] : doc.detection.sweep_width_by_class) by.Add(name, w);
+      d.Add("sweep_width_by_class", by);
+    }
+    d.Add("subject", doc.detection.subject);
+    o.Add("detection", d);
+    o.Add("expected_reward", doc.expected_reward);
+    if (doc.pos >= 0) o.Add("pos", doc.pos);
+  }
   CPLJSONArray zones;
   for (const auto& polygon : doc.no_fly) {
     CPLJSONArray rings;
@@ -124,6 +140,13 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   add_field(layer, "kind", OFTString, path);
   add_field(layer, "cum_length_m", OFTReal, path);
   add_field(layer, "eta_s", OFTReal, path);
+  const bool detection = !doc.detection.model.empty();
+  if (detection) {
+    add_field(layer, "expected_reward", OFTReal, path);
+    add_field(layer, "pos", OFTReal, path);
+    add_field(layer, "pod", OFTReal, path);
+    add_field(layer, "pod_cum", OFTReal, path);
+  }
 
   auto create = [&](OGRFeature* f) {
     if (layer->CreateFeature(f) != OGRERR_NONE)
@@ -147,6 +170,8 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     line->SetField("reward", u.reward);
     line->SetField("covered_cells", u.covered_cells);
     line->SetField("duration_s", u.duration_s);
+    if (detection && u.expected_reward >= 0) line->SetField("expected_reward", u.expected_reward);
+    if (detection && u.pos >= 0) line->SetField("pos", u.pos);
     OGRLineString ls;
     for (const auto& p : u.points) ls.addPoint(p.lon, p.lat);
     // A LineString needs two positions: a UAV that never left its launch cell gets a
@@ -169,6 +194,8 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
       f->SetField("reward", p.reward);
       f->SetField("cum_length_m", p.cum_length_m);
       f->SetField("eta_s", p.eta_s);
+      if (detection && p.pod >= 0) f->SetField("pod", p.pod);
+      if (detection && p.pod_cum >= 0) f->SetField("pod_cum", p.pod_cum);
       OGRPoint pt(p.lon, p.lat);
       f->SetGeometry(&pt);
       create(f.get());
@@ -285,6 +312,22 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       v.push_back(d);
     }
   }
+  if (const CPLJSONObject d = root.GetObj("detection"); d.IsValid() && d.GetType() == CPLJSONObject::Type::Object) {
+    // ---- detection members
+    doc.detection.model = rd.text(d, "model", "collection: detection");
+    if (doc.detection.model != "pod" && doc.detection.model != "sweep_width")
+      rd.bad("collection: detection: model '" + doc.detection.model + "' is not pod or sweep_width");
+    doc.detection.pod = rd.number(d, "pod", "collection: detection", false, -1);
+    doc.detection.sweep_width_m = rd.number(d, "sweep_width_m", "collection: detection", false, -1);
+    const CPLJSONObject by = d.GetObj("sweep_width_by_class");
+    if (by.IsValid())
+      for (const auto& c : by.GetChildren())
+        doc.detection.sweep_width_by_class.emplace_back(c.GetName(), rd.number(by, c.GetName(), "collection: detection"));
+    doc.detection.subject = rd.text(d, "subject", "collection: detection", false);
+    if (doc.detection.subject.empty()) doc.detection.subject = "many";
+    doc.expected_reward = rd.number(root, "expected_reward", "collection", false, -1);
+    doc.pos = rd.number(root, "pos", "collection", false, -1);
+  }
   const CPLJSONArray zones = root.GetArray("no_fly");
   if (zones.IsValid()) {
     for (int z = 0; z < zones.Size(); ++z) {
@@ -349,6 +392,8 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       u.reward = rd.number(props, "reward", where);
       u.covered_cells = rd.integer(props, "covered_cells", where);
       u.duration_s = rd.number(props, "duration_s", where);
+      u.expected_reward = rd.number(props, "expected_reward", where, false, -1);
+      u.pos = rd.number(props, "pos", where, false, -1);
       const CPLJSONArray coords = geom.GetArray("coordinates");
       if (!coords.IsValid()) rd.bad(where + ": the route line has no coordinates");
       for (int k = 0; k < coords.Size(); ++k) line_points[key].push_back(rd.position(coords[k].ToArray(), where));
@@ -366,6 +411,8 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       p.reward = rd.number(props, "reward", where);
       p.cum_length_m = rd.number(props, "cum_length_m", where);
       p.eta_s = rd.number(props, "eta_s", where);
+      p.pod = rd.number(props, "pod", where, false, -1);
+      p.pod_cum = rd.number(props, "pod_cum", where, false, -1);
       const auto ll = rd.position(geom.GetArray("coordinates"), where);
       p.lon = ll.first;
       p.lat = ll.second;

@@ -3,6 +3,7 @@
 // checkers (README "routes.geojson"). RFC 7946, WGS84 lon/lat. Per UAV one LineString
 // Feature and one Point Feature per waypoint.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace heatcover::out {
@@ -17,6 +18,9 @@ struct RoutePoint {
   double reward = 0;
   double cum_length_m = 0;
   double eta_s = 0;
+  // ---- detection (--pod, --sweep-width, --subject; docs/detection.md): -1 = not written.
+  double pod = -1;      // this pass's POD (cover and launch waypoints)
+  double pod_cum = -1;  // the cell's cumulative POD after this pass (earlier passes in eta order, --covered)
 };
 
 // One route line: one sortie of one UAV (--sorties K gives K lines per UAV).
@@ -36,6 +40,9 @@ struct UavRoute {
   double reward = 0;
   int covered_cells = 0;
   double duration_s = 0;
+  // ---- detection: E and POS this route adds (-1 = not written).
+  double expected_reward = -1;
+  double pos = -1;
   std::vector<RoutePoint> points;
 };
 
@@ -63,6 +70,16 @@ struct RoutesDocument {
   double day_s = 0;
   std::vector<double> reward_by_sortie;
   std::vector<double> reward_by_time;
+  // ---- detection (docs/detection.md): written only when `detection.model` is not empty.
+  struct Detection {
+    std::string model;          // "pod" | "sweep_width"; empty = no detection model
+    double pod = -1;            // model pod
+    double sweep_width_m = -1;  // model sweep_width, one width
+    std::vector<std::pair<std::string, double>> sweep_width_by_class;  // model sweep_width, per class
+    std::string subject = "many";  // "many" | "one"
+  } detection;
+  double expected_reward = -1;  // E of the plan's passes
+  double pos = -1;              // POS of the plan's passes (subject one)
   // No-fly zones as WGS84 rings (outer ring first), exported as geofence exclusions.
   std::vector<std::vector<std::vector<std::pair<double, double>>>> no_fly;
 };

@@ -7,6 +7,7 @@ add_library(heatcover_pipeline STATIC
   TileCommand.cpp
   ClassifyCommand.cpp
   PlanMission.cpp
+  PlanDetection.cpp
   FlightBudget.cpp
   VehicleProfileFile.cpp
   PlanCommand.cpp

@@ -98,17 +98,26 @@ void check_same_grid(const std::vector<PlannedCell>& cells, const geo::CellGrid&
   }
 }
 
-long mark(const std::vector<PlannedCell>& cells, const geo::CellGrid& grid, std::vector<uint8_t>& covered) {
+void add_pass(std::vector<uint16_t>* passes, size_t i) {
+  if (passes && i < passes->size() && (*passes)[i] < UINT16_MAX) ++(*passes)[i];
+}
+
+long mark(const std::vector<PlannedCell>& cells, const geo::CellGrid& grid, std::vector<uint8_t>& covered,
+          std::vector<uint16_t>* passes) {
   std::vector<uint8_t> mine(covered.size(), 0);
   for (const auto& c : cells)
-    if (c.row >= 0 && c.col >= 0 && c.row < grid.rows && c.col < grid.cols) mine[size_t(c.row) * grid.cols + c.col] = 1;
+    if (c.row >= 0 && c.col >= 0 && c.row < grid.rows && c.col < grid.cols) {
+      mine[size_t(c.row) * grid.cols + c.col] = 1;
+      add_pass(passes, size_t(c.row) * grid.cols + c.col);
+    }
   long n = 0;
   for (size_t i = 0; i < mine.size(); ++i)
     if (mine[i]) ++n, covered[i] = 1;
   return n;
 }
 
-long from_record(const CoveredSource& s, const geo::CellGrid& grid, std::vector<uint8_t>& covered) {
+long from_record(const CoveredSource& s, const geo::CellGrid& grid, std::vector<uint8_t>& covered,
+                 std::vector<uint16_t>* passes) {
   const std::string& path = s.path;
   const ScopedPath file(path);  // the record: out::prepare() names it
   out::SqliteDb db = out::open_sqlite_readonly(path);
@@ -172,10 +181,11 @@ long from_record(const CoveredSource& s, const geo::CellGrid& grid, std::vector<
                      sqlite3_column_double(st.get(), 3), sqlite3_column_double(st.get(), 4)});
   }
   check_same_grid(cells, grid, "the record", path);
-  return mark(cells, grid, covered);
+  return mark(cells, grid, covered, passes);
 }
 
-long from_routes(const CoveredSource& s, const geo::CellGrid& grid, std::vector<uint8_t>& covered) {
+long from_routes(const CoveredSource& s, const geo::CellGrid& grid, std::vector<uint8_t>& covered,
+                 std::vector<uint16_t>* passes) {
   const out::RoutesDocument doc = out::read_routes_geojson(s.path);
   if (std::fabs(doc.cell_size_m - grid.cell_size_m) > 1e-6 * grid.cell_size_m)
     fail(ExitCode::Data, s.path,
@@ -187,7 +197,7 @@ long from_routes(const CoveredSource& s, const geo::CellGrid& grid, std::vector<
       if ((p.kind == "launch" || p.kind == "cover") && p.eta_s <= s.until_s + 1e-9)
         cells.push_back({0, p.row, p.col, p.lon, p.lat});
   check_same_grid(cells, grid, "the routes file", s.path);
-  return mark(cells, grid, covered);
+  return mark(cells, grid, covered, passes);
 }
 
 // Lines of a geometry (points are collected separately, in order).
@@ -209,7 +219,7 @@ void collect(const OGRGeometry* g, std::vector<std::unique_ptr<OGRLineString>>& 
 }
 
 long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footprint_m, 
-                std::vector<uint8_t>& covered) {
+                std::vector<uint8_t>& covered, std::vector<uint16_t>* passes) {
   geo::DatasetPtr ds = open_vector_input(s.path);
   OGRSpatialReference grid_srs = geo::grid_srs(grid, s.path);
   std::vector<std::unique_ptr<OGRLineString>> lines;
@@ -258,7 +268,7 @@ long from_track(const CoveredSource& s, const geo::CellGrid& grid, double footpr
   for (const auto& l : lines) mark_cells_near_line(*l, grid, footprint_m, mine);
   long n = 0;
   for (size_t i = 0; i < mine.size(); ++i)
-    if (mine[i]) ++n, covered[i] = 1;
+    if (mine[i]) ++n, covered[i] = 1, add_pass(passes, i);
   return n;
 }
 
@@ -348,20 +358,20 @@ CoveredFromSource mark_covered(const std::string& text, const geo::CellGrid& gri
   r.source = text;
   if (is_heatcover_record(s.path)) {
     r.kind = "record";
-    r.cells = from_record(s, grid, covered);
+    r.cells = from_record(s, grid, covered, o.passes);
     return r;
   }
   if (!s.mission_ids.empty())
     fail(ExitCode::Usage, s.path, "mission ids (':ID') apply to a mission record only; this is not one");
   if (is_routes_geojson(s.path)) {
     r.kind = "routes";
-    r.cells = from_routes(s, grid, covered);
+    r.cells = from_routes(s, grid, covered, o.passes);
     return r;
   }
   if (std::isfinite(s.until_s))
     fail(ExitCode::Usage, s.path, "a time ('@T') applies to a mission record or routes file only; a flown track is what was flown");
   r.kind = "track";
-  r.cells = from_track(s, grid, o.footprint_m, covered);
+  r.cells = from_track(s, grid, o.footprint_m, covered, o.passes);
   return r;
 }
 

@@ -34,6 +34,10 @@ CoveredSource parse_covered_source(const std::string& text);
 struct CoverageReadOptions {
   // Width of the camera's ground swath, centred on a flown track; 0 = the cell size.
   double footprint_m = 0;
+  // When set (grid.rows x grid.cols): the passes over each cell are added to it, one per
+  // launch or cover waypoint of a record or routes file, one per track (a detection model
+  // takes earlier passes into account by POD, docs/detection.md).
+  std::vector<uint16_t>* passes = nullptr;
 };
 
 struct CoveredFromSource {

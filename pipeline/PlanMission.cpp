@@ -17,6 +17,7 @@
 #include "geo/GridCrs.hpp"
 #include "geo/MissionVectors.hpp"
 #include "pipeline/CoveredCells.hpp"
+#include "pipeline/PlanDetection.hpp"
 #include "pipeline/ResumePositions.hpp"
 #include "plan/PlannerOptionsCheck.hpp"
 #include "plan/PlannerRegistry.hpp"
@@ -72,14 +73,24 @@ void apply_covered(PlannedMission& m, const PlanOptions& o) {
   std::vector<uint8_t> mask(size_t(grid.rows) * grid.cols, 0);
   CoverageReadOptions co;
   co.footprint_m = o.footprint_m;
+  if (m.detection.active) {
+    m.detection.passes_before.assign(mask.size(), 0);
+    co.passes = &m.detection.passes_before;
+  }
   for (const auto& src : o.covered_sources) {
     const CoveredFromSource r = mark_covered(src, grid, co, mask);
     m.covered_from.push_back({r.source, r.kind, r.cells});
     if (r.cells == 0)
       log_warning("--covered " + src + ": no cell of the heat raster (check the source's CRS and extent)");
   }
-  m.graph.set_precovered(mask);
+  apply_passes_before(m);
   m.precovered_cells = 0;
+  if (!m.detection.certain) {
+    // A detection model: earlier passes lower a cell's value by POD (plan_detection).
+    for (size_t i = 0; i < mask.size(); ++i) m.precovered_cells += mask[i] && m.graph.in_graph(m.graph.cell(int(i))) ? 1 : 0;
+    return;
+  }
+  m.graph.set_precovered(mask);
   for (int r = 0; r < m.graph.rows(); ++r)
     for (int c = 0; c < m.graph.cols(); ++c) m.precovered_cells += m.graph.precovered({r, c}) ? 1 : 0;
 }
@@ -472,6 +483,11 @@ void validate(const PlanOptions& o) {
   if (o.footprint_m > 0 && o.covered_sources.empty()) fail(ExitCode::Usage, "", "--footprint applies to --covered tracks only");
   if (o.sorties > 1 && !o.resume_path.empty())
     fail(ExitCode::Usage, "", "--resume re-plans the sortie in flight; plan the later sorties with --covered and --sorties");
+  if (o.detection.kind == plan::DetectionModel::Kind::Pod && !(o.detection.pod > 0 && o.detection.pod <= 1))
+    fail(ExitCode::Usage, "", "--pod must be more than 0 and at most 1 (the probability that one pass detects)");
+  if (o.detection.kind == plan::DetectionModel::Kind::SweepWidth && !o.detection.by_class &&
+      !(o.detection.sweep_width_m > 0 && std::isfinite(o.detection.sweep_width_m)))
+    fail(ExitCode::Usage, "", "--sweep-width must be positive");
   plan::validate(o.planner, o.algorithm);
 }
 
@@ -495,6 +511,7 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
       log_info("no-fly: " + std::to_string(zones.polygons) + " polygons, " +
                             std::to_string(zones.blocked_cells) + " cells blocked");
   }
+  prepare_detection(m, o);
   if (!o.covered_sources.empty()) apply_covered(m, o);
   m.fleet = make_fleet(m.graph, m.heat.grid, o);
   if (o.camera_hfov_deg > 0) {
@@ -505,7 +522,10 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   if (!o.resume_path.empty()) apply_resume(m, o);
   report_progress(progress, 0.05, "planning");
   m.uav_count = int(m.fleet.uavs.size());
-  if (o.sorties > 1) {
+  if (m.detection.active) {
+    m.plan = plan_detection(m, o, scaled(progress, 0.05, 0.9));
+    if (o.sorties > 1) m.fleet = plan::sortie_fleet(m.fleet, o.sorties);
+  } else if (o.sorties > 1) {
     const plan::Fleet uavs = m.fleet;
     m.fleet = plan::sortie_fleet(uavs, o.sorties);
     m.plan = plan::plan_sorties(m.graph, uavs, o.sorties, o.algorithm, o.planner, scaled(progress, 0.05, 0.9));
@@ -521,7 +541,7 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
   // Cells searched before (--covered) earn nothing, whoever planned the route.
   if (m.graph.precovered_mask().size()) plan::precovered_as_transit(m.graph, m.plan);
   // The planners go through RouteBuilder; this independent check guards the contract.
-  const auto problems = plan::check_plan(m.graph, m.fleet, m.plan);
+  const auto problems = plan::check_plan(m.graph, m.fleet, m.plan, !m.detection.certain);
   if (!problems.empty())
     fail(ExitCode::Internal, o.heat_path, o.algorithm + " made an invalid plan: " + problems.front());
   m.metrics = plan::compute_metrics(m.graph, m.fleet, m.plan);
@@ -532,6 +552,7 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
     plan::schedule_sorties(m.fleet, m.uav_count, durations, o.turnaround_s);
   }
   m.routes = make_routes_document(m, o);
+  report_detection(m, o);
   m.separation = fleet_separation(m);
   m.routes.min_separation_m = m.separation.shared_layer && std::isfinite(m.separation.min_m) ? tidy(m.separation.min_m)
                                                                                                 : -1;

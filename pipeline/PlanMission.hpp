@@ -13,6 +13,8 @@
 #include "export/RoutesGeoJson.hpp"
 #include "geo/HeatRaster.hpp"
 #include "pipeline/FlightBudget.hpp"
+#include "plan/Detection.hpp"
+#include "plan/DetectionPlan.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/Planner.hpp"
 #include "plan/Separation.hpp"
@@ -73,6 +75,21 @@ struct PlanOptions {
   // have left, back to their launch cell; the others are dropped (pipeline/ResumePositions.hpp).
   std::string resume_path;
   plan::PlannerOptions planner;
+  // --pod, --sweep-width, --subject (docs/detection.md): Kind::None plans as if every pass
+  // detected (POD 1), today's plans.
+  plan::DetectionModel detection;
+};
+
+// ---- detection (docs/detection.md): the model's inputs and what the plan finds.
+struct MissionDetection {
+  bool active = false;   // a detection option was given
+  bool certain = true;   // POD 1 everywhere: today's planning (and --covered as today)
+  plan::DetectionPlanInput input;          // r_i, POD per pass, earlier passes (when not certain)
+  std::vector<double> miss_before;         // prod(1 - POD) of the --covered passes per cell (empty: none)
+  std::vector<uint16_t> passes_before;     // --covered passes per cell
+  std::vector<double> poa;                 // --subject one
+  plan::DetectionReport report;
+  plan::DetectionPlanStats stats;
 };
 
 struct CoveredSourceCount {
@@ -102,6 +119,7 @@ struct PlannedMission {
   std::vector<heatcover::Budget> uav_endurance;
   long long resumes_mission = 0;
   double resumes_at_s = -1;
+  MissionDetection detection;
 };
 
 // The checks of the option values and their combinations (fleet size, budgets, launches,

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "core/Threads.hpp"
 #include "core/Units.hpp"
 #include "geo/MissionVectors.hpp"
+#include "pipeline/PlanDetection.hpp"
 #include "pipeline/VehicleProfileFile.hpp"
 #include "plan/PlannerRegistry.hpp"
 
@@ -199,9 +203,47 @@ void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scop
       ("resume", po::value(&opt.resume_path),
        "re-plan in flight: POSITIONS (OGR points or CSV lon,lat with uav, optional endurance_left, sortie); listed UAVs start "
        "there with what they have left and return to their launch, the others are dropped");
+  desc.add_options()
+      ("pod", po::value(&p.pod), "probability that one pass over a cell detects (0 < P <= 1): plan for the expected reward found E (docs/detection.md)")
+      ("sweep-width", po::value(&p.sweep_width),
+       "effective sweep width: one (30m), per class of the heat raster (building=20m,tree=6m; the others their default), "
+       "auto (the defaults per class) or a CSV file of class,width; POD per pass = 1 - exp(-W / cell size)")
+      ("subject", po::value(&p.subject), "many (default: expected reward found) or one (a single lost person: POS too)");
   // run declares --threads once, with the tile options, for every stage.
   if (scope == StageScope::Command) add_threads_option(desc, p.threads);
 }
+
+namespace {
+
+// --pod, --sweep-width, --subject into options.detection.
+void finish_detection_options(PlanCli& p) {
+  plan::DetectionModel& d = p.options.detection;
+  if (!p.pod.empty() && !p.sweep_width.empty()) fail(ExitCode::Usage, "", "give --pod or --sweep-width, not both");
+  if (!p.pod.empty()) {
+    d.kind = plan::DetectionModel::Kind::Pod;
+    d.pod = parse_number(p.pod, "pod");
+  }
+  if (!p.sweep_width.empty()) {
+    const std::string& t = p.sweep_width;
+    if (t.find('=') == std::string::npos && t != "auto" && std::filesystem::is_regular_file(t)) {
+      std::ifstream in(t, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      if (!in.good() && !in.eof()) fail(ExitCode::Input, t, "cannot read the --sweep-width file");
+      plan::parse_sweep_width_csv(text.str(), t, d);
+    } else {
+      plan::parse_sweep_width(t, d);
+    }
+  }
+  if (!p.subject.empty()) {
+    if (p.subject != "many" && p.subject != "one")
+      fail(ExitCode::Usage, "", "--subject '" + p.subject + "': expected many or one");
+    d.one_subject = p.subject == "one";
+    if (d.kind == plan::DetectionModel::Kind::None) d.kind = plan::DetectionModel::Kind::Pod, d.pod = 1;
+  }
+}
+
+}  // namespace
 
 void finish_plan_options(PlanCli& p, const po::variables_map& vm) {
   pipeline::PlanOptions& opt = p.options;
@@ -261,6 +303,7 @@ void finish_plan_options(PlanCli& p, const po::variables_map& vm) {
   // The profile's turn speed cannot exceed the cruise speed set here.
   opt.vehicle.cruise_speed_mps = opt.speed_mps;
   opt.vehicle.hover_s = opt.hover_s;
+  finish_detection_options(p);
   opt.planner.order = order_option(p.order);
   finish_search_options(opt.planner, vm, p.time_limit, p.iterations);
   opt.planner.seed = opt.seed;
@@ -321,6 +364,7 @@ std::vector<std::string> plan_summary_lines(const pipeline::PlannedMission& m) {
   if (!m.covered_from.empty())
     lines.push_back("covered before, all sources: " + std::to_string(m.precovered_cells) +
                     " cells with heat taken as searched (reward 0, flown over as transits)");
+  for (const auto& line : pipeline::detection_summary_lines(m)) lines.push_back(line);
   for (size_t u = 0; u < m.fleet.uavs.size(); ++u) {
     const auto& um = m.metrics.uavs[u];
     const double farthest = u < m.routes.uavs.size() ? m.routes.uavs[u].farthest_m : 0;

@@ -130,6 +130,7 @@ struct PlanCli {
   std::string max_range, camera_hfov, camera_vfov, altitude_step, stagger, min_separation;
   std::string turnaround = "0";  // --turnaround (with --sorties)
   std::string footprint;  // --footprint (with --covered)
+  std::string pod, sweep_width, subject;  // detection (docs/detection.md)
 };
 
 void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scope);

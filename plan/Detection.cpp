@@ -7,8 +7,86 @@
 #include <tuple>
 
 #include "core/Error.hpp"
+#include "core/Text.hpp"
+#include "core/Units.hpp"
 
 namespace heatcover::plan {
+
+namespace {
+
+void add_class_width(DetectionModel& m, const std::string& name_in, const std::string& width, const std::string& path,
+                     const std::string& where) {
+  const std::string name = trim(name_in);
+  const std::string at = where.empty() ? "" : where + ": ";
+  if (name.empty()) fail(ExitCode::Usage, path, "--sweep-width: " + at + "a class name is empty (expected class=width)");
+  for (const auto& [n, w] : m.width_by_class)
+    if (n == name) fail(ExitCode::Usage, path, "--sweep-width: " + at + "class '" + name + "' given twice");
+  double w = 0;
+  try {
+    w = parse_length_m(trim(width), "sweep-width");
+  } catch (const Error&) {
+    fail(ExitCode::Usage, path, "--sweep-width: " + at + "'" + trim(width) + "' for class '" + name + "' is not a length (like 20m)");
+  }
+  if (!(w > 0) || !std::isfinite(w))
+    fail(ExitCode::Usage, path, "--sweep-width: " + at + "the width of class '" + name + "' must be positive");
+  m.width_by_class.emplace_back(name, w);
+}
+
+}  // namespace
+
+void parse_sweep_width(const std::string& text, DetectionModel& m) {
+  m.kind = DetectionModel::Kind::SweepWidth;
+  const std::string t = trim(text);
+  if (t == "auto") {
+    m.by_class = true;
+    return;
+  }
+  if (t.find('=') == std::string::npos) {
+    double w = 0;
+    try {
+      w = parse_length_m(t, "sweep-width");
+    } catch (const Error&) {
+      fail(ExitCode::Usage, "", "--sweep-width '" + text + "': expected a width (30m), auto, class=width,... or a CSV file");
+    }
+    if (!(w > 0) || !std::isfinite(w)) fail(ExitCode::Usage, "", "--sweep-width must be positive");
+    m.sweep_width_m = w;
+    return;
+  }
+  m.by_class = true;
+  size_t from = 0;
+  while (from <= t.size()) {
+    const size_t comma = std::min(t.find(',', from), t.size());
+    const std::string item = t.substr(from, comma - from);
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos)
+      fail(ExitCode::Usage, "", "--sweep-width: '" + item + "' is not class=width (like tree=6m)");
+    add_class_width(m, item.substr(0, eq), item.substr(eq + 1), "", "");
+    from = comma + 1;
+  }
+}
+
+void parse_sweep_width_csv(const std::string& csv, const std::string& path, DetectionModel& m) {
+  m.kind = DetectionModel::Kind::SweepWidth;
+  m.by_class = true;
+  size_t from = 0;
+  int line_no = 0;
+  while (from < csv.size()) {
+    const size_t nl = std::min(csv.find('\n', from), csv.size());
+    std::string line = csv.substr(from, nl - from);
+    from = nl + 1;
+    ++line_no;
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    const size_t comma = line.find(',');
+    const std::string where = "line " + std::to_string(line_no);
+    if (comma == std::string::npos) fail(ExitCode::Usage, path, "--sweep-width: " + where + ": expected class,width");
+    if (m.width_by_class.empty() && trim(line.substr(0, comma)) == "class" && trim(line.substr(comma + 1)) == "width")
+      continue;
+    add_class_width(m, line.substr(0, comma), line.substr(comma + 1), path, where);
+  }
+  if (m.width_by_class.empty()) fail(ExitCode::Usage, path, "--sweep-width: no class,width line");
+}
 
 double class_detectability(const std::string& name) {
   static const std::vector<std::pair<std::string, double>> kFactors = {

@@ -30,6 +30,15 @@ struct DetectionModel {
   bool active() const { return kind != Kind::None; }
 };
 
+// --sweep-width TEXT: "30m" (one width), "auto" (the defaults per class) or
+// "building=20m,tree=6m" (per class; the other classes their default). Sets model.kind.
+// Throws Error(Usage) on a width that is not a positive length, an empty class or a class
+// given twice.
+void parse_sweep_width(const std::string& text, DetectionModel& model);
+// The same from a CSV file's text: lines "class,width" (an optional header line
+// "class,width", blank lines and # comments skipped); errors name path and the line.
+void parse_sweep_width_csv(const std::string& csv, const std::string& path, DetectionModel& model);
+
 // The detectability factor of a class for the defaults (a share of the footprint width):
 // open ground 0.8, water 0.6, shrub and wetland 0.4 to 0.5, buildings 0.4, trees 0.15,
 // unknown 0.5. Assumptions documented in docs/detection.md.

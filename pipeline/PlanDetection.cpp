@@ -1,0 +1,114 @@
+// The plan stage's detection glue (pipeline/PlanDetection.hpp).
+#include "pipeline/PlanDetection.hpp"
+
+#include <cmath>
+
+#include "core/Units.hpp"
+
+namespace heatcover::pipeline {
+
+void prepare_detection(PlannedMission& m, const PlanOptions& o) {
+  MissionDetection& d = m.detection;
+  d.active = o.detection.active();
+  if (!d.active) return;
+  plan::DetectionModel model = o.detection;
+  if (model.footprint_width_m <= 0) {
+    const double hfov = o.camera_hfov_deg > 0 ? o.camera_hfov_deg : 84.0;
+    model.footprint_width_m = 2 * o.altitude_m * std::tan(hfov / 2 * M_PI / 180);
+  }
+  const size_t cells = m.heat.heat.size();
+  d.input.pod = plan::cell_pods(model, cells, m.heat.grid.cell_size_m, m.heat.class_index, m.heat.class_names, o.heat_path);
+  d.input.reward = m.graph.rewards();
+  d.certain = plan::detection_is_certain(d.input);
+  if (model.one_subject) d.poa = plan::subject_poa(m.heat.heat);
+}
+
+void apply_passes_before(PlannedMission& m) {
+  MissionDetection& d = m.detection;
+  if (!d.active || d.passes_before.empty()) return;
+  d.miss_before.assign(d.passes_before.size(), 1.0);
+  for (size_t i = 0; i < d.passes_before.size(); ++i)
+    d.miss_before[i] = std::pow(1 - d.input.pod[i], double(d.passes_before[i]));
+  if (!d.certain) d.input.miss_before = d.miss_before;
+}
+
+plan::Plan plan_detection(PlannedMission& m, const PlanOptions& o, const ProgressFn& progress) {
+  return plan::plan_for_detection(m.graph, m.detection.input, m.fleet, o.sorties, o.algorithm, o.planner, progress,
+                                  &m.detection.stats);
+}
+
+void report_detection(PlannedMission& m, const PlanOptions& o) {
+  MissionDetection& d = m.detection;
+  if (!d.active) return;
+  out::RoutesDocument& doc = m.routes;
+  std::vector<std::vector<double>> eta;
+  for (const auto& ur : doc.uavs) {
+    eta.emplace_back();
+    for (const auto& p : ur.points) eta.back().push_back(p.eta_s);
+  }
+  d.report = plan::evaluate_detection(m.graph, d.input.reward, d.input.pod, d.miss_before, d.poa, m.plan, eta);
+  const plan::DetectionModel& model = o.detection;
+  doc.detection.model = model.kind == plan::DetectionModel::Kind::Pod ? "pod" : "sweep_width";
+  if (model.kind == plan::DetectionModel::Kind::Pod) doc.detection.pod = model.pod;
+  if (model.kind == plan::DetectionModel::Kind::SweepWidth && !model.by_class) doc.detection.sweep_width_m = model.sweep_width_m;
+  if (model.by_class) {
+    // Every class of the raster with the width its cells were planned with.
+    for (size_t k = 0; k < m.heat.class_names.size(); ++k) {
+      double w = -1;
+      for (size_t i = 0; i < m.heat.class_index.size() && w < 0; ++i)
+        if (m.heat.class_index[i] == k) w = -std::log(1 - d.input.pod[i]) * m.heat.grid.cell_size_m;
+      if (w >= 0) doc.detection.sweep_width_by_class.emplace_back(m.heat.class_names[k], std::round(w * 1000) / 1000);
+    }
+  }
+  doc.detection.subject = model.one_subject ? "one" : "many";
+  doc.expected_reward = d.report.expected_reward;
+  if (model.one_subject) doc.pos = d.report.pos;
+  for (size_t v = 0; v < doc.uavs.size() && v < d.report.pod.size(); ++v) {
+    doc.uavs[v].expected_reward = d.report.route_expected_reward[v];
+    if (model.one_subject) doc.uavs[v].pos = d.report.route_pos[v];
+    for (size_t i = 0; i < doc.uavs[v].points.size() && i < d.report.pod[v].size(); ++i) {
+      doc.uavs[v].points[i].pod = d.report.pod[v][i];
+      doc.uavs[v].points[i].pod_cum = d.report.pod_cum[v][i];
+    }
+  }
+}
+
+std::vector<std::string> detection_summary_lines(const PlannedMission& m) {
+  const MissionDetection& d = m.detection;
+  if (!d.active) return {};
+  std::vector<std::string> lines;
+  const auto& det = m.routes.detection;
+  std::string model = det.model == "pod" ? "POD " + std::to_string(det.pod).substr(0, 6) + " per pass"
+                      : det.sweep_width_m > 0 ? "sweep width " + format_length(det.sweep_width_m)
+                                              : "sweep width per class";
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "detection (%s, subject %s): E = %.3f expected reward found (R = %.1f if every pass detected)",
+                model.c_str(), det.subject.c_str(), d.report.expected_reward, m.metrics.total_reward);
+  lines.emplace_back(buf);
+  if (det.subject == "one") {
+    std::snprintf(buf, sizeof buf, "probability of success POS = %.4f (before this plan %.4f, left %.4f)", d.report.pos,
+                  d.report.pos_before, 1 - d.report.pos_before - d.report.pos);
+    lines.emplace_back(buf);
+  }
+  if (!d.certain) {
+    std::string alt;
+    if (d.stats.waves_expected_reward >= 0) alt += ", sortie waves " + std::to_string(d.stats.waves_expected_reward).substr(0, 9);
+    if (d.stats.vehicles_expected_reward >= 0)
+      alt += ", vehicle by vehicle " + std::to_string(d.stats.vehicles_expected_reward).substr(0, 9);
+    std::snprintf(buf, sizeof buf, "planned for E: %s (E of the coverage plan %.3f%s)", d.stats.chosen.c_str(),
+                  d.stats.today_expected_reward, alt.c_str());
+    lines.emplace_back(buf);
+  }
+  for (size_t v = 0; v < m.routes.uavs.size() && v < d.report.route_expected_reward.size(); ++v) {
+    std::snprintf(buf, sizeof buf, "%s: E = %.3f", vehicle_label(m, v).c_str(), d.report.route_expected_reward[v]);
+    std::string line = buf;
+    if (det.subject == "one") {
+      std::snprintf(buf, sizeof buf, ", POS = %.4f", d.report.route_pos[v]);
+      line += buf;
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace heatcover::pipeline
