@@ -78,10 +78,11 @@ std::vector<std::string> detection_summary_lines(const PlannedMission& m) {
   if (!d.active) return {};
   std::vector<std::string> lines;
   const auto& det = m.routes.detection;
-  std::string model = det.model == "pod" ? "POD " + std::to_string(det.pod).substr(0, 6) + " per pass"
-                      : det.sweep_width_m > 0 ? "sweep width " + format_length(det.sweep_width_m)
-                                              : "sweep width per class";
   char buf[400];
+  std::snprintf(buf, sizeof buf, "POD %g per pass", det.pod);
+  const std::string model = det.model == "pod" ? std::string(buf)
+                            : det.sweep_width_m > 0 ? "sweep width " + format_length(det.sweep_width_m)
+                                                    : "sweep width per class";
   std::snprintf(buf, sizeof buf, "detection (%s, subject %s): E = %.3f expected reward found (R = %.1f if every pass detected)",
                 model.c_str(), det.subject.c_str(), d.report.expected_reward, m.metrics.total_reward);
   lines.emplace_back(buf);
@@ -92,9 +93,15 @@ std::vector<std::string> detection_summary_lines(const PlannedMission& m) {
   }
   if (!d.certain) {
     std::string alt;
-    if (d.stats.waves_expected_reward >= 0) alt += ", sortie waves " + std::to_string(d.stats.waves_expected_reward).substr(0, 9);
-    if (d.stats.vehicles_expected_reward >= 0)
-      alt += ", vehicle by vehicle " + std::to_string(d.stats.vehicles_expected_reward).substr(0, 9);
+    char e[64];
+    if (d.stats.waves_expected_reward >= 0) {
+      std::snprintf(e, sizeof e, ", sortie waves %.3f", d.stats.waves_expected_reward);
+      alt += e;
+    }
+    if (d.stats.vehicles_expected_reward >= 0) {
+      std::snprintf(e, sizeof e, ", vehicle by vehicle %.3f", d.stats.vehicles_expected_reward);
+      alt += e;
+    }
     std::snprintf(buf, sizeof buf, "planned for E: %s (E of the coverage plan %.3f%s)", d.stats.chosen.c_str(),
                   d.stats.today_expected_reward, alt.c_str());
     lines.emplace_back(buf);

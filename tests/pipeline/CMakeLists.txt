@@ -17,6 +17,10 @@ heatcover_add_gtest(pipeline_plan_mission_tests
   SOURCES PlanMissionTest.cpp VehicleProfileTest.cpp RunMissionTest.cpp
   LIBS heatcover_pipeline heatcover_testsupport
   LABELS unit)
+heatcover_add_gtest(pipeline_detection_tests
+  SOURCES DetectionTest.cpp
+  LIBS heatcover_pipeline heatcover_testsupport
+  LABELS unit cli)
 heatcover_add_gtest(pipeline_bench_tests
   SOURCES BenchPaperTest.cpp
   LIBS heatcover_geo heatcover_testsupport
