@@ -21,3 +21,4 @@ heatcover_add_fuzzer(fuzz_grid_options SOURCES FuzzGridOptions.cpp LIBS heatcove
 heatcover_add_fuzzer(fuzz_covered_track SOURCES FuzzCoveredTrack.cpp LIBS heatcover_pipeline)
 heatcover_add_fuzzer(fuzz_resume_positions SOURCES FuzzResumePositions.cpp LIBS heatcover_pipeline)
 heatcover_add_fuzzer(fuzz_threads SOURCES FuzzThreads.cpp LIBS heatcover_core)
+heatcover_add_fuzzer(fuzz_sweep_width SOURCES FuzzSweepWidth.cpp LIBS heatcover_plan)
