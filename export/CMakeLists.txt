@@ -20,6 +20,7 @@ add_library(heatcover_export STATIC
   Sha256.cpp
   MissionRecord.cpp
   RecordCoverage.cpp
+  RecordDetection.cpp
   QgisStyles.cpp
 )
 target_link_libraries(heatcover_export PUBLIC heatcover_geo heatcover_plan SQLite::SQLite3 ${OpenCV_LIBS}

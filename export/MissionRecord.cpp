@@ -2,6 +2,7 @@
 // GeoPackage QGIS opens, with spatial indexes kept up to date by GDAL's triggers) inside
 // one SQLite transaction per mission, and read with the SQLite C API.
 #include "export/MissionRecord.hpp"
+#include "export/RecordDetection.hpp"
 #include "export/QgisStyles.hpp"
 
 #include <cpl_conv.h>
@@ -470,6 +471,7 @@ long long append_mission(const std::string& path, const MissionRecord& m, const 
     f->SetGeometry(&poly);
     w.add(lc, f);
   }
+  append_detection(ds.get(), id, r, path);
   add_mission_layers(w, ds.get(), id, r, !m.cells.empty(), path);
   // The cells searched over all missions: the first launch/cover waypoint of each cell,
   // leaving out what a mission planned after the time another mission resumed it from.

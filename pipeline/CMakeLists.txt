@@ -8,6 +8,7 @@ add_library(heatcover_pipeline STATIC
   ClassifyCommand.cpp
   PlanMission.cpp
   PlanDetection.cpp
+  Posterior.cpp
   FlightBudget.cpp
   VehicleProfileFile.cpp
   PlanCommand.cpp

@@ -14,6 +14,8 @@
 #include "core/Log.hpp"
 #include "export/JsonText.hpp"
 #include "export/MissionRecord.hpp"
+#include "export/RecordDetection.hpp"
+#include "pipeline/Posterior.hpp"
 #include "pipeline/Cli.hpp"
 #include "pipeline/Commands.hpp"
 
@@ -24,7 +26,7 @@ int missions_command(int argc, char** argv) {
   CommonOptions common;
   std::string file, add, heat, output, positions_at_text;
   long long show = 0, mission = 0;
-  bool json = false, waypoints = false, coverage = false, progress_table = false;
+  bool json = false, waypoints = false, coverage = false, progress_table = false, posterior = false;
   po::options_description desc("Options");
   // RECORD is positional: --record means "append to this record" (plan, run), not "read".
   po::options_description hidden;
@@ -38,6 +40,7 @@ int missions_command(int argc, char** argv) {
       ("coverage", po::bool_switch(&coverage), "write the cells searched over all missions (the coverage view) as polygons to -o FILE (.gpkg with a QGIS style)")
       ("positions-at", po::value(&positions_at_text), "write where each UAV of --mission (default the last) is at this time of its clock (e.g. 12min) to -o POSITIONS.csv, for plan --resume")
       ("mission", po::value(&mission), "with --positions-at: the mission (default the last)")
+      ("posterior", po::bool_switch(&posterior), "write the heat after every recorded mission found no one, h x (1 - PODcum), to -o FILE.tif (docs/detection.md; --heat: another prior than the last mission's)")
       ("output,o", po::value(&output), "output file of --coverage or --positions-at");
   add_common_options(desc, common);
   po::options_description all;
@@ -61,7 +64,7 @@ int missions_command(int argc, char** argv) {
     log_warning("--record FILE is deprecated here: give the record positionally (heatcover missions FILE); "
                        "--record means \"append the mission to FILE\" in plan and run");
   if (args.help) {
-    print_help(stage, "RECORD [--show ID [--waypoints]] [--json] [--add ROUTES.geojson [--heat HEAT.tif]] [--progress] [--coverage -o FILE] [--positions-at T -o FILE]",
+    print_help(stage, "RECORD [--show ID [--waypoints]] [--json] [--add ROUTES.geojson [--heat HEAT.tif]] [--progress] [--coverage -o FILE] [--positions-at T -o FILE] [--posterior -o FILE.tif]",
                "Lists the missions of a mission record (one line each: id, created UTC, algorithm, UAVs, R,\n"
                "cover rate, length, inputs), prints one as JSON with --show, or records routes with --add.\n"
                "--progress prints the cells searched and R per mission and overall (against the heat map's\n"
@@ -72,12 +75,26 @@ int missions_command(int argc, char** argv) {
   if (file.empty()) fail(ExitCode::Usage, "", "missing the mission record (heatcover missions RECORD)");
   // --progress (a common option: missions has no long work to draw) prints the search's progress.
   progress_table = common.progress;
-  if (int(coverage) + int(progress_table) + int(!positions_at_text.empty()) + int(!add.empty()) + int(args.vm.count("show") > 0) > 1)
-    fail(ExitCode::Usage, "", "give one of --add, --show, --coverage, --progress, --positions-at");
-  if ((coverage || !positions_at_text.empty()) && output.empty())
-    fail(ExitCode::Usage, "", std::string(coverage ? "--coverage" : "--positions-at") + " needs -o FILE");
-  if (!output.empty() && !coverage && positions_at_text.empty())
-    fail(ExitCode::Usage, "", "-o applies to --coverage and --positions-at");
+  if (int(coverage) + int(progress_table) + int(!positions_at_text.empty()) + int(!add.empty()) + int(args.vm.count("show") > 0) +
+          int(posterior) > 1)
+    fail(ExitCode::Usage, "", "give one of --add, --show, --coverage, --progress, --positions-at, --posterior");
+  if ((coverage || !positions_at_text.empty() || posterior) && output.empty())
+    fail(ExitCode::Usage, "", std::string(coverage ? "--coverage" : posterior ? "--posterior" : "--positions-at") + " needs -o FILE");
+  if (!output.empty() && !coverage && positions_at_text.empty() && !posterior)
+    fail(ExitCode::Usage, "", "-o applies to --coverage, --positions-at and --posterior");
+  if (posterior) {
+    check_writable_target(output, common.overwrite);
+    pipeline::PosteriorOptions po_;
+    po_.record_path = file;
+    po_.output = output;
+    po_.heat_path = heat;
+    po_.overwrite = common.overwrite;
+    po_.creation_options = common.creation_options;
+    const auto r = pipeline::write_posterior(po_);
+    log_info("posterior heat (" + std::string(r.one_subject ? "one subject, normalised" : "many") + ") from " + r.heat_path +
+             " after " + std::to_string(r.cells_passed) + " searched cells -> " + output);
+    return 0;
+  }
   if (coverage) {
     check_writable_target(output, common.overwrite);
     out::write_coverage_layer(file, output, common.output_format, common.overwrite);
@@ -104,6 +121,23 @@ int missions_command(int argc, char** argv) {
       std::printf("%-7s  %7ld  %s  %s  %s  %s  %s\n", r.mission ? std::to_string(r.mission).c_str() : "all", r.cells,
                   num(r.reward).c_str(), num(r.heat_total).c_str(), pct(r.reward, r.heat_total).c_str(),
                   num(r.upper_bound).c_str(), pct(r.reward, r.upper_bound).c_str());
+    }
+    // With a detection model (docs/detection.md): E and POS per mission and over the day.
+    const auto det = out::record_detection_progress(file);
+    if (!det.empty()) {
+      std::printf("\n%-7s  %-11s  %7s  %12s  %8s  %12s  %8s\n", "mission", "model", "subject", "E", "POS", "E_day",
+                  "POS_day");
+      for (const auto& d : det) {
+        auto p4 = [](double v) {
+          char b[32];
+          if (v < 0) std::snprintf(b, sizeof b, "%8s", "-");
+          else std::snprintf(b, sizeof b, "%8.4f", v);
+          return std::string(b);
+        };
+        std::printf("%-7lld  %-11s  %7s  %12.3f  %s  %12.3f  %s\n", d.mission, d.model.empty() ? "pod 1" : d.model.c_str(),
+                    d.subject.empty() ? "-" : d.subject.c_str(), d.expected_reward, p4(d.pos).c_str(), d.day_expected_reward,
+                    p4(d.day_pos).c_str());
+      }
     }
     return 0;
   }

@@ -94,6 +94,13 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
   plan.Add("total_length_m", m.routes.total_length_m);
   plan.Add("upper_bound", m.metrics.upper_bound);
   plan.Add("bound_ratio", m.metrics.bound_ratio);
+  if (!m.routes.detection.model.empty()) {
+    // Detection (docs/detection.md): E and POS of the plan's passes.
+    plan.Add("detection_model", m.routes.detection.model);
+    plan.Add("subject", m.routes.detection.subject);
+    plan.Add("expected_reward", m.routes.expected_reward);
+    if (m.routes.pos >= 0) plan.Add("pos", m.routes.pos);
+  }
   CPLJSONArray uavs;
   for (size_t u = 0; u < m.metrics.uavs.size(); ++u) {
     const auto& um = m.metrics.uavs[u];
@@ -106,6 +113,10 @@ std::string run_report(const std::string& classify_report_path, const PlannedMis
     j.Add("covered_cells", um.covered_cells);
     j.Add("length_m", m.routes.uavs[u].length_m);
     j.Add("duration_s", m.routes.uavs[u].duration_s);
+    if (m.routes.uavs[u].expected_reward >= 0 && !m.routes.detection.model.empty()) {
+      j.Add("expected_reward", m.routes.uavs[u].expected_reward);
+      if (m.routes.uavs[u].pos >= 0) j.Add("pos", m.routes.uavs[u].pos);
+    }
     uavs.Add(j);
   }
   plan.Add("per_uav", uavs);
