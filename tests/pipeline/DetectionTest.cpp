@@ -199,3 +199,49 @@ TEST(PlanDetection, BadValuesAreOneLineErrorsAndWriteNothing) {
     EXPECT_FALSE(test::file_exists(dir + "/routes.geojson")) << extra[1];
   }
 }
+
+TEST(PlanDetection, RecordProgressAndPosterior) {
+  const std::string dir = test::temp_dir("plan-detection-record");
+  geo::init_gdal();
+  const geo::HeatRaster heat = hot_patch();
+  geo::write_heat_raster(heat, dir + "/heat.tif", {});
+  const std::string rec = dir + "/record.gpkg";
+  for (int k = 1; k <= 2; ++k) {
+    std::vector<std::string> args = {"plan", dir + "/heat.tif", "--start-cell", "0,0", "--endurance", "1km", "--iterations",
+                                     "50", "--pod", "0.5", "--record", rec, "-o",
+                                     dir + "/m" + std::to_string(k) + ".geojson", "-q"};
+    if (k == 2) args.insert(args.end(), {"--covered", rec});
+    const auto r = test::run_heatcover(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto progress = test::run_heatcover({"missions", rec, "--progress"});
+  ASSERT_EQ(progress.exit_code, 0) << progress.err;
+  const auto m1 = out::read_routes_geojson(dir + "/m1.geojson"), m2 = out::read_routes_geojson(dir + "/m2.geojson");
+  char day[64];
+  std::snprintf(day, sizeof day, "%12.3f", m1.expected_reward + m2.expected_reward);
+  EXPECT_NE(progress.out.find("POS_day"), std::string::npos) << progress.out;
+  EXPECT_NE(progress.out.find(day), std::string::npos) << progress.out;
+  const auto post = test::run_heatcover({"missions", rec, "--posterior", "-o", dir + "/posterior.tif"});
+  ASSERT_EQ(post.exit_code, 0) << post.err;
+  // h (1 - PODcum), PODcum = 1 - 0.5^passes from the two routes files' waypoints.
+  std::map<int, int> passes;
+  for (const auto* doc : {&m1, &m2})
+    for (const auto& u : doc->uavs)
+      for (const auto& p : u.points)
+        if (p.kind != "transit") ++passes[p.row * kN + p.col];
+  const geo::HeatRaster after = geo::read_heat_raster(dir + "/posterior.tif");
+  ASSERT_EQ(after.heat.size(), heat.heat.size());
+  EXPECT_EQ(after.grid.origin_x, heat.grid.origin_x);
+  for (size_t i = 0; i < heat.heat.size(); ++i) {
+    const int k = passes.count(int(i)) ? passes[int(i)] : 0;
+    EXPECT_NEAR(after.heat[i], heat.heat[i] * std::pow(0.5, k), 1e-6) << i;
+  }
+  EXPECT_TRUE(test::file_exists(dir + "/posterior.qml"));
+  // A record without missions is refused in one line, nothing written.
+  ASSERT_EQ(test::run_shell("cp " + rec + " " + dir + "/empty.gpkg && sqlite3 " + dir + "/empty.gpkg 'DELETE FROM mission'")
+                .exit_code, 0);
+  const auto empty = test::run_heatcover({"missions", dir + "/empty.gpkg", "--posterior", "-o", dir + "/none.tif"});
+  EXPECT_EQ(empty.exit_code, 4) << empty.err;
+  EXPECT_EQ(std::count(empty.err.begin(), empty.err.end(), '\n'), 1) << empty.err;
+  EXPECT_FALSE(test::file_exists(dir + "/none.tif"));
+}
