@@ -139,6 +139,10 @@ std::vector<double> time_to_reward(const HeatGraph& g, const Fleet& fleet, const
   return out;
 }
 
+std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan) {
+  return check_plan(g, fleet, plan, false);
+}
+
 std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan, bool repeat_passes) {
   std::vector<std::string> problems;
   auto bad = [&](size_t u, const std::string& what) {

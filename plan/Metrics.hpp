@@ -61,7 +61,7 @@ std::vector<double> time_to_reward(const HeatGraph& g, const Fleet& fleet, const
 // budget (and the return to the start when required). Empty when the plan is valid.
 // repeat_passes (a detection model, plan/DetectionPlan.hpp): a cell may be covered again by
 // another route (not twice by one), a repeat pass with reward 0.
-std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan,
-                                    bool repeat_passes = false);
+std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan);
+std::vector<std::string> check_plan(const HeatGraph& g, const Fleet& fleet, const Plan& plan, bool repeat_passes);
 
 }  // namespace heatcover::plan

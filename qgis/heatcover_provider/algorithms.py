@@ -163,6 +163,9 @@ def add_plan_parameters(alg):
                                                   QgsProcessingParameterNumber.Double, 2.0, minValue=0))
     alg.addParameter(QgsProcessingParameterNumber("ALTITUDE_M", "Altitude above launch (m)",
                                                   QgsProcessingParameterNumber.Double, 40.0, minValue=0))
+    alg.addParameter(QgsProcessingParameterNumber("POD", "Probability of detection per pass (0: every pass detects, "
+                                                  "today's plans; docs/detection.md)",
+                                                  QgsProcessingParameterNumber.Double, 0.0, minValue=0, maxValue=1))
 
 
 def plan_args(alg, parameters, context):
@@ -185,6 +188,9 @@ def plan_args(alg, parameters, context):
     else:
         args += ["--time-limit", "%gs" % alg.parameterAsDouble(parameters, "TIME_LIMIT_S", context)]
     args.append("--return" if alg.parameterAsBool(parameters, "RETURN", context) else "--no-return")
+    pod = alg.parameterAsDouble(parameters, "POD", context)
+    if pod > 0:
+        args += ["--pod", "%g" % pod]
     return args
 
 
@@ -345,4 +351,27 @@ def mission_id(record):
         con.close()
 
 
-ALGORITHMS = [TileAlgorithm, ClassifyAlgorithm, PlanAlgorithm, ExportAlgorithm, RunAlgorithm]
+class PosteriorAlgorithm(HeatcoverAlgorithm):
+    NAME, DISPLAY = "posterior", "Heat after the recorded missions (posterior)"
+    HELP = ("heatcover missions RECORD --posterior: the heat after every recorded mission found no one, "
+            "h x (1 - PODcum) per cell over the record's passes (normalised for one lost person, --subject one); "
+            "same grid, bands and styles as the heat raster, ready for the next plan (docs/detection.md).")
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        self.addParameter(QgsProcessingParameterFile("RECORD", "Mission record (.gpkg / .sqlite)"))
+        self.addParameter(QgsProcessingParameterRasterLayer("HEAT", "Prior heat raster (default: the last mission's)",
+                                                            optional=True))
+        self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", "Posterior heat"))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
+        args = ["missions", self.parameterAsFile(parameters, "RECORD", context), "--posterior", "-o", out, "--overwrite"]
+        heat = self._raster(parameters, "HEAT", context)
+        if heat:
+            args += ["--heat", heat]
+        run_heatcover(args, feedback)
+        self._load(context, out, "posterior", "OUTPUT")
+        return {"OUTPUT": out}
+
+
+ALGORITHMS = [TileAlgorithm, ClassifyAlgorithm, PlanAlgorithm, ExportAlgorithm, RunAlgorithm, PosteriorAlgorithm]
