@@ -3,9 +3,35 @@
 
 #include <cmath>
 
+#include "plan/Metrics.hpp"
+
 #include "core/Units.hpp"
 
 namespace heatcover::pipeline {
+namespace {
+
+// A cell passed more than once: its reward goes with the first pass in eta order (as the
+// record's coverage view counts it), the others carry 0; the UAV totals follow.
+void first_pass_rewards(PlannedMission& m) {
+  const auto& pod_cum = m.detection.report.pod_cum;
+  const auto& pod = m.detection.report.pod;
+  for (size_t v = 0; v < m.plan.routes.size() && v < pod.size(); ++v) {
+    double sum = 0;
+    auto& wps = m.plan.routes[v].waypoints;
+    for (size_t i = 0; i < wps.size() && i < pod[v].size(); ++i) {
+      if (pod[v][i] < 0) continue;
+      // The first pass leaves PODcum = 1 - miss_before x (1 - POD).
+      const size_t at = size_t(m.graph.index(wps[i].cell));
+      const double before = m.detection.miss_before.empty() ? 1.0 : m.detection.miss_before[at];
+      const bool first = std::fabs(pod_cum[v][i] - (1 - before * (1 - pod[v][i]))) < 1e-12;
+      wps[i].reward = first ? m.graph.reward(wps[i].cell) : 0.0;
+      sum += wps[i].reward;
+    }
+    if (v < m.metrics.uavs.size()) m.metrics.uavs[v].reward = sum;
+  }
+}
+
+}  // namespace
 
 void prepare_detection(PlannedMission& m, const PlanOptions& o) {
   MissionDetection& d = m.detection;
@@ -37,16 +63,25 @@ plan::Plan plan_detection(PlannedMission& m, const PlanOptions& o, const Progres
                                   &m.detection.stats);
 }
 
+void evaluate_passes(PlannedMission& m) {
+  MissionDetection& d = m.detection;
+  if (!d.active) return;
+  // The etas as routes.geojson writes them (to the millisecond), so readers order passes alike.
+  std::vector<std::vector<double>> eta;
+  for (size_t v = 0; v < m.plan.routes.size(); ++v) {
+    const plan::Uav& uav = m.fleet.uavs[v];
+    eta.emplace_back();
+    for (double t : plan::waypoint_eta_s(m.plan.routes[v], uav.budget))
+      eta.back().push_back(std::round((uav.start_s + t) * 1000.0) / 1000.0);
+  }
+  d.report = plan::evaluate_detection(m.graph, d.input.reward, d.input.pod, d.miss_before, d.poa, m.plan, eta);
+  if (!d.certain) first_pass_rewards(m);
+}
+
 void report_detection(PlannedMission& m, const PlanOptions& o) {
   MissionDetection& d = m.detection;
   if (!d.active) return;
   out::RoutesDocument& doc = m.routes;
-  std::vector<std::vector<double>> eta;
-  for (const auto& ur : doc.uavs) {
-    eta.emplace_back();
-    for (const auto& p : ur.points) eta.back().push_back(p.eta_s);
-  }
-  d.report = plan::evaluate_detection(m.graph, d.input.reward, d.input.pod, d.miss_before, d.poa, m.plan, eta);
   const plan::DetectionModel& model = o.detection;
   doc.detection.model = model.kind == plan::DetectionModel::Kind::Pod ? "pod" : "sweep_width";
   if (model.kind == plan::DetectionModel::Kind::Pod) doc.detection.pod = model.pod;

@@ -15,7 +15,11 @@ void apply_passes_before(PlannedMission& m);
 // The plan (plan::plan_for_detection) for the fleet m.fleet (one vehicle per UAV).
 plan::Plan plan_detection(PlannedMission& m, const PlanOptions& options, const ProgressFn& progress);
 
-// E, POS, POD and PODcum of the planned passes (eta order) into m.detection.report and m.routes.
+// After the sorties are scheduled: E, POS, POD and PODcum of the planned passes (eta order)
+// into m.detection.report; a repeated cell's reward moves to its first pass in eta order.
+void evaluate_passes(PlannedMission& m);
+
+// The detection members of m.routes (after make_routes_document).
 void report_detection(PlannedMission& m, const PlanOptions& options);
 
 // The stderr lines about detection (empty without a detection option).

@@ -551,6 +551,7 @@ PlannedMission plan_mission(geo::HeatRaster heat, const PlanOptions& o, const Pr
     for (const auto& um : m.metrics.uavs) durations.push_back(um.duration_s);
     plan::schedule_sorties(m.fleet, m.uav_count, durations, o.turnaround_s);
   }
+  evaluate_passes(m);
   m.routes = make_routes_document(m, o);
   report_detection(m, o);
   m.separation = fleet_separation(m);

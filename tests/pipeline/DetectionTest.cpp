@@ -83,6 +83,24 @@ TEST(PlanDetection, ReportedEIsRecomputedFromTheWaypoints) {
     std::sort(v.begin(), v.end());
     for (size_t k = 0; k < v.size(); ++k) EXPECT_NEAR(v[k].second, 1 - std::pow(0.5, double(k + 1)), 1e-12);
   }
+  // A repeated cell's reward goes with its first pass in eta order; R stays the distinct cells'.
+  std::map<std::pair<int, int>, std::pair<double, double>> first;  // cell -> (eta, reward)
+  double r_total = 0;
+  for (const auto& u : m.routes.uavs)
+    for (const auto& p : u.points) {
+      r_total += p.reward;
+      if (p.kind == "transit") continue;
+      auto it = first.find({p.row, p.col});
+      if (it == first.end() || p.eta_s < it->second.first) first[{p.row, p.col}] = {p.eta_s, p.reward};
+    }
+  double distinct = 0;
+  for (const auto& [cell, f] : first) {
+    const double h = heat.heat[size_t(cell.first * kN + cell.second)];
+    EXPECT_NEAR(f.second, h >= 1 ? 10 : 10 * h - 2, 1e-9);
+    distinct += f.second;
+  }
+  EXPECT_NEAR(r_total, distinct, 1e-6);
+  EXPECT_NEAR(m.routes.total_reward, distinct, 1e-6);
   // Repeating the hot patch pays: today's plan finds less under the same model.
   const auto today = pipeline::plan_mission(heat, options(0, 3), no_progress());
   EXPECT_GE(e, 1.15 * recompute_e(today.routes, heat.heat, 0.5));
