@@ -66,6 +66,36 @@ Plan residual_plan(const HeatGraph& g, const DetectionPlanInput& in, const std::
   return out;
 }
 
+// One round of block coordinate ascent on E: each group of vehicles in turn is re-planned
+// against the residual value the other routes leave; kept when E rises.
+void replan_groups(const HeatGraph& g, const DetectionPlanInput& in, const Fleet& vehicles,
+                   const std::vector<std::vector<size_t>>& groups, const std::string& algorithm,
+                   const PlannerOptions& options, Plan& best, double& best_e) {
+  const std::unique_ptr<Planner> planner = make_planner(algorithm);
+  for (const auto& group : groups) {
+    if (cancel_requested()) return;
+    std::vector<double> miss = in.miss_before.empty() ? std::vector<double>(in.reward.size(), 1.0) : in.miss_before;
+    Plan others;
+    for (size_t v = 0; v < best.routes.size(); ++v)
+      if (std::find(group.begin(), group.end(), v) == group.end()) others.routes.push_back(best.routes[v]);
+    apply_passes(g, in.pod, others, miss);
+    Fleet f;
+    for (size_t v : group) f.uavs.push_back(vehicles.uavs[v]);
+    Plan p;
+    try {
+      p = planner->plan(value_graph(g, in, miss), f, options, no_progress());
+    } catch (const Error& err) {
+      if (err.code() != ExitCode::Interrupted) throw;
+      return;
+    }
+    Plan candidate = best;
+    for (size_t k = 0; k < group.size() && k < p.routes.size(); ++k) candidate.routes[group[k]] = p.routes[k];
+    relabel_passes(g, candidate);
+    const double e = plan_expected_reward(g, in, candidate);
+    if (e > best_e * (1 + 1e-9)) best_e = e, best = std::move(candidate);
+  }
+}
+
 }  // namespace
 
 HeatGraph with_rewards(const HeatGraph& g, std::vector<double> reward) {
@@ -153,6 +183,22 @@ Plan plan_for_detection(const HeatGraph& g, const DetectionPlanInput& in, const 
     for (const auto& v : vehicles.uavs) singles.push_back(Fleet{{v}});
     consider(singles, st.vehicles_expected_reward, "vehicle by vehicle");
   }
+  // d. Each sortie (or, with one sortie, each vehicle) re-planned against the others' passes.
+  std::vector<std::vector<size_t>> groups;
+  if (sorties > 1) {
+    groups.resize(size_t(sorties));
+    for (size_t v = 0; v < vehicles.uavs.size(); ++v) groups[v / n].push_back(v);
+  } else if (n > 1 && n <= 16) {
+    for (size_t v = 0; v < n; ++v) groups.push_back({v});
+  }
+  if (!groups.empty() && !cancel_requested()) {
+    PlannerOptions o = options;
+    if (o.time_limit_s > 0) o.time_limit_s = std::max(0.01, o.time_limit_s / double(groups.size()));
+    const double before = best_e;
+    replan_groups(g, in, vehicles, groups, algorithm, o, best, best_e);
+    if (best_e > before * (1 + 1e-9)) st.chosen += ", re-planned";
+  }
+  st.final_expected_reward = best_e;
   best.algorithm = algorithm;
   if (stats) *stats = st;
   return best;

@@ -7,9 +7,11 @@
 //     pass, r_i x POD_i x (what earlier passes missed);
 //  b. with several sorties, sortie waves: each sortie of the whole fleet planned against
 //     the residual value r_i x POD_i x prod over earlier passes (1 - POD_i);
-//  c. with several UAVs, vehicle by vehicle against that residual (up to 16 vehicles).
+//  c. with several UAVs, vehicle by vehicle against that residual (up to 16 vehicles);
+// then d. one round of block coordinate ascent on the best of them: each sortie (one sortie:
+// each UAV) re-planned against the residual value the other routes leave, kept when E rises.
 // With POD 1 everywhere and no earlier passes only a. runs, so the routes are today's.
-// Time: a. gets the options' time limit, b. and c. share it again among their plans.
+// Time: a. gets the options' time limit, b., c. and d. each share it again among their plans.
 #include <string>
 #include <vector>
 
@@ -27,7 +29,8 @@ struct DetectionPlanStats {
   double today_expected_reward = 0;   // candidate a.
   double waves_expected_reward = -1;  // b. (-1: not planned)
   double vehicles_expected_reward = -1;  // c.
-  std::string chosen = "coverage";    // "coverage", "sortie waves" or "vehicle by vehicle"
+  std::string chosen = "coverage";    // "coverage", "sortie waves" or "vehicle by vehicle" (", re-planned": d.)
+  double final_expected_reward = 0;
 };
 
 // g: the graph with the paper's rewards (no --covered zeroing unless POD is 1 everywhere).
