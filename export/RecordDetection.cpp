@@ -66,6 +66,12 @@ void append_detection(GDALDataset* ds, long long id, const RoutesDocument& r, co
       "row INTEGER, col INTEGER, pod REAL, pod_cum REAL)",
       path);
   sql(ds, "CREATE INDEX IF NOT EXISTS detection_pass_mission_idx ON detection_pass (mission)", path);
+  // Per cell: the passes of missions with a model and the largest PODcum a plan reported
+  // (exact when each mission was planned with --covered on the earlier ones).
+  sql(ds,
+      "CREATE VIEW IF NOT EXISTS detection_coverage AS SELECT row, col, COUNT(*) AS passes, MAX(pod_cum) AS pod_cum "
+      "FROM detection_pass GROUP BY row, col",
+      path);
   std::string by_class;
   if (!r.detection.sweep_width_by_class.empty()) {
     CPLJSONObject o;

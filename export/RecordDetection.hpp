@@ -4,6 +4,7 @@
 //   mission_detection  mission, model, pod, sweep_width_m, sweep_width_by_class (JSON),
 //                      subject, expected_reward (E), pos (POS, subject one)
 //   detection_pass     mission, uav, sortie, seq, row, col, pod, pod_cum (one row per pass)
+//   detection_coverage (view) row, col, passes, pod_cum (the largest a plan reported)
 // Over the record, a mission without a detection model counts its passes with POD 1.
 #include <string>
 #include <vector>

@@ -255,6 +255,16 @@ TEST(PlanDetection, RecordProgressAndPosterior) {
     EXPECT_NEAR(after.heat[i], heat.heat[i] * std::pow(0.5, k), 1e-6) << i;
   }
   EXPECT_TRUE(test::file_exists(dir + "/posterior.qml"));
+  // The record's per-cell view, read with the sqlite3 client: passes and PODcum of a cell both
+  // missions passed (mission 2 planned with --covered on mission 1).
+  int both = -1;
+  for (const auto& [cell, k] : passes)
+    if (k == 2) both = cell;
+  if (both >= 0) {
+    const auto q = test::run_shell("sqlite3 " + rec + " 'SELECT passes, pod_cum FROM detection_coverage WHERE row = " +
+                                   std::to_string(both / kN) + " AND col = " + std::to_string(both % kN) + "'");
+    EXPECT_EQ(q.out, "2|0.75\n") << q.err;
+  }
   // A record without missions is refused in one line, nothing written.
   ASSERT_EQ(test::run_shell("cp " + rec + " " + dir + "/empty.gpkg && sqlite3 " + dir + "/empty.gpkg 'DELETE FROM mission'")
                 .exit_code, 0);
