@@ -183,7 +183,8 @@ Plan plan_for_detection(const HeatGraph& g, const DetectionPlanInput& in, const 
     for (const auto& v : vehicles.uavs) singles.push_back(Fleet{{v}});
     consider(singles, st.vehicles_expected_reward, "vehicle by vehicle");
   }
-  // d. Each sortie (or, with one sortie, each vehicle) re-planned against the others' passes.
+  // d. Each sortie (or, with one sortie, each vehicle) re-planned against the others' passes;
+  // a second round when the first raised E.
   std::vector<std::vector<size_t>> groups;
   if (sorties > 1) {
     groups.resize(size_t(sorties));
@@ -195,7 +196,11 @@ Plan plan_for_detection(const HeatGraph& g, const DetectionPlanInput& in, const 
     PlannerOptions o = options;
     if (o.time_limit_s > 0) o.time_limit_s = std::max(0.01, o.time_limit_s / double(groups.size()));
     const double before = best_e;
-    replan_groups(g, in, vehicles, groups, algorithm, o, best, best_e);
+    for (int round = 0; round < 2; ++round) {
+      const double start = best_e;
+      replan_groups(g, in, vehicles, groups, algorithm, o, best, best_e);
+      if (!(best_e > start * (1 + 1e-9))) break;
+    }
     if (best_e > before * (1 + 1e-9)) st.chosen += ", re-planned";
   }
   st.final_expected_reward = best_e;

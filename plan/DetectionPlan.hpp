@@ -8,8 +8,8 @@
 //  b. with several sorties, sortie waves: each sortie of the whole fleet planned against
 //     the residual value r_i x POD_i x prod over earlier passes (1 - POD_i);
 //  c. with several UAVs, vehicle by vehicle against that residual (up to 16 vehicles);
-// then d. one round of block coordinate ascent on the best of them: each sortie (one sortie:
-// each UAV) re-planned against the residual value the other routes leave, kept when E rises.
+// then d. block coordinate ascent on the best of them (two rounds at most): each sortie (one
+// sortie: each UAV) re-planned against the residual value the other routes leave, kept when E rises.
 // With POD 1 everywhere and no earlier passes only a. runs, so the routes are today's.
 // Time: a. gets the options' time limit, b., c. and d. each share it again among their plans.
 #include <string>

@@ -260,7 +260,8 @@ TEST(PlanDetection, RecordProgressAndPosterior) {
   int both = -1;
   for (const auto& [cell, k] : passes)
     if (k == 2) both = cell;
-  if (both >= 0) {
+  ASSERT_GE(both, 0) << "no cell passed by both missions";
+  {
     const auto q = test::run_shell("sqlite3 " + rec + " 'SELECT passes, pod_cum FROM detection_coverage WHERE row = " +
                                    std::to_string(both / kN) + " AND col = " + std::to_string(both % kN) + "'");
     EXPECT_EQ(q.out, "2|0.75\n") << q.err;
