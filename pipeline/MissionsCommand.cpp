@@ -21,6 +21,44 @@
 
 namespace heatcover::cli {
 
+namespace {
+
+// --progress with a detection model (docs/detection.md): E and POS per mission and over the day.
+void print_detection_progress(const std::string& file) {
+  const auto det = out::record_detection_progress(file);
+  if (!det.empty()) {
+    std::printf("\n%-7s  %-11s  %7s  %12s  %8s  %12s  %8s\n", "mission", "model", "subject", "E", "POS", "E_day",
+                "POS_day");
+    for (const auto& d : det) {
+      auto p4 = [](double v) {
+        char b[32];
+        if (v < 0) std::snprintf(b, sizeof b, "%8s", "-");
+        else std::snprintf(b, sizeof b, "%8.4f", v);
+        return std::string(b);
+      };
+      std::printf("%-7lld  %-11s  %7s  %12.3f  %s  %12.3f  %s\n", d.mission, d.model.empty() ? "pod 1" : d.model.c_str(),
+                  d.subject.empty() ? "-" : d.subject.c_str(), d.expected_reward, p4(d.pos).c_str(), d.day_expected_reward,
+                  p4(d.day_pos).c_str());
+    }
+  }
+}
+
+// --posterior -o FILE.tif (pipeline/Posterior.hpp).
+void write_posterior(const std::string& file, const std::string& output, const std::string& heat,
+                     const CommonOptions& common) {
+  pipeline::PosteriorOptions o;
+  o.record_path = file;
+  o.output = output;
+  o.heat_path = heat;
+  o.overwrite = common.overwrite;
+  o.creation_options = common.creation_options;
+  const auto r = pipeline::write_posterior(o);
+  log_info("posterior heat (" + std::string(r.one_subject ? "one subject, normalised" : "many") + ") from " + r.heat_path +
+           " after " + std::to_string(r.cells_passed) + " searched cells -> " + output);
+}
+
+}  // namespace
+
 int missions_command(int argc, char** argv) {
   const std::string stage = "missions";
   CommonOptions common;
@@ -68,7 +106,8 @@ int missions_command(int argc, char** argv) {
                "Lists the missions of a mission record (one line each: id, created UTC, algorithm, UAVs, R,\n"
                "cover rate, length, inputs), prints one as JSON with --show, or records routes with --add.\n"
                "--progress prints the cells searched and R per mission and overall (against the heat map's\n"
-               "total and the plans' bounds); --coverage -o FILE writes the searched cells as polygons.",
+               "total and the plans' bounds, and E and POS with a detection model); --coverage -o FILE writes the\n"
+               "searched cells as polygons; --posterior -o FILE.tif the heat after the recorded searches found no one.",
                desc);
     return 0;
   }
@@ -84,15 +123,7 @@ int missions_command(int argc, char** argv) {
     fail(ExitCode::Usage, "", "-o applies to --coverage, --positions-at and --posterior");
   if (posterior) {
     check_writable_target(output, common.overwrite);
-    pipeline::PosteriorOptions po_;
-    po_.record_path = file;
-    po_.output = output;
-    po_.heat_path = heat;
-    po_.overwrite = common.overwrite;
-    po_.creation_options = common.creation_options;
-    const auto r = pipeline::write_posterior(po_);
-    log_info("posterior heat (" + std::string(r.one_subject ? "one subject, normalised" : "many") + ") from " + r.heat_path +
-             " after " + std::to_string(r.cells_passed) + " searched cells -> " + output);
+    write_posterior(file, output, heat, common);
     return 0;
   }
   if (coverage) {
@@ -122,23 +153,7 @@ int missions_command(int argc, char** argv) {
                   num(r.reward).c_str(), num(r.heat_total).c_str(), pct(r.reward, r.heat_total).c_str(),
                   num(r.upper_bound).c_str(), pct(r.reward, r.upper_bound).c_str());
     }
-    // With a detection model (docs/detection.md): E and POS per mission and over the day.
-    const auto det = out::record_detection_progress(file);
-    if (!det.empty()) {
-      std::printf("\n%-7s  %-11s  %7s  %12s  %8s  %12s  %8s\n", "mission", "model", "subject", "E", "POS", "E_day",
-                  "POS_day");
-      for (const auto& d : det) {
-        auto p4 = [](double v) {
-          char b[32];
-          if (v < 0) std::snprintf(b, sizeof b, "%8s", "-");
-          else std::snprintf(b, sizeof b, "%8.4f", v);
-          return std::string(b);
-        };
-        std::printf("%-7lld  %-11s  %7s  %12.3f  %s  %12.3f  %s\n", d.mission, d.model.empty() ? "pod 1" : d.model.c_str(),
-                    d.subject.empty() ? "-" : d.subject.c_str(), d.expected_reward, p4(d.pos).c_str(), d.day_expected_reward,
-                    p4(d.day_pos).c_str());
-      }
-    }
+    print_detection_progress(file);
     return 0;
   }
   if (!positions_at_text.empty()) {
