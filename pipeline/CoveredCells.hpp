@@ -1,7 +1,8 @@
 #pragma once
 // Cells searched before a plan (`plan --covered SOURCE`): read from a mission record, a
 // routes.geojson (planned, assumed flown) or a flown track in any OGR format. The plan
-// gives these cells reward 0 and flies over them as transits (plan::HeatGraph::set_precovered).
+// gives these cells reward 0 and flies over them as transits (plan::HeatGraph::set_precovered),
+// or, with a detection model, counts their passes (CoverageReadOptions::passes).
 //
 // SOURCE forms (README "heatcover plan", --covered):
 //   RECORD.gpkg | RECORD.sqlite         every mission of a heatcover mission record

@@ -67,7 +67,8 @@ struct PlanOptions {
   int sorties = 1;
   double turnaround_s = 0;
   // --covered SOURCE (repeatable): cells searched before (a mission record, routes, a
-  // flown track; pipeline/CoveredCells.hpp) earn nothing and are flown over as transits.
+  // flown track; pipeline/CoveredCells.hpp) earn nothing and are flown over as transits;
+  // with a detection model below POD 1 their value is scaled by (1 - POD) per earlier pass.
   std::vector<std::string> covered_sources;
   // --footprint: the camera swath's width for flown tracks; 0 = the cell size.
   double footprint_m = 0;
