@@ -25,6 +25,7 @@ add_library(heatcover_export STATIC
   MissionRecord.cpp
   RecordLock.cpp
   RecordCoverage.cpp
+  RecordDetection.cpp
   QgisStyles.cpp
 )
 target_link_libraries(heatcover_export PUBLIC heatcover_geo heatcover_plan SQLite::SQLite3 ${OpenCV_LIBS}

@@ -63,6 +63,22 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
     o.Add("reward_by_sortie", by_sortie);
     o.Add("reward_by_time", by_time);
   }
+  if (!doc.detection.model.empty()) {
+    // ---- detection members
+    CPLJSONObject d;
+    d.Add("model", doc.detection.model);
+    if (doc.detection.pod >= 0) d.Add("pod", doc.detection.pod);
+    if (doc.detection.sweep_width_m >= 0) d.Add("sweep_width_m", doc.detection.sweep_width_m);
+    if (!doc.detection.sweep_width_by_class.empty()) {
+      CPLJSONObject by;
+      for (const auto& [name, w] : doc.detection.sweep_width_by_class) by.Add(name, w);
+      d.Add("sweep_width_by_class", by);
+    }
+    d.Add("subject", doc.detection.subject);
+    o.Add("detection", d);
+    o.Add("expected_reward", doc.expected_reward);
+    if (doc.pos >= 0) o.Add("pos", doc.pos);
+  }
   CPLJSONArray zones;
   for (const auto& polygon : doc.no_fly) {
     CPLJSONArray rings;
@@ -147,6 +163,13 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     add_field(layer, "land_s", OFTReal, path);
     add_field(layer, "hold_s", OFTReal, path);
   }
+  const bool detection = !doc.detection.model.empty();
+  if (detection) {
+    add_field(layer, "expected_reward", OFTReal, path);
+    add_field(layer, "pos", OFTReal, path);
+    add_field(layer, "pod", OFTReal, path);
+    add_field(layer, "pod_cum", OFTReal, path);
+  }
 
   auto create = [&](OGRFeature* f) {
     if (layer->CreateFeature(f) != OGRERR_NONE)
@@ -174,6 +197,8 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
     if (wind && u.worst_wind_from_deg >= 0) line->SetField("worst_wind_from_deg", u.worst_wind_from_deg);
     if (landing && u.land_s >= 0) line->SetField("land_s", u.land_s);
     if (landing && u.hold_s >= 0) line->SetField("hold_s", u.hold_s);
+    if (detection && u.expected_reward >= 0) line->SetField("expected_reward", u.expected_reward);
+    if (detection && u.pos >= 0) line->SetField("pos", u.pos);
     OGRLineString ls;
     for (const auto& p : u.points) ls.addPoint(p.lon, p.lat);
     // A LineString needs two positions: a UAV that never left its launch cell gets a
@@ -197,6 +222,8 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
       f->SetField("cum_length_m", p.cum_length_m);
       f->SetField("eta_s", p.eta_s);
       if (wind && p.ground_speed_mps >= 0) f->SetField("ground_speed_mps", p.ground_speed_mps);
+      if (detection && p.pod >= 0) f->SetField("pod", p.pod);
+      if (detection && p.pod_cum >= 0) f->SetField("pod_cum", p.pod_cum);
       OGRPoint pt(p.lon, p.lat);
       f->SetGeometry(&pt);
       create(f.get());
@@ -324,6 +351,22 @@ RoutesDocument read_routes_geojson(const std::string& path) {
     }
   }
   read_wind(rd, root, doc);
+  if (const CPLJSONObject d = root.GetObj("detection"); d.IsValid() && d.GetType() == CPLJSONObject::Type::Object) {
+    // ---- detection members
+    doc.detection.model = rd.text(d, "model", "collection: detection");
+    if (doc.detection.model != "pod" && doc.detection.model != "sweep_width")
+      rd.bad("collection: detection: model '" + doc.detection.model + "' is not pod or sweep_width");
+    doc.detection.pod = rd.number(d, "pod", "collection: detection", false, -1);
+    doc.detection.sweep_width_m = rd.number(d, "sweep_width_m", "collection: detection", false, -1);
+    const CPLJSONObject by = d.GetObj("sweep_width_by_class");
+    if (by.IsValid())
+      for (const auto& c : by.GetChildren())
+        doc.detection.sweep_width_by_class.emplace_back(c.GetName(), rd.number(by, c.GetName(), "collection: detection"));
+    doc.detection.subject = rd.text(d, "subject", "collection: detection", false);
+    if (doc.detection.subject.empty()) doc.detection.subject = "many";
+    doc.expected_reward = rd.number(root, "expected_reward", "collection", false, -1);
+    doc.pos = rd.number(root, "pos", "collection", false, -1);
+  }
   const CPLJSONArray zones = root.GetArray("no_fly");
   if (zones.IsValid()) {
     for (int z = 0; z < zones.Size(); ++z) {
@@ -392,6 +435,8 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       u.worst_wind_from_deg = rd.number(props, "worst_wind_from_deg", where, false, -1);
       u.land_s = rd.number(props, "land_s", where, false, -1);
       u.hold_s = rd.number(props, "hold_s", where, false, -1);
+      u.expected_reward = rd.number(props, "expected_reward", where, false, -1);
+      u.pos = rd.number(props, "pos", where, false, -1);
       const CPLJSONArray coords = geom.GetArray("coordinates");
       if (!coords.IsValid()) rd.bad(where + ": the route line has no coordinates");
       for (int k = 0; k < coords.Size(); ++k) line_points[key].push_back(rd.position(coords[k].ToArray(), where));
@@ -410,6 +455,8 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       p.cum_length_m = rd.number(props, "cum_length_m", where);
       p.eta_s = rd.number(props, "eta_s", where);
       p.ground_speed_mps = rd.number(props, "ground_speed_mps", where, false, -1);
+      p.pod = rd.number(props, "pod", where, false, -1);
+      p.pod_cum = rd.number(props, "pod_cum", where, false, -1);
       const auto ll = rd.position(geom.GetArray("coordinates"), where);
       p.lon = ll.first;
       p.lat = ll.second;

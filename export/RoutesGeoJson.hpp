@@ -3,6 +3,7 @@
 // checkers (docs/routes-geojson.md). RFC 7946, WGS84 lon/lat. Per UAV one LineString
 // Feature and one Point Feature per waypoint.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace heatcover::out {
@@ -19,6 +20,9 @@ struct RoutePoint {
   double eta_s = 0;
   // ---- wind and launch spacing (--wind): the ground speed of the leg arriving here; < 0 = not written.
   double ground_speed_mps = -1;
+  // ---- detection (--pod, --sweep-width, --subject; docs/detection.md): -1 = not written.
+  double pod = -1;      // this pass's POD (cover and launch waypoints)
+  double pod_cum = -1;  // the cell's cumulative POD after this pass (earlier passes in eta order, --covered)
 };
 
 // One route line: one sortie of one UAV (--sorties K gives K lines per UAV).
@@ -43,6 +47,9 @@ struct UavRoute {
   double worst_wind_from_deg = -1;   // --wind: the direction a wind of that speed makes this flight longest
   double land_s = -1;                // --stagger: landing on the mission clock
   double hold_s = -1;                // --stagger: hold at the layer before landing (arrival spacing)
+  // ---- detection: E and POS this route adds (-1 = not written).
+  double expected_reward = -1;
+  double pos = -1;
   std::vector<RoutePoint> points;
 };
 
@@ -70,6 +77,16 @@ struct RoutesDocument {
   double day_s = 0;
   std::vector<double> reward_by_sortie;
   std::vector<double> reward_by_time;
+  // ---- detection (docs/detection.md): written only when `detection.model` is not empty.
+  struct Detection {
+    std::string model;          // "pod" | "sweep_width"; empty = no detection model
+    double pod = -1;            // model pod
+    double sweep_width_m = -1;  // model sweep_width, one width
+    std::vector<std::pair<std::string, double>> sweep_width_by_class;  // model sweep_width, per class
+    std::string subject = "many";  // "many" | "one"
+  } detection;
+  double expected_reward = -1;  // E of the plan's passes
+  double pos = -1;              // POS of the plan's passes (subject one)
   // No-fly zones as WGS84 rings (outer ring first), exported as geofence exclusions.
   std::vector<std::vector<std::vector<std::pair<double, double>>>> no_fly;
   // ---- wind and launch spacing: top level "wind" {"speed_mps", "from_deg"} or

@@ -8,6 +8,8 @@ add_library(heatcover_pipeline STATIC
   ClassifyCommand.cpp
   PlanMission.cpp
   WindAndLaunch.cpp
+  PlanDetection.cpp
+  Posterior.cpp
   FlightBudget.cpp
   VehicleProfileFile.cpp
   PlanCommand.cpp

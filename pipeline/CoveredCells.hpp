@@ -1,7 +1,8 @@
 #pragma once
 // Cells searched before a plan (`plan --covered SOURCE`): read from a mission record, a
 // routes.geojson (planned, assumed flown) or a flown track in any OGR format. The plan
-// gives these cells reward 0 and flies over them as transits (plan::HeatGraph::set_precovered).
+// gives these cells reward 0 and flies over them as transits (plan::HeatGraph::set_precovered),
+// or, with a detection model, counts their passes (CoverageReadOptions::passes).
 //
 // SOURCE forms (docs/missions-over-time.md, --covered):
 //   RECORD.gpkg | RECORD.sqlite         every mission of a heatcover mission record
@@ -34,6 +35,10 @@ CoveredSource parse_covered_source(const std::string& text);
 struct CoverageReadOptions {
   // Width of the camera's ground swath, centred on a flown track; 0 = the cell size.
   double footprint_m = 0;
+  // When set (grid.rows x grid.cols): the passes over each cell are added to it, one per
+  // launch or cover waypoint of a record or routes file, one per track (a detection model
+  // takes earlier passes into account by POD, docs/detection.md).
+  std::vector<uint16_t>* passes = nullptr;
 };
 
 struct CoveredFromSource {

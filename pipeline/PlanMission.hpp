@@ -13,6 +13,8 @@
 #include "export/RoutesGeoJson.hpp"
 #include "geo/HeatRaster.hpp"
 #include "pipeline/FlightBudget.hpp"
+#include "plan/Detection.hpp"
+#include "plan/DetectionPlan.hpp"
 #include "plan/Metrics.hpp"
 #include "plan/Planner.hpp"
 #include "plan/Separation.hpp"
@@ -66,7 +68,8 @@ struct PlanOptions {
   int sorties = 1;
   double turnaround_s = 0;
   // --covered SOURCE (repeatable): cells searched before (a mission record, routes, a
-  // flown track; pipeline/CoveredCells.hpp) earn nothing and are flown over as transits.
+  // flown track; pipeline/CoveredCells.hpp) earn nothing and are flown over as transits;
+  // with a detection model below POD 1 their value is scaled by (1 - POD) per earlier pass.
   std::vector<std::string> covered_sources;
   // --footprint: the camera swath's width for flown tracks; 0 = the cell size.
   double footprint_m = 0;
@@ -77,6 +80,21 @@ struct PlanOptions {
   // ---- wind and launch spacing (pipeline/WindAndLaunch.hpp)
   // --wind: budgets bounded for this speed from any direction, times in it (plan/Wind.hpp).
   plan::Wind wind;
+  // --pod, --sweep-width, --subject (docs/detection.md): Kind::None plans as if every pass
+  // detected (POD 1), today's plans.
+  plan::DetectionModel detection;
+};
+
+// ---- detection (docs/detection.md): the model's inputs and what the plan finds.
+struct MissionDetection {
+  bool active = false;   // a detection option was given
+  bool certain = true;   // POD 1 everywhere: today's planning (and --covered as today)
+  plan::DetectionPlanInput input;          // r_i, POD per pass, earlier passes (when not certain)
+  std::vector<double> miss_before;         // prod(1 - POD) of the --covered passes per cell (empty: none)
+  std::vector<uint16_t> passes_before;     // --covered passes per cell
+  std::vector<double> poa;                 // --subject one
+  plan::DetectionReport report;
+  plan::DetectionPlanStats stats;
 };
 
 struct CoveredSourceCount {
@@ -113,6 +131,7 @@ struct PlannedMission {
   double grid_north_deg = 0;
   // --stagger: take-offs were delayed so that arrivals at a shared launch are spaced.
   bool launches_spaced = false;
+  MissionDetection detection;
 };
 
 // The checks of the option values and their combinations (fleet size, budgets, launches,

@@ -132,6 +132,7 @@ struct PlanCli {
   std::string turnaround = "0";  // --turnaround (with --sorties)
   std::string footprint;  // --footprint (with --covered)
   std::string wind;       // --wind SPEED[@FROM] (pipeline/WindAndLaunch.hpp)
+  std::string pod, sweep_width, subject;  // detection (docs/detection.md)
 };
 
 void add_plan_options(po::options_description& desc, PlanCli& p, StageScope scope);
