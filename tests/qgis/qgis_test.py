@@ -110,8 +110,8 @@ from heatcover_provider.runner import progress_percent  # noqa: E402
 
 provider = HeatcoverProvider()
 check(QgsApplication.processingRegistry().addProvider(provider), "heatcover provider registers")
-check(sorted(a.name() for a in provider.algorithms()) == ["classify", "export", "plan", "run", "tile"],
-      "provider has tile, classify, plan, export, run")
+check(sorted(a.name() for a in provider.algorithms()) == ["classify", "export", "plan", "posterior", "run", "tile"],
+      "provider has tile, classify, plan, export, run, posterior")
 listed = subprocess.run([HEATCOVER, "plan", "--algorithms"], capture_output=True, text=True, check=True).stdout
 listed = [line.split("\t")[0] for line in listed.splitlines()]
 offered = [a for a in provider.algorithms() if a.name() == "plan"][0].parameterDefinition("ALGORITHM").options()
@@ -163,6 +163,15 @@ res = processing.run("heatcover:run", {
     "ITERATIONS": 20, "OUTPUT": OUT}, feedback=fb)
 check(res["OUTPUT"] == OUT and res["MISSION_ID"] == 1, "heatcover:run returns its folder and mission id (%s)" % res)
 check(fb.progress_values and max(fb.progress_values) == 100, "run progress reached the feedback")
+# heatcover:posterior on the run's record: the heat after that mission found no one (POD 1:
+# every covered cell 0), a raster on the heat raster's grid.
+post = processing.run("heatcover:posterior", {"RECORD": os.path.join(OUT, "mission.gpkg"),
+                                              "OUTPUT": os.path.join(WORK, "posterior.tif")})
+post_layer = QgsRasterLayer(post["OUTPUT"], "posterior")
+heat_layer = QgsRasterLayer(os.path.join(OUT, "heat.tif"), "heat")
+check(post_layer.isValid() and post_layer.width() == heat_layer.width() and post_layer.height() == heat_layer.height()
+      and post_layer.extent() == heat_layer.extent(),
+      "heatcover:posterior writes a raster on the heat raster's grid (%s)" % post["OUTPUT"])
 # The CLI with the same options on that heat raster plans the same routes (run and
 # plan agree exactly: RunCommand.ShellPipeGivesTheSameRoutesAsRun).
 run([HEATCOVER, "plan", os.path.join(OUT, "heat.tif"), "-o", os.path.join(WORK, "routes-cli.geojson"), "-q",
