@@ -13,8 +13,8 @@
 namespace heatcover::pipeline {
 namespace {
 
-// The heat input of the record's last mission.
-std::string recorded_heat(const std::string& path) {
+// The heat input of the record's last mission ("" when it has none and none is required).
+std::string recorded_heat(const std::string& path, bool required) {
   const ScopedPath file(path);
   out::SqliteDb db = out::open_sqlite_readonly(path);
   auto st = out::prepare(db.get(), "SELECT MAX(id) FROM mission");
@@ -22,8 +22,10 @@ std::string recorded_heat(const std::string& path) {
     fail(ExitCode::Data, path, "the record holds no mission: nothing was searched (plan --record adds one)");
   const long long last = sqlite3_column_int64(st.get(), 0);
   auto in = out::prepare(db.get(), "SELECT path FROM input WHERE role = 'heat' AND mission = " + std::to_string(last));
-  if (sqlite3_step(in.get()) != SQLITE_ROW)
+  if (sqlite3_step(in.get()) != SQLITE_ROW) {
+    if (!required) return "";
     fail(ExitCode::Data, path, "mission " + std::to_string(last) + " records no heat raster: give --heat HEAT.tif");
+  }
   return out::column_text(in.get(), 0);
 }
 
@@ -32,7 +34,7 @@ std::string recorded_heat(const std::string& path) {
 PosteriorResult write_posterior(const PosteriorOptions& o) {
   const DefaultStage stage("missions");
   PosteriorResult r;
-  const std::string recorded = recorded_heat(o.record_path);
+  const std::string recorded = recorded_heat(o.record_path, o.heat_path.empty());
   r.heat_path = o.heat_path.empty() ? recorded : o.heat_path;
   geo::HeatRaster heat = geo::read_heat_raster(r.heat_path);
   const auto cells = out::record_cell_detection(o.record_path);

@@ -377,7 +377,7 @@ class PosteriorAlgorithm(HeatcoverAlgorithm):
         heat = self._raster(parameters, "HEAT", context)
         if heat:
             args += ["--heat", heat]
-        run_heatcover(args, feedback)
+        run_heatcover(args, feedback, progress=False)
         self._load(context, out, "posterior", "OUTPUT")
         return {"OUTPUT": out}
 

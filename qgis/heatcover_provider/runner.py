@@ -159,11 +159,12 @@ class StderrReader(threading.Thread):
             return self.percent, lines
 
 
-def run_heatcover(args, feedback, binary=None):
+def run_heatcover(args, feedback, binary=None, progress=True):
     """Runs `heatcover ARGS --progress`; returns stdout. Raises QgsProcessingException with
-    heatcover's own error line when it fails or when the user cancels."""
+    heatcover's own error line when it fails or when the user cancels. progress=False for
+    `missions`, where --progress asks for the progress table instead."""
     exe = binary or find_binary()
-    cmd = [exe] + [str(a) for a in args] + ["--progress"]
+    cmd = [exe] + [str(a) for a in args] + (["--progress"] if progress else [])
     if feedback is not None:
         feedback.pushCommandInfo(" ".join(_quote(c) for c in cmd))
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, bufsize=0)

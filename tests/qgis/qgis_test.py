@@ -166,6 +166,7 @@ check(fb.progress_values and max(fb.progress_values) == 100, "run progress reach
 # heatcover:posterior on the run's record: the heat after that mission found no one (POD 1:
 # every covered cell 0), a raster on the heat raster's grid.
 post = processing.run("heatcover:posterior", {"RECORD": os.path.join(OUT, "mission.gpkg"),
+                                              "HEAT": os.path.join(OUT, "heat.tif"),
                                               "OUTPUT": os.path.join(WORK, "posterior.tif")})
 post_layer = QgsRasterLayer(post["OUTPUT"], "posterior")
 heat_layer = QgsRasterLayer(os.path.join(OUT, "heat.tif"), "heat")
