@@ -43,6 +43,11 @@ function(heatcover_add_gtest name)
   gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
   set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
   set(props "LABELS \"${labels}\" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}")
+  # The programs of long tests start before the quick ones (ctest orders by COST when it has
+  # no timings of an earlier run, as on a fresh clone), so no long test is left for the end.
+  if("long" IN_LIST labels)
+    string(APPEND props " COST 100")
+  endif()
   if(T_FIXTURES)
     string(APPEND props " FIXTURES_REQUIRED \"${T_FIXTURES}\"")
   endif()
@@ -67,21 +72,22 @@ target_compile_options(heatcover_export_fixtures PRIVATE ${HEATCOVER_WARNINGS})
 target_compile_definitions(heatcover_export_fixtures PRIVATE
   HEATCOVER_TEST_DATA="${HEATCOVER_TEST_DATA}" HEATCOVER_CHECK_OUTPUTS="${HEATCOVER_CHECK_OUTPUTS}")
 
-# The CTest fixtures: the samples trained or classified once before the tests that need them.
+# The CTest fixtures: the samples trained or classified once before the tests that need them
+# (COST 2000: started first, so the tests that wait for them are not held up).
 add_executable(heatcover_make_fixtures support/MakeFixtures.cpp)
 target_link_libraries(heatcover_make_fixtures PRIVATE heatcover_testsupport)
 add_dependencies(heatcover_make_fixtures heatcover)
 add_test(NAME fixture.haiti COMMAND heatcover_make_fixtures haiti)
 set_tests_properties(fixture.haiti PROPERTIES FIXTURES_SETUP haiti TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
-  LABELS "quick;fixture")
+  LABELS "quick;fixture" COST 2000)
 # The CTest fixture `haiti-run`: one run folder of the sample, made with the trained model.
 add_test(NAME fixture.haiti-run COMMAND heatcover_make_fixtures haiti-run)
 set_tests_properties(fixture.haiti-run PROPERTIES FIXTURES_SETUP haiti-run FIXTURES_REQUIRED haiti
-  TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S} LABELS "long;fixture")
+  TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S} LABELS "long;fixture" COST 2000)
 # The CTest fixture `swellendam`: both classify runs of the Swellendam tests, once.
 add_test(NAME fixture.swellendam COMMAND heatcover_make_fixtures swellendam)
 set_tests_properties(fixture.swellendam PROPERTIES FIXTURES_SETUP swellendam TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
-  LABELS "long;fixture")
+  LABELS "long;fixture" COST 2000)
 
 add_subdirectory(core)
 add_subdirectory(geo)

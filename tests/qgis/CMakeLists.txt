@@ -9,5 +9,6 @@ add_test(NAME QgisOutputs
   COMMAND ${HEATCOVER_QGIS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/qgis_test.py
           $<TARGET_FILE:heatcover> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/qgis-work
           ${CMAKE_CURRENT_BINARY_DIR}/qgis-work-layout.png)
+# COST: started among the first (ctest runs costlier tests first when it has no timings yet).
 set_tests_properties(QgisOutputs PROPERTIES LABELS "qgis;long" TIMEOUT ${HEATCOVER_TEST_TIMEOUT_S}
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen" COST 900)

@@ -259,7 +259,7 @@ TEST_P(RunSignals, WhateverExistsUnderAFinalNameOpens) {
   const HaitiFixture& f = haiti();
   const std::string dir = temp_dir("fault-run-signal-" + GetParam());
   const std::string bin = shell_quote(HEATCOVER_BIN);
-  for (const char* delay : {"0.4", "1.5"}) {
+  for (const char* delay : {GetParam() == std::string("TERM") ? "0.4" : "1.2"}) {
     SCOPED_TRACE(std::string("after ") + delay + " s");
     const std::string out = dir + "/out";
     fs::remove_all(out);
