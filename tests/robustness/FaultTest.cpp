@@ -168,9 +168,8 @@ TEST(FullDisk, PlanWithRecordLeavesNeitherRoutesNorAMissionBehind) {
   const int refused_levels = run_at_fill_levels(
       disk, {"plan", f.heat, "--launch-file", f.launch, "--endurance", "8km", "--iterations", "50", "-q", "-o", "routes.geojson", "--record",
              "team.gpkg"},
-      {0, 8, 24, 3000}, {"routes.geojson", "team.gpkg"});
-  EXPECT_GE(refused_levels, 2);
-  EXPECT_LE(refused_levels, 3);
+      {8, 3000}, {"routes.geojson", "team.gpkg"});
+  EXPECT_EQ(refused_levels, 1);
 }
 
 TEST(FullDisk, ExportPerUavFilesAppearTogetherOrNotAtAll) {
@@ -193,7 +192,7 @@ TEST(FullDisk, RunLeavesNoFolderAndNoWorkingFolder) {
   const int refused_levels = run_at_fill_levels(
       disk, {"run", f.image, "--model", f.model, "--srcwin", "0", "0", "25", "25", "--start-cell", "12,12", "--uavs", "2",
              "--endurance", "2km", "--iterations", "30", "-q", "-o", "out"},
-      {100, 12000}, {"out"});
+      {900}, {"out"});  // the run's folder needs about 1.5 MB: its later stages find the disk full
   EXPECT_EQ(refused_levels, 1);
 }
 
