@@ -39,10 +39,6 @@ void unregister_temp(const std::string& p) {
   std::lock_guard<std::mutex> lock(g_mutex);
   pending().erase(p);
 }
-bool is_registered_temp(const std::string& p) {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  return pending().count(p) > 0;
-}
 
 // GDAL drivers sniff the extension, so the temporary name keeps it.
 std::string temp_name_for(const std::string& target) {
@@ -147,9 +143,7 @@ void AtomicOutput::commit() {
   // What the writer could not get onto the disk is reported here, before the rename.
   if (!is_stdout()) sync_file_checked(temp_, target_);
   committed_ = true;
-  // The batch renames it (OutputBatch), unless this output's target is itself another
-  // output's temporary file, which that output commits.
-  if (!is_registered_temp(target_) && detail::hand_to_batch(target_, temp_)) return;
+  if (detail::hand_to_batch(target_, temp_)) return;  // the batch renames it (OutputBatch)
   try {
     detail::move_into_place(target_, temp_);
   } catch (...) {

@@ -55,9 +55,7 @@ RoutesDocument filtered(const RoutesDocument& routes, const std::vector<const Ua
 }
 
 void geojson_copy(const ExportJob& job, const std::string& temp_path) {
-  RoutesWriteOptions wo;
-  wo.overwrite = true;  // temp_path is the caller's temporary
-  write_routes_geojson(filtered(job.routes, job.uavs), temp_path, wo);
+  write_routes_geojson_to(filtered(job.routes, job.uavs), temp_path, job.target);
 }
 
 std::string qgc_plan(const ExportJob& job, const UavRoute& u) {

@@ -110,12 +110,18 @@ CPLJSONObject collection_members(const RoutesDocument& doc) {
 void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
                           const RoutesWriteOptions& options) {
   const DefaultStage stage("plan");
-  geo::init_gdal();
   AtomicOutput out(path, options.overwrite);
+  write_routes_geojson_to(doc, out.temp_path(), path);
+  out.commit();
+}
+
+void write_routes_geojson_to(const RoutesDocument& doc, const std::string& temp_path, const std::string& path) {
+  const DefaultStage stage("plan");
+  geo::init_gdal();
   GDALDriver* drv = GetGDALDriverManager()->GetDriverByName("GeoJSON");
   if (!drv) fail(ExitCode::Internal, path, "GDAL has no GeoJSON driver");
   geo::clear_gdal_error();
-  geo::GdalStaging staged(out.temp_path(), "GeoJSON");
+  geo::GdalStaging staged(temp_path, "GeoJSON");
   geo::DatasetPtr ds(drv->Create(staged.path().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
   if (!ds) fail(ExitCode::Output, path, "cannot create GeoJSON: " + geo::last_gdal_error());
 
@@ -231,7 +237,6 @@ void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
   }
   ds.reset();  // flushes and closes the file
   staged.finish(path);
-  out.commit();
 }
 
 namespace {
@@ -291,18 +296,16 @@ void read_wind(const Reader& rd, const CPLJSONObject& root, RoutesDocument& doc)
 
 }  // namespace
 
-RoutesDocument read_routes_geojson(const std::string& path) {
-  const DefaultStage stage("export");
-  geo::init_gdal();
-  const ScopedPath file(path);
-  Reader rd;
+namespace {
+
+// The file as JSON (a UTF-8 byte-order mark skipped), its heatcover_routes version checked.
+void load_routes_json(const std::string& path, const Reader& rd, CPLJSONDocument& json) {
   const std::string vsi = path == "-" ? std::string("/vsistdin/") : path;
   if (path != "-") {
     VSIStatBufL st;
     if (VSIStatL(vsi.c_str(), &st) != 0) fail_here(ExitCode::Input, "no such file");
     if (VSI_ISDIR(st.st_mode)) fail_here(ExitCode::Input, "is a directory, not a routes file");
   }
-  CPLJSONDocument json;
   geo::clear_gdal_error();
   {
     // Read whole so that a UTF-8 byte-order mark (Windows editors write one) can be skipped.
@@ -324,8 +327,10 @@ RoutesDocument read_routes_geojson(const std::string& path) {
   if (version < 1 || version > kRoutesVersion)
     rd.bad("routes format version " + std::to_string(version) + " is not supported (expected 1 to " +
            std::to_string(kRoutesVersion) + ")");
+}
 
-  RoutesDocument doc;
+// The collection's members: totals, the fleet's settings, sorties, wind, detection, no-fly zones.
+void read_collection(const Reader& rd, const CPLJSONObject& root, RoutesDocument& doc) {
   doc.algorithm = rd.text(root, "algorithm", "collection", false);
   doc.total_reward = rd.number(root, "total_reward", "collection");
   doc.cover_rate = rd.number(root, "cover_rate", "collection");
@@ -384,87 +389,77 @@ RoutesDocument read_routes_geojson(const std::string& path) {
       doc.no_fly.push_back(std::move(polygon));
     }
   }
+}
 
-  const CPLJSONArray features = root.GetArray("features");
-  if (!features.IsValid()) rd.bad("no 'features' array");
-  // Keyed by (uav, sortie); files before version 2 have no sortie: 1.
-  using Key = std::pair<int, int>;
-  std::map<Key, UavRoute> routes;
-  std::map<Key, std::vector<RoutePoint>> points;
-  std::map<Key, std::vector<std::pair<double, double>>> line_points;
-  auto name = [](const Key& k) {
-    return "uav " + std::to_string(k.first) + (k.second > 1 ? " sortie " + std::to_string(k.second) : std::string());
-  };
-  for (int i = 0; i < features.Size(); ++i) {
-    const std::string where = "feature " + std::to_string(i);
-    const CPLJSONObject f = features[i];
-    const CPLJSONObject props = f.GetObj("properties");
-    const CPLJSONObject geom = f.GetObj("geometry");
-    if (!props.IsValid() || props.GetType() != CPLJSONObject::Type::Object) rd.bad(where + ": no properties");
-    if (!geom.IsValid() || geom.GetType() != CPLJSONObject::Type::Object) rd.bad(where + ": no geometry");
-    const std::string gtype = geom.GetString("type");
-    const int uav = rd.integer(props, "uav", where);
-    if (uav < 1) rd.bad(where + ": 'uav' must be 1 or more");
-    int sortie = 1;
-    if (props.GetObj("sortie").IsValid() && props.GetObj("sortie").GetType() != CPLJSONObject::Type::Null) {
-      sortie = rd.integer(props, "sortie", where);
-      if (sortie < 1) rd.bad(where + ": 'sortie' must be 1 or more");
-    }
-    const Key key{uav, sortie};
-    if (gtype == "LineString") {
-      if (routes.count(key)) rd.bad(where + ": a second route line for " + name(key));
-      UavRoute u;
-      u.uav = uav;
-      u.sortie = sortie;
-      u.algorithm = rd.text(props, "algorithm", where, false);
-      u.length_m = rd.number(props, "length_m", where);
-      u.endurance_m = rd.number(props, "endurance_m", where, false);
-      u.endurance_s = rd.number(props, "endurance_s", where, false);
-      u.reserve_m = rd.number(props, "reserve_m", where, false);
-      u.reserve_s = rd.number(props, "reserve_s", where, false);
-      if (u.reserve_m < 0 || u.reserve_s < 0) rd.bad(where + ": a reserve must not be negative");
-      u.site = rd.text(props, "site", where, false);
-      u.farthest_m = rd.number(props, "farthest_m", where, false);
-      u.layer_m = rd.number(props, "layer_m", where, false);
-      u.start_s = rd.number(props, "start_s", where, false);
-      if (u.start_s < 0) rd.bad(where + ": start_s must not be negative");
-      u.reward = rd.number(props, "reward", where);
-      u.covered_cells = rd.integer(props, "covered_cells", where);
-      u.duration_s = rd.number(props, "duration_s", where);
-      u.flight_time_s = rd.number(props, "flight_time_s", where, false, -1);
-      u.worst_wind_from_deg = rd.number(props, "worst_wind_from_deg", where, false, -1);
-      u.land_s = rd.number(props, "land_s", where, false, -1);
-      u.hold_s = rd.number(props, "hold_s", where, false, -1);
-      u.expected_reward = rd.number(props, "expected_reward", where, false, -1);
-      u.pos = rd.number(props, "pos", where, false, -1);
-      const CPLJSONArray coords = geom.GetArray("coordinates");
-      if (!coords.IsValid()) rd.bad(where + ": the route line has no coordinates");
-      for (int k = 0; k < coords.Size(); ++k) line_points[key].push_back(rd.position(coords[k].ToArray(), where));
-      routes[key] = u;
-    } else if (gtype == "Point") {
-      RoutePoint p;
-      p.uav = uav;
-      p.sortie = sortie;
-      p.seq = rd.integer(props, "seq", where);
-      p.row = rd.integer(props, "row", where);
-      p.col = rd.integer(props, "col", where);
-      p.kind = rd.text(props, "kind", where);
-      if (p.kind != "launch" && p.kind != "cover" && p.kind != "transit")
-        rd.bad(where + ": kind '" + p.kind + "' is not launch, cover or transit");
-      p.reward = rd.number(props, "reward", where);
-      p.cum_length_m = rd.number(props, "cum_length_m", where);
-      p.eta_s = rd.number(props, "eta_s", where);
-      p.ground_speed_mps = rd.number(props, "ground_speed_mps", where, false, -1);
-      p.pod = rd.number(props, "pod", where, false, -1);
-      p.pod_cum = rd.number(props, "pod_cum", where, false, -1);
-      const auto ll = rd.position(geom.GetArray("coordinates"), where);
-      p.lon = ll.first;
-      p.lat = ll.second;
-      points[key].push_back(p);
-    } else {
-      rd.bad(where + ": geometry type '" + gtype + "' (expected LineString or Point)");
-    }
-  }
+// One route line (a UAV's sortie) and the positions of its line.
+UavRoute read_route_line(const Reader& rd, const CPLJSONObject& props, const CPLJSONObject& geom,
+                         const std::string& where, int uav, int sortie,
+                         std::vector<std::pair<double, double>>& line) {
+  UavRoute u;
+  u.uav = uav;
+  u.sortie = sortie;
+  u.algorithm = rd.text(props, "algorithm", where, false);
+  u.length_m = rd.number(props, "length_m", where);
+  u.endurance_m = rd.number(props, "endurance_m", where, false);
+  u.endurance_s = rd.number(props, "endurance_s", where, false);
+  u.reserve_m = rd.number(props, "reserve_m", where, false);
+  u.reserve_s = rd.number(props, "reserve_s", where, false);
+  if (u.reserve_m < 0 || u.reserve_s < 0) rd.bad(where + ": a reserve must not be negative");
+  u.site = rd.text(props, "site", where, false);
+  u.farthest_m = rd.number(props, "farthest_m", where, false);
+  u.layer_m = rd.number(props, "layer_m", where, false);
+  u.start_s = rd.number(props, "start_s", where, false);
+  if (u.start_s < 0) rd.bad(where + ": start_s must not be negative");
+  u.reward = rd.number(props, "reward", where);
+  u.covered_cells = rd.integer(props, "covered_cells", where);
+  u.duration_s = rd.number(props, "duration_s", where);
+  u.flight_time_s = rd.number(props, "flight_time_s", where, false, -1);
+  u.worst_wind_from_deg = rd.number(props, "worst_wind_from_deg", where, false, -1);
+  u.land_s = rd.number(props, "land_s", where, false, -1);
+  u.hold_s = rd.number(props, "hold_s", where, false, -1);
+  u.expected_reward = rd.number(props, "expected_reward", where, false, -1);
+  u.pos = rd.number(props, "pos", where, false, -1);
+  const CPLJSONArray coords = geom.GetArray("coordinates");
+  if (!coords.IsValid()) rd.bad(where + ": the route line has no coordinates");
+  for (int k = 0; k < coords.Size(); ++k) line.push_back(rd.position(coords[k].ToArray(), where));
+  return u;
+}
+
+// One waypoint.
+RoutePoint read_waypoint(const Reader& rd, const CPLJSONObject& props, const CPLJSONObject& geom,
+                         const std::string& where, int uav, int sortie) {
+  RoutePoint p;
+  p.uav = uav;
+  p.sortie = sortie;
+  p.seq = rd.integer(props, "seq", where);
+  p.row = rd.integer(props, "row", where);
+  p.col = rd.integer(props, "col", where);
+  p.kind = rd.text(props, "kind", where);
+  if (p.kind != "launch" && p.kind != "cover" && p.kind != "transit")
+    rd.bad(where + ": kind '" + p.kind + "' is not launch, cover or transit");
+  p.reward = rd.number(props, "reward", where);
+  p.cum_length_m = rd.number(props, "cum_length_m", where);
+  p.eta_s = rd.number(props, "eta_s", where);
+  p.ground_speed_mps = rd.number(props, "ground_speed_mps", where, false, -1);
+  p.pod = rd.number(props, "pod", where, false, -1);
+  p.pod_cum = rd.number(props, "pod_cum", where, false, -1);
+  const auto ll = rd.position(geom.GetArray("coordinates"), where);
+  p.lon = ll.first;
+  p.lat = ll.second;
+  return p;
+}
+
+using RouteKey = std::pair<int, int>;  // (uav, sortie); files before version 2 have no sortie: 1
+std::string route_name(const RouteKey& k) {
+  return "uav " + std::to_string(k.first) + (k.second > 1 ? " sortie " + std::to_string(k.second) : std::string());
+}
+
+// The routes in (uav, sortie) order, each with its waypoints in seq order, checked against
+// its line; sets doc.uavs and doc.sorties.
+void assemble_routes(const Reader& rd, std::map<RouteKey, UavRoute>& routes,
+                     std::map<RouteKey, std::vector<RoutePoint>>& points,
+                     std::map<RouteKey, std::vector<std::pair<double, double>>>& line_points, RoutesDocument& doc) {
+  const auto& name = route_name;
   if (routes.empty()) rd.bad("no route (LineString feature) in the file");
   // UAV numbers are 1..n, or a subset after a re-plan in flight (plan --resume drops lost UAVs
   // and the others keep their numbers); each UAV's sorties are 1, 2, ...
@@ -506,6 +501,52 @@ RoutesDocument read_routes_geojson(const std::string& path) {
   for (const auto& [key, pts] : points)
     if (!routes.count(key)) rd.bad("waypoints for " + name(key) + " without a route line");
   doc.sorties = max_sortie;
+}
+
+}  // namespace
+
+RoutesDocument read_routes_geojson(const std::string& path) {
+  const DefaultStage stage("export");
+  geo::init_gdal();
+  const ScopedPath file(path);
+  Reader rd;
+  CPLJSONDocument json;
+  load_routes_json(path, rd, json);
+  const CPLJSONObject root = json.GetRoot();
+  RoutesDocument doc;
+  read_collection(rd, root, doc);
+
+  const CPLJSONArray features = root.GetArray("features");
+  if (!features.IsValid()) rd.bad("no 'features' array");
+  std::map<RouteKey, UavRoute> routes;
+  std::map<RouteKey, std::vector<RoutePoint>> points;
+  std::map<RouteKey, std::vector<std::pair<double, double>>> line_points;
+  for (int i = 0; i < features.Size(); ++i) {
+    const std::string where = "feature " + std::to_string(i);
+    const CPLJSONObject f = features[i];
+    const CPLJSONObject props = f.GetObj("properties");
+    const CPLJSONObject geom = f.GetObj("geometry");
+    if (!props.IsValid() || props.GetType() != CPLJSONObject::Type::Object) rd.bad(where + ": no properties");
+    if (!geom.IsValid() || geom.GetType() != CPLJSONObject::Type::Object) rd.bad(where + ": no geometry");
+    const std::string gtype = geom.GetString("type");
+    const int uav = rd.integer(props, "uav", where);
+    if (uav < 1) rd.bad(where + ": 'uav' must be 1 or more");
+    int sortie = 1;
+    if (props.GetObj("sortie").IsValid() && props.GetObj("sortie").GetType() != CPLJSONObject::Type::Null) {
+      sortie = rd.integer(props, "sortie", where);
+      if (sortie < 1) rd.bad(where + ": 'sortie' must be 1 or more");
+    }
+    const RouteKey key{uav, sortie};
+    if (gtype == "LineString") {
+      if (routes.count(key)) rd.bad(where + ": a second route line for " + route_name(key));
+      routes[key] = read_route_line(rd, props, geom, where, uav, sortie, line_points[key]);
+    } else if (gtype == "Point") {
+      points[key].push_back(read_waypoint(rd, props, geom, where, uav, sortie));
+    } else {
+      rd.bad(where + ": geometry type '" + gtype + "' (expected LineString or Point)");
+    }
+  }
+  assemble_routes(rd, routes, points, line_points, doc);
   return doc;
 }
 

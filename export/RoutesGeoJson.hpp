@@ -108,6 +108,9 @@ struct RoutesWriteOptions {
 // Writes atomically ("-" = stdout).
 void write_routes_geojson(const RoutesDocument& doc, const std::string& path,
                           const RoutesWriteOptions& options);
+// The same into temp_path, a temporary file the caller commits (an export's -of geojson copy);
+// errors name path.
+void write_routes_geojson_to(const RoutesDocument& doc, const std::string& temp_path, const std::string& path);
 // Reads a routes file written by write_routes_geojson ("-" = stdin); throws Error naming
 // the file and the feature that is wrong.
 RoutesDocument read_routes_geojson(const std::string& path);

@@ -24,6 +24,14 @@ namespace heatcover::cli {
 
 namespace {
 
+// v with `decimals` decimals right-aligned in `width` columns, or "-" there when v < 0 (unknown).
+std::string number_or_dash(double v, int width, int decimals) {
+  char b[48];
+  if (v < 0) std::snprintf(b, sizeof b, "%*s", width, "-");
+  else std::snprintf(b, sizeof b, "%*.*f", width, decimals, v);
+  return b;
+}
+
 // --progress with a detection model (docs/detection.md): E and POS per mission and over the day.
 void print_detection_progress(const std::string& file) {
   const auto det = out::record_detection_progress(file);
@@ -31,12 +39,7 @@ void print_detection_progress(const std::string& file) {
     std::printf("\n%-7s  %-11s  %7s  %12s  %8s  %12s  %8s\n", "mission", "model", "subject", "E", "POS", "E_day",
                 "POS_day");
     for (const auto& d : det) {
-      auto p4 = [](double v) {
-        char b[32];
-        if (v < 0) std::snprintf(b, sizeof b, "%8s", "-");
-        else std::snprintf(b, sizeof b, "%8.4f", v);
-        return std::string(b);
-      };
+      auto p4 = [](double v) { return number_or_dash(v, 8, 4); };
       std::printf("%-7lld  %-11s  %7s  %12.3f  %s  %12.3f  %s\n", d.mission, d.model.empty() ? "pod 1" : d.model.c_str(),
                   d.subject.empty() ? "-" : d.subject.c_str(), d.expected_reward, p4(d.pos).c_str(), d.day_expected_reward,
                   p4(d.day_pos).c_str());
@@ -138,12 +141,7 @@ int missions_command(int argc, char** argv) {
     std::printf("%-7s  %7s  %12s  %12s  %7s  %12s  %7s\n", "mission", "cells", "R", "heat_total", "R/heat", "bound",
                 "R/bound");
     for (const auto& r : rows) {
-      auto num = [](double v) {
-        char b[32];
-        if (v < 0) std::snprintf(b, sizeof b, "%12s", "-");
-        else std::snprintf(b, sizeof b, "%12.3f", v);
-        return std::string(b);
-      };
+      auto num = [](double v) { return number_or_dash(v, 12, 3); };
       auto pct = [](double a, double b) {
         char t[32];
         if (b > 0) std::snprintf(t, sizeof t, "%6.1f%%", 100 * a / b);
