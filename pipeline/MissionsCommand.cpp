@@ -61,6 +61,101 @@ void write_posterior(const std::string& file, const std::string& output, const s
            " after " + std::to_string(r.cells_passed) + " searched cells -> " + output);
 }
 
+// --progress: cells searched and R per mission and over the day, then E and POS.
+void print_progress_table(const std::string& file) {
+  const auto rows = out::record_progress(file);
+  std::printf("%-7s  %7s  %12s  %12s  %7s  %12s  %7s\n", "mission", "cells", "R", "heat_total", "R/heat", "bound",
+              "R/bound");
+  for (const auto& r : rows) {
+    auto num = [](double v) { return number_or_dash(v, 12, 3); };
+    auto pct = [](double a, double b) {
+      char t[32];
+      if (b > 0) std::snprintf(t, sizeof t, "%6.1f%%", 100 * a / b);
+      else std::snprintf(t, sizeof t, "%7s", "-");
+      return std::string(t);
+    };
+    std::printf("%-7s  %7ld  %s  %s  %s  %s  %s\n", r.mission ? std::to_string(r.mission).c_str() : "all", r.cells,
+                num(r.reward).c_str(), num(r.heat_total).c_str(), pct(r.reward, r.heat_total).c_str(),
+                num(r.upper_bound).c_str(), pct(r.reward, r.upper_bound).c_str());
+  }
+  print_detection_progress(file);
+}
+
+// --positions-at T -o POSITIONS.csv: where each UAV of the mission is at T, for plan --resume.
+void write_positions_at(const std::string& file, long long mission, const std::string& positions_at_text,
+                        const std::string& output, const CommonOptions& common) {
+  double t = 0;
+  try {
+    t = parse_duration_s(positions_at_text, "positions-at");
+  } catch (const Error& e) {
+    fail(ExitCode::Usage, "", e.message());
+  }
+  if (!(t >= 0)) fail(ExitCode::Usage, "", "--positions-at must not be negative");
+  check_writable_target(output, common.overwrite);
+  const long long id = mission > 0 ? mission : out::last_mission(file);
+  const auto at = out::positions_at(file, id, t);
+  std::string csv = "uav,lon,lat,endurance_left,sortie,mission,time_s\n";
+  for (const auto& p : at) {
+    char b[256];
+    std::snprintf(b, sizeof b, "%d,%.7f,%.7f,%s,%d,%lld,%.3f\n", p.uav, p.lon, p.lat, p.endurance_left.c_str(), p.sortie,
+                  id, t);
+    csv += b;
+  }
+  AtomicOutput o(output, common.overwrite);
+  write_file_checked(o.temp_path(), csv, output);
+  o.commit();
+  log_info(std::to_string(at.size()) + " UAVs of mission " + std::to_string(id) + " in flight at " +
+                      format_duration(t) + " -> " + output);
+}
+
+// --add ROUTES.geojson [--heat HEAT.tif]: the routes as a new mission; prints its id.
+void add_routes_as_mission(const std::string& file, const std::string& add, const std::string& heat) {
+  out::MissionRecord m;
+  m.command_line = command_line();
+  m.routes = out::read_routes_geojson(add);
+  m.inputs.push_back(out::describe_input(add, "routes"));
+  m.cell_size_m = m.routes.cell_size_m;
+  if (!heat.empty()) {
+    geo::HeatReadOptions ro;
+    const auto raster = geo::read_heat_raster(heat, ro);
+    m.inputs.push_back(out::describe_input(heat, "heat"));
+    m.grid_crs_wkt = raster.grid.crs_wkt;
+    m.cell_size_m = raster.grid.cell_size_m;
+    m.cells = out::cells_from_heat(raster, m.routes, false);
+  }
+  out::MissionRecordOptions ro;
+  const long long id = out::append_mission(file, m, ro);
+  std::printf("%lld\n", id);
+  log_info("recorded mission " + std::to_string(id) + " in " + file);
+}
+
+// The list of missions: a table, or JSON with --json.
+void print_missions(const std::string& file, bool json) {
+  const auto missions = out::list_missions(file);
+  if (json) {
+    CPLJSONArray a;
+    for (const auto& m : missions) {
+      CPLJSONObject o;
+      o.Add("id", static_cast<GInt64>(m.id));
+      o.Add("created_utc", m.created_utc);
+      o.Add("algorithm", m.algorithm);
+      o.Add("uav_count", m.uav_count);
+      o.Add("total_reward", m.total_reward);
+      o.Add("cover_rate", m.cover_rate);
+      o.Add("total_length_m", m.total_length_m);
+      o.Add("inputs", m.inputs);
+      a.Add(o);
+    }
+    std::cout << out::json_text(a) << "\n";
+    return;
+  }
+  std::printf("%-4s  %-20s  %-16s  %4s  %10s  %7s  %10s  %s\n", "id", "created_utc", "algorithm", "uavs", "R",
+              "sigma", "length_m", "inputs");
+  for (const auto& m : missions)
+    std::printf("%-4lld  %-20s  %-16s  %4d  %10.1f  %7.4f  %10.0f  %s\n", m.id, m.created_utc.c_str(),
+                m.algorithm.c_str(), m.uav_count, m.total_reward, m.cover_rate, m.total_length_m, m.inputs.c_str());
+}
+
 }  // namespace
 
 int missions_command(int argc, char** argv) {
@@ -137,96 +232,22 @@ int missions_command(int argc, char** argv) {
     return 0;
   }
   if (progress_table) {
-    const auto rows = out::record_progress(file);
-    std::printf("%-7s  %7s  %12s  %12s  %7s  %12s  %7s\n", "mission", "cells", "R", "heat_total", "R/heat", "bound",
-                "R/bound");
-    for (const auto& r : rows) {
-      auto num = [](double v) { return number_or_dash(v, 12, 3); };
-      auto pct = [](double a, double b) {
-        char t[32];
-        if (b > 0) std::snprintf(t, sizeof t, "%6.1f%%", 100 * a / b);
-        else std::snprintf(t, sizeof t, "%7s", "-");
-        return std::string(t);
-      };
-      std::printf("%-7s  %7ld  %s  %s  %s  %s  %s\n", r.mission ? std::to_string(r.mission).c_str() : "all", r.cells,
-                  num(r.reward).c_str(), num(r.heat_total).c_str(), pct(r.reward, r.heat_total).c_str(),
-                  num(r.upper_bound).c_str(), pct(r.reward, r.upper_bound).c_str());
-    }
-    print_detection_progress(file);
+    print_progress_table(file);
     return 0;
   }
   if (!positions_at_text.empty()) {
-    double t = 0;
-    try {
-      t = parse_duration_s(positions_at_text, "positions-at");
-    } catch (const Error& e) {
-      fail(ExitCode::Usage, "", e.message());
-    }
-    if (!(t >= 0)) fail(ExitCode::Usage, "", "--positions-at must not be negative");
-    check_writable_target(output, common.overwrite);
-    const long long id = mission > 0 ? mission : out::last_mission(file);
-    const auto at = out::positions_at(file, id, t);
-    std::string csv = "uav,lon,lat,endurance_left,sortie,mission,time_s\n";
-    for (const auto& p : at) {
-      char b[256];
-      std::snprintf(b, sizeof b, "%d,%.7f,%.7f,%s,%d,%lld,%.3f\n", p.uav, p.lon, p.lat, p.endurance_left.c_str(), p.sortie,
-                    id, t);
-      csv += b;
-    }
-    AtomicOutput o(output, common.overwrite);
-    write_file_checked(o.temp_path(), csv, output);
-    o.commit();
-    log_info(std::to_string(at.size()) + " UAVs of mission " + std::to_string(id) + " in flight at " +
-                        format_duration(t) + " -> " + output);
+    write_positions_at(file, mission, positions_at_text, output, common);
     return 0;
   }
   if (!add.empty()) {
-    out::MissionRecord m;
-    m.command_line = command_line();
-    m.routes = out::read_routes_geojson(add);
-    m.inputs.push_back(out::describe_input(add, "routes"));
-    m.cell_size_m = m.routes.cell_size_m;
-    if (!heat.empty()) {
-      geo::HeatReadOptions ro;
-      const auto raster = geo::read_heat_raster(heat, ro);
-      m.inputs.push_back(out::describe_input(heat, "heat"));
-      m.grid_crs_wkt = raster.grid.crs_wkt;
-      m.cell_size_m = raster.grid.cell_size_m;
-      m.cells = out::cells_from_heat(raster, m.routes, false);
-    }
-    out::MissionRecordOptions ro;
-    const long long id = out::append_mission(file, m, ro);
-    std::printf("%lld\n", id);
-    log_info("recorded mission " + std::to_string(id) + " in " + file);
+    add_routes_as_mission(file, add, heat);
     return 0;
   }
   if (args.vm.count("show")) {
     std::cout << out::mission_json(file, show, waypoints);
     return 0;
   }
-  const auto missions = out::list_missions(file);
-  if (json) {
-    CPLJSONArray a;
-    for (const auto& m : missions) {
-      CPLJSONObject o;
-      o.Add("id", static_cast<GInt64>(m.id));
-      o.Add("created_utc", m.created_utc);
-      o.Add("algorithm", m.algorithm);
-      o.Add("uav_count", m.uav_count);
-      o.Add("total_reward", m.total_reward);
-      o.Add("cover_rate", m.cover_rate);
-      o.Add("total_length_m", m.total_length_m);
-      o.Add("inputs", m.inputs);
-      a.Add(o);
-    }
-    std::cout << out::json_text(a) << "\n";
-    return 0;
-  }
-  std::printf("%-4s  %-20s  %-16s  %4s  %10s  %7s  %10s  %s\n", "id", "created_utc", "algorithm", "uavs", "R",
-              "sigma", "length_m", "inputs");
-  for (const auto& m : missions)
-    std::printf("%-4lld  %-20s  %-16s  %4d  %10.1f  %7.4f  %10.0f  %s\n", m.id, m.created_utc.c_str(),
-                m.algorithm.c_str(), m.uav_count, m.total_reward, m.cover_rate, m.total_length_m, m.inputs.c_str());
+  print_missions(file, json);
   return 0;
 }
 
