@@ -37,6 +37,10 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)  # packaging/: completion from --help
 
+# Source paths that reach the binary (__FILE__ in OpenCV's assertion macros, debug info) are
+# relative to the source tree, so no build path ends up in an installed binary (tests/packaging).
+add_compile_options(-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=)
+
 # Warnings apply to our code only; third-party headers come in as SYSTEM.
 set(HEATCOVER_WARNINGS -Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
